@@ -1,0 +1,69 @@
+// The PD attitude law of SPEC §5: u = -K_q e_q - K_w e_w + u_ff, then the optional limit.
+#pragma once
+
+#include <cstdint>
+
+#include "acs/eigen.hpp"
+
+namespace acs {
+
+enum class ErrorKind : std::uint8_t { Euler, Manifold };
+enum class DesignInertia : std::uint8_t { Simplified, Full };
+enum class GainShape : std::uint8_t { Scalar, Inertia };  //!< K = k·I or K = k·J_m
+
+struct ControllerConfig {
+  ErrorKind error = ErrorKind::Manifold;
+  bool feedback_linearization = true;
+  DesignInertia design_inertia = DesignInertia::Simplified;
+  GainShape gains = GainShape::Scalar;
+  double k_q = 50000.0;   //!< [N·m/rad] (scalar) or [1/s²] (inertia: omega_n²)
+  double k_w = 100000.0;  //!< [N·m·s/rad] (scalar) or [1/s] (inertia: 2·zeta·omega_n)
+  bool torque_limited = false;
+  Vec3 torque_limit_B = Vec3::Zero();  //!< [N·m] per body axis, used when torque_limited
+};
+
+//! The study's gains for a shape: scalar 5e4 / 1e5; inertia omega_n = 0.5 rad/s, zeta = 0.9.
+ControllerConfig defaultControllerConfig(GainShape gains);
+
+//! What the law tracks at one instant; rates are expressed in D.
+struct Reference {
+  Quat q_ND = Quat::Identity();
+  Vec3 omega_DN_D = Vec3::Zero();      //!< [rad/s]
+  Vec3 omega_dot_DN_D = Vec3::Zero();  //!< [rad/s²]
+};
+
+struct ControlOutput {
+  Vec3 e_q = Vec3::Zero();       //!< [rad] attitude error of the configured kind
+  Vec3 e_omega = Vec3::Zero();   //!< [rad/s] omega - omega_r, in B
+  double error_angle = 0.0;      //!< [rad] geodesic |q ⊖ q_d|, whatever the error kind
+  Vec3 torque_B = Vec3::Zero();  //!< [N·m]
+};
+
+class AttitudeController {
+ public:
+  //! Takes a configuration that validateControllerConfig accepted.
+  void configure(const ControllerConfig& config);
+
+  ControlOutput update(const Quat& q_NB, const Vec3& omega_BN_B, const Reference& ref) const;
+
+  //! Rate damping -K_w omega for SAFE mode.
+  Vec3 rateDamping(const Vec3& omega_BN_B) const;
+
+  const ControllerConfig& config() const { return config_; }
+
+ private:
+  Vec3 limit(const Vec3& u) const;
+
+  ControllerConfig config_{};
+  Mat3 J_m_ = Mat3::Identity();  //!< [kg·m²] design inertia
+  Mat3 K_q_ = Mat3::Zero();
+  Mat3 K_w_ = Mat3::Zero();
+};
+
+//! Bound on k_q and k_w: keeps every torque finite for states and targets that pass §7.
+constexpr double kMaxGain = 1e12;
+
+//! True when every field is in range: 0 < k <= kMaxGain, finite limits > 0 when used.
+bool validControllerConfig(const ControllerConfig& config);
+
+}  // namespace acs

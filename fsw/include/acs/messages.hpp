@@ -1,0 +1,62 @@
+// Plain messages of the component's ports, in SI units; the bus maps to and from these.
+#pragma once
+
+#include <cstdint>
+
+#include "acs/eigen.hpp"
+
+namespace acs {
+
+enum class Mode : std::uint8_t { Standby = 0, Track = 1, Safe = 2 };
+
+//! Telemetry fault bits: what happened on this step.
+namespace fault {
+constexpr std::uint32_t kStateRejected = 1U << 0;   //!< non-finite, non-unit or too fast
+constexpr std::uint32_t kStateMissing = 1U << 1;    //!< no new state this period
+constexpr std::uint32_t kStateIgnored = 1U << 2;    //!< step not newer than the last accepted
+constexpr std::uint32_t kTargetRejected = 1U << 3;  //!< non-finite or |q_d| < 0.5
+constexpr std::uint32_t kGimbalWarning = 1U << 4;   //!< |measured pitch| > 70°
+constexpr std::uint32_t kGimbalAlarm = 1U << 5;     //!< |measured pitch| > 85°
+constexpr std::uint32_t kNotConfigured = 1U << 6;   //!< step() before a valid configure()
+constexpr std::uint32_t kCycleSlip = 1U << 7;       //!< set by an executive, never by step()
+}  // namespace fault
+
+//! Measured state (plant -> FSW).
+struct StateIn {
+  std::uint32_t run = 0;
+  std::uint64_t step = 0;
+  double t_s = 0.0;                 //!< [s]
+  Quat q_NB = Quat::Identity();     //!< body to inertial
+  Vec3 omega_BN_B = Vec3::Zero();   //!< [rad/s]
+};
+
+//! Commanded target (ground -> FSW); rates expressed in D.
+struct TargetIn {
+  std::uint32_t seq = 0;
+  Quat q_ND = Quat::Identity();
+  Vec3 omega_DN_D = Vec3::Zero();      //!< [rad/s]
+  Vec3 omega_dot_DN_D = Vec3::Zero();  //!< [rad/s²]
+};
+
+//! Torque command (FSW -> plant) for the state with the same (run, step).
+struct TorqueOut {
+  std::uint32_t run = 0;
+  std::uint64_t step = 0;
+  Vec3 torque_B = Vec3::Zero();  //!< [N·m]
+};
+
+struct Telemetry {
+  std::uint32_t run = 0;
+  std::uint64_t step = 0;
+  Mode mode = Mode::Standby;
+  std::uint32_t faults = 0;              //!< fault:: bits of this step
+  Vec3 attitude_error = Vec3::Zero();    //!< [rad] e_q of the configured error kind
+  Vec3 rate_error = Vec3::Zero();        //!< [rad/s] e_omega, in B
+  double error_angle = 0.0;              //!< [rad] geodesic |q ⊖ q_d| to the reference
+  Vec3 torque_B = Vec3::Zero();          //!< [N·m]
+  std::uint32_t rejected_states = 0;     //!< invalid or not-newer states
+  std::uint32_t rejected_targets = 0;
+  std::uint32_t stale_steps = 0;         //!< periods without a new state
+};
+
+}  // namespace acs

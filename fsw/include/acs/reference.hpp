@@ -1,0 +1,45 @@
+// References (SPEC §5.1): a step to the commanded target, or a rest-to-rest eigenaxis slew
+// from the attitude at command time, with a quintic angle profile under rate and
+// acceleration limits.
+#pragma once
+
+#include <cstdint>
+
+#include "acs/controller.hpp"
+
+namespace acs {
+
+enum class ReferenceKind : std::uint8_t { Step, Slew };
+
+struct ReferenceConfig {
+  ReferenceKind kind = ReferenceKind::Step;
+  double slew_rate_max = 20.0 * 3.14159265358979323846 / 180.0;  //!< [rad/s]
+  double slew_accel_max = 4.0 * 3.14159265358979323846 / 180.0;  //!< [rad/s²]
+};
+
+//! True when the kind is known and, for a slew, both limits are finite and positive.
+bool validReferenceConfig(const ReferenceConfig& config);
+
+class ReferenceGenerator {
+ public:
+  void configure(const ReferenceConfig& config) { config_ = config; }
+
+  //! Commands a target at time t_s [s] while the body is at q_now.
+  void command(const Reference& target, const Quat& q_now, double t_s);
+
+  //! The reference at time t_s [s]; a slew holds its end point once complete.
+  Reference at(double t_s) const;
+
+  double slewDuration() const { return duration_s_; }  //!< [s], 0 for a step
+
+ private:
+  ReferenceConfig config_{};
+  Reference target_{};
+  Quat q_start_ = Quat::Identity();
+  Vec3 axis_ = Vec3::UnitX();  //!< unit eigenaxis, same in the start frame and in D
+  double angle_ = 0.0;         //!< [rad] total slew angle
+  double t_start_s_ = 0.0;
+  double duration_s_ = 0.0;
+};
+
+}  // namespace acs

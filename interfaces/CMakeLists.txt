@@ -1,0 +1,30 @@
+# The bus: IDL bindings generated at build time by fastddsgen, the mapping to fsw's plain
+# messages, the participant and QoS, the plant-side link and the FSW node.
+find_package(fastcdr REQUIRED)
+find_package(fastrtps REQUIRED)
+find_program(FASTDDSGEN fastddsgen REQUIRED)
+
+set(ACS_IDL ${CMAKE_CURRENT_SOURCE_DIR}/acs.idl)
+set(ACS_GEN_DIR ${CMAKE_CURRENT_BINARY_DIR}/generated)
+set(ACS_GEN_SOURCES ${ACS_GEN_DIR}/acs.cxx ${ACS_GEN_DIR}/acsPubSubTypes.cxx)
+add_custom_command(
+  OUTPUT ${ACS_GEN_SOURCES} ${ACS_GEN_DIR}/acs.h ${ACS_GEN_DIR}/acsPubSubTypes.h
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${ACS_GEN_DIR}
+  COMMAND ${FASTDDSGEN} -replace -cs -d ${ACS_GEN_DIR} ${ACS_IDL}
+  DEPENDS ${ACS_IDL}
+  COMMENT "Generating DDS bindings from acs.idl"
+  VERBATIM)
+
+# Generated code: not ours to warn about; its headers are included as system headers.
+add_library(acs_idl STATIC ${ACS_GEN_SOURCES})
+target_include_directories(acs_idl SYSTEM PUBLIC ${ACS_GEN_DIR})
+target_link_libraries(acs_idl PUBLIC fastrtps fastcdr)
+
+add_library(acs_bus STATIC
+  src/dds_link.cpp
+  src/fsw_node.cpp
+  src/participant.cpp
+  src/wire.cpp)
+add_library(acs::bus ALIAS acs_bus)
+target_include_directories(acs_bus PUBLIC include)
+target_link_libraries(acs_bus PUBLIC acs_idl acs::fsw PRIVATE acs_warnings)

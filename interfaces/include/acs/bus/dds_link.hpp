@@ -1,0 +1,76 @@
+// The plant's side of the bus: the Link of sim's closed loop over DDS. exchange() publishes
+// acs/state and waits, with a timeout, for the acs/torque of the same (run, step).
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "acs/bus/participant.hpp"
+#include "acs/messages.hpp"
+
+namespace acs::bus {
+
+struct LinkTimeouts {
+  Seconds discovery{10.0};  //!< to find the FSW
+  Seconds torque{2.0};      //!< per torque
+};
+
+class DdsLink {
+ public:
+  DdsLink(Participant& participant, const LinkTimeouts& timeouts);
+
+  //! Waits until the FSW's readers and writer are matched; false (and error()) on timeout.
+  bool connect();
+  double discoverySeconds() const { return discovery_s_; }
+
+  //! Publishes the target and waits until the FSW has it.
+  bool command(const TargetIn& target);
+  //! Lockstep: publishes the state and waits for its torque.
+  bool exchange(const StateIn& state, Vec3& torque_B);
+
+  //! Real-time primitives: publish a state; take the torque of (run, step) if it arrives
+  //! before the deadline (older torques are dropped).
+  bool publish(const StateIn& state);
+  std::optional<TorqueOut> awaitTorque(std::uint32_t run, std::uint64_t step, Seconds timeout);
+
+  const std::string& error() const { return error_; }
+  //! Round trips [µs] of the exchanges since the last clear.
+  const std::vector<double>& roundTripsUs() const { return round_trips_us_; }
+  void clearRoundTrips() { round_trips_us_.clear(); }
+
+ private:
+  Participant& participant_;
+  LinkTimeouts timeouts_;
+  eprosima::fastdds::dds::DataWriter* state_ = nullptr;
+  eprosima::fastdds::dds::DataWriter* target_ = nullptr;
+  eprosima::fastdds::dds::DataReader* torque_ = nullptr;
+  std::string error_;
+  double discovery_s_ = 0.0;
+  std::vector<double> round_trips_us_;
+};
+
+//! Real time: state k goes out at its wall-clock deadline t0 + k·h; the torque of step k is
+//! used if it arrives within half a period, else the newest torque held (a late torque).
+class RealTimeLink {
+ public:
+  RealTimeLink(DdsLink& link, double rate_hz) : link_(link), period_(1.0 / rate_hz) {}
+
+  bool command(const TargetIn& target);
+  bool exchange(const StateIn& state, Vec3& torque_B);
+
+  std::uint64_t lateTorques() const { return late_; }
+  const std::vector<double>& latenciesUs() const { return latencies_us_; }
+  const std::vector<double>& jittersUs() const { return jitters_us_; }  //!< publish − deadline
+
+ private:
+  DdsLink& link_;
+  Seconds period_;
+  std::chrono::steady_clock::time_point start_{};
+  Vec3 held_ = Vec3::Zero();
+  std::uint64_t late_ = 0;
+  std::vector<double> latencies_us_;
+  std::vector<double> jitters_us_;
+};
+
+}  // namespace acs::bus

@@ -1,0 +1,89 @@
+// One DDS participant with the four ACS topics and their QoS (ICD.md), in one place.
+#pragma once
+
+#include <chrono>
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <fastdds/dds/domain/DomainParticipant.hpp>
+#include <fastdds/dds/publisher/DataWriter.hpp>
+#include <fastdds/dds/subscriber/DataReader.hpp>
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
+
+namespace acs::bus {
+
+enum class TopicId { State, Torque, Target, Telemetry };
+
+//! "acs/state", "acs/torque", "acs/target", "acs/telemetry"
+const char* topicName(TopicId topic);
+
+struct BusOptions {
+  std::uint32_t domain = 0;
+  std::string name = "acs";
+  //! Empty: loopback only, unicast discovery to 127.0.0.1. Otherwise the UDP interfaces
+  //! to use and the discovery peers (addresses), for SIL across hosts.
+  std::vector<std::string> interfaces;
+  std::vector<std::string> peers;
+};
+
+using Seconds = std::chrono::duration<double>;
+
+class Participant {
+ public:
+  //! Creates the participant and its publisher/subscriber; check ok() and error().
+  explicit Participant(const BusOptions& options);
+  ~Participant();
+  Participant(const Participant&) = delete;
+  Participant& operator=(const Participant&) = delete;
+
+  bool ok() const { return participant_ != nullptr; }
+  const std::string& error() const { return error_; }
+  std::uint32_t domain() const { return domain_; }
+
+  //! A writer or reader with the topic's QoS; nullptr (and error()) on failure.
+  eprosima::fastdds::dds::DataWriter* writer(TopicId topic);
+  eprosima::fastdds::dds::DataReader* reader(TopicId topic);
+
+ private:
+  eprosima::fastdds::dds::Topic* topic(TopicId id);
+
+  std::uint32_t domain_;
+  std::string error_;
+  eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;
+  eprosima::fastdds::dds::Publisher* publisher_ = nullptr;
+  eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;
+  eprosima::fastdds::dds::Topic* topics_[4] = {};
+};
+
+//! Waits until the writer (reader) is matched with at least one remote endpoint.
+bool waitForMatch(eprosima::fastdds::dds::DataWriter* writer, Seconds timeout);
+bool waitForMatch(eprosima::fastdds::dds::DataReader* reader, Seconds timeout);
+int matchedCount(eprosima::fastdds::dds::DataReader* reader);
+
+//! Takes the next valid sample, waiting up to timeout for one.
+template <class T>
+std::optional<T> takeNext(eprosima::fastdds::dds::DataReader* reader, Seconds timeout) {
+  const auto deadline = std::chrono::steady_clock::now() + timeout;
+  for (;;) {
+    T sample;
+    eprosima::fastdds::dds::SampleInfo info;
+    while (reader->take_next_sample(&sample, &info) == ReturnCode_t::RETCODE_OK) {
+      if (info.valid_data) {
+        return sample;
+      }
+    }
+    const Seconds left = deadline - std::chrono::steady_clock::now();
+    if (left <= Seconds::zero()) {
+      return std::nullopt;
+    }
+    const double s = left.count();
+    const auto whole = static_cast<std::int32_t>(s);
+    reader->wait_for_unread_message(eprosima::fastrtps::Duration_t(
+        whole, static_cast<std::uint32_t>((s - whole) * 1e9)));
+  }
+}
+
+}  // namespace acs::bus

@@ -1,0 +1,127 @@
+#include "acs/bus/dds_link.hpp"
+
+#include <chrono>
+#include <thread>
+
+#include "acs/bus/wire.hpp"
+
+namespace acs::bus {
+
+using Clock = std::chrono::steady_clock;
+
+DdsLink::DdsLink(Participant& participant, const LinkTimeouts& timeouts)
+    : participant_(participant), timeouts_(timeouts) {
+  if (participant.ok()) {
+    state_ = participant.writer(TopicId::State);
+    target_ = participant.writer(TopicId::Target);
+    torque_ = participant.reader(TopicId::Torque);
+  }
+  if (state_ == nullptr || target_ == nullptr || torque_ == nullptr) {
+    error_ = participant.error();
+  }
+}
+
+bool DdsLink::connect() {
+  if (!error_.empty()) {
+    return false;
+  }
+  const auto start = Clock::now();
+  const auto left = [&] { return timeouts_.discovery - (Clock::now() - start); };
+  const bool found = waitForMatch(state_, left()) && waitForMatch(target_, left()) &&
+                     waitForMatch(torque_, left());
+  discovery_s_ = Seconds(Clock::now() - start).count();
+  if (!found) {
+    error_ = "no FSW found on DDS domain " + std::to_string(participant_.domain()) + " within " +
+             std::to_string(timeouts_.discovery.count()) + " s (is acs-fsw running with --domain " +
+             std::to_string(participant_.domain()) + "?)";
+  }
+  return found;
+}
+
+bool DdsLink::command(const TargetIn& target) {
+  AttitudeTarget sample = toWire(target);
+  const double s = timeouts_.torque.count();
+  if (!target_->write(&sample) ||
+      target_->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(s)) !=
+          ReturnCode_t::RETCODE_OK) {
+    error_ = "the FSW did not acknowledge target " + std::to_string(target.seq) + " within " +
+             std::to_string(s) + " s";
+    return false;
+  }
+  return true;
+}
+
+bool DdsLink::publish(const StateIn& state) {
+  AttitudeState sample = toWire(state);
+  if (!state_->write(&sample)) {
+    error_ = "cannot publish state " + std::to_string(state.step);
+    return false;
+  }
+  return true;
+}
+
+std::optional<TorqueOut> DdsLink::awaitTorque(std::uint32_t run, std::uint64_t step,
+                                              Seconds timeout) {
+  const auto deadline = Clock::now() + timeout;
+  for (;;) {
+    const Seconds left = deadline - Clock::now();
+    const std::optional<TorqueCommand> sample =
+        takeNext<TorqueCommand>(torque_, left > Seconds::zero() ? left : Seconds::zero());
+    if (!sample) {
+      return std::nullopt;
+    }
+    if (sample->run() == run && sample->step() == step) {
+      return fromWire(*sample);
+    }
+  }
+}
+
+bool DdsLink::exchange(const StateIn& state, Vec3& torque_B) {
+  const auto start = Clock::now();
+  if (!publish(state)) {
+    return false;
+  }
+  const std::optional<TorqueOut> torque = awaitTorque(state.run, state.step, timeouts_.torque);
+  if (!torque) {
+    error_ = "no torque for run " + std::to_string(state.run) + " step " +
+             std::to_string(state.step) + " within " + std::to_string(timeouts_.torque.count()) +
+             " s: the FSW on domain " + std::to_string(participant_.domain()) +
+             " stopped answering";
+    return false;
+  }
+  round_trips_us_.push_back(std::chrono::duration<double, std::micro>(Clock::now() - start).count());
+  torque_B = torque->torque_B;
+  return true;
+}
+
+bool RealTimeLink::command(const TargetIn& target) {
+  held_ = Vec3::Zero();
+  if (!link_.command(target)) {
+    return false;
+  }
+  start_ = Clock::now();
+  return true;
+}
+
+bool RealTimeLink::exchange(const StateIn& state, Vec3& torque_B) {
+  const auto deadline =
+      start_ + std::chrono::duration_cast<Clock::duration>(period_ * static_cast<double>(state.step));
+  std::this_thread::sleep_until(deadline);
+  const auto sent = Clock::now();
+  jitters_us_.push_back(std::chrono::duration<double, std::micro>(sent - deadline).count());
+  if (!link_.publish(state)) {
+    return false;
+  }
+  const Seconds budget = period_ / 2.0 - (sent - deadline);
+  if (const auto torque = link_.awaitTorque(state.run, state.step,
+                                            budget > Seconds::zero() ? budget : Seconds::zero())) {
+    latencies_us_.push_back(std::chrono::duration<double, std::micro>(Clock::now() - sent).count());
+    held_ = torque->torque_B;
+  } else {
+    ++late_;
+  }
+  torque_B = held_;
+  return true;
+}
+
+}  // namespace acs::bus

@@ -1,0 +1,102 @@
+#include "acs/bus/fsw_node.hpp"
+
+#include <thread>
+
+#include "acs/bus/wire.hpp"
+
+namespace acs::bus {
+
+using Clock = std::chrono::steady_clock;
+
+namespace {
+constexpr Seconds kPoll{0.1};          //!< how often a waiting node looks at its stop flag
+constexpr Seconds kTorqueMatch{2.0};   //!< wait for the plant's torque reader before writing
+}  // namespace
+
+FswNode::FswNode(Participant& participant, AttitudeControlComponent& component)
+    : participant_(participant), component_(component), executive_(component) {
+  if (participant.ok()) {
+    state_ = participant.reader(TopicId::State);
+    target_ = participant.reader(TopicId::Target);
+    torque_ = participant.writer(TopicId::Torque);
+    telemetry_ = participant.writer(TopicId::Telemetry);
+  }
+  if (state_ == nullptr || target_ == nullptr || torque_ == nullptr || telemetry_ == nullptr) {
+    error_ = participant.error();
+  }
+}
+
+void FswNode::drainTargets() {
+  while (const std::optional<AttitudeTarget> t = takeNext<AttitudeTarget>(target_, Seconds::zero())) {
+    executive_.onTarget(fromWire(*t));
+  }
+}
+
+void FswNode::publish(const StepOut& out, std::uint32_t extra_faults) {
+  if (out.answered) {
+    // A writer that has not yet matched the plant's reader would drop the torque.
+    torque_matched_ = torque_matched_ || waitForMatch(torque_, kTorqueMatch);
+    TorqueCommand torque = toWire(out.torque);
+    torque_->write(&torque);
+  }
+  Telemetry t = out.telemetry;
+  t.faults |= extra_faults;
+  AcsTelemetry sample = toWire(t);
+  telemetry_->write(&sample);
+}
+
+void FswNode::onPlantLost() {
+  // No more states: the executive reports missing ones until the component is in SAFE.
+  for (std::uint32_t i = 0; i < ComponentLimits::kBadToSafe; ++i) {
+    publish(executive_.onMissingState(), 0);
+  }
+  in_run_ = false;
+  torque_matched_ = false;
+  ++report_.runs_completed;
+}
+
+FswNodeReport FswNode::serve(const FswNodeOptions& options, const volatile std::sig_atomic_t* stop) {
+  const auto done = [&] {
+    return *stop != 0 || (options.runs > 0 && report_.runs_completed >= options.runs);
+  };
+  const auto beginsNewRun = [&](const StateIn& s) {
+    if (in_run_ && s.run != run_) {
+      ++report_.runs_completed;
+    }
+    in_run_ = true;
+    run_ = s.run;
+    return !done();
+  };
+  const Seconds period(1.0 / options.rate_hz);
+  auto next = Clock::now();
+  while (!done()) {
+    std::optional<StateIn> state;
+    bool slipped = false;
+    if (options.wall_clock) {
+      next += std::chrono::duration_cast<Clock::duration>(period);
+      std::this_thread::sleep_until(next);
+      while (const auto s = takeNext<AttitudeState>(state_, Seconds::zero())) {
+        state = fromWire(*s);  // the newest state wins
+      }
+      slipped = Clock::now() > next + period || (in_run_ && !state);
+    } else if (const auto s = takeNext<AttitudeState>(state_, kPoll)) {
+      state = fromWire(*s);
+    }
+    drainTargets();
+    if (state) {
+      if (!beginsNewRun(*state)) {
+        break;
+      }
+      publish(executive_.onState(*state), slipped ? fault::kCycleSlip : 0);
+      ++report_.steps;
+    } else if (in_run_ && matchedCount(state_) == 0) {
+      onPlantLost();
+    } else if (in_run_ && options.wall_clock) {
+      publish(executive_.onMissingState(), fault::kCycleSlip);
+    }
+    report_.cycle_slips += slipped ? 1 : 0;
+  }
+  return report_;
+}
+
+}  // namespace acs::bus

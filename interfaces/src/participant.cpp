@@ -1,0 +1,217 @@
+#include "acs/bus/participant.hpp"
+
+#include <thread>
+
+#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/dds/publisher/Publisher.hpp>
+#include <fastdds/dds/publisher/qos/DataWriterQos.hpp>
+#include <fastdds/dds/subscriber/Subscriber.hpp>
+#include <fastdds/dds/subscriber/qos/DataReaderQos.hpp>
+#include <fastdds/dds/topic/Topic.hpp>
+#include <fastdds/dds/topic/TypeSupport.hpp>
+#include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
+#include <fastrtps/utils/IPLocator.h>
+
+#include "acsPubSubTypes.h"
+
+namespace acs::bus {
+
+namespace dds = eprosima::fastdds::dds;
+using eprosima::fastrtps::Duration_t;
+
+namespace {
+
+constexpr const char* kLoopback = "127.0.0.1";
+
+struct TopicQos {
+  bool reliable;
+  bool transient_local;
+  std::int32_t depth;
+};
+
+// The QoS table of ICD.md.
+TopicQos qosOf(TopicId topic) {
+  switch (topic) {
+    case TopicId::State:
+    case TopicId::Torque:
+      return {true, false, 16};
+    case TopicId::Target:
+      return {true, true, 1};  // a late or restarted FSW gets the target in force
+    case TopicId::Telemetry:
+      break;
+  }
+  return {false, false, 16};
+}
+
+dds::TypeSupport typeOf(TopicId topic) {
+  switch (topic) {
+    case TopicId::State:
+      return dds::TypeSupport(new AttitudeStatePubSubType());
+    case TopicId::Torque:
+      return dds::TypeSupport(new TorqueCommandPubSubType());
+    case TopicId::Target:
+      return dds::TypeSupport(new AttitudeTargetPubSubType());
+    case TopicId::Telemetry:
+      break;
+  }
+  return dds::TypeSupport(new AcsTelemetryPubSubType());
+}
+
+template <class Qos>
+void applyCommon(Qos& qos, const TopicQos& t) {
+  qos.reliability().kind = t.reliable ? dds::RELIABLE_RELIABILITY_QOS : dds::BEST_EFFORT_RELIABILITY_QOS;
+  qos.durability().kind = t.transient_local ? dds::TRANSIENT_LOCAL_DURABILITY_QOS : dds::VOLATILE_DURABILITY_QOS;
+  qos.history().kind = dds::KEEP_LAST_HISTORY_QOS;
+  qos.history().depth = t.depth;
+  // Data sharing off: with it on, Fast DDS 2.9 lost first samples and aborted on peer kill.
+  qos.data_sharing().off();
+}
+
+eprosima::fastrtps::rtps::Locator_t udpLocator(const std::string& address) {
+  eprosima::fastrtps::rtps::Locator_t l;
+  l.kind = LOCATOR_KIND_UDPv4;
+  eprosima::fastrtps::rtps::IPLocator::setIPv4(l, address);
+  return l;
+}
+
+dds::DomainParticipantQos participantQos(const BusOptions& o) {
+  dds::DomainParticipantQos qos;
+  qos.name(o.name);
+  // UDP only, on the chosen interfaces (loopback by default): no shared memory, no
+  // multicast out of every interface.
+  qos.transport().use_builtin_transports = false;
+  auto udp = std::make_shared<eprosima::fastdds::rtps::UDPv4TransportDescriptor>();
+  const std::vector<std::string> interfaces =
+      o.interfaces.empty() ? std::vector<std::string>{kLoopback} : o.interfaces;
+  udp->interfaceWhiteList = interfaces;
+  qos.transport().user_transports.push_back(udp);
+  auto& builtin = qos.wire_protocol().builtin;
+  builtin.avoid_builtin_multicast = true;
+  builtin.metatrafficMulticastLocatorList.clear();
+  for (const std::string& peer : o.peers.empty() ? std::vector<std::string>{kLoopback} : o.peers) {
+    builtin.initialPeersList.push_back(udpLocator(peer));
+  }
+  // A dead peer is noticed in about 2 s instead of the default 20 s.
+  builtin.discovery_config.leaseDuration = Duration_t(2, 0);
+  builtin.discovery_config.leaseDuration_announcementperiod = Duration_t(0, 500000000);
+  builtin.discovery_config.initial_announcements.count = 5;
+  builtin.discovery_config.initial_announcements.period = Duration_t(0, 20000000);
+  return qos;
+}
+
+}  // namespace
+
+const char* topicName(TopicId topic) {
+  switch (topic) {
+    case TopicId::State:
+      return "acs/state";
+    case TopicId::Torque:
+      return "acs/torque";
+    case TopicId::Target:
+      return "acs/target";
+    case TopicId::Telemetry:
+      break;
+  }
+  return "acs/telemetry";
+}
+
+Participant::Participant(const BusOptions& options) : domain_(options.domain) {
+  auto* factory = dds::DomainParticipantFactory::get_instance();
+  participant_ = factory->create_participant(options.domain, participantQos(options));
+  if (participant_ == nullptr) {
+    error_ = "cannot create a DDS participant on domain " + std::to_string(options.domain);
+    return;
+  }
+  publisher_ = participant_->create_publisher(dds::PUBLISHER_QOS_DEFAULT);
+  subscriber_ = participant_->create_subscriber(dds::SUBSCRIBER_QOS_DEFAULT);
+  if (publisher_ == nullptr || subscriber_ == nullptr) {
+    error_ = "cannot create a DDS publisher or subscriber";
+    factory->delete_participant(participant_);
+    participant_ = nullptr;
+  }
+}
+
+Participant::~Participant() {
+  if (participant_ != nullptr) {
+    participant_->delete_contained_entities();
+    dds::DomainParticipantFactory::get_instance()->delete_participant(participant_);
+  }
+}
+
+dds::Topic* Participant::topic(TopicId id) {
+  dds::Topic*& t = topics_[static_cast<int>(id)];
+  if (t == nullptr) {
+    dds::TypeSupport type = typeOf(id);
+    type.register_type(participant_);
+    t = participant_->create_topic(topicName(id), type.get_type_name(), dds::TOPIC_QOS_DEFAULT);
+    if (t == nullptr) {
+      error_ = std::string("cannot create topic ") + topicName(id);
+    }
+  }
+  return t;
+}
+
+dds::DataWriter* Participant::writer(TopicId id) {
+  dds::Topic* t = topic(id);
+  if (t == nullptr) {
+    return nullptr;
+  }
+  dds::DataWriterQos qos = publisher_->get_default_datawriter_qos();
+  applyCommon(qos, qosOf(id));
+  // Frequent heartbeats: a lost sample is repaired in milliseconds, not the default 3 s.
+  qos.reliable_writer_qos().times.heartbeatPeriod = Duration_t(0, 20000000);
+  qos.publish_mode().kind = dds::SYNCHRONOUS_PUBLISH_MODE;
+  dds::DataWriter* w = publisher_->create_datawriter(t, qos);
+  if (w == nullptr) {
+    error_ = std::string("cannot create a writer on ") + topicName(id);
+  }
+  return w;
+}
+
+dds::DataReader* Participant::reader(TopicId id) {
+  dds::Topic* t = topic(id);
+  if (t == nullptr) {
+    return nullptr;
+  }
+  dds::DataReaderQos qos = subscriber_->get_default_datareader_qos();
+  applyCommon(qos, qosOf(id));
+  dds::DataReader* r = subscriber_->create_datareader(t, qos);
+  if (r == nullptr) {
+    error_ = std::string("cannot create a reader on ") + topicName(id);
+  }
+  return r;
+}
+
+namespace {
+template <class Poll>
+bool pollUntil(Seconds timeout, Poll poll) {
+  const auto deadline = std::chrono::steady_clock::now() + timeout;
+  while (!poll()) {
+    if (std::chrono::steady_clock::now() >= deadline) {
+      return false;
+    }
+    std::this_thread::sleep_for(std::chrono::microseconds(500));
+  }
+  return true;
+}
+}  // namespace
+
+bool waitForMatch(dds::DataWriter* writer, Seconds timeout) {
+  return pollUntil(timeout, [writer] {
+    dds::PublicationMatchedStatus s;
+    writer->get_publication_matched_status(s);
+    return s.current_count > 0;
+  });
+}
+
+int matchedCount(dds::DataReader* reader) {
+  dds::SubscriptionMatchedStatus s;
+  reader->get_subscription_matched_status(s);
+  return s.current_count;
+}
+
+bool waitForMatch(dds::DataReader* reader, Seconds timeout) {
+  return pollUntil(timeout, [reader] { return matchedCount(reader) > 0; });
+}
+
+}  // namespace acs::bus

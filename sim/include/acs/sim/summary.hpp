@@ -1,0 +1,36 @@
+// Names of the configuration choices, and the summary of a set of runs (CSV and table).
+#pragma once
+
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include "acs/controller.hpp"
+#include "acs/sim/metrics.hpp"
+#include "acs/so3.hpp"
+
+namespace acs::sim {
+
+const char* name(ErrorKind kind);         //!< euler, manifold
+const char* name(DesignInertia inertia);  //!< simplified, full
+const char* name(GainShape gains);        //!< scalar, inertia
+const char* onOff(bool on);
+
+//! e.g. manifold-fl-on-simplified
+std::string configurationName(const ControllerConfig& c);
+
+//! The §6.1 columns: header, and one run's values (empty cells for absent values).
+std::string metricsHeader();
+std::string metricsCsv(const Metrics& m);
+
+struct SummaryRow {
+  std::string run;
+  ControllerConfig controller;
+  Euler321 target{};  //!< [rad] as commanded
+  Metrics metrics;
+};
+
+void writeSummaryCsv(std::ostream& out, const std::vector<SummaryRow>& rows);
+void printSummaryTable(std::ostream& out, const std::vector<SummaryRow>& rows);
+
+}  // namespace acs::sim

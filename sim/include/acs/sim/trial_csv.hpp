@@ -1,0 +1,28 @@
+// The trial CSV of SPEC §6.2: one row per step, numbers that round-trip exactly.
+#pragma once
+
+#include <ostream>
+#include <string>
+
+#include "acs/messages.hpp"
+
+namespace acs::sim {
+
+//! A double with 17 significant digits, so that parsing it gives back the same bits.
+std::string exact(double value);
+
+class TrialCsvWriter {
+ public:
+  //! Writes the header; q_target is the commanded target of every row.
+  TrialCsvWriter(std::ostream& out, const Quat& q_target);
+
+  void row(const StateIn& state, const Vec3& torque_B);
+
+ private:
+  std::ostream& out_;
+  Quat q_target_;
+  std::string q_d_columns_;      //!< the same on every row
+  std::string euler_d_columns_;  //!< the same on every row
+};
+
+}  // namespace acs::sim

@@ -1,0 +1,93 @@
+#include "acs/sim/metrics.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "acs/so3.hpp"
+
+namespace acs::sim {
+
+namespace {
+constexpr double kSettleFraction = 0.02;
+}
+
+double deviationFromArc(const Quat& q, const Quat& q_0, const Quat& q_d_any) {
+  // The arc is q(s) = cos(s) e1 + sin(s) e2, s in [0, Ω], on the great circle through q_0 and
+  // q_d (q_d's sign chosen for the short arc). |q(s)·q| = r |cos(s - s*)| peaks where
+  // s ≡ s* (mod π); otherwise an end point is closest.
+  const Eigen::Vector4d e1 = q_0.coeffs();
+  Eigen::Vector4d d = q_d_any.coeffs();
+  if (e1.dot(d) < 0.0) {
+    d = -d;
+  }
+  const Eigen::Vector4d x = q.coeffs();
+  const Eigen::Vector4d perp = d - e1.dot(d) * e1;
+  const double perp_norm = perp.norm();
+  if (perp_norm < 1e-15) {
+    return angleBetween(q, q_0);  // start equals target: the arc is a point
+  }
+  const Eigen::Vector4d e2 = perp / perp_norm;
+  const double omega = std::atan2(perp_norm, e1.dot(d));
+  const double a = x.dot(e1);
+  const double b = x.dot(e2);
+  double s = std::atan2(b, a);
+  if (s < 0.0) {
+    s += kPi;  // |cos| has period π
+  }
+  if (s > omega) {
+    s = angleBetween(q, Quat(d)) < angleBetween(q, q_0) ? omega : 0.0;
+  }
+  const Quat closest(Eigen::Vector4d(std::cos(s) * e1 + std::sin(s) * e2));
+  return angleBetween(q, closest);
+}
+
+MetricsAccumulator::MetricsAccumulator(const Quat& q_0, const Quat& q_d, double h_s)
+    : q_0_(q_0),
+      q_d_(q_d),
+      h_s_(h_s),
+      initial_angle_(angleBetween(q_0, q_d)),
+      threshold_(kSettleFraction * initial_angle_) {}
+
+void MetricsAccumulator::add(double t_s, const Quat& q, const Vec3& omega, const Vec3& u,
+                             bool last) {
+  const double error = angleBetween(q, q_d_);
+  const double rate = omega.norm();
+  const double torque = u.norm();
+  if (rows_ > 0) {
+    path_ += 0.5 * (rate + prev_rate_) * (t_s - prev_t_s_);
+  }
+  // settle: the first row from which the error stays below the threshold to the end.
+  if (!(error < threshold_)) {
+    settled_ = false;
+  } else if (!settled_) {
+    settled_ = true;
+    settle_s_ = t_s;
+  }
+  max_deviation_ = std::max(max_deviation_, deviationFromArc(q, q_0_, q_d_));
+  peak_torque_ = std::max(peak_torque_, torque);
+  if (!last) {
+    effort_ += torque * torque * h_s_;
+  }
+  last_error_ = error;
+  prev_rate_ = rate;
+  prev_t_s_ = t_s;
+  ++rows_;
+}
+
+Metrics MetricsAccumulator::result() const {
+  Metrics m;
+  m.initial_angle_deg = initial_angle_ * kDegPerRad;
+  m.final_error_deg = last_error_ * kDegPerRad;
+  if (settled_) {
+    m.settle_s = settle_s_;
+  }
+  if (initial_angle_ > 0.0) {
+    m.path_ratio = path_ / initial_angle_;
+  }
+  m.max_deviation_deg = max_deviation_ * kDegPerRad;
+  m.peak_torque_Nm = peak_torque_;
+  m.effort = effort_;
+  return m;
+}
+
+}  // namespace acs::sim

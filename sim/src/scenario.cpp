@@ -1,0 +1,43 @@
+#include "acs/sim/scenario.hpp"
+
+#include <cmath>
+
+namespace acs::sim {
+
+namespace {
+constexpr double kDeg = kPi / 180.0;
+}
+
+std::vector<RunSpec> studyTrials() {
+  const Euler321 targets[] = {
+      {0.1, -0.1, 0.2},
+      {0.0, 45.0 * kDeg, 0.0},
+      {90.0 * kDeg, 0.0, 0.0},
+      {0.0, 90.0 * kDeg, 0.0},
+      {90.0 * kDeg, 180.0 * kDeg, 90.0 * kDeg},
+      {90.0 * kDeg, 45.0 * kDeg, -60.0 * kDeg},
+  };
+  std::vector<RunSpec> runs;
+  int index = 1;
+  for (const Euler321& e : targets) {
+    runs.push_back(RunSpec{"trial" + std::to_string(index++), e, fromEuler321(e)});
+  }
+  return runs;
+}
+
+RunSpec userTarget(int index, const Euler321& target) {
+  return RunSpec{"target" + std::to_string(index), target, fromEuler321(target)};
+}
+
+TargetIn targetCommand(const RunSpec& run, std::uint32_t seq) {
+  TargetIn t;
+  t.seq = seq;
+  t.q_ND = run.q_target;
+  return t;
+}
+
+std::uint64_t Timing::lastStep() const {
+  return static_cast<std::uint64_t>(std::llround(duration_s * rate_hz));
+}
+
+}  // namespace acs::sim

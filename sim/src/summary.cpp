@@ -1,0 +1,75 @@
+#include "acs/sim/summary.hpp"
+
+#include <cstdio>
+
+#include "acs/sim/trial_csv.hpp"
+
+namespace acs::sim {
+
+const char* name(ErrorKind kind) { return kind == ErrorKind::Euler ? "euler" : "manifold"; }
+const char* name(DesignInertia inertia) {
+  return inertia == DesignInertia::Full ? "full" : "simplified";
+}
+const char* name(GainShape gains) { return gains == GainShape::Inertia ? "inertia" : "scalar"; }
+const char* onOff(bool on) { return on ? "on" : "off"; }
+
+std::string configurationName(const ControllerConfig& c) {
+  return std::string(name(c.error)) + "-fl-" + onOff(c.feedback_linearization) + "-" +
+         name(c.design_inertia);
+}
+
+std::string metricsHeader() {
+  return "initial_angle_deg,final_error_deg,settle_s,path_ratio,max_deviation_deg,"
+         "peak_torque_Nm,effort";
+}
+
+std::string metricsCsv(const Metrics& m) {
+  const auto optional = [](const std::optional<double>& v) { return v ? exact(*v) : ""; };
+  return exact(m.initial_angle_deg) + ',' + exact(m.final_error_deg) + ',' +
+         optional(m.settle_s) + ',' + optional(m.path_ratio) + ',' +
+         exact(m.max_deviation_deg) + ',' + exact(m.peak_torque_Nm) + ',' + exact(m.effort);
+}
+
+void writeSummaryCsv(std::ostream& out, const std::vector<SummaryRow>& rows) {
+  out << "run,error,fl,design_inertia,gains,target_roll_deg,target_pitch_deg,target_yaw_deg,"
+      << metricsHeader() << '\n';
+  for (const SummaryRow& r : rows) {
+    const ControllerConfig& c = r.controller;
+    out << r.run << ',' << name(c.error) << ',' << onOff(c.feedback_linearization) << ','
+        << name(c.design_inertia) << ',' << name(c.gains) << ','
+        << exact(r.target.roll * kDegPerRad) << ',' << exact(r.target.pitch * kDegPerRad) << ','
+        << exact(r.target.yaw * kDegPerRad) << ',' << metricsCsv(r.metrics) << '\n';
+  }
+}
+
+void printSummaryTable(std::ostream& out, const std::vector<SummaryRow>& rows) {
+  char line[256];
+  std::snprintf(line, sizeof line, "%-9s %-8s %-3s %-10s %-7s %-22s %8s %10s %8s %6s %8s %10s %10s\n",
+                "run", "error", "fl", "inertia", "gains", "target_rpy_deg", "angle_deg",
+                "final_deg", "settle_s", "path", "maxdev_deg", "peak_Nm", "effort");
+  out << line;
+  for (const SummaryRow& r : rows) {
+    const ControllerConfig& c = r.controller;
+    const Metrics& m = r.metrics;
+    char target[64];
+    std::snprintf(target, sizeof target, "%.1f,%.1f,%.1f", r.target.roll * kDegPerRad,
+                  r.target.pitch * kDegPerRad, r.target.yaw * kDegPerRad);
+    char settle[16] = "never";
+    if (m.settle_s) {
+      std::snprintf(settle, sizeof settle, "%.2f", *m.settle_s);
+    }
+    char path[16] = "-";
+    if (m.path_ratio) {
+      std::snprintf(path, sizeof path, "%.3f", *m.path_ratio);
+    }
+    std::snprintf(line, sizeof line,
+                  "%-9s %-8s %-3s %-10s %-7s %-22s %8.2f %10.3g %8s %6s %8.2f %10.4g %10.4g\n",
+                  r.run.c_str(), name(c.error), onOff(c.feedback_linearization),
+                  name(c.design_inertia), name(c.gains), target, m.initial_angle_deg,
+                  m.final_error_deg, settle, path, m.max_deviation_deg, m.peak_torque_Nm,
+                  m.effort);
+    out << line;
+  }
+}
+
+}  // namespace acs::sim

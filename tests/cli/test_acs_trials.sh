@@ -1,0 +1,68 @@
+#!/usr/bin/env bash
+# acs-trials: the output layout and formats, and a clear one-line answer (exit 2) to bad input.
+set -euo pipefail
+bin=$1
+out=$(mktemp -d)
+trap 'rm -rf "$out"' EXIT
+fail() { echo "FAIL: $*" >&2; exit 1; }
+
+"$bin" --out "$out/r" >"$out/table.txt"
+csvs=$(find "$out/r" -name '*.csv' ! -name summary.csv | wc -l)
+[ "$csvs" -eq 12 ] || fail "expected 12 trial CSVs, found $csvs"
+for e in euler manifold; do
+  for k in 1 2 3 4 5 6; do
+    f="$out/r/$e/trial$k.csv"
+    [ -f "$f" ] || fail "missing $f"
+    [ "$(head -1 "$f")" = "t,step,qw,qx,qy,qz,wx,wy,wz,ux,uy,uz,qdw,qdx,qdy,qdz,roll_deg,pitch_deg,yaw_deg,roll_d_deg,pitch_d_deg,yaw_d_deg,error_deg" ] ||
+      fail "bad header in $f"
+    [ "$(wc -l <"$f")" -eq 1002 ] || fail "$f should have a header and rows k = 0..1000"
+    [ "$(awk -F, 'NR>1 && NF!=23' "$f" | wc -l)" -eq 0 ] || fail "$f has rows without 23 columns"
+    # t is k·h, computed as a product: the last row is exactly 20.
+    [ "$(tail -1 "$f" | cut -d, -f1,2)" = "20,1000" ] || fail "$f last row is not t=20, step 1000"
+  done
+done
+[ "$(head -1 "$out/r/summary.csv")" = "run,error,fl,design_inertia,gains,target_roll_deg,target_pitch_deg,target_yaw_deg,initial_angle_deg,final_error_deg,settle_s,path_ratio,max_deviation_deg,peak_torque_Nm,effort" ] ||
+  fail "bad summary header"
+[ "$(wc -l <"$out/r/summary.csv")" -eq 13 ] || fail "summary should have 12 rows"
+# Manifold settles everywhere; Euler never settles on trials 3-6 (settle_s is column 11).
+[ "$(awk -F, '$2=="manifold" && $11==""' "$out/r/summary.csv" | wc -l)" -eq 0 ] || fail "a manifold trial did not settle"
+[ "$(awk -F, '$2=="euler" && $1 ~ /trial[3-6]/ && $11!=""' "$out/r/summary.csv" | wc -l)" -eq 0 ] || fail "an Euler trial 3-6 settled"
+grep -q '^trial6 ' "$out/table.txt" || fail "the table was not printed"
+
+# Negative target angles parse; user runs are named target1, target2.
+"$bin" --target-euler-deg -90,45,120 --target-euler-deg 10,-20,30 --duration 1 --out "$out/t" >/dev/null
+[ -f "$out/t/manifold/target1.csv" ] && [ -f "$out/t/euler/target2.csv" ] || fail "target runs missing"
+[ ! -e "$out/t/euler/trial1.csv" ] || fail "study trials ran without --trials"
+
+# --config all: eight sub-folders.
+"$bin" --config all --trials 1 --duration 1 --out "$out/c" >/dev/null
+[ "$(find "$out/c" -mindepth 1 -maxdepth 1 -type d | wc -l)" -eq 8 ] || fail "--config all did not make 8 folders"
+[ -f "$out/c/manifold-fl-off-full/manifold/trial1.csv" ] || fail "missing manifold-fl-off-full run"
+
+# Bad input: exit 2 and one line naming the flag and what is allowed.
+check_bad() {
+  local expect=$1
+  shift
+  set +e
+  "$bin" "$@" >/dev/null 2>"$out/err"
+  local rc=$?
+  set -e
+  [ "$rc" -eq 2 ] || fail "'$*' exited $rc, not 2"
+  [ "$(wc -l <"$out/err")" -eq 1 ] || fail "'$*' printed more than one line: $(cat "$out/err")"
+  grep -q -- "$expect" "$out/err" || fail "'$*' message lacks '$expect': $(cat "$out/err")"
+}
+check_bad "one of euler|manifold|both" --error foo
+check_bad "not a number in (0, 1e+12]" --kq -1
+check_bad "not a number in (0, 1e+12]" --kw nan
+check_bad "distinct numbers 1-6" --trials 1,7
+check_bad "distinct numbers 1-6" --trials 2,2
+check_bad "three finite numbers" --target-euler-deg 1,2
+check_bad "three finite numbers" --target-euler-deg 1,2,inf
+check_bad "At least 3 required" --torque-limit 1,2
+check_bad "not a number in (0, 1e+12]" --torque-limit 1,0,3
+check_bad "one of on|off" --fl maybe
+check_bad "one of step|slew" --reference ramp
+check_bad "not a number in (0, 10000]" --rate 0
+check_bad "whole number of control periods" --duration 0.015
+check_bad "not expected" --bogus
+echo "acs-trials CLI: all checks passed"

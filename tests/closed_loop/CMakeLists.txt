@@ -1,0 +1,3 @@
+acs_add_cpputest(closed_loop_tests
+  SOURCES test_plant.cpp test_metrics.cpp test_study.cpp
+  LIBS acs::sim)

@@ -1,0 +1,244 @@
+// Processor-in-the-loop test image for QEMU mps2-an500 (Arm Cortex-M7, issue 5).
+//
+// 1. Start-up self-test: .data copied, .bss zeroed, static constructors run.
+// 2. Closed loop on the target: the component and the plant (sim's RigidBodyPlant,
+//    compiled into the image) fly the 90° roll step of trial 3 with the study's default
+//    configuration for 20 s at 50 Hz. Every step prints the state and the commanded torque
+//    as exact hex floats (for a later host comparison), and the step() stack use is
+//    measured by painting the stack.
+// 3. Open loop over recorded inputs, when a table is compiled in (ACS_PIL_INPUTS_HEADER,
+//    format in pil_inputs.hpp): every torque printed as hex floats.
+//
+// Exit status 0 when the closed loop converged (|q ⊖ q_d| < 0.05° at t = 20 s) with finite
+// torques, the start-up self-test passed and every table run configured; non-zero otherwise.
+#include <cmath>
+#include <cstdint>
+
+#include "acs/component.hpp"
+#include "acs/sim/plant.hpp"
+#include "acs/so3.hpp"
+#include "pil_inputs.hpp"
+#include "pil_io.hpp"
+#include "stack_meter.hpp"
+
+#ifdef ACS_PIL_INPUTS_HEADER
+#include ACS_PIL_INPUTS_HEADER
+#endif
+
+namespace {
+
+using acs::target::Line;
+
+// ---- start-up self-test -------------------------------------------------------------
+// Initialized data (must be copied), zero data (must be cleared), and an object whose
+// constructor runs from .init_array.
+volatile std::uint32_t g_data_canary = 0xC0FFEE42U;
+volatile std::uint32_t g_bss_canary;
+struct InitCanary {
+  InitCanary() { value = 0x5AFEU; }
+  volatile std::uint32_t value;
+};
+InitCanary g_init_canary;
+
+// The flight objects live in static storage, as in a flight image. The plant's
+// constructor (it inverts J) runs from .init_array too.
+acs::AttitudeControlComponent g_component;
+acs::sim::RigidBodyPlant g_plant{acs::inertiaFull()};
+
+constexpr double kH = 0.02;            // [s] control period
+constexpr std::uint64_t kSteps = 1000;  // t = 0 ... 20 s
+constexpr double kPassDeg = 0.05;      // final geodesic error bound [deg]
+constexpr std::uint32_t kStackPaint = 4096;  // [bytes] painted below the caller's sp
+
+void lineVec(Line& line, const acs::Vec3& v) {
+  line.text(" ").hexDouble(v.x()).text(" ").hexDouble(v.y()).text(" ").hexDouble(v.z());
+}
+
+bool startupSelfTest() {
+  const bool data = g_data_canary == 0xC0FFEE42U;
+  const bool bss = g_bss_canary == 0U;
+  const bool init = g_init_canary.value == 0x5AFEU;
+  Line line;
+  line.text("STARTUP data=").text(data ? "ok" : "BAD");
+  line.text(" bss=").text(bss ? "ok" : "BAD");
+  line.text(" init_array=").text(init ? "ok" : "BAD");
+  line.emit();
+  return data && bss && init;
+}
+
+void printSizes() {
+  Line line;
+  line.text("SIZEOF AttitudeControlComponent=").dec(sizeof(acs::AttitudeControlComponent));
+  line.text(" StepOut=").dec(sizeof(acs::StepOut));
+  line.text(" StateIn=").dec(sizeof(acs::StateIn));
+  line.text(" TargetIn=").dec(sizeof(acs::TargetIn));
+  line.text(" RigidBodyPlant=").dec(sizeof(acs::sim::RigidBodyPlant));
+  line.emit();
+}
+
+bool finite(const acs::Vec3& v) {
+  return std::isfinite(v.x()) && std::isfinite(v.y()) && std::isfinite(v.z());
+}
+
+// One measured call of step(): paint, call, read the high-water mark. The three calls
+// are made from this one frame so they see the same stack pointer.
+[[gnu::noinline]] acs::StepOut measuredStep(const acs::StateIn* state,
+                                            const acs::TargetIn* target,
+                                            std::uint32_t& stack_bytes) {
+  acs_stack_paint(kStackPaint);
+  acs::StepOut out = g_component.step(state, target);
+  stack_bytes = acs_stack_used(kStackPaint);
+  return out;
+}
+
+bool closedLoop() {
+  acs::ComponentConfig config;
+  config.controller = acs::defaultControllerConfig(acs::GainShape::Scalar);
+  const acs::Status status = g_component.configure(config);
+  if (status != acs::Status::Ok) {
+    Line().text("CL configure failed status=").dec(static_cast<unsigned>(status)).emit();
+    return false;
+  }
+
+  acs::TargetIn target;
+  target.seq = 1;
+  target.q_ND = acs::fromEuler321({acs::kPi / 2.0, 0.0, 0.0});  // trial 3: roll 90°
+  g_plant.setState(acs::sim::RigidBodyState{});                  // rest at the identity
+
+  Line()
+      .text("CL-BEGIN trial=3 roll=90deg error=manifold fl=on inertia=simplified ")
+      .text("k_q=50000 k_w=100000 h=0.02 steps=1000")
+      .emit();
+  Line().text("CL-COLUMNS step qw qx qy qz wx wy wz ux uy uz").emit();
+
+  bool ok = true;
+  std::uint32_t stack_max = 0;
+  acs::StepOut out;
+  for (std::uint64_t k = 0; k <= kSteps; ++k) {
+    acs::StateIn state;
+    state.run = 1;
+    state.step = k;
+    state.t_s = static_cast<double>(k) * kH;
+    state.q_NB = g_plant.state().q_NB;
+    state.omega_BN_B = g_plant.state().omega_BN_B;
+
+    std::uint32_t stack_bytes = 0;
+    out = measuredStep(&state, k == 0 ? &target : nullptr, stack_bytes);
+    stack_max = stack_bytes > stack_max ? stack_bytes : stack_max;
+    ok = ok && out.answered && finite(out.torque.torque_B);
+
+    Line line;
+    line.text("CL ").dec(k);
+    line.text(" ").hexDouble(state.q_NB.w()).text(" ").hexDouble(state.q_NB.x());
+    line.text(" ").hexDouble(state.q_NB.y()).text(" ").hexDouble(state.q_NB.z());
+    lineVec(line, state.omega_BN_B);
+    lineVec(line, out.torque.torque_B);
+    line.emit();
+
+    if (k < kSteps) {
+      g_plant.advance(out.torque.torque_B, kH);  // torque held over [t_k, t_k+1)
+    }
+  }
+
+  const double error_deg = acs::angleBetween(g_plant.state().q_NB, target.q_ND) * acs::kDegPerRad;
+  const bool converged = error_deg < kPassDeg;
+  const bool tracking = out.telemetry.mode == acs::Mode::Track;
+  {
+    Line line;
+    line.text("CL-FINAL t=20 error_deg=").fixed(error_deg, 9).text(" (").hexDouble(error_deg);
+    line.text(") telemetry_error_rad=").hexDouble(out.telemetry.error_angle);
+    line.emit();
+  }
+  {
+    Line line;
+    line.text("CL-FINAL torque_Nm=");
+    lineVec(line, out.torque.torque_B);
+    line.text(" (").fixed(out.torque.torque_B.x(), 6).text(", ").fixed(out.torque.torque_B.y(), 6);
+    line.text(", ").fixed(out.torque.torque_B.z(), 6).text(")");
+    line.emit();
+  }
+  {
+    Line line;
+    line.text("CL-FINAL mode=").dec(static_cast<unsigned>(out.telemetry.mode));
+    line.text(" faults=").hex32(out.telemetry.faults);
+    line.text(" rejected_states=").dec(out.telemetry.rejected_states);
+    line.text(" stale_steps=").dec(out.telemetry.stale_steps);
+    line.emit();
+  }
+  Line().text("STACK step() measured_max_bytes=").dec(stack_max).text(" painted=").dec(kStackPaint).emit();
+  const bool pass = ok && converged && tracking && stack_max < kStackPaint;
+  Line().text("CL-RESULT ").text(pass ? "PASS" : "FAIL").text(" (error < 0.05 deg, finite torques, TRACK)").emit();
+  return pass;
+}
+
+#ifdef ACS_PIL_INPUTS_HEADER
+acs::Quat quat(const double (&q)[4]) { return acs::Quat(q[0], q[1], q[2], q[3]); }
+acs::Vec3 vec(const double (&v)[3]) { return acs::Vec3(v[0], v[1], v[2]); }
+
+bool openLoop() {
+  bool ok = true;
+  std::uint32_t run_index = 0;
+  for (const acs::pil::Run& run : acs::pil::recorded::kRuns) {
+    acs::ComponentConfig config;
+    config.controller.error = run.config.error;
+    config.controller.feedback_linearization = run.config.feedback_linearization;
+    config.controller.design_inertia = run.config.design_inertia;
+    config.controller.gains = run.config.gains;
+    config.controller.k_q = run.config.k_q;
+    config.controller.k_w = run.config.k_w;
+    const acs::Status status = g_component.configure(config);
+    Line().text("OL-RUN ").dec(run_index).text(" ").text(run.name).text(" steps=").dec(run.step_count)
+        .text(" status=").dec(static_cast<unsigned>(status)).emit();
+    if (status != acs::Status::Ok) {
+      ok = false;
+      ++run_index;
+      continue;
+    }
+    for (std::uint32_t i = 0; i < run.step_count; ++i) {
+      const acs::pil::StepRecord& r = run.steps[i];
+      acs::StateIn state;
+      state.run = r.run;
+      state.step = r.step;
+      state.t_s = r.t_s;
+      state.q_NB = quat(r.q);
+      state.omega_BN_B = vec(r.omega);
+      acs::TargetIn target;
+      const bool has_target = r.target >= 0 && static_cast<std::uint32_t>(r.target) < run.target_count;
+      if (has_target) {
+        const acs::pil::TargetRecord& t = run.targets[r.target];
+        target.seq = t.seq;
+        target.q_ND = quat(t.q_d);
+        target.omega_DN_D = vec(t.omega_d);
+        target.omega_dot_DN_D = vec(t.omega_dot_d);
+      }
+      const acs::StepOut out =
+          g_component.step(r.present ? &state : nullptr, has_target ? &target : nullptr);
+      Line line;
+      line.text("OL ").dec(run_index).text(" ").dec(i).text(out.answered ? " 1" : " 0");
+      lineVec(line, out.torque.torque_B);
+      line.emit();
+    }
+    ++run_index;
+  }
+  Line().text("OL-END runs=").dec(run_index).emit();
+  return ok;
+}
+#endif
+
+}  // namespace
+
+int main() {
+  Line().text("ACS-PIL mps2-an500 cortex-m7 begin").emit();
+  const bool startup = startupSelfTest();
+  printSizes();
+  const bool closed = closedLoop();
+  bool open = true;
+#ifdef ACS_PIL_INPUTS_HEADER
+  open = openLoop();
+#else
+  Line().text("OL-SKIPPED no recorded-input table compiled in (ACS_PIL_INPUTS)").emit();
+#endif
+  const bool pass = startup && closed && open;
+  Line().text("ACS-PIL ").text(pass ? "PASS" : "FAIL").emit();
+  return pass ? 0 : 1;
+}

@@ -1,0 +1,24 @@
+# The host tools users run. One options module defines the shared flags.
+find_package(CLI11 CONFIG QUIET)
+add_library(acs_options STATIC options.cpp)
+target_include_directories(acs_options PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(acs_options PUBLIC acs::sim PRIVATE acs_warnings)
+if(TARGET CLI11::CLI11)
+  target_link_libraries(acs_options PUBLIC CLI11::CLI11)
+endif()
+
+add_executable(acs-trials acs_trials.cpp)
+target_link_libraries(acs-trials PRIVATE acs_options acs_warnings)
+
+add_executable(acs-bench acs_bench.cpp)
+target_link_libraries(acs-bench PRIVATE acs_options acs_warnings)
+
+find_package(Threads REQUIRED)
+add_executable(acs-sweep acs_sweep.cpp)
+target_link_libraries(acs-sweep PRIVATE acs_options acs_warnings Threads::Threads)
+
+add_executable(acs-fsw acs_fsw.cpp)
+target_link_libraries(acs-fsw PRIVATE acs_options acs::bus acs_warnings)
+
+add_executable(acs-plant acs_plant.cpp)
+target_link_libraries(acs-plant PRIVATE acs_options acs::bus acs_warnings)

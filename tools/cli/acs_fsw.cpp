@@ -1,0 +1,66 @@
+// acs-fsw: the FSW host process. The flight component behind an executive on the DDS bus.
+#include <csignal>
+#include <iostream>
+
+#include "acs/bus/fsw_node.hpp"
+#include "options.hpp"
+
+using namespace acs;
+
+namespace {
+volatile std::sig_atomic_t g_stop = 0;
+void requestStop(int) { g_stop = 1; }
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"The FSW process: answers each acs/state with the acs/torque of the same (run, "
+               "step) (or, with --clock wall, steps at a fixed rate on the newest state), "
+               "publishes acs/telemetry every step. A new run number resets the component."};
+  app.name("acs-fsw");
+  tools::ControllerFlags controller;
+  tools::BusFlags bus;
+  std::string clock = "state";
+  double rate_hz = 50.0;
+  std::uint32_t runs = 0;
+  tools::addControllerFlags(app, controller, false);
+  tools::addBusFlags(app, bus);
+  app.add_option("--clock", clock, "state: one step per state (lockstep); wall: own fixed-rate executive")
+      ->check(CLI::IsMember({"state", "wall"}))
+      ->capture_default_str();
+  app.add_option("--rate", rate_hz, "Executive rate for --clock wall [Hz]")
+      ->check(CLI::Range(1.0, 1000.0))
+      ->capture_default_str();
+  app.add_option("--runs", runs, "Exit after this many completed runs (0: until SIGINT/SIGTERM)")
+      ->check(CLI::Range(0, 1000000000))
+      ->capture_default_str();
+  if (const auto rc = tools::parseCommandLine(app, argc, argv)) {
+    return *rc;
+  }
+  AttitudeControlComponent component;
+  if (component.configure(controller.component(controller.errorKinds().front())) != Status::Ok) {
+    return tools::usageError(app, "the controller configuration was rejected");
+  }
+  std::signal(SIGINT, requestStop);
+  std::signal(SIGTERM, requestStop);
+
+  bus::BusOptions options;
+  options.domain = bus.domain;
+  options.name = "acs-fsw";
+  options.interfaces = bus.interfaces;
+  options.peers = bus.peers;
+  bus::Participant participant(options);
+  bus::FswNode node(participant, component);
+  if (!participant.ok() || !node.ok()) {
+    std::cerr << "acs-fsw: " << (participant.ok() ? node.error() : participant.error()) << '\n';
+    return 1;
+  }
+  bus::FswNodeOptions serve;
+  serve.wall_clock = clock == "wall";
+  serve.rate_hz = rate_hz;
+  serve.runs = runs;
+  const bus::FswNodeReport report = node.serve(serve, &g_stop);
+  std::cerr << "acs-fsw: domain " << bus.domain << ", " << report.runs_completed
+            << " runs completed, " << report.steps << " steps, " << report.cycle_slips
+            << " cycle slips\n";
+  return 0;
+}

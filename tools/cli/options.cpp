@@ -1,0 +1,295 @@
+#include "options.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <iostream>
+#include <set>
+#include <sstream>
+
+namespace acs::tools {
+
+namespace {
+
+constexpr double kRadPerDeg = kPi / 180.0;
+
+// Three comma-separated finite numbers, e.g. "-90,45,120".
+std::optional<Euler321> parseEulerDeg(const std::string& text) {
+  std::istringstream in(text);
+  double v[3];
+  char comma1 = 0;
+  char comma2 = 0;
+  if (!(in >> v[0] >> comma1 >> v[1] >> comma2 >> v[2]) || comma1 != ',' || comma2 != ',') {
+    return std::nullopt;
+  }
+  in >> std::ws;
+  if (!in.eof() || !std::isfinite(v[0]) || !std::isfinite(v[1]) || !std::isfinite(v[2])) {
+    return std::nullopt;
+  }
+  return Euler321{v[0] * kRadPerDeg, v[1] * kRadPerDeg, v[2] * kRadPerDeg};
+}
+
+// "all", or a comma list of distinct trial numbers 1..6.
+std::optional<std::vector<int>> parseTrialList(const std::string& text) {
+  const int count = static_cast<int>(sim::studyTrials().size());
+  std::vector<int> list;
+  if (text == "all") {
+    for (int i = 1; i <= count; ++i) {
+      list.push_back(i);
+    }
+    return list;
+  }
+  std::set<int> seen;
+  std::istringstream in(text);
+  std::string item;
+  while (std::getline(in, item, ',')) {
+    if (item.size() != 1 || item[0] < '1' || item[0] > static_cast<char>('0' + count) ||
+        !seen.insert(item[0] - '0').second) {
+      return std::nullopt;
+    }
+    list.push_back(item[0] - '0');
+  }
+  if (list.empty() || text.back() == ',') {
+    return std::nullopt;
+  }
+  return list;
+}
+
+// A validator whose message says what was given and what is allowed.
+CLI::Validator numberIn(double low, double high) {
+  return CLI::Validator(
+      [low, high](std::string& v) {
+        char* end = nullptr;
+        const double x = std::strtod(v.c_str(), &end);
+        if (end == v.c_str() || *end != '\0' || !(x > low && x <= high)) {
+          std::ostringstream m;
+          m << "'" << v << "' is not a number in (" << low << ", " << high << "]";
+          return m.str();
+        }
+        return std::string();
+      },
+      "NUMBER");
+}
+
+// A flag taking one of a few names, each standing for a value.
+template <class T>
+void addChoice(CLI::App& app, const std::string& flag, T& target,
+               const std::vector<std::pair<std::string, T>>& table, const std::string& help) {
+  std::string names;
+  std::string fallback;
+  for (const auto& [name, value] : table) {
+    names += (names.empty() ? "" : "|") + name;
+    if (value == target) {
+      fallback = name;
+    }
+  }
+  app.add_option_function<std::string>(
+         flag,
+         [&target, table](const std::string& v) {
+           for (const auto& [name, value] : table) {
+             if (name == v) {
+               target = value;
+             }
+           }
+         },
+         help)
+      ->check(CLI::Validator(
+          [table, names](std::string& v) {
+            for (const auto& entry : table) {
+              if (entry.first == v) {
+                return std::string();
+              }
+            }
+            return "'" + v + "' is not one of " + names;
+          },
+          names))
+      ->default_str(fallback);
+}
+
+}  // namespace
+
+std::vector<ErrorKind> ControllerFlags::errorKinds() const {
+  switch (error) {
+    case ErrorChoice::Euler:
+      return {ErrorKind::Euler};
+    case ErrorChoice::Manifold:
+      return {ErrorKind::Manifold};
+    case ErrorChoice::Both:
+      break;
+  }
+  return {ErrorKind::Euler, ErrorKind::Manifold};
+}
+
+ComponentConfig ControllerFlags::component(ErrorKind kind) const {
+  ComponentConfig c;
+  c.controller = defaultControllerConfig(gains);
+  c.controller.error = kind;
+  c.controller.feedback_linearization = feedback_linearization;
+  c.controller.design_inertia = design_inertia;
+  c.controller.k_q = k_q.value_or(c.controller.k_q);
+  c.controller.k_w = k_w.value_or(c.controller.k_w);
+  if (!torque_limit.empty()) {
+    c.controller.torque_limited = true;
+    c.controller.torque_limit_B = Vec3(torque_limit[0], torque_limit[1], torque_limit[2]);
+  }
+  c.reference.kind = reference;
+  c.reference.slew_rate_max = slew_rate_deg_s * kRadPerDeg;
+  c.reference.slew_accel_max = slew_accel_deg_s2 * kRadPerDeg;
+  return c;
+}
+
+void addControllerFlags(CLI::App& app, ControllerFlags& f, bool allowBoth) {
+  std::vector<std::pair<std::string, ErrorChoice>> errors{{"euler", ErrorChoice::Euler},
+                                                          {"manifold", ErrorChoice::Manifold}};
+  if (allowBoth) {
+    errors.emplace_back("both", ErrorChoice::Both);
+  } else {
+    f.error = ErrorChoice::Manifold;
+  }
+  addChoice(app, "--error", f.error, errors, "Attitude error kind");
+  addChoice<bool>(app, "--fl", f.feedback_linearization, {{"on", true}, {"off", false}},
+                  "Feedback linearization (gyroscopic cancellation and feedforward)");
+  addChoice<DesignInertia>(app, "--design-inertia", f.design_inertia,
+                           {{"simplified", DesignInertia::Simplified},
+                            {"full", DesignInertia::Full}},
+                           "Controller's design inertia J_m");
+  addChoice<GainShape>(app, "--gains", f.gains,
+                       {{"scalar", GainShape::Scalar}, {"inertia", GainShape::Inertia}},
+                       "Gain shape: scalar K = k I (k_q 5e4, k_w 1e5) or inertia K = k J_m "
+                       "(k_q 0.25, k_w 0.9)");
+  app.add_option("--kq", f.k_q, "Attitude gain k_q (default by --gains)")
+      ->check(numberIn(0.0, kMaxGain));
+  app.add_option("--kw", f.k_w, "Rate gain k_w (default by --gains)")
+      ->check(numberIn(0.0, kMaxGain));
+  app.add_option("--torque-limit", f.torque_limit,
+                 "Per-axis torque limits Lx,Ly,Lz [N·m]; the vector is scaled to fit")
+      ->delimiter(',')
+      ->expected(3)
+      ->check(numberIn(0.0, 1e12));
+  addChoice<ReferenceKind>(app, "--reference", f.reference,
+                           {{"step", ReferenceKind::Step}, {"slew", ReferenceKind::Slew}},
+                           "Reference: step, or rest-to-rest eigenaxis slew");
+  app.add_option("--slew-rate-deg-s", f.slew_rate_deg_s, "Slew rate limit [deg/s]")
+      ->check(numberIn(0.0, 360.0))
+      ->capture_default_str();
+  app.add_option("--slew-accel-deg-s2", f.slew_accel_deg_s2, "Slew acceleration limit [deg/s²]")
+      ->check(numberIn(0.0, 360.0))
+      ->capture_default_str();
+}
+
+std::vector<sim::RunSpec> TrialFlags::runs(bool trialsGiven) const {
+  std::vector<sim::RunSpec> runs;
+  if (trialsGiven || targets_deg.empty()) {
+    const std::vector<sim::RunSpec> study = sim::studyTrials();
+    const std::vector<int> selected = parseTrialList(trials).value_or(std::vector<int>{});
+    for (int i : selected) {
+      runs.push_back(study[static_cast<std::size_t>(i - 1)]);
+    }
+  }
+  int index = 1;
+  for (const std::string& t : targets_deg) {
+    runs.push_back(sim::userTarget(index++, *parseEulerDeg(t)));
+  }
+  return runs;
+}
+
+std::string TrialFlags::timingError() const {
+  const double steps = duration_s * rate_hz;
+  if (std::fabs(steps - std::round(steps)) > 1e-9 * steps) {
+    return "--duration " + std::to_string(duration_s) + " at --rate " + std::to_string(rate_hz) +
+           " is not a whole number of control periods; duration x rate must be an integer";
+  }
+  return {};
+}
+
+CLI::Option* addTrialFlags(CLI::App& app, TrialFlags& f) {
+  CLI::Option* trials =
+      app.add_option("--trials", f.trials, "Study trials: all, or a list such as 1,3,5")
+          ->check(CLI::Validator(
+              [](std::string& v) {
+                return parseTrialList(v) ? std::string()
+                                         : "'" + v + "' is not 'all' or distinct numbers 1-6 "
+                                                     "separated by commas";
+              },
+              "all|LIST"))
+          ->capture_default_str();
+  app.add_option("--target-euler-deg", f.targets_deg,
+                 "Extra step target R,P,Y (3-2-1, degrees); repeatable, runs named target1, "
+                 "target2, ...; without --trials only these run")
+      ->check(CLI::Validator(
+          [](std::string& v) {
+            return parseEulerDeg(v) ? std::string()
+                                    : "'" + v + "' is not three finite numbers R,P,Y";
+          },
+          "R,P,Y"))
+      ->allow_extra_args(false);
+  app.add_option("--duration", f.duration_s, "Trial duration [s]")
+      ->check(numberIn(0.0, 86400.0))
+      ->capture_default_str();
+  app.add_option("--rate", f.rate_hz, "Control rate [Hz]")
+      ->check(numberIn(0.0, 10000.0))
+      ->capture_default_str();
+  return trials;
+}
+
+void addBusFlags(CLI::App& app, BusFlags& f) {
+  app.add_option("--domain", f.domain, "DDS domain id")
+      ->check(CLI::Validator(
+          [](std::string& v) {
+            return v.find_first_not_of("0123456789") == std::string::npos && !v.empty() &&
+                           v.size() <= 3 && std::stoi(v) <= 232
+                       ? std::string()
+                       : "'" + v + "' is not a DDS domain id 0-232";
+          },
+          "0-232"))
+      ->capture_default_str();
+  const CLI::Validator ipv4(
+      [](std::string& v) {
+        unsigned a = 0, b = 0, c = 0, d = 0;
+        char end = 0;
+        return std::sscanf(v.c_str(), "%u.%u.%u.%u%c", &a, &b, &c, &d, &end) == 4 && a < 256 &&
+                       b < 256 && c < 256 && d < 256
+                   ? std::string()
+                   : "'" + v + "' is not an IPv4 address";
+      },
+      "IPV4");
+  app.add_option("--interface", f.interfaces,
+                 "Local IPv4 address DDS may use (repeatable); default loopback 127.0.0.1 only")
+      ->check(ipv4);
+  app.add_option("--peer", f.peers,
+                 "Discovery peer IPv4 address (repeatable); default 127.0.0.1")
+      ->check(ipv4);
+}
+
+Spread spreadOf(std::vector<double> v) {
+  Spread s;
+  if (v.empty()) {
+    return s;
+  }
+  std::sort(v.begin(), v.end());
+  const auto at = [&](double f) { return v[static_cast<std::size_t>(f * static_cast<double>(v.size() - 1))]; };
+  s.median = at(0.5);
+  s.p99 = at(0.99);
+  s.max = v.back();
+  return s;
+}
+
+int usageError(const CLI::App& app, const std::string& message) {
+  std::cerr << app.get_name() << ": " << message << " (see --help)\n";
+  return 2;
+}
+
+std::optional<int> parseCommandLine(CLI::App& app, int argc, char** argv) {
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp&) {
+    std::cout << app.help();
+    return 0;
+  } catch (const CLI::ParseError& e) {
+    return usageError(app, e.what());
+  }
+  return std::nullopt;
+}
+
+}  // namespace acs::tools

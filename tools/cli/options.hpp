@@ -1,0 +1,78 @@
+// The one definition of the flags shared by every host tool (acs-trials, acs-fsw,
+// acs-plant, acs-sweep, tools/sil), so the same flag means the same thing everywhere.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+#include "acs/component.hpp"
+#include "acs/sim/scenario.hpp"
+
+namespace acs::tools {
+
+enum class ErrorChoice { Euler, Manifold, Both };
+
+struct ControllerFlags {
+  ErrorChoice error = ErrorChoice::Both;
+  bool feedback_linearization = true;
+  DesignInertia design_inertia = DesignInertia::Simplified;
+  GainShape gains = GainShape::Scalar;
+  std::optional<double> k_q;
+  std::optional<double> k_w;
+  std::vector<double> torque_limit;  //!< [N·m] empty, or three limits
+  ReferenceKind reference = ReferenceKind::Step;
+  double slew_rate_deg_s = 20.0;
+  double slew_accel_deg_s2 = 4.0;
+
+  std::vector<ErrorKind> errorKinds() const;
+  //! The component configuration for one error kind (gains default by shape).
+  ComponentConfig component(ErrorKind kind) const;
+};
+
+//! --error, --fl, --design-inertia, --gains, --kq, --kw, --torque-limit, --reference, --slew-*.
+void addControllerFlags(CLI::App& app, ControllerFlags& flags, bool allowBoth);
+
+struct TrialFlags {
+  std::string trials = "all";
+  std::vector<std::string> targets_deg;  //!< each "R,P,Y"
+  double duration_s = 20.0;
+  double rate_hz = 50.0;
+
+  //! The selected study trials, then the user targets; only the targets if --trials was not given.
+  std::vector<sim::RunSpec> runs(bool trialsGiven) const;
+  sim::Timing timing() const { return sim::Timing{rate_hz, duration_s}; }
+  //! Why duration · rate is not a whole number of steps, or empty.
+  std::string timingError() const;
+};
+
+//! --trials, --target-euler-deg, --duration, --rate.
+CLI::Option* addTrialFlags(CLI::App& app, TrialFlags& flags);
+
+struct BusFlags {
+  unsigned domain = 0;
+  std::vector<std::string> interfaces;  //!< empty: loopback only
+  std::vector<std::string> peers;       //!< discovery peers; empty: 127.0.0.1
+};
+
+//! --domain, --interface, --peer.
+void addBusFlags(CLI::App& app, BusFlags& flags);
+
+//! Median, 99th percentile and maximum of a sample (zeros when empty).
+struct Spread {
+  double median = 0.0;
+  double p99 = 0.0;
+  double max = 0.0;
+};
+Spread spreadOf(std::vector<double> values);
+
+//! Parses; returns an exit code when the tool must stop (0 after --help, 2 on a bad flag,
+//! with one line on stderr saying what was wrong and what is allowed).
+std::optional<int> parseCommandLine(CLI::App& app, int argc, char** argv);
+
+//! Reports a usage error found after parsing, in the same one-line form; returns 2.
+int usageError(const CLI::App& app, const std::string& message);
+
+}  // namespace acs::tools

@@ -1,0 +1,28 @@
+# Shared by the tools/ scripts: package installation and the host build.
+# shellcheck shell=bash
+
+# The Debian packages the host build and its tests need.
+ACS_HOST_PACKAGES=(cmake g++ make pkg-config libeigen3-dev libcpputest-dev libcli11-dev
+  libfastrtps-dev libfastcdr-dev fastddsgen
+  binutils python3)
+
+# Installs whichever of the named Debian packages are missing (non-interactive, idempotent).
+acs_ensure_packages() {
+  local missing=()
+  local p
+  for p in "$@"; do
+    dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q 'install ok installed' || missing+=("$p")
+  done
+  [ ${#missing[@]} -eq 0 ] && return 0
+  echo "installing: ${missing[*]}" >&2
+  local sudo=()
+  [ "$(id -u)" -eq 0 ] || sudo=(sudo)
+  "${sudo[@]}" env DEBIAN_FRONTEND=noninteractive apt-get update -qq
+  "${sudo[@]}" env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq "${missing[@]}" >/dev/null
+}
+
+# Configures and builds the default preset into build/.
+acs_build_host() {
+  cmake --preset default >/dev/null
+  cmake --build --preset default
+}
