@@ -23,7 +23,9 @@ target_link_libraries(acs_fsw PUBLIC Eigen3::Eigen)
 # Flight rules, for the library's own objects only: no exceptions, no RTTI, no guard locks.
 target_compile_options(acs_fsw PRIVATE
   -Wall -Wextra -Wpedantic -Werror
-  -fno-exceptions -fno-rtti -fno-threadsafe-statics)
+  -fno-exceptions -fno-rtti -fno-threadsafe-statics
+  # sqrt as one instruction, not libm's errno wrapper (the same IEEE result).
+  -fno-math-errno)
 set_target_properties(acs_fsw PROPERTIES CXX_EXTENSIONS OFF POSITION_INDEPENDENT_CODE OFF)
 
 # ---- Install and CMake package ---------------------------------------------------------

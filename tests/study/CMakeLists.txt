@@ -1,2 +1,12 @@
 # The study tools of issue 4: the sweep's sampler and determinism, the plots and the report.
 acs_add_cpputest(study_sampling SOURCES test_sampling.cpp LIBS acs::sim)
+
+add_test(NAME study_acs_sweep
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_acs_sweep.sh $<TARGET_FILE:acs-sweep>)
+
+# One test per folder layout, so that CTest can run them side by side.
+foreach(mode trials configs sweep errors)
+  add_test(NAME study_plots_${mode}
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_plots.sh ${mode} ${PROJECT_SOURCE_DIR}/tools
+            $<TARGET_FILE_DIR:acs-trials>)
+endforeach()

@@ -7,7 +7,8 @@ namespace acs {
 [[noreturn]] void onEigenAssertFailure() noexcept;
 }  // namespace acs
 
-#ifndef eigen_assert
+// Release builds (NDEBUG) keep Eigen's default: no assertions.
+#if !defined(eigen_assert) && !defined(NDEBUG)
 #define eigen_assert(x) ((x) ? static_cast<void>(0) : ::acs::onEigenAssertFailure())
 #endif
 

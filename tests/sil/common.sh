@@ -1,0 +1,39 @@
+# Shared by the SIL test scripts: the binaries, a scratch folder, and cleanup of every
+# process a test starts.
+# shellcheck shell=bash
+set -euo pipefail
+domain=$1
+bin=${ACS_BIN:?ACS_BIN must point at build/bin}
+tmp=$(mktemp -d)
+pids=()
+cleanup() {
+  for pid in "${pids[@]}"; do kill -KILL "$pid" 2>/dev/null || true; done
+  for pid in "${pids[@]}"; do wait "$pid" 2>/dev/null || true; done
+  rm -rf "$tmp"
+}
+trap cleanup EXIT
+fail() { echo "FAIL: $*" >&2; exit 1; }
+# start NAME CMD...: runs CMD in the background, output in $tmp/NAME.{out,err}, pid in $NAME_pid.
+start() {
+  local name=$1
+  shift
+  "$@" >"$tmp/$name.out" 2>"$tmp/$name.err" &
+  pids+=($!)
+  printf -v "${name}_pid" '%s' "$!"
+}
+# wait_for PID LIMIT_S: waits at most LIMIT_S seconds; sets rc to the exit code, or "timeout".
+wait_for() {
+  local pid=$1 limit=$2 waited=0
+  while kill -0 "$pid" 2>/dev/null; do
+    sleep 0.1
+    waited=$((waited + 1))
+    if [ "$waited" -ge $((limit * 10)) ]; then
+      rc=timeout
+      return
+    fi
+  done
+  rc=0
+  wait "$pid" || rc=$?
+}
+now() { date +%s.%N; }
+elapsed() { echo "$(now) - $1" | bc -l; }

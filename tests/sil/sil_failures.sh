@@ -1,0 +1,39 @@
+#!/usr/bin/env bash
+# Failure paths: no FSW; FSW killed mid-run; plant killed mid-run (FSW to SAFE, then serves
+# the next run correctly). Nothing may hang.
+source "$(dirname "$0")/common.sh"
+
+# No FSW: the plant gives up within its discovery timeout, naming the domain.
+t0=$(now)
+start lonely "$bin/acs-plant" --domain "$domain" --timeout-s 2 --trials 1
+wait_for "$lonely_pid" 10
+[ "$rc" != 0 ] && [ "$rc" != timeout ] || fail "plant without FSW: exit $rc"
+grep -q "domain $domain" "$tmp/lonely.err" || fail "plant message does not name the domain: $(cat "$tmp/lonely.err")"
+echo "no FSW: exit $rc after $(elapsed "$t0") s: $(cat "$tmp/lonely.err")"
+
+# FSW killed -9 mid-run: the plant reports the step it stalled at and exits within 5 s.
+start fsw1 "$bin/acs-fsw" --domain "$domain"
+start plant1 "$bin/acs-plant" --domain "$domain" --trials 6 --duration 600
+sleep 1.5
+kill -KILL "$fsw1_pid"
+t0=$(now)
+wait_for "$plant1_pid" 5
+[ "$rc" != 0 ] && [ "$rc" != timeout ] || fail "plant after FSW kill: exit $rc"
+grep -q "stalled at step" "$tmp/plant1.err" || fail "plant did not report the stall: $(cat "$tmp/plant1.err")"
+echo "FSW killed: plant exit $rc after $(elapsed "$t0") s: $(cat "$tmp/plant1.err")"
+
+# Plant killed -9 mid-run: the FSW goes to SAFE, stays up, and serves the next run.
+start fsw2 "$bin/acs-fsw" --domain "$domain" --error manifold
+start watch "$bin/sil_probe" "$domain" watch SAFE 20
+start plant2 "$bin/acs-plant" --domain "$domain" --error manifold --trials 6 --duration 600
+sleep 1.5
+kill -KILL "$plant2_pid"
+wait_for "$watch_pid" 20
+[ "$rc" = 0 ] || fail "FSW did not report SAFE after the plant died ($rc): $(cat "$tmp/watch.err")"
+kill -0 "$fsw2_pid" 2>/dev/null || fail "FSW exited after the plant died"
+echo "plant killed: $(cat "$tmp/watch.out")"
+"$bin/acs-plant" --domain "$domain" --error manifold --trials 3 --out "$tmp/next" >/dev/null ||
+  fail "the next run failed"
+"$bin/acs-trials" --error manifold --trials 3 --out "$tmp/direct" >/dev/null
+cmp -s "$tmp/next/trial3.csv" "$tmp/direct/manifold/trial3.csv" || fail "the next run differs from direct"
+echo "next run after the plant kill: byte-identical to the direct run"

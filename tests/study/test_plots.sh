@@ -1,0 +1,105 @@
+#!/usr/bin/env bash
+# tools/plot and tools/report on small results folders: every expected PNG, non-empty and of
+# the expected pixel size; a report that lists every run and links every figure; one-line
+# errors (exit 2) for a missing folder or file.
+#   test_plots.sh trials|configs|sweep|errors TOOLS_DIR BIN_DIR
+set -euo pipefail
+mode=$1
+tools=$2
+bin=$3
+out=$(mktemp -d)
+trap 'rm -rf "$out"' EXIT
+fail() { echo "FAIL: $*" >&2; exit 1; }
+
+# The PNG signature, then width and height from the IHDR chunk (big-endian, bytes 16-23).
+check_png() {
+  local file=$1 width=$2 height=$3
+  [ -s "$file" ] || fail "missing or empty $file"
+  [ "$(od -An -tx1 -N8 "$file" | tr -d ' \n')" = 89504e470d0a1a0a ] || fail "$file is not a PNG"
+  local ihdr
+  ihdr=$(od -An -tx1 -j16 -N8 "$file" | tr -d ' \n')
+  local w=$((16#${ihdr:0:8})) h=$((16#${ihdr:8:8}))
+  [ "$w" -eq "$width" ] && [ "$h" -eq "$height" ] ||
+    fail "$file is ${w}x${h}, expected ${width}x${height}"
+}
+
+# Every row of summary.csv appears as a row of the report's metrics table, and every PNG is linked.
+check_report() {
+  local dir=$1
+  [ -s "$dir/report.md" ] || fail "no $dir/report.md"
+  local run error fl inertia
+  while IFS=, read -r run error fl inertia _; do
+    grep -q "^| $run | $error | $fl | $inertia |" "$dir/report.md" ||
+      fail "report lacks $run $error fl $fl $inertia"
+  done < <(tail -n +2 "$dir/summary.csv")
+  local rows
+  rows=$(grep -c '^| trial' "$dir/report.md")
+  [ "$rows" -eq "$(($(wc -l <"$dir/summary.csv") - 1))" ] || fail "report has $rows runs"
+  local png
+  for png in "$dir"/*.png; do
+    grep -q "]($(basename "$png"))" "$dir/report.md" || fail "report does not show $png"
+  done
+}
+
+case $mode in
+  trials)
+    "$bin/acs-trials" --duration 2 --out "$out/r" >/dev/null
+    "$tools/plot" "$out/r" >"$out/written"
+    [ "$(wc -l <"$out/written")" -eq 7 ] || fail "expected 7 PNGs: $(cat "$out/written")"
+    check_png "$out/r/study.png" 2400 800
+    for k in 1 2 3 4 5 6; do check_png "$out/r/trial${k}_error.png" 1400 800; done
+    "$tools/report" "$out/r" >"$out/said"
+    grep -qx "report: $out/r/report.md" "$out/said" || fail "report did not say where it is"
+    check_report "$out/r"
+    grep -q '| never |' "$out/r/report.md" || fail "a never-settled run is not shown as never"
+    ;;
+  configs)
+    "$bin/acs-trials" --config all --duration 2 --out "$out/c" >/dev/null
+    # The report draws the missing figures itself.
+    "$tools/report" "$out/c" >/dev/null
+    for config in fl-on-simplified fl-on-full fl-off-simplified fl-off-full; do
+      check_png "$out/c/study-$config.png" 2400 800
+    done
+    check_png "$out/c/configurations.png" 1600 900
+    check_report "$out/c"
+    ;;
+  sweep)
+    "$bin/acs-sweep" --samples 40 --duration 2 --out "$out/s" >/dev/null
+    "$bin/acs-sweep" --grid --grid-step-deg 30 --duration 2 --out "$out/g" >/dev/null
+    for dir in "$out/s" "$out/g"; do
+      "$tools/plot" "$dir" >/dev/null
+      check_png "$dir/sweep_error.png" 1000 600
+      check_png "$dir/sweep_map.png" 1000 600
+      check_png "$dir/sweep_convergence.png" 1200 500
+    done
+    ;;
+  errors)
+    check_bad() {
+      local expect=$1
+      shift
+      set +e
+      "$@" >/dev/null 2>"$out/err"
+      local rc=$?
+      set -e
+      [ "$rc" -eq 2 ] || fail "'$*' exited $rc, not 2"
+      [ "$(wc -l <"$out/err")" -eq 1 ] || fail "'$*' printed more than one line: $(cat "$out/err")"
+      grep -q -- "$expect" "$out/err" || fail "'$*' message lacks '$expect': $(cat "$out/err")"
+    }
+    check_bad "no such folder" "$tools/plot" "$out/absent"
+    check_bad "neither summary.csv" "$tools/plot" "$out"
+    check_bad "required" "$tools/plot"
+    check_bad "no such folder" "$tools/report" "$out/absent"
+    mkdir "$out/s"
+    "$bin/acs-sweep" --samples 2 --duration 1 --out "$out/s" >/dev/null
+    check_bad "missing $out/s/summary.csv" "$tools/report" "$out/s"
+    "$bin/acs-trials" --trials 1 --duration 1 --out "$out/r" >/dev/null
+    rm "$out/r/manifold/trial1.csv"
+    check_bad "missing $out/r/manifold/trial1.csv" "$tools/plot" "$out/r"
+    head -1 "$out/r/summary.csv" | cut -d, -f1-5 >"$out/s/summary.csv"
+    check_bad "no column 'target_roll_deg'" "$tools/plot" "$out/s"
+    ;;
+  *)
+    fail "unknown mode $mode"
+    ;;
+esac
+echo "plots ($mode): all checks passed"
