@@ -36,4 +36,4 @@ wait_for() {
   wait "$pid" || rc=$?
 }
 now() { date +%s.%N; }
-elapsed() { echo "$(now) - $1" | bc -l; }
+elapsed() { awk -v a="$(now)" -v b="$1" 'BEGIN { printf "%.2f", a - b }'; }

@@ -6,8 +6,18 @@ ACS_HOST_PACKAGES=(cmake g++ make pkg-config libeigen3-dev libcpputest-dev libcl
   libfastrtps-dev libfastcdr-dev fastddsgen
   binutils python3)
 
+# Plots (tools/plot, tools/report) and the cross build.
+ACS_STUDY_PACKAGES=(python3-matplotlib)
+ACS_TARGET_PACKAGES=(gcc-arm-none-eabi libstdc++-arm-none-eabi-newlib)
+
 # Installs whichever of the named Debian packages are missing (non-interactive, idempotent).
+# A leading --no-install-recommends is passed on to apt-get.
 acs_ensure_packages() {
+  local options=()
+  if [ "${1:-}" = --no-install-recommends ]; then
+    options=(--no-install-recommends)
+    shift
+  fi
   local missing=()
   local p
   for p in "$@"; do
@@ -18,7 +28,7 @@ acs_ensure_packages() {
   local sudo=()
   [ "$(id -u)" -eq 0 ] || sudo=(sudo)
   "${sudo[@]}" env DEBIAN_FRONTEND=noninteractive apt-get update -qq
-  "${sudo[@]}" env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq "${missing[@]}" >/dev/null
+  "${sudo[@]}" env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq "${options[@]}" "${missing[@]}" >/dev/null
 }
 
 # Configures and builds the default preset into build/.
