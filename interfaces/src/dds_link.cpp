@@ -40,7 +40,9 @@ bool DdsLink::connect() {
 
 bool DdsLink::command(const TargetIn& target) {
   AttitudeTarget sample = toWire(target);
-  const double s = timeouts_.torque.count();
+  // The FSW may still be finishing endpoint discovery (slow on a lossy link): allow as long
+  // as discovery itself.
+  const double s = timeouts_.discovery.count();
   if (!target_->write(&sample) ||
       target_->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(s)) !=
           ReturnCode_t::RETCODE_OK) {
@@ -81,14 +83,17 @@ bool DdsLink::exchange(const StateIn& state, Vec3& torque_B) {
   if (!publish(state)) {
     return false;
   }
-  const std::optional<TorqueOut> torque = awaitTorque(state.run, state.step, timeouts_.torque);
+  // The first torque may wait as long as discovery: the FSW's writer may not know us yet.
+  const Seconds timeout = answered_ ? timeouts_.torque : timeouts_.discovery;
+  const std::optional<TorqueOut> torque = awaitTorque(state.run, state.step, timeout);
   if (!torque) {
     error_ = "no torque for run " + std::to_string(state.run) + " step " +
-             std::to_string(state.step) + " within " + std::to_string(timeouts_.torque.count()) +
+             std::to_string(state.step) + " within " + std::to_string(timeout.count()) +
              " s: the FSW on domain " + std::to_string(participant_.domain()) +
              " stopped answering";
     return false;
   }
+  answered_ = true;
   round_trips_us_.push_back(std::chrono::duration<double, std::micro>(Clock::now() - start).count());
   torque_B = torque->torque_B;
   return true;

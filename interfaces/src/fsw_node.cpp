@@ -10,7 +10,6 @@ using Clock = std::chrono::steady_clock;
 
 namespace {
 constexpr Seconds kPoll{0.1};          //!< how often a waiting node looks at its stop flag
-constexpr Seconds kTorqueMatch{2.0};   //!< wait for the plant's torque reader before writing
 }  // namespace
 
 FswNode::FswNode(Participant& participant, AttitudeControlComponent& component)
@@ -32,10 +31,14 @@ void FswNode::drainTargets() {
   }
 }
 
+void FswNode::log(const std::string& line) const {
+  if (options_.log != nullptr) {
+    *options_.log << "acs-fsw: " << line << std::endl;
+  }
+}
+
 void FswNode::publish(const StepOut& out, std::uint32_t extra_faults) {
   if (out.answered) {
-    // A writer that has not yet matched the plant's reader would drop the torque.
-    torque_matched_ = torque_matched_ || waitForMatch(torque_, kTorqueMatch);
     TorqueCommand torque = toWire(out.torque);
     torque_->write(&torque);
   }
@@ -43,29 +46,33 @@ void FswNode::publish(const StepOut& out, std::uint32_t extra_faults) {
   t.faults |= extra_faults;
   AcsTelemetry sample = toWire(t);
   telemetry_->write(&sample);
+  if (mode_ != t.mode) {
+    static const char* const kNames[] = {"STANDBY", "TRACK", "SAFE"};
+    log("run " + std::to_string(t.run) + " step " + std::to_string(t.step) + ": mode " +
+        kNames[static_cast<int>(t.mode)]);
+    mode_ = t.mode;
+  }
+}
+
+void FswNode::endRun(bool completed) {
+  ++(completed ? report_.runs_completed : report_.runs_aborted);
+  in_run_ = false;
 }
 
 void FswNode::onPlantLost() {
+  log("the plant went away after run " + std::to_string(run_) + " step " + std::to_string(step_));
   // No more states: the executive reports missing ones until the component is in SAFE.
   for (std::uint32_t i = 0; i < ComponentLimits::kBadToSafe; ++i) {
     publish(executive_.onMissingState(), 0);
   }
-  in_run_ = false;
-  torque_matched_ = false;
-  ++report_.runs_completed;
+  endRun(!options_.last_step.has_value());
 }
 
 FswNodeReport FswNode::serve(const FswNodeOptions& options, const volatile std::sig_atomic_t* stop) {
+  options_ = options;
   const auto done = [&] {
-    return *stop != 0 || (options.runs > 0 && report_.runs_completed >= options.runs);
-  };
-  const auto beginsNewRun = [&](const StateIn& s) {
-    if (in_run_ && s.run != run_) {
-      ++report_.runs_completed;
-    }
-    in_run_ = true;
-    run_ = s.run;
-    return !done();
+    return *stop != 0 ||
+           (options.runs > 0 && (report_.runs_completed >= options.runs || report_.runs_aborted > 0));
   };
   const Seconds period(1.0 / options.rate_hz);
   auto next = Clock::now();
@@ -84,11 +91,23 @@ FswNodeReport FswNode::serve(const FswNodeOptions& options, const volatile std::
     }
     drainTargets();
     if (state) {
-      if (!beginsNewRun(*state)) {
-        break;
+      if (!in_run_ || state->run != run_) {
+        if (in_run_) {
+          endRun(!options.last_step.has_value());  // replaced by a new run
+        }
+        if (done()) {
+          break;
+        }
+        in_run_ = true;
+        run_ = state->run;
+        log("run " + std::to_string(run_) + ": first state at step " + std::to_string(state->step));
       }
       publish(executive_.onState(*state), slipped ? fault::kCycleSlip : 0);
+      step_ = state->step;
       ++report_.steps;
+      if (options.last_step && state->step >= *options.last_step) {
+        endRun(true);
+      }
     } else if (in_run_ && matchedCount(state_) == 0) {
       onPlantLost();
     } else if (in_run_ && options.wall_clock) {

@@ -33,8 +33,11 @@ struct TopicQos {
 TopicQos qosOf(TopicId topic) {
   switch (topic) {
     case TopicId::State:
-    case TopicId::Torque:
       return {true, false, 16};
+    case TopicId::Torque:
+      // Transient-local: a torque written before the FSW's writer has discovered the plant's
+      // reader (discovery is asymmetric, and slow on a lossy link) is still delivered.
+      return {true, true, 16};
     case TopicId::Target:
       return {true, true, 1};  // a late or restarted FSW gets the target in force
     case TopicId::Telemetry:
@@ -158,9 +161,13 @@ dds::DataWriter* Participant::writer(TopicId id) {
   }
   dds::DataWriterQos qos = publisher_->get_default_datawriter_qos();
   applyCommon(qos, qosOf(id));
-  // Frequent heartbeats: a lost sample is repaired in milliseconds, not the default 3 s.
-  qos.reliable_writer_qos().times.heartbeatPeriod = Duration_t(0, 20000000);
-  qos.publish_mode().kind = dds::SYNCHRONOUS_PUBLISH_MODE;
+  // Frequent heartbeats and no response delays: a lost sample is repaired in milliseconds,
+  // not the default 3 s (heartbeats only go out while a sample is unacknowledged).
+  qos.reliable_writer_qos().times.heartbeatPeriod = Duration_t(0, 5000000);
+  qos.reliable_writer_qos().times.nackResponseDelay = Duration_t(0, 0);
+  // Telemetry goes out from Fast DDS's own thread, so it never delays the next torque.
+  qos.publish_mode().kind = id == TopicId::Telemetry ? dds::ASYNCHRONOUS_PUBLISH_MODE
+                                                     : dds::SYNCHRONOUS_PUBLISH_MODE;
   dds::DataWriter* w = publisher_->create_datawriter(t, qos);
   if (w == nullptr) {
     error_ = std::string("cannot create a writer on ") + topicName(id);
@@ -175,6 +182,7 @@ dds::DataReader* Participant::reader(TopicId id) {
   }
   dds::DataReaderQos qos = subscriber_->get_default_datareader_qos();
   applyCommon(qos, qosOf(id));
+  qos.reliable_reader_qos().times.heartbeatResponseDelay = Duration_t(0, 0);
   dds::DataReader* r = subscriber_->create_datareader(t, qos);
   if (r == nullptr) {
     error_ = std::string("cannot create a reader on ") + topicName(id);

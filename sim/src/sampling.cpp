@@ -53,8 +53,7 @@ Quat targetWithAngleAndPitch(double angle_rad, double pitch_rad) {
   return fromEuler321(Euler321{gamma, pitch_rad, -gamma});
 }
 
-std::vector<SweepSample> randomSamples(std::size_t count, std::uint64_t seed,
-                                       double rate_rad_s) {
+std::vector<SweepSample> randomSamples(std::size_t count, std::uint64_t seed, double rate_rad_s) {
   SplitMix64 rng(seed);
   std::vector<SweepSample> samples(count);
   for (SweepSample& s : samples) {

@@ -33,7 +33,7 @@ wait_for() {
     fi
   done
   rc=0
-  wait "$pid" || rc=$?
+  wait "$pid" 2>/dev/null || rc=$?
 }
 now() { date +%s.%N; }
 elapsed() { awk -v a="$(now)" -v b="$1" 'BEGIN { printf "%.2f", a - b }'; }

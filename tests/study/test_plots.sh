@@ -43,11 +43,12 @@ check_report() {
 
 case $mode in
   trials)
-    "$bin/acs-trials" --duration 2 --out "$out/r" >/dev/null
+    # Two runs: the study figure has one 400-pixel column per run (the configs case has six).
+    "$bin/acs-trials" --trials 3,4 --duration 2 --out "$out/r" >/dev/null
     "$tools/plot" "$out/r" >"$out/written"
-    [ "$(wc -l <"$out/written")" -eq 7 ] || fail "expected 7 PNGs: $(cat "$out/written")"
-    check_png "$out/r/study.png" 2400 800
-    for k in 1 2 3 4 5 6; do check_png "$out/r/trial${k}_error.png" 1400 800; done
+    [ "$(wc -l <"$out/written")" -eq 3 ] || fail "expected 3 PNGs: $(cat "$out/written")"
+    check_png "$out/r/study.png" 800 800
+    for k in 3 4; do check_png "$out/r/trial${k}_error.png" 1400 800; done
     "$tools/report" "$out/r" >"$out/said"
     grep -qx "report: $out/r/report.md" "$out/said" || fail "report did not say where it is"
     check_report "$out/r"
@@ -55,7 +56,7 @@ case $mode in
     ;;
   configs)
     "$bin/acs-trials" --config all --duration 2 --out "$out/c" >/dev/null
-    # The report draws the missing figures itself.
+    # The report draws the missing figures itself; six runs make the study figure's 2 x 6 grid.
     "$tools/report" "$out/c" >/dev/null
     for config in fl-on-simplified fl-on-full fl-off-simplified fl-off-full; do
       check_png "$out/c/study-$config.png" 2400 800

@@ -9,7 +9,10 @@
 #include "acs/sim/sampling.hpp"
 #include "acs/so3.hpp"
 
+// CppUTest last: its operator-new macro breaks Eigen and the standard headers.
+// clang-format off
 #include <CppUTest/TestHarness.h>
+// clang-format on
 
 using namespace acs;
 using acs::sim::SplitMix64;

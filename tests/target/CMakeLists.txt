@@ -6,6 +6,12 @@
 #   acs_pil_image_symbols    the linked PIL image defines no heap/stdio function either
 #   acs_pil                  the PIL image on QEMU mps2-an500: closed loop on the target
 #   acs_pil_table_example    the PIL image replaying the example recorded-input table
+#   acs_pil_compare          the PIL comparison with the host: the image replays the inputs
+#                            the host recorded (six trials x two error kinds, open loop) and
+#                            flies the six manifold trials closed loop; the host compares
+#                            (torques bit-identical or within 1e-12 of the peak, attitude
+#                            within 1e-9 rad). Needs the host build's acs-pil-record
+#                            (ACS_HOST_BIN, default build/bin); skipped when it is absent.
 #
 # The PIL images link with -nostartfiles and no system-call stubs (no nosys/rdimon
 # specs, no _sbrk, no heap region): any use of the heap or stdio fails the link.
@@ -65,11 +71,12 @@ set(ACS_PIL_INPUTS "" CACHE FILEPATH "Recorded-input table header replayed open 
 set(ACS_PIL_LINKER_SCRIPT "${CMAKE_CURRENT_SOURCE_DIR}/mps2_an500.ld")
 
 add_library(acs_pil_runtime STATIC startup.cpp semihosting.cpp pil_io.cpp stack_meter.cpp)
-target_compile_options(acs_pil_runtime PRIVATE -Wall -Wextra -Werror)
+target_compile_options(acs_pil_runtime PRIVATE -Wall -Wextra -Wpedantic -Werror)
 
-# acs_add_pil_image(NAME [INPUTS header]): one image, sim's plant compiled in.
+# acs_add_pil_image(NAME [INPUTS header] [NO_TEST]): one image, sim's plant compiled in,
+# registered as a QEMU test (unless NO_TEST: another test runs it) and a symbol check.
 function(acs_add_pil_image name)
-  cmake_parse_arguments(ARG "" "INPUTS" "" ${ARGN})
+  cmake_parse_arguments(ARG "NO_TEST" "INPUTS" "" ${ARGN})
   add_executable(${name} pil_main.cpp ${ACS_REPO_ROOT}/sim/src/plant.cpp)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
                                              ${ACS_REPO_ROOT}/sim/include)
@@ -86,7 +93,7 @@ function(acs_add_pil_image name)
     -Wl,-Map=$<TARGET_FILE:${name}>.map
     -Wl,--print-memory-usage)
   set_target_properties(${name} PROPERTIES SUFFIX ".elf" LINK_DEPENDS ${ACS_PIL_LINKER_SCRIPT})
-  if(CMAKE_CROSSCOMPILING_EMULATOR)
+  if(CMAKE_CROSSCOMPILING_EMULATOR AND NOT ARG_NO_TEST)
     add_test(NAME ${name} COMMAND ${name})
     set_tests_properties(${name} PROPERTIES
       TIMEOUT ${ACS_PIL_TIMEOUT}
@@ -104,3 +111,48 @@ else()
   acs_add_pil_image(acs_pil)
 endif()
 acs_add_pil_image(acs_pil_table_example INPUTS "${CMAKE_CURRENT_SOURCE_DIR}/pil_inputs_example.hpp")
+
+# ---- PIL comparison with the host -------------------------------------------------------
+# The host build's acs-pil-record (tests/target/host) records the inputs of the study's runs
+# into a table header at build time and compares the image's output with its own runs.
+set(ACS_HOST_BIN "${ACS_REPO_ROOT}/build/bin" CACHE PATH
+    "Binaries of the host build (acs-pil-record) for the PIL comparison")
+set(ACS_PIL_RECORD "${ACS_HOST_BIN}/acs-pil-record")
+if(NOT CMAKE_CROSSCOMPILING_EMULATOR)
+  # Already warned above: nothing to run the image on.
+elseif(EXISTS "${ACS_PIL_RECORD}")
+  set(ACS_PIL_RECORDED "${CMAKE_CURRENT_BINARY_DIR}/pil_recorded.hpp")
+  add_custom_command(OUTPUT "${ACS_PIL_RECORDED}"
+    COMMAND "${ACS_PIL_RECORD}" header "${ACS_PIL_RECORDED}"
+    DEPENDS "${ACS_PIL_RECORD}"
+    COMMENT "Recording the host's PIL inputs (acs-pil-record header)"
+    VERBATIM)
+  add_custom_target(acs_pil_recorded DEPENDS "${ACS_PIL_RECORDED}")
+  acs_add_pil_image(acs_pil_compare INPUTS "${ACS_PIL_RECORDED}" NO_TEST)
+  add_dependencies(acs_pil_compare acs_pil_recorded)
+
+  string(REPLACE ";" "$<SEMICOLON>" _acs_emulator "${CMAKE_CROSSCOMPILING_EMULATOR}")
+  add_test(NAME acs_pil_compare
+    COMMAND ${CMAKE_COMMAND}
+            "-DEMULATOR=${_acs_emulator}"
+            "-DIMAGE=$<TARGET_FILE:acs_pil_compare>"
+            "-DHOST_TOOL=${ACS_PIL_RECORD}"
+            "-DLOG=${CMAKE_CURRENT_BINARY_DIR}/acs_pil_compare.log"
+            "-DSUMMARY=${CMAKE_CURRENT_BINARY_DIR}/acs_pil_compare.txt"
+            "-DTIMEOUT=${ACS_PIL_TIMEOUT}"
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/pil_compare.cmake)
+  unset(_acs_emulator)
+  # CTest's own timeout covers both the QEMU run and the host comparison.
+  math(EXPR _acs_compare_timeout "${ACS_PIL_TIMEOUT} * 2")
+  set_tests_properties(acs_pil_compare PROPERTIES
+    TIMEOUT ${_acs_compare_timeout}
+    SKIP_REGULAR_EXPRESSION "ACS-PIL-SKIP")
+  unset(_acs_compare_timeout)
+else()
+  add_test(NAME acs_pil_compare
+    COMMAND ${CMAKE_COMMAND} -E echo
+            "ACS-PIL-SKIP the host tool ${ACS_PIL_RECORD} is missing: build the host preset "
+            "(cmake --preset default && cmake --build build) and reconfigure this build "
+            "(cmake --preset cortex-m7), or set ACS_HOST_BIN")
+  set_tests_properties(acs_pil_compare PROPERTIES SKIP_REGULAR_EXPRESSION "ACS-PIL-SKIP")
+endif()

@@ -119,6 +119,15 @@ Line& Line::hex32(std::uint32_t value) {
   return *this;
 }
 
+Line& Line::hex64(std::uint64_t value) {
+  put('0');
+  put('x');
+  for (int i = 15; i >= 0; --i) {
+    put(kDigits[(value >> (4 * i)) & 0xFU]);
+  }
+  return *this;
+}
+
 Line& Line::hexDouble(double value) {
   char digits[kHexDoubleChars];
   formatHexDouble(value, digits);

@@ -4,17 +4,20 @@
 // 2. Closed loop on the target: the component and the plant (sim's RigidBodyPlant,
 //    compiled into the image) fly the 90° roll step of trial 3 with the study's default
 //    configuration for 20 s at 50 Hz. Every step prints the state and the commanded torque
-//    as exact hex floats (for a later host comparison), and the step() stack use is
-//    measured by painting the stack.
-// 3. Open loop over recorded inputs, when a table is compiled in (ACS_PIL_INPUTS_HEADER,
-//    format in pil_inputs.hpp): every torque printed as hex floats.
+//    as exact hex floats, and the step() stack use is measured by painting the stack.
+// 3. When a recorded-input table is compiled in (ACS_PIL_INPUTS_HEADER, format in
+//    pil_inputs.hpp): the open loop over the host's recorded inputs (every torque printed
+//    as hex floats) and the table's closed loops, plant and component on the target (every
+//    state and torque printed). The host compares (acs-pil-record compare).
 //
 // Exit status 0 when the closed loop converged (|q ⊖ q_d| < 0.05° at t = 20 s) with finite
-// torques, the start-up self-test passed and every table run configured; non-zero otherwise.
+// torques, the start-up self-test passed, every table run configured and every table closed
+// loop completed with finite torques; non-zero otherwise.
 #include <cmath>
 #include <cstdint>
 
 #include "acs/component.hpp"
+#include "acs/sim/direct_link.hpp"
 #include "acs/sim/plant.hpp"
 #include "acs/so3.hpp"
 #include "pil_inputs.hpp"
@@ -175,23 +178,42 @@ bool closedLoop() {
 acs::Quat quat(const double (&q)[4]) { return acs::Quat(q[0], q[1], q[2], q[3]); }
 acs::Vec3 vec(const double (&v)[3]) { return acs::Vec3(v[0], v[1], v[2]); }
 
+acs::ComponentConfig componentConfig(const acs::pil::RunConfig& run) {
+  acs::ComponentConfig config;
+  config.controller.error = run.error;
+  config.controller.feedback_linearization = run.feedback_linearization;
+  config.controller.design_inertia = run.design_inertia;
+  config.controller.gains = run.gains;
+  config.controller.k_q = run.k_q;
+  config.controller.k_w = run.k_w;
+  return config;
+}
+
+acs::TargetIn targetIn(const acs::pil::TargetRecord& t) {
+  acs::TargetIn target;
+  target.seq = t.seq;
+  target.q_ND = quat(t.q_d);
+  target.omega_DN_D = vec(t.omega_d);
+  target.omega_dot_DN_D = vec(t.omega_dot_d);
+  return target;
+}
+
+void printTable() {
+  const acs::pil::Table& table = acs::pil::recorded::kTable;
+  Line().text("TABLE fingerprint=").hex64(table.fingerprint).text(" runs=").dec(table.run_count)
+      .text(" closed_loop=").dec(table.closed_loop_count).emit();
+}
+
 bool openLoop() {
+  const acs::pil::Table& table = acs::pil::recorded::kTable;
   bool ok = true;
-  std::uint32_t run_index = 0;
-  for (const acs::pil::Run& run : acs::pil::recorded::kRuns) {
-    acs::ComponentConfig config;
-    config.controller.error = run.config.error;
-    config.controller.feedback_linearization = run.config.feedback_linearization;
-    config.controller.design_inertia = run.config.design_inertia;
-    config.controller.gains = run.config.gains;
-    config.controller.k_q = run.config.k_q;
-    config.controller.k_w = run.config.k_w;
-    const acs::Status status = g_component.configure(config);
+  for (std::uint32_t run_index = 0; run_index < table.run_count; ++run_index) {
+    const acs::pil::Run& run = table.runs[run_index];
+    const acs::Status status = g_component.configure(componentConfig(run.config));
     Line().text("OL-RUN ").dec(run_index).text(" ").text(run.name).text(" steps=").dec(run.step_count)
         .text(" status=").dec(static_cast<unsigned>(status)).emit();
     if (status != acs::Status::Ok) {
       ok = false;
-      ++run_index;
       continue;
     }
     for (std::uint32_t i = 0; i < run.step_count; ++i) {
@@ -205,11 +227,7 @@ bool openLoop() {
       acs::TargetIn target;
       const bool has_target = r.target >= 0 && static_cast<std::uint32_t>(r.target) < run.target_count;
       if (has_target) {
-        const acs::pil::TargetRecord& t = run.targets[r.target];
-        target.seq = t.seq;
-        target.q_ND = quat(t.q_d);
-        target.omega_DN_D = vec(t.omega_d);
-        target.omega_dot_DN_D = vec(t.omega_dot_d);
+        target = targetIn(run.targets[r.target]);
       }
       const acs::StepOut out =
           g_component.step(r.present ? &state : nullptr, has_target ? &target : nullptr);
@@ -218,23 +236,75 @@ bool openLoop() {
       lineVec(line, out.torque.torque_B);
       line.emit();
     }
-    ++run_index;
   }
-  Line().text("OL-END runs=").dec(run_index).emit();
+  Line().text("OL-END runs=").dec(table.run_count).emit();
+  return ok;
+}
+
+// The host's closed loop (sim::runTrial -> sim::runClosedLoop over a sim::DirectLink), on
+// the target: the same link, the same plant, the same order of operations.
+bool closedLoopRuns() {
+  const acs::pil::Table& table = acs::pil::recorded::kTable;
+  bool ok = true;
+  for (std::uint32_t index = 0; index < table.closed_loop_count; ++index) {
+    const acs::pil::ClosedLoopRun& run = table.closed_loop[index];
+    const acs::Status status = g_component.configure(componentConfig(run.config));
+    Line().text("CLT-RUN ").dec(index).text(" ").text(run.name).text(" steps=").dec(run.last_step + 1U)
+        .text(" status=").dec(static_cast<unsigned>(status)).emit();
+    if (status != acs::Status::Ok) {
+      ok = false;
+      continue;
+    }
+    acs::sim::DirectLink link(g_component);
+    g_plant.setState(acs::sim::RigidBodyState{});  // rest at the identity
+    bool completed = link.command(targetIn(run.target));
+    std::uint64_t rows = 0;
+    for (std::uint64_t k = 0; completed && k <= run.last_step; ++k) {
+      acs::StateIn state;
+      state.run = run.run;
+      state.step = k;
+      state.t_s = static_cast<double>(k) * run.h;
+      state.q_NB = g_plant.state().q_NB;
+      state.omega_BN_B = g_plant.state().omega_BN_B;
+      acs::Vec3 torque_B = acs::Vec3::Zero();
+      if (!link.exchange(state, torque_B)) {
+        completed = false;
+        break;
+      }
+      ++rows;
+      Line line;
+      line.text("CLT ").dec(index).text(" ").dec(k);
+      line.text(" ").hexDouble(state.q_NB.w()).text(" ").hexDouble(state.q_NB.x());
+      line.text(" ").hexDouble(state.q_NB.y()).text(" ").hexDouble(state.q_NB.z());
+      lineVec(line, state.omega_BN_B);
+      lineVec(line, torque_B);
+      line.emit();
+      ok = ok && finite(torque_B);
+      if (k < run.last_step) {
+        g_plant.advance(torque_B, run.h);  // torque held over [t_k, t_k+1)
+      }
+    }
+    Line().text("CLT-END ").dec(index).text(completed ? " completed=1" : " completed=0")
+        .text(" steps=").dec(rows).emit();
+    ok = ok && completed;
+  }
   return ok;
 }
 #endif
 
 }  // namespace
 
-int main() {
+// Entered from the reset handler (startup.cpp); the return value is the exit status.
+extern "C" int acs_image_main() {
   Line().text("ACS-PIL mps2-an500 cortex-m7 begin").emit();
   const bool startup = startupSelfTest();
   printSizes();
   const bool closed = closedLoop();
   bool open = true;
 #ifdef ACS_PIL_INPUTS_HEADER
+  printTable();
   open = openLoop();
+  open = closedLoopRuns() && open;
 #else
   Line().text("OL-SKIPPED no recorded-input table compiled in (ACS_PIL_INPUTS)").emit();
 #endif

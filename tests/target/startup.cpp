@@ -20,7 +20,8 @@ extern InitFunction __preinit_array_end[];
 extern InitFunction __init_array_start[];
 extern InitFunction __init_array_end[];
 
-int main();
+// The image's entry point (ISO C++ forbids calling main() itself, and -Wpedantic says so).
+int acs_image_main();
 [[noreturn]] void Reset_Handler();
 [[noreturn]] void Fault_Handler();
 [[noreturn]] void acs_start();
@@ -74,7 +75,8 @@ extern "C" [[gnu::naked, noreturn]] void Reset_Handler() {
       "b    acs_start       \n");
 }
 
-// Copies .data from its load address, zeroes .bss, runs the static constructors, then main.
+// Copies .data from its load address, zeroes .bss, runs the static constructors, then the
+// image's entry point; its return value is the exit status.
 extern "C" void acs_start() {
   const std::uint32_t* src = __data_load;
   for (std::uint32_t* dst = __data_start; dst < __data_end;) {
@@ -89,7 +91,7 @@ extern "C" void acs_start() {
   for (InitFunction* f = __init_array_start; f < __init_array_end; ++f) {
     (*f)();
   }
-  acs::target::semihostExit(static_cast<std::uint32_t>(main()));
+  acs::target::semihostExit(static_cast<std::uint32_t>(acs_image_main()));
 }
 
 // Every unexpected exception lands here with the exception frame on the main stack.

@@ -121,6 +121,7 @@ struct Harness {
 const Quat kQ0 = axisAngle(0.5, Vec3(0.2, -0.5, 0.8));
 const Vec3 kOmega0(0.01, -0.02, 0.005);  // [rad/s]
 const TargetIn kTarget = target(axisAngle(0.6, Vec3(1.0, 0.3, -0.2)) * kQ0);
+const TargetIn kOtherTarget = target(axisAngle(1.5, Vec3(0.0, 1.0, 0.0)), Vec3(0.01, 0.0, 0.0));
 
 //! Every kind of invalid state of §7, made from a good one.
 std::vector<StateIn> invalidVariants(const StateIn& good) {
@@ -324,18 +325,20 @@ TEST(ComponentInputs, InvalidStatesAreRejectedCountedAndHoldTheTorque) {
   for (const StateIn& bad : variants) {
     Harness h;
     const StepOut first = h.step(state(0, kQ0, kOmega0), &kTarget);
-    const StepOut out = h.step(bad);
+    // A new target with the bad state does not change the held torque either.
+    const StepOut out = h.step(bad, &kOtherTarget);
     CHECK(out.answered);  // answered, with the held torque
     CHECK(has(out, fault::kStateRejected));
     UNSIGNED_LONGS_EQUAL(1, out.telemetry.rejected_states);
     CHECK(out.torque.torque_B == first.torque.torque_B);
     ENUMS_EQUAL_INT(Mode::Track, out.telemetry.mode);
-    // The next valid state is used normally; the counter keeps its value.
+    // The next valid state is used normally, with the new target; the counter keeps its value.
     const StateIn next = state(2, kQ0, kOmega0);
     const StepOut after = h.step(next);
     CHECK_FALSE(has(after, fault::kStateRejected));
     UNSIGNED_LONGS_EQUAL(1, after.telemetry.rejected_states);
-    CHECK_VEC_REL(lawOutput(h.config, next, referenceOf(kTarget)).torque_B, after.torque.torque_B);
+    CHECK_VEC_REL(lawOutput(h.config, next, referenceOf(kOtherTarget)).torque_B,
+                  after.torque.torque_B);
   }
 }
 
@@ -350,19 +353,23 @@ TEST(ComponentInputs, AnInvalidFirstStateIsNotHeld) {
 }
 
 TEST(ComponentInputs, NearUnitQuaternionsAreRenormalizedAndBoundaryRatesAccepted) {
+  // Both error kinds and a moving target, so that R(q) and the Euler angles, which are not
+  // scale-invariant like Log, see the norm.
   const Quat q = kQ0 * axisAngle(0.3, Vec3(0.0, 1.0, -1.0));
   const Vec3 rates[] = {kOmega0, Vec3(6.0, 8.0, 0.0)};  // |ω| = 10 exactly is allowed
-  for (double scale : {1.0 + 0.9e-3, 1.0 - 0.9e-3}) {
-    for (const Vec3& rate : rates) {
-      Harness scaled;
-      Harness unit;
-      StateIn s = state(0, q, rate);
-      const StepOut reference = unit.step(s, &kTarget);
-      s.q_NB.coeffs() *= scale;
-      const StepOut out = scaled.step(s, &kTarget);
-      CHECK(out.telemetry.faults == 0);
-      CHECK_VEC_REL(reference.torque.torque_B, out.torque.torque_B);
-      CHECK_VEC_REL(reference.telemetry.attitude_error, out.telemetry.attitude_error);
+  for (ErrorKind kind : {ErrorKind::Manifold, ErrorKind::Euler}) {
+    for (double scale : {1.0 + 0.9e-3, 1.0 - 0.9e-3}) {
+      for (const Vec3& rate : rates) {
+        Harness scaled(configFor(kind));
+        Harness unit(configFor(kind));
+        StateIn s = state(0, q, rate);
+        const StepOut reference = unit.step(s, &kOtherTarget);
+        s.q_NB.coeffs() *= scale;
+        const StepOut out = scaled.step(s, &kOtherTarget);
+        CHECK(out.telemetry.faults == 0);
+        CHECK_VEC_REL(reference.torque.torque_B, out.torque.torque_B);
+        CHECK_VEC_REL(reference.telemetry.attitude_error, out.telemetry.attitude_error);
+      }
     }
   }
 }
@@ -412,8 +419,7 @@ TEST(ComponentInputs, InvalidTargetsAreRejectedAndThePreviousKept) {
   Harness reference;
   reference.step(s0, &kTarget);
   const StepOut kept = reference.step(s1);
-  const TargetIn other = target(axisAngle(1.5, Vec3(0.0, 1.0, 0.0)), Vec3(0.01, 0.0, 0.0));
-  for (const TargetIn& bad : invalidTargets(other)) {
+  for (const TargetIn& bad : invalidTargets(kOtherTarget)) {
     Harness h;
     h.step(s0, &kTarget);
     const StepOut out = h.step(s1, &bad);

@@ -263,8 +263,8 @@ TEST(Controller, EulerLawIsFiniteExactlyAtGimbalLock) {
 }
 
 TEST(Controller, TorqueIsInvariantUnderQuaternionSign) {
-  // Every formula is even in q and in q_d (rotation matrices, Euler angles) or takes the w >= 0
-  // representative (Log), so the results are identical bit for bit.
+  // Every formula is even in q and in q_d (rotation matrices, Euler angles) or takes one
+  // representative of +-q (Log), so the results are exactly equal.
   std::mt19937 rng(3);
   std::normal_distribution<double> normal;
   const auto randomQuat = [&] {
@@ -301,7 +301,7 @@ TEST(Controller, TorqueIsInvariantUnderQuaternionSignAtAHalfTurnError) {
       const ControllerConfig c = config(kind, true);
       const Vec3 u = update(c, Quat::Identity(), Vec3::Zero(), stepTo(q_d)).torque_B;
       const Vec3 u_neg = update(c, Quat::Identity(), Vec3::Zero(), stepTo(negated(q_d))).torque_B;
-      CHECK_VEC_REL(u, u_neg);
+      CHECK(u == u_neg);
     }
   }
 }

@@ -22,3 +22,6 @@ target_link_libraries(acs-fsw PRIVATE acs_options acs::bus acs_warnings)
 
 add_executable(acs-plant acs_plant.cpp)
 target_link_libraries(acs-plant PRIVATE acs_options acs::bus acs_warnings)
+
+add_executable(acs-bus-bench acs_bus_bench.cpp)
+target_link_libraries(acs-bus-bench PRIVATE acs_options acs::bus acs_warnings)

@@ -22,17 +22,24 @@ int main(int argc, char** argv) {
   std::string clock = "state";
   double rate_hz = 50.0;
   std::uint32_t runs = 0;
+  std::optional<double> duration_s;
+  bool quiet = false;
   tools::addControllerFlags(app, controller, false);
   tools::addBusFlags(app, bus);
   app.add_option("--clock", clock, "state: one step per state (lockstep); wall: own fixed-rate executive")
       ->check(CLI::IsMember({"state", "wall"}))
       ->capture_default_str();
-  app.add_option("--rate", rate_hz, "Executive rate for --clock wall [Hz]")
+  app.add_option("--rate", rate_hz, "Control rate [Hz]: the --clock wall executive's, and --duration's")
       ->check(CLI::Range(1.0, 1000.0))
       ->capture_default_str();
   app.add_option("--runs", runs, "Exit after this many completed runs (0: until SIGINT/SIGTERM)")
       ->check(CLI::Range(0, 1000000000))
       ->capture_default_str();
+  app.add_option("--duration", duration_s,
+                 "Length of every run [s] at --rate: answering its last step completes a run, "
+                 "and with --runs a plant lost before it is a failure (exit 4)")
+      ->check(CLI::Range(0.001, 86400.0));
+  app.add_flag("--quiet", quiet, "No log of run starts and mode changes on stderr");
   if (const auto rc = tools::parseCommandLine(app, argc, argv)) {
     return *rc;
   }
@@ -58,9 +65,17 @@ int main(int argc, char** argv) {
   serve.wall_clock = clock == "wall";
   serve.rate_hz = rate_hz;
   serve.runs = runs;
+  if (duration_s) {
+    const tools::TrialFlags timing{"all", {}, *duration_s, rate_hz};
+    if (const std::string e = timing.timingError(); !e.empty()) {
+      return tools::usageError(app, e);
+    }
+    serve.last_step = timing.timing().lastStep();
+  }
+  serve.log = quiet ? nullptr : &std::cerr;
   const bus::FswNodeReport report = node.serve(serve, &g_stop);
   std::cerr << "acs-fsw: domain " << bus.domain << ", " << report.runs_completed
-            << " runs completed, " << report.steps << " steps, " << report.cycle_slips
-            << " cycle slips\n";
-  return 0;
+            << " runs completed, " << report.runs_aborted << " aborted, " << report.steps
+            << " steps, " << report.cycle_slips << " cycle slips\n";
+  return runs > 0 && report.runs_aborted > 0 ? 4 : 0;
 }

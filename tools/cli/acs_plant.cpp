@@ -27,6 +27,7 @@ int main(int argc, char** argv) {
   std::string mode = "lockstep";
   std::string out;
   std::optional<double> timeout_s;
+  unsigned repeat = 1;
   tools::addControllerFlags(app, controller, false);
   CLI::Option* trialsOption = tools::addTrialFlags(app, trials);
   tools::addBusFlags(app, bus);
@@ -34,9 +35,16 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"lockstep", "realtime"}))
       ->capture_default_str();
   app.add_option("--out", out, "Write DIR/<run>.csv and DIR/summary.csv");
+  std::optional<double> discovery_timeout_s;
   app.add_option("--timeout-s", timeout_s,
                  "Every wait [s] (default: 10 s to find the FSW, 2 s per torque)")
       ->check(CLI::Range(0.001, 3600.0));
+  app.add_option("--discovery-timeout-s", discovery_timeout_s,
+                 "The wait to find the FSW [s], overriding --timeout-s for that wait")
+      ->check(CLI::Range(0.001, 3600.0));
+  app.add_option("--repeat", repeat, "Run the selected trials this many times (a soak)")
+      ->check(CLI::Range(1U, 1000000U))
+      ->capture_default_str();
   if (const auto rc = tools::parseCommandLine(app, argc, argv)) {
     return *rc;
   }
@@ -47,6 +55,9 @@ int main(int argc, char** argv) {
   if (timeout_s) {
     timeouts.discovery = bus::Seconds(*timeout_s);
     timeouts.torque = bus::Seconds(*timeout_s);
+  }
+  if (discovery_timeout_s) {
+    timeouts.discovery = bus::Seconds(*discovery_timeout_s);
   }
   bus::BusOptions options;
   options.domain = bus.domain;
@@ -69,7 +80,12 @@ int main(int argc, char** argv) {
   const ComponentConfig labels = controller.component(controller.errorKinds().front());
   const sim::Timing timing = trials.timing();
   std::vector<sim::SummaryRow> summary;
-  for (const sim::RunSpec& spec : trials.runs(trialsOption->count() > 0)) {
+  std::vector<sim::RunSpec> runs;
+  for (unsigned i = 0; i < repeat; ++i) {
+    const std::vector<sim::RunSpec> selected = trials.runs(trialsOption->count() > 0);
+    runs.insert(runs.end(), selected.begin(), selected.end());
+  }
+  for (const sim::RunSpec& spec : runs) {
     std::ofstream csv;
     if (!out.empty()) {
       csv.open(fs::path(out) / (spec.name + ".csv"));

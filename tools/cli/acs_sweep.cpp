@@ -3,8 +3,8 @@
 
 #include <algorithm>
 #include <atomic>
-#include <chrono>
 #include <cerrno>
+#include <chrono>
 #include <cmath>
 #include <condition_variable>
 #include <cstdio>
@@ -70,9 +70,9 @@ void runJobs(const std::vector<ComponentConfig>& configs,
     const sim::RunSpec spec{"sample" + std::to_string(index + 1), toEuler321(q_target), q_target};
     const sim::RigidBodyState initial{Quat::Identity(), samples[index].omega_0_B};
     // A fresh run number per trial resets the component, so no trial sees another's history.
-    const sim::TrialResult r = sim::runTrial(loops[job % configs.size()]->link,
-                                             static_cast<std::uint32_t>(index + 1), spec, timing,
-                                             nullptr, initial);
+    const sim::TrialResult r =
+        sim::runTrial(loops[job % configs.size()]->link, static_cast<std::uint32_t>(index + 1),
+                      spec, timing, nullptr, initial);
     outcomes[job] = TrialOutcome{r.outcome.completed, r.metrics};
     if (++board.done == total) {
       const std::lock_guard<std::mutex> lock(board.mutex);
@@ -163,11 +163,12 @@ void writeSweepCsv(std::ostream& out, const std::vector<ComponentConfig>& config
     const Quat& q = samples[job / configs.size()].q_target;
     const Euler321 e = toEuler321(q);
     const sim::Metrics& m = outcomes[job].metrics;
-    out << job / configs.size() + 1 << ',' << sim::name(configs[job % configs.size()].controller.error)
-        << ',' << sim::exact(q.w()) << ',' << sim::exact(q.x()) << ',' << sim::exact(q.y()) << ','
-        << sim::exact(q.z()) << ',' << sim::exact(e.roll * kDegPerRad) << ','
-        << sim::exact(e.pitch * kDegPerRad) << ',' << sim::exact(e.yaw * kDegPerRad) << ','
-        << sim::metricsCsv(m) << ',' << (converged(m) ? 1 : 0) << '\n';
+    out << job / configs.size() + 1 << ','
+        << sim::name(configs[job % configs.size()].controller.error) << ',' << sim::exact(q.w())
+        << ',' << sim::exact(q.x()) << ',' << sim::exact(q.y()) << ',' << sim::exact(q.z()) << ','
+        << sim::exact(e.roll * kDegPerRad) << ',' << sim::exact(e.pitch * kDegPerRad) << ','
+        << sim::exact(e.yaw * kDegPerRad) << ',' << sim::metricsCsv(m) << ','
+        << (converged(m) ? 1 : 0) << '\n';
   }
 }
 
@@ -203,10 +204,11 @@ void printSummary(const std::vector<ComponentConfig>& configs,
                   const std::vector<sim::SweepSample>& samples,
                   const std::vector<TrialOutcome>& outcomes) {
   const ControllerConfig& c = configs.front().controller;
-  std::printf("convergence fraction (settled and final error < %.1f deg); fl %s, design inertia "
-              "%s, gains %s\n",
-              kConvergedErrorDeg, sim::onOff(c.feedback_linearization), sim::name(c.design_inertia),
-              sim::name(c.gains));
+  std::printf(
+      "convergence fraction (settled and final error < %.1f deg); fl %s, design inertia "
+      "%s, gains %s\n",
+      kConvergedErrorDeg, sim::onOff(c.feedback_linearization), sim::name(c.design_inertia),
+      sim::name(c.gains));
   std::printf("%-22s %8s", "bin", "targets");
   for (const ComponentConfig& k : configs) {
     std::printf(" %9s", sim::name(k.controller.error));
@@ -251,8 +253,8 @@ CLI::Validator seedNumber() {
   return CLI::Validator(
       [](std::string& v) {
         errno = 0;
-        const bool digits =
-            !v.empty() && std::all_of(v.begin(), v.end(), [](char c) { return c >= '0' && c <= '9'; });
+        const bool digits = !v.empty() && std::all_of(v.begin(), v.end(),
+                                                      [](char c) { return c >= '0' && c <= '9'; });
         if (!digits || (std::strtoull(v.c_str(), nullptr, 10), errno == ERANGE)) {
           return "'" + v + "' is not an integer in [0, 2^64 - 1]";
         }
@@ -264,9 +266,10 @@ CLI::Validator seedNumber() {
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"Sweeps the closed loop of acs-trials over many step targets on SO(3): uniform "
-               "random (--samples, --seed) or a grid of rotation angle x pitch (--grid); both "
-               "error kinds by default; every core."};
+  CLI::App app{
+      "Sweeps the closed loop of acs-trials over many step targets on SO(3): uniform "
+      "random (--samples, --seed) or a grid of rotation angle x pitch (--grid); both "
+      "error kinds by default; every core."};
   app.name("acs-sweep");
   tools::ControllerFlags controller;
   tools::TrialFlags trial;
@@ -288,8 +291,9 @@ int main(int argc, char** argv) {
       ->check(seedNumber())
       ->capture_default_str();
   CLI::Option* gridOption =
-      app.add_flag("--grid", "Walk a grid of rotation angle (0-180 deg] x pitch [0, 90] deg "
-                             "instead of random targets")
+      app.add_flag("--grid",
+                   "Walk a grid of rotation angle (0-180 deg] x pitch [0, 90] deg "
+                   "instead of random targets")
           ->excludes(samplesOption);
   app.add_option("--grid-step-deg", grid_step_deg, "Grid spacing; 90 must be a multiple of it")
       ->check(finiteIn(0.1, 90.0))
@@ -351,9 +355,10 @@ int main(int argc, char** argv) {
     }
   }
   printSummary(configs, samples, outcomes);
-  std::printf("%zu trials (%zu targets x %zu error kinds, %g s at %g Hz) in %.2f s with %u jobs: "
-              "%.0f trials/s\n",
-              outcomes.size(), samples.size(), configs.size(), timing.duration_s, timing.rate_hz,
-              elapsed_s, jobs, static_cast<double>(outcomes.size()) / elapsed_s);
+  std::printf(
+      "%zu trials (%zu targets x %zu error kinds, %g s at %g Hz) in %.2f s with %u jobs: "
+      "%.0f trials/s\n",
+      outcomes.size(), samples.size(), configs.size(), timing.duration_s, timing.rate_hz, elapsed_s,
+      jobs, static_cast<double>(outcomes.size()) / elapsed_s);
   return 0;
 }

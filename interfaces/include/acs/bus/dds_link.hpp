@@ -47,6 +47,7 @@ class DdsLink {
   eprosima::fastdds::dds::DataReader* torque_ = nullptr;
   std::string error_;
   double discovery_s_ = 0.0;
+  bool answered_ = false;  //!< a torque has arrived since connect()
   std::vector<double> round_trips_us_;
 };
 

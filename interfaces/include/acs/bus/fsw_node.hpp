@@ -5,6 +5,8 @@
 
 #include <csignal>
 #include <cstdint>
+#include <optional>
+#include <ostream>
 #include <string>
 
 #include "acs/bus/participant.hpp"
@@ -17,10 +19,15 @@ struct FswNodeOptions {
   bool wall_clock = false;
   double rate_hz = 50.0;
   std::uint32_t runs = 0;  //!< exit after this many completed runs; 0 = serve until stopped
+  //! The last step of every run, if known: answering it completes the run, and a plant lost
+  //! before it aborts the run. Unknown: a run completes when the plant goes or a new run begins.
+  std::optional<std::uint64_t> last_step;
+  std::ostream* log = nullptr;  //!< run starts, mode changes, a lost plant
 };
 
 struct FswNodeReport {
   std::uint32_t runs_completed = 0;
+  std::uint32_t runs_aborted = 0;  //!< the plant went away before the run's last step
   std::uint64_t steps = 0;
   std::uint64_t cycle_slips = 0;  //!< wall clock: overruns and periods without a state
 };
@@ -39,6 +46,8 @@ class FswNode {
   void drainTargets();
   void publish(const StepOut& out, std::uint32_t extra_faults);
   void onPlantLost();
+  void endRun(bool completed);
+  void log(const std::string& line) const;
 
   Participant& participant_;
   AttitudeControlComponent& component_;
@@ -48,9 +57,11 @@ class FswNode {
   eprosima::fastdds::dds::DataWriter* torque_ = nullptr;
   eprosima::fastdds::dds::DataWriter* telemetry_ = nullptr;
   std::string error_;
-  bool torque_matched_ = false;
+  FswNodeOptions options_{};
   bool in_run_ = false;
   std::uint32_t run_ = 0;
+  std::uint64_t step_ = 0;  //!< the last state answered
+  std::optional<Mode> mode_;
   FswNodeReport report_{};
 };
 

@@ -44,8 +44,7 @@ struct SweepSample {
 
 //! `count` uniform targets; each sample draws its target, then its rate direction, from one
 //! stream, so the targets are the same whatever the rate and a shorter sweep is a prefix.
-std::vector<SweepSample> randomSamples(std::size_t count, std::uint64_t seed,
-                                       double rate_rad_s);
+std::vector<SweepSample> randomSamples(std::size_t count, std::uint64_t seed, double rate_rad_s);
 
 //! Rotation angles i·Δ (i = 1 … 2n) by pitches j·Δ (j = 0 … n, only pitch <= angle), with
 //! Δ = 90°/n, angle-major; the rate directions are drawn from `seed`.

@@ -1,0 +1,78 @@
+#!/usr/bin/env bash
+# Process faults (issue 6): one case per call. Each case prints one outcome line.
+#   realtime-restart  real time: kill -9 the FSW at t = 5 s, restart it at 7 s; the new FSW
+#                     gets the target in force, is in TRACK within 3 steps of its first
+#                     state, and the trial converges
+#   plant-restart     a plant run, the plant gone, a new plant: the FSW serves it unchanged
+#   kill-fsw          lockstep, FSW killed -9 at a random step: the plant reports, exits != 0 in 5 s
+#   kill-plant        lockstep, plant killed -9 at a random step: the FSW (--runs 1) reports,
+#                     exits != 0 in 5 s
+source "$(dirname "$0")/common.sh"
+case_name=${2:?a case: realtime-restart, plant-restart, kill-fsw or kill-plant}
+
+realtime_restart() {
+  start fsw1 "$bin/acs-fsw" --domain "$domain" --error manifold
+  start plant "$bin/acs-plant" --domain "$domain" --error manifold --mode realtime --trials 3 --out "$tmp/rt"
+  sleep 5.1
+  kill -KILL "$fsw1_pid"
+  sleep 2
+  start fsw2 "$bin/acs-fsw" --domain "$domain" --error manifold
+  wait_for "$plant_pid" 30
+  [ "$rc" = 0 ] || fail "realtime plant exit $rc: $(cat "$tmp/plant.err")"
+  first=$(sed -n 's/.*first state at step \([0-9]*\).*/\1/p' "$tmp/fsw2.err" | head -1)
+  track=$(sed -n 's/.*step \([0-9]*\): mode TRACK.*/\1/p' "$tmp/fsw2.err" | head -1)
+  [ -n "$first" ] && [ -n "$track" ] || fail "restarted FSW never tracked: $(cat "$tmp/fsw2.err")"
+  [ $((track - first)) -le 3 ] || fail "restarted FSW in TRACK $((track - first)) steps after its first state"
+  final=$(awk -F, 'NR == 2 { print $10 }' "$tmp/rt/summary.csv")
+  awk -v f="$final" 'BEGIN { exit !(f < 0.05) }' || fail "trial did not converge: final error $final deg"
+  late=$(sed -n 's/.*realtime: \([0-9]*\) late torques.*/\1/p' "$tmp/plant.out")
+  echo "realtime-restart: new FSW first state step $first, TRACK at step $track; $late late torques; final error $final deg"
+}
+
+plant_restart() {
+  start fsw "$bin/acs-fsw" --domain "$domain" --error euler
+  "$bin/acs-trials" --error euler --trials 4 --out "$tmp/direct" >/dev/null
+  for n in 1 2; do
+    "$bin/acs-plant" --domain "$domain" --error euler --trials 4 --out "$tmp/p$n" >/dev/null ||
+      fail "plant $n failed"
+    cmp -s "$tmp/p$n/trial4.csv" "$tmp/direct/euler/trial4.csv" || fail "plant $n run differs from direct"
+  done
+  kill -0 "$fsw_pid" 2>/dev/null || fail "the FSW exited between plants"
+  echo "plant-restart: two plants in turn, one FSW: both runs byte-identical to the direct run"
+}
+
+random_delay() { awk -v r="$RANDOM" 'BEGIN { printf "%.2f", 0.5 + r / 32767 * 2.5 }'; }
+
+kill_fsw() {
+  start fsw "$bin/acs-fsw" --domain "$domain" --error manifold
+  start plant "$bin/acs-plant" --domain "$domain" --error manifold --trials 6 --duration 600
+  sleep "$(random_delay)"
+  kill -KILL "$fsw_pid"
+  local t0
+  t0=$(now)
+  wait_for "$plant_pid" 5
+  [ "$rc" != 0 ] && [ "$rc" != timeout ] || fail "plant after the FSW kill: exit $rc"
+  grep -q "stalled at step" "$tmp/plant.err" || fail "no stall report: $(cat "$tmp/plant.err")"
+  echo "kill-fsw: plant exit $rc after $(elapsed "$t0") s ($(grep -o 'stalled at step [0-9]*' "$tmp/plant.err"))"
+}
+
+kill_plant() {
+  start fsw "$bin/acs-fsw" --domain "$domain" --error manifold --runs 1 --duration 600
+  start plant "$bin/acs-plant" --domain "$domain" --error manifold --trials 6 --duration 600
+  sleep "$(random_delay)"
+  kill -KILL "$plant_pid"
+  local t0
+  t0=$(now)
+  wait_for "$fsw_pid" 5
+  [ "$rc" != 0 ] && [ "$rc" != timeout ] || fail "FSW after the plant kill: exit $rc"
+  grep -q "the plant went away" "$tmp/fsw.err" || fail "no report: $(cat "$tmp/fsw.err")"
+  echo "kill-plant: FSW exit $rc after $(elapsed "$t0") s ($(grep -o 'went away after run [0-9]* step [0-9]*' "$tmp/fsw.err"))"
+}
+
+case $case_name in
+  realtime-restart) realtime_restart ;;
+  plant-restart) plant_restart ;;
+  kill-fsw) kill_fsw ;;
+  kill-plant) kill_plant ;;
+  *) echo "unknown case '$case_name'" >&2; exit 2 ;;
+esac
