@@ -3,7 +3,6 @@
 #include <cmath>
 #include <limits>
 
-#include "acs/so3.hpp"
 
 namespace acs {
 
@@ -164,12 +163,14 @@ std::uint32_t AttitudeControlComponent::gimbalFlags() const {
   if (!has_state_) {
     return 0;
   }
-  const double pitch = std::fabs(toEuler321(last_state_.q_NB).pitch);
+  // |pitch| > limit  <=>  |sin pitch| > sin(limit), with sin pitch = 2(wy − xz) (SPEC §2).
+  const Quat& q = last_state_.q_NB;
+  const double sin_pitch = std::fabs(2.0 * (q.w() * q.y() - q.x() * q.z()));
   std::uint32_t flags = 0;
-  if (pitch > ComponentLimits::kGimbalWarningPitch) {
+  if (sin_pitch > std::sin(ComponentLimits::kGimbalWarningPitch)) {
     flags |= fault::kGimbalWarning;
   }
-  if (pitch > ComponentLimits::kGimbalAlarmPitch) {
+  if (sin_pitch > std::sin(ComponentLimits::kGimbalAlarmPitch)) {
     flags |= fault::kGimbalAlarm;
   }
   return flags;

@@ -12,33 +12,36 @@ constexpr double kSettleFraction = 0.02;
 }
 
 double deviationFromArc(const Quat& q, const Quat& q_0, const Quat& q_d_any) {
-  // The arc is q(s) = cos(s) e1 + sin(s) e2, s in [0, Ω], on the great circle through q_0 and
-  // q_d (q_d's sign chosen for the short arc). |q(s)·q| = r |cos(s - s*)| peaks where
-  // s ≡ s* (mod π); otherwise an end point is closest.
+  // The arc is p(s) = cos(s) e1 + sin(s) e2, s in [0, Ω], on the great circle through q_0 and
+  // q_d (q_d's sign chosen for the short arc). |p(s)·q| = r |cos(s - s*)| peaks where
+  // s ≡ s* (mod π); otherwise the end point with the larger |p·q| is closest.
+  const Eigen::Vector4d x = q.coeffs();
+  // Rotation angle between x and a unit p, either sign: twice their angle φ on S³, with
+  // φ/2 = atan2(|x − p|, |x + p|), well conditioned near zero too.
+  const auto angleTo = [&x](const Eigen::Vector4d& p) {
+    const Eigen::Vector4d sp = p.dot(x) < 0.0 ? Eigen::Vector4d(-p) : p;
+    return 4.0 * std::atan2((x - sp).norm(), (x + sp).norm());
+  };
   const Eigen::Vector4d e1 = q_0.coeffs();
   Eigen::Vector4d d = q_d_any.coeffs();
   if (e1.dot(d) < 0.0) {
     d = -d;
   }
-  const Eigen::Vector4d x = q.coeffs();
   const Eigen::Vector4d perp = d - e1.dot(d) * e1;
   const double perp_norm = perp.norm();
   if (perp_norm < 1e-15) {
-    return angleBetween(q, q_0);  // start equals target: the arc is a point
+    return angleTo(e1);  // start equals target: the arc is a point
   }
   const Eigen::Vector4d e2 = perp / perp_norm;
   const double omega = std::atan2(perp_norm, e1.dot(d));
-  const double a = x.dot(e1);
-  const double b = x.dot(e2);
-  double s = std::atan2(b, a);
+  double s = std::atan2(x.dot(e2), x.dot(e1));
   if (s < 0.0) {
     s += kPi;  // |cos| has period π
   }
   if (s > omega) {
-    s = angleBetween(q, Quat(d)) < angleBetween(q, q_0) ? omega : 0.0;
+    return angleTo(std::fabs(x.dot(d)) > std::fabs(x.dot(e1)) ? d : e1);
   }
-  const Quat closest(Eigen::Vector4d(std::cos(s) * e1 + std::sin(s) * e2));
-  return angleBetween(q, closest);
+  return angleTo(std::cos(s) * e1 + std::sin(s) * e2);
 }
 
 MetricsAccumulator::MetricsAccumulator(const Quat& q_0, const Quat& q_d, double h_s)

@@ -40,17 +40,7 @@ grep -q '^trial6 ' "$out/table.txt" || fail "the table was not printed"
 [ -f "$out/c/manifold-fl-off-full/manifold/trial1.csv" ] || fail "missing manifold-fl-off-full run"
 
 # Bad input: exit 2 and one line naming the flag and what is allowed.
-check_bad() {
-  local expect=$1
-  shift
-  set +e
-  "$bin" "$@" >/dev/null 2>"$out/err"
-  local rc=$?
-  set -e
-  [ "$rc" -eq 2 ] || fail "'$*' exited $rc, not 2"
-  [ "$(wc -l <"$out/err")" -eq 1 ] || fail "'$*' printed more than one line: $(cat "$out/err")"
-  grep -q -- "$expect" "$out/err" || fail "'$*' message lacks '$expect': $(cat "$out/err")"
-}
+source "$(dirname "$0")/bad_input.sh"
 check_bad "one of euler|manifold|both" --error foo
 check_bad "not a number in (0, 1e+12]" --kq -1
 check_bad "not a number in (0, 1e+12]" --kw nan

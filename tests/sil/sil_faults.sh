@@ -43,36 +43,32 @@ plant_restart() {
 
 random_delay() { awk -v r="$RANDOM" 'BEGIN { printf "%.2f", 0.5 + r / 32767 * 2.5 }'; }
 
-kill_fsw() {
-  start fsw "$bin/acs-fsw" --domain "$domain" --error manifold
-  start plant "$bin/acs-plant" --domain "$domain" --error manifold --trials 6 --duration 600
-  sleep "$(random_delay)"
-  kill -KILL "$fsw_pid"
-  local t0
-  t0=$(now)
-  wait_for "$plant_pid" 5
-  [ "$rc" != 0 ] && [ "$rc" != timeout ] || fail "plant after the FSW kill: exit $rc"
-  grep -q "stalled at step" "$tmp/plant.err" || fail "no stall report: $(cat "$tmp/plant.err")"
-  echo "kill-fsw: plant exit $rc after $(elapsed "$t0") s ($(grep -o 'stalled at step [0-9]*' "$tmp/plant.err"))"
-}
-
-kill_plant() {
+# kill_one VICTIM: lockstep; one side is killed -9 at a random time mid-run and the other must
+# report and exit non-zero within 5 s (the FSW knows the run length and serves one run).
+kill_one() {
+  local victim=$1 survivor report
   start fsw "$bin/acs-fsw" --domain "$domain" --error manifold --runs 1 --duration 600
   start plant "$bin/acs-plant" --domain "$domain" --error manifold --trials 6 --duration 600
   sleep "$(random_delay)"
-  kill -KILL "$plant_pid"
+  if [ "$victim" = fsw ]; then
+    survivor=plant; report='stalled at step [0-9]*'
+  else
+    survivor=fsw; report='went away after run [0-9]* step [0-9]*'
+  fi
+  local victim_pid=${victim}_pid survivor_pid=${survivor}_pid
+  kill -KILL "${!victim_pid}"
   local t0
   t0=$(now)
-  wait_for "$fsw_pid" 5
-  [ "$rc" != 0 ] && [ "$rc" != timeout ] || fail "FSW after the plant kill: exit $rc"
-  grep -q "the plant went away" "$tmp/fsw.err" || fail "no report: $(cat "$tmp/fsw.err")"
-  echo "kill-plant: FSW exit $rc after $(elapsed "$t0") s ($(grep -o 'went away after run [0-9]* step [0-9]*' "$tmp/fsw.err"))"
+  wait_for "${!survivor_pid}" 5
+  [ "$rc" != 0 ] && [ "$rc" != timeout ] || fail "$survivor after the $victim kill: exit $rc"
+  grep -q "$report" "$tmp/$survivor.err" || fail "no report from $survivor: $(cat "$tmp/$survivor.err")"
+  echo "kill-$victim: $survivor exit $rc after $(elapsed "$t0") s ($(grep -o "$report" "$tmp/$survivor.err"))"
 }
 
 case $case_name in
   realtime-restart) realtime_restart ;;
   plant-restart) plant_restart ;;
-  kill-fsw) kill_fsw ;;
-  kill-plant) kill_plant ;;
+  kill-fsw) kill_one fsw ;;
+  kill-plant) kill_one plant ;;
   *) echo "unknown case '$case_name'" >&2; exit 2 ;;
 esac

@@ -33,17 +33,7 @@ grep -q 'trials/s$' "$out/summary1.txt" || fail "no trials/s in the summary"
 "$bin" --grid --grid-step-deg 30 --duration 1 --out "$out/grid" >/dev/null
 [ "$(wc -l <"$out/grid/sweep.csv")" -eq 43 ] || fail "the 30° grid should have 21 targets"
 
-check_bad() {
-  local expect=$1
-  shift
-  set +e
-  "$bin" "$@" >/dev/null 2>"$out/err"
-  local rc=$?
-  set -e
-  [ "$rc" -eq 2 ] || fail "'$*' exited $rc, not 2"
-  [ "$(wc -l <"$out/err")" -eq 1 ] || fail "'$*' printed more than one line: $(cat "$out/err")"
-  grep -q -- "$expect" "$out/err" || fail "'$*' message lacks '$expect': $(cat "$out/err")"
-}
+source "$(dirname "$0")/../cli/bad_input.sh"
 check_bad "not in range 1 to" --samples 0
 check_bad "not an integer in \[0, 2^64 - 1\]" --seed -1
 check_bad "not an integer in \[0, 2^64 - 1\]" --seed 18446744073709551616

@@ -125,6 +125,7 @@ int main(int argc, char** argv) {
                   spec.name.c_str(), static_cast<unsigned long long>(r.outcome.steps), rt.median,
                   rt.p99, rt.max, elapsed);
     }
+    std::fflush(stdout);  // one line per run as it ends, also into a pipe or file
     summary.push_back(sim::SummaryRow{spec.name, labels.controller, spec.target_euler, r.metrics});
   }
   if (!out.empty()) {

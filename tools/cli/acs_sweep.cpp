@@ -274,9 +274,7 @@ int main(int argc, char** argv) {
   tools::ControllerFlags controller;
   tools::TrialFlags trial;
   tools::addControllerFlags(app, controller, true);
-  // Only --duration and --rate of the trial flags apply: the targets come from the sampler.
-  app.remove_option(tools::addTrialFlags(app, trial));
-  app.remove_option(app.get_option("--target-euler-deg"));
+  tools::addTimingFlags(app, trial);  // the targets come from the sampler
   std::size_t sample_count = 1000;
   std::uint64_t seed = 1;
   double grid_step_deg = 5.0;

@@ -224,13 +224,18 @@ CLI::Option* addTrialFlags(CLI::App& app, TrialFlags& f) {
           },
           "R,P,Y"))
       ->allow_extra_args(false);
-  app.add_option("--duration", f.duration_s, "Trial duration [s]")
-      ->check(numberIn(0.0, 86400.0))
-      ->capture_default_str();
+  addTimingFlags(app, f);
+  return trials;
+}
+
+CLI::Option* addTimingFlags(CLI::App& app, TrialFlags& f) {
+  CLI::Option* duration = app.add_option("--duration", f.duration_s, "Trial duration [s]")
+                              ->check(numberIn(0.0, 86400.0))
+                              ->capture_default_str();
   app.add_option("--rate", f.rate_hz, "Control rate [Hz]")
       ->check(numberIn(0.0, 10000.0))
       ->capture_default_str();
-  return trials;
+  return duration;
 }
 
 void addBusFlags(CLI::App& app, BusFlags& f) {

@@ -48,8 +48,11 @@ struct TrialFlags {
   std::string timingError() const;
 };
 
-//! --trials, --target-euler-deg, --duration, --rate.
+//! --trials, --target-euler-deg and the timing flags; returns --trials.
 CLI::Option* addTrialFlags(CLI::App& app, TrialFlags& flags);
+
+//! --duration, --rate; returns --duration.
+CLI::Option* addTimingFlags(CLI::App& app, TrialFlags& flags);
 
 struct BusFlags {
   unsigned domain = 0;

@@ -9,6 +9,8 @@ ACS_HOST_PACKAGES=(cmake g++ make pkg-config libeigen3-dev libcpputest-dev libcl
 # Plots (tools/plot, tools/report) and the cross build.
 ACS_STUDY_PACKAGES=(python3-matplotlib)
 ACS_TARGET_PACKAGES=(gcc-arm-none-eabi libstdc++-arm-none-eabi-newlib)
+# Two hosts in network namespaces (tools/netns-sil).
+ACS_NETNS_PACKAGES=(iproute2 nftables)
 
 # Installs whichever of the named Debian packages are missing (non-interactive, idempotent).
 # A leading --no-install-recommends is passed on to apt-get.
