@@ -9,11 +9,12 @@ namespace acs::bus {
 using Clock = std::chrono::steady_clock;
 
 namespace {
-constexpr Seconds kPoll{0.1};          //!< how often a waiting node looks at its stop flag
+constexpr Seconds kPoll{0.1};             //!< how often a waiting node looks at its stop flag
+constexpr Seconds kFirstTargetWait{0.2};  //!< for the target in force, before a first step
 }  // namespace
 
 FswNode::FswNode(Participant& participant, AttitudeControlComponent& component)
-    : participant_(participant), component_(component), executive_(component) {
+    : executive_(component) {
   if (participant.ok()) {
     state_ = participant.reader(TopicId::State);
     target_ = participant.reader(TopicId::Target);
@@ -25,9 +26,14 @@ FswNode::FswNode(Participant& participant, AttitudeControlComponent& component)
   }
 }
 
-void FswNode::drainTargets() {
-  while (const std::optional<AttitudeTarget> t = takeNext<AttitudeTarget>(target_, Seconds::zero())) {
+void FswNode::drainTargets(Seconds wait_for_first) {
+  // Before its first step a freshly started FSW gives ground's target in force (a
+  // transient-local sample, discovered separately from the states) time to arrive; once.
+  Seconds wait = awaited_target_ ? Seconds::zero() : wait_for_first;
+  awaited_target_ = awaited_target_ || wait_for_first > Seconds::zero();
+  while (const std::optional<AttitudeTarget> t = takeNext<AttitudeTarget>(target_, wait)) {
     executive_.onTarget(fromWire(*t));
+    wait = Seconds::zero();
   }
 }
 
@@ -89,7 +95,7 @@ FswNodeReport FswNode::serve(const FswNodeOptions& options, const volatile std::
     } else if (const auto s = takeNext<AttitudeState>(state_, kPoll)) {
       state = fromWire(*s);
     }
-    drainTargets();
+    drainTargets(state ? kFirstTargetWait : Seconds::zero());
     if (state) {
       if (!in_run_ || state->run != run_) {
         if (in_run_) {

@@ -165,6 +165,7 @@ dds::DataWriter* Participant::writer(TopicId id) {
   // not the default 3 s (heartbeats only go out while a sample is unacknowledged).
   qos.reliable_writer_qos().times.heartbeatPeriod = Duration_t(0, 5000000);
   qos.reliable_writer_qos().times.nackResponseDelay = Duration_t(0, 0);
+  qos.reliable_writer_qos().times.initialHeartbeatDelay = Duration_t(0, 0);
   // Telemetry goes out from Fast DDS's own thread, so it never delays the next torque.
   qos.publish_mode().kind = id == TopicId::Telemetry ? dds::ASYNCHRONOUS_PUBLISH_MODE
                                                      : dds::SYNCHRONOUS_PUBLISH_MODE;
@@ -183,6 +184,8 @@ dds::DataReader* Participant::reader(TopicId id) {
   dds::DataReaderQos qos = subscriber_->get_default_datareader_qos();
   applyCommon(qos, qosOf(id));
   qos.reliable_reader_qos().times.heartbeatResponseDelay = Duration_t(0, 0);
+  // Ask for a transient-local history (the target in force) as soon as a writer matches.
+  qos.reliable_reader_qos().times.initialAcknackDelay = Duration_t(0, 0);
   dds::DataReader* r = subscriber_->create_datareader(t, qos);
   if (r == nullptr) {
     error_ = std::string("cannot create a reader on ") + topicName(id);

@@ -43,14 +43,12 @@ class FswNode {
   FswNodeReport serve(const FswNodeOptions& options, const volatile std::sig_atomic_t* stop);
 
  private:
-  void drainTargets();
+  void drainTargets(Seconds wait_for_first);
   void publish(const StepOut& out, std::uint32_t extra_faults);
   void onPlantLost();
   void endRun(bool completed);
   void log(const std::string& line) const;
 
-  Participant& participant_;
-  AttitudeControlComponent& component_;
   LockstepExecutive executive_;
   eprosima::fastdds::dds::DataReader* state_ = nullptr;
   eprosima::fastdds::dds::DataReader* target_ = nullptr;
@@ -58,6 +56,7 @@ class FswNode {
   eprosima::fastdds::dds::DataWriter* telemetry_ = nullptr;
   std::string error_;
   FswNodeOptions options_{};
+  bool awaited_target_ = false;  //!< the first step's wait for the target in force is over
   bool in_run_ = false;
   std::uint32_t run_ = 0;
   std::uint64_t step_ = 0;  //!< the last state answered
