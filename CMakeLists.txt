@@ -9,9 +9,41 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
+# ---- Instrumented host builds (presets asan, coverage, fuzz) ----------------------------
+# Each applies to every target of the tree, compile and link, fsw included; set before any
+# add_subdirectory so that every directory inherits it.
+option(ACS_SANITIZE "AddressSanitizer + UndefinedBehaviorSanitizer, abort on the first report" OFF)
+option(ACS_COVERAGE "gcov instrumentation (--coverage) for gcovr" OFF)
+option(ACS_FUZZ "Only the flight library and its libFuzzer target (needs clang)" OFF)
+if(ACS_SANITIZE OR ACS_FUZZ)
+  set(ACS_SANITIZERS address,undefined)
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    # Out-of-range float-to-integer conversions are undefined too; clang's "undefined" has it.
+    string(APPEND ACS_SANITIZERS ",float-cast-overflow")
+  endif()
+  add_compile_options(-fsanitize=${ACS_SANITIZERS} -fno-sanitize-recover=all
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=${ACS_SANITIZERS})
+endif()
+if(ACS_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "ACS_FUZZ needs clang (libFuzzer): use the preset fuzz")
+  endif()
+  # Coverage feedback for the fuzzer on every object; the fuzzer's main only on its target.
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
+if(ACS_COVERAGE)
+  add_compile_options(--coverage)
+  add_link_options(--coverage)
+endif()
+
 add_subdirectory(fsw)
 
-if(NOT CMAKE_CROSSCOMPILING)
+if(ACS_FUZZ)
+  # The fuzz build is the flight library and its fuzzer only (tests/fuzz), with a smoke test.
+  enable_testing()
+  add_subdirectory(tests/fuzz)
+elseif(NOT CMAKE_CROSSCOMPILING)
   # Warnings for every host target of ours (fsw sets its own, so it stays standalone).
   add_library(acs_warnings INTERFACE)
   target_compile_options(acs_warnings INTERFACE -Wall -Wextra -Wpedantic -Werror)
@@ -23,6 +55,11 @@ if(NOT CMAKE_CROSSCOMPILING)
   enable_testing()
   add_subdirectory(sim)
   add_subdirectory(interfaces)
+  if(ACS_SANITIZE)
+    # Fast DDS itself trips one ASan check at exit: see the file for the report and why.
+    target_sources(acs_bus INTERFACE
+      ${CMAKE_CURRENT_SOURCE_DIR}/tools/sanitizers/fastdds_asan_defaults.cpp)
+  endif()
   add_subdirectory(tools)
   add_subdirectory(tests)
 endif()

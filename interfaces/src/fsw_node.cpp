@@ -74,6 +74,9 @@ void FswNode::onPlantLost() {
   endRun(!options_.last_step.has_value());
 }
 
+// One loop for both executives (lockstep and wall clock), kept whole so that its timing reads
+// in one place: above clang-tidy's cognitive-complexity threshold on purpose.
+// NOLINTNEXTLINE(readability-function-cognitive-complexity)
 FswNodeReport FswNode::serve(const FswNodeOptions& options, const volatile std::sig_atomic_t* stop) {
   options_ = options;
   const auto done = [&] {

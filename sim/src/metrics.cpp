@@ -15,14 +15,14 @@ double deviationFromArc(const Quat& q, const Quat& q_0, const Quat& q_d_any) {
   // The arc is p(s) = cos(s) e1 + sin(s) e2, s in [0, Ω], on the great circle through q_0 and
   // q_d (q_d's sign chosen for the short arc). |p(s)·q| = r |cos(s - s*)| peaks where
   // s ≡ s* (mod π); otherwise the end point with the larger |p·q| is closest.
-  const Eigen::Vector4d x = q.coeffs();
+  const Eigen::Vector4d& x = q.coeffs();
   // Rotation angle between x and a unit p, either sign: twice their angle φ on S³, with
   // φ/2 = atan2(|x − p|, |x + p|), well conditioned near zero too.
   const auto angleTo = [&x](const Eigen::Vector4d& p) {
     const Eigen::Vector4d sp = p.dot(x) < 0.0 ? Eigen::Vector4d(-p) : p;
     return 4.0 * std::atan2((x - sp).norm(), (x + sp).norm());
   };
-  const Eigen::Vector4d e1 = q_0.coeffs();
+  const Eigen::Vector4d& e1 = q_0.coeffs();
   Eigen::Vector4d d = q_d_any.coeffs();
   if (e1.dot(d) < 0.0) {
     d = -d;

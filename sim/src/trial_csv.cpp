@@ -28,9 +28,10 @@ std::string eulerDegColumns(const Quat& q) {
 }  // namespace
 
 TrialCsvWriter::TrialCsvWriter(std::ostream& out, const Quat& q_target)
-    : out_(out), q_target_(q_target) {
-  q_d_columns_ = joined({q_target.w(), q_target.x(), q_target.y(), q_target.z()});
-  euler_d_columns_ = eulerDegColumns(q_target);
+    : out_(out),
+      q_target_(q_target),
+      q_d_columns_(joined({q_target.w(), q_target.x(), q_target.y(), q_target.z()})),
+      euler_d_columns_(eulerDegColumns(q_target)) {
   out_ << "t,step,qw,qx,qy,qz,wx,wy,wz,ux,uy,uz,qdw,qdx,qdy,qdz,roll_deg,pitch_deg,yaw_deg,"
           "roll_d_deg,pitch_d_deg,yaw_d_deg,error_deg\n";
 }

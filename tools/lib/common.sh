@@ -11,6 +11,10 @@ ACS_STUDY_PACKAGES=(python3-matplotlib)
 ACS_TARGET_PACKAGES=(gcc-arm-none-eabi libstdc++-arm-none-eabi-newlib)
 # Two hosts in network namespaces (tools/netns-sil).
 ACS_NETNS_PACKAGES=(iproute2 nftables)
+# Fuzzing (clang's libFuzzer, tools/fuzz), static analysis (tools/lint), coverage (tools/coverage).
+ACS_FUZZ_PACKAGES=(clang-14 libclang-rt-14-dev)
+ACS_LINT_PACKAGES=(clang-tidy-14 cppcheck python3)
+ACS_COVERAGE_PACKAGES=(gcovr)
 
 # Installs whichever of the named Debian packages are missing (non-interactive, idempotent).
 # A leading --no-install-recommends is passed on to apt-get.

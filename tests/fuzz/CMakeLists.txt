@@ -1,0 +1,18 @@
+# libFuzzer target of the flight component (preset fuzz: clang-14, ASan + UBSan, -O1 with
+# Eigen's assertions on). The root CMakeLists adds -fsanitize=address,undefined and
+# fuzzer-no-link to every object; the fuzzer's own main is linked here only.
+add_executable(fuzz_component fuzz_component.cpp)
+target_link_libraries(fuzz_component PRIVATE acs::fsw)
+target_compile_options(fuzz_component PRIVATE -Wall -Wextra -Wpedantic -Werror)
+target_link_options(fuzz_component PRIVATE -fsanitize=fuzzer)
+
+# Smoke run: a fixed number of executions from the committed seeds, with a fixed seed, into
+# a scratch corpus that is emptied first (the committed corpus is only read).
+set(ACS_FUZZ_SMOKE_RUNS 200000 CACHE STRING "Executions of the CTest fuzz smoke run")
+add_test(NAME fuzz_component_smoke
+  COMMAND ${CMAKE_COMMAND} -DFUZZER=$<TARGET_FILE:fuzz_component>
+          -DSEEDS=${CMAKE_CURRENT_SOURCE_DIR}/corpus
+          -DWORK=${CMAKE_CURRENT_BINARY_DIR}/smoke-corpus
+          -DRUNS=${ACS_FUZZ_SMOKE_RUNS}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/smoke.cmake)
+set_tests_properties(fuzz_component_smoke PROPERTIES TIMEOUT 240)
