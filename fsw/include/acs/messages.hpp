@@ -12,7 +12,7 @@ enum class Mode : std::uint8_t { Standby = 0, Track = 1, Safe = 2 };
 //! Telemetry fault bits: what happened on this step.
 namespace fault {
 constexpr std::uint32_t kStateRejected = 1U << 0;   //!< non-finite, non-unit or too fast
-constexpr std::uint32_t kStateMissing = 1U << 1;    //!< no new state this period
+constexpr std::uint32_t kStateMissing = 1U << 1;    //!< no fresh state this period
 constexpr std::uint32_t kStateIgnored = 1U << 2;    //!< step not newer than the last accepted
 constexpr std::uint32_t kTargetRejected = 1U << 3;  //!< non-finite or |q_d| < 0.5
 constexpr std::uint32_t kGimbalWarning = 1U << 4;   //!< |measured pitch| > 70°
@@ -56,7 +56,7 @@ struct Telemetry {
   Vec3 torque_B = Vec3::Zero();          //!< [N·m]
   std::uint32_t rejected_states = 0;     //!< invalid or not-newer states
   std::uint32_t rejected_targets = 0;
-  std::uint32_t stale_steps = 0;         //!< periods without a new state
+  std::uint32_t stale_steps = 0;         //!< periods without a fresh state
 };
 
 }  // namespace acs
