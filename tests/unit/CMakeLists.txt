@@ -26,8 +26,8 @@ acs_add_symbol_check(fsw_symbols_canary symbols_canary)
 set_tests_properties(fsw_symbols_canary PROPERTIES
                      PASS_REGULAR_EXPRESSION "forbidden symbols referenced:.*_Znw")
 
-# What the other suites leave uncovered in fsw/ (tools/coverage): the Eigen assertion hook.
-acs_add_cpputest(unit_coverage_gaps SOURCES test_coverage_gaps.cpp LIBS acs::fsw)
+# The Eigen assertion hook of fsw/include/acs/eigen.hpp traps (no other suite reaches it).
+acs_add_cpputest(unit_eigen_assert SOURCES test_eigen_assert.cpp LIBS acs::fsw)
 if(ACS_COVERAGE)
-  target_compile_definitions(unit_coverage_gaps PRIVATE ACS_HAVE_GCOV=1)
+  target_compile_definitions(unit_eigen_assert PRIVATE ACS_HAVE_GCOV=1)
 endif()

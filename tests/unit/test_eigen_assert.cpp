@@ -1,7 +1,7 @@
-// What the other suites leave uncovered in fsw/ (tools/coverage): the Eigen assertion hook of
-// fsw/include/acs/eigen.hpp. A failed assertion must trap (no stdio, no heap, no return), so
-// it runs in a forked child; the child turns the trap into an exit code, after writing its
-// coverage counters when the build has them (preset coverage).
+// The Eigen assertion hook of fsw/include/acs/eigen.hpp, which no other suite reaches. A failed
+// assertion must trap (no stdio, no heap, no return), so it runs in a forked child; the child
+// turns the trap into an exit code, after writing its coverage counters when the build has
+// them (preset coverage).
 #include <csignal>
 #include <cstdlib>
 #include <sys/wait.h>
@@ -63,15 +63,15 @@ volatile int g_index = 3;  // out of range for a Vec3; volatile so it is not fol
 
 }  // namespace
 
-TEST_GROUP(CoverageGaps){};
+TEST_GROUP(EigenAssert){};
 
-TEST(CoverageGaps, TheEigenAssertionHookTraps) {
+TEST(EigenAssert, TheEigenAssertionHookTraps) {
   CHECK(trapsInChild([] { acs::onEigenAssertFailure(); }));
 }
 
 #ifndef NDEBUG
 // With assertions on (Debug, asan, coverage presets), a failing Eigen assertion reaches the hook.
-TEST(CoverageGaps, AFailedEigenAssertionTraps) {
+TEST(EigenAssert, AFailedEigenAssertionTraps) {
   CHECK(trapsInChild([] {
     acs::Vec3 v = acs::Vec3::Zero();
     v(g_index) = 1.0;
@@ -79,6 +79,6 @@ TEST(CoverageGaps, AFailedEigenAssertionTraps) {
 }
 #endif
 
-TEST(CoverageGaps, AChildThatDoesNotTrapIsNoTrap) {
+TEST(EigenAssert, AChildThatDoesNotTrapIsNoTrap) {
   CHECK_FALSE(trapsInChild([] {}));
 }
