@@ -4,21 +4,32 @@ add_executable(sil_probe sil_probe.cpp)
 target_link_libraries(sil_probe PRIVATE acs::bus acs_warnings)
 
 set(SIL_ENV "ACS_BIN=${CMAKE_RUNTIME_OUTPUT_DIRECTORY}")
-# acs_add_sil_test(NAME SCRIPT DOMAIN [ARGS...])
-function(acs_add_sil_test name script domain)
+# The tests take the domains BASE .. BASE+8. Build trees whose suites may run at the same
+# time on one machine need bases at least 9 apart (the presets asan and coverage have their
+# own); a domain id is at most 232 with Fast DDS's default port mapping.
+set(ACS_TEST_DOMAIN_BASE 21 CACHE STRING "First DDS domain of the SIL tests (0-224)")
+if(NOT ACS_TEST_DOMAIN_BASE MATCHES "^[0-9]+$" OR ACS_TEST_DOMAIN_BASE GREATER 224)
+  message(FATAL_ERROR "ACS_TEST_DOMAIN_BASE must be a whole number in 0-224, not "
+                      "'${ACS_TEST_DOMAIN_BASE}'")
+endif()
+set(acs_next_domain ${ACS_TEST_DOMAIN_BASE})
+# acs_add_sil_test(NAME SCRIPT [ARGS...]): the test gets the next domain of the base.
+function(acs_add_sil_test name script)
   add_test(NAME ${name}
-    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/${script} ${domain} ${ARGN}
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/${script} ${acs_next_domain} ${ARGN}
     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   set_tests_properties(${name} PROPERTIES ENVIRONMENT "${SIL_ENV}" TIMEOUT 600
     SKIP_RETURN_CODE 77)
+  math(EXPR next "${acs_next_domain} + 1")
+  set(acs_next_domain ${next} PARENT_SCOPE)
 endfunction()
 
-acs_add_sil_test(sil_equivalence sil_equivalence.sh 21)
-acs_add_sil_test(sil_failures sil_failures.sh 22)
-acs_add_sil_test(sil_bad_input sil_bad_input.sh 23)
-acs_add_sil_test(sil_realtime sil_realtime.sh 24)
-acs_add_sil_test(sil_netns sil_netns.sh 25)
-acs_add_sil_test(fault_realtime_restart sil_faults.sh 26 realtime-restart)
-acs_add_sil_test(fault_plant_restart sil_faults.sh 27 plant-restart)
-acs_add_sil_test(fault_kill_fsw sil_faults.sh 28 kill-fsw)
-acs_add_sil_test(fault_kill_plant sil_faults.sh 29 kill-plant)
+acs_add_sil_test(sil_equivalence sil_equivalence.sh)
+acs_add_sil_test(sil_failures sil_failures.sh)
+acs_add_sil_test(sil_bad_input sil_bad_input.sh)
+acs_add_sil_test(sil_realtime sil_realtime.sh)
+acs_add_sil_test(sil_netns sil_netns.sh)
+acs_add_sil_test(fault_realtime_restart sil_faults.sh realtime-restart)
+acs_add_sil_test(fault_plant_restart sil_faults.sh plant-restart)
+acs_add_sil_test(fault_kill_fsw sil_faults.sh kill-fsw)
+acs_add_sil_test(fault_kill_plant sil_faults.sh kill-plant)
