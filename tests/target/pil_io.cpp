@@ -110,23 +110,18 @@ Line& Line::sdec(std::int64_t value) {
   return dec(static_cast<std::uint64_t>(value));
 }
 
-Line& Line::hex32(std::uint32_t value) {
+Line& Line::hex(std::uint64_t value, int digits) {
   put('0');
   put('x');
-  for (int i = 7; i >= 0; --i) {
+  for (int i = digits - 1; i >= 0; --i) {
     put(kDigits[(value >> (4 * i)) & 0xFU]);
   }
   return *this;
 }
 
-Line& Line::hex64(std::uint64_t value) {
-  put('0');
-  put('x');
-  for (int i = 15; i >= 0; --i) {
-    put(kDigits[(value >> (4 * i)) & 0xFU]);
-  }
-  return *this;
-}
+Line& Line::hex32(std::uint32_t value) { return hex(value, 8); }
+
+Line& Line::hex64(std::uint64_t value) { return hex(value, 16); }
 
 Line& Line::hexDouble(double value) {
   char digits[kHexDoubleChars];

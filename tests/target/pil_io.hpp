@@ -28,6 +28,7 @@ class Line {
   void emit();
 
  private:
+  Line& hex(std::uint64_t value, int digits);  //!< 0x and the low `digits` hex digits
   void put(char c);
   static constexpr std::size_t kCapacity = 512;
   char buffer_[kCapacity + 2] = {};
