@@ -3,7 +3,6 @@
 #include <cmath>
 #include <limits>
 
-
 namespace acs {
 
 namespace {
@@ -83,8 +82,8 @@ AttitudeControlComponent::Input AttitudeControlComponent::acceptState(const Stat
     telemetry_.faults |= fault::kStateIgnored;
     return Input::Ignored;
   }
-  const bool finite =
-      std::isfinite(state->t_s) && state->q_NB.coeffs().allFinite() && state->omega_BN_B.allFinite();
+  const bool finite = std::isfinite(state->t_s) && state->q_NB.coeffs().allFinite() &&
+                      state->omega_BN_B.allFinite();
   const double norm = finite ? state->q_NB.norm() : 0.0;
   if (!finite || std::fabs(norm - 1.0) > ComponentLimits::kQuatNormTolerance ||
       !(state->omega_BN_B.norm() <= ComponentLimits::kMaxRate)) {

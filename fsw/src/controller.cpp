@@ -20,14 +20,14 @@ ControllerConfig defaultControllerConfig(GainShape gains) {
 }
 
 bool validControllerConfig(const ControllerConfig& c) {
-  const bool enums = (c.error == ErrorKind::Euler || c.error == ErrorKind::Manifold) &&
-                     (c.design_inertia == DesignInertia::Simplified ||
-                      c.design_inertia == DesignInertia::Full) &&
-                     (c.gains == GainShape::Scalar || c.gains == GainShape::Inertia);
+  const bool enums =
+      (c.error == ErrorKind::Euler || c.error == ErrorKind::Manifold) &&
+      (c.design_inertia == DesignInertia::Simplified || c.design_inertia == DesignInertia::Full) &&
+      (c.gains == GainShape::Scalar || c.gains == GainShape::Inertia);
   const auto inRange = [](double k) { return k > 0.0 && k <= kMaxGain; };  // false for NaN
   const bool gains = inRange(c.k_q) && inRange(c.k_w);
-  const bool limit = !c.torque_limited || (c.torque_limit_B.allFinite() &&
-                                           (c.torque_limit_B.array() > 0.0).all());
+  const bool limit =
+      !c.torque_limited || (c.torque_limit_B.allFinite() && (c.torque_limit_B.array() > 0.0).all());
   return enums && gains && limit;
 }
 

@@ -75,8 +75,8 @@ Quat fromEuler321(const Euler321& e) {
   const double sp = std::sin(0.5 * e.pitch);
   const double cy = std::cos(0.5 * e.yaw);
   const double sy = std::sin(0.5 * e.yaw);
-  return Quat(cr * cp * cy + sr * sp * sy, sr * cp * cy - cr * sp * sy,
-              cr * sp * cy + sr * cp * sy, cr * cp * sy - sr * sp * cy);
+  return Quat(cr * cp * cy + sr * sp * sy, sr * cp * cy - cr * sp * sy, cr * sp * cy + sr * cp * sy,
+              cr * cp * sy - sr * sp * cy);
 }
 
 Mat3 skew(const Vec3& a) {

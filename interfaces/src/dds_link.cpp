@@ -43,9 +43,8 @@ bool DdsLink::command(const TargetIn& target) {
   // The FSW may still be finishing endpoint discovery (slow on a lossy link): allow as long
   // as discovery itself.
   const double s = timeouts_.discovery.count();
-  if (!target_->write(&sample) ||
-      target_->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(s)) !=
-          ReturnCode_t::RETCODE_OK) {
+  if (!target_->write(&sample) || target_->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(
+                                      s)) != ReturnCode_t::RETCODE_OK) {
     error_ = "the FSW did not acknowledge target " + std::to_string(target.seq) + " within " +
              std::to_string(s) + " s";
     return false;
@@ -94,7 +93,8 @@ bool DdsLink::exchange(const StateIn& state, Vec3& torque_B) {
     return false;
   }
   answered_ = true;
-  round_trips_us_.push_back(std::chrono::duration<double, std::micro>(Clock::now() - start).count());
+  round_trips_us_.push_back(
+      std::chrono::duration<double, std::micro>(Clock::now() - start).count());
   torque_B = torque->torque_B;
   return true;
 }
@@ -109,8 +109,8 @@ bool RealTimeLink::command(const TargetIn& target) {
 }
 
 bool RealTimeLink::exchange(const StateIn& state, Vec3& torque_B) {
-  const auto deadline =
-      start_ + std::chrono::duration_cast<Clock::duration>(period_ * static_cast<double>(state.step));
+  const auto deadline = start_ + std::chrono::duration_cast<Clock::duration>(
+                                     period_ * static_cast<double>(state.step));
   std::this_thread::sleep_until(deadline);
   const auto sent = Clock::now();
   jitters_us_.push_back(std::chrono::duration<double, std::micro>(sent - deadline).count());

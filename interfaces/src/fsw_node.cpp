@@ -77,11 +77,12 @@ void FswNode::onPlantLost() {
 // One loop for both executives (lockstep and wall clock), kept whole so that its timing reads
 // in one place: above clang-tidy's cognitive-complexity threshold on purpose.
 // NOLINTNEXTLINE(readability-function-cognitive-complexity)
-FswNodeReport FswNode::serve(const FswNodeOptions& options, const volatile std::sig_atomic_t* stop) {
+FswNodeReport FswNode::serve(const FswNodeOptions& options,
+                             const volatile std::sig_atomic_t* stop) {
   options_ = options;
   const auto done = [&] {
-    return *stop != 0 ||
-           (options.runs > 0 && (report_.runs_completed >= options.runs || report_.runs_aborted > 0));
+    return *stop != 0 || (options.runs > 0 &&
+                          (report_.runs_completed >= options.runs || report_.runs_aborted > 0));
   };
   const Seconds period(1.0 / options.rate_hz);
   auto next = Clock::now();

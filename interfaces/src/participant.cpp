@@ -2,6 +2,8 @@
 
 #include <thread>
 
+#include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
+#include <fastrtps/utils/IPLocator.h>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/publisher/Publisher.hpp>
 #include <fastdds/dds/publisher/qos/DataWriterQos.hpp>
@@ -9,8 +11,6 @@
 #include <fastdds/dds/subscriber/qos/DataReaderQos.hpp>
 #include <fastdds/dds/topic/Topic.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
-#include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
-#include <fastrtps/utils/IPLocator.h>
 
 #include "acsPubSubTypes.h"
 
@@ -62,8 +62,10 @@ dds::TypeSupport typeOf(TopicId topic) {
 
 template <class Qos>
 void applyCommon(Qos& qos, const TopicQos& t) {
-  qos.reliability().kind = t.reliable ? dds::RELIABLE_RELIABILITY_QOS : dds::BEST_EFFORT_RELIABILITY_QOS;
-  qos.durability().kind = t.transient_local ? dds::TRANSIENT_LOCAL_DURABILITY_QOS : dds::VOLATILE_DURABILITY_QOS;
+  qos.reliability().kind =
+      t.reliable ? dds::RELIABLE_RELIABILITY_QOS : dds::BEST_EFFORT_RELIABILITY_QOS;
+  qos.durability().kind =
+      t.transient_local ? dds::TRANSIENT_LOCAL_DURABILITY_QOS : dds::VOLATILE_DURABILITY_QOS;
   qos.history().kind = dds::KEEP_LAST_HISTORY_QOS;
   qos.history().depth = t.depth;
   // Data sharing off: with it on, Fast DDS 2.9 lost first samples and aborted on peer kill.
@@ -167,8 +169,8 @@ dds::DataWriter* Participant::writer(TopicId id) {
   qos.reliable_writer_qos().times.nackResponseDelay = Duration_t(0, 0);
   qos.reliable_writer_qos().times.initialHeartbeatDelay = Duration_t(0, 0);
   // Telemetry goes out from Fast DDS's own thread, so it never delays the next torque.
-  qos.publish_mode().kind = id == TopicId::Telemetry ? dds::ASYNCHRONOUS_PUBLISH_MODE
-                                                     : dds::SYNCHRONOUS_PUBLISH_MODE;
+  qos.publish_mode().kind =
+      id == TopicId::Telemetry ? dds::ASYNCHRONOUS_PUBLISH_MODE : dds::SYNCHRONOUS_PUBLISH_MODE;
   dds::DataWriter* w = publisher_->create_datawriter(t, qos);
   if (w == nullptr) {
     error_ = std::string("cannot create a writer on ") + topicName(id);

@@ -25,9 +25,9 @@ std::string metricsHeader() {
 
 std::string metricsCsv(const Metrics& m) {
   const auto optional = [](const std::optional<double>& v) { return v ? exact(*v) : ""; };
-  return exact(m.initial_angle_deg) + ',' + exact(m.final_error_deg) + ',' +
-         optional(m.settle_s) + ',' + optional(m.path_ratio) + ',' +
-         exact(m.max_deviation_deg) + ',' + exact(m.peak_torque_Nm) + ',' + exact(m.effort);
+  return exact(m.initial_angle_deg) + ',' + exact(m.final_error_deg) + ',' + optional(m.settle_s) +
+         ',' + optional(m.path_ratio) + ',' + exact(m.max_deviation_deg) + ',' +
+         exact(m.peak_torque_Nm) + ',' + exact(m.effort);
 }
 
 void writeSummaryCsv(std::ostream& out, const std::vector<SummaryRow>& rows) {
@@ -44,9 +44,10 @@ void writeSummaryCsv(std::ostream& out, const std::vector<SummaryRow>& rows) {
 
 void printSummaryTable(std::ostream& out, const std::vector<SummaryRow>& rows) {
   char line[256];
-  std::snprintf(line, sizeof line, "%-9s %-8s %-3s %-10s %-7s %-22s %8s %10s %8s %6s %8s %10s %10s\n",
-                "run", "error", "fl", "inertia", "gains", "target_rpy_deg", "angle_deg",
-                "final_deg", "settle_s", "path", "maxdev_deg", "peak_Nm", "effort");
+  std::snprintf(line, sizeof line,
+                "%-9s %-8s %-3s %-10s %-7s %-22s %8s %10s %8s %6s %8s %10s %10s\n", "run", "error",
+                "fl", "inertia", "gains", "target_rpy_deg", "angle_deg", "final_deg", "settle_s",
+                "path", "maxdev_deg", "peak_Nm", "effort");
   out << line;
   for (const SummaryRow& r : rows) {
     const ControllerConfig& c = r.controller;
@@ -66,8 +67,7 @@ void printSummaryTable(std::ostream& out, const std::vector<SummaryRow>& rows) {
                   "%-9s %-8s %-3s %-10s %-7s %-22s %8.2f %10.3g %8s %6s %8.2f %10.4g %10.4g\n",
                   r.run.c_str(), name(c.error), onOff(c.feedback_linearization),
                   name(c.design_inertia), name(c.gains), target, m.initial_angle_deg,
-                  m.final_error_deg, settle, path, m.max_deviation_deg, m.peak_torque_Nm,
-                  m.effort);
+                  m.final_error_deg, settle, path, m.max_deviation_deg, m.peak_torque_Nm, m.effort);
     out << line;
   }
 }

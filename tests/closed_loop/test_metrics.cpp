@@ -34,9 +34,11 @@ TEST(Metrics, DeviationIsZeroOnTheArcAndTheOffsetOffIt) {
   DOUBLES_EQUAL(0.4, deviationFromArc(axisAngle(z, 2.4), Quat::Identity(), q_d), 1e-12);
   DOUBLES_EQUAL(0.25, deviationFromArc(axisAngle(z, -0.25), Quat::Identity(), q_d), 1e-12);
   // Either sign of either quaternion is the same arc.
-  DOUBLES_EQUAL(0.3, deviationFromArc(Quat(-(axisAngle(z, 1.0) * axisAngle(Vec3::UnitX(), 0.3)).coeffs()),
-                                      Quat::Identity(), Quat(-q_d.coeffs())),
-                1e-12);
+  DOUBLES_EQUAL(
+      0.3,
+      deviationFromArc(Quat(-(axisAngle(z, 1.0) * axisAngle(Vec3::UnitX(), 0.3)).coeffs()),
+                       Quat::Identity(), Quat(-q_d.coeffs())),
+      1e-12);
 }
 
 TEST(Metrics, EigenaxisRestToRestHasUnitPathRatio) {

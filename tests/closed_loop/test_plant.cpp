@@ -14,8 +14,8 @@ using acs::sim::RigidBodyState;
 
 namespace {
 
-constexpr double kH = 0.02;     // [s]
-constexpr int kSteps = 1000;    // 20 s
+constexpr double kH = 0.02;   // [s]
+constexpr int kSteps = 1000;  // 20 s
 
 RigidBodyState tumble() {
   RigidBodyState s;

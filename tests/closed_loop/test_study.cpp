@@ -88,8 +88,9 @@ TEST(Study, FeedbackLinearizationGivesLinearErrorDynamicsWithTheFullInertia) {
     const Vec3 rotation = Log(spec.q_target);
     const double Theta = rotation.norm();
     const Vec3 axis = rotation / Theta;
-    const double T = std::fmax(15.0 / 8.0 * Theta / c.reference.slew_rate_max,
-                               std::sqrt(10.0 / std::sqrt(3.0) * Theta / c.reference.slew_accel_max));
+    const double T =
+        std::fmax(15.0 / 8.0 * Theta / c.reference.slew_rate_max,
+                  std::sqrt(10.0 / std::sqrt(3.0) * Theta / c.reference.slew_accel_max));
     AttitudeControlComponent component;
     CHECK_TRUE(component.configure(c) == Status::Ok);
     sim::DirectLink link(component);
@@ -99,9 +100,12 @@ TEST(Study, FeedbackLinearizationGivesLinearErrorDynamicsWithTheFullInertia) {
     sim::runClosedLoop(
         link, plant, 1, sim::targetCommand(spec, 1), kTiming, [&](const StateIn& s, const Vec3& u) {
           const double tau = std::fmin(s.t_s / T, 1.0);
-          const double angle = Theta * (10 * std::pow(tau, 3) - 15 * std::pow(tau, 4) + 6 * std::pow(tau, 5));
-          const double rate = Theta * (30 * tau * tau - 60 * std::pow(tau, 3) + 30 * std::pow(tau, 4)) / T;
-          const double accel = Theta * (60 * tau - 180 * tau * tau + 120 * std::pow(tau, 3)) / (T * T);
+          const double angle =
+              Theta * (10 * std::pow(tau, 3) - 15 * std::pow(tau, 4) + 6 * std::pow(tau, 5));
+          const double rate =
+              Theta * (30 * tau * tau - 60 * std::pow(tau, 3) + 30 * std::pow(tau, 4)) / T;
+          const double accel =
+              Theta * (60 * tau - 180 * tau * tau + 120 * std::pow(tau, 3)) / (T * T);
           const Quat q_d(Eigen::AngleAxisd(angle, axis));
           const Mat3 R_BD = s.q_NB.toRotationMatrix().transpose() * q_d.toRotationMatrix();
           const Vec3 omega_r = R_BD * (rate * axis);

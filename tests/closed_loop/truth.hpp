@@ -10,8 +10,8 @@ namespace acs::test {
 
 using State7 = Eigen::Matrix<double, 7, 1>;  //!< [qw, qx, qy, qz, wx, wy, wz]
 
-inline State7 rigidBodyRate(const State7& s, const Eigen::Matrix3d& J,
-                            const Eigen::Matrix3d& J_inv, const Eigen::Vector3d& u) {
+inline State7 rigidBodyRate(const State7& s, const Eigen::Matrix3d& J, const Eigen::Matrix3d& J_inv,
+                            const Eigen::Vector3d& u) {
   const double w = s[0], x = s[1], y = s[2], z = s[3];
   const double p = s[4], q = s[5], r = s[6];
   State7 d;
@@ -25,8 +25,8 @@ inline State7 rigidBodyRate(const State7& s, const Eigen::Matrix3d& J,
 }
 
 //! Integrates over [0, T] with the torque held, to a mixed tolerance tol per step.
-inline State7 integrateDopri(State7 s, double T, const Eigen::Matrix3d& J,
-                             const Eigen::Vector3d& u, double tol) {
+inline State7 integrateDopri(State7 s, double T, const Eigen::Matrix3d& J, const Eigen::Vector3d& u,
+                             double tol) {
   const Eigen::Matrix3d J_inv = J.inverse();
   const auto f = [&](const State7& x) { return rigidBodyRate(x, J, J_inv, u); };
   double t = 0.0;
@@ -39,15 +39,15 @@ inline State7 integrateDopri(State7 s, double T, const Eigen::Matrix3d& J,
     const State7 k4 = f(s + h * (44.0 / 45.0 * k1 - 56.0 / 15.0 * k2 + 32.0 / 9.0 * k3));
     const State7 k5 = f(s + h * (19372.0 / 6561.0 * k1 - 25360.0 / 2187.0 * k2 +
                                  64448.0 / 6561.0 * k3 - 212.0 / 729.0 * k4));
-    const State7 k6 = f(s + h * (9017.0 / 3168.0 * k1 - 355.0 / 33.0 * k2 +
-                                 46732.0 / 5247.0 * k3 + 49.0 / 176.0 * k4 -
-                                 5103.0 / 18656.0 * k5));
+    const State7 k6 = f(s + h * (9017.0 / 3168.0 * k1 - 355.0 / 33.0 * k2 + 46732.0 / 5247.0 * k3 +
+                                 49.0 / 176.0 * k4 - 5103.0 / 18656.0 * k5));
     const State7 next = s + h * (35.0 / 384.0 * k1 + 500.0 / 1113.0 * k3 + 125.0 / 192.0 * k4 -
                                  2187.0 / 6784.0 * k5 + 11.0 / 84.0 * k6);
     const State7 k7 = f(next);
     const State7 err = h * (71.0 / 57600.0 * k1 - 71.0 / 16695.0 * k3 + 71.0 / 1920.0 * k4 -
                             17253.0 / 339200.0 * k5 + 22.0 / 525.0 * k6 - 1.0 / 40.0 * k7);
-    const double scale = tol * (1.0 + std::max(s.cwiseAbs().maxCoeff(), next.cwiseAbs().maxCoeff()));
+    const double scale =
+        tol * (1.0 + std::max(s.cwiseAbs().maxCoeff(), next.cwiseAbs().maxCoeff()));
     const double ratio = err.cwiseAbs().maxCoeff() / scale;
     if (ratio <= 1.0) {
       t += h;

@@ -93,10 +93,22 @@ class Reader {
     if (s >= 0xF0) {
       return rawDouble();
     }
-    static constexpr double kSpecial[] = {
-        0.0, -0.0, -1.0, kNaN, kInf, -kInf, acs::kMaxGain, acs::kMaxGain * (1.0 + 1e-15),
-        std::numeric_limits<double>::min(), std::numeric_limits<double>::denorm_min(),
-        std::numeric_limits<double>::max(), 1e-300, 1.0, 10.0, 1e6, -1e-6};
+    static constexpr double kSpecial[] = {0.0,
+                                          -0.0,
+                                          -1.0,
+                                          kNaN,
+                                          kInf,
+                                          -kInf,
+                                          acs::kMaxGain,
+                                          acs::kMaxGain * (1.0 + 1e-15),
+                                          std::numeric_limits<double>::min(),
+                                          std::numeric_limits<double>::denorm_min(),
+                                          std::numeric_limits<double>::max(),
+                                          1e-300,
+                                          1.0,
+                                          10.0,
+                                          1e6,
+                                          -1e-6};
     const double v = kSpecial[(s - 0xC0) % (sizeof kSpecial / sizeof kSpecial[0])];
     return (s - 0xC0) >= 16 ? -v * nominal : v;
   }
@@ -169,10 +181,17 @@ StateIn readState(Reader& in, Clock& clock) {
   const std::uint8_t m = in.byte();
   StateIn s;
   switch (m & 7U) {
-    case 5: break;                                              // the same step again
-    case 6: clock.step -= 1U + in.byte(); break;                // older (wraps: very new)
-    case 7: clock.step = in.u64(); break;                       // any step number
-    default: clock.step += 1U; break;                           // the next step
+    case 5:
+      break;  // the same step again
+    case 6:
+      clock.step -= 1U + in.byte();
+      break;  // older (wraps: very new)
+    case 7:
+      clock.step = in.u64();
+      break;  // any step number
+    default:
+      clock.step += 1U;
+      break;  // the next step
   }
   s.run = clock.run;
   s.step = clock.step;
@@ -224,16 +243,27 @@ TargetIn readTarget(Reader& in) {
   TargetIn t;
   t.q_ND = in.attitude();
   switch (m & 7U) {
-    case 3: t.q_ND.coeffs() *= static_cast<double>(in.byte()) / 128.0; break;  // |q| in [0, 2)
-    case 4: t.omega_DN_D = in.vector(12.0); t.omega_dot_DN_D = in.vector(12.0); break;
-    case 5: t.q_ND.coeffs()[in.byte() % 4U] = (m & 0x80U) != 0 ? kInf : kNaN; break;
+    case 3:
+      t.q_ND.coeffs() *= static_cast<double>(in.byte()) / 128.0;
+      break;  // |q| in [0, 2)
+    case 4:
+      t.omega_DN_D = in.vector(12.0);
+      t.omega_dot_DN_D = in.vector(12.0);
+      break;
+    case 5:
+      t.q_ND.coeffs()[in.byte() % 4U] = (m & 0x80U) != 0 ? kInf : kNaN;
+      break;
     case 6:
       t.q_ND.coeffs() = Eigen::Vector4d(in.real(0.5), in.real(0.5), in.real(0.5), in.real(0.5));
       t.omega_DN_D = in.realVector(0.01);
       t.omega_dot_DN_D = in.realVector(0.001);
       break;
-    case 7: t.omega_DN_D = in.vector(0.05); t.omega_dot_DN_D = in.vector(0.01); break;
-    default: break;  // a rest attitude
+    case 7:
+      t.omega_DN_D = in.vector(0.05);
+      t.omega_dot_DN_D = in.vector(0.01);
+      break;
+    default:
+      break;  // a rest attitude
   }
   return t;
 }
@@ -277,8 +307,8 @@ class Model {
     if (has_state_ && s->step <= last_step_) {
       return Input::Ignored;
     }
-    const bool finite = std::isfinite(s->t_s) && s->q_NB.coeffs().allFinite() &&
-                        s->omega_BN_B.allFinite();
+    const bool finite =
+        std::isfinite(s->t_s) && s->q_NB.coeffs().allFinite() && s->omega_BN_B.allFinite();
     if (!finite || std::fabs(s->q_NB.norm() - 1.0) > ComponentLimits::kQuatNormTolerance ||
         !(s->omega_BN_B.norm() <= ComponentLimits::kMaxRate)) {
       return Input::Invalid;
@@ -316,8 +346,8 @@ class Model {
     }
     if (!configured_) {
       if (tm.faults != fault::kNotConfigured || tm.mode != Mode::Standby ||
-          !out.torque.torque_B.isZero(0.0) || tm.rejected_states != 0 ||
-          tm.rejected_targets != 0 || tm.stale_steps != 0) {
+          !out.torque.torque_B.isZero(0.0) || tm.rejected_states != 0 || tm.rejected_targets != 0 ||
+          tm.stale_steps != 0) {
         violation("an unconfigured component did something", op);
       }
       return;
@@ -349,10 +379,9 @@ class Model {
     }
     const std::uint32_t input_bits =
         fault::kStateRejected | fault::kStateMissing | fault::kStateIgnored;
-    const std::uint32_t expected_bits =
-        (input == Input::Invalid ? fault::kStateRejected : 0U) |
-        (input == Input::Missing ? fault::kStateMissing : 0U) |
-        (input == Input::Ignored ? fault::kStateIgnored : 0U);
+    const std::uint32_t expected_bits = (input == Input::Invalid ? fault::kStateRejected : 0U) |
+                                        (input == Input::Missing ? fault::kStateMissing : 0U) |
+                                        (input == Input::Ignored ? fault::kStateIgnored : 0U);
     if ((tm.faults & input_bits) != expected_bits ||
         ((tm.faults & fault::kTargetRejected) != 0) != (t != nullptr && !target_valid)) {
       violation("fault bits differ from the inputs", op);
@@ -487,8 +516,8 @@ void configure(AttitudeControlComponent& fsw, Model& model, const ComponentConfi
                std::uint64_t op) {
   const ComponentConfig before = fsw.config();
   const Status status = fsw.configure(config);
-  const bool valid = acs::validControllerConfig(config.controller) &&
-                     acs::validReferenceConfig(config.reference);
+  const bool valid =
+      acs::validControllerConfig(config.controller) && acs::validReferenceConfig(config.reference);
   if ((status == Status::Ok) != valid) {
     violation("configure() disagrees with the validators", op);
   }

@@ -18,7 +18,8 @@ int fail(const std::string& what) {
 }
 
 // The telemetry of one step, skipping older samples (telemetry is best effort).
-std::optional<Telemetry> telemetryOf(eprosima::fastdds::dds::DataReader* reader, std::uint64_t step) {
+std::optional<Telemetry> telemetryOf(eprosima::fastdds::dds::DataReader* reader,
+                                     std::uint64_t step) {
   while (const auto t = bus::takeNext<AcsTelemetry>(reader, bus::Seconds(2.0))) {
     if (t->step() == step) {
       return bus::fromWire(*t);
@@ -82,7 +83,8 @@ int badInput(bus::Participant& p) {
     if (!link.publish(c.state)) {
       return fail(link.error());
     }
-    const auto torque = link.awaitTorque(c.state.run, c.state.step, bus::Seconds(c.answered ? 2.0 : 0.3));
+    const auto torque =
+        link.awaitTorque(c.state.run, c.state.step, bus::Seconds(c.answered ? 2.0 : 0.3));
     if (c.answered != torque.has_value()) {
       return fail(std::string(c.what) + ": torque " + (torque ? "sent" : "missing"));
     }
@@ -124,7 +126,8 @@ int badInput(bus::Participant& p) {
 
 int main(int argc, char** argv) {
   if (argc < 3) {
-    std::fprintf(stderr, "usage: sil_probe DOMAIN watch MODE TIMEOUT_S | sil_probe DOMAIN bad-input\n");
+    std::fprintf(stderr,
+                 "usage: sil_probe DOMAIN watch MODE TIMEOUT_S | sil_probe DOMAIN bad-input\n");
     return 2;
   }
   bus::BusOptions options;

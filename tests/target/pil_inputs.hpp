@@ -56,7 +56,7 @@ struct TargetRecord {
 
 //! One period: the state handed to step() (acs::StateIn) and the target received with it.
 struct StepRecord {
-  bool present;         //!< false: no state arrived this period (step(nullptr, ...))
+  bool present;  //!< false: no state arrived this period (step(nullptr, ...))
   std::uint32_t run;
   std::uint64_t step;
   double t_s;
@@ -78,10 +78,10 @@ struct Run {
 struct ClosedLoopRun {
   const char* name;
   RunConfig config;
-  std::uint32_t run;         //!< StateIn::run of every state
+  std::uint32_t run;  //!< StateIn::run of every state
   TargetRecord target;
-  double h;                  //!< [s] control period; t_k = k * h
-  std::uint32_t last_step;   //!< steps k = 0 ... last_step
+  double h;                 //!< [s] control period; t_k = k * h
+  std::uint32_t last_step;  //!< steps k = 0 ... last_step
 };
 
 struct Table {
@@ -89,7 +89,7 @@ struct Table {
   std::uint32_t run_count;
   const ClosedLoopRun* closed_loop;  //!< may be nullptr when closed_loop_count == 0
   std::uint32_t closed_loop_count;
-  std::uint64_t fingerprint;         //!< the generator's hash of the records (0: none)
+  std::uint64_t fingerprint;  //!< the generator's hash of the records (0: none)
 };
 
 }  // namespace acs::pil

@@ -25,8 +25,9 @@ inline constexpr StepRecord kRollSteps[] = {
 
 inline constexpr Run kRuns[] = {
     {"example-roll90-manifold", RunConfig{}, kRollTargets, 1, kRollSteps, 2},
-    {"example-roll90-euler", RunConfig{ErrorKind::Euler, true, DesignInertia::Simplified,
-                                       GainShape::Scalar, 50000.0, 100000.0},
+    {"example-roll90-euler",
+     RunConfig{ErrorKind::Euler, true, DesignInertia::Simplified, GainShape::Scalar, 50000.0,
+               100000.0},
      kRollTargets, 1, kRollSteps, 5},
 };
 

@@ -20,9 +20,9 @@ class Line {
   Line& text(const char* s);
   Line& dec(std::uint64_t value);
   Line& sdec(std::int64_t value);
-  Line& hex32(std::uint32_t value);    //!< 0x%08x
-  Line& hex64(std::uint64_t value);    //!< 0x%016x
-  Line& hexDouble(double value);       //!< exact, see formatHexDouble
+  Line& hex32(std::uint32_t value);         //!< 0x%08x
+  Line& hex64(std::uint64_t value);         //!< 0x%016x
+  Line& hexDouble(double value);            //!< exact, see formatHexDouble
   Line& fixed(double value, int decimals);  //!< approximate decimal, for people reading logs
   //! Writes the line and a newline to the host console, then starts a new line.
   void emit();

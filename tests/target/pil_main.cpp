@@ -48,9 +48,9 @@ InitCanary g_init_canary;
 acs::AttitudeControlComponent g_component;
 acs::sim::RigidBodyPlant g_plant{acs::inertiaFull()};
 
-constexpr double kH = 0.02;            // [s] control period
-constexpr std::uint64_t kSteps = 1000;  // t = 0 ... 20 s
-constexpr double kPassDeg = 0.05;      // final geodesic error bound [deg]
+constexpr double kH = 0.02;                  // [s] control period
+constexpr std::uint64_t kSteps = 1000;       // t = 0 ... 20 s
+constexpr double kPassDeg = 0.05;            // final geodesic error bound [deg]
 constexpr std::uint32_t kStackPaint = 4096;  // [bytes] painted below the caller's sp
 
 void lineVec(Line& line, const acs::Vec3& v) {
@@ -85,8 +85,7 @@ bool finite(const acs::Vec3& v) {
 
 // One measured call of step(): paint, call, read the high-water mark. The three calls
 // are made from this one frame so they see the same stack pointer.
-[[gnu::noinline]] acs::StepOut measuredStep(const acs::StateIn* state,
-                                            const acs::TargetIn* target,
+[[gnu::noinline]] acs::StepOut measuredStep(const acs::StateIn* state, const acs::TargetIn* target,
                                             std::uint32_t& stack_bytes) {
   acs_stack_paint(kStackPaint);
   acs::StepOut out = g_component.step(state, target);
@@ -106,7 +105,7 @@ bool closedLoop() {
   acs::TargetIn target;
   target.seq = 1;
   target.q_ND = acs::fromEuler321({acs::kPi / 2.0, 0.0, 0.0});  // trial 3: roll 90°
-  g_plant.setState(acs::sim::RigidBodyState{});                  // rest at the identity
+  g_plant.setState(acs::sim::RigidBodyState{});                 // rest at the identity
 
   Line()
       .text("CL-BEGIN trial=3 roll=90deg error=manifold fl=on inertia=simplified ")
@@ -168,9 +167,18 @@ bool closedLoop() {
     line.text(" stale_steps=").dec(out.telemetry.stale_steps);
     line.emit();
   }
-  Line().text("STACK step() measured_max_bytes=").dec(stack_max).text(" painted=").dec(kStackPaint).emit();
+  Line()
+      .text("STACK step() measured_max_bytes=")
+      .dec(stack_max)
+      .text(" painted=")
+      .dec(kStackPaint)
+      .emit();
   const bool pass = ok && converged && tracking && stack_max < kStackPaint;
-  Line().text("CL-RESULT ").text(pass ? "PASS" : "FAIL").text(" (error < 0.05 deg, finite torques, TRACK)").emit();
+  Line()
+      .text("CL-RESULT ")
+      .text(pass ? "PASS" : "FAIL")
+      .text(" (error < 0.05 deg, finite torques, TRACK)")
+      .emit();
   return pass;
 }
 
@@ -200,8 +208,14 @@ acs::TargetIn targetIn(const acs::pil::TargetRecord& t) {
 
 void printTable() {
   const acs::pil::Table& table = acs::pil::recorded::kTable;
-  Line().text("TABLE fingerprint=").hex64(table.fingerprint).text(" runs=").dec(table.run_count)
-      .text(" closed_loop=").dec(table.closed_loop_count).emit();
+  Line()
+      .text("TABLE fingerprint=")
+      .hex64(table.fingerprint)
+      .text(" runs=")
+      .dec(table.run_count)
+      .text(" closed_loop=")
+      .dec(table.closed_loop_count)
+      .emit();
 }
 
 bool openLoop() {
@@ -210,8 +224,16 @@ bool openLoop() {
   for (std::uint32_t run_index = 0; run_index < table.run_count; ++run_index) {
     const acs::pil::Run& run = table.runs[run_index];
     const acs::Status status = g_component.configure(componentConfig(run.config));
-    Line().text("OL-RUN ").dec(run_index).text(" ").text(run.name).text(" steps=").dec(run.step_count)
-        .text(" status=").dec(static_cast<unsigned>(status)).emit();
+    Line()
+        .text("OL-RUN ")
+        .dec(run_index)
+        .text(" ")
+        .text(run.name)
+        .text(" steps=")
+        .dec(run.step_count)
+        .text(" status=")
+        .dec(static_cast<unsigned>(status))
+        .emit();
     if (status != acs::Status::Ok) {
       ok = false;
       continue;
@@ -225,7 +247,8 @@ bool openLoop() {
       state.q_NB = quat(r.q);
       state.omega_BN_B = vec(r.omega);
       acs::TargetIn target;
-      const bool has_target = r.target >= 0 && static_cast<std::uint32_t>(r.target) < run.target_count;
+      const bool has_target =
+          r.target >= 0 && static_cast<std::uint32_t>(r.target) < run.target_count;
       if (has_target) {
         target = targetIn(run.targets[r.target]);
       }
@@ -249,8 +272,16 @@ bool closedLoopRuns() {
   for (std::uint32_t index = 0; index < table.closed_loop_count; ++index) {
     const acs::pil::ClosedLoopRun& run = table.closed_loop[index];
     const acs::Status status = g_component.configure(componentConfig(run.config));
-    Line().text("CLT-RUN ").dec(index).text(" ").text(run.name).text(" steps=").dec(run.last_step + 1U)
-        .text(" status=").dec(static_cast<unsigned>(status)).emit();
+    Line()
+        .text("CLT-RUN ")
+        .dec(index)
+        .text(" ")
+        .text(run.name)
+        .text(" steps=")
+        .dec(run.last_step + 1U)
+        .text(" status=")
+        .dec(static_cast<unsigned>(status))
+        .emit();
     if (status != acs::Status::Ok) {
       ok = false;
       continue;
@@ -284,8 +315,13 @@ bool closedLoopRuns() {
         g_plant.advance(torque_B, run.h);  // torque held over [t_k, t_k+1)
       }
     }
-    Line().text("CLT-END ").dec(index).text(completed ? " completed=1" : " completed=0")
-        .text(" steps=").dec(rows).emit();
+    Line()
+        .text("CLT-END ")
+        .dec(index)
+        .text(completed ? " completed=1" : " completed=0")
+        .text(" steps=")
+        .dec(rows)
+        .emit();
     ok = ok && completed;
   }
   return ok;

@@ -2,10 +2,10 @@
 // assertion must trap (no stdio, no heap, no return), so it runs in a forked child; the child
 // turns the trap into an exit code, after writing its coverage counters when the build has
 // them (preset coverage).
-#include <csignal>
-#include <cstdlib>
 #include <sys/wait.h>
 #include <unistd.h>
+#include <csignal>
+#include <cstdlib>
 
 #include "acs/eigen.hpp"  // first: it defines eigen_assert before Eigen is included
 
@@ -13,7 +13,7 @@
 #include <CppUTest/TestHarness.h>  // last: its operator new macro breaks Eigen
 // clang-format on
 
-#ifdef ACS_HAVE_GCOV  // preset coverage: libgcov's reset and flush
+#ifdef ACS_HAVE_GCOV             // preset coverage: libgcov's reset and flush
 extern "C" void __gcov_reset();  // NOLINT(bugprone-reserved-identifier)
 extern "C" void __gcov_dump();   // NOLINT(bugprone-reserved-identifier)
 #endif

@@ -58,8 +58,9 @@ std::vector<StateIn> recordedStates(ErrorKind kind) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"Times the controller step, the component step, the plant step and one direct "
-               "20 s trial (median and 99.99th percentile)."};
+  CLI::App app{
+      "Times the controller step, the component step, the plant step and one direct "
+      "20 s trial (median and 99.99th percentile)."};
   app.name("acs-bench");
   std::size_t calls = 1000000;
   std::size_t trials = 500;
@@ -133,10 +134,11 @@ int main(int argc, char** argv) {
       sink.x() += r.metrics.final_error_deg;
     }
     std::sort(us.begin(), us.end());
-    std::printf("direct 20 s trial 6 (%-8s)       median %8.3f ms   max %11.3f ms   (%zu trials; "
-                "target <= 2 ms)\n",
-                kind == ErrorKind::Euler ? "euler" : "manifold", us[us.size() / 2] / 1000.0,
-                us.back() / 1000.0, trials);
+    std::printf(
+        "direct 20 s trial 6 (%-8s)       median %8.3f ms   max %11.3f ms   (%zu trials; "
+        "target <= 2 ms)\n",
+        kind == ErrorKind::Euler ? "euler" : "manifold", us[us.size() / 2] / 1000.0,
+        us.back() / 1000.0, trials);
   }
   std::printf("(checksum %g)\n", sink.norm());
   return 0;

@@ -53,10 +53,10 @@ int ping(bus::Participant& p, std::uint64_t samples) {
     }
   }
   const tools::Spread rt = tools::spreadOf(link.roundTripsUs());
-  std::printf("raw ping-pong: %llu round trips; median %.0f us p99 %.0f us max %.0f us; "
-              "discovery %.3f s\n",
-              static_cast<unsigned long long>(samples), rt.median, rt.p99, rt.max,
-              link.discoverySeconds());
+  std::printf(
+      "raw ping-pong: %llu round trips; median %.0f us p99 %.0f us max %.0f us; "
+      "discovery %.3f s\n",
+      static_cast<unsigned long long>(samples), rt.median, rt.p99, rt.max, link.discoverySeconds());
   return 0;
 }
 }  // namespace

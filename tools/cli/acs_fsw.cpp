@@ -13,11 +13,12 @@ void requestStop(int) { g_stop = 1; }
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"The FSW process: answers each acs/state with the acs/torque of the same (run, "
-               "step) (or, with --clock wall, steps at a fixed rate on the newest state), "
-               "publishes acs/telemetry every step. A new run number resets the component. "
-               "--rate paces --clock wall; --duration, only when given, is every run's length "
-               "(with --runs, a plant lost before a run's last step is a failure, exit 4)."};
+  CLI::App app{
+      "The FSW process: answers each acs/state with the acs/torque of the same (run, "
+      "step) (or, with --clock wall, steps at a fixed rate on the newest state), "
+      "publishes acs/telemetry every step. A new run number resets the component. "
+      "--rate paces --clock wall; --duration, only when given, is every run's length "
+      "(with --runs, a plant lost before a run's last step is a failure, exit 4)."};
   app.name("acs-fsw");
   tools::ControllerFlags controller;
   tools::BusFlags bus;
@@ -27,7 +28,8 @@ int main(int argc, char** argv) {
   bool quiet = false;
   tools::addControllerFlags(app, controller, false);
   tools::addBusFlags(app, bus);
-  app.add_option("--clock", clock, "state: one step per state (lockstep); wall: own fixed-rate executive")
+  app.add_option("--clock", clock,
+                 "state: one step per state (lockstep); wall: own fixed-rate executive")
       ->check(CLI::IsMember({"state", "wall"}))
       ->capture_default_str();
   app.add_option("--runs", runs, "Exit after this many completed runs (0: until SIGINT/SIGTERM)")

@@ -17,9 +17,10 @@ using namespace acs;
 using Clock = std::chrono::steady_clock;
 
 int main(int argc, char** argv) {
-  CLI::App app{"The SIL plant: integrates the rigid body, publishes acs/state and the target, "
-               "and takes acs/torque from acs-fsw over DDS. Controller flags only label the "
-               "summary; the FSW process decides."};
+  CLI::App app{
+      "The SIL plant: integrates the rigid body, publishes acs/state and the target, "
+      "and takes acs/torque from acs-fsw over DDS. Controller flags only label the "
+      "summary; the FSW process decides."};
   app.name("acs-plant");
   tools::ControllerFlags controller;
   tools::TrialFlags trials;
@@ -113,17 +114,19 @@ int main(int argc, char** argv) {
     if (mode == "realtime") {
       const tools::Spread latency = tools::spreadOf(realtime.latenciesUs());
       const tools::Spread jitter = tools::spreadOf(realtime.jittersUs());
-      std::printf("%-8s realtime: %llu late torques of %llu; latency median %.0f us p99 %.0f us "
-                  "max %.0f us; publish jitter median %.0f us p99 %.0f us max %.0f us; run %.2f s\n",
-                  spec.name.c_str(), static_cast<unsigned long long>(realtime.lateTorques()),
-                  static_cast<unsigned long long>(r.outcome.steps), latency.median, latency.p99,
-                  latency.max, jitter.median, jitter.p99, jitter.max, elapsed);
+      std::printf(
+          "%-8s realtime: %llu late torques of %llu; latency median %.0f us p99 %.0f us "
+          "max %.0f us; publish jitter median %.0f us p99 %.0f us max %.0f us; run %.2f s\n",
+          spec.name.c_str(), static_cast<unsigned long long>(realtime.lateTorques()),
+          static_cast<unsigned long long>(r.outcome.steps), latency.median, latency.p99,
+          latency.max, jitter.median, jitter.p99, jitter.max, elapsed);
     } else {
       const tools::Spread rt = tools::spreadOf(link.roundTripsUs());
-      std::printf("%-8s lockstep: %llu steps; round trip median %.0f us p99 %.0f us max %.0f us; "
-                  "run %.3f s\n",
-                  spec.name.c_str(), static_cast<unsigned long long>(r.outcome.steps), rt.median,
-                  rt.p99, rt.max, elapsed);
+      std::printf(
+          "%-8s lockstep: %llu steps; round trip median %.0f us p99 %.0f us max %.0f us; "
+          "run %.3f s\n",
+          spec.name.c_str(), static_cast<unsigned long long>(r.outcome.steps), rt.median, rt.p99,
+          rt.max, elapsed);
     }
     std::fflush(stdout);  // one line per run as it ends, also into a pipe or file
     summary.push_back(sim::SummaryRow{spec.name, labels.controller, spec.target_euler, r.metrics});

@@ -38,8 +38,9 @@ std::vector<ComponentConfig> configurations(const tools::ControllerFlags& flags,
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"Runs the study's trials in process: the FSW component stepped directly by the "
-               "closed loop, the plant integrated with RK4 on SO(3)."};
+  CLI::App app{
+      "Runs the study's trials in process: the FSW component stepped directly by the "
+      "closed loop, the plant integrated with RK4 on SO(3)."};
   app.name("acs-trials");
   tools::ControllerFlags controller;
   tools::TrialFlags trials;
@@ -80,7 +81,8 @@ int main(int argc, char** argv) {
       if (!out.empty()) {
         csv.open(dir / sim::name(c.controller.error) / (spec.name + ".csv"));
       }
-      const sim::TrialResult r = sim::runTrial(link, run++, spec, timing, out.empty() ? nullptr : &csv);
+      const sim::TrialResult r =
+          sim::runTrial(link, run++, spec, timing, out.empty() ? nullptr : &csv);
       if (!out.empty() && !csv) {
         std::cerr << "acs-trials: cannot write " << (dir / sim::name(c.controller.error)) << '\n';
         return 1;

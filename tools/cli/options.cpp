@@ -150,10 +150,10 @@ void addControllerFlags(CLI::App& app, ControllerFlags& f, bool allowBoth) {
   addChoice(app, "--error", f.error, errors, "Attitude error kind");
   addChoice<bool>(app, "--fl", f.feedback_linearization, {{"on", true}, {"off", false}},
                   "Feedback linearization (gyroscopic cancellation and feedforward)");
-  addChoice<DesignInertia>(app, "--design-inertia", f.design_inertia,
-                           {{"simplified", DesignInertia::Simplified},
-                            {"full", DesignInertia::Full}},
-                           "Controller's design inertia J_m");
+  addChoice<DesignInertia>(
+      app, "--design-inertia", f.design_inertia,
+      {{"simplified", DesignInertia::Simplified}, {"full", DesignInertia::Full}},
+      "Controller's design inertia J_m");
   addChoice<GainShape>(app, "--gains", f.gains,
                        {{"scalar", GainShape::Scalar}, {"inertia", GainShape::Inertia}},
                        "Gain shape: scalar K = k I (k_q 5e4, k_w 1e5) or inertia K = k J_m "
@@ -209,8 +209,9 @@ CLI::Option* addTrialFlags(CLI::App& app, TrialFlags& f) {
           ->check(CLI::Validator(
               [](std::string& v) {
                 return parseTrialList(v) ? std::string()
-                                         : "'" + v + "' is not 'all' or distinct numbers 1-6 "
-                                                     "separated by commas";
+                                         : "'" + v +
+                                               "' is not 'all' or distinct numbers 1-6 "
+                                               "separated by commas";
               },
               "all|LIST"))
           ->capture_default_str();
@@ -262,8 +263,7 @@ void addBusFlags(CLI::App& app, BusFlags& f) {
   app.add_option("--interface", f.interfaces,
                  "Local IPv4 address DDS may use (repeatable); default loopback 127.0.0.1 only")
       ->check(ipv4);
-  app.add_option("--peer", f.peers,
-                 "Discovery peer IPv4 address (repeatable); default 127.0.0.1")
+  app.add_option("--peer", f.peers, "Discovery peer IPv4 address (repeatable); default 127.0.0.1")
       ->check(ipv4);
 }
 
@@ -273,7 +273,9 @@ Spread spreadOf(std::vector<double> v) {
     return s;
   }
   std::sort(v.begin(), v.end());
-  const auto at = [&](double f) { return v[static_cast<std::size_t>(f * static_cast<double>(v.size() - 1))]; };
+  const auto at = [&](double f) {
+    return v[static_cast<std::size_t>(f * static_cast<double>(v.size() - 1))];
+  };
   s.median = at(0.5);
   s.p99 = at(0.99);
   s.max = v.back();

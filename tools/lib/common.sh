@@ -13,7 +13,7 @@ ACS_TARGET_PACKAGES=(gcc-arm-none-eabi libstdc++-arm-none-eabi-newlib)
 ACS_NETNS_PACKAGES=(iproute2 nftables)
 # Fuzzing (clang's libFuzzer, tools/fuzz), static analysis (tools/lint), coverage (tools/coverage).
 ACS_FUZZ_PACKAGES=(clang-14 libclang-rt-14-dev)
-ACS_LINT_PACKAGES=(clang-tidy-14 cppcheck python3)
+ACS_LINT_PACKAGES=(clang-tidy-14 clang-format-14 cppcheck python3 git)
 ACS_COVERAGE_PACKAGES=(gcovr)
 
 # Installs whichever of the named Debian packages are missing (non-interactive, idempotent).

@@ -26,11 +26,11 @@ struct StepOut {
 //! Thresholds of SPEC §7.
 struct ComponentLimits {
   static constexpr double kQuatNormTolerance = 1e-3;
-  static constexpr double kMaxRate = 10.0;         //!< [rad/s]
+  static constexpr double kMaxRate = 10.0;  //!< [rad/s]
   static constexpr double kMinTargetNorm = 0.5;
-  static constexpr double kMaxTargetAccel = 10.0;  //!< [rad/s²] bound on omega_dot_d
-  static constexpr std::uint32_t kBadToSafe = 5;   //!< consecutive invalid or missing states
-  static constexpr std::uint32_t kGoodToTrack = 3; //!< consecutive valid states to leave SAFE
+  static constexpr double kMaxTargetAccel = 10.0;   //!< [rad/s²] bound on omega_dot_d
+  static constexpr std::uint32_t kBadToSafe = 5;    //!< consecutive invalid or missing states
+  static constexpr std::uint32_t kGoodToTrack = 3;  //!< consecutive valid states to leave SAFE
   static constexpr double kGimbalWarningPitch = 70.0 * 3.14159265358979323846 / 180.0;
   static constexpr double kGimbalAlarmPitch = 85.0 * 3.14159265358979323846 / 180.0;
 };
@@ -64,9 +64,9 @@ class AttitudeControlComponent {
   ReferenceGenerator reference_{};
 
   Mode mode_ = Mode::Standby;
-  bool has_state_ = false;   //!< a valid state was accepted since reset
+  bool has_state_ = false;  //!< a valid state was accepted since reset
   bool has_target_ = false;
-  StateIn last_state_{};     //!< the last valid state, renormalized
+  StateIn last_state_{};            //!< the last valid state, renormalized
   Quat q_hold_ = Quat::Identity();  //!< STANDBY: the first valid attitude
   std::uint32_t bad_in_row_ = 0;
   std::uint32_t good_in_row_ = 0;

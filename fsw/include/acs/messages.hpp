@@ -25,9 +25,9 @@ constexpr std::uint32_t kCycleSlip = 1U << 7;       //!< set by an executive, ne
 struct StateIn {
   std::uint32_t run = 0;
   std::uint64_t step = 0;
-  double t_s = 0.0;                 //!< [s]
-  Quat q_NB = Quat::Identity();     //!< body to inertial
-  Vec3 omega_BN_B = Vec3::Zero();   //!< [rad/s]
+  double t_s = 0.0;                //!< [s]
+  Quat q_NB = Quat::Identity();    //!< body to inertial
+  Vec3 omega_BN_B = Vec3::Zero();  //!< [rad/s]
 };
 
 //! Commanded target (ground -> FSW); rates expressed in D.
@@ -49,14 +49,14 @@ struct Telemetry {
   std::uint32_t run = 0;
   std::uint64_t step = 0;
   Mode mode = Mode::Standby;
-  std::uint32_t faults = 0;              //!< fault:: bits of this step
-  Vec3 attitude_error = Vec3::Zero();    //!< [rad] e_q of the configured error kind
-  Vec3 rate_error = Vec3::Zero();        //!< [rad/s] e_omega, in B
-  double error_angle = 0.0;              //!< [rad] geodesic |q ⊖ q_d| to the reference
-  Vec3 torque_B = Vec3::Zero();          //!< [N·m]
-  std::uint32_t rejected_states = 0;     //!< invalid or not-newer states
+  std::uint32_t faults = 0;            //!< fault:: bits of this step
+  Vec3 attitude_error = Vec3::Zero();  //!< [rad] e_q of the configured error kind
+  Vec3 rate_error = Vec3::Zero();      //!< [rad/s] e_omega, in B
+  double error_angle = 0.0;            //!< [rad] geodesic |q ⊖ q_d| to the reference
+  Vec3 torque_B = Vec3::Zero();        //!< [N·m]
+  std::uint32_t rejected_states = 0;   //!< invalid or not-newer states
   std::uint32_t rejected_targets = 0;
-  std::uint32_t stale_steps = 0;         //!< periods without a fresh state
+  std::uint32_t stale_steps = 0;  //!< periods without a fresh state
 };
 
 }  // namespace acs

@@ -42,7 +42,7 @@ using namespace acs;
 
 namespace {
 
-constexpr double kOpenLoopTolerance = 1e-12;  // relative to the run's peak torque
+constexpr double kOpenLoopTolerance = 1e-12;   // relative to the run's peak torque
 constexpr double kClosedLoopTolerance = 1e-9;  // [rad]
 
 // ---- recording --------------------------------------------------------------------------
@@ -56,7 +56,7 @@ struct Recording {
   std::vector<Vec3> torques;      // the host's answer to each
   std::vector<bool> answered;
   bool completed = false;
-  double peak = 0.0;              // max over the run of max_i |u_i| [N·m]
+  double peak = 0.0;  // max over the run of max_i |u_i| [N·m]
 };
 
 const char* kindName(ErrorKind kind) { return kind == ErrorKind::Euler ? "euler" : "manifold"; }
@@ -233,15 +233,14 @@ int writeHeader(const std::string& path) {
       std::cerr << "acs-pil-record: run " << r.name << " cannot be written as a table run\n";
       return 2;
     }
-    out << "\n// " << r.name << "\ninline constexpr TargetRecord kTargets" << index << "[] = {\n    "
-        << targetRecord(r.targets[0]) << ",\n};\n";
+    out << "\n// " << r.name << "\ninline constexpr TargetRecord kTargets" << index
+        << "[] = {\n    " << targetRecord(r.targets[0]) << ",\n};\n";
     out << "inline constexpr StepRecord kSteps" << index << "[] = {\n";
     for (std::size_t k = 0; k < r.states.size(); ++k) {
       const StateIn& s = r.states[k];
       // The executive hands the target to the component with the first state of the run.
       out << "    {true, " << s.run << "u, " << s.step << "u, " << hex(s.t_s) << ", "
-          << hexQuat(s.q_NB) << ", " << hexVec(s.omega_BN_B) << ", " << (k == 0 ? 0 : -1)
-          << "},\n";
+          << hexQuat(s.q_NB) << ", " << hexVec(s.omega_BN_B) << ", " << (k == 0 ? 0 : -1) << "},\n";
     }
     out << "};\n";
     ++index;
@@ -306,7 +305,7 @@ struct TargetClosedLoopRow {
 struct TargetLog {
   bool has_table = false;
   std::uint64_t fingerprint = 0;
-  std::map<std::size_t, std::map<std::size_t, TargetOpenLoopRow>> open;       // run -> record
+  std::map<std::size_t, std::map<std::size_t, TargetOpenLoopRow>> open;        // run -> record
   std::map<std::size_t, std::map<std::uint64_t, TargetClosedLoopRow>> closed;  // run -> k
   std::map<std::size_t, bool> closed_completed;
   bool pass_line = false;
@@ -340,7 +339,9 @@ TargetLog parseLog(std::istream& in) {
     std::istringstream words(line);
     std::string tag;
     words >> tag;
-    auto bad = [&] { log.problems.push_back("line " + std::to_string(number) + " unreadable: " + line); };
+    auto bad = [&] {
+      log.problems.push_back("line " + std::to_string(number) + " unreadable: " + line);
+    };
     if (tag == "TABLE") {
       std::string fp;
       words >> fp;
@@ -480,7 +481,8 @@ void compareOpenLoop(const std::vector<Recording>& recs, const TargetLog& log, R
         if (bucket == 5 && r.peak > 0.0) {
           largest_far_component = std::max(largest_far_component, std::fabs(host) / r.peak);
         }
-        const double peak_ulp = std::nextafter(r.peak, std::numeric_limits<double>::infinity()) - r.peak;
+        const double peak_ulp =
+            std::nextafter(r.peak, std::numeric_limits<double>::infinity()) - r.peak;
         max_peak_ulps = std::max(max_peak_ulps, diff / peak_ulp);
         run_ulps = std::max(run_ulps, u);
         run_abs = std::max(run_abs, diff);
@@ -502,8 +504,8 @@ void compareOpenLoop(const std::vector<Recording>& recs, const TargetLog& log, R
     }
     const double run_rel = r.peak > 0.0 ? run_abs / r.peak : run_abs;
     max_over_peak = std::max(max_over_peak, run_rel);
-    rep.line("PIL-OL run=" + std::to_string(run) + " " + r.name + " steps=" +
-             std::to_string(r.states.size()) + " peak_Nm=" + fmt("%.6g", r.peak) +
+    rep.line("PIL-OL run=" + std::to_string(run) + " " + r.name +
+             " steps=" + std::to_string(r.states.size()) + " peak_Nm=" + fmt("%.6g", r.peak) +
              " bit_identical=" + std::to_string(run_identical) + "/" + std::to_string(printed) +
              " max_ulps=" + std::to_string(run_ulps) + " max_abs_Nm=" + fmt("%.3g", run_abs) +
              " max_over_peak=" + fmt("%.3g", run_rel));
@@ -511,13 +513,13 @@ void compareOpenLoop(const std::vector<Recording>& recs, const TargetLog& log, R
   rep.line("PIL-OL-SUMMARY runs=" + std::to_string(recs.size()) + " torques=" +
            std::to_string(torques) + " bit_identical_torques=" + std::to_string(identical_torques) +
            " components=" + std::to_string(components) + " bit_identical_components=" +
-           std::to_string(identical_components) + " max_ulps=" + std::to_string(max_ulps) +
-           " (" + max_ulps_where + ") max_diff_in_peak_ulps=" + fmt("%.1f", max_peak_ulps) +
+           std::to_string(identical_components) + " max_ulps=" + std::to_string(max_ulps) + " (" +
+           max_ulps_where + ") max_diff_in_peak_ulps=" + fmt("%.1f", max_peak_ulps) +
            " max_diff_over_peak=" + fmt("%.3g", max_over_peak) + " tolerance=1e-12");
-  rep.line("PIL-OL-ULPS components_by_ulps 0:" + std::to_string(buckets[0]) + " 1:" +
-           std::to_string(buckets[1]) + " 2-4:" + std::to_string(buckets[2]) + " 5-16:" +
-           std::to_string(buckets[3]) + " 17-1024:" + std::to_string(buckets[4]) + " >1024:" +
-           std::to_string(buckets[5]) + "; every component over 1024 ulps is at most " +
+  rep.line("PIL-OL-ULPS components_by_ulps 0:" + std::to_string(buckets[0]) +
+           " 1:" + std::to_string(buckets[1]) + " 2-4:" + std::to_string(buckets[2]) +
+           " 5-16:" + std::to_string(buckets[3]) + " 17-1024:" + std::to_string(buckets[4]) +
+           " >1024:" + std::to_string(buckets[5]) + "; every component over 1024 ulps is at most " +
            fmt("%.3g", largest_far_component) + " of its run's peak torque");
 }
 
@@ -538,8 +540,8 @@ void compareClosedLoop(const std::vector<Recording>& recs, const TargetLog& log,
       rep.fail("closed loop " + r.name + ": the image did not complete the run");
     }
     if (printed != r.states.size()) {
-      rep.fail("closed loop " + r.name + ": the image printed " + std::to_string(printed) +
-               " of " + std::to_string(r.states.size()) + " steps");
+      rep.fail("closed loop " + r.name + ": the image printed " + std::to_string(printed) + " of " +
+               std::to_string(r.states.size()) + " steps");
     }
     double run_angle = 0.0;
     std::size_t run_identical = 0;
@@ -552,8 +554,8 @@ void compareClosedLoop(const std::vector<Recording>& recs, const TargetLog& log,
       ++steps;
       const Quat& host = r.states[k].q_NB;
       const Quat& target = row->second.q;
-      const bool same = host.coeffs() == target.coeffs() &&
-                        r.states[k].omega_BN_B == row->second.omega;
+      const bool same =
+          host.coeffs() == target.coeffs() && r.states[k].omega_BN_B == row->second.omega;
       if (same) {
         ++run_identical;
       } else if (first_difference == std::numeric_limits<std::uint64_t>::max()) {
@@ -573,9 +575,9 @@ void compareClosedLoop(const std::vector<Recording>& recs, const TargetLog& log,
       }
     }
     identical += run_identical;
-    rep.line("PIL-CL run=" + std::to_string(index) + " " + r.name + " steps=" +
-             std::to_string(printed) + " bit_identical_states=" + std::to_string(run_identical) +
-             " first_difference_step=" +
+    rep.line("PIL-CL run=" + std::to_string(index) + " " + r.name +
+             " steps=" + std::to_string(printed) +
+             " bit_identical_states=" + std::to_string(run_identical) + " first_difference_step=" +
              (first_difference == std::numeric_limits<std::uint64_t>::max()
                   ? std::string("none")
                   : std::to_string(first_difference)) +
@@ -583,8 +585,8 @@ void compareClosedLoop(const std::vector<Recording>& recs, const TargetLog& log,
     ++index;
   }
   rep.line("PIL-CL-SUMMARY runs=" + std::to_string(index) + " steps=" + std::to_string(steps) +
-           " bit_identical_states=" + std::to_string(identical) + " max_attitude_diff_rad=" +
-           fmt("%.3g", max_angle) + " (" + where + ") tolerance=1e-9");
+           " bit_identical_states=" + std::to_string(identical) +
+           " max_attitude_diff_rad=" + fmt("%.3g", max_angle) + " (" + where + ") tolerance=1e-9");
 }
 
 Report compare(const std::vector<Recording>& recs, const TargetLog& log) {
@@ -659,13 +661,12 @@ std::string hostLog(const std::vector<Recording>& recs, bool& replay_identical) 
     for (std::size_t k = 0; k < r.states.size(); ++k) {
       const StateIn& s = r.states[k];
       out << "CLT " << index << " " << s.step << " " << hex(s.q_NB.w()) << " " << hex(s.q_NB.x())
-          << " " << hex(s.q_NB.y()) << " " << hex(s.q_NB.z()) << " " << hex(s.omega_BN_B.x())
-          << " " << hex(s.omega_BN_B.y()) << " " << hex(s.omega_BN_B.z()) << " "
-          << hex(r.torques[k].x()) << " " << hex(r.torques[k].y()) << " " << hex(r.torques[k].z())
-          << "\n";
+          << " " << hex(s.q_NB.y()) << " " << hex(s.q_NB.z()) << " " << hex(s.omega_BN_B.x()) << " "
+          << hex(s.omega_BN_B.y()) << " " << hex(s.omega_BN_B.z()) << " " << hex(r.torques[k].x())
+          << " " << hex(r.torques[k].y()) << " " << hex(r.torques[k].z()) << "\n";
     }
-    out << "CLT-END " << index << (r.completed ? " completed=1" : " completed=0") << " steps="
-        << r.states.size() << "\n";
+    out << "CLT-END " << index << (r.completed ? " completed=1" : " completed=0")
+        << " steps=" << r.states.size() << "\n";
     ++index;
   }
   out << "ACS-PIL PASS\n";
@@ -696,7 +697,8 @@ int selfcheck() {
 
   bool replay_identical = false;
   const std::string log = hostLog(recs, replay_identical);
-  check(replay_identical, "replaying the records into a fresh component gives the host's torques bit for bit");
+  check(replay_identical,
+        "replaying the records into a fresh component gives the host's torques bit for bit");
 
   std::istringstream in(log);
   const Report same = compare(recs, parseLog(in));
@@ -715,8 +717,8 @@ int selfcheck() {
         "a torque 1 ulp off is counted (max_ulps=1) and passes");
 
   // A torque off by 1e-9 of the peak: rejected.
-  std::istringstream far(replaceFirst(log, exact,
-                                      "OL 2 500 1 " + hex(r.torques[500].x() + 1e-9 * r.peak) + " "));
+  std::istringstream far(
+      replaceFirst(log, exact, "OL 2 500 1 " + hex(r.torques[500].x() + 1e-9 * r.peak) + " "));
   check(!compare(recs, parseLog(far)).pass, "a torque off by 1e-9 of the peak fails");
 
   // A missing closed-loop row and a stale fingerprint: rejected.
@@ -728,10 +730,11 @@ int selfcheck() {
 }
 
 int usage() {
-  std::cerr << "usage: acs-pil-record header OUT.hpp\n"
-               "       acs-pil-record compare LOG [--summary FILE]\n"
-               "       acs-pil-record selfcheck\n"
-               "       acs-pil-record hostlog OUT   (the host's own output in the image's format)\n";
+  std::cerr
+      << "usage: acs-pil-record header OUT.hpp\n"
+         "       acs-pil-record compare LOG [--summary FILE]\n"
+         "       acs-pil-record selfcheck\n"
+         "       acs-pil-record hostlog OUT   (the host's own output in the image's format)\n";
   return 2;
 }
 

@@ -81,8 +81,8 @@ std::optional<T> takeNext(eprosima::fastdds::dds::DataReader* reader, Seconds ti
     }
     const double s = left.count();
     const auto whole = static_cast<std::int32_t>(s);
-    reader->wait_for_unread_message(eprosima::fastrtps::Duration_t(
-        whole, static_cast<std::uint32_t>((s - whole) * 1e9)));
+    reader->wait_for_unread_message(
+        eprosima::fastrtps::Duration_t(whole, static_cast<std::uint32_t>((s - whole) * 1e9)));
   }
 }
 

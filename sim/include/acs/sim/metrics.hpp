@@ -26,8 +26,7 @@ class MetricsAccumulator {
   MetricsAccumulator(const Quat& q_0, const Quat& q_d, double h_s);
 
   //! Row k at t_k: the state, and the torque commanded from it (applied only if k < N).
-  void add(double t_s, const Quat& q_NB, const Vec3& omega_BN_B, const Vec3& torque_B,
-           bool last);
+  void add(double t_s, const Quat& q_NB, const Vec3& omega_BN_B, const Vec3& torque_B, bool last);
 
   Metrics result() const;
 
@@ -35,13 +34,13 @@ class MetricsAccumulator {
   Quat q_0_;
   Quat q_d_;
   double h_s_;
-  double initial_angle_;     //!< [rad]
-  double threshold_;         //!< [rad] 2 % of the initial angle
+  double initial_angle_;  //!< [rad]
+  double threshold_;      //!< [rad] 2 % of the initial angle
   std::uint64_t rows_ = 0;
   double last_error_ = 0.0;  //!< [rad]
   double prev_rate_ = 0.0;   //!< [rad/s] |ω| of the previous row
   double prev_t_s_ = 0.0;
-  double path_ = 0.0;        //!< [rad] ∫|ω| dt
+  double path_ = 0.0;  //!< [rad] ∫|ω| dt
   bool settled_ = false;
   double settle_s_ = 0.0;
   double max_deviation_ = 0.0;

@@ -12,8 +12,8 @@ namespace acs::sim {
 
 //! One run: a named step target from the identity.
 struct RunSpec {
-  std::string name;          //!< trial1 … trial6, target1 …
-  Euler321 target_euler{};   //!< [rad] as commanded (may be non-canonical)
+  std::string name;         //!< trial1 … trial6, target1 …
+  Euler321 target_euler{};  //!< [rad] as commanded (may be non-canonical)
   Quat q_target = Quat::Identity();
 };
 
