@@ -218,23 +218,29 @@ void printTable() {
       .emit();
 }
 
+//! Configures the component for one run and prints the run's header line; true when accepted.
+bool configureRun(const char* tag, std::uint32_t index, const char* name, std::uint64_t steps,
+                  const acs::pil::RunConfig& config) {
+  const acs::Status status = g_component.configure(componentConfig(config));
+  Line()
+      .text(tag)
+      .dec(index)
+      .text(" ")
+      .text(name)
+      .text(" steps=")
+      .dec(steps)
+      .text(" status=")
+      .dec(static_cast<unsigned>(status))
+      .emit();
+  return status == acs::Status::Ok;
+}
+
 bool openLoop() {
   const acs::pil::Table& table = acs::pil::recorded::kTable;
   bool ok = true;
   for (std::uint32_t run_index = 0; run_index < table.run_count; ++run_index) {
     const acs::pil::Run& run = table.runs[run_index];
-    const acs::Status status = g_component.configure(componentConfig(run.config));
-    Line()
-        .text("OL-RUN ")
-        .dec(run_index)
-        .text(" ")
-        .text(run.name)
-        .text(" steps=")
-        .dec(run.step_count)
-        .text(" status=")
-        .dec(static_cast<unsigned>(status))
-        .emit();
-    if (status != acs::Status::Ok) {
+    if (!configureRun("OL-RUN ", run_index, run.name, run.step_count, run.config)) {
       ok = false;
       continue;
     }
@@ -271,18 +277,7 @@ bool closedLoopRuns() {
   bool ok = true;
   for (std::uint32_t index = 0; index < table.closed_loop_count; ++index) {
     const acs::pil::ClosedLoopRun& run = table.closed_loop[index];
-    const acs::Status status = g_component.configure(componentConfig(run.config));
-    Line()
-        .text("CLT-RUN ")
-        .dec(index)
-        .text(" ")
-        .text(run.name)
-        .text(" steps=")
-        .dec(run.last_step + 1U)
-        .text(" status=")
-        .dec(static_cast<unsigned>(status))
-        .emit();
-    if (status != acs::Status::Ok) {
+    if (!configureRun("CLT-RUN ", index, run.name, run.last_step + 1U, run.config)) {
       ok = false;
       continue;
     }
