@@ -33,7 +33,9 @@ if(ACS_FUZZ)
   add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
 if(ACS_COVERAGE)
-  add_compile_options(--coverage)
+  # Atomic counters: acs-sweep runs trials on several threads, and racing plain increments
+  # lose counts until gcov derives negative branch counts (gcovr then refuses the file).
+  add_compile_options(--coverage -fprofile-update=atomic)
   add_link_options(--coverage)
 endif()
 
