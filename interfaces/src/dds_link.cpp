@@ -43,8 +43,9 @@ bool DdsLink::command(const TargetIn& target) {
   // The FSW may still be finishing endpoint discovery (slow on a lossy link): allow as long
   // as discovery itself.
   const double s = timeouts_.discovery.count();
-  if (!target_->write(&sample) || target_->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(
-                                      s)) != ReturnCode_t::RETCODE_OK) {
+  const eprosima::fastrtps::Duration_t ack_timeout(s);
+  if (!target_->write(&sample) ||
+      target_->wait_for_acknowledgments(ack_timeout) != ReturnCode_t::RETCODE_OK) {
     error_ = "the FSW did not acknowledge target " + std::to_string(target.seq) + " within " +
              std::to_string(s) + " s";
     return false;
