@@ -79,6 +79,29 @@ Quat fromEuler321(const Euler321& e) {
               cr * cp * sy - sr * sp * cy);
 }
 
+Gimbal231 toGimbal231(const Quat& q) {
+  const double w = q.w();
+  const double x = q.x();
+  const double y = q.y();
+  const double z = q.z();
+  const double s = 2.0 * (x * y + w * z);  // R(1,0) = sin(middle)
+  if (std::fabs(s) >= kGimbalLockSine) {
+    // Only inner ± outer is observable at lock: outer = 0, R(0,2) and R(2,2) give inner.
+    const double inner = std::atan2(2.0 * (x * z + w * y), 1.0 - 2.0 * (x * x + y * y));
+    return Gimbal231{wrap(inner), std::copysign(kPi / 2.0, s), 0.0};
+  }
+  const double inner = std::atan2(-2.0 * (x * z - w * y), 1.0 - 2.0 * (y * y + z * z));
+  const double outer = std::atan2(-2.0 * (y * z - w * x), 1.0 - 2.0 * (x * x + z * z));
+  return Gimbal231{wrap(inner), std::asin(s), wrap(outer)};
+}
+
+Quat fromGimbal231(const Gimbal231& g) {
+  const Quat inner(std::cos(0.5 * g.inner), 0.0, std::sin(0.5 * g.inner), 0.0);
+  const Quat middle(std::cos(0.5 * g.middle), 0.0, 0.0, std::sin(0.5 * g.middle));
+  const Quat outer(std::cos(0.5 * g.outer), std::sin(0.5 * g.outer), 0.0, 0.0);
+  return inner * middle * outer;
+}
+
 Mat3 skew(const Vec3& a) {
   Mat3 m;
   m << 0.0, -a.z(), a.y(), a.z(), 0.0, -a.x(), -a.y(), a.x(), 0.0;

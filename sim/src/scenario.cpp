@@ -4,18 +4,14 @@
 
 namespace acs::sim {
 
-namespace {
-constexpr double kDeg = kPi / 180.0;
-}
-
 std::vector<RunSpec> studyTrials() {
   const Euler321 targets[] = {
       {0.1, -0.1, 0.2},
-      {0.0, 45.0 * kDeg, 0.0},
-      {90.0 * kDeg, 0.0, 0.0},
-      {0.0, 90.0 * kDeg, 0.0},
-      {90.0 * kDeg, 180.0 * kDeg, 90.0 * kDeg},
-      {90.0 * kDeg, 45.0 * kDeg, -60.0 * kDeg},
+      {0.0, 45.0 * kRadPerDeg, 0.0},
+      {90.0 * kRadPerDeg, 0.0, 0.0},
+      {0.0, 90.0 * kRadPerDeg, 0.0},
+      {90.0 * kRadPerDeg, 180.0 * kRadPerDeg, 90.0 * kRadPerDeg},
+      {90.0 * kRadPerDeg, 45.0 * kRadPerDeg, -60.0 * kRadPerDeg},
   };
   std::vector<RunSpec> runs;
   int index = 1;

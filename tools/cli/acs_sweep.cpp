@@ -27,7 +27,6 @@ using Clock = std::chrono::steady_clock;
 
 namespace {
 
-constexpr double kRadPerDeg = kPi / 180.0;
 constexpr double kConvergedErrorDeg = 0.1;
 constexpr double kAngleBinDeg = 30.0;
 constexpr int kAngleBins = 6;

@@ -12,8 +12,6 @@ namespace acs::tools {
 
 namespace {
 
-constexpr double kRadPerDeg = kPi / 180.0;
-
 // Three comma-separated finite numbers, e.g. "-90,45,120".
 std::optional<Euler321> parseEulerDeg(const std::string& text) {
   std::istringstream in(text);

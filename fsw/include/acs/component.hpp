@@ -7,6 +7,7 @@
 #include "acs/controller.hpp"
 #include "acs/messages.hpp"
 #include "acs/reference.hpp"
+#include "acs/units.hpp"
 
 namespace acs {
 
@@ -31,8 +32,8 @@ struct ComponentLimits {
   static constexpr double kMaxTargetAccel = 10.0;   //!< [rad/s²] bound on omega_dot_d
   static constexpr std::uint32_t kBadToSafe = 5;    //!< consecutive invalid or missing states
   static constexpr std::uint32_t kGoodToTrack = 3;  //!< consecutive valid states to leave SAFE
-  static constexpr double kGimbalWarningPitch = 70.0 * 3.14159265358979323846 / 180.0;
-  static constexpr double kGimbalAlarmPitch = 85.0 * 3.14159265358979323846 / 180.0;
+  static constexpr double kGimbalWarningPitch = 70.0 * kRadPerDeg;
+  static constexpr double kGimbalAlarmPitch = 85.0 * kRadPerDeg;
 };
 
 class AttitudeControlComponent {

@@ -6,6 +6,7 @@
 #include <cstdint>
 
 #include "acs/controller.hpp"
+#include "acs/units.hpp"
 
 namespace acs {
 
@@ -13,8 +14,8 @@ enum class ReferenceKind : std::uint8_t { Step, Slew };
 
 struct ReferenceConfig {
   ReferenceKind kind = ReferenceKind::Step;
-  double slew_rate_max = 20.0 * 3.14159265358979323846 / 180.0;  //!< [rad/s]
-  double slew_accel_max = 4.0 * 3.14159265358979323846 / 180.0;  //!< [rad/s²]
+  double slew_rate_max = 20.0 * kRadPerDeg;  //!< [rad/s]
+  double slew_accel_max = 4.0 * kRadPerDeg;  //!< [rad/s²]
 };
 
 //! True when the kind is known and, for a slew, both limits are finite and positive.

@@ -3,11 +3,9 @@
 #pragma once
 
 #include "acs/eigen.hpp"
+#include "acs/units.hpp"
 
 namespace acs {
-
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kDegPerRad = 180.0 / kPi;
 
 //! 3-2-1 (yaw-pitch-roll) Euler angles: R = Rz(yaw) Ry(pitch) Rx(roll).
 struct Euler321 {
@@ -36,6 +34,21 @@ Euler321 toEuler321(const Quat& q);
 
 //! Unit quaternion of 3-2-1 angles (any real values).
 Quat fromEuler321(const Euler321& e);
+
+//! Gimbal angles of an inertial platform, inner-middle-outer (a 2-3-1 set):
+//! R(q_PB) = Ry(inner) Rz(middle) Rx(outer), platform frame P to body B.
+struct Gimbal231 {
+  double inner;   //!< [rad] IGA, about the platform's y, in (-pi, pi]
+  double middle;  //!< [rad] MGA, about z, in [-pi/2, pi/2]; +-pi/2 is gimbal lock
+  double outer;   //!< [rad] OGA, about the body's x, in (-pi, pi]
+};
+
+//! Gimbal angles of q_PB; at lock (|sin MGA| >= 1 - 1e-12) outer = 0 and the whole rotation
+//! about y goes into inner, as toEuler321 does with roll. Always finite.
+Gimbal231 toGimbal231(const Quat& q_PB);
+
+//! Unit quaternion q_PB of gimbal angles (any real values).
+Quat fromGimbal231(const Gimbal231& g);
 
 //! Cross-product matrix: skew(a) b = a × b.
 Mat3 skew(const Vec3& a);
