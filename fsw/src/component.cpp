@@ -152,8 +152,9 @@ void AttitudeControlComponent::computeTorque(Input input) {
     ref.q_ND = q_hold_;
   }
   const ControlOutput u = controller_.update(last_state_.q_NB, last_state_.omega_BN_B, ref);
-  telemetry_.attitude_error = u.e_q;
-  telemetry_.rate_error = u.e_omega;
+  telemetry_.attitude_error = u.attitude_error;
+  telemetry_.rate_error = u.rate_error;
+  telemetry_.omega_est_B = last_state_.omega_BN_B;
   telemetry_.error_angle = u.error_angle;
   telemetry_.torque_B = u.torque_B;
 }

@@ -46,24 +46,25 @@ ControlOutput AttitudeController::update(const Quat& q, const Vec3& omega,
   const Vec3 omega_r = R.transpose() * R_d * ref.omega_DN_D;      // desired rate in B
   const Vec3 alpha_r = R.transpose() * R_d * ref.omega_dot_DN_D;  // desired accel in B
 
-  ControlOutput out;
   const Vec3 e_geodesic = minus(q, ref.q_ND);
-  out.error_angle = e_geodesic.norm();
-  out.e_omega = omega - omega_r;
-  if (config_.error == ErrorKind::Manifold) {
-    out.e_q = e_geodesic;
-  } else {
+  const Vec3 e_omega = omega - omega_r;
+  Vec3 e_q = e_geodesic;
+  if (config_.error == ErrorKind::Euler) {
     // Naive on purpose: component i of the angle difference drives body axis i.
     const Euler321 a = toEuler321(q);
     const Euler321 a_d = toEuler321(ref.q_ND);
-    out.e_q = Vec3(wrap(a.roll - a_d.roll), wrap(a.pitch - a_d.pitch), wrap(a.yaw - a_d.yaw));
+    e_q = Vec3(wrap(a.roll - a_d.roll), wrap(a.pitch - a_d.pitch), wrap(a.yaw - a_d.yaw));
   }
 
-  const Vec3 u_fb = -K_q_ * out.e_q - K_w_ * out.e_omega;
+  const Vec3 u_fb = -K_q_ * e_q - K_w_ * e_omega;
   Vec3 u_ff = Vec3::Zero();
   if (config_.feedback_linearization) {
     u_ff = omega.cross(J_m_ * omega) - J_m_ * (omega.cross(omega_r) - alpha_r);
   }
+  ControlOutput out;
+  out.attitude_error = e_q;
+  out.rate_error = e_omega;
+  out.error_angle = e_geodesic.norm();
   out.torque_B = limit(u_fb + u_ff);
   return out;
 }

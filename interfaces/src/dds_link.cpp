@@ -39,7 +39,7 @@ bool DdsLink::connect() {
 }
 
 bool DdsLink::command(const TargetIn& target) {
-  AttitudeTarget sample = toWire(target);
+  wire::AttitudeTarget sample = toWire(target);
   // The FSW may still be finishing endpoint discovery (slow on a lossy link): allow as long
   // as discovery itself.
   const double s = timeouts_.discovery.count();
@@ -54,7 +54,7 @@ bool DdsLink::command(const TargetIn& target) {
 }
 
 bool DdsLink::publish(const StateIn& state) {
-  AttitudeState sample = toWire(state);
+  wire::AttitudeState sample = toWire(state);
   if (!state_->write(&sample)) {
     error_ = "cannot publish state " + std::to_string(state.step);
     return false;
@@ -67,8 +67,8 @@ std::optional<TorqueOut> DdsLink::awaitTorque(std::uint32_t run, std::uint64_t s
   const auto deadline = Clock::now() + timeout;
   for (;;) {
     const Seconds left = deadline - Clock::now();
-    const std::optional<TorqueCommand> sample =
-        takeNext<TorqueCommand>(torque_, left > Seconds::zero() ? left : Seconds::zero());
+    const std::optional<wire::TorqueCommand> sample =
+        takeNext<wire::TorqueCommand>(torque_, left > Seconds::zero() ? left : Seconds::zero());
     if (!sample) {
       return std::nullopt;
     }

@@ -31,7 +31,8 @@ void FswNode::drainTargets(Seconds wait_for_first) {
   // transient-local sample, discovered separately from the states) time to arrive; once.
   Seconds wait = awaited_target_ ? Seconds::zero() : wait_for_first;
   awaited_target_ = awaited_target_ || wait_for_first > Seconds::zero();
-  while (const std::optional<AttitudeTarget> t = takeNext<AttitudeTarget>(target_, wait)) {
+  while (const std::optional<wire::AttitudeTarget> t =
+             takeNext<wire::AttitudeTarget>(target_, wait)) {
     executive_.onTarget(fromWire(*t));
     wait = Seconds::zero();
   }
@@ -45,12 +46,12 @@ void FswNode::log(const std::string& line) const {
 
 void FswNode::publish(const StepOut& out, std::uint32_t extra_faults) {
   if (out.answered) {
-    TorqueCommand torque = toWire(out.torque);
+    wire::TorqueCommand torque = toWire(out.torque);
     torque_->write(&torque);
   }
   Telemetry t = out.telemetry;
   t.faults |= extra_faults;
-  AcsTelemetry sample = toWire(t);
+  wire::AcsTelemetry sample = toWire(t);
   telemetry_->write(&sample);
   if (mode_ != t.mode) {
     static const char* const kNames[] = {"STANDBY", "TRACK", "SAFE"};
@@ -74,7 +75,7 @@ void FswNode::onPlantLost() {
   endRun(!options_.last_step.has_value());
 }
 
-// One loop for both executives (lockstep and wall clock), kept whole so that its timing reads
+// One loop for both executives (lockstep and real time), kept whole so that its timing reads
 // in one place: above clang-tidy's cognitive-complexity threshold on purpose.
 // NOLINTNEXTLINE(readability-function-cognitive-complexity)
 FswNodeReport FswNode::serve(const FswNodeOptions& options,
@@ -89,14 +90,14 @@ FswNodeReport FswNode::serve(const FswNodeOptions& options,
   while (!done()) {
     std::optional<StateIn> state;
     bool slipped = false;
-    if (options.wall_clock) {
+    if (options.mode == RunMode::RealTime) {
       next += std::chrono::duration_cast<Clock::duration>(period);
       std::this_thread::sleep_until(next);
-      while (const auto s = takeNext<AttitudeState>(state_, Seconds::zero())) {
+      while (const auto s = takeNext<wire::AttitudeState>(state_, Seconds::zero())) {
         state = fromWire(*s);  // the newest state wins
       }
       slipped = Clock::now() > next + period || (in_run_ && !state);
-    } else if (const auto s = takeNext<AttitudeState>(state_, kPoll)) {
+    } else if (const auto s = takeNext<wire::AttitudeState>(state_, kPoll)) {
       state = fromWire(*s);
     }
     drainTargets(state ? kFirstTargetWait : Seconds::zero());
@@ -120,7 +121,7 @@ FswNodeReport FswNode::serve(const FswNodeOptions& options,
       }
     } else if (in_run_ && matchedCount(state_) == 0) {
       onPlantLost();
-    } else if (in_run_ && options.wall_clock) {
+    } else if (in_run_ && options.mode == RunMode::RealTime) {
       publish(executive_.onMissingState(), fault::kCycleSlip);
     }
     report_.cycle_slips += slipped ? 1 : 0;

@@ -3,108 +3,118 @@
 namespace acs::bus {
 
 namespace {
-Vector3 vec(const Vec3& v) {
-  Vector3 w;
+wire::Vector3 toWire(const Vec3& v) {
+  wire::Vector3 w;
   w.x(v.x());
   w.y(v.y());
   w.z(v.z());
   return w;
 }
-Vec3 vec(const Vector3& w) { return Vec3(w.x(), w.y(), w.z()); }
-Quaternion quat(const Quat& q) {
-  Quaternion w;
+Vec3 fromWire(const wire::Vector3& w) { return Vec3(w.x(), w.y(), w.z()); }
+wire::Quaternion toWire(const Quat& q) {
+  wire::Quaternion w;
   w.w(q.w());
   w.x(q.x());
   w.y(q.y());
   w.z(q.z());
   return w;
 }
-Quat quat(const Quaternion& w) { return Quat(w.w(), w.x(), w.y(), w.z()); }
+Quat fromWire(const wire::Quaternion& w) { return Quat(w.w(), w.x(), w.y(), w.z()); }
 }  // namespace
 
-AttitudeState toWire(const StateIn& s) {
-  AttitudeState w;
+wire::AttitudeState toWire(const StateIn& s) {
+  wire::AttitudeState w;
   w.run(s.run);
   w.step(s.step);
-  w.time(s.t_s);
-  w.q(quat(s.q_NB));
-  w.omega(vec(s.omega_BN_B));
+  w.t_s(s.t_s);
+  w.q_NB(toWire(s.q_NB));
+  w.omega_BN_B(toWire(s.omega_BN_B));
   return w;
 }
 
-StateIn fromWire(const AttitudeState& w) {
+StateIn fromWire(const wire::AttitudeState& w) {
   StateIn s;
   s.run = w.run();
   s.step = w.step();
-  s.t_s = w.time();
-  s.q_NB = quat(w.q());
-  s.omega_BN_B = vec(w.omega());
+  s.t_s = w.t_s();
+  s.q_NB = fromWire(w.q_NB());
+  s.omega_BN_B = fromWire(w.omega_BN_B());
   return s;
 }
 
-TorqueCommand toWire(const TorqueOut& t) {
-  TorqueCommand w;
+wire::TorqueCommand toWire(const TorqueOut& t) {
+  wire::TorqueCommand w;
   w.run(t.run);
   w.step(t.step);
-  w.torque(vec(t.torque_B));
+  w.torque_B(toWire(t.torque_B));
   return w;
 }
 
-TorqueOut fromWire(const TorqueCommand& w) {
+TorqueOut fromWire(const wire::TorqueCommand& w) {
   TorqueOut t;
   t.run = w.run();
   t.step = w.step();
-  t.torque_B = vec(w.torque());
+  t.torque_B = fromWire(w.torque_B());
   return t;
 }
 
-AttitudeTarget toWire(const TargetIn& t) {
-  AttitudeTarget w;
+wire::AttitudeTarget toWire(const TargetIn& t) {
+  wire::AttitudeTarget w;
   w.seq(t.seq);
-  w.q_d(quat(t.q_ND));
-  w.omega_d(vec(t.omega_DN_D));
-  w.omega_dot_d(vec(t.omega_dot_DN_D));
+  w.q_ND(toWire(t.q_ND));
+  w.omega_DN_D(toWire(t.omega_DN_D));
+  w.omega_dot_DN_D(toWire(t.omega_dot_DN_D));
   return w;
 }
 
-TargetIn fromWire(const AttitudeTarget& w) {
+TargetIn fromWire(const wire::AttitudeTarget& w) {
   TargetIn t;
   t.seq = w.seq();
-  t.q_ND = quat(w.q_d());
-  t.omega_DN_D = vec(w.omega_d());
-  t.omega_dot_DN_D = vec(w.omega_dot_d());
+  t.q_ND = fromWire(w.q_ND());
+  t.omega_DN_D = fromWire(w.omega_DN_D());
+  t.omega_dot_DN_D = fromWire(w.omega_dot_DN_D());
   return t;
 }
 
-AcsTelemetry toWire(const Telemetry& t) {
-  AcsTelemetry w;
+wire::AcsTelemetry toWire(const Telemetry& t) {
+  wire::AcsTelemetry w;
   w.run(t.run);
   w.step(t.step);
   w.mode(static_cast<uint8_t>(t.mode));
   w.faults(t.faults);
-  w.attitude_error(vec(t.attitude_error));
-  w.rate_error(vec(t.rate_error));
+  w.attitude_error(toWire(t.attitude_error));
+  w.rate_error(toWire(t.rate_error));
   w.error_angle(t.error_angle);
-  w.torque(vec(t.torque_B));
+  w.torque_B(toWire(t.torque_B));
   w.rejected_states(t.rejected_states);
   w.rejected_targets(t.rejected_targets);
   w.stale_steps(t.stale_steps);
+  w.omega_est_B(toWire(t.omega_est_B));
+  w.jets_on(t.jets_on);
+  w.jet_firings(t.jet_firings);
+  w.commands_accepted(t.commands_accepted);
+  w.commands_rejected(t.commands_rejected);
   return w;
 }
 
-Telemetry fromWire(const AcsTelemetry& w) {
+Telemetry fromWire(const wire::AcsTelemetry& w) {
   Telemetry t;
   t.run = w.run();
   t.step = w.step();
   t.mode = static_cast<Mode>(w.mode());
   t.faults = w.faults();
-  t.attitude_error = vec(w.attitude_error());
-  t.rate_error = vec(w.rate_error());
+  t.attitude_error = fromWire(w.attitude_error());
+  t.rate_error = fromWire(w.rate_error());
   t.error_angle = w.error_angle();
-  t.torque_B = vec(w.torque());
+  t.torque_B = fromWire(w.torque_B());
   t.rejected_states = w.rejected_states();
   t.rejected_targets = w.rejected_targets();
   t.stale_steps = w.stale_steps();
+  t.omega_est_B = fromWire(w.omega_est_B());
+  t.jets_on = w.jets_on();
+  t.jet_firings = w.jet_firings();
+  t.commands_accepted = w.commands_accepted();
+  t.commands_rejected = w.commands_rejected();
   return t;
 }
 

@@ -20,7 +20,7 @@ int fail(const std::string& what) {
 // The telemetry of one step, skipping older samples (telemetry is best effort).
 std::optional<Telemetry> telemetryOf(eprosima::fastdds::dds::DataReader* reader,
                                      std::uint64_t step) {
-  while (const auto t = bus::takeNext<AcsTelemetry>(reader, bus::Seconds(2.0))) {
+  while (const auto t = bus::takeNext<bus::wire::AcsTelemetry>(reader, bus::Seconds(2.0))) {
     if (t->step() == step) {
       return bus::fromWire(*t);
     }
@@ -33,7 +33,7 @@ int watch(bus::Participant& p, const std::string& mode, double timeout_s) {
   auto* reader = p.reader(bus::TopicId::Telemetry);
   const auto deadline = std::chrono::steady_clock::now() + bus::Seconds(timeout_s);
   while (std::chrono::steady_clock::now() < deadline) {
-    if (const auto t = bus::takeNext<AcsTelemetry>(reader, bus::Seconds(0.2))) {
+    if (const auto t = bus::takeNext<bus::wire::AcsTelemetry>(reader, bus::Seconds(0.2))) {
       if (t->mode() == wanted) {
         std::printf("sil_probe: FSW in %s at step %llu\n", mode.c_str(),
                     static_cast<unsigned long long>(t->step()));

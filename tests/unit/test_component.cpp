@@ -462,8 +462,8 @@ TEST(ComponentTelemetry, MatchesTheControlLawForTheSameInputs) {
       UNSIGNED_LONGS_EQUAL(7, out.torque.run);
       UNSIGNED_LONGS_EQUAL(k, out.torque.step);
       UNSIGNED_LONGS_EQUAL(k, out.telemetry.step);
-      CHECK_VEC_REL(law.e_q, out.telemetry.attitude_error);
-      CHECK_VEC_REL(law.e_omega, out.telemetry.rate_error);
+      CHECK_VEC_REL(law.attitude_error, out.telemetry.attitude_error);
+      CHECK_VEC_REL(law.rate_error, out.telemetry.rate_error);
       DOUBLES_EQUAL(law.error_angle, out.telemetry.error_angle, kRelTol * law.error_angle);
       CHECK_VEC_REL(law.torque_B, out.torque.torque_B);
     }

@@ -127,8 +127,8 @@ TEST(Controller, FeedbackTermWithScalarGains) {
   for (DesignInertia inertia : kInertias) {  // the design inertia does not enter u_fb
     const ControlOutput out = update(config(ErrorKind::Manifold, false, inertia),
                                      axisAngle(phi.norm(), phi), omega, stepTo(Quat::Identity()));
-    CHECK_VEC_REL(phi, out.e_q);
-    CHECK_VEC_REL(omega, out.e_omega);
+    CHECK_VEC_REL(phi, out.attitude_error);
+    CHECK_VEC_REL(omega, out.rate_error);
     DOUBLES_EQUAL(phi.norm(), out.error_angle, kRelTol * phi.norm());
     CHECK_VEC_REL(Vec3(-50000.0 * phi - 100000.0 * omega), out.torque_B);
   }
@@ -165,8 +165,8 @@ TEST(Controller, FeedbackLinearizationTerm) {
     const Vec3 u_ff = omega.cross(J * omega) - J * (omega.cross(omega_r) - alpha_r);
     const ControlOutput on = update(config(ErrorKind::Manifold, true, inertia), q_NB, omega, ref);
     const ControlOutput off = update(config(ErrorKind::Manifold, false, inertia), q_NB, omega, ref);
-    CHECK_VEC_REL(delta, on.e_q);
-    CHECK_VEC_REL(Vec3(omega - omega_r), on.e_omega);
+    CHECK_VEC_REL(delta, on.attitude_error);
+    CHECK_VEC_REL(Vec3(omega - omega_r), on.rate_error);
     CHECK_VEC_REL(u_fb, off.torque_B);
     CHECK_VEC_REL(Vec3(u_fb + u_ff), on.torque_B);
     // The feedforward term on its own, so it is not hidden under the larger u_fb.
@@ -181,7 +181,7 @@ TEST(Controller, EulerErrorWrapsEachAngleDifferenceOntoItsOwnAxis) {
   const Vec3 e_expected(6.0 - 2.0 * kPi, 0.7, 2.0 * kPi - 6.2);
   const ControlOutput out = update(config(ErrorKind::Euler, false), q, Vec3::Zero(), stepTo(q_d));
   // Angles recovered by atan2/asin of products of the quaternion: a few ulps each.
-  DOUBLES_EQUAL(0.0, maxAbsDiff(e_expected, out.e_q), 1e-14);
+  DOUBLES_EQUAL(0.0, maxAbsDiff(e_expected, out.attitude_error), 1e-14);
   DOUBLES_EQUAL(0.0, maxAbsDiff(Vec3(-50000.0 * e_expected), out.torque_B), 50000.0 * 1e-14);
   // error_angle stays the geodesic one whatever the error kind: acos((tr R_DB - 1) / 2).
   const Mat3 R_DB = q_d.toRotationMatrix().transpose() * q.toRotationMatrix();
@@ -254,8 +254,8 @@ TEST(Controller, EulerLawIsFiniteExactlyAtGimbalLock) {
           moving.q_ND = pair[1];
           const ControlOutput out =
               update(config(ErrorKind::Euler, true, inertia), pair[0], omega, moving);
-          CHECK(out.e_q.allFinite() && out.torque_B.allFinite());
-          CHECK((out.e_q.cwiseAbs().array() <= kPi).all());
+          CHECK(out.attitude_error.allFinite() && out.torque_B.allFinite());
+          CHECK((out.attitude_error.cwiseAbs().array() <= kPi).all());
         }
       }
     }
@@ -284,7 +284,7 @@ TEST(Controller, TorqueIsInvariantUnderQuaternionSign) {
       for (const ControlOutput& flipped :
            {update(c, negated(q), omega, ref), update(c, q, omega, ref_neg),
             update(c, negated(q), omega, ref_neg)}) {
-        CHECK(flipped.e_q == base.e_q);
+        CHECK(flipped.attitude_error == base.attitude_error);
         CHECK(flipped.torque_B == base.torque_B);
         CHECK(flipped.error_angle == base.error_angle);
       }

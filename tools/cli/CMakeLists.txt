@@ -1,7 +1,9 @@
 # The host tools users run. One options module defines the shared flags.
 find_package(CLI11 CONFIG QUIET)
 add_library(acs_options STATIC options.cpp)
-target_include_directories(acs_options PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+# The bus's --mode vocabulary is a header of interfaces/ (no Fast DDS in it).
+target_include_directories(acs_options PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
+                                              ${PROJECT_SOURCE_DIR}/interfaces/include)
 target_link_libraries(acs_options PUBLIC acs::sim PRIVATE acs_warnings)
 if(TARGET CLI11::CLI11)
   target_link_libraries(acs_options PUBLIC CLI11::CLI11)

@@ -25,9 +25,9 @@ int echo(bus::Participant& p) {
   }
   bool matched = false;
   while (g_stop == 0) {
-    if (const auto s = bus::takeNext<AttitudeState>(states, bus::Seconds(0.1))) {
+    if (const auto s = bus::takeNext<bus::wire::AttitudeState>(states, bus::Seconds(0.1))) {
       matched = matched || bus::waitForMatch(torques, bus::Seconds(2.0));
-      TorqueCommand t;
+      bus::wire::TorqueCommand t;
       t.run(s->run());
       t.step(s->step());
       torques->write(&t);

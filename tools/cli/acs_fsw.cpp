@@ -15,27 +15,22 @@ void requestStop(int) { g_stop = 1; }
 int main(int argc, char** argv) {
   CLI::App app{
       "The FSW process: answers each acs/state with the acs/torque of the same (run, "
-      "step) (or, with --clock wall, steps at a fixed rate on the newest state), "
+      "step) (or, with --mode realtime, steps at a fixed rate on the newest state), "
       "publishes acs/telemetry every step. A new run number resets the component. "
-      "--rate paces --clock wall; --duration, only when given, is every run's length "
+      "--rate paces --mode realtime; --duration, only when given, is every run's length "
       "(with --runs, a plant lost before a run's last step is a failure, exit 4)."};
   app.name("acs-fsw");
   tools::ControllerFlags controller;
   tools::BusFlags bus;
-  std::string clock = "state";
   tools::TrialFlags timing;
   std::uint32_t runs = 0;
   bool quiet = false;
   tools::addControllerFlags(app, controller, false);
   tools::addBusFlags(app, bus);
-  app.add_option("--clock", clock,
-                 "state: one step per state (lockstep); wall: own fixed-rate executive")
-      ->check(CLI::IsMember({"state", "wall"}))
-      ->capture_default_str();
   app.add_option("--runs", runs, "Exit after this many completed runs (0: until SIGINT/SIGTERM)")
       ->check(CLI::Range(0, 1000000000))
       ->capture_default_str();
-  // --rate paces --clock wall; --duration, when given, is every run's length: answering its
+  // --rate paces --mode realtime; --duration, when given, is every run's length: answering its
   // last step completes a run, and with --runs a plant lost before it is a failure (exit 4).
   CLI::Option* duration = tools::addTimingFlags(app, timing);
   app.add_flag("--quiet", quiet, "No log of run starts and mode changes on stderr");
@@ -61,7 +56,7 @@ int main(int argc, char** argv) {
     return 1;
   }
   bus::FswNodeOptions serve;
-  serve.wall_clock = clock == "wall";
+  serve.mode = bus.mode;
   serve.rate_hz = timing.rate_hz;
   serve.runs = runs;
   if (duration->count() > 0) {

@@ -25,16 +25,12 @@ int main(int argc, char** argv) {
   tools::ControllerFlags controller;
   tools::TrialFlags trials;
   tools::BusFlags bus;
-  std::string mode = "lockstep";
   std::string out;
   std::optional<double> timeout_s;
   unsigned repeat = 1;
   tools::addControllerFlags(app, controller, false);
   CLI::Option* trialsOption = tools::addTrialFlags(app, trials);
   tools::addBusFlags(app, bus);
-  app.add_option("--mode", mode, "lockstep (deterministic) or realtime (50 Hz wall clock)")
-      ->check(CLI::IsMember({"lockstep", "realtime"}))
-      ->capture_default_str();
   app.add_option("--out", out, "Write DIR/<run>.csv and DIR/summary.csv");
   std::optional<double> discovery_timeout_s;
   app.add_option("--timeout-s", timeout_s,
@@ -96,7 +92,7 @@ int main(int argc, char** argv) {
     const auto start = Clock::now();
     sim::TrialResult r;
     bus::RealTimeLink realtime(link, timing.rate_hz);
-    if (mode == "realtime") {
+    if (bus.mode == bus::RunMode::RealTime) {
       r = sim::runTrial(realtime, ++run, spec, timing, rows);
     } else {
       r = sim::runTrial(link, ++run, spec, timing, rows);
@@ -111,7 +107,7 @@ int main(int argc, char** argv) {
       std::cerr << "acs-plant: cannot write " << (fs::path(out) / (spec.name + ".csv")) << '\n';
       return 1;
     }
-    if (mode == "realtime") {
+    if (bus.mode == bus::RunMode::RealTime) {
       const tools::Spread latency = tools::spreadOf(realtime.latenciesUs());
       const tools::Spread jitter = tools::spreadOf(realtime.jittersUs());
       std::printf(

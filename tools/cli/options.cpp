@@ -263,6 +263,11 @@ void addBusFlags(CLI::App& app, BusFlags& f) {
       ->check(ipv4);
   app.add_option("--peer", f.peers, "Discovery peer IPv4 address (repeatable); default 127.0.0.1")
       ->check(ipv4);
+  addChoice<bus::RunMode>(
+      app, "--mode", f.mode,
+      {{"lockstep", bus::RunMode::Lockstep}, {"realtime", bus::RunMode::RealTime}},
+      "lockstep: each state answered before the next (deterministic); "
+      "realtime: wall-clock deadlines at --rate");
 }
 
 Spread spreadOf(std::vector<double> v) {

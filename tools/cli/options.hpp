@@ -8,6 +8,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "acs/bus/run_mode.hpp"
 #include "acs/component.hpp"
 #include "acs/sim/scenario.hpp"
 
@@ -58,9 +59,10 @@ struct BusFlags {
   unsigned domain = 0;
   std::vector<std::string> interfaces;  //!< empty: loopback only
   std::vector<std::string> peers;       //!< discovery peers; empty: 127.0.0.1
+  bus::RunMode mode = bus::RunMode::Lockstep;
 };
 
-//! --domain, --interface, --peer.
+//! --domain, --interface, --peer, --mode.
 void addBusFlags(CLI::App& app, BusFlags& flags);
 
 //! Median, 99th percentile and maximum of a sample (zeros when empty).

@@ -1,9 +1,11 @@
 // Plain messages of the component's ports, in SI units; the bus maps to and from these.
 #pragma once
 
+#include <array>
 #include <cstdint>
 
 #include "acs/eigen.hpp"
+#include "acs/rcs.hpp"
 
 namespace acs {
 
@@ -30,6 +32,17 @@ struct StateIn {
   Vec3 omega_BN_B = Vec3::Zero();  //!< [rad/s]
 };
 
+//! One IMU read (plant -> FSW, csm vehicle): the CDU counts of the three gimbal angles.
+struct ImuSample {
+  std::uint32_t run = 0;
+  std::uint64_t step = 0;
+  double t_s = 0.0;          //!< [s]
+  std::int32_t oga_cnt = 0;  //!< [2⁻¹⁵ rev] outer gimbal angle, in [-16384, 16383]
+  std::int32_t iga_cnt = 0;  //!< [2⁻¹⁵ rev] inner gimbal angle
+  std::int32_t mga_cnt = 0;  //!< [2⁻¹⁵ rev] middle gimbal angle
+  bool valid = false;        //!< false once the platform is lost (|MGA| reached 85°)
+};
+
 //! Commanded target (ground -> FSW); rates expressed in D.
 struct TargetIn {
   std::uint32_t seq = 0;
@@ -45,6 +58,14 @@ struct TorqueOut {
   Vec3 torque_B = Vec3::Zero();  //!< [N·m]
 };
 
+//! Jet on-times for one DAP period (FSW -> plant, csm vehicle) answering the IMU sample
+//! with the same (run, step); each jet fires from the start of the period.
+struct JetCommand {
+  std::uint32_t run = 0;
+  std::uint64_t step = 0;
+  std::array<std::uint16_t, rcs::kJets> on_ticks{};  //!< [0.625 ms] A1 … D4: 0 or 23 … 160
+};
+
 struct Telemetry {
   std::uint32_t run = 0;
   std::uint64_t step = 0;
@@ -53,10 +74,15 @@ struct Telemetry {
   Vec3 attitude_error = Vec3::Zero();  //!< [rad] e_q of the configured error kind
   Vec3 rate_error = Vec3::Zero();      //!< [rad/s] e_omega, in B
   double error_angle = 0.0;            //!< [rad] geodesic |q ⊖ q_d| to the reference
-  Vec3 torque_B = Vec3::Zero();        //!< [N·m]
+  Vec3 torque_B = Vec3::Zero();        //!< [N·m] commanded (csm: the jets' period average)
   std::uint32_t rejected_states = 0;   //!< invalid or not-newer states
   std::uint32_t rejected_targets = 0;
-  std::uint32_t stale_steps = 0;  //!< periods without a fresh state
+  std::uint32_t stale_steps = 0;        //!< periods without a fresh state
+  Vec3 omega_est_B = Vec3::Zero();      //!< [rad/s] the rate the law used (csm: estimated)
+  std::uint16_t jets_on = 0;            //!< jets firing this period (csm)
+  std::uint32_t jet_firings = 0;        //!< jet starts since reset (csm)
+  std::uint32_t commands_accepted = 0;  //!< ground commands answered OK
+  std::uint32_t commands_rejected = 0;  //!< ground commands answered otherwise
 };
 
 }  // namespace acs

@@ -1,5 +1,5 @@
 // The FSW's side of the bus: the component behind an executive. Lockstep: each state sample
-// is answered by one step() and one torque of the same (run, step). Wall clock: its own
+// is answered by one step() and one torque of the same (run, step). Real time: its own
 // fixed-rate executive on absolute deadlines, stepping on the newest state.
 #pragma once
 
@@ -16,7 +16,7 @@
 namespace acs::bus {
 
 struct FswNodeOptions {
-  bool wall_clock = false;
+  RunMode mode = RunMode::Lockstep;  //!< real time: own executive at rate_hz, newest state
   double rate_hz = 50.0;
   std::uint32_t runs = 0;  //!< exit after this many completed runs; 0 = serve until stopped
   //! The last step of every run, if known: answering it completes the run, and a plant lost
@@ -29,7 +29,7 @@ struct FswNodeReport {
   std::uint32_t runs_completed = 0;
   std::uint32_t runs_aborted = 0;  //!< the plant went away before the run's last step
   std::uint64_t steps = 0;
-  std::uint64_t cycle_slips = 0;  //!< wall clock: overruns and periods without a state
+  std::uint64_t cycle_slips = 0;  //!< real time: overruns and periods without a state
 };
 
 class FswNode {

@@ -13,6 +13,8 @@
 #include <fastdds/dds/subscriber/DataReader.hpp>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 
+#include "acs/bus/run_mode.hpp"
+
 namespace acs::bus {
 
 enum class TopicId { State, Torque, Target, Telemetry };

@@ -7,16 +7,27 @@
 
 namespace acs::bus {
 
-AttitudeState toWire(const StateIn& s);
-StateIn fromWire(const AttitudeState& w);
+//! The generated types (IDL module acs, ICD.md), always spelled wire::… in the bus code so
+//! that they read apart from fsw's types (wire::Quaternion beside Quat).
+namespace wire {
+using ::acs::AcsTelemetry;
+using ::acs::AttitudeState;
+using ::acs::AttitudeTarget;
+using ::acs::Quaternion;
+using ::acs::TorqueCommand;
+using ::acs::Vector3;
+}  // namespace wire
 
-TorqueCommand toWire(const TorqueOut& t);
-TorqueOut fromWire(const TorqueCommand& w);
+wire::AttitudeState toWire(const StateIn& s);
+StateIn fromWire(const wire::AttitudeState& w);
 
-AttitudeTarget toWire(const TargetIn& t);
-TargetIn fromWire(const AttitudeTarget& w);
+wire::TorqueCommand toWire(const TorqueOut& t);
+TorqueOut fromWire(const wire::TorqueCommand& w);
 
-AcsTelemetry toWire(const Telemetry& t);
-Telemetry fromWire(const AcsTelemetry& w);
+wire::AttitudeTarget toWire(const TargetIn& t);
+TargetIn fromWire(const wire::AttitudeTarget& w);
+
+wire::AcsTelemetry toWire(const Telemetry& t);
+Telemetry fromWire(const wire::AcsTelemetry& w);
 
 }  // namespace acs::bus

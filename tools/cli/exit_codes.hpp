@@ -1,0 +1,17 @@
+// The exit codes of every tool, named once. tools/lib/common.sh reads this file for the
+// scripts; tools/README.md lists them.
+#pragma once
+
+namespace acs::tools::exit_code {
+
+constexpr int kOk = 0;
+constexpr int kFailure = 1;   //!< the work failed: a file not written, a participant not made
+constexpr int kUsage = 2;     //!< a bad flag, value or input file, found before any work
+constexpr int kNoPeer = 3;    //!< the other side of the bus was not found in time
+constexpr int kStalled = 4;   //!< the other side stopped answering, or a run was aborted
+constexpr int kDiverged = 5;  //!< the simulated vehicle's state went non-finite or ran away
+constexpr int kSkipped = 77;  //!< a test's prerequisite is missing (CTest's skip code)
+constexpr int kSignalBase =
+    128;  //!< ended by signal N: exit kSignalBase + N (130 SIGINT, 143 SIGTERM)
+
+}  // namespace acs::tools::exit_code
