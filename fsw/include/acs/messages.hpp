@@ -66,6 +66,63 @@ struct JetCommand {
   std::array<std::uint16_t, rcs::kJets> on_ticks{};  //!< [0.625 ms] A1 … D4: 0 or 23 … 160
 };
 
+//! Ground command opcodes (fsw/README.md, "Commands"); arguments in SI units.
+enum class Opcode : std::uint16_t {
+  Noop = 0,     //!< no arguments
+  SetMode = 1,  //!< args[0]: 0 STANDBY (hold now), 1 TRACK, 2 SAFE
+  SlewTo = 2,   //!< args[0..2]: 3-2-1 roll, pitch, yaw [rad]; [3] rate [rad/s]; [4] accel [rad/s²]
+  SetGains = 3,        //!< args[0]: k_q, args[1]: k_w
+  SetTorqueLimit = 4,  //!< args[0..2]: per-axis limit [N·m]; all zero: no limit
+  ClearCounters = 5,   //!< no arguments
+};
+constexpr int kCommandArgs = 6;
+
+//! A ground command (ground -> FSW); the opcode is raw so that an unknown one can be answered.
+struct CommandIn {
+  std::uint32_t seq = 0;
+  std::uint16_t opcode = 0;
+  std::array<double, kCommandArgs> args{};
+};
+
+enum class CommandStatus : std::uint8_t {
+  Ok = 0,
+  UnknownOpcode = 1,
+  BadArgument = 2,  //!< CommandResponse::argument says which
+  Refused = 3,      //!< valid but not now (e.g. TRACK with no target)
+  Duplicate = 4,    //!< a sequence number already answered
+};
+constexpr std::uint8_t kNoArgument = 0xFF;
+
+//! Exactly one per command (FSW -> ground), at the step that applied or refused it.
+struct CommandResponse {
+  std::uint32_t run = 0;
+  std::uint64_t step = 0;
+  std::uint32_t seq = 0;
+  std::uint16_t opcode = 0;
+  CommandStatus status = CommandStatus::Ok;
+  std::uint8_t argument = kNoArgument;  //!< index of the bad argument, or kNoArgument
+};
+
+//! Event severities, as F´ grades them.
+enum class Severity : std::uint8_t {
+  Diagnostic = 0,
+  ActivityLo = 1,
+  ActivityHi = 2,
+  WarningLo = 3,
+  WarningHi = 4,
+  Fatal = 5,
+};
+constexpr int kEventValues = 4;
+
+//! One event (FSW -> ground): what happened, when, and up to four numbers about it.
+struct EventRecord {
+  std::uint32_t run = 0;
+  std::uint64_t step = 0;
+  std::uint16_t id = 0;  //!< fsw/README.md, "Events"
+  Severity severity = Severity::Diagnostic;
+  std::array<double, kEventValues> values{};
+};
+
 struct Telemetry {
   std::uint32_t run = 0;
   std::uint64_t step = 0;

@@ -1,0 +1,43 @@
+// Output that is never presented half-written: every file a tool writes goes to a temporary
+// name beside its final one and is renamed into place only when complete; a run that fails or
+// is interrupted leaves nothing under the final name. Errors name the path and the reason.
+#pragma once
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+namespace acs::tools {
+
+class OutputFile {
+ public:
+  //! Opens PATH's temporary sibling; check ok() and error().
+  explicit OutputFile(std::filesystem::path path);
+  //! Removes the temporary file unless commit() succeeded.
+  ~OutputFile();
+  OutputFile(const OutputFile&) = delete;
+  OutputFile& operator=(const OutputFile&) = delete;
+
+  bool ok() const { return error_.empty(); }
+  //! "cannot write PATH: reason", empty while all is well.
+  const std::string& error() const { return error_; }
+  std::ostream& stream() { return out_; }
+  const std::filesystem::path& path() const { return path_; }
+
+  //! Flushes, closes and renames the file into place; false (and error()) on any failure.
+  bool commit();
+
+ private:
+  void fail(const std::string& reason);
+
+  std::filesystem::path path_;
+  std::filesystem::path temp_;
+  std::ofstream out_;
+  std::string error_;
+  bool committed_ = false;
+};
+
+//! Creates DIR and its parents; returns "" or "cannot create DIR: reason".
+std::string makeOutputDir(const std::filesystem::path& dir);
+
+}  // namespace acs::tools
