@@ -11,7 +11,6 @@ add_library(acs_fsw STATIC
   src/component.cpp
   src/controller.cpp
   src/eigen_assert.cpp
-  src/executive.cpp
   src/reference.cpp
   src/so3.cpp)
 add_library(acs::fsw ALIAS acs_fsw)

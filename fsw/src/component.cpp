@@ -11,9 +11,50 @@ void saturatingIncrement(std::uint32_t& counter) {
     ++counter;
   }
 }
+
+//! Gimbal flags of an angle that must stay away from ±90° (3-2-1 pitch, or the IMU's MGA),
+//! given as its sine.
+std::uint32_t gimbalFlagsOfSine(double sine) {
+  const double s = std::fabs(sine);
+  std::uint32_t flags = 0;
+  if (s > std::sin(ComponentLimits::kGimbalWarningAngle)) {
+    flags |= fault::kGimbalWarning;
+  }
+  if (s > std::sin(ComponentLimits::kGimbalAlarmAngle)) {
+    flags |= fault::kGimbalAlarm;
+  }
+  return flags;
+}
 }  // namespace
 
-Status AttitudeControlComponent::configure(const ComponentConfig& config) {
+bool IdealVehicle::accept(const StateIn& state, Estimate& estimate) const {
+  const bool finite =
+      std::isfinite(state.t_s) && state.q_NB.coeffs().allFinite() && state.omega_BN_B.allFinite();
+  const double norm = finite ? state.q_NB.norm() : 0.0;
+  if (!finite || std::fabs(norm - 1.0) > ComponentLimits::kQuatNormTolerance ||
+      !(state.omega_BN_B.norm() <= ComponentLimits::kMaxRate)) {
+    return false;
+  }
+  estimate.t_s = state.t_s;
+  estimate.q_NB = Quat(state.q_NB.coeffs() / norm);
+  estimate.omega_BN_B = state.omega_BN_B;
+  return true;
+}
+
+TorqueOut IdealVehicle::actuate(const Vec3& torque_B) const {
+  TorqueOut out;
+  out.torque_B = torque_B;
+  return out;
+}
+
+std::uint32_t IdealVehicle::gimbalFlags(const Estimate& estimate) const {
+  // |pitch| > limit  <=>  |sin pitch| > sin(limit), with sin pitch = 2(wy − xz).
+  const Quat& q = estimate.q_NB;
+  return gimbalFlagsOfSine(2.0 * (q.w() * q.y() - q.x() * q.z()));
+}
+
+template <class Vehicle>
+Status Component<Vehicle>::configure(const ComponentConfig& config) {
   if (!validControllerConfig(config.controller)) {
     return Status::InvalidController;
   }
@@ -22,85 +63,91 @@ Status AttitudeControlComponent::configure(const ComponentConfig& config) {
   }
   config_ = config;
   controller_.configure(config.controller);
+  vehicle_.configure(config);
   configured_ = true;
   reset();
   return Status::Ok;
 }
 
-void AttitudeControlComponent::reset() {
+template <class Vehicle>
+void Component<Vehicle>::reset() {
   reference_ = ReferenceGenerator{};
   reference_.configure(config_.reference);
+  vehicle_.reset();
   mode_ = Mode::Standby;
-  has_state_ = false;
+  has_estimate_ = false;
   has_target_ = false;
-  last_state_ = StateIn{};
+  estimate_ = Estimate{};
   q_hold_ = Quat::Identity();
   bad_in_row_ = 0;
   good_in_row_ = 0;
+  command_ = vehicle_.off();
   telemetry_ = Telemetry{};
 }
 
-StepOut AttitudeControlComponent::step(const StateIn* state, const TargetIn* newTarget) {
+template <class Vehicle>
+typename Component<Vehicle>::Out Component<Vehicle>::step(const Sample* sample,
+                                                          const TargetIn* newTarget) {
   telemetry_.faults = 0;
-  if (state != nullptr) {
-    telemetry_.run = state->run;
-    telemetry_.step = state->step;
+  if (sample != nullptr) {
+    telemetry_.run = sample->run;
+    telemetry_.step = sample->step;
   }
   Input input = Input::Missing;
   if (configured_) {
-    input = acceptState(state);
+    input = accept(sample);
     if (newTarget != nullptr) {
       acceptTarget(*newTarget);
     }
     if (input != Input::Ignored) {
       updateMode(input);
-      computeTorque(input);
+      actuate(input);
     }
-    telemetry_.faults |= gimbalFlags();
+    telemetry_.faults |= has_estimate_ ? vehicle_.gimbalFlags(estimate_) : 0U;
   } else {
     telemetry_.faults |= fault::kNotConfigured;
   }
   telemetry_.mode = mode_;
+  telemetry_.torque_B = vehicle_.torqueOf(command_);
 
-  StepOut out;
-  out.answered = state != nullptr && input != Input::Ignored;
-  out.torque.run = telemetry_.run;
-  out.torque.step = telemetry_.step;
-  out.torque.torque_B = telemetry_.torque_B;
+  Out out;
+  out.answered = sample != nullptr && input != Input::Ignored;
+  out.command = command_;
+  out.command.run = telemetry_.run;
+  out.command.step = telemetry_.step;
   out.telemetry = telemetry_;
   return out;
 }
 
-AttitudeControlComponent::Input AttitudeControlComponent::acceptState(const StateIn* state) {
-  if (state == nullptr) {
+template <class Vehicle>
+Input Component<Vehicle>::accept(const Sample* sample) {
+  if (sample == nullptr) {
     saturatingIncrement(telemetry_.stale_steps);
     telemetry_.faults |= fault::kStateMissing;
     return Input::Missing;
   }
-  if (has_state_ && state->step <= last_state_.step) {
+  if (has_estimate_ && sample->step <= estimate_.step) {
     saturatingIncrement(telemetry_.rejected_states);
     telemetry_.faults |= fault::kStateIgnored;
     return Input::Ignored;
   }
-  const bool finite = std::isfinite(state->t_s) && state->q_NB.coeffs().allFinite() &&
-                      state->omega_BN_B.allFinite();
-  const double norm = finite ? state->q_NB.norm() : 0.0;
-  if (!finite || std::fabs(norm - 1.0) > ComponentLimits::kQuatNormTolerance ||
-      !(state->omega_BN_B.norm() <= ComponentLimits::kMaxRate)) {
+  Estimate next = estimate_;
+  if (!vehicle_.accept(*sample, next)) {
     saturatingIncrement(telemetry_.rejected_states);
     telemetry_.faults |= fault::kStateRejected;
     return Input::Invalid;
   }
-  last_state_ = *state;
-  last_state_.q_NB.coeffs() /= norm;
-  if (!has_state_) {
-    q_hold_ = last_state_.q_NB;
+  next.step = sample->step;
+  estimate_ = next;
+  if (!has_estimate_) {
+    q_hold_ = estimate_.q_NB;
   }
-  has_state_ = true;
+  has_estimate_ = true;
   return Input::Valid;
 }
 
-void AttitudeControlComponent::acceptTarget(const TargetIn& target) {
+template <class Vehicle>
+void Component<Vehicle>::acceptTarget(const TargetIn& target) {
   const double norm = target.q_ND.norm();
   const bool valid = std::isfinite(norm) && norm >= ComponentLimits::kMinTargetNorm &&
                      target.omega_DN_D.allFinite() && target.omega_dot_DN_D.allFinite() &&
@@ -115,12 +162,13 @@ void AttitudeControlComponent::acceptTarget(const TargetIn& target) {
   r.q_ND = Quat(target.q_ND.coeffs() / norm);
   r.omega_DN_D = target.omega_DN_D;
   r.omega_dot_DN_D = target.omega_dot_DN_D;
-  // A slew starts from where the body is now; before any state, from the target itself.
-  reference_.command(r, has_state_ ? last_state_.q_NB : r.q_ND, last_state_.t_s);
+  // A slew starts from where the body is now; before any sample, from the target itself.
+  reference_.command(r, has_estimate_ ? estimate_.q_NB : r.q_ND, estimate_.t_s);
   has_target_ = true;
 }
 
-void AttitudeControlComponent::updateMode(Input input) {
+template <class Vehicle>
+void Component<Vehicle>::updateMode(Input input) {
   if (input == Input::Valid) {
     saturatingIncrement(good_in_row_);
     bad_in_row_ = 0;
@@ -136,44 +184,32 @@ void AttitudeControlComponent::updateMode(Input input) {
   }
 }
 
-void AttitudeControlComponent::computeTorque(Input input) {
+template <class Vehicle>
+void Component<Vehicle>::actuate(Input input) {
   if (mode_ == Mode::Safe) {
-    telemetry_.torque_B =
-        has_state_ ? controller_.rateDamping(last_state_.omega_BN_B) : Vec3::Zero();
+    command_ = has_estimate_ && vehicle_.dampsInSafe(input)
+                   ? vehicle_.actuate(controller_.rateDamping(estimate_.omega_BN_B))
+                   : vehicle_.off();
     return;
   }
   if (input != Input::Valid) {
-    return;  // a bad or missing state holds the last torque until SAFE takes over
+    command_ = vehicle_.hold(command_);
+    return;
   }
   Reference ref;
   if (has_target_) {
-    ref = reference_.at(last_state_.t_s);
+    ref = reference_.at(estimate_.t_s);
   } else {
     ref.q_ND = q_hold_;
   }
-  const ControlOutput u = controller_.update(last_state_.q_NB, last_state_.omega_BN_B, ref);
+  const ControlOutput u = controller_.update(estimate_.q_NB, estimate_.omega_BN_B, ref);
   telemetry_.attitude_error = u.attitude_error;
   telemetry_.rate_error = u.rate_error;
-  telemetry_.omega_est_B = last_state_.omega_BN_B;
   telemetry_.error_angle = u.error_angle;
-  telemetry_.torque_B = u.torque_B;
+  telemetry_.omega_est_B = estimate_.omega_BN_B;
+  command_ = vehicle_.actuate(u.torque_B);
 }
 
-std::uint32_t AttitudeControlComponent::gimbalFlags() const {
-  if (!has_state_) {
-    return 0;
-  }
-  // |pitch| > limit  <=>  |sin pitch| > sin(limit), with sin pitch = 2(wy − xz) (SPEC §2).
-  const Quat& q = last_state_.q_NB;
-  const double sin_pitch = std::fabs(2.0 * (q.w() * q.y() - q.x() * q.z()));
-  std::uint32_t flags = 0;
-  if (sin_pitch > std::sin(ComponentLimits::kGimbalWarningPitch)) {
-    flags |= fault::kGimbalWarning;
-  }
-  if (sin_pitch > std::sin(ComponentLimits::kGimbalAlarmPitch)) {
-    flags |= fault::kGimbalAlarm;
-  }
-  return flags;
-}
+template class Component<IdealVehicle>;
 
 }  // namespace acs

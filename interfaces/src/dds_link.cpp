@@ -78,15 +78,15 @@ std::optional<TorqueOut> DdsLink::awaitTorque(std::uint32_t run, std::uint64_t s
   }
 }
 
-bool DdsLink::exchange(const StateIn& state, Vec3& torque_B) {
+bool DdsLink::exchange(const StateIn& state, TorqueOut& torque) {
   const auto start = Clock::now();
   if (!publish(state)) {
     return false;
   }
   // The first torque may wait as long as discovery: the FSW's writer may not know us yet.
   const Seconds timeout = answered_ ? timeouts_.torque : timeouts_.discovery;
-  const std::optional<TorqueOut> torque = awaitTorque(state.run, state.step, timeout);
-  if (!torque) {
+  const std::optional<TorqueOut> answer = awaitTorque(state.run, state.step, timeout);
+  if (!answer) {
     error_ = "no torque for run " + std::to_string(state.run) + " step " +
              std::to_string(state.step) + " within " + std::to_string(timeout.count()) +
              " s: the FSW on domain " + std::to_string(participant_.domain()) +
@@ -96,12 +96,12 @@ bool DdsLink::exchange(const StateIn& state, Vec3& torque_B) {
   answered_ = true;
   round_trips_us_.push_back(
       std::chrono::duration<double, std::micro>(Clock::now() - start).count());
-  torque_B = torque->torque_B;
+  torque = *answer;
   return true;
 }
 
 bool RealTimeLink::command(const TargetIn& target) {
-  held_ = Vec3::Zero();
+  held_ = TorqueOut{};
   if (!link_.command(target)) {
     return false;
   }
@@ -109,7 +109,7 @@ bool RealTimeLink::command(const TargetIn& target) {
   return true;
 }
 
-bool RealTimeLink::exchange(const StateIn& state, Vec3& torque_B) {
+bool RealTimeLink::exchange(const StateIn& state, TorqueOut& torque) {
   const auto deadline = start_ + std::chrono::duration_cast<Clock::duration>(
                                      period_ * static_cast<double>(state.step));
   std::this_thread::sleep_until(deadline);
@@ -119,14 +119,14 @@ bool RealTimeLink::exchange(const StateIn& state, Vec3& torque_B) {
     return false;
   }
   const Seconds budget = period_ / 2.0 - (sent - deadline);
-  if (const auto torque = link_.awaitTorque(state.run, state.step,
+  if (const auto answer = link_.awaitTorque(state.run, state.step,
                                             budget > Seconds::zero() ? budget : Seconds::zero())) {
     latencies_us_.push_back(std::chrono::duration<double, std::micro>(Clock::now() - sent).count());
-    held_ = torque->torque_B;
+    held_ = *answer;
   } else {
     ++late_;
   }
-  torque_B = held_;
+  torque = held_;
   return true;
 }
 

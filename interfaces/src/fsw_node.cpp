@@ -44,9 +44,9 @@ void FswNode::log(const std::string& line) const {
   }
 }
 
-void FswNode::publish(const StepOut& out, std::uint32_t extra_faults) {
+void FswNode::publish(const AttitudeControlComponent::Out& out, std::uint32_t extra_faults) {
   if (out.answered) {
-    wire::TorqueCommand torque = toWire(out.torque);
+    wire::TorqueCommand torque = toWire(out.command);
     torque_->write(&torque);
   }
   Telemetry t = out.telemetry;
@@ -70,7 +70,7 @@ void FswNode::onPlantLost() {
   log("the plant went away after run " + std::to_string(run_) + " step " + std::to_string(step_));
   // No more states: the executive reports missing ones until the component is in SAFE.
   for (std::uint32_t i = 0; i < ComponentLimits::kBadToSafe; ++i) {
-    publish(executive_.onMissingState(), 0);
+    publish(executive_.onMissingSample(), 0);
   }
   endRun(!options_.last_step.has_value());
 }
@@ -113,7 +113,7 @@ FswNodeReport FswNode::serve(const FswNodeOptions& options,
         run_ = state->run;
         log("run " + std::to_string(run_) + ": first state at step " + std::to_string(state->step));
       }
-      publish(executive_.onState(*state), slipped ? fault::kCycleSlip : 0);
+      publish(executive_.onSample(*state), slipped ? fault::kCycleSlip : 0);
       step_ = state->step;
       ++report_.steps;
       if (options.last_step && state->step >= *options.last_step) {
@@ -122,7 +122,7 @@ FswNodeReport FswNode::serve(const FswNodeOptions& options,
     } else if (in_run_ && matchedCount(state_) == 0) {
       onPlantLost();
     } else if (in_run_ && options.mode == RunMode::RealTime) {
-      publish(executive_.onMissingState(), fault::kCycleSlip);
+      publish(executive_.onMissingSample(), fault::kCycleSlip);
     }
     report_.cycle_slips += slipped ? 1 : 0;
   }

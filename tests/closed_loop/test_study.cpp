@@ -38,7 +38,7 @@ std::string trialCsv(const ComponentConfig& config, const sim::RunSpec& spec) {
 
 // A link that hands the FSW -q on every other step (and can negate the target too).
 struct SignFlippingLink {
-  sim::DirectLink inner;
+  sim::DirectLink<AttitudeControlComponent> inner;
   bool flip_target;
   bool command(TargetIn t) {
     if (flip_target) {
@@ -46,7 +46,7 @@ struct SignFlippingLink {
     }
     return inner.command(t);
   }
-  bool exchange(StateIn s, Vec3& torque) {
+  bool exchange(StateIn s, TorqueOut& torque) {
     if (s.step % 2 == 1) {
       s.q_NB.coeffs() = -s.q_NB.coeffs();
     }
@@ -94,11 +94,13 @@ TEST(Study, FeedbackLinearizationGivesLinearErrorDynamicsWithTheFullInertia) {
     AttitudeControlComponent component;
     CHECK_TRUE(component.configure(c) == Status::Ok);
     sim::DirectLink link(component);
-    sim::RigidBodyPlant plant;
+    sim::IdealPlant plant;
     const Mat3 J = inertiaFull();
     double worst = 0.0;
     sim::runClosedLoop(
-        link, plant, 1, sim::targetCommand(spec, 1), kTiming, [&](const StateIn& s, const Vec3& u) {
+        link, plant, 1, sim::targetCommand(spec, 1), kTiming,
+        [&](const StateIn& s, const TorqueOut& command) {
+          const Vec3& u = command.torque_B;
           const double tau = std::fmin(s.t_s / T, 1.0);
           const double angle =
               Theta * (10 * std::pow(tau, 3) - 15 * std::pow(tau, 4) + 6 * std::pow(tau, 5));
@@ -112,7 +114,7 @@ TEST(Study, FeedbackLinearizationGivesLinearErrorDynamicsWithTheFullInertia) {
           const Vec3 alpha_r = R_BD * (accel * axis);
           const Vec3 e_q = minus(s.q_NB, q_d);
           const Vec3 e_w = s.omega_BN_B - omega_r;
-          const Vec3 omega_dot = plant.angularAcceleration(s.omega_BN_B, u);
+          const Vec3 omega_dot = plant.body().angularAcceleration(s.omega_BN_B, u);
           const Vec3 feedback = -c.controller.k_q * e_q - c.controller.k_w * e_w;
           const Vec3 residual = J * (omega_dot + s.omega_BN_B.cross(omega_r) - alpha_r) - feedback;
           worst = std::fmax(worst, residual.norm() / (feedback.norm() + 1.0));
@@ -170,11 +172,11 @@ TEST(Study, ClosedLoopMatchesAnIndependentAdaptiveTruth) {
       AttitudeControlComponent ours;
       CHECK_TRUE(ours.configure(studyConfig(kind)) == Status::Ok);
       sim::DirectLink link(ours);
-      sim::RigidBodyPlant plant;
+      sim::IdealPlant plant;
       sim::runClosedLoop(link, plant, 1, sim::targetCommand(trials[i], 1), kTiming,
-                         [&](const StateIn& s, const Vec3& u) {
+                         [&](const StateIn& s, const TorqueOut& u) {
                            states.push_back(s);
-                           torques.push_back(u);
+                           torques.push_back(u.torque_B);
                          });
       double peak = 0.0;
       for (const Vec3& u : torques) {
@@ -193,7 +195,7 @@ TEST(Study, ClosedLoopMatchesAnIndependentAdaptiveTruth) {
         s.t_s = kTiming.time(k);
         s.q_NB = Quat(x[0], x[1], x[2], x[3]).normalized();
         s.omega_BN_B = x.tail<3>();
-        const Vec3 u = executive.onState(s).torque.torque_B;
+        const Vec3 u = executive.onSample(s).command.torque_B;
         CHECK_TRUE(angleBetween(states[k].q_NB, s.q_NB) <= 1e-6);
         CHECK_TRUE((states[k].omega_BN_B - s.omega_BN_B).norm() <= 1e-8);
         CHECK_TRUE((torques[k] - u).norm() <= 1e-6 * peak);

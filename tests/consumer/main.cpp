@@ -24,8 +24,9 @@ int main() {
     state.step = k;
     state.t_s = static_cast<double>(k) * 0.02;
     state.omega_BN_B = acs::Vec3(0.001, 0.0, -0.002);
-    const acs::StepOut out = component.step(&state, k == 0 ? &target : nullptr);
-    finite = finite && out.answered && out.torque.torque_B.allFinite();
+    const acs::AttitudeControlComponent::Out out =
+        component.step(&state, k == 0 ? &target : nullptr);
+    finite = finite && out.answered && out.command.torque_B.allFinite();
   }
   return finite && component.mode() == acs::Mode::Track ? 0 : 1;
 }

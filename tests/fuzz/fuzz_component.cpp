@@ -43,7 +43,7 @@ using acs::Mode;
 using acs::Quat;
 using acs::StateIn;
 using acs::Status;
-using acs::StepOut;
+using StepOut = acs::AttitudeControlComponent::Out;
 using acs::TargetIn;
 using acs::Telemetry;
 using acs::Vec3;
@@ -326,16 +326,16 @@ class Model {
                  static_cast<unsigned>(tm.faults), tm.torque_B.x(), tm.torque_B.y(),
                  tm.torque_B.z());
 #endif
-    if (!out.torque.torque_B.allFinite() || !tm.torque_B.allFinite()) {
+    if (!out.command.torque_B.allFinite() || !tm.torque_B.allFinite()) {
       violation("torque not finite", op);
     }
-    if (tm.torque_B != out.torque.torque_B) {
+    if (tm.torque_B != out.command.torque_B) {
       violation("telemetry torque differs from the command", op);
     }
     if (!std::isfinite(tm.error_angle) || tm.error_angle < 0.0 || tm.error_angle > kPi + 1e-12) {
       violation("error angle outside [0, pi]", op);
     }
-    if (s != nullptr && (tm.step != s->step || tm.run != s->run || out.torque.step != s->step)) {
+    if (s != nullptr && (tm.step != s->step || tm.run != s->run || out.command.step != s->step)) {
       violation("step or run not echoed", op);
     }
     if ((tm.faults & fault::kGimbalAlarm) != 0 && (tm.faults & fault::kGimbalWarning) == 0) {
@@ -346,8 +346,8 @@ class Model {
     }
     if (!configured_) {
       if (tm.faults != fault::kNotConfigured || tm.mode != Mode::Standby ||
-          !out.torque.torque_B.isZero(0.0) || tm.rejected_states != 0 || tm.rejected_targets != 0 ||
-          tm.stale_steps != 0) {
+          !out.command.torque_B.isZero(0.0) || tm.rejected_states != 0 ||
+          tm.rejected_targets != 0 || tm.stale_steps != 0) {
         violation("an unconfigured component did something", op);
       }
       return;
@@ -357,7 +357,7 @@ class Model {
     }
     if (config_.controller.torque_limited) {
       const Vec3& limit = config_.controller.torque_limit_B;
-      if (((out.torque.torque_B.cwiseAbs() - limit).array() > 0.0).any()) {
+      if (((out.command.torque_B.cwiseAbs() - limit).array() > 0.0).any()) {
         violation("torque above the per-axis limit", op);
       }
     }
@@ -434,15 +434,15 @@ class Model {
 
     // Torque rules of the modes.
     const bool has_state = has_state_ || input == Input::Valid;
-    if (after == Mode::Safe && !has_state && !out.torque.torque_B.isZero(0.0)) {
+    if (after == Mode::Safe && !has_state && !out.command.torque_B.isZero(0.0)) {
       violation("SAFE without any valid state, yet a torque", op);
     }
     if ((input == Input::Ignored || (after != Mode::Safe && input != Input::Valid)) &&
-        out.torque.torque_B != torque_) {
+        out.command.torque_B != torque_) {
       violation("a bad, missing or ignored state did not hold the last torque", op);
     }
     if (after == Mode::Standby && fresh_ && input != Input::Valid && input != Input::Ignored &&
-        !out.torque.torque_B.isZero(0.0)) {
+        !out.command.torque_B.isZero(0.0)) {
       violation("a torque before any valid state", op);
     }
 
@@ -459,7 +459,7 @@ class Model {
     has_target_ = has_target;
     mode_ = after;
     counters_ = tm;
-    torque_ = out.torque.torque_B;
+    torque_ = out.command.torque_B;
   }
 
   bool configured_flag() const { return configured_; }
@@ -500,8 +500,8 @@ bool sameConfig(const ComponentConfig& a, const ComponentConfig& b) {
 bool sameOutput(const StepOut& a, const StepOut& b) {
   const Telemetry& x = a.telemetry;
   const Telemetry& y = b.telemetry;
-  return a.answered == b.answered && a.torque.run == b.torque.run &&
-         a.torque.step == b.torque.step && a.torque.torque_B == b.torque.torque_B &&
+  return a.answered == b.answered && a.command.run == b.command.run &&
+         a.command.step == b.command.step && a.command.torque_B == b.command.torque_B &&
          x.run == y.run && x.step == y.step && x.mode == y.mode && x.faults == y.faults &&
          x.attitude_error == y.attitude_error && x.rate_error == y.rate_error &&
          (x.error_angle == y.error_angle) && x.torque_B == y.torque_B &&
@@ -629,7 +629,7 @@ void runExecutive(Reader& in, AttitudeControlComponent& fsw, AttitudeControlComp
     if (kind == 4 || kind == 7) {
       const unsigned n = kind == 7 ? 1U + (in.byte() & 15U) : 1U;
       for (unsigned i = 0; i < n; ++i) {
-        stepBoth(nullptr, executive.onMissingState());
+        stepBoth(nullptr, executive.onMissingSample());
       }
       continue;
     }
@@ -641,7 +641,7 @@ void runExecutive(Reader& in, AttitudeControlComponent& fsw, AttitudeControlComp
       has_run = true;
       pending = has_target;
     }
-    const StepOut out = executive.onState(s);
+    const StepOut out = executive.onSample(s);
     if (out.telemetry.run != s.run) {
       violation("the executive answered another run", op);
     }

@@ -72,7 +72,7 @@ bool startupSelfTest() {
 void printSizes() {
   Line line;
   line.text("SIZEOF AttitudeControlComponent=").dec(sizeof(acs::AttitudeControlComponent));
-  line.text(" StepOut=").dec(sizeof(acs::StepOut));
+  line.text(" StepOut=").dec(sizeof(acs::AttitudeControlComponent::Out));
   line.text(" StateIn=").dec(sizeof(acs::StateIn));
   line.text(" TargetIn=").dec(sizeof(acs::TargetIn));
   line.text(" RigidBodyPlant=").dec(sizeof(acs::sim::RigidBodyPlant));
@@ -85,10 +85,11 @@ bool finite(const acs::Vec3& v) {
 
 // One measured call of step(): paint, call, read the high-water mark. The three calls
 // are made from this one frame so they see the same stack pointer.
-[[gnu::noinline]] acs::StepOut measuredStep(const acs::StateIn* state, const acs::TargetIn* target,
-                                            std::uint32_t& stack_bytes) {
+[[gnu::noinline]] acs::AttitudeControlComponent::Out measuredStep(const acs::StateIn* state,
+                                                                  const acs::TargetIn* target,
+                                                                  std::uint32_t& stack_bytes) {
   acs_stack_paint(kStackPaint);
-  acs::StepOut out = g_component.step(state, target);
+  acs::AttitudeControlComponent::Out out = g_component.step(state, target);
   stack_bytes = acs_stack_used(kStackPaint);
   return out;
 }
@@ -115,7 +116,7 @@ bool closedLoop() {
 
   bool ok = true;
   std::uint32_t stack_max = 0;
-  acs::StepOut out;
+  acs::AttitudeControlComponent::Out out;
   for (std::uint64_t k = 0; k <= kSteps; ++k) {
     acs::StateIn state;
     state.run = 1;
@@ -127,18 +128,18 @@ bool closedLoop() {
     std::uint32_t stack_bytes = 0;
     out = measuredStep(&state, k == 0 ? &target : nullptr, stack_bytes);
     stack_max = stack_bytes > stack_max ? stack_bytes : stack_max;
-    ok = ok && out.answered && finite(out.torque.torque_B);
+    ok = ok && out.answered && finite(out.command.torque_B);
 
     Line line;
     line.text("CL ").dec(k);
     line.text(" ").hexDouble(state.q_NB.w()).text(" ").hexDouble(state.q_NB.x());
     line.text(" ").hexDouble(state.q_NB.y()).text(" ").hexDouble(state.q_NB.z());
     lineVec(line, state.omega_BN_B);
-    lineVec(line, out.torque.torque_B);
+    lineVec(line, out.command.torque_B);
     line.emit();
 
     if (k < kSteps) {
-      g_plant.advance(out.torque.torque_B, kH);  // torque held over [t_k, t_k+1)
+      g_plant.advance(out.command.torque_B, kH);  // torque held over [t_k, t_k+1)
     }
   }
 
@@ -154,9 +155,12 @@ bool closedLoop() {
   {
     Line line;
     line.text("CL-FINAL torque_Nm=");
-    lineVec(line, out.torque.torque_B);
-    line.text(" (").fixed(out.torque.torque_B.x(), 6).text(", ").fixed(out.torque.torque_B.y(), 6);
-    line.text(", ").fixed(out.torque.torque_B.z(), 6).text(")");
+    lineVec(line, out.command.torque_B);
+    line.text(" (")
+        .fixed(out.command.torque_B.x(), 6)
+        .text(", ")
+        .fixed(out.command.torque_B.y(), 6);
+    line.text(", ").fixed(out.command.torque_B.z(), 6).text(")");
     line.emit();
   }
   {
@@ -258,11 +262,11 @@ bool openLoop() {
       if (has_target) {
         target = targetIn(run.targets[r.target]);
       }
-      const acs::StepOut out =
+      const acs::AttitudeControlComponent::Out out =
           g_component.step(r.present ? &state : nullptr, has_target ? &target : nullptr);
       Line line;
       line.text("OL ").dec(run_index).text(" ").dec(i).text(out.answered ? " 1" : " 0");
-      lineVec(line, out.torque.torque_B);
+      lineVec(line, out.command.torque_B);
       line.emit();
     }
   }
@@ -292,8 +296,8 @@ bool closedLoopRuns() {
       state.t_s = static_cast<double>(k) * run.h;
       state.q_NB = g_plant.state().q_NB;
       state.omega_BN_B = g_plant.state().omega_BN_B;
-      acs::Vec3 torque_B = acs::Vec3::Zero();
-      if (!link.exchange(state, torque_B)) {
+      acs::TorqueOut torque;
+      if (!link.exchange(state, torque)) {
         completed = false;
         break;
       }
@@ -303,11 +307,11 @@ bool closedLoopRuns() {
       line.text(" ").hexDouble(state.q_NB.w()).text(" ").hexDouble(state.q_NB.x());
       line.text(" ").hexDouble(state.q_NB.y()).text(" ").hexDouble(state.q_NB.z());
       lineVec(line, state.omega_BN_B);
-      lineVec(line, torque_B);
+      lineVec(line, torque.torque_B);
       line.emit();
-      ok = ok && finite(torque_B);
+      ok = ok && finite(torque.torque_B);
       if (k < run.last_step) {
-        g_plant.advance(torque_B, run.h);  // torque held over [t_k, t_k+1)
+        g_plant.advance(torque.torque_B, run.h);  // torque held over [t_k, t_k+1)
       }
     }
     Line()

@@ -7,8 +7,8 @@ extern const unsigned char
     acs_sizeof_AttitudeControlComponent[sizeof(acs::AttitudeControlComponent)];
 const unsigned char acs_sizeof_AttitudeControlComponent[sizeof(acs::AttitudeControlComponent)] = {
     1};
-extern const unsigned char acs_sizeof_StepOut[sizeof(acs::StepOut)];
-const unsigned char acs_sizeof_StepOut[sizeof(acs::StepOut)] = {1};
+extern const unsigned char acs_sizeof_StepOut[sizeof(acs::AttitudeControlComponent::Out)];
+const unsigned char acs_sizeof_StepOut[sizeof(acs::AttitudeControlComponent::Out)] = {1};
 extern const unsigned char
     acs_alignof_AttitudeControlComponent[alignof(acs::AttitudeControlComponent)];
 const unsigned char acs_alignof_AttitudeControlComponent[alignof(acs::AttitudeControlComponent)] = {

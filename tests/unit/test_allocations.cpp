@@ -121,8 +121,9 @@ std::uint64_t run(acs::ErrorKind kind, std::uint64_t steps) {
     }
     const bool send_target = k % 500 == 0 || k % 2003 == 11;
     const bool missing = k % 89 == 3 || (k % 5000 >= 100 && k % 5000 < 106);  // and SAFE
-    const acs::StepOut out = fsw.step(missing ? nullptr : &s, send_target ? &target : nullptr);
-    finite += out.torque.torque_B.allFinite() ? 1 : 0;
+    const acs::AttitudeControlComponent::Out out =
+        fsw.step(missing ? nullptr : &s, send_target ? &target : nullptr);
+    finite += out.command.torque_B.allFinite() ? 1 : 0;
   }
   return finite;
 }

@@ -23,7 +23,7 @@ using acs::Reference;
 using acs::ReferenceKind;
 using acs::StateIn;
 using acs::Status;
-using acs::StepOut;
+using StepOut = acs::AttitudeControlComponent::Out;
 using acs::TargetIn;
 using acs::Vec3;
 namespace fault = acs::fault;
@@ -106,8 +106,8 @@ struct Harness {
   }
   StepOut step(const StateIn* s, const TargetIn* t = nullptr) {
     const StepOut out = fsw.step(s, t);
-    CHECK(out.torque.torque_B.allFinite());
-    CHECK(out.telemetry.torque_B == out.torque.torque_B);
+    CHECK(out.command.torque_B.allFinite());
+    CHECK(out.telemetry.torque_B == out.command.torque_B);
     return out;
   }
   StepOut step(const StateIn& s, const TargetIn* t = nullptr) { return step(&s, t); }
@@ -175,8 +175,8 @@ std::vector<TargetIn> invalidTargets(const TargetIn& good) {
 
 void checkSameOutput(const StepOut& a, const StepOut& b) {
   CHECK(a.answered == b.answered);
-  CHECK(a.torque.torque_B == b.torque.torque_B);
-  UNSIGNED_LONGS_EQUAL(a.torque.step, b.torque.step);
+  CHECK(a.command.torque_B == b.command.torque_B);
+  UNSIGNED_LONGS_EQUAL(a.command.step, b.command.step);
   const acs::Telemetry& ta = a.telemetry;
   const acs::Telemetry& tb = b.telemetry;
   ENUMS_EQUAL_INT(ta.mode, tb.mode);
@@ -198,7 +198,7 @@ TEST(ComponentConfig, ReportsWhichPartIsInvalidAndKeepsTheOldConfiguration) {
   const StateIn s = state(0, kQ0, kOmega0);
   StepOut out = fsw.step(&s, &kTarget);
   CHECK((out.telemetry.faults & fault::kNotConfigured) != 0);
-  CHECK(out.torque.torque_B == Vec3::Zero());
+  CHECK(out.command.torque_B == Vec3::Zero());
 
   ComponentConfig bad_controller{};
   bad_controller.controller.k_w = kNaN;
@@ -223,7 +223,7 @@ TEST(ComponentModes, StandbyHoldsTheFirstValidAttitudeAtZeroRate) {
   StepOut out = h.step(state(0, kQ0));
   ENUMS_EQUAL_INT(Mode::Standby, out.telemetry.mode);
   // At the hold attitude at rest the only torque is rounding of a zero error.
-  DOUBLES_EQUAL(0.0, out.torque.torque_B.norm(), 1e-9);
+  DOUBLES_EQUAL(0.0, out.command.torque_B.norm(), 1e-9);
   Reference hold;
   hold.q_ND = kQ0;
   const Vec3 small_rate(0.001, 0.002, -0.001);
@@ -233,9 +233,9 @@ TEST(ComponentModes, StandbyHoldsTheFirstValidAttitudeAtZeroRate) {
     const StateIn s = state(k, moved[k - 1], small_rate);
     out = h.step(s);
     ENUMS_EQUAL_INT(Mode::Standby, out.telemetry.mode);
-    CHECK_VEC_REL(lawOutput(h.config, s, hold).torque_B, out.torque.torque_B);
+    CHECK_VEC_REL(lawOutput(h.config, s, hold).torque_B, out.command.torque_B);
     // Restoring: pushes back toward the first attitude, not toward the previous one.
-    CHECK(out.torque.torque_B.dot(acs::minus(s.q_NB, kQ0)) < 0.0);
+    CHECK(out.command.torque_B.dot(acs::minus(s.q_NB, kQ0)) < 0.0);
   }
 }
 
@@ -245,7 +245,7 @@ TEST(ComponentModes, ATargetSwitchesToTrack) {
   const StateIn s = state(1, kQ0, kOmega0);
   const StepOut out = h.step(s, &kTarget);
   ENUMS_EQUAL_INT(Mode::Track, out.telemetry.mode);
-  CHECK_VEC_REL(lawOutput(h.config, s, referenceOf(kTarget)).torque_B, out.torque.torque_B);
+  CHECK_VEC_REL(lawOutput(h.config, s, referenceOf(kTarget)).torque_B, out.command.torque_B);
 }
 
 TEST(ComponentModes, FiveConsecutiveBadOrMissingStatesEnterSafeWithRateDamping) {
@@ -260,15 +260,15 @@ TEST(ComponentModes, FiveConsecutiveBadOrMissingStatesEnterSafeWithRateDamping) 
       const StepOut out = pattern[i] == 'M' ? h.missing() : h.step(bad);
       if (i < 4) {
         ENUMS_EQUAL_INT(Mode::Track, out.telemetry.mode);
-        CHECK(out.torque.torque_B == first.torque.torque_B);  // held
+        CHECK(out.command.torque_B == first.command.torque_B);  // held
       } else {
         ENUMS_EQUAL_INT(Mode::Safe, out.telemetry.mode);
-        CHECK_VEC_REL(Vec3(-100000.0 * kOmega0), out.torque.torque_B);  // -K_w ω_last
+        CHECK_VEC_REL(Vec3(-100000.0 * kOmega0), out.command.torque_B);  // -K_w ω_last
       }
     }
     const StepOut later = h.missing();
     ENUMS_EQUAL_INT(Mode::Safe, later.telemetry.mode);
-    CHECK_VEC_REL(Vec3(-100000.0 * kOmega0), later.torque.torque_B);
+    CHECK_VEC_REL(Vec3(-100000.0 * kOmega0), later.command.torque_B);
   }
 }
 
@@ -281,7 +281,7 @@ TEST(ComponentModes, SafeWithoutAnyValidStateCommandsZeroTorque) {
     out = h.missing();
   }
   ENUMS_EQUAL_INT(Mode::Safe, out.telemetry.mode);
-  CHECK(out.torque.torque_B == Vec3::Zero());
+  CHECK(out.command.torque_B == Vec3::Zero());
 }
 
 TEST(ComponentModes, SafeEndsAfterExactlyThreeConsecutiveValidStates) {
@@ -297,7 +297,7 @@ TEST(ComponentModes, SafeEndsAfterExactlyThreeConsecutiveValidStates) {
     for (const Vec3& rate : {rates[0], rates[1]}) {
       const StepOut out = h.step(state(k++, kQ0, rate));
       ENUMS_EQUAL_INT(Mode::Safe, out.telemetry.mode);
-      CHECK_VEC_REL(Vec3(-100000.0 * rate), out.torque.torque_B);  // on the newest valid rate
+      CHECK_VEC_REL(Vec3(-100000.0 * rate), out.command.torque_B);  // on the newest valid rate
     }
     ENUMS_EQUAL_INT(Mode::Safe, h.missing().telemetry.mode);
     for (int i = 0; i < 3; ++i) {
@@ -311,7 +311,7 @@ TEST(ComponentModes, SafeEndsAfterExactlyThreeConsecutiveValidStates) {
           ref = Reference{};
           ref.q_ND = kQ0;  // the first valid attitude since reset
         }
-        CHECK_VEC_REL(lawOutput(h.config, s, ref).torque_B, out.torque.torque_B);
+        CHECK_VEC_REL(lawOutput(h.config, s, ref).torque_B, out.command.torque_B);
       }
     }
   }
@@ -330,7 +330,7 @@ TEST(ComponentInputs, InvalidStatesAreRejectedCountedAndHoldTheTorque) {
     CHECK(out.answered);  // answered, with the held torque
     CHECK(has(out, fault::kStateRejected));
     UNSIGNED_LONGS_EQUAL(1, out.telemetry.rejected_states);
-    CHECK(out.torque.torque_B == first.torque.torque_B);
+    CHECK(out.command.torque_B == first.command.torque_B);
     ENUMS_EQUAL_INT(Mode::Track, out.telemetry.mode);
     // The next valid state is used normally, with the new target; the counter keeps its value.
     const StateIn next = state(2, kQ0, kOmega0);
@@ -338,7 +338,7 @@ TEST(ComponentInputs, InvalidStatesAreRejectedCountedAndHoldTheTorque) {
     CHECK_FALSE(has(after, fault::kStateRejected));
     UNSIGNED_LONGS_EQUAL(1, after.telemetry.rejected_states);
     CHECK_VEC_REL(lawOutput(h.config, next, referenceOf(kOtherTarget)).torque_B,
-                  after.torque.torque_B);
+                  after.command.torque_B);
   }
 }
 
@@ -349,7 +349,7 @@ TEST(ComponentInputs, AnInvalidFirstStateIsNotHeld) {
   h.step(bad);
   const StepOut out = h.step(state(1, kQ0));
   // STANDBY holds the first *valid* attitude: no torque at it at rest.
-  DOUBLES_EQUAL(0.0, out.torque.torque_B.norm(), 1e-9);
+  DOUBLES_EQUAL(0.0, out.command.torque_B.norm(), 1e-9);
 }
 
 TEST(ComponentInputs, NearUnitQuaternionsAreRenormalizedAndBoundaryRatesAccepted) {
@@ -367,7 +367,7 @@ TEST(ComponentInputs, NearUnitQuaternionsAreRenormalizedAndBoundaryRatesAccepted
         s.q_NB.coeffs() *= scale;
         const StepOut out = scaled.step(s, &kOtherTarget);
         CHECK(out.telemetry.faults == 0);
-        CHECK_VEC_REL(reference.torque.torque_B, out.torque.torque_B);
+        CHECK_VEC_REL(reference.command.torque_B, out.command.torque_B);
         CHECK_VEC_REL(reference.telemetry.attitude_error, out.telemetry.attitude_error);
       }
     }
@@ -397,7 +397,7 @@ TEST(ComponentInputs, StatesNotNewerThanTheLastAcceptedAreIgnored) {
   const StateIn next = state(6, kQ0 * axisAngle(0.2, Vec3::UnitZ()), kOmega0);
   const StepOut out = h.step(next);
   CHECK(out.answered && out.telemetry.faults == 0);
-  CHECK_VEC_REL(lawOutput(h.config, next, referenceOf(kTarget)).torque_B, out.torque.torque_B);
+  CHECK_VEC_REL(lawOutput(h.config, next, referenceOf(kTarget)).torque_B, out.command.torque_B);
 }
 
 TEST(ComponentInputs, MissingStatesAreCountedAsStale) {
@@ -409,7 +409,7 @@ TEST(ComponentInputs, MissingStatesAreCountedAsStale) {
     CHECK(has(out, fault::kStateMissing));
     UNSIGNED_LONGS_EQUAL(n, out.telemetry.stale_steps);
     UNSIGNED_LONGS_EQUAL(0, out.telemetry.rejected_states);
-    CHECK(out.torque.torque_B == first.torque.torque_B);
+    CHECK(out.command.torque_B == first.command.torque_B);
   }
 }
 
@@ -425,7 +425,7 @@ TEST(ComponentInputs, InvalidTargetsAreRejectedAndThePreviousKept) {
     const StepOut out = h.step(s1, &bad);
     CHECK(has(out, fault::kTargetRejected));
     UNSIGNED_LONGS_EQUAL(1, out.telemetry.rejected_targets);
-    CHECK(out.torque.torque_B == kept.torque.torque_B);
+    CHECK(out.command.torque_B == kept.command.torque_B);
     ENUMS_EQUAL_INT(Mode::Track, out.telemetry.mode);
     // Before any target a rejected one leaves the component in STANDBY.
     Harness fresh;
@@ -442,7 +442,7 @@ TEST(ComponentInputs, ATargetOfNormAtLeastHalfIsNormalized) {
   Harness unit;
   const StepOut out = h.step(state(0, kQ0, kOmega0), &scaled);
   CHECK(out.telemetry.faults == 0);
-  CHECK_VEC_REL(unit.step(state(0, kQ0, kOmega0), &kTarget).torque.torque_B, out.torque.torque_B);
+  CHECK_VEC_REL(unit.step(state(0, kQ0, kOmega0), &kTarget).command.torque_B, out.command.torque_B);
 }
 
 TEST_GROUP(ComponentTelemetry){};
@@ -459,13 +459,13 @@ TEST(ComponentTelemetry, MatchesTheControlLawForTheSameInputs) {
       const StepOut out = h.step(s, k == 0 ? &moving : nullptr);
       const acs::ControlOutput law = lawOutput(h.config, s, referenceOf(moving));
       CHECK(out.answered);
-      UNSIGNED_LONGS_EQUAL(7, out.torque.run);
-      UNSIGNED_LONGS_EQUAL(k, out.torque.step);
+      UNSIGNED_LONGS_EQUAL(7, out.command.run);
+      UNSIGNED_LONGS_EQUAL(k, out.command.step);
       UNSIGNED_LONGS_EQUAL(k, out.telemetry.step);
       CHECK_VEC_REL(law.attitude_error, out.telemetry.attitude_error);
       CHECK_VEC_REL(law.rate_error, out.telemetry.rate_error);
       DOUBLES_EQUAL(law.error_angle, out.telemetry.error_angle, kRelTol * law.error_angle);
-      CHECK_VEC_REL(law.torque_B, out.torque.torque_B);
+      CHECK_VEC_REL(law.torque_B, out.command.torque_B);
     }
   }
 }
@@ -500,7 +500,7 @@ TEST(ComponentTelemetry, SlewReferenceStartsFromTheAttitudeAtCommandTime) {
   for (std::uint64_t k : {std::uint64_t{11}, 10 + (end - 10) / 3, end}) {
     const StateIn s = state(k, kQ0, kOmega0);
     out = h.step(s);
-    CHECK_VEC_REL(lawOutput(config, s, slew.at(s.t_s)).torque_B, out.torque.torque_B);
+    CHECK_VEC_REL(lawOutput(config, s, slew.at(s.t_s)).torque_B, out.command.torque_B);
   }
   DOUBLES_EQUAL(acs::angleBetween(kQ0, kTarget.q_ND), out.telemetry.error_angle, 1e-12);
 }
@@ -533,7 +533,7 @@ TEST(ComponentTelemetry, ResetReturnsToTheJustConfiguredState) {
     if (k == 0) {
       CHECK(a.telemetry.faults == 0 && a.telemetry.rejected_targets == 0);
       ENUMS_EQUAL_INT(Mode::Standby, a.telemetry.mode);
-      DOUBLES_EQUAL(0.0, a.torque.torque_B.norm(), 1e-9);  // holds the new first attitude
+      DOUBLES_EQUAL(0.0, a.command.torque_B.norm(), 1e-9);  // holds the new first attitude
     }
   }
 }

@@ -48,10 +48,10 @@ std::vector<StateIn> recordedStates(ErrorKind kind) {
   AttitudeControlComponent component;
   component.configure(c);
   sim::DirectLink link(component);
-  sim::RigidBodyPlant plant;
+  sim::IdealPlant plant;
   std::vector<StateIn> states;
   sim::runClosedLoop(link, plant, 1, sim::targetCommand(sim::studyTrials()[5], 1), sim::Timing{},
-                     [&](const StateIn& s, const Vec3&) { states.push_back(s); });
+                     [&](const StateIn& s, const TorqueOut&) { states.push_back(s); });
   return states;
 }
 
@@ -102,7 +102,7 @@ int main(int argc, char** argv) {
       s.t_s = r.t_s;
       s.q_NB = r.q_NB;
       s.omega_BN_B = r.omega_BN_B;
-      sink += component.step(&s, nullptr).torque.torque_B;
+      sink += component.step(&s, nullptr).command.torque_B;
     });
     print("component step (manifold)", f, calls, 300);
   }

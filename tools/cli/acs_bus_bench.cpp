@@ -46,7 +46,7 @@ int ping(bus::Participant& p, std::uint64_t samples) {
   s.run = 1;
   for (std::uint64_t k = 0; k < samples; ++k) {
     s.step = k;
-    Vec3 torque;
+    TorqueOut torque;
     if (!link.exchange(s, torque)) {
       std::cerr << "acs-bus-bench: " << link.error() << '\n';
       return 4;

@@ -38,7 +38,7 @@ struct KindLoop {
   KindLoop(const KindLoop&) = delete;
   KindLoop& operator=(const KindLoop&) = delete;
   AttitudeControlComponent component;
-  sim::DirectLink link{component};
+  sim::DirectLink<AttitudeControlComponent> link{component};
 };
 
 struct TrialOutcome {

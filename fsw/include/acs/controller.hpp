@@ -35,8 +35,8 @@ struct Reference {
 struct ControlOutput {
   Vec3 attitude_error = Vec3::Zero();  //!< [rad] e_q of the configured error kind
   Vec3 rate_error = Vec3::Zero();      //!< [rad/s] e_omega = omega - omega_r, in B
-  double error_angle = 0.0;      //!< [rad] geodesic |q ⊖ q_d|, whatever the error kind
-  Vec3 torque_B = Vec3::Zero();  //!< [N·m]
+  double error_angle = 0.0;            //!< [rad] geodesic |q ⊖ q_d|, whatever the error kind
+  Vec3 torque_B = Vec3::Zero();        //!< [N·m]
 };
 
 class AttitudeController {

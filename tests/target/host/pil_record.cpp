@@ -80,8 +80,9 @@ class RecordingLink {
     return inner_.command(target);
   }
 
-  bool exchange(const StateIn& state, Vec3& torque_B) {
-    const bool ok = inner_.exchange(state, torque_B);
+  bool exchange(const StateIn& state, TorqueOut& torque) {
+    const bool ok = inner_.exchange(state, torque);
+    const Vec3& torque_B = torque.torque_B;
     recording_->states.push_back(state);
     recording_->torques.push_back(torque_B);
     recording_->answered.push_back(ok);
@@ -90,7 +91,7 @@ class RecordingLink {
   }
 
  private:
-  sim::DirectLink inner_;
+  sim::DirectLink<AttitudeControlComponent> inner_;
   Recording* recording_ = nullptr;
 };
 
@@ -643,8 +644,9 @@ std::string hostLog(const std::vector<Recording>& recs, bool& replay_identical) 
     const Recording& r = recs[run];
     component.configure(studyConfig(r.error));
     for (std::size_t i = 0; i < r.states.size(); ++i) {
-      const StepOut o = component.step(&r.states[i], i == 0 ? &r.targets[0] : nullptr);
-      const Vec3& u = o.torque.torque_B;
+      const AttitudeControlComponent::Out o =
+          component.step(&r.states[i], i == 0 ? &r.targets[0] : nullptr);
+      const Vec3& u = o.command.torque_B;
       replay_identical = replay_identical && o.answered == r.answered[i] &&
                          bitsOf(u.x()) == bitsOf(r.torques[i].x()) &&
                          bitsOf(u.y()) == bitsOf(r.torques[i].y()) &&

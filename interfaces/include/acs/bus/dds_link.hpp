@@ -27,7 +27,7 @@ class DdsLink {
   //! Publishes the target and waits until the FSW has it.
   bool command(const TargetIn& target);
   //! Lockstep: publishes the state and waits for its torque.
-  bool exchange(const StateIn& state, Vec3& torque_B);
+  bool exchange(const StateIn& state, TorqueOut& torque);
 
   //! Real-time primitives: publish a state; take the torque of (run, step) if it arrives
   //! before the deadline (older torques are dropped).
@@ -58,7 +58,7 @@ class RealTimeLink {
   RealTimeLink(DdsLink& link, double rate_hz) : link_(link), period_(1.0 / rate_hz) {}
 
   bool command(const TargetIn& target);
-  bool exchange(const StateIn& state, Vec3& torque_B);
+  bool exchange(const StateIn& state, TorqueOut& torque);
 
   std::uint64_t lateTorques() const { return late_; }
   const std::vector<double>& latenciesUs() const { return latencies_us_; }
@@ -68,7 +68,7 @@ class RealTimeLink {
   DdsLink& link_;
   Seconds period_;
   std::chrono::steady_clock::time_point start_{};
-  Vec3 held_ = Vec3::Zero();
+  TorqueOut held_{};
   std::uint64_t late_ = 0;
   std::vector<double> latencies_us_;
   std::vector<double> jitters_us_;

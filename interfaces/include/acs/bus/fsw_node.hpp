@@ -44,12 +44,12 @@ class FswNode {
 
  private:
   void drainTargets(Seconds wait_for_first);
-  void publish(const StepOut& out, std::uint32_t extra_faults);
+  void publish(const AttitudeControlComponent::Out& out, std::uint32_t extra_faults);
   void onPlantLost();
   void endRun(bool completed);
   void log(const std::string& line) const;
 
-  LockstepExecutive executive_;
+  LockstepExecutive<AttitudeControlComponent> executive_;
   eprosima::fastdds::dds::DataReader* state_ = nullptr;
   eprosima::fastdds::dds::DataReader* target_ = nullptr;
   eprosima::fastdds::dds::DataWriter* torque_ = nullptr;

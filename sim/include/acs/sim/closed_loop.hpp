@@ -1,12 +1,13 @@
-// The one closed loop (DESIGN "One loop, two links"). It does not know how the FSW is
-// reached: a Link has `bool command(const TargetIn&)` and
-// `bool exchange(const StateIn&, Vec3& torque_B)`; both return false on a link failure.
+// The one closed loop (sim/README.md, "One loop"). It knows neither how the FSW is reached
+// nor which vehicle flies: a Link has `bool command(const TargetIn&)` and
+// `bool exchange(const Sample&, Command&)` (both false on a link failure); a Vehicle is the
+// plant side of one vehicle, `Sample sense(run, step, t_s)` (what its sensor reads of the
+// truth) and `actuate(const Command&, h)` (its actuator over one period).
 #pragma once
 
 #include <cstdint>
 
 #include "acs/messages.hpp"
-#include "acs/sim/plant.hpp"
 #include "acs/sim/scenario.hpp"
 
 namespace acs::sim {
@@ -16,30 +17,26 @@ struct LoopOutcome {
   std::uint64_t steps = 0;  //!< rows delivered; on failure, the step it stalled at
 };
 
-//! Runs steps k = 0 … N: state k out, torque back, row to the sink, torque held over [t_k, t_k+1).
-template <class Link, class Sink>
-LoopOutcome runClosedLoop(Link& link, RigidBodyPlant& plant, std::uint32_t run,
-                          const TargetIn& target, const Timing& timing, Sink&& sink) {
+//! Runs steps k = 0 … N: sample k out, command back, row to the sink, command applied over
+//! [t_k, t_k+1).
+template <class Link, class Vehicle, class Sink>
+LoopOutcome runClosedLoop(Link& link, Vehicle& vehicle, std::uint32_t run, const TargetIn& target,
+                          const Timing& timing, Sink&& sink) {
   LoopOutcome outcome;
   if (!link.command(target)) {
     return outcome;
   }
   const std::uint64_t last = timing.lastStep();
   for (std::uint64_t k = 0; k <= last; ++k) {
-    StateIn state;
-    state.run = run;
-    state.step = k;
-    state.t_s = timing.time(k);
-    state.q_NB = plant.state().q_NB;
-    state.omega_BN_B = plant.state().omega_BN_B;
-    Vec3 torque_B = Vec3::Zero();
+    const typename Vehicle::Sample sample = vehicle.sense(run, k, timing.time(k));
+    typename Vehicle::Command command{};
     outcome.steps = k;
-    if (!link.exchange(state, torque_B)) {
+    if (!link.exchange(sample, command)) {
       return outcome;
     }
-    sink(state, torque_B);
+    sink(sample, command);
     if (k < last) {
-      plant.advance(torque_B, timing.h());
+      vehicle.actuate(command, timing.h());
     }
   }
   outcome.steps = last + 1;

@@ -6,18 +6,19 @@
 
 namespace acs::sim {
 
+template <class Component>
 class DirectLink {
  public:
-  explicit DirectLink(AttitudeControlComponent& component) : executive_(component) {}
+  explicit DirectLink(Component& component) : executive_(component) {}
 
   bool command(const TargetIn& target) {
     executive_.onTarget(target);
     return true;
   }
 
-  bool exchange(const StateIn& state, Vec3& torque_B) {
-    const StepOut out = executive_.onState(state);
-    torque_B = out.torque.torque_B;
+  bool exchange(const typename Component::Sample& sample, typename Component::Command& command) {
+    const typename Component::Out out = executive_.onSample(sample);
+    command = out.command;
     telemetry_ = out.telemetry;
     return out.answered;
   }
@@ -25,7 +26,7 @@ class DirectLink {
   const Telemetry& telemetry() const { return telemetry_; }
 
  private:
-  LockstepExecutive executive_;
+  LockstepExecutive<Component> executive_;
   Telemetry telemetry_{};
 };
 

@@ -6,6 +6,7 @@
 #include <ostream>
 
 #include "acs/sim/closed_loop.hpp"
+#include "acs/sim/ideal_plant.hpp"
 #include "acs/sim/metrics.hpp"
 #include "acs/sim/trial_csv.hpp"
 
@@ -19,7 +20,7 @@ struct TrialResult {
 template <class Link>
 TrialResult runTrial(Link& link, std::uint32_t run, const RunSpec& spec, const Timing& timing,
                      std::ostream* csv, const RigidBodyState& initial = {}) {
-  RigidBodyPlant plant(inertiaFull(), initial);
+  IdealPlant plant(inertiaFull(), initial);
   MetricsAccumulator metrics(initial.q_NB, spec.q_target, timing.h());
   std::optional<TrialCsvWriter> writer;
   if (csv != nullptr) {
@@ -27,13 +28,14 @@ TrialResult runTrial(Link& link, std::uint32_t run, const RunSpec& spec, const T
   }
   const std::uint64_t last = timing.lastStep();
   TrialResult result;
-  result.outcome = runClosedLoop(link, plant, run, targetCommand(spec, run), timing,
-                                 [&](const StateIn& s, const Vec3& u) {
-                                   metrics.add(s.t_s, s.q_NB, s.omega_BN_B, u, s.step == last);
-                                   if (writer) {
-                                     writer->row(s, u);
-                                   }
-                                 });
+  result.outcome =
+      runClosedLoop(link, plant, run, targetCommand(spec, run), timing,
+                    [&](const StateIn& s, const TorqueOut& u) {
+                      metrics.add(s.t_s, s.q_NB, s.omega_BN_B, u.torque_B, s.step == last);
+                      if (writer) {
+                        writer->row(s, u.torque_B);
+                      }
+                    });
   result.metrics = metrics.result();
   return result;
 }

@@ -1,0 +1,36 @@
+// The study's vehicle seen from the plant: the sensor reads the rigid body's true state, the
+// actuator holds the commanded torque over the period.
+#pragma once
+
+#include "acs/messages.hpp"
+#include "acs/sim/plant.hpp"
+
+namespace acs::sim {
+
+class IdealPlant {
+ public:
+  using Sample = StateIn;
+  using Command = TorqueOut;
+
+  explicit IdealPlant(const Mat3& J_B = inertiaFull(), const RigidBodyState& initial = {})
+      : body_(J_B, initial) {}
+
+  StateIn sense(std::uint32_t run, std::uint64_t step, double t_s) const {
+    StateIn s;
+    s.run = run;
+    s.step = step;
+    s.t_s = t_s;
+    s.q_NB = body_.state().q_NB;
+    s.omega_BN_B = body_.state().omega_BN_B;
+    return s;
+  }
+
+  void actuate(const TorqueOut& command, double h) { body_.advance(command.torque_B, h); }
+
+  const RigidBodyPlant& body() const { return body_; }
+
+ private:
+  RigidBodyPlant body_;
+};
+
+}  // namespace acs::sim
