@@ -101,12 +101,22 @@ bool DdsLink::exchange(const StateIn& state, TorqueOut& torque) {
 }
 
 bool RealTimeLink::command(const TargetIn& target) {
-  held_ = TorqueOut{};
   if (!link_.command(target)) {
     return false;
   }
-  start_ = Clock::now();
+  start();
   return true;
+}
+
+void RealTimeLink::clearFigures() {
+  late_ = 0;
+  latencies_us_.clear();
+  jitters_us_.clear();
+}
+
+void RealTimeLink::start() {
+  held_ = TorqueOut{};
+  start_ = Clock::now();
 }
 
 bool RealTimeLink::exchange(const StateIn& state, TorqueOut& torque) {

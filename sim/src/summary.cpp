@@ -32,13 +32,15 @@ std::string metricsCsv(const Metrics& m) {
 
 void writeSummaryCsv(std::ostream& out, const std::vector<SummaryRow>& rows) {
   out << "run,error,fl,design_inertia,gains,target_roll_deg,target_pitch_deg,target_yaw_deg,"
-      << metricsHeader() << '\n';
+      << metricsHeader() << ",k_q,k_w,rate_hz,duration_s\n";
   for (const SummaryRow& r : rows) {
     const ControllerConfig& c = r.controller;
     out << r.run << ',' << name(c.error) << ',' << onOff(c.feedback_linearization) << ','
         << name(c.design_inertia) << ',' << name(c.gains) << ','
         << exact(r.target.roll * kDegPerRad) << ',' << exact(r.target.pitch * kDegPerRad) << ','
-        << exact(r.target.yaw * kDegPerRad) << ',' << metricsCsv(r.metrics) << '\n';
+        << exact(r.target.yaw * kDegPerRad) << ',' << metricsCsv(r.metrics) << ','
+        << exact(c.k_q) << ',' << exact(c.k_w) << ',' << exact(r.timing.rate_hz) << ','
+        << exact(r.timing.duration_s) << '\n';
   }
 }
 

@@ -21,7 +21,7 @@ for e in euler manifold; do
     [ "$(tail -1 "$f" | cut -d, -f1,2)" = "20,1000" ] || fail "$f last row is not t=20, step 1000"
   done
 done
-[ "$(head -1 "$out/r/summary.csv")" = "run,error,fl,design_inertia,gains,target_roll_deg,target_pitch_deg,target_yaw_deg,initial_angle_deg,final_error_deg,settle_s,path_ratio,max_deviation_deg,peak_torque_Nm,effort" ] ||
+[ "$(head -1 "$out/r/summary.csv")" = "run,error,fl,design_inertia,gains,target_roll_deg,target_pitch_deg,target_yaw_deg,initial_angle_deg,final_error_deg,settle_s,path_ratio,max_deviation_deg,peak_torque_Nm,effort,k_q,k_w,rate_hz,duration_s" ] ||
   fail "bad summary header"
 [ "$(wc -l <"$out/r/summary.csv")" -eq 13 ] || fail "summary should have 12 rows"
 # Manifold settles everywhere; Euler never settles on trials 3-6 (settle_s is column 11).
@@ -42,17 +42,18 @@ grep -q '^trial6 ' "$out/table.txt" || fail "the table was not printed"
 # Bad input: exit 2 and one line naming the flag and what is allowed.
 source "$(dirname "$0")/bad_input.sh"
 check_bad "one of euler|manifold|both" --error foo
-check_bad "not a number in (0, 1e+12]" --kq -1
-check_bad "not a number in (0, 1e+12]" --kw nan
+check_bad "not a decimal number in (0, 1e12]" --kq -1
+check_bad "not a decimal number in (0, 1e12]" --kw nan
 check_bad "distinct numbers 1-6" --trials 1,7
 check_bad "distinct numbers 1-6" --trials 2,2
 check_bad "three finite numbers" --target-euler-deg 1,2
 check_bad "three finite numbers" --target-euler-deg 1,2,inf
+check_bad "three finite numbers" --target-euler-deg 0x10,2,3
 check_bad "At least 3 required" --torque-limit 1,2
-check_bad "not a number in (0, 1e+12]" --torque-limit 1,0,3
+check_bad "not a decimal number in (0, 1e12]" --torque-limit 1,0,3
 check_bad "one of on|off" --fl maybe
 check_bad "one of step|slew" --reference ramp
-check_bad "not a number in (0, 10000]" --rate 0
+check_bad "not a decimal number in (0, 10000]" --rate 0
 check_bad "whole number of control periods" --duration 0.015
 check_bad "not expected" --bogus
 echo "acs-trials CLI: all checks passed"

@@ -45,7 +45,7 @@ check_bad "not a number in \[0, 500\]" --initial-rate-deg-s -1
 check_bad "not in range 1 to 1024" --jobs 0
 check_bad "whole number of control periods" --duration 0.015
 check_bad "one of euler|manifold|both" --error foo
-check_bad "not a number in (0, 1e+12]" --kq 0
+check_bad "not a decimal number in (0, 1e12]" --kq 0
 check_bad "not expected" --trials 1
 check_bad "cannot create the folder" --out /dev/null/x
 echo "acs-sweep: all checks passed"

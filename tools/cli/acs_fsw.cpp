@@ -1,18 +1,23 @@
 // acs-fsw: the FSW host process. The flight component behind an executive on the DDS bus.
-#include <csignal>
 #include <iostream>
 
 #include "acs/bus/fsw_node.hpp"
-#include "options.hpp"
+#include "bus_options.hpp"
+#include "exit_codes.hpp"
+#include "stop.hpp"
 
 using namespace acs;
 
 namespace {
-volatile std::sig_atomic_t g_stop = 0;
-void requestStop(int) { g_stop = 1; }
-}  // namespace
 
-int main(int argc, char** argv) {
+struct Options {
+  tools::ControllerFlags controller;
+  tools::BusFlags bus;
+  ComponentConfig config;
+  bus::FswNodeOptions serve;
+};
+
+std::optional<int> parse(int argc, char** argv, Options& o) {
   CLI::App app{
       "The FSW process: answers each acs/state with the acs/torque of the same (run, "
       "step) (or, with --mode realtime, steps at a fixed rate on the newest state), "
@@ -20,55 +25,58 @@ int main(int argc, char** argv) {
       "--rate paces --mode realtime; --duration, only when given, is every run's length "
       "(with --runs, a plant lost before a run's last step is a failure, exit 4)."};
   app.name("acs-fsw");
-  tools::ControllerFlags controller;
-  tools::BusFlags bus;
   tools::TrialFlags timing;
-  std::uint32_t runs = 0;
   bool quiet = false;
-  tools::addControllerFlags(app, controller, false);
-  tools::addBusFlags(app, bus);
-  app.add_option("--runs", runs, "Exit after this many completed runs (0: until SIGINT/SIGTERM)")
-      ->check(CLI::Range(0, 1000000000))
+  tools::addControllerFlags(app, o.controller, false);
+  tools::addBusFlags(app, o.bus);
+  app.add_option("--runs", o.serve.runs,
+                 "Exit after this many completed runs (0: until SIGINT/SIGTERM)")
+      ->check(tools::wholeNumberIn(0, 1000000000))
       ->capture_default_str();
-  // --rate paces --mode realtime; --duration, when given, is every run's length: answering its
-  // last step completes a run, and with --runs a plant lost before it is a failure (exit 4).
   CLI::Option* duration = tools::addTimingFlags(app, timing);
-  app.add_flag("--quiet", quiet, "No log of run starts and mode changes on stderr");
+  tools::addFlag(app, "--quiet", quiet, "No log of run starts and mode changes on stderr");
   if (const auto rc = tools::parseCommandLine(app, argc, argv)) {
-    return *rc;
+    return rc;
   }
-  AttitudeControlComponent component;
-  if (component.configure(controller.component(controller.errorKinds().front())) != Status::Ok) {
+  o.config = o.controller.component(o.controller.errorKinds().front());
+  if (AttitudeControlComponent().configure(o.config) != Status::Ok) {
     return tools::usageError(app, "the controller configuration was rejected");
   }
-  std::signal(SIGINT, requestStop);
-  std::signal(SIGTERM, requestStop);
-
-  bus::BusOptions options;
-  options.domain = bus.domain;
-  options.name = "acs-fsw";
-  options.interfaces = bus.interfaces;
-  options.peers = bus.peers;
-  bus::Participant participant(options);
-  bus::FswNode node(participant, component);
-  if (!participant.ok() || !node.ok()) {
-    std::cerr << "acs-fsw: " << (participant.ok() ? node.error() : participant.error()) << '\n';
-    return 1;
-  }
-  bus::FswNodeOptions serve;
-  serve.mode = bus.mode;
-  serve.rate_hz = timing.rate_hz;
-  serve.runs = runs;
   if (duration->count() > 0) {
     if (const std::string e = timing.timingError(); !e.empty()) {
       return tools::usageError(app, e);
     }
-    serve.last_step = timing.timing().lastStep();
+    o.serve.last_step = timing.timing().lastStep();
   }
-  serve.log = quiet ? nullptr : &std::cerr;
-  const bus::FswNodeReport report = node.serve(serve, &g_stop);
-  std::cerr << "acs-fsw: domain " << bus.domain << ", " << report.runs_completed
-            << " runs completed, " << report.runs_aborted << " aborted, " << report.steps
-            << " steps, " << report.cycle_slips << " cycle slips\n";
-  return runs > 0 && report.runs_aborted > 0 ? 4 : 0;
+  o.serve.mode = o.bus.mode;
+  o.serve.rate_hz = timing.rate_hz;
+  o.serve.log = quiet ? nullptr : &std::cerr;
+  return std::nullopt;
+}
+
+int report(const Options& o, const bus::FswNodeReport& r) {
+  std::cerr << "acs-fsw: domain " << o.bus.domain << ", " << r.runs_completed << " runs completed, "
+            << r.runs_aborted << " aborted, " << r.steps << " steps, " << r.cycle_slips
+            << " cycle slips\n";
+  return o.serve.runs > 0 && r.runs_aborted > 0 ? tools::exit_code::kStalled
+                                                : tools::exit_code::kOk;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Options options;
+  if (const auto rc = parse(argc, argv, options)) {
+    return *rc;
+  }
+  tools::catchStopSignals();
+  AttitudeControlComponent component;
+  component.configure(options.config);
+  bus::Participant participant(tools::busOptions(options.bus, "acs-fsw"));
+  bus::FswNode node(participant, component);
+  if (!participant.ok() || !node.ok()) {
+    std::cerr << "acs-fsw: " << (participant.ok() ? node.error() : participant.error()) << '\n';
+    return tools::exit_code::kFailure;
+  }
+  return report(options, node.serve(options.serve, tools::stopFlag()));
 }

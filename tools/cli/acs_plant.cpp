@@ -1,136 +1,187 @@
 // acs-plant: the SIL plant process. The plant and the scenario of sim/, the FSW reached over
-// DDS; it plays ground (publishes the target).
+// DDS; it plays ground (publishes the target), or flies free for an operator.
 #include <chrono>
 #include <cstdio>
-#include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <random>
 
 #include "acs/bus/dds_link.hpp"
-#include "acs/sim/summary.hpp"
-#include "acs/sim/trial.hpp"
-#include "options.hpp"
+#include "acs/sim/ideal_plant.hpp"
+#include "bus_options.hpp"
+#include "trial_runs.hpp"
 
 namespace fs = std::filesystem;
 using namespace acs;
 using Clock = std::chrono::steady_clock;
 
-int main(int argc, char** argv) {
+namespace {
+
+struct Options {
+  tools::ControllerFlags controller;
+  tools::TrialFlags trials;
+  bool trials_given = false;
+  tools::BusFlags bus;
+  fs::path out;
+  bus::LinkTimeouts timeouts;
+  unsigned repeat = 1;
+  bool free_flight = false;
+};
+
+std::optional<int> parse(int argc, char** argv, Options& o) {
   CLI::App app{
       "The SIL plant: integrates the rigid body, publishes acs/state and the target, "
       "and takes acs/torque from acs-fsw over DDS. Controller flags only label the "
       "summary; the FSW process decides."};
   app.name("acs-plant");
-  tools::ControllerFlags controller;
-  tools::TrialFlags trials;
-  tools::BusFlags bus;
-  std::string out;
+  tools::addControllerFlags(app, o.controller, false);
+  CLI::Option* trials = tools::addTrialFlags(app, o.trials);
+  tools::addBusFlags(app, o.bus);
+  app.add_option("--out", o.out, "Write DIR/<run>.csv and DIR/summary.csv");
   std::optional<double> timeout_s;
-  unsigned repeat = 1;
-  tools::addControllerFlags(app, controller, false);
-  CLI::Option* trialsOption = tools::addTrialFlags(app, trials);
-  tools::addBusFlags(app, bus);
-  app.add_option("--out", out, "Write DIR/<run>.csv and DIR/summary.csv");
-  std::optional<double> discovery_timeout_s;
+  std::optional<double> discovery_s;
   app.add_option("--timeout-s", timeout_s,
                  "Every wait [s] (default: 10 s to find the FSW, 2 s per torque)")
-      ->check(CLI::Range(0.001, 3600.0));
-  app.add_option("--discovery-timeout-s", discovery_timeout_s,
+      ->check(tools::numberIn(0.001, 3600.0, true));
+  app.add_option("--discovery-timeout-s", discovery_s,
                  "The wait to find the FSW [s], overriding --timeout-s for that wait")
-      ->check(CLI::Range(0.001, 3600.0));
-  app.add_option("--repeat", repeat, "Run the selected trials this many times (a soak)")
-      ->check(CLI::Range(1U, 1000000U))
+      ->check(tools::numberIn(0.001, 3600.0, true));
+  app.add_option("--repeat", o.repeat, "Run the selected trials this many times (a soak)")
+      ->check(tools::wholeNumberIn(1, 1000000))
       ->capture_default_str();
+  CLI::Option* free = tools::addFlag(
+      app, "--free-flight", o.free_flight,
+      "With --mode realtime: fly from rest at the identity until SIGINT/SIGTERM, no trial "
+      "and no target from here (ground commands the FSW)");
+  free->excludes(trials)->excludes("--target-euler-deg")->excludes("--repeat")->excludes("--out");
   if (const auto rc = tools::parseCommandLine(app, argc, argv)) {
-    return *rc;
+    return rc;
   }
-  if (const std::string e = trials.timingError(); !e.empty()) {
+  o.trials_given = trials->count() > 0;
+  o.timeouts.discovery = bus::Seconds(discovery_s.value_or(timeout_s.value_or(10.0)));
+  o.timeouts.torque = bus::Seconds(timeout_s.value_or(2.0));
+  if (o.free_flight && o.bus.mode != bus::RunMode::RealTime) {
+    return tools::usageError(app, "--free-flight needs --mode realtime");
+  }
+  if (const std::string e = o.trials.timingError(); !e.empty()) {
     return tools::usageError(app, e);
   }
-  bus::LinkTimeouts timeouts;
-  if (timeout_s) {
-    timeouts.discovery = bus::Seconds(*timeout_s);
-    timeouts.torque = bus::Seconds(*timeout_s);
+  return std::nullopt;
+}
+
+// One line per run as it ends: round trips (lockstep) or lateness and jitter (real time).
+void printRun(const sim::RunSpec& spec, const sim::TrialResult& r, bus::DdsLink& link,
+              const bus::RealTimeLink* realtime, double elapsed_s) {
+  const auto steps = static_cast<unsigned long long>(r.outcome.steps);
+  if (realtime != nullptr) {
+    const tools::Spread latency = tools::spreadOf(realtime->latenciesUs());
+    const tools::Spread jitter = tools::spreadOf(realtime->jittersUs());
+    std::printf(
+        "%-8s realtime: %llu late torques of %llu; latency median %.0f us p99 %.0f us "
+        "max %.0f us; publish jitter median %.0f us p99 %.0f us max %.0f us; run %.2f s\n",
+        spec.name.c_str(), static_cast<unsigned long long>(realtime->lateTorques()), steps,
+        latency.median, latency.p99, latency.max, jitter.median, jitter.p99, jitter.max, elapsed_s);
+  } else {
+    const tools::Spread rt = tools::spreadOf(link.roundTripsUs());
+    std::printf(
+        "%-8s lockstep: %llu steps; round trip median %.0f us p99 %.0f us max %.0f us; "
+        "run %.3f s\n",
+        spec.name.c_str(), steps, rt.median, rt.p99, rt.max, elapsed_s);
   }
-  if (discovery_timeout_s) {
-    timeouts.discovery = bus::Seconds(*discovery_timeout_s);
+  std::fflush(stdout);  // one line per run as it ends, also into a pipe or file
+}
+
+// The selected trials, --repeat times, with run numbers unique across plant restarts.
+tools::TrialListResult runTrials(const Options& o, bus::DdsLink& link) {
+  tools::TrialList list{{},
+                        o.trials.timing(),
+                        o.controller.component({}).controller,
+                        std::random_device{}() & 0x7fffffffU,
+                        o.out};
+  list.controller.error = o.controller.errorKinds().front();
+  for (unsigned i = 0; i < o.repeat; ++i) {
+    const std::vector<sim::RunSpec> selected = o.trials.runs(o.trials_given);
+    list.runs.insert(list.runs.end(), selected.begin(), selected.end());
   }
-  bus::BusOptions options;
-  options.domain = bus.domain;
-  options.name = "acs-plant";
-  options.interfaces = bus.interfaces;
-  options.peers = bus.peers;
-  bus::Participant participant(options);
-  bus::DdsLink link(participant, timeouts);
+  if (!o.out.empty()) {
+    if (std::string e = tools::makeOutputDir(o.out); !e.empty()) {
+      return {{}, tools::exit_code::kFailure, e};
+    }
+  }
+  bus::RealTimeLink realtime(link, o.trials.rate_hz);
+  auto start = Clock::now();
+  const auto done = [&](const sim::RunSpec& spec, const sim::TrialResult& r) {
+    const bool rt = o.bus.mode == bus::RunMode::RealTime;
+    printRun(spec, r, link, rt ? &realtime : nullptr,
+             std::chrono::duration<double>(Clock::now() - start).count());
+    link.clearRoundTrips();
+    realtime.clearFigures();
+    start = Clock::now();
+  };
+  tools::TrialListResult r = o.bus.mode == bus::RunMode::RealTime
+                                 ? tools::runTrialList(realtime, list, done)
+                                 : tools::runTrialList(link, list, done);
+  if (r.error.empty() && !o.out.empty()) {
+    r.error = tools::writeSummary(o.out / "summary.csv", r.rows);
+    r.exit_code = r.error.empty() ? tools::exit_code::kOk : tools::exit_code::kFailure;
+  }
+  return r;
+}
+
+int reportTrials(const tools::TrialListResult& r) {
+  if (!r.error.empty()) {
+    std::cerr << "acs-plant: " << r.error << " (" << r.rows.size()
+              << " runs completed; no summary written)\n";
+    return r.exit_code;
+  }
+  sim::printSummaryTable(std::cout, r.rows);
+  return tools::exit_code::kOk;
+}
+
+// Free flight has no target from the plant: ground commands the FSW itself.
+struct FreeFlightLink {
+  tools::StoppableLink<bus::RealTimeLink>& link;
+  bool command(const TargetIn&) const { return true; }
+  bool exchange(const StateIn& s, TorqueOut& c) { return link.exchange(s, c); }
+};
+
+// Free flight: from rest at the identity, in real time, until a stop signal.
+int flyFree(const Options& o, bus::DdsLink& link) {
+  bus::RealTimeLink realtime(link, o.trials.rate_hz);
+  realtime.start();
+  tools::StoppableLink<bus::RealTimeLink> stoppable(realtime);
+  FreeFlightLink free{stoppable};
+  sim::IdealPlant plant;
+  const sim::Timing endless{o.trials.rate_hz, 1e12 / o.trials.rate_hz};
+  const auto start = Clock::now();
+  const sim::LoopOutcome outcome =
+      sim::runClosedLoop(free, plant, std::random_device{}() & 0x7fffffffU, TargetIn{}, endless,
+                         [](const StateIn&, const TorqueOut&) {});
+  const tools::Spread latency = tools::spreadOf(realtime.latenciesUs());
+  std::printf(
+      "acs-plant: free flight ended by %s after %llu steps (%.1f s): %llu late torques; "
+      "latency median %.0f us p99 %.0f us\n",
+      outcome.diverged ? "divergence" : tools::signalName(tools::stopSignal()),
+      static_cast<unsigned long long>(outcome.steps),
+      std::chrono::duration<double>(Clock::now() - start).count(),
+      static_cast<unsigned long long>(realtime.lateTorques()), latency.median, latency.p99);
+  return outcome.diverged ? tools::exit_code::kDiverged : tools::exit_code::kOk;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Options options;
+  if (const auto rc = parse(argc, argv, options)) {
+    return *rc;
+  }
+  tools::catchStopSignals();
+  bus::Participant participant(tools::busOptions(options.bus, "acs-plant"));
+  bus::DdsLink link(participant, options.timeouts);
   if (!link.connect()) {
     std::cerr << "acs-plant: " << link.error() << '\n';
-    return 3;
+    return tools::exit_code::kNoPeer;
   }
-  std::printf("acs-plant: domain %u, FSW found in %.3f s (discovery)\n", bus.domain,
+  std::printf("acs-plant: domain %u, FSW found in %.3f s (discovery)\n", options.bus.domain,
               link.discoverySeconds());
-  if (!out.empty()) {
-    fs::create_directories(out);
-  }
-  // Run numbers unique across plant restarts, so that one FSW resets for each new run.
-  std::uint32_t run = std::random_device{}() & 0x7fffffffU;
-  const ComponentConfig labels = controller.component(controller.errorKinds().front());
-  const sim::Timing timing = trials.timing();
-  std::vector<sim::SummaryRow> summary;
-  std::vector<sim::RunSpec> runs;
-  for (unsigned i = 0; i < repeat; ++i) {
-    const std::vector<sim::RunSpec> selected = trials.runs(trialsOption->count() > 0);
-    runs.insert(runs.end(), selected.begin(), selected.end());
-  }
-  for (const sim::RunSpec& spec : runs) {
-    std::ofstream csv;
-    if (!out.empty()) {
-      csv.open(fs::path(out) / (spec.name + ".csv"));
-    }
-    std::ostream* rows = out.empty() ? nullptr : &csv;
-    link.clearRoundTrips();
-    const auto start = Clock::now();
-    sim::TrialResult r;
-    bus::RealTimeLink realtime(link, timing.rate_hz);
-    if (bus.mode == bus::RunMode::RealTime) {
-      r = sim::runTrial(realtime, ++run, spec, timing, rows);
-    } else {
-      r = sim::runTrial(link, ++run, spec, timing, rows);
-    }
-    const double elapsed = std::chrono::duration<double>(Clock::now() - start).count();
-    if (!r.outcome.completed) {
-      std::cerr << "acs-plant: run " << spec.name << " stalled at step " << r.outcome.steps << ": "
-                << link.error() << '\n';
-      return 4;
-    }
-    if (!out.empty() && !csv) {
-      std::cerr << "acs-plant: cannot write " << (fs::path(out) / (spec.name + ".csv")) << '\n';
-      return 1;
-    }
-    if (bus.mode == bus::RunMode::RealTime) {
-      const tools::Spread latency = tools::spreadOf(realtime.latenciesUs());
-      const tools::Spread jitter = tools::spreadOf(realtime.jittersUs());
-      std::printf(
-          "%-8s realtime: %llu late torques of %llu; latency median %.0f us p99 %.0f us "
-          "max %.0f us; publish jitter median %.0f us p99 %.0f us max %.0f us; run %.2f s\n",
-          spec.name.c_str(), static_cast<unsigned long long>(realtime.lateTorques()),
-          static_cast<unsigned long long>(r.outcome.steps), latency.median, latency.p99,
-          latency.max, jitter.median, jitter.p99, jitter.max, elapsed);
-    } else {
-      const tools::Spread rt = tools::spreadOf(link.roundTripsUs());
-      std::printf(
-          "%-8s lockstep: %llu steps; round trip median %.0f us p99 %.0f us max %.0f us; "
-          "run %.3f s\n",
-          spec.name.c_str(), static_cast<unsigned long long>(r.outcome.steps), rt.median, rt.p99,
-          rt.max, elapsed);
-    }
-    std::fflush(stdout);  // one line per run as it ends, also into a pipe or file
-    summary.push_back(sim::SummaryRow{spec.name, labels.controller, spec.target_euler, r.metrics});
-  }
-  if (!out.empty()) {
-    std::ofstream file(fs::path(out) / "summary.csv");
-    sim::writeSummaryCsv(file, summary);
-  }
-  sim::printSummaryTable(std::cout, summary);
-  return 0;
+  return options.free_flight ? flyFree(options, link) : reportTrials(runTrials(options, link));
 }

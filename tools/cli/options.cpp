@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <iostream>
+#include <regex>
 #include <set>
 #include <sstream>
 
@@ -12,20 +13,21 @@ namespace acs::tools {
 
 namespace {
 
-// Three comma-separated finite numbers, e.g. "-90,45,120".
+// Three comma-separated decimal numbers, e.g. "-90,45,120".
 std::optional<Euler321> parseEulerDeg(const std::string& text) {
   std::istringstream in(text);
-  double v[3];
-  char comma1 = 0;
-  char comma2 = 0;
-  if (!(in >> v[0] >> comma1 >> v[1] >> comma2 >> v[2]) || comma1 != ',' || comma2 != ',') {
+  std::optional<double> v[3];
+  std::string item;
+  int n = 0;
+  while (std::getline(in, item, ',')) {
+    if (n == 3 || !(v[n++] = decimalNumber(item))) {
+      return std::nullopt;
+    }
+  }
+  if (n != 3 || text.back() == ',') {
     return std::nullopt;
   }
-  in >> std::ws;
-  if (!in.eof() || !std::isfinite(v[0]) || !std::isfinite(v[1]) || !std::isfinite(v[2])) {
-    return std::nullopt;
-  }
-  return Euler321{v[0] * kRadPerDeg, v[1] * kRadPerDeg, v[2] * kRadPerDeg};
+  return Euler321{*v[0] * kRadPerDeg, *v[1] * kRadPerDeg, *v[2] * kRadPerDeg};
 }
 
 // "all", or a comma list of distinct trial numbers 1..6.
@@ -52,22 +54,6 @@ std::optional<std::vector<int>> parseTrialList(const std::string& text) {
     return std::nullopt;
   }
   return list;
-}
-
-// A validator whose message says what was given and what is allowed.
-CLI::Validator numberIn(double low, double high) {
-  return CLI::Validator(
-      [low, high](std::string& v) {
-        char* end = nullptr;
-        const double x = std::strtod(v.c_str(), &end);
-        if (end == v.c_str() || *end != '\0' || !(x > low && x <= high)) {
-          std::ostringstream m;
-          m << "'" << v << "' is not a number in (" << low << ", " << high << "]";
-          return m.str();
-        }
-        return std::string();
-      },
-      "NUMBER");
 }
 
 // A flag taking one of a few names, each standing for a value.
@@ -106,6 +92,68 @@ void addChoice(CLI::App& app, const std::string& flag, T& target,
 }
 
 }  // namespace
+
+std::optional<double> decimalNumber(const std::string& text) {
+  static const std::regex kDecimal(R"([+-]?([0-9]+\.?[0-9]*|\.[0-9]+)([eE][+-]?[0-9]+)?)");
+  if (!std::regex_match(text, kDecimal)) {
+    return std::nullopt;
+  }
+  const double x = std::strtod(text.c_str(), nullptr);
+  return std::isfinite(x) ? std::optional<double>(x) : std::nullopt;
+}
+
+std::string human(double value) {
+  // The round-tripping fixed form when it is short or no longer than the scientific one.
+  const auto shortest = [value](const char* format) {
+    char text[400];
+    for (int digits = 0; digits <= 17; ++digits) {
+      std::snprintf(text, sizeof text, format, digits, value);
+      if (std::strtod(text, nullptr) == value) {
+        break;
+      }
+    }
+    return std::string(text);
+  };
+  std::string scientific = shortest("%.*e");
+  const std::size_t e = scientific.find('e');
+  const int exponent = std::atoi(scientific.c_str() + e + 1);
+  scientific = scientific.substr(0, e) + "e" + std::to_string(exponent);
+  const std::string fixed = std::fabs(value) < 1e21 ? shortest("%.*f") : scientific;
+  return fixed.size() <= std::max<std::size_t>(scientific.size(), 6) ? fixed : scientific;
+}
+
+CLI::Validator numberIn(double low, double high, bool low_closed) {
+  const std::string interval = (low_closed ? "[" : "(") + human(low) + ", " + human(high) + "]";
+  return CLI::Validator(
+      [low, high, low_closed, interval](std::string& v) {
+        const std::optional<double> x = decimalNumber(v);
+        if (!x || !((low_closed ? *x >= low : *x > low) && *x <= high)) {
+          return "'" + v + "' is not a decimal number in " + interval;
+        }
+        return std::string();
+      },
+      "NUMBER");
+}
+
+CLI::Validator wholeNumberIn(unsigned long long low, unsigned long long high) {
+  return CLI::Validator(
+      [low, high](std::string& v) {
+        const bool digits =
+            !v.empty() && v.size() <= 19 && v.find_first_not_of("0123456789") == std::string::npos;
+        const unsigned long long x = digits ? std::strtoull(v.c_str(), nullptr, 10) : 0;
+        if (!digits || x < low || x > high) {
+          return "'" + v + "' is not a whole number in [" + std::to_string(low) + ", " +
+                 std::to_string(high) + "]";
+        }
+        return std::string();
+      },
+      "WHOLE");
+}
+
+CLI::Option* addFlag(CLI::App& app, const std::string& name, bool& target,
+                     const std::string& help) {
+  return app.add_flag(name, target, help)->disable_flag_override();
+}
 
 std::vector<ErrorKind> ControllerFlags::errorKinds() const {
   switch (error) {
@@ -194,9 +242,12 @@ std::vector<sim::RunSpec> TrialFlags::runs(bool trialsGiven) const {
 
 std::string TrialFlags::timingError() const {
   const double steps = duration_s * rate_hz;
+  const std::string given = "--duration " + human(duration_s) + " at --rate " + human(rate_hz);
   if (std::fabs(steps - std::round(steps)) > 1e-9 * steps) {
-    return "--duration " + std::to_string(duration_s) + " at --rate " + std::to_string(rate_hz) +
-           " is not a whole number of control periods; duration x rate must be an integer";
+    return given + " is not a whole number of control periods; duration x rate must be an integer";
+  }
+  if (std::round(steps) < 1.0) {
+    return given + " is less than one control period; duration x rate must be at least 1";
   }
   return {};
 }
@@ -297,7 +348,11 @@ std::optional<int> parseCommandLine(CLI::App& app, int argc, char** argv) {
     std::cout << app.help();
     return 0;
   } catch (const CLI::ParseError& e) {
-    return usageError(app, e.what());
+    const std::string what = e.what();
+    const std::size_t override = what.find(" was given a disallowed flag override");
+    return usageError(app, override == std::string::npos
+                               ? what
+                               : "--" + what.substr(0, override) + " takes no value");
   }
   return std::nullopt;
 }

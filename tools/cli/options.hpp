@@ -65,6 +65,22 @@ struct BusFlags {
 //! --domain, --interface, --peer, --mode.
 void addBusFlags(CLI::App& app, BusFlags& flags);
 
+//! A finite decimal number as a person types it ("-0.5", "1e12"); no hex, no nan or inf.
+std::optional<double> decimalNumber(const std::string& text);
+
+//! The shortest text that reads back as the same double, with a plain exponent ("1e12").
+std::string human(double value);
+
+//! Accepts decimal numbers in (low, high], or [low, high] when low_closed; the message gives the
+//! value as typed and the interval as a person writes it.
+CLI::Validator numberIn(double low, double high, bool low_closed = false);
+
+//! Accepts whole decimal numbers (digits only, no sign, no hex) in [low, high].
+CLI::Validator wholeNumberIn(unsigned long long low, unsigned long long high);
+
+//! A flag that takes no value (--quiet=2 is an error, not a count).
+CLI::Option* addFlag(CLI::App& app, const std::string& name, bool& target, const std::string& help);
+
 //! Median, 99th percentile and maximum of a sample (zeros when empty).
 struct Spread {
   double median = 0.0;

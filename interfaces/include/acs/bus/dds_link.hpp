@@ -58,7 +58,13 @@ class RealTimeLink {
   RealTimeLink(DdsLink& link, double rate_hz) : link_(link), period_(1.0 / rate_hz) {}
 
   bool command(const TargetIn& target);
+  //! Starts the clock without a target (free flight: ground commands the FSW itself).
+  void start();
   bool exchange(const StateIn& state, TorqueOut& torque);
+
+  const std::string& error() const { return link_.error(); }
+  //! Forgets the late count, latencies and jitters (a new run's figures).
+  void clearFigures();
 
   std::uint64_t lateTorques() const { return late_; }
   const std::vector<double>& latenciesUs() const { return latencies_us_; }

@@ -2,7 +2,8 @@
 // nor which vehicle flies: a Link has `bool command(const TargetIn&)` and
 // `bool exchange(const Sample&, Command&)` (both false on a link failure); a Vehicle is the
 // plant side of one vehicle, `Sample sense(run, step, t_s)` (what its sensor reads of the
-// truth) and `actuate(const Command&, h)` (its actuator over one period).
+// truth), `actuate(const Command&, h)` (its actuator over one period) and `diverged()` (its
+// state is non-finite or beyond what the FSW accepts: the run stops there).
 #pragma once
 
 #include <cstdint>
@@ -14,7 +15,8 @@ namespace acs::sim {
 
 struct LoopOutcome {
   bool completed = false;
-  std::uint64_t steps = 0;  //!< rows delivered; on failure, the step it stalled at
+  bool diverged = false;    //!< the plant's state at step `steps` ran away
+  std::uint64_t steps = 0;  //!< rows delivered; on failure, the step it stalled or diverged at
 };
 
 //! Runs steps k = 0 … N: sample k out, command back, row to the sink, command applied over
@@ -37,6 +39,11 @@ LoopOutcome runClosedLoop(Link& link, Vehicle& vehicle, std::uint32_t run, const
     sink(sample, command);
     if (k < last) {
       vehicle.actuate(command, timing.h());
+      if (vehicle.diverged()) {
+        outcome.diverged = true;
+        outcome.steps = k + 1;
+        return outcome;
+      }
     }
   }
   outcome.steps = last + 1;

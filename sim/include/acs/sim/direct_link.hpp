@@ -2,6 +2,8 @@
 // SIL FSW node uses.
 #pragma once
 
+#include <string>
+
 #include "acs/executive.hpp"
 
 namespace acs::sim {
@@ -20,14 +22,19 @@ class DirectLink {
     const typename Component::Out out = executive_.onSample(sample);
     command = out.command;
     telemetry_ = out.telemetry;
+    if (!out.answered) {
+      error_ = "the component did not answer step " + std::to_string(sample.step);
+    }
     return out.answered;
   }
 
   const Telemetry& telemetry() const { return telemetry_; }
+  const std::string& error() const { return error_; }
 
  private:
   LockstepExecutive<Component> executive_;
   Telemetry telemetry_{};
+  std::string error_;
 };
 
 }  // namespace acs::sim

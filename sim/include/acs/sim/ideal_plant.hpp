@@ -2,6 +2,7 @@
 // actuator holds the commanded torque over the period.
 #pragma once
 
+#include "acs/component.hpp"
 #include "acs/messages.hpp"
 #include "acs/sim/plant.hpp"
 
@@ -26,6 +27,12 @@ class IdealPlant {
   }
 
   void actuate(const TorqueOut& command, double h) { body_.advance(command.torque_B, h); }
+
+  //! Non-finite, or spinning faster than the FSW accepts a state (ComponentLimits::kMaxRate).
+  bool diverged() const {
+    const RigidBodyState& s = body_.state();
+    return !(s.q_NB.coeffs().allFinite() && s.omega_BN_B.norm() <= ComponentLimits::kMaxRate);
+  }
 
   const RigidBodyPlant& body() const { return body_; }
 

@@ -7,6 +7,7 @@
 
 #include "acs/controller.hpp"
 #include "acs/sim/metrics.hpp"
+#include "acs/sim/scenario.hpp"
 #include "acs/so3.hpp"
 
 namespace acs::sim {
@@ -28,6 +29,7 @@ struct SummaryRow {
   ControllerConfig controller;
   Euler321 target{};  //!< [rad] as commanded
   Metrics metrics;
+  Timing timing;  //!< control rate and duration of the run
 };
 
 void writeSummaryCsv(std::ostream& out, const std::vector<SummaryRow>& rows);

@@ -1,0 +1,37 @@
+#include "trial_runs.hpp"
+
+#include "options.hpp"
+
+namespace acs::tools {
+
+std::string writeSummary(const std::filesystem::path& file,
+                         const std::vector<sim::SummaryRow>& rows) {
+  OutputFile out(file);
+  if (out.ok()) {
+    sim::writeSummaryCsv(out.stream(), rows);
+    out.commit();
+  }
+  return out.error();
+}
+
+TrialListResult stoppedAt(const sim::RunSpec& spec, const sim::LoopOutcome& outcome,
+                          const std::string& link_error, bool wrote_csv) {
+  TrialListResult r;
+  const std::string at = " at step " + std::to_string(outcome.steps);
+  const std::string unwritten = wrote_csv ? "; " + spec.name + ".csv not written" : "";
+  if (stopSignal() != 0) {
+    r.exit_code = exit_code::kSignalBase + stopSignal();
+    r.error = "run " + spec.name + " interrupted by " + signalName(stopSignal()) + at + unwritten;
+  } else if (outcome.diverged) {
+    r.exit_code = exit_code::kDiverged;
+    r.error = "run " + spec.name + " diverged" + at +
+              ": the plant's state is non-finite or spins faster than " +
+              human(ComponentLimits::kMaxRate) + " rad/s (what the FSW accepts)" + unwritten;
+  } else {
+    r.exit_code = exit_code::kStalled;
+    r.error = "run " + spec.name + " stalled" + at + ": " + link_error + unwritten;
+  }
+  return r;
+}
+
+}  // namespace acs::tools

@@ -1,0 +1,74 @@
+// A list of trials through one link, as acs-trials (direct) and acs-plant (over the bus) both
+// run it: each trial's CSV written whole or not at all, the summary rows of the completed
+// trials, and one line saying why a list stopped early (a stop signal, a stalled link, a
+// diverged plant, a file not written) with the exit code for it.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "acs/sim/summary.hpp"
+#include "acs/sim/trial.hpp"
+#include "exit_codes.hpp"
+#include "output.hpp"
+#include "stop.hpp"
+
+namespace acs::tools {
+
+struct TrialList {
+  std::vector<sim::RunSpec> runs;
+  sim::Timing timing;
+  ControllerConfig controller;    //!< the label of the summary rows
+  std::uint32_t first_run = 1;    //!< run numbers first_run, first_run + 1, …
+  std::filesystem::path csv_dir;  //!< empty: no trial CSVs
+};
+
+struct TrialListResult {
+  std::vector<sim::SummaryRow> rows;  //!< the completed trials, in order
+  int exit_code = exit_code::kOk;
+  std::string error;  //!< why the list stopped early, empty when it did not
+};
+
+//! The summary rows as summary.csv, written whole or not at all; "" or the error line.
+std::string writeSummary(const std::filesystem::path& file,
+                         const std::vector<sim::SummaryRow>& rows);
+
+//! Why one trial did not complete, and its exit code.
+TrialListResult stoppedAt(const sim::RunSpec& spec, const sim::LoopOutcome& outcome,
+                          const std::string& link_error, bool wrote_csv);
+
+//! Runs the list; after each completed trial calls done(spec, result).
+template <class Link, class Done>
+TrialListResult runTrialList(Link& link, const TrialList& list, Done&& done) {
+  TrialListResult result;
+  std::uint32_t run = list.first_run;
+  for (const sim::RunSpec& spec : list.runs) {
+    std::optional<OutputFile> csv;
+    if (!list.csv_dir.empty()) {
+      csv.emplace(list.csv_dir / (spec.name + ".csv"));
+      if (!csv->ok()) {
+        return TrialListResult{result.rows, exit_code::kFailure, csv->error()};
+      }
+    }
+    StoppableLink<Link> stoppable(link);
+    const sim::TrialResult r =
+        sim::runTrial(stoppable, run++, spec, list.timing, csv ? &csv->stream() : nullptr);
+    if (!r.outcome.completed) {
+      TrialListResult stopped = stoppedAt(spec, r.outcome, link.error(), csv.has_value());
+      stopped.rows = result.rows;
+      return stopped;
+    }
+    if (csv && !csv->commit()) {
+      return TrialListResult{result.rows, exit_code::kFailure, csv->error()};
+    }
+    result.rows.push_back(
+        sim::SummaryRow{spec.name, list.controller, spec.target_euler, r.metrics, list.timing});
+    done(spec, r);
+  }
+  return result;
+}
+
+}  // namespace acs::tools
