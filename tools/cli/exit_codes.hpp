@@ -11,7 +11,7 @@ constexpr int kNoPeer = 3;    //!< the other side of the bus was not found in ti
 constexpr int kStalled = 4;   //!< the other side stopped answering, or a run was aborted
 constexpr int kDiverged = 5;  //!< the simulated vehicle's state went non-finite or ran away
 constexpr int kSkipped = 77;  //!< a test's prerequisite is missing (CTest's skip code)
-constexpr int kSignalBase =
-    128;  //!< ended by signal N: exit kSignalBase + N (130 SIGINT, 143 SIGTERM)
+//! Ended by signal N: exit kSignalBase + N (130 for SIGINT, 143 for SIGTERM).
+constexpr int kSignalBase = 128;
 
 }  // namespace acs::tools::exit_code

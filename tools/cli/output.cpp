@@ -1,5 +1,6 @@
 #include "output.hpp"
 
+#include <fcntl.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -10,63 +11,93 @@ namespace fs = std::filesystem;
 
 namespace acs::tools {
 
-namespace {
-std::string errnoText() { return errno != 0 ? std::strerror(errno) : "unknown error"; }
-}  // namespace
+FdStreamBuf::FdStreamBuf() { setp(buffer_.data(), buffer_.data() + buffer_.size()); }
+
+bool FdStreamBuf::drain() {
+  const char* p = pbase();
+  while (error_ == 0 && p < pptr()) {
+    const ssize_t n = ::write(fd_, p, static_cast<std::size_t>(pptr() - p));
+    if (n < 0 && errno != EINTR) {
+      error_ = errno;
+    } else if (n > 0) {
+      p += n;
+    }
+  }
+  setp(buffer_.data(), buffer_.data() + buffer_.size());
+  return error_ == 0;
+}
+
+FdStreamBuf::int_type FdStreamBuf::overflow(int_type c) {
+  if (!drain()) {
+    return traits_type::eof();
+  }
+  if (!traits_type::eq_int_type(c, traits_type::eof())) {
+    *pptr() = traits_type::to_char_type(c);
+    pbump(1);
+  }
+  return traits_type::not_eof(c);
+}
+
+int FdStreamBuf::sync() { return drain() ? 0 : -1; }
 
 OutputFile::OutputFile(fs::path path)
     : path_(std::move(path)),
       temp_(path_.parent_path() /
-            ("." + path_.filename().string() + ".partial-" + std::to_string(getpid()))) {
+            ("." + path_.filename().string() + ".partial-" + std::to_string(getpid()))),
+      out_(&buffer_) {
   std::error_code ec;
   if (fs::is_directory(path_, ec)) {
     error_ = "cannot write " + path_.string() + ": it is a folder";
     return;
   }
-  errno = 0;
-  out_.open(temp_, std::ios::binary | std::ios::trunc);
-  if (!out_) {
-    fail(errnoText());
+  fd_ = ::open(temp_.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (fd_ < 0) {
+    fail(errno);
+    return;
   }
+  buffer_.attach(fd_);
 }
 
 OutputFile::~OutputFile() {
   if (!committed_) {
-    out_.close();
+    close();
     std::error_code ec;
     fs::remove(temp_, ec);
   }
 }
 
-void OutputFile::fail(const std::string& reason) {
+void OutputFile::fail(int error_number) {
   if (error_.empty()) {
-    error_ = "cannot write " + path_.string() + ": " + reason;
+    error_ = "cannot write " + path_.string() + ": " + std::strerror(error_number);
   }
+}
+
+void OutputFile::close() {
+  if (fd_ >= 0 && ::close(fd_) != 0 && ok()) {
+    fail(errno);
+  }
+  fd_ = -1;
 }
 
 bool OutputFile::commit() {
   if (!ok()) {
     return false;
   }
-  errno = 0;
   out_.flush();
-  if (!out_) {
-    fail(errnoText());
+  if (buffer_.error() != 0 || !out_) {
+    fail(buffer_.error() != 0 ? buffer_.error() : EIO);
     return false;
   }
-  out_.close();
-  if (out_.fail()) {
-    fail(errnoText());
-    return false;
-  }
+  close();
   std::error_code ec;
-  fs::rename(temp_, path_, ec);
-  if (ec) {
-    fail(ec.message());
-    return false;
+  if (ok()) {
+    fs::rename(temp_, path_, ec);
   }
-  committed_ = true;
-  return true;
+  if (ec) {
+    error_ = "cannot write " + path_.string() + ": " + ec.message();
+  }
+  committed_ = ok();
+  return committed_;
 }
 
 std::string makeOutputDir(const fs::path& dir) {

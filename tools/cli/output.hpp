@@ -3,11 +3,33 @@
 // is interrupted leaves nothing under the final name. Errors name the path and the reason.
 #pragma once
 
+#include <array>
 #include <filesystem>
-#include <fstream>
+#include <ostream>
+#include <streambuf>
 #include <string>
 
 namespace acs::tools {
+
+//! A stream buffer on a file descriptor that keeps the errno of the first failed write, so a
+//! full disk is reported as such, not as "cannot write".
+class FdStreamBuf : public std::streambuf {
+ public:
+  FdStreamBuf();
+  void attach(int fd) { fd_ = fd; }
+  int error() const { return error_; }  //!< errno of the first failure, 0 if none
+
+ protected:
+  int_type overflow(int_type c) override;
+  int sync() override;
+
+ private:
+  bool drain();
+
+  int fd_ = -1;
+  int error_ = 0;
+  std::array<char, 1 << 16> buffer_{};
+};
 
 class OutputFile {
  public:
@@ -28,11 +50,14 @@ class OutputFile {
   bool commit();
 
  private:
-  void fail(const std::string& reason);
+  void fail(int error_number);
+  void close();
 
   std::filesystem::path path_;
   std::filesystem::path temp_;
-  std::ofstream out_;
+  int fd_ = -1;
+  FdStreamBuf buffer_;
+  std::ostream out_;
   std::string error_;
   bool committed_ = false;
 };

@@ -42,3 +42,53 @@ acs_build_host() {
   cmake --preset default >/dev/null
   cmake --build --preset default
 }
+
+# The exit codes of tools/cli/exit_codes.hpp as ACS_EXIT_OK, ACS_EXIT_USAGE, … (named once).
+eval "$(sed -n 's/^constexpr int k\([A-Za-z]*\) = \([0-9]*\);.*/\1 \2/p' \
+  "$(dirname "${BASH_SOURCE[0]}")/../cli/exit_codes.hpp" |
+  awk '{ n = $1; gsub(/[A-Z]/, "_&", n); printf "ACS_EXIT%s=%s\n", toupper(n), $2 }')"
+
+# acs_usage SCRIPT: prints the script's header comment (after the #! line) as its usage.
+acs_usage() { sed -n '2,/^[^#]/{/^#/!d; s/^# \{0,1\}//; p}' "$1"; }
+
+# acs_die NAME MESSAGE: one line on stderr, exit 2 (a usage error, before any work).
+acs_die() {
+  echo "$1: $2" >&2
+  exit "$ACS_EXIT_USAGE"
+}
+
+# acs_claim_output NAME DIR OVERWRITE: makes DIR ready for NAME's output without deleting
+# anything NAME did not write. DIR may be new, empty, or one NAME wrote before (it lists its
+# files in DIR/.acs-output: those are removed); a folder holding other files is refused unless
+# OVERWRITE is 1 (then NAME writes beside them and deletes nothing).
+acs_claim_output() {
+  local name=$1 dir=$2 overwrite=$3
+  [ ! -e "$dir" ] || [ -d "$dir" ] || acs_die "$name" "'$dir' exists and is not a folder"
+  mkdir -p "$dir" || acs_die "$name" "cannot create '$dir'"
+  if [ -f "$dir/.acs-output" ]; then
+    (cd "$dir" && while IFS= read -r f; do rm -f -- "$f"; done <.acs-output && rm -f .acs-output)
+  elif [ -n "$(ls -A "$dir")" ] && [ "$overwrite" != 1 ]; then
+    acs_die "$name" "'$dir' holds files $name did not write (e.g. '$(ls -A "$dir" | head -1)'); give a new or empty folder, or --overwrite to write beside them"
+  fi
+  touch "$dir/.acs-output-start"
+}
+
+# acs_record_output DIR: lists in DIR/.acs-output every file written since acs_claim_output.
+acs_record_output() {
+  local dir=$1
+  [ -f "$dir/.acs-output-start" ] || return 0
+  (cd "$dir" && find . -type f -newer .acs-output-start ! -name .acs-output ! -name .acs-output-start |
+    sed 's|^\./||' | sort >.acs-output && rm -f .acs-output-start)
+}
+
+# acs_require_or_skip WHAT: for tests whose prerequisite WHAT is missing. Skips (exit 77, which
+# CTest reports as skipped), or fails when CI is set or ACS_REQUIRE_ALL=1: there nothing may
+# vanish from a run silently.
+acs_require_or_skip() {
+  if [ -n "${CI:-}" ] || [ "${ACS_REQUIRE_ALL:-}" = 1 ]; then
+    echo "FAIL: needs $1, and CI or ACS_REQUIRE_ALL=1 forbids skipping" >&2
+    exit "$ACS_EXIT_FAILURE"
+  fi
+  echo "SKIP: needs $1"
+  exit "$ACS_EXIT_SKIPPED"
+}
