@@ -4,7 +4,7 @@ add_executable(sil_probe sil_probe.cpp)
 target_link_libraries(sil_probe PRIVATE acs::bus acs_warnings)
 
 set(SIL_ENV "ACS_BIN=${CMAKE_RUNTIME_OUTPUT_DIRECTORY}")
-# The tests take the domains BASE .. BASE+8. Build trees whose suites may run at the same
+# The tests take the domains BASE .. BASE+9. Build trees whose suites may run at the same
 # time on one machine need bases at least 9 apart (the presets asan and coverage have their
 # own); a domain id is at most 232 with Fast DDS's default port mapping.
 set(ACS_TEST_DOMAIN_BASE 21 CACHE STRING "First DDS domain of the SIL tests (0-224)")
@@ -33,3 +33,4 @@ acs_add_sil_test(fault_realtime_restart sil_faults.sh realtime-restart)
 acs_add_sil_test(fault_plant_restart sil_faults.sh plant-restart)
 acs_add_sil_test(fault_kill_fsw sil_faults.sh kill-fsw)
 acs_add_sil_test(fault_kill_plant sil_faults.sh kill-plant)
+acs_add_sil_test(sil_outputs sil_outputs.sh)
