@@ -1,7 +1,10 @@
-# The host simulation library: plant, scenario, metrics, trial CSV and the closed loop.
+# The host simulation library: plant, the CSM's jets and IMU, scenario, metrics, trial CSV
+# and the closed loop.
 add_library(acs_sim STATIC
+  src/imu.cpp
   src/metrics.cpp
   src/plant.cpp
+  src/rcs_actuator.cpp
   src/sampling.cpp
   src/scenario.cpp
   src/summary.cpp

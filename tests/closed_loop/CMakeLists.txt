@@ -1,3 +1,8 @@
 acs_add_cpputest(closed_loop_tests
   SOURCES test_plant.cpp test_metrics.cpp test_study.cpp
   LIBS acs::sim)
+# The CSM vehicle's plant side: jets on the rigid body, the IMU (and its benchmark, ignored
+# by CTest).
+acs_add_cpputest(csm_plant_tests
+  SOURCES test_rcs_actuator.cpp test_imu.cpp bench_csm_plant.cpp
+  LIBS acs::sim)

@@ -1,0 +1,59 @@
+// The Service Module's jets on the rigid body (sim/README.md, "The CSM vehicle: RCS jets"):
+// one DAP period's JetCommand fires each jet from the start of the period for its on-time,
+// with rectangular thrust, and the body is integrated exactly over the piecewise-constant
+// torque. Attitude only: the net force of the firings is not applied.
+// Uses only Eigen and fsw's headers, so it builds for the target too.
+#pragma once
+
+#include <array>
+#include <cstdint>
+
+#include "acs/eigen.hpp"
+#include "acs/messages.hpp"
+#include "acs/rcs.hpp"
+#include "acs/sim/plant.hpp"
+
+namespace acs::sim {
+
+//! Longest RK4 sub-step inside a piece of constant torque: 32 ticks = 0.02 s, the plant's step.
+constexpr std::uint16_t kMaxSubstepTicks = 32;
+
+//! firstBadJet's answer when every on-time is 0 or 23 … 160 ticks.
+constexpr int kNoBadJet = -1;
+
+//! Index (A1 = 0 … D4 = 15) of the first jet whose on-time is neither 0 nor 23 … 160 ticks.
+int firstBadJet(const JetCommand& command);
+
+//! What one period's firing did.
+struct JetPeriod {
+  int bad_jet = kNoBadJet;           //!< not kNoBadJet: the command was refused and nothing fired
+  Vec3 torque_avg_B = Vec3::Zero();  //!< [N·m] Σ τ_j (r_j × F_j) / h: the trial CSV's ux,uy,uz
+  double propellant_kg = 0.0;        //!< [kg] Σ τ_j × mass flow
+  std::uint16_t starts = 0;          //!< jets firing now that were not firing at the previous end
+  std::uint16_t on_mask = 0;         //!< bit j set: jet j fired in this period
+};
+
+class RcsActuator {
+ public:
+  //! jets: the truth geometry (nominal by default; a Monte Carlo passes a dispersed one).
+  explicit RcsActuator(const rcs::JetTable& jets = rcs::nominalJets());
+
+  //! Fires one period's command and advances the body by one DAP period (160 ticks). A
+  //! command with a bad on-time is refused whole: no jet fires and the body coasts.
+  JetPeriod apply(const JetCommand& command, RigidBodyPlant& body);
+
+  //! A new run: no jet is firing.
+  void reset() { firing_at_end_ = 0; }
+
+  const rcs::JetTable& jets() const { return jets_; }
+
+ private:
+  //! Σ r_j × F_j of the jets still on at tick `from`; `to` becomes the next off edge.
+  Vec3 pieceTorque(const JetCommand& command, std::uint16_t from, std::uint16_t& to) const;
+
+  rcs::JetTable jets_;
+  std::array<Vec3, rcs::kJets> torque_B_;  //!< [N·m] r_j × F_j of each jet, when on
+  std::uint16_t firing_at_end_ = 0;        //!< mask of the jets on at the end of the last period
+};
+
+}  // namespace acs::sim

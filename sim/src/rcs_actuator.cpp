@@ -1,0 +1,90 @@
+#include "acs/sim/rcs_actuator.hpp"
+
+#include <algorithm>
+#include <cstddef>
+
+namespace acs::sim {
+
+namespace {
+bool validOnTicks(std::uint16_t ticks) {
+  return ticks == 0 || (ticks >= rcs::kMinOnTicks && ticks <= rcs::kTicksPerPeriod);
+}
+
+std::uint16_t bit(std::size_t jet) { return static_cast<std::uint16_t>(1U << jet); }
+
+//! RK4 over `ticks` of constant torque in the fewest equal sub-steps of at most 0.02 s.
+void advancePiece(RigidBodyPlant& body, const Vec3& torque_B, std::uint16_t ticks) {
+  const int substeps = (ticks + kMaxSubstepTicks - 1) / kMaxSubstepTicks;
+  const double h_s = ticks * rcs::kTick_s / substeps;
+  for (int i = 0; i < substeps; ++i) {
+    body.advance(torque_B, h_s);
+  }
+}
+}  // namespace
+
+int firstBadJet(const JetCommand& command) {
+  for (std::size_t j = 0; j < command.on_ticks.size(); ++j) {
+    if (!validOnTicks(command.on_ticks[j])) {
+      return static_cast<int>(j);
+    }
+  }
+  return kNoBadJet;
+}
+
+RcsActuator::RcsActuator(const rcs::JetTable& jets) : jets_(jets) {
+  for (std::size_t j = 0; j < jets_.size(); ++j) {
+    torque_B_[j] = jets_[j].torque_B();
+  }
+}
+
+Vec3 RcsActuator::pieceTorque(const JetCommand& command, std::uint16_t from,
+                              std::uint16_t& to) const {
+  Vec3 torque_B = Vec3::Zero();
+  to = rcs::kTicksPerPeriod;
+  for (std::size_t j = 0; j < torque_B_.size(); ++j) {
+    if (command.on_ticks[j] > from) {
+      torque_B += torque_B_[j];
+      to = std::min(to, command.on_ticks[j]);
+    }
+  }
+  return torque_B;
+}
+
+JetPeriod RcsActuator::apply(const JetCommand& command, RigidBodyPlant& body) {
+  JetPeriod period;
+  period.bad_jet = firstBadJet(command);
+  if (period.bad_jet != kNoBadJet) {
+    // A partial firing would not be the couples the DAP meant: fire nothing, let time run.
+    advancePiece(body, Vec3::Zero(), rcs::kTicksPerPeriod);
+    firing_at_end_ = 0;
+    return period;
+  }
+  std::uint16_t firing_at_end = 0;
+  std::uint32_t on_ticks_sum = 0;
+  for (std::size_t j = 0; j < torque_B_.size(); ++j) {
+    const std::uint16_t ticks = command.on_ticks[j];
+    if (ticks == 0) {
+      continue;
+    }
+    period.on_mask |= bit(j);
+    period.starts += (firing_at_end_ & bit(j)) == 0 ? 1 : 0;
+    firing_at_end |= ticks == rcs::kTicksPerPeriod ? bit(j) : 0;
+    on_ticks_sum += ticks;
+    period.torque_avg_B += (static_cast<double>(ticks) / rcs::kTicksPerPeriod) * torque_B_[j];
+  }
+  period.propellant_kg = on_ticks_sum * rcs::kTick_s * rcs::kMassFlow_kg_s;
+  firing_at_end_ = firing_at_end;
+
+  // Split the period at every off edge: each piece ends where the next jet goes off, so there
+  // are at most kJets + 1 pieces and `from` grows strictly on each one.
+  std::uint16_t from = 0;
+  for (int piece = 0; piece <= rcs::kJets && from < rcs::kTicksPerPeriod; ++piece) {
+    std::uint16_t to = rcs::kTicksPerPeriod;
+    const Vec3 torque_B = pieceTorque(command, from, to);
+    advancePiece(body, torque_B, static_cast<std::uint16_t>(to - from));
+    from = to;
+  }
+  return period;
+}
+
+}  // namespace acs::sim

@@ -1,0 +1,269 @@
+// The CSM's jets on the plant: one pulse against its closed form, the split-at-edges
+// integration against an independent adaptive truth (and the averaged torque it replaces),
+// coasting, propellant, jet starts and the refusal of a bad command.
+#include <cmath>
+#include <cstdint>
+#include <initializer_list>
+#include <utility>
+
+#include "acs/sim/rcs_actuator.hpp"
+#include "acs/so3.hpp"
+#include "truth.hpp"
+
+#include <CppUTest/TestHarness.h>
+
+using namespace acs;
+using acs::sim::JetPeriod;
+using acs::sim::RcsActuator;
+using acs::sim::RigidBodyPlant;
+using acs::sim::RigidBodyState;
+
+namespace {
+
+constexpr double kH = 0.1;          // [s] one DAP period
+constexpr double kTick = 0.000625;  // [s] the jet timer
+constexpr int kA = 0, kB = 1, kC = 2, kD = 3;
+
+using Firing = std::pair<int, std::uint16_t>;  // (jet index, on-time in ticks)
+
+JetCommand command(std::initializer_list<Firing> firings) {
+  JetCommand c;
+  for (const Firing& f : firings) {
+    c.on_ticks[static_cast<std::size_t>(f.first)] = f.second;
+  }
+  return c;
+}
+
+Vec3 jetTorque(int jet) { return rcs::nominalJets()[static_cast<std::size_t>(jet)].torque_B(); }
+
+// A slow tumble off every axis, at the rates a CSM slew reaches (about 1 °/s).
+RigidBodyState slowTumble() {
+  RigidBodyState s;
+  s.q_NB = fromEuler321(Euler321{0.3, -0.2, 0.5});
+  s.omega_BN_B = Vec3(0.012, -0.009, 0.015);
+  return s;
+}
+
+test::State7 toState7(const RigidBodyState& s) {
+  test::State7 x;
+  x << s.q_NB.w(), s.q_NB.x(), s.q_NB.y(), s.q_NB.z(), s.omega_BN_B;
+  return x;
+}
+
+Quat attitude(const test::State7& x) { return Quat(x[0], x[1], x[2], x[3]).normalized(); }
+
+// Dormand–Prince at 1e-12 over pieces of constant torque given by hand: (ticks, torque).
+test::State7 truthPeriod(test::State7 x, std::initializer_list<std::pair<int, Vec3>> pieces) {
+  for (const auto& p : pieces) {
+    x = test::integrateDopri(x, p.first * kTick, inertiaFull(), p.second, 1e-12);
+  }
+  return x;
+}
+
+}  // namespace
+
+TEST_GROUP(RcsActuator){};
+
+TEST(RcsActuator, RollPulseFromRestMatchesClosedForm) {
+  // Jet A3 at r = R e_r pushes along cos10° e_t − sin10° e_r: r × F = F R cos10° e_x.
+  const double T = 444.8 * 2.05 * std::cos(10.0 * kRadPerDeg);  // [N·m] 898.0
+  const Mat3 J = inertiaSimplified();
+  const double Jxx = J(0, 0);
+  for (const std::uint16_t ticks : {23, 64, 100, 159, 160}) {
+    RigidBodyPlant body(J);
+    RcsActuator rcs;
+    const JetPeriod p = rcs.apply(command({{rcs::jetIndex(kA, 3), ticks}}), body);
+    const double tau = ticks * kTick;
+    const double omega = T * tau / Jxx;
+    const double angle = T * tau * tau / (2.0 * Jxx) + omega * (kH - tau);
+    const Vec3 w = body.state().omega_BN_B;
+    const Quat& q = body.state().q_NB;
+    // Constant torque about a principal axis: ω linear and the angle quadratic in t, which
+    // RK4 integrates exactly, so only rounding remains (1e-12 relative, 1e-15 absolute).
+    DOUBLES_EQUAL(T * tau, Jxx * w.x(), 1e-12 * T * tau);  // angular impulse [N·m·s]
+    CHECK_TRUE(w.tail<2>().norm() <= 1e-15);
+    DOUBLES_EQUAL(angle, 2.0 * std::atan2(q.x(), q.w()), 1e-12 * angle);
+    CHECK_TRUE(q.vec().tail<2>().norm() <= 1e-15);
+    DOUBLES_EQUAL(T * tau / kH, p.torque_avg_B.x(), 1e-12 * T);
+    CHECK_TRUE(p.torque_avg_B.tail<2>().norm() <= 1e-9);  // the table's rounding, ~1e-13
+    LONGS_EQUAL(1U << rcs::jetIndex(kA, 3), p.on_mask);
+    LONGS_EQUAL(1, p.starts);
+    LONGS_EQUAL(sim::kNoBadJet, p.bad_jet);
+  }
+}
+
+TEST(RcsActuator, SplitAtEdgesBeatsAveragedTorqueOnAPulse) {
+  // One minimum pulse (23 ticks) of the pitch couple A1 + C2 on a slow tumble with J_full.
+  const std::uint16_t ticks = rcs::kMinOnTicks;
+  const Vec3 T = jetTorque(rcs::jetIndex(kA, 1)) + jetTorque(rcs::jetIndex(kC, 2));
+  const double tau = ticks * kTick;
+  const test::State7 truth =
+      truthPeriod(toState7(slowTumble()), {{ticks, T}, {160 - ticks, Vec3::Zero()}});
+
+  RigidBodyPlant split(inertiaFull(), slowTumble());
+  RcsActuator rcs;
+  const JetPeriod p =
+      rcs.apply(command({{rcs::jetIndex(kA, 1), ticks}, {rcs::jetIndex(kC, 2), ticks}}), split);
+
+  RigidBodyPlant averaged(inertiaFull(), slowTumble());
+  for (int i = 0; i < 5; ++i) {
+    averaged.advance(p.torque_avg_B, 0.02);
+  }
+  const double e_split = angleBetween(split.state().q_NB, attitude(truth));
+  const double e_avg = angleBetween(averaged.state().q_NB, attitude(truth));
+  // Same impulse, but the averaged torque acts later on average: the attitude lags by
+  // |J⁻¹ T| τ (h − τ) / 2 (about 1.2e-5 rad here); 1 % covers the slow tumble's coupling.
+  const double e_expected = (inertiaFull().inverse() * T).norm() * tau * (kH - tau) / 2.0;
+  DOUBLES_EQUAL(e_expected, e_avg, 0.01 * e_expected);
+  CHECK_TRUE(e_avg > 5e-6 && e_avg < 2e-5);
+  CHECK_TRUE(e_split * 100.0 <= e_avg);
+  CHECK_TRUE((split.state().omega_BN_B - truth.tail<3>()).norm() <= 1e-12);
+}
+
+TEST(RcsActuator, StaggeredEdgesMatchAdaptiveTruthOverManyPeriods) {
+  // Four jets going off at four different ticks, listed out of order; the truth's pieces
+  // are written by hand: [0,23) all four, [23,61) A1 C3 D4, [61,137) A1 C3, [137,160) C3.
+  const int a1 = rcs::jetIndex(kA, 1), b1 = rcs::jetIndex(kB, 1);
+  const int c3 = rcs::jetIndex(kC, 3), d4 = rcs::jetIndex(kD, 4);
+  const JetCommand c = command({{a1, 137}, {b1, 23}, {c3, 160}, {d4, 61}});
+  const Vec3 t3 = jetTorque(c3), t13 = t3 + jetTorque(a1), t134 = t13 + jetTorque(d4);
+  const Vec3 t_all = t134 + jetTorque(b1);
+
+  RigidBodyPlant body(inertiaFull(), slowTumble());
+  RcsActuator rcs;
+  test::State7 truth = toState7(slowTumble());
+  for (int k = 0; k < 20; ++k) {
+    const JetPeriod p = rcs.apply(c, body);
+    truth = truthPeriod(truth, {{23, t_all}, {38, t134}, {76, t13}, {23, t3}});
+    // The truth is good to its 1e-12 per step, some 100 steps a period; the bounds allow that
+    // over 20 periods. An edge one tick off is 8.5e-7 rad and 1.4e-5 rad/s off in one period.
+    CHECK_TRUE(angleBetween(body.state().q_NB, attitude(truth)) <= 1e-10);
+    CHECK_TRUE((body.state().omega_BN_B - truth.tail<3>()).norm() <= 1e-11);
+    const Vec3 expected_avg =
+        (137 * jetTorque(a1) + 23 * jetTorque(b1) + 160 * t3 + 61 * jetTorque(d4)) / 160.0;
+    CHECK_TRUE((p.torque_avg_B - expected_avg).norm() <= 1e-12 * expected_avg.norm());
+  }
+}
+
+TEST(RcsActuator, ConservesMomentumAndEnergyWithNoFiring) {
+  const Mat3 J = inertiaFull();
+  RigidBodyState s;
+  s.omega_BN_B = Vec3(0.02, -0.015, 0.025);  // [rad/s] about 2 °/s, off every axis
+  RigidBodyPlant body(J, s);
+  const auto momentum_N = [&](const RigidBodyState& x) { return x.q_NB * (J * x.omega_BN_B); };
+  const auto energy = [&](const RigidBodyState& x) {
+    return 0.5 * x.omega_BN_B.dot(J * x.omega_BN_B);
+  };
+  const Vec3 H0 = momentum_N(body.state());
+  const double E0 = energy(body.state());
+  RcsActuator rcs;
+  for (int k = 0; k < 3000; ++k) {  // 300 s
+    const JetPeriod p = rcs.apply(JetCommand{}, body);
+    CHECK_TRUE(p.torque_avg_B.isZero(0.0) && p.propellant_kg == 0.0 && p.on_mask == 0);
+    // The inertial H vector (attitude and rate together). RK4's own drift at 0.02 s and
+    // 2 °/s is below rounding; 15 000 steps of rounding stay far below 1e-12 relative.
+    CHECK_TRUE((momentum_N(body.state()) - H0).norm() <= 1e-12 * H0.norm());
+    CHECK_TRUE(std::fabs(energy(body.state()) / E0 - 1.0) <= 1e-12);
+  }
+}
+
+TEST(RcsActuator, NoFiringIsThePlantsOwnCoast) {
+  // At the plant's fastest tumble (0.5 rad/s), where one 0.1 s RK4 step is 3e-10 rad off.
+  RigidBodyState fast;
+  fast.omega_BN_B = Vec3(0.3, -0.25, 0.3).normalized() * 0.5;
+  RigidBodyPlant body(inertiaFull(), fast);
+  RigidBodyPlant coast(inertiaFull(), fast);
+  RcsActuator rcs;
+  for (int k = 0; k < 10; ++k) {
+    (void)rcs.apply(JetCommand{}, body);
+    for (int i = 0; i < 5; ++i) {
+      coast.advance(Vec3::Zero(), 0.02);
+    }
+    // Five sub-steps of 32 ticks: 32 × 0.625 ms is 0.02 s to an ulp.
+    CHECK_TRUE(angleBetween(body.state().q_NB, coast.state().q_NB) <= 1e-15);
+    CHECK_TRUE((body.state().omega_BN_B - coast.state().omega_BN_B).norm() <= 1e-17);
+  }
+}
+
+TEST(RcsActuator, PropellantOfAKnownFiring) {
+  RigidBodyPlant body;
+  RcsActuator rcs;
+  const JetPeriod p = rcs.apply(command({{rcs::jetIndex(kA, 1), 23},
+                                         {rcs::jetIndex(kB, 2), 80},
+                                         {rcs::jetIndex(kC, 3), 160},
+                                         {rcs::jetIndex(kD, 4), 101}}),
+                                body);
+  // 364 ticks = 0.2275 s of one jet at F / (Isp g0) = 444.8 / (290 × 9.80665) kg/s.
+  const double expected_kg = 0.2275 * 444.8 / (290.0 * 9.80665);  // 0.035582 kg
+  DOUBLES_EQUAL(expected_kg, p.propellant_kg, 1e-15);
+  LONGS_EQUAL(4, p.starts);
+}
+
+TEST(RcsActuator, JetStartsCountOnlyJetsThatWereOff) {
+  const int a1 = rcs::jetIndex(kA, 1), b1 = rcs::jetIndex(kB, 1), c2 = rcs::jetIndex(kC, 2);
+  RigidBodyPlant body;
+  RcsActuator rcs;
+  // Period 1: A1 and B1 start; A1 is still on at the end, B1 is not.
+  LONGS_EQUAL(2, rcs.apply(command({{a1, 160}, {b1, 50}}), body).starts);
+  // Period 2: A1 carries on (not a start), B1 starts again, C2 starts.
+  const JetPeriod p2 = rcs.apply(command({{a1, 30}, {b1, 50}, {c2, 160}}), body);
+  LONGS_EQUAL(2, p2.starts);
+  LONGS_EQUAL((1U << a1) | (1U << b1) | (1U << c2), p2.on_mask);
+  // Period 3: A1 went off at tick 30, so it starts; C2 carries on.
+  LONGS_EQUAL(1, rcs.apply(command({{a1, 23}, {c2, 40}}), body).starts);
+  // Period 4: nothing fires; period 5: C2 went off in period 3, so it starts.
+  LONGS_EQUAL(0, rcs.apply(JetCommand{}, body).starts);
+  LONGS_EQUAL(1, rcs.apply(command({{c2, 160}}), body).starts);
+  // A new run: no jet is firing, so C2 starts again.
+  rcs.reset();
+  LONGS_EQUAL(1, rcs.apply(command({{c2, 160}}), body).starts);
+}
+
+TEST(RcsActuator, OnTimesOtherThanZeroOr23To160TicksAreRefused) {
+  for (const std::uint16_t good : {0, 23, 100, 160}) {
+    LONGS_EQUAL(sim::kNoBadJet, sim::firstBadJet(command({{7, good}, {15, 23}})));
+  }
+  for (int jet = 0; jet < rcs::kJets; ++jet) {
+    for (const std::uint16_t bad : {1, 22, 161, 65535}) {
+      LONGS_EQUAL(jet, sim::firstBadJet(command({{jet, bad}})));
+    }
+  }
+  LONGS_EQUAL(3, sim::firstBadJet(command({{2, 160}, {3, 5}, {9, 200}})));  // the first
+}
+
+TEST(RcsActuator, ABadCommandFiresNothingAndTheBodyCoasts) {
+  const int a1 = rcs::jetIndex(kA, 1);
+  RigidBodyPlant body(inertiaFull(), slowTumble());
+  RigidBodyPlant coast(inertiaFull(), slowTumble());
+  RcsActuator rcs;
+  (void)rcs.apply(command({{a1, 160}}), body);
+  coast.setState(body.state());
+  const JetPeriod p = rcs.apply(command({{a1, 160}, {rcs::jetIndex(kD, 3), 22}}), body);
+  for (int i = 0; i < 5; ++i) {
+    coast.advance(Vec3::Zero(), 0.02);
+  }
+  LONGS_EQUAL(rcs::jetIndex(kD, 3), p.bad_jet);
+  CHECK_TRUE(p.torque_avg_B.isZero(0.0) && p.propellant_kg == 0.0);
+  LONGS_EQUAL(0, p.on_mask);
+  LONGS_EQUAL(0, p.starts);
+  CHECK_TRUE(angleBetween(body.state().q_NB, coast.state().q_NB) <= 1e-15);
+  CHECK_TRUE((body.state().omega_BN_B - coast.state().omega_BN_B).norm() <= 1e-17);
+  // A1 was cut by the refusal: firing it again is a start.
+  LONGS_EQUAL(1, rcs.apply(command({{a1, 160}}), body).starts);
+}
+
+TEST(RcsActuator, UsesTheJetTableItIsGiven) {
+  // A dispersed table: A3 moved to twice the radius doubles its torque.
+  rcs::JetTable jets = rcs::nominalJets();
+  const int a3 = rcs::jetIndex(kA, 3);
+  jets[static_cast<std::size_t>(a3)].r_B *= 2.0;
+  RigidBodyPlant body;
+  RcsActuator rcs(jets);
+  const JetPeriod p = rcs.apply(command({{a3, 160}}), body);
+  CHECK_TRUE((p.torque_avg_B - 2.0 * jetTorque(a3)).norm() <= 1e-12 * jetTorque(a3).norm());
+  RigidBodyPlant reference;
+  for (int i = 0; i < 5; ++i) {
+    reference.advance(2.0 * jetTorque(a3), 0.02);
+  }
+  CHECK_TRUE((body.state().omega_BN_B - reference.state().omega_BN_B).norm() <= 1e-17);
+}
