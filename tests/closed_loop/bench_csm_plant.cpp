@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <ctime>
 #include <vector>
 
 #include "acs/sim/imu.hpp"
@@ -41,7 +42,7 @@ JetCommand noJets(int /*k*/) { return JetCommand{}; }
 
 struct TrialTiming {
   double period_median_us;  //!< one period: the command applied, then the IMU read
-  double trial_ms;          //!< the whole 3000 periods
+  double trial_ms;          //!< the whole 3000 periods, in CPU time (the machine is shared)
 };
 
 // One trial from a slow tumble, each period timed apart and the whole timed together.
@@ -54,7 +55,7 @@ TrialTiming timeTrial(Commands commands) {
   sim::Imu imu;
   std::vector<double> us(kPeriods);
   int valid = 0;
-  const Clock::time_point begin = Clock::now();
+  const std::clock_t begin = std::clock();
   for (int k = 0; k < kPeriods; ++k) {
     const Clock::time_point t0 = Clock::now();
     (void)rcs.apply(commands(k), body);
@@ -62,7 +63,7 @@ TrialTiming timeTrial(Commands commands) {
     us[static_cast<std::size_t>(k)] =
         std::chrono::duration<double, std::micro>(Clock::now() - t0).count();
   }
-  const double trial_ms = std::chrono::duration<double, std::milli>(Clock::now() - begin).count();
+  const double trial_ms = 1e3 * static_cast<double>(std::clock() - begin) / CLOCKS_PER_SEC;
   CHECK_TRUE(valid > 0);
   return TrialTiming{medianOf(us), trial_ms};
 }
@@ -88,7 +89,8 @@ IGNORE_TEST(CsmPlantBenchmark, PeriodAndTrialCost) {
   const TrialTiming none = medianTiming(noJets, 21);
   const TrialTiming four = medianTiming(fourJets, 21);
   std::printf(
-      "\nCSM plant side, median of 21 trials of 3000 periods (jets + IMU read):\n"
+      "\nCSM plant side, median of 21 trials of 3000 periods (jets + IMU read; trial in CPU "
+      "time):\n"
       "  no jets: %.2f us per period, %.2f ms per trial\n"
       "  4 jets:  %.2f us per period, %.2f ms per trial\n",
       none.period_median_us, none.trial_ms, four.period_median_us, four.trial_ms);

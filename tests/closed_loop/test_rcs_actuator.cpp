@@ -1,8 +1,10 @@
 // The CSM's jets on the plant: one pulse against its closed form, the split-at-edges
 // integration against an independent adaptive truth (and the averaged torque it replaces),
 // coasting, propellant, jet starts and the refusal of a bad command.
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <initializer_list>
 #include <utility>
 
@@ -85,7 +87,7 @@ TEST(RcsActuator, RollPulseFromRestMatchesClosedForm) {
     DOUBLES_EQUAL(angle, 2.0 * std::atan2(q.x(), q.w()), 1e-12 * angle);
     CHECK_TRUE(q.vec().tail<2>().norm() <= 1e-15);
     DOUBLES_EQUAL(T * tau / kH, p.torque_avg_B.x(), 1e-12 * T);
-    CHECK_TRUE(p.torque_avg_B.tail<2>().norm() <= 1e-9);  // the table's rounding, ~1e-13
+    CHECK_TRUE(p.torque_avg_B.tail<2>().norm() <= 1e-9);  // the table's rounding (0 here)
     LONGS_EQUAL(1U << rcs::jetIndex(kA, 3), p.on_mask);
     LONGS_EQUAL(1, p.starts);
     LONGS_EQUAL(sim::kNoBadJet, p.bad_jet);
@@ -117,7 +119,13 @@ TEST(RcsActuator, SplitAtEdgesBeatsAveragedTorqueOnAPulse) {
   DOUBLES_EQUAL(e_expected, e_avg, 0.01 * e_expected);
   CHECK_TRUE(e_avg > 5e-6 && e_avg < 2e-5);
   CHECK_TRUE(e_split * 100.0 <= e_avg);
-  CHECK_TRUE((split.state().omega_BN_B - truth.tail<3>()).norm() <= 1e-12);
+  const double r_split = (split.state().omega_BN_B - truth.tail<3>()).norm();
+  const double r_avg = (averaged.state().omega_BN_B - truth.tail<3>()).norm();
+  CHECK_TRUE(r_split <= 1e-12);
+  std::printf(
+      "\n  23-tick pitch couple vs truth: averaged %.3e rad (closed form %.3e), %.2e rad/s;"
+      " split %.2e rad, %.2e rad/s\n",
+      e_avg, e_expected, r_avg, e_split, r_split);
 }
 
 TEST(RcsActuator, StaggeredEdgesMatchAdaptiveTruthOverManyPeriods) {
@@ -132,17 +140,21 @@ TEST(RcsActuator, StaggeredEdgesMatchAdaptiveTruthOverManyPeriods) {
   RigidBodyPlant body(inertiaFull(), slowTumble());
   RcsActuator rcs;
   test::State7 truth = toState7(slowTumble());
+  double e_q = 0.0, e_w = 0.0;
   for (int k = 0; k < 20; ++k) {
     const JetPeriod p = rcs.apply(c, body);
     truth = truthPeriod(truth, {{23, t_all}, {38, t134}, {76, t13}, {23, t3}});
     // The truth is good to its 1e-12 per step, some 100 steps a period; the bounds allow that
     // over 20 periods. An edge one tick off is 8.5e-7 rad and 1.4e-5 rad/s off in one period.
-    CHECK_TRUE(angleBetween(body.state().q_NB, attitude(truth)) <= 1e-10);
-    CHECK_TRUE((body.state().omega_BN_B - truth.tail<3>()).norm() <= 1e-11);
+    e_q = std::max(e_q, angleBetween(body.state().q_NB, attitude(truth)));
+    e_w = std::max(e_w, (body.state().omega_BN_B - truth.tail<3>()).norm());
+    CHECK_TRUE(e_q <= 1e-10);
+    CHECK_TRUE(e_w <= 1e-11);
     const Vec3 expected_avg =
         (137 * jetTorque(a1) + 23 * jetTorque(b1) + 160 * t3 + 61 * jetTorque(d4)) / 160.0;
     CHECK_TRUE((p.torque_avg_B - expected_avg).norm() <= 1e-12 * expected_avg.norm());
   }
+  std::printf("\n  staggered edges, 20 periods vs truth: max %.2e rad, %.2e rad/s\n", e_q, e_w);
 }
 
 TEST(RcsActuator, ConservesMomentumAndEnergyWithNoFiring) {
@@ -157,14 +169,19 @@ TEST(RcsActuator, ConservesMomentumAndEnergyWithNoFiring) {
   const Vec3 H0 = momentum_N(body.state());
   const double E0 = energy(body.state());
   RcsActuator rcs;
+  double drift_H = 0.0, drift_E = 0.0;
   for (int k = 0; k < 3000; ++k) {  // 300 s
     const JetPeriod p = rcs.apply(JetCommand{}, body);
     CHECK_TRUE(p.torque_avg_B.isZero(0.0) && p.propellant_kg == 0.0 && p.on_mask == 0);
     // The inertial H vector (attitude and rate together). RK4's own drift at 0.02 s and
     // 2 °/s is below rounding; 15 000 steps of rounding stay far below 1e-12 relative.
-    CHECK_TRUE((momentum_N(body.state()) - H0).norm() <= 1e-12 * H0.norm());
-    CHECK_TRUE(std::fabs(energy(body.state()) / E0 - 1.0) <= 1e-12);
+    drift_H = std::max(drift_H, (momentum_N(body.state()) - H0).norm() / H0.norm());
+    drift_E = std::max(drift_E, std::fabs(energy(body.state()) / E0 - 1.0));
+    CHECK_TRUE(drift_H <= 1e-12);
+    CHECK_TRUE(drift_E <= 1e-12);
   }
+  std::printf("\n  300 s coast: max relative drift of H_N %.2e, of energy %.2e\n", drift_H,
+              drift_E);
 }
 
 TEST(RcsActuator, NoFiringIsThePlantsOwnCoast) {
