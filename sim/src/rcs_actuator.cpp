@@ -50,15 +50,8 @@ Vec3 RcsActuator::pieceTorque(const JetCommand& command, std::uint16_t from,
   return torque_B;
 }
 
-JetPeriod RcsActuator::apply(const JetCommand& command, RigidBodyPlant& body) {
+JetPeriod RcsActuator::account(const JetCommand& command) {
   JetPeriod period;
-  period.bad_jet = firstBadJet(command);
-  if (period.bad_jet != kNoBadJet) {
-    // A partial firing would not be the couples the DAP meant: fire nothing, let time run.
-    advancePiece(body, Vec3::Zero(), rcs::kTicksPerPeriod);
-    firing_at_end_ = 0;
-    return period;
-  }
   std::uint16_t firing_at_end = 0;
   std::uint32_t on_ticks_sum = 0;
   for (std::size_t j = 0; j < torque_B_.size(); ++j) {
@@ -74,9 +67,12 @@ JetPeriod RcsActuator::apply(const JetCommand& command, RigidBodyPlant& body) {
   }
   period.propellant_kg = on_ticks_sum * rcs::kTick_s * rcs::kMassFlow_kg_s;
   firing_at_end_ = firing_at_end;
+  return period;
+}
 
-  // Split the period at every off edge: each piece ends where the next jet goes off, so there
-  // are at most kJets + 1 pieces and `from` grows strictly on each one.
+void RcsActuator::fire(const JetCommand& command, RigidBodyPlant& body) const {
+  // Each piece ends where the next jet goes off, so there are at most kJets + 1 pieces and
+  // `from` grows strictly on each one.
   std::uint16_t from = 0;
   for (int piece = 0; piece <= rcs::kJets && from < rcs::kTicksPerPeriod; ++piece) {
     std::uint16_t to = rcs::kTicksPerPeriod;
@@ -84,6 +80,20 @@ JetPeriod RcsActuator::apply(const JetCommand& command, RigidBodyPlant& body) {
     advancePiece(body, torque_B, static_cast<std::uint16_t>(to - from));
     from = to;
   }
+}
+
+JetPeriod RcsActuator::apply(const JetCommand& command, RigidBodyPlant& body) {
+  const int bad_jet = firstBadJet(command);
+  if (bad_jet != kNoBadJet) {
+    // A partial firing would not be the couples the DAP meant: fire nothing, let time run.
+    advancePiece(body, Vec3::Zero(), rcs::kTicksPerPeriod);
+    firing_at_end_ = 0;
+    JetPeriod refused;
+    refused.bad_jet = bad_jet;
+    return refused;
+  }
+  JetPeriod period = account(command);
+  fire(command, body);
   return period;
 }
 

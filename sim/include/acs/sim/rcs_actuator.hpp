@@ -48,6 +48,12 @@ class RcsActuator {
   const rcs::JetTable& jets() const { return jets_; }
 
  private:
+  //! The report of a valid command; moves the jets firing at the end to this period's.
+  JetPeriod account(const JetCommand& command);
+
+  //! Advances the body over the period split at every off edge of a valid command.
+  void fire(const JetCommand& command, RigidBodyPlant& body) const;
+
   //! Σ r_j × F_j of the jets still on at tick `from`; `to` becomes the next off edge.
   Vec3 pieceTorque(const JetCommand& command, std::uint16_t from, std::uint16_t& to) const;
 
