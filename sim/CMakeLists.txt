@@ -1,6 +1,7 @@
 # The host simulation library: plant, the CSM's jets and IMU, scenario, metrics, trial CSV
 # and the closed loop.
 add_library(acs_sim STATIC
+  src/csm_plant.cpp
   src/imu.cpp
   src/metrics.cpp
   src/plant.cpp

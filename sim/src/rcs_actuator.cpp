@@ -50,6 +50,14 @@ Vec3 RcsActuator::pieceTorque(const JetCommand& command, std::uint16_t from,
   return torque_B;
 }
 
+Vec3 RcsActuator::averageTorque(const JetCommand& command) const {
+  Vec3 torque_B = Vec3::Zero();
+  for (std::size_t j = 0; j < torque_B_.size(); ++j) {
+    torque_B += (static_cast<double>(command.on_ticks[j]) / rcs::kTicksPerPeriod) * torque_B_[j];
+  }
+  return torque_B;
+}
+
 JetPeriod RcsActuator::account(const JetCommand& command) {
   JetPeriod period;
   std::uint16_t firing_at_end = 0;
@@ -63,8 +71,8 @@ JetPeriod RcsActuator::account(const JetCommand& command) {
     period.starts += (firing_at_end_ & bit(j)) == 0 ? 1 : 0;
     firing_at_end |= ticks == rcs::kTicksPerPeriod ? bit(j) : 0;
     on_ticks_sum += ticks;
-    period.torque_avg_B += (static_cast<double>(ticks) / rcs::kTicksPerPeriod) * torque_B_[j];
   }
+  period.torque_avg_B = averageTorque(command);
   period.propellant_kg = on_ticks_sum * rcs::kTick_s * rcs::kMassFlow_kg_s;
   firing_at_end_ = firing_at_end;
   return period;

@@ -38,8 +38,8 @@ void writeSummaryCsv(std::ostream& out, const std::vector<SummaryRow>& rows) {
     out << r.run << ',' << name(c.error) << ',' << onOff(c.feedback_linearization) << ','
         << name(c.design_inertia) << ',' << name(c.gains) << ','
         << exact(r.target.roll * kDegPerRad) << ',' << exact(r.target.pitch * kDegPerRad) << ','
-        << exact(r.target.yaw * kDegPerRad) << ',' << metricsCsv(r.metrics) << ','
-        << exact(c.k_q) << ',' << exact(c.k_w) << ',' << exact(r.timing.rate_hz) << ','
+        << exact(r.target.yaw * kDegPerRad) << ',' << metricsCsv(r.metrics) << ',' << exact(c.k_q)
+        << ',' << exact(c.k_w) << ',' << exact(r.timing.rate_hz) << ','
         << exact(r.timing.duration_s) << '\n';
   }
 }

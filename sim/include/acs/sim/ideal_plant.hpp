@@ -2,6 +2,8 @@
 // actuator holds the commanded torque over the period.
 #pragma once
 
+#include <string>
+
 #include "acs/component.hpp"
 #include "acs/messages.hpp"
 #include "acs/sim/plant.hpp"
@@ -35,6 +37,10 @@ class IdealPlant {
   }
 
   const RigidBodyPlant& body() const { return body_; }
+  Vec3 torqueOf(const TorqueOut& command) const { return command.torque_B; }
+  //! The trial CSV has no columns beyond the 23 of every vehicle.
+  static const char* csvHeader() { return ""; }
+  std::string csvColumns(const StateIn&, const TorqueOut&) const { return {}; }
 
  private:
   RigidBodyPlant body_;

@@ -47,6 +47,9 @@ class RcsActuator {
 
   const rcs::JetTable& jets() const { return jets_; }
 
+  //! The period-average torque Σ τ_j (r_j × F_j) / h a valid command gives [N·m].
+  Vec3 averageTorque(const JetCommand& command) const;
+
  private:
   //! The report of a valid command; moves the jets firing at the end to this period's.
   JetPeriod account(const JetCommand& command);

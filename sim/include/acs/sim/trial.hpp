@@ -1,5 +1,5 @@
-// One trial through any link: the plant from rest at the identity (or a given state), the
-// metrics, and optionally the trial CSV.
+// One trial through any link and any vehicle: the plant from rest at the identity (or a given
+// state), the metrics on its true state, and optionally the trial CSV.
 #pragma once
 
 #include <optional>
@@ -17,27 +17,49 @@ struct TrialResult {
   Metrics metrics;
 };
 
+//! The plant vehicle's true state as the trial CSV's row of a sample's (run, step, t_s).
+template <class Sample>
+StateIn truthOf(const RigidBodyState& truth, const Sample& sample) {
+  StateIn s;
+  s.run = sample.run;
+  s.step = sample.step;
+  s.t_s = sample.t_s;
+  s.q_NB = truth.q_NB;
+  s.omega_BN_B = truth.omega_BN_B;
+  return s;
+}
+
+//! A trial of a plant vehicle as it was built (the ideal one, or the CSM's).
+template <class Link, class Plant>
+TrialResult runTrial(Link& link, Plant& plant, std::uint32_t run, const RunSpec& spec,
+                     const Timing& timing, std::ostream* csv) {
+  MetricsAccumulator metrics(plant.body().state().q_NB, spec.q_target, timing.h());
+  std::optional<TrialCsvWriter> writer;
+  if (csv != nullptr) {
+    writer.emplace(*csv, spec.q_target, plant.csvHeader());
+  }
+  const std::uint64_t last = timing.lastStep();
+  TrialResult result;
+  result.outcome = runClosedLoop(
+      link, plant, run, targetCommand(spec, run), timing,
+      [&](const typename Plant::Sample& sample, const typename Plant::Command& command) {
+        const StateIn s = truthOf(plant.body().state(), sample);
+        const Vec3 u = plant.torqueOf(command);
+        metrics.add(s.t_s, s.q_NB, s.omega_BN_B, u, s.step == last);
+        if (writer) {
+          writer->row(s, u, plant.csvColumns(sample, command));
+        }
+      });
+  result.metrics = metrics.result();
+  return result;
+}
+
+//! The study's trial: the ideal vehicle with the full inertia, from `initial`.
 template <class Link>
 TrialResult runTrial(Link& link, std::uint32_t run, const RunSpec& spec, const Timing& timing,
                      std::ostream* csv, const RigidBodyState& initial = {}) {
   IdealPlant plant(inertiaFull(), initial);
-  MetricsAccumulator metrics(initial.q_NB, spec.q_target, timing.h());
-  std::optional<TrialCsvWriter> writer;
-  if (csv != nullptr) {
-    writer.emplace(*csv, spec.q_target);
-  }
-  const std::uint64_t last = timing.lastStep();
-  TrialResult result;
-  result.outcome =
-      runClosedLoop(link, plant, run, targetCommand(spec, run), timing,
-                    [&](const StateIn& s, const TorqueOut& u) {
-                      metrics.add(s.t_s, s.q_NB, s.omega_BN_B, u.torque_B, s.step == last);
-                      if (writer) {
-                        writer->row(s, u.torque_B);
-                      }
-                    });
-  result.metrics = metrics.result();
-  return result;
+  return runTrial(link, plant, run, spec, timing, csv);
 }
 
 }  // namespace acs::sim

@@ -13,10 +13,12 @@ std::string exact(double value);
 
 class TrialCsvWriter {
  public:
-  //! Writes the header; q_target is the commanded target of every row.
-  TrialCsvWriter(std::ostream& out, const Quat& q_target);
+  //! Writes the header (the 23 columns of every vehicle, then a vehicle's extra ones, each
+  //! with its leading comma); q_target is the commanded target of every row.
+  TrialCsvWriter(std::ostream& out, const Quat& q_target, const char* extra_header = "");
 
-  void row(const StateIn& state, const Vec3& torque_B);
+  //! Row k: the true state at t_k, the torque commanded from it, the vehicle's extra columns.
+  void row(const StateIn& state, const Vec3& torque_B, const std::string& extra = {});
 
  private:
   std::ostream& out_;

@@ -1,0 +1,58 @@
+// The CSM vehicle seen from the plant (sim/README.md, "The CSM vehicle"): the sensor is the
+// IMU (gimbal angles as CDU counts of the true attitude), the actuator the 16 RCS jets fired
+// for one 0.1 s DAP period; it keeps the propellant, the jet starts and what the IMU saw.
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include "acs/component.hpp"
+#include "acs/sim/imu.hpp"
+#include "acs/sim/plant.hpp"
+#include "acs/sim/rcs_actuator.hpp"
+
+namespace acs::sim {
+
+//! The CSM's own figures of one trial (sim/README.md, "Metrics").
+struct CsmMetrics {
+  double propellant_kg = 0.0;
+  std::uint64_t firings = 0;  //!< jet starts
+  double max_mga_deg = 0.0;
+  std::optional<double> imu_lost_s;  //!< when the platform was lost, empty if never
+};
+
+class CsmPlant {
+ public:
+  using Sample = ImuSample;
+  using Command = JetCommand;
+
+  CsmPlant(const Mat3& J_B, const RigidBodyState& initial, const Euler321& platform_321,
+           const rcs::JetTable& jets = rcs::nominalJets());
+
+  ImuSample sense(std::uint32_t run, std::uint64_t step, double t_s) {
+    return imu_.read(body_.state().q_NB, run, step, t_s);
+  }
+  //! Fires one DAP period; h must be the DAP period (the scenario's timing checks it).
+  void actuate(const JetCommand& command, double h);
+  //! Non-finite, or spinning faster than the FSW accepts (ComponentLimits::kMaxRate).
+  bool diverged() const;
+
+  const RigidBodyPlant& body() const { return body_; }
+  //! The period-average torque Σ τ_j (r_j × F_j) / h of a command [N·m].
+  Vec3 torqueOf(const JetCommand& command) const { return rcs_.averageTorque(command); }
+  //! The trial CSV's extra header, and row k's extra columns (counts, validity, on-times in
+  //! seconds, propellant used by rows 0 … k−1).
+  static const char* csvHeader();
+  std::string csvColumns(const ImuSample& sample, const JetCommand& command) const;
+  CsmMetrics metrics() const;
+
+ private:
+  RigidBodyPlant body_;
+  Imu imu_;
+  RcsActuator rcs_;
+  double propellant_kg_ = 0.0;
+  std::uint64_t firings_ = 0;
+  bool refused_ = false;  //!< a command was refused (a flight-software defect): diverged
+};
+
+}  // namespace acs::sim

@@ -1,0 +1,47 @@
+#include "acs/sim/csm_plant.hpp"
+
+#include "acs/sim/trial_csv.hpp"
+
+namespace acs::sim {
+
+CsmPlant::CsmPlant(const Mat3& J_B, const RigidBodyState& initial, const Euler321& platform_321,
+                   const rcs::JetTable& jets)
+    : body_(J_B, initial), imu_(platform_321), rcs_(jets) {}
+
+void CsmPlant::actuate(const JetCommand& command, double) {
+  const JetPeriod period = rcs_.apply(command, body_);
+  refused_ = refused_ || period.bad_jet != kNoBadJet;
+  propellant_kg_ += period.propellant_kg;
+  firings_ += period.starts;
+}
+
+bool CsmPlant::diverged() const {
+  const RigidBodyState& s = body_.state();
+  return refused_ ||
+         !(s.q_NB.coeffs().allFinite() && s.omega_BN_B.norm() <= ComponentLimits::kMaxRate);
+}
+
+const char* CsmPlant::csvHeader() {
+  return ",oga_cnt,iga_cnt,mga_cnt,imu_valid,on_A1,on_A2,on_A3,on_A4,on_B1,on_B2,on_B3,on_B4,"
+         "on_C1,on_C2,on_C3,on_C4,on_D1,on_D2,on_D3,on_D4,propellant_kg";
+}
+
+std::string CsmPlant::csvColumns(const ImuSample& s, const JetCommand& command) const {
+  std::string columns = ',' + std::to_string(s.oga_cnt) + ',' + std::to_string(s.iga_cnt) + ',' +
+                        std::to_string(s.mga_cnt) + ',' + (s.valid ? '1' : '0');
+  for (std::uint16_t ticks : command.on_ticks) {
+    columns += ',' + exact(ticks * rcs::kTick_s);
+  }
+  return columns + ',' + exact(propellant_kg_);
+}
+
+CsmMetrics CsmPlant::metrics() const {
+  CsmMetrics m;
+  m.propellant_kg = propellant_kg_;
+  m.firings = firings_;
+  m.max_mga_deg = imu_.maxMga_rad() * kDegPerRad;
+  m.imu_lost_s = imu_.lostAt_s();
+  return m;
+}
+
+}  // namespace acs::sim
