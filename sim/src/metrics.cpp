@@ -44,16 +44,16 @@ double deviationFromArc(const Quat& q, const Quat& q_0, const Quat& q_d_any) {
   return angleTo(std::cos(s) * e1 + std::sin(s) * e2);
 }
 
-MetricsAccumulator::MetricsAccumulator(const Quat& q_0, const Quat& q_d, double h_s)
+MetricsAccumulator::MetricsAccumulator(const Quat& q_0, const Quat& q_ND, double h_s)
     : q_0_(q_0),
-      q_d_(q_d),
+      q_ND_(q_ND),
       h_s_(h_s),
-      initial_angle_(angleBetween(q_0, q_d)),
+      initial_angle_(angleBetween(q_0, q_ND)),
       threshold_(kSettleFraction * initial_angle_) {}
 
 void MetricsAccumulator::add(double t_s, const Quat& q, const Vec3& omega, const Vec3& u,
                              bool last) {
-  const double error = angleBetween(q, q_d_);
+  const double error = angleBetween(q, q_ND_);
   const double rate = omega.norm();
   const double torque = u.norm();
   if (rows_ > 0) {
@@ -66,7 +66,7 @@ void MetricsAccumulator::add(double t_s, const Quat& q, const Vec3& omega, const
     settled_ = true;
     settle_s_ = t_s;
   }
-  max_deviation_ = std::max(max_deviation_, deviationFromArc(q, q_0_, q_d_));
+  max_deviation_ = std::max(max_deviation_, deviationFromArc(q, q_0_, q_ND_));
   peak_torque_ = std::max(peak_torque_, torque);
   if (!last) {
     effort_ += torque * torque * h_s_;

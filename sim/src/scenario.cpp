@@ -28,7 +28,7 @@ RunSpec userTarget(int index, const Euler321& target) {
 TargetIn targetCommand(const RunSpec& run, std::uint32_t seq) {
   TargetIn t;
   t.seq = seq;
-  t.q_ND = run.q_target;
+  t.q_ND = run.q_ND;
   return t;
 }
 

@@ -27,11 +27,11 @@ std::string eulerDegColumns(const Quat& q) {
 }
 }  // namespace
 
-TrialCsvWriter::TrialCsvWriter(std::ostream& out, const Quat& q_target, const char* extra_header)
+TrialCsvWriter::TrialCsvWriter(std::ostream& out, const Quat& q_ND, const char* extra_header)
     : out_(out),
-      q_target_(q_target),
-      q_d_columns_(joined({q_target.w(), q_target.x(), q_target.y(), q_target.z()})),
-      euler_d_columns_(eulerDegColumns(q_target)) {
+      q_ND_(q_ND),
+      q_d_columns_(joined({q_ND.w(), q_ND.x(), q_ND.y(), q_ND.z()})),
+      euler_d_columns_(eulerDegColumns(q_ND)) {
   out_ << "t,step,qw,qx,qy,qz,wx,wy,wz,ux,uy,uz,qdw,qdx,qdy,qdz,roll_deg,pitch_deg,yaw_deg,"
           "roll_d_deg,pitch_d_deg,yaw_d_deg,error_deg"
        << extra_header << '\n';
@@ -43,7 +43,7 @@ void TrialCsvWriter::row(const StateIn& s, const Vec3& u, const std::string& ext
   out_ << exact(s.t_s) << ',' << s.step
        << joined({q.w(), q.x(), q.y(), q.z(), w.x(), w.y(), w.z(), u.x(), u.y(), u.z()})
        << q_d_columns_ << eulerDegColumns(q) << euler_d_columns_
-       << joined({angleBetween(q, q_target_) * kDegPerRad}) << extra << '\n';
+       << joined({angleBetween(q, q_ND_) * kDegPerRad}) << extra << '\n';
 }
 
 }  // namespace acs::sim

@@ -85,7 +85,7 @@ TEST(Study, FeedbackLinearizationGivesLinearErrorDynamicsWithTheFullInertia) {
     ComponentConfig c = studyConfig(ErrorKind::Manifold);
     c.controller.design_inertia = inertia;
     c.reference.kind = ReferenceKind::Slew;
-    const Vec3 rotation = Log(spec.q_target);
+    const Vec3 rotation = Log(spec.q_ND);
     const double Theta = rotation.norm();
     const Vec3 axis = rotation / Theta;
     const double T =

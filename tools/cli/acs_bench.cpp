@@ -72,7 +72,7 @@ int main(int argc, char** argv) {
   const Figures clock = timeCalls(calls, [](std::size_t) {});
   std::printf("timer overhead (empty call)        median %8.1f ns (included in every figure)\n",
               clock.median_ns);
-  const Quat q_d = sim::studyTrials()[5].q_target;
+  const Quat q_d = sim::studyTrials()[5].q_ND;
   Vec3 sink = Vec3::Zero();  // consumed at the end so no call is optimized away
   for (ErrorKind kind : {ErrorKind::Euler, ErrorKind::Manifold}) {
     const std::vector<StateIn> states = recordedStates(kind);

@@ -23,7 +23,7 @@ double deviationFromArc(const Quat& q, const Quat& q_0, const Quat& q_d);
 
 class MetricsAccumulator {
  public:
-  MetricsAccumulator(const Quat& q_0, const Quat& q_d, double h_s);
+  MetricsAccumulator(const Quat& q_0, const Quat& q_ND, double h_s);
 
   //! Row k at t_k: the state, and the torque commanded from it (applied only if k < N).
   void add(double t_s, const Quat& q_NB, const Vec3& omega_BN_B, const Vec3& torque_B, bool last);
@@ -32,7 +32,7 @@ class MetricsAccumulator {
 
  private:
   Quat q_0_;
-  Quat q_d_;
+  Quat q_ND_;
   double h_s_;
   double initial_angle_;  //!< [rad]
   double threshold_;      //!< [rad] 2 % of the initial angle

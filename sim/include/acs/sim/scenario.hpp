@@ -14,7 +14,7 @@ namespace acs::sim {
 struct RunSpec {
   std::string name;         //!< trial1 … trial6, target1 …
   Euler321 target_euler{};  //!< [rad] as commanded (may be non-canonical)
-  Quat q_target = Quat::Identity();
+  Quat q_ND = Quat::Identity();
 };
 
 //! The six trials of SPEC §6, ordered by rotation size.

@@ -33,10 +33,10 @@ StateIn truthOf(const RigidBodyState& truth, const Sample& sample) {
 template <class Link, class Plant>
 TrialResult runTrial(Link& link, Plant& plant, std::uint32_t run, const RunSpec& spec,
                      const Timing& timing, std::ostream* csv) {
-  MetricsAccumulator metrics(plant.body().state().q_NB, spec.q_target, timing.h());
+  MetricsAccumulator metrics(plant.body().state().q_NB, spec.q_ND, timing.h());
   std::optional<TrialCsvWriter> writer;
   if (csv != nullptr) {
-    writer.emplace(*csv, spec.q_target, plant.csvHeader());
+    writer.emplace(*csv, spec.q_ND, plant.csvHeader());
   }
   const std::uint64_t last = timing.lastStep();
   TrialResult result;
