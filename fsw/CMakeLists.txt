@@ -8,9 +8,11 @@ endif()
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 
 add_library(acs_fsw STATIC
+  src/commands.cpp
   src/component.cpp
   src/controller.cpp
   src/eigen_assert.cpp
+  src/events.cpp
   src/executive.cpp
   src/reference.cpp
   src/so3.cpp)

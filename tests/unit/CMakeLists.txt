@@ -1,7 +1,15 @@
 # Host unit tests of the flight library (SPEC §2, §5, §5.1, §7, §9, §10).
-foreach(suite so3 controller reference component)
+foreach(suite so3 controller reference component commands events)
   acs_add_cpputest(unit_${suite} SOURCES test_${suite}.cpp LIBS acs::fsw)
 endforeach()
+
+# The dictionary against the code, and acs-dictionary's export of it, run and parsed.
+find_package(nlohmann_json 3 REQUIRED)
+acs_add_cpputest(unit_dictionary SOURCES test_dictionary.cpp
+                 LIBS acs::fsw nlohmann_json::nlohmann_json)
+target_compile_definitions(unit_dictionary PRIVATE
+                           ACS_DICTIONARY_TOOL="$<TARGET_FILE:acs-dictionary>")
+add_dependencies(unit_dictionary acs-dictionary)
 
 # Replaces the global operator new/delete, which libCppUTest already defines (leak detector):
 # a plain executable that returns non-zero on failure.

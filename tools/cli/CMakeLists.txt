@@ -27,3 +27,8 @@ target_link_libraries(acs-plant PRIVATE acs_options acs::bus acs_warnings)
 
 add_executable(acs-bus-bench acs_bus_bench.cpp)
 target_link_libraries(acs-bus-bench PRIVATE acs_options acs::bus acs_warnings)
+
+# The operations dictionary of the flight code, as JSON for the ground side.
+find_package(nlohmann_json 3 REQUIRED)
+add_executable(acs-dictionary acs_dictionary.cpp)
+target_link_libraries(acs-dictionary PRIVATE acs_options nlohmann_json::nlohmann_json acs_warnings)

@@ -1,0 +1,291 @@
+// The dictionary against the code it describes: one channel per Telemetry field, ranges that
+// are the dispatcher's own boundaries, severities that the event log stamps, names that
+// resolve; and acs-dictionary's JSON export, parsed, listing every opcode and event id.
+#include <sys/wait.h>
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <limits>
+#include <set>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "acs/commands.hpp"
+#include "acs/dictionary.hpp"
+#include "acs/events.hpp"
+
+// clang-format off
+#include <CppUTest/TestHarness.h>  // last: its operator new macro breaks Eigen
+// clang-format on
+
+namespace dict = acs::dictionary;
+using acs::CommandStatus;
+using acs::EventId;
+using nlohmann::json;
+
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// ---- Fields of an aggregate, counted: T{a, b, …} compiles up to the number of fields ----
+struct AnyField {
+  template <typename T>
+  operator T() const;  // declared only: used in unevaluated contexts
+};
+
+template <typename T, typename... A>
+constexpr auto bracesWith(int) -> decltype(T{A{}...}, true) {
+  return true;
+}
+template <typename T, typename... A>
+constexpr bool bracesWith(long) {
+  return false;
+}
+
+template <typename T, typename... A>
+constexpr std::size_t fieldCount() {
+  if constexpr (bracesWith<T, A..., AnyField>(0)) {
+    return fieldCount<T, A..., AnyField>();
+  } else {
+    return sizeof...(A);
+  }
+}
+
+bool hasEnumeration(const char* name) {
+  if (name == nullptr || std::strcmp(name, "commands") == 0) {
+    return true;
+  }
+  for (const dict::Enumeration& e : dict::kEnumerations) {
+    if (std::strcmp(e.name, name) == 0) {
+      return true;
+    }
+  }
+  return false;
+}
+
+acs::CommandContext ready() {
+  acs::CommandContext ctx;
+  ctx.configured = true;
+  ctx.mode = acs::Mode::Track;
+  ctx.attitude_valid = true;
+  ctx.has_target = true;
+  return ctx;
+}
+
+//! A value inside a range, away from its ends.
+double inside(const dict::Range& r) {
+  if (r.integer) {
+    return r.min;
+  }
+  return std::isfinite(r.max) ? 0.5 * (r.min + r.max) : r.min + 1.0;
+}
+
+//! The dispatcher's answer to a command whose argument `index` is `value`, the others inside.
+CommandStatus answer(const dict::CommandInfo& info, std::size_t index, double value,
+                     std::uint8_t* argument) {
+  acs::CommandIn c;
+  c.opcode = static_cast<std::uint16_t>(info.opcode);
+  for (std::size_t i = 0; i < info.arg_count; ++i) {
+    c.args[i] = inside(info.args[i].range);
+  }
+  c.args[index] = value;
+  acs::CommandDispatcher d;
+  const acs::CommandResult r = d.dispatch(c, ready());
+  *argument = r.response.argument;
+  return r.response.status;
+}
+
+void checkAccepted(const dict::CommandInfo& info, std::size_t i, double value) {
+  std::uint8_t argument = 0;
+  ENUMS_EQUAL_INT(CommandStatus::Ok, answer(info, i, value, &argument));
+}
+
+void checkRejected(const dict::CommandInfo& info, std::size_t i, double value) {
+  std::uint8_t argument = 0;
+  ENUMS_EQUAL_INT(CommandStatus::BadArgument, answer(info, i, value, &argument));
+  UNSIGNED_LONGS_EQUAL(i, argument);
+}
+
+struct ToolRun {
+  std::string out;
+  int status = -1;
+};
+
+ToolRun runTool(const std::string& args) {
+  ToolRun run;
+  const std::string cmd = std::string(ACS_DICTIONARY_TOOL) + " " + args + " 2>/dev/null";
+  FILE* pipe = popen(cmd.c_str(), "r");
+  CHECK(pipe != nullptr);
+  std::array<char, 4096> buffer{};
+  std::size_t n = 0;
+  while ((n = std::fread(buffer.data(), 1, buffer.size(), pipe)) > 0) {
+    run.out.append(buffer.data(), n);
+  }
+  const int status = pclose(pipe);
+  run.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return run;
+}
+
+}  // namespace
+
+TEST_GROUP(Dictionary){};
+
+TEST(Dictionary, TheFieldCounterCountsFields) {
+  struct Three {
+    int a = 0;
+    acs::Vec3 b = acs::Vec3::Zero();
+    double c = 0.0;
+  };
+  UNSIGNED_LONGS_EQUAL(3, (fieldCount<Three>()));
+}
+
+TEST(Dictionary, OneChannelPerTelemetryFieldWithUniqueNames) {
+  UNSIGNED_LONGS_EQUAL(fieldCount<acs::Telemetry>(), dict::kChannels.size());
+  std::set<std::string> names;
+  for (const dict::ChannelInfo& c : dict::kChannels) {
+    CHECK(names.insert(c.name).second);
+    CHECK(std::strlen(c.meaning) > 0);
+    CHECK(hasEnumeration(c.enumeration));
+  }
+}
+
+TEST(Dictionary, CommandsNameTheirArgumentsAndNothingMore) {
+  std::set<std::string> names;
+  for (const dict::CommandInfo& c : dict::kCommands) {
+    CHECK(names.insert(c.name).second);
+    for (std::size_t i = 0; i < c.args.size(); ++i) {
+      CHECK((i < c.arg_count) == (c.args[i].name != nullptr));
+      CHECK(hasEnumeration(c.args[i].enumeration));
+    }
+  }
+  // The opcodes the code knows are exactly the entries (also a static_assert in the header).
+  for (std::uint32_t raw = 0; raw <= 0xFFFFU; ++raw) {
+    CHECK(dict::isOpcode(static_cast<std::uint16_t>(raw)) == (raw < dict::kCommands.size()));
+  }
+}
+
+TEST(Dictionary, EachRangeIsWhereTheDispatcherDrawsItsLine) {
+  for (const dict::CommandInfo& c : dict::kCommands) {
+    for (std::size_t i = 0; i < c.arg_count; ++i) {
+      const dict::Range& r = c.args[i].range;
+      if (r.min_exclusive) {
+        checkRejected(c, i, r.min);
+        checkAccepted(c, i, std::nextafter(r.min, kInf));
+      } else {
+        checkAccepted(c, i, r.min);
+        checkRejected(c, i, std::nextafter(r.min, -kInf));
+      }
+      if (std::isfinite(r.max)) {
+        checkAccepted(c, i, r.max);
+        checkRejected(c, i, std::nextafter(r.max, kInf));
+      } else {
+        checkAccepted(c, i, std::numeric_limits<double>::max());
+      }
+      checkRejected(c, i, std::nan(""));
+      checkRejected(c, i, kInf);
+      if (r.integer) {
+        checkRejected(c, i, r.min + 0.5);
+      }
+    }
+    for (std::size_t i = c.arg_count; i < c.args.size(); ++i) {
+      checkAccepted(c, i, 0.0);
+      checkRejected(c, i, 1e-300);  // unused arguments must be zero
+    }
+    if (c.all_zero != nullptr) {  // valid although each zero is out of its range alone
+      acs::CommandIn zeros;
+      zeros.opcode = static_cast<std::uint16_t>(c.opcode);
+      acs::CommandDispatcher d;
+      ENUMS_EQUAL_INT(CommandStatus::Ok, d.dispatch(zeros, ready()).response.status);
+    }
+  }
+}
+
+TEST(Dictionary, EventsAreStampedWithTheirDictionarySeverity) {
+  std::set<std::string> names;
+  for (const dict::EventInfo& e : dict::kEvents) {
+    CHECK(names.insert(e.name).second);
+    for (const dict::ValueInfo& v : e.values) {
+      CHECK(hasEnumeration(v.enumeration));
+    }
+    if (e.id == EventId::EventsLost) {
+      continue;  // written by drain() only
+    }
+    acs::EventLog log;
+    log.beginStep(1, 1);
+    CHECK(log.raise(e.id, {}));
+    static acs::EventBatch batch;
+    UNSIGNED_LONGS_EQUAL(1, log.drain(batch).count);
+    ENUMS_EQUAL_INT(e.severity, batch[0].severity);
+  }
+  CHECK(dict::eventInfo(EventId::StateRejected).throttled);
+  CHECK(dict::eventInfo(EventId::TargetRejected).throttled);
+}
+
+namespace {
+
+//! What the export must hold; json::at() throws on a missing key.
+void checkExport(const json& j) {
+  const json& commands = j.at("commands");
+  UNSIGNED_LONGS_EQUAL(dict::kCommands.size(), commands.size());
+  for (std::size_t i = 0; i < dict::kCommands.size(); ++i) {
+    const dict::CommandInfo& c = dict::kCommands[i];
+    UNSIGNED_LONGS_EQUAL(static_cast<unsigned>(c.opcode), commands[i].at("opcode").get<unsigned>());
+    STRCMP_EQUAL(c.name, commands[i].at("name").get<std::string>().c_str());
+    const json& args = commands[i].at("arguments");
+    UNSIGNED_LONGS_EQUAL(c.arg_count, args.size());
+    for (std::size_t a = 0; a < c.arg_count; ++a) {
+      STRCMP_EQUAL(c.args[a].name, args[a].at("name").get<std::string>().c_str());
+      const json& max = args[a].at("range").at("max");
+      if (std::isfinite(c.args[a].range.max)) {
+        DOUBLES_EQUAL(c.args[a].range.max, max.get<double>(), 0.0);  // printed to round trip
+      } else {
+        CHECK(max.is_null());
+      }
+    }
+  }
+  const json& events = j.at("events");
+  UNSIGNED_LONGS_EQUAL(static_cast<std::size_t>(EventId::Count), events.size());
+  for (std::size_t i = 0; i < dict::kEvents.size(); ++i) {
+    UNSIGNED_LONGS_EQUAL(i, events[i].at("id").get<unsigned>());
+    STRCMP_EQUAL(dict::kEvents[i].name, events[i].at("name").get<std::string>().c_str());
+    const std::size_t severity = static_cast<std::size_t>(dict::kEvents[i].severity);
+    STRCMP_EQUAL(dict::kSeverities[severity].name,
+                 events[i].at("severity").get<std::string>().c_str());
+  }
+  const json& channels = j.at("telemetry");
+  UNSIGNED_LONGS_EQUAL(dict::kChannels.size(), channels.size());
+  for (std::size_t i = 0; i < dict::kChannels.size(); ++i) {
+    STRCMP_EQUAL(dict::kChannels[i].name, channels[i].at("name").get<std::string>().c_str());
+  }
+  UNSIGNED_LONGS_EQUAL(dict::kEnumerations.size(), j.at("enumerations").size());
+  UNSIGNED_LONGS_EQUAL(acs::CommandLimits::kSeqWindow,
+                       j.at("limits").at("seq_window").get<std::size_t>());
+}
+
+}  // namespace
+
+TEST(Dictionary, TheExportParsesAndListsEveryOpcodeAndEvent) {
+  const ToolRun run = runTool("");
+  LONGS_EQUAL(0, run.status);
+  try {
+    checkExport(json::parse(run.out));
+  } catch (const json::exception& e) {
+    FAIL(e.what());
+  }
+}
+
+TEST(Dictionary, TheExportIsTheSameEveryTime) {
+  const ToolRun a = runTool("");
+  const ToolRun b = runTool("");
+  CHECK(!a.out.empty());
+  CHECK(a.out == b.out);
+}
+
+TEST(Dictionary, TheExporterRejectsAnUnknownFlag) {
+  const ToolRun run = runTool("--bogus");
+  LONGS_EQUAL(2, run.status);
+  CHECK(run.out.empty());
+}
