@@ -7,28 +7,6 @@ namespace acs {
 
 namespace {
 
-struct Verdict {
-  CommandStatus status = CommandStatus::Ok;
-  std::uint8_t argument = kNoArgument;
-  CommandAction action{};
-};
-
-Verdict badArgument(std::size_t index) {
-  Verdict v;
-  v.status = CommandStatus::BadArgument;
-  v.argument = static_cast<std::uint8_t>(index);
-  return v;
-}
-
-Verdict refusedUnless(bool allowed, const CommandAction& action) {
-  Verdict v;
-  v.status = allowed ? CommandStatus::Ok : CommandStatus::Refused;
-  if (allowed) {
-    v.action = action;
-  }
-  return v;
-}
-
 bool allZero(const CommandIn& command) {
   for (double x : command.args) {
     if (x != 0.0) {
@@ -53,79 +31,79 @@ int firstBadArgument(const dictionary::CommandInfo& info, const CommandIn& comma
   return -1;
 }
 
-Verdict setMode(const CommandIn& c, const CommandContext& ctx) {
-  CommandAction a;
+// Each fills the action of its opcode and says whether the component's state allows it.
+
+bool setMode(const CommandIn& c, const CommandContext& ctx, CommandAction& a) {
   a.kind = CommandAction::Kind::SetMode;
   a.mode = static_cast<Mode>(static_cast<std::uint8_t>(c.args[0]));
   // SAFE needs nothing; holding or tracking needs an attitude, tracking a target too.
-  const bool allowed =
-      a.mode == Mode::Safe || (ctx.attitude_valid && (a.mode == Mode::Standby || ctx.has_target));
-  return refusedUnless(ctx.configured && allowed, a);
+  return ctx.configured && (a.mode == Mode::Safe ||
+                            (ctx.attitude_valid && (a.mode == Mode::Standby || ctx.has_target)));
 }
 
-Verdict slewTo(const CommandIn& c, const CommandContext& ctx) {
-  CommandAction a;
+bool slewTo(const CommandIn& c, const CommandContext& ctx, CommandAction& a) {
   a.kind = CommandAction::Kind::SlewTo;
   a.q_ND = fromEuler321(Euler321{c.args[0], c.args[1], c.args[2]});
   a.slew_rate = c.args[3];
   a.slew_accel = c.args[4];
   // A slew starts from the attitude now; in SAFE the operator leaves SAFE first.
-  return refusedUnless(ctx.configured && ctx.attitude_valid && ctx.mode != Mode::Safe, a);
+  return ctx.configured && ctx.attitude_valid && ctx.mode != Mode::Safe;
 }
 
-Verdict setController(const ControllerConfig& config, const CommandContext& ctx) {
-  CommandAction a;
+bool setGains(const CommandIn& c, const CommandContext& ctx, CommandAction& a) {
   a.kind = CommandAction::Kind::SetController;
-  a.controller = config;
-  return refusedUnless(ctx.configured, a);
+  a.controller = ctx.controller;
+  a.controller.k_q = c.args[0];
+  a.controller.k_w = c.args[1];
+  return ctx.configured;
 }
 
-Verdict setGains(const CommandIn& c, const CommandContext& ctx) {
-  ControllerConfig config = ctx.controller;
-  config.k_q = c.args[0];
-  config.k_w = c.args[1];
-  return setController(config, ctx);
+bool setTorqueLimit(const CommandIn& c, const CommandContext& ctx, CommandAction& a) {
+  a.kind = CommandAction::Kind::SetController;
+  a.controller = ctx.controller;
+  a.controller.torque_limit_B = Vec3(c.args[0], c.args[1], c.args[2]);
+  a.controller.torque_limited = !allZero(c);  // otherwise each is above zero (the range)
+  return ctx.configured;
 }
 
-Verdict setTorqueLimit(const CommandIn& c, const CommandContext& ctx) {
-  ControllerConfig config = ctx.controller;
-  config.torque_limit_B = Vec3(c.args[0], c.args[1], c.args[2]);
-  config.torque_limited = !allZero(c);  // otherwise each is above zero (the range)
-  return setController(config, ctx);
-}
-
-Verdict clearCounters(const CommandContext& ctx) {
-  CommandAction a;
+bool clearCounters(const CommandContext& ctx, CommandAction& a) {
   a.kind = CommandAction::Kind::ClearCounters;
-  return refusedUnless(ctx.configured, a);
+  return ctx.configured;
 }
 
-Verdict decide(const CommandIn& c, const CommandContext& ctx) {
+//! BAD_ARGUMENT, REFUSED or OK, with the action, for a known opcode.
+void decide(const CommandIn& c, const CommandContext& ctx, CommandResult& result) {
   const int bad = firstBadArgument(dictionary::kCommands[c.opcode], c);
   if (bad >= 0) {
-    return badArgument(static_cast<std::size_t>(bad));
+    result.response.status = CommandStatus::BadArgument;
+    result.response.argument = static_cast<std::uint8_t>(bad);
+    return;
   }
-  Verdict v;  // NOOP: nothing to do, nothing to refuse
+  CommandAction& a = result.action;
+  bool allowed = true;  // NOOP: nothing to do, nothing to refuse
   switch (static_cast<Opcode>(c.opcode)) {
     case Opcode::Noop:
       break;
     case Opcode::SetMode:
-      v = setMode(c, ctx);
+      allowed = setMode(c, ctx, a);
       break;
     case Opcode::SlewTo:
-      v = slewTo(c, ctx);
+      allowed = slewTo(c, ctx, a);
       break;
     case Opcode::SetGains:
-      v = setGains(c, ctx);
+      allowed = setGains(c, ctx, a);
       break;
     case Opcode::SetTorqueLimit:
-      v = setTorqueLimit(c, ctx);
+      allowed = setTorqueLimit(c, ctx, a);
       break;
     case Opcode::ClearCounters:
-      v = clearCounters(ctx);
+      allowed = clearCounters(ctx, a);
       break;
   }
-  return v;
+  if (!allowed) {
+    result.response.status = CommandStatus::Refused;
+    a = CommandAction{};
+  }
 }
 
 }  // namespace
@@ -146,10 +124,7 @@ CommandResult CommandDispatcher::dispatch(const CommandIn& command, const Comman
     r.status = CommandStatus::UnknownOpcode;
     return result;
   }
-  const Verdict v = decide(command, ctx);
-  r.status = v.status;
-  r.argument = v.argument;
-  result.action = v.action;
+  decide(command, ctx, result);
   return result;
 }
 

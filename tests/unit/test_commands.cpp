@@ -353,6 +353,9 @@ TEST(Commands, ASequenceNumberIsAnsweredOnceWhateverItsAnswerWas) {
   UNSIGNED_LONGS_EQUAL(5, dup.response.seq);
   UNSIGNED_LONGS_EQUAL(1, dup.response.opcode);
   checkStatus(CommandStatus::Ok, kNone, d.dispatch(command(6, Opcode::SetMode, {1.0}), ready()));
+  // An unknown opcode spends its number too.
+  checkStatus(CommandStatus::UnknownOpcode, kNone, d.dispatch(command(7, 300), ready()));
+  checkStatus(CommandStatus::Duplicate, kNone, d.dispatch(command(7, Opcode::Noop), ready()));
 }
 
 TEST(Commands, TheWindowHoldsTheLast32AnsweredNumbers) {
