@@ -13,7 +13,6 @@ add_library(acs_fsw STATIC
   src/controller.cpp
   src/eigen_assert.cpp
   src/events.cpp
-  src/executive.cpp
   src/reference.cpp
   src/so3.cpp)
 add_library(acs::fsw ALIAS acs_fsw)

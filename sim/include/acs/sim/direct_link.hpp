@@ -2,31 +2,39 @@
 // SIL FSW node uses.
 #pragma once
 
+#include <string>
+
 #include "acs/executive.hpp"
 
 namespace acs::sim {
 
+template <class Component>
 class DirectLink {
  public:
-  explicit DirectLink(AttitudeControlComponent& component) : executive_(component) {}
+  explicit DirectLink(Component& component) : executive_(component) {}
 
   bool command(const TargetIn& target) {
     executive_.onTarget(target);
     return true;
   }
 
-  bool exchange(const StateIn& state, Vec3& torque_B) {
-    const StepOut out = executive_.onState(state);
-    torque_B = out.torque.torque_B;
+  bool exchange(const typename Component::Sample& sample, typename Component::Command& command) {
+    const typename Component::Out out = executive_.onSample(sample);
+    command = out.command;
     telemetry_ = out.telemetry;
+    if (!out.answered) {
+      error_ = "the component did not answer step " + std::to_string(sample.step);
+    }
     return out.answered;
   }
 
   const Telemetry& telemetry() const { return telemetry_; }
+  const std::string& error() const { return error_; }
 
  private:
-  LockstepExecutive executive_;
+  LockstepExecutive<Component> executive_;
   Telemetry telemetry_{};
+  std::string error_;
 };
 
 }  // namespace acs::sim
