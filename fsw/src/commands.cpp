@@ -1,5 +1,7 @@
 #include "acs/commands.hpp"
 
+#include <algorithm>
+
 #include "acs/dictionary.hpp"
 #include "acs/so3.hpp"
 
@@ -8,12 +10,7 @@ namespace acs {
 namespace {
 
 bool allZero(const CommandIn& command) {
-  for (double x : command.args) {
-    if (x != 0.0) {
-      return false;
-    }
-  }
-  return true;
+  return std::all_of(command.args.begin(), command.args.end(), [](double x) { return x == 0.0; });
 }
 
 //! The first argument outside the dictionary's range, or a nonzero unused one; -1 for none.

@@ -44,19 +44,24 @@ std::errc leadingNumber(std::string_view token, double& value, std::string_view&
   return r.ec;
 }
 
-const dict::Enumeration* enumeration(const char* name) {
-  for (const dict::Enumeration& e : dict::kEnumerations) {
-    if (name != nullptr && std::strcmp(e.name, name) == 0) {
-      return &e;
+//! The value named `token` in `enumeration` into `value`; false when there is none.
+bool namedValue(std::string_view enumeration, std::string_view token, double& value) {
+  for (const dict::NamedValue& v : dict::kNamedValues) {
+    if (enumeration == v.enumeration && token == v.name) {
+      value = v.value;
+      return true;
     }
   }
-  return nullptr;
+  return false;
 }
 
-std::string names(const dict::Enumeration& e) {
+std::string names(std::string_view enumeration) {
   std::string out;
-  for (std::size_t i = 0; i < e.count; ++i) {
-    out += (i == 0 ? "" : ", ") + std::string(e.values[i].name);
+  for (const dict::NamedValue& v : dict::kNamedValues) {
+    if (enumeration == v.enumeration) {
+      out += out.empty() ? "" : ", ";
+      out += v.name;
+    }
   }
   return out;
 }
@@ -72,12 +77,9 @@ std::string howToWrite(std::string_view unit) {
 
 //! One argument in SI into `value`; "" or what is wrong with it.
 std::string argument(std::string_view token, const dict::ArgumentInfo& info, double& value) {
-  const dict::Enumeration* named = enumeration(info.enumeration);
-  for (std::size_t i = 0; named != nullptr && i < named->count; ++i) {
-    if (token == named->values[i].name) {
-      value = named->values[i].value;
-      return "";
-    }
+  const bool named = info.enumeration != nullptr;
+  if (named && namedValue(info.enumeration, token, value)) {
+    return "";
   }
   std::string_view suffix;
   const std::errc ec = leadingNumber(token, value, suffix);
@@ -85,7 +87,8 @@ std::string argument(std::string_view token, const dict::ArgumentInfo& info, dou
     return inQuotes(token) + " is out of the range of a double";
   }
   if (ec != std::errc()) {
-    return inQuotes(token) + " is not a number" + (named ? " or one of " + names(*named) : "");
+    return inQuotes(token) + " is not a number" +
+           (named ? " or one of " + names(info.enumeration) : "");
   }
   if (!std::isfinite(value)) {
     return inQuotes(token) + " is not a finite number";
@@ -209,7 +212,8 @@ CommandScript parseCommandScript(std::istream& in, const std::string& name, doub
   for (std::string text; std::getline(in, text);) {
     const std::string e = parser.line(text, ++number, script.commands);
     if (!e.empty()) {
-      script.error = name + ":" + std::to_string(number) + ": " + e;
+      script.error = name;
+      script.error += ":" + std::to_string(number) + ": " + e;
       script.commands.clear();
       return script;
     }

@@ -1,9 +1,12 @@
 # Host unit tests of the flight library (SPEC §2, §5, §5.1, §7, §9, §10).
-foreach(suite so3 controller reference component commands events)
+foreach(suite so3 controller reference component)
   acs_add_cpputest(unit_${suite} SOURCES test_${suite}.cpp LIBS acs::fsw)
 endforeach()
 
-# The dictionary against the code, and acs-dictionary's export of it, run and parsed.
+# Operations: command dispatch, the event log; the dictionary against the code, and
+# acs-dictionary's export of it, run and parsed.
+acs_add_cpputest(unit_commands SOURCES test_commands.cpp LIBS acs::fsw)
+acs_add_cpputest(unit_events SOURCES test_events.cpp LIBS acs::fsw)
 find_package(nlohmann_json 3 REQUIRED)
 acs_add_cpputest(unit_dictionary SOURCES test_dictionary.cpp
                  LIBS acs::fsw nlohmann_json::nlohmann_json)

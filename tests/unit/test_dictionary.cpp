@@ -58,12 +58,23 @@ bool hasEnumeration(const char* name) {
   if (name == nullptr || std::strcmp(name, "commands") == 0) {
     return true;
   }
-  for (const dict::Enumeration& e : dict::kEnumerations) {
-    if (std::strcmp(e.name, name) == 0) {
+  for (const dict::NamedValue& v : dict::kNamedValues) {
+    if (std::strcmp(v.enumeration, name) == 0) {
       return true;
     }
   }
   return false;
+}
+
+//! The enumerations' names, in the order they first appear.
+std::vector<std::string> enumerationNames() {
+  std::vector<std::string> names;
+  for (const dict::NamedValue& v : dict::kNamedValues) {
+    if (names.empty() || names.back() != v.enumeration) {
+      names.emplace_back(v.enumeration);
+    }
+  }
+  return names;
 }
 
 acs::CommandContext ready() {
@@ -150,6 +161,37 @@ TEST(Dictionary, OneChannelPerTelemetryFieldWithUniqueNames) {
     CHECK(std::strlen(c.meaning) > 0);
     CHECK(hasEnumeration(c.enumeration));
   }
+}
+
+TEST(Dictionary, EachEnumerationIsOneRunOfDistinctValues) {
+  const std::vector<std::string> names = enumerationNames();
+  CHECK(std::set<std::string>(names.begin(), names.end()).size() == names.size());
+  for (const dict::NamedValue& a : dict::kNamedValues) {
+    for (const dict::NamedValue& b : dict::kNamedValues) {
+      const bool same = std::strcmp(a.enumeration, b.enumeration) == 0;
+      CHECK(&a == &b || !same || (a.value != b.value && std::strcmp(a.name, b.name) != 0));
+    }
+  }
+  // Every value of the flight enums has its name.
+  for (std::uint32_t m = 0; m <= 2; ++m) {
+    CHECK(dict::nameOf("modes", m) != nullptr);
+  }
+  for (std::uint32_t s = 0; s <= static_cast<std::uint32_t>(CommandStatus::Duplicate); ++s) {
+    CHECK(dict::nameOf("command_statuses", s) != nullptr);
+  }
+  for (std::uint32_t s = 0; s <= static_cast<std::uint32_t>(acs::Severity::Fatal); ++s) {
+    CHECK(dict::nameOf("severities", s) != nullptr);
+  }
+  for (std::uint32_t r = 0;
+       r <= static_cast<std::uint32_t>(acs::StateRejectReason::CountOutOfRange); ++r) {
+    CHECK(dict::nameOf("state_reject_reasons", r) != nullptr);
+  }
+  for (std::uint32_t r = 0; r <= static_cast<std::uint32_t>(acs::TargetRejectReason::AccelTooHigh);
+       ++r) {
+    CHECK(dict::nameOf("target_reject_reasons", r) != nullptr);
+  }
+  STRCMP_EQUAL("WARNING_HI", dict::nameOf("severities", 4));
+  CHECK(dict::nameOf("severities", 6) == nullptr);
 }
 
 TEST(Dictionary, CommandsNameTheirArgumentsAndNothingMore) {
@@ -252,7 +294,7 @@ void checkExport(const json& j) {
     UNSIGNED_LONGS_EQUAL(i, events[i].at("id").get<unsigned>());
     STRCMP_EQUAL(dict::kEvents[i].name, events[i].at("name").get<std::string>().c_str());
     const std::size_t severity = static_cast<std::size_t>(dict::kEvents[i].severity);
-    STRCMP_EQUAL(dict::kSeverities[severity].name,
+    STRCMP_EQUAL(dict::nameOf("severities", static_cast<std::uint32_t>(severity)),
                  events[i].at("severity").get<std::string>().c_str());
   }
   const json& channels = j.at("telemetry");
@@ -260,7 +302,11 @@ void checkExport(const json& j) {
   for (std::size_t i = 0; i < dict::kChannels.size(); ++i) {
     STRCMP_EQUAL(dict::kChannels[i].name, channels[i].at("name").get<std::string>().c_str());
   }
-  UNSIGNED_LONGS_EQUAL(dict::kEnumerations.size(), j.at("enumerations").size());
+  const std::vector<std::string> names = enumerationNames();
+  UNSIGNED_LONGS_EQUAL(names.size(), j.at("enumerations").size());
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    STRCMP_EQUAL(names[i].c_str(), j.at("enumerations")[i].at("name").get<std::string>().c_str());
+  }
   UNSIGNED_LONGS_EQUAL(acs::CommandLimits::kSeqWindow,
                        j.at("limits").at("seq_window").get<std::size_t>());
 }

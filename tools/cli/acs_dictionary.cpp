@@ -68,20 +68,23 @@ Json event(const dict::EventInfo& e) {
   }
   return Json{{"id", static_cast<unsigned>(e.id)},
               {"name", e.name},
-              {"severity", dict::kSeverities[static_cast<std::size_t>(e.severity)].name},
+              {"severity", dict::nameOf("severities", static_cast<std::uint32_t>(e.severity))},
               {"throttled", e.throttled},
               {"meaning", e.meaning},
               {"values", values}};
 }
 
-Json enumeration(const dict::Enumeration& e) {
-  Json values = Json::array();
-  for (std::size_t i = 0; i < e.count; ++i) {
-    values.push_back(Json{{"value", e.values[i].value},
-                          {"name", e.values[i].name},
-                          {"meaning", e.values[i].meaning}});
+//! The named values grouped by enumeration, in the table's order.
+Json enumerations() {
+  Json out = Json::array();
+  for (const dict::NamedValue& v : dict::kNamedValues) {
+    if (out.empty() || out.back()["name"] != v.enumeration) {
+      out.push_back(Json{{"name", v.enumeration}, {"values", Json::array()}});
+    }
+    out.back()["values"].push_back(
+        Json{{"value", v.value}, {"name", v.name}, {"meaning", v.meaning}});
   }
-  return Json{{"name", e.name}, {"values", values}};
+  return out;
 }
 
 template <typename Table, typename Convert>
@@ -100,12 +103,10 @@ Json dictionary() {
                     {"throttle_every", acs::EventLimits::kThrottleEvery},
                     {"command_args", acs::kCommandArgs},
                     {"event_values", acs::kEventValues}};
-  return Json{{"format_version", kFormatVersion},
-              {"limits", limits},
-              {"commands", list(dict::kCommands, command)},
-              {"telemetry", list(dict::kChannels, channel)},
-              {"events", list(dict::kEvents, event)},
-              {"enumerations", list(dict::kEnumerations, enumeration)}};
+  return Json{
+      {"format_version", kFormatVersion},           {"limits", limits},
+      {"commands", list(dict::kCommands, command)}, {"telemetry", list(dict::kChannels, channel)},
+      {"events", list(dict::kEvents, event)},       {"enumerations", enumerations()}};
 }
 
 }  // namespace

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <cstring>
 #include <limits>
 
 #include "acs/commands.hpp"
@@ -33,8 +34,9 @@ inline bool contains(const Range& r, double x) {
   return std::isfinite(x) && above && x <= r.max && (!r.integer || std::floor(x) == x);
 }
 
-//! A name for a value of an integer argument, event value or channel.
+//! A name for a value of an integer argument, event value or channel, in an enumeration.
 struct NamedValue {
+  const char* enumeration;
   std::uint32_t value;
   const char* name;
   const char* meaning;
@@ -84,78 +86,60 @@ struct EventInfo {
 
 // ---- Enumerations -------------------------------------------------------------------------
 
-inline constexpr std::array<NamedValue, 3> kModes{{
-    {0, "STANDBY", "hold the attitude of the first valid state (or the one held by command)"},
-    {1, "TRACK", "follow the target in force"},
-    {2, "SAFE", "rate damping u = −K_ω ω on the last valid rate; zero torque without one"},
+//! Every named value, one enumeration after the other. An argument, channel or event value
+//! names its enumeration; "commands" names the command table itself (by opcode).
+inline constexpr std::array<NamedValue, 34> kNamedValues{{
+    {"modes", 0, "STANDBY", "hold the attitude of the first valid state, or the one commanded"},
+    {"modes", 1, "TRACK", "follow the target in force"},
+    {"modes", 2, "SAFE", "rate damping u = −K_ω ω on the last valid rate; zero torque without"},
+
+    {"command_statuses", 0, "OK", "accepted; applied at this step boundary"},
+    {"command_statuses", 1, "UNKNOWN_OPCODE", "no such opcode"},
+    {"command_statuses", 2, "BAD_ARGUMENT", "an argument out of range, or a nonzero unused one"},
+    {"command_statuses", 3, "REFUSED", "valid, but not in the component's present state"},
+    {"command_statuses", 4, "DUPLICATE", "a sequence number already answered: not run again"},
+
+    {"severities", 0, "DIAGNOSTIC", "for developers"},
+    {"severities", 1, "ACTIVITY_LO", "routine, low importance"},
+    {"severities", 2, "ACTIVITY_HI", "routine, worth an operator's eye"},
+    {"severities", 3, "WARNING_LO", "off-nominal, recoverable"},
+    {"severities", 4, "WARNING_HI", "off-nominal, the mission at risk"},
+    {"severities", 5, "FATAL", "the software cannot go on"},
+
+    {"fault_bits", fault::kStateRejected, "STATE_REJECTED", "a state (csm: IMU sample) rejected"},
+    {"fault_bits", fault::kStateMissing, "STATE_MISSING", "no fresh state this period"},
+    {"fault_bits", fault::kStateIgnored, "STATE_IGNORED", "a state not newer than the last"},
+    {"fault_bits", fault::kTargetRejected, "TARGET_REJECTED", "non-finite or |q_d| < 0.5"},
+    {"fault_bits", fault::kGimbalWarning, "GIMBAL_WARNING", "|measured pitch| > 70° (csm: MGA)"},
+    {"fault_bits", fault::kGimbalAlarm, "GIMBAL_ALARM", "|measured pitch| > 85° (csm: MGA)"},
+    {"fault_bits", fault::kNotConfigured, "NOT_CONFIGURED", "step() before a valid configure()"},
+    {"fault_bits", fault::kCycleSlip, "CYCLE_SLIP", "the executive missed its period"},
+
+    {"state_reject_reasons", 0, "NON_FINITE", "a non-finite field"},
+    {"state_reject_reasons", 1, "NOT_UNIT", "|‖q‖ − 1| > 1e−3"},
+    {"state_reject_reasons", 2, "TOO_FAST", "|ω| > 10 rad/s"},
+    {"state_reject_reasons", 3, "NOT_NEWER", "step not newer than the last accepted one"},
+    {"state_reject_reasons", 4, "IMU_INVALID", "the IMU says the platform is lost"},
+    {"state_reject_reasons", 5, "COUNT_OUT_OF_RANGE", "a CDU count outside [−16384, 16383]"},
+
+    {"target_reject_reasons", 0, "NON_FINITE", "a non-finite field"},
+    {"target_reject_reasons", 1, "TOO_SMALL", "‖q_d‖ < 0.5"},
+    {"target_reject_reasons", 2, "TOO_FAST", "|ω_d| > 10 rad/s"},
+    {"target_reject_reasons", 3, "ACCEL_TOO_HIGH", "|ω̇_d| > 10 rad/s²"},
+
+    {"mode_causes", 0, "INPUTS", "the inputs (automatic)"},
+    {"mode_causes", 1, "COMMAND", "a ground command"},
 }};
 
-inline constexpr std::array<NamedValue, 5> kCommandStatuses{{
-    {0, "OK", "accepted; applied at this step boundary"},
-    {1, "UNKNOWN_OPCODE", "no such opcode"},
-    {2, "BAD_ARGUMENT", "an argument out of range, or a nonzero unused one: see argument"},
-    {3, "REFUSED", "valid, but not in the component's present state"},
-    {4, "DUPLICATE", "a sequence number already answered: not executed again"},
-}};
-
-inline constexpr std::array<NamedValue, 6> kSeverities{{
-    {0, "DIAGNOSTIC", "for developers"},
-    {1, "ACTIVITY_LO", "routine, low importance"},
-    {2, "ACTIVITY_HI", "routine, worth an operator's eye"},
-    {3, "WARNING_LO", "off-nominal, recoverable"},
-    {4, "WARNING_HI", "off-nominal, the mission at risk"},
-    {5, "FATAL", "the software cannot go on"},
-}};
-
-inline constexpr std::array<NamedValue, 8> kFaultBits{{
-    {fault::kStateRejected, "STATE_REJECTED", "a state (csm: IMU sample) rejected"},
-    {fault::kStateMissing, "STATE_MISSING", "no fresh state this period"},
-    {fault::kStateIgnored, "STATE_IGNORED", "a state not newer than the last accepted"},
-    {fault::kTargetRejected, "TARGET_REJECTED", "non-finite or |q_d| < 0.5"},
-    {fault::kGimbalWarning, "GIMBAL_WARNING", "|measured pitch| > 70° (csm: MGA)"},
-    {fault::kGimbalAlarm, "GIMBAL_ALARM", "|measured pitch| > 85° (csm: MGA)"},
-    {fault::kNotConfigured, "NOT_CONFIGURED", "step() before a valid configure()"},
-    {fault::kCycleSlip, "CYCLE_SLIP", "the executive missed its period"},
-}};
-
-inline constexpr std::array<NamedValue, 6> kStateRejectReasons{{
-    {0, "NON_FINITE", "a non-finite field"},
-    {1, "NOT_UNIT", "|‖q‖ − 1| > 1e−3"},
-    {2, "TOO_FAST", "|ω| > 10 rad/s"},
-    {3, "NOT_NEWER", "step not newer than the last accepted one"},
-    {4, "IMU_INVALID", "the IMU says the platform is lost"},
-    {5, "COUNT_OUT_OF_RANGE", "a CDU count outside [−16384, 16383]"},
-}};
-
-inline constexpr std::array<NamedValue, 4> kTargetRejectReasons{{
-    {0, "NON_FINITE", "a non-finite field"},
-    {1, "TOO_SMALL", "‖q_d‖ < 0.5"},
-    {2, "TOO_FAST", "|ω_d| > 10 rad/s"},
-    {3, "ACCEL_TOO_HIGH", "|ω̇_d| > 10 rad/s²"},
-}};
-
-inline constexpr std::array<NamedValue, 2> kModeCauses{{
-    {0, "INPUTS", "the inputs (automatic)"},
-    {1, "COMMAND", "a ground command"},
-}};
-
-struct Enumeration {
-  const char* name;
-  const NamedValue* values;
-  std::size_t count;
-};
-
-//! Every enumeration an argument, channel or event value may name; "commands" names the
-//! command table itself (by opcode).
-inline constexpr std::array<Enumeration, 7> kEnumerations{{
-    {"modes", kModes.data(), kModes.size()},
-    {"command_statuses", kCommandStatuses.data(), kCommandStatuses.size()},
-    {"severities", kSeverities.data(), kSeverities.size()},
-    {"fault_bits", kFaultBits.data(), kFaultBits.size()},
-    {"state_reject_reasons", kStateRejectReasons.data(), kStateRejectReasons.size()},
-    {"target_reject_reasons", kTargetRejectReasons.data(), kTargetRejectReasons.size()},
-    {"mode_causes", kModeCauses.data(), kModeCauses.size()},
-}};
+//! The name of `value` in `enumeration`, or nullptr (for host tools: a linear search).
+inline const char* nameOf(const char* enumeration, std::uint32_t value) {
+  for (const NamedValue& v : kNamedValues) {
+    if (std::strcmp(v.enumeration, enumeration) == 0 && v.value == value) {
+      return v.name;
+    }
+  }
+  return nullptr;
+}
 
 // ---- Commands -----------------------------------------------------------------------------
 
@@ -410,6 +394,17 @@ constexpr bool eventsInOrder() {
   return true;
 }
 
+constexpr bool namedValuesComplete() {
+  for (std::size_t i = 0; i < kNamedValues.size(); ++i) {  // std::all_of: constexpr in C++20
+    const NamedValue& v = kNamedValues[i];
+    if (v.enumeration == nullptr || v.name == nullptr || v.meaning == nullptr) {
+      return false;
+    }
+  }
+  return true;
+}
+
+static_assert(namedValuesComplete(), "kNamedValues: an entry left empty (its size too large?)");
 static_assert(commandsInOrder(), "kCommands: entry i must be opcode i");
 static_assert(commandsCoverOpcodes(), "an Opcode without a kCommands entry, or the reverse");
 static_assert(kEvents.size() == static_cast<std::size_t>(EventId::Count),
