@@ -1,5 +1,5 @@
 acs_add_cpputest(closed_loop_tests
-  SOURCES test_plant.cpp test_metrics.cpp test_study.cpp
+  SOURCES test_plant.cpp test_metrics.cpp test_study.cpp test_command_script.cpp
   LIBS acs::sim)
 # The CSM vehicle's plant side: jets on the rigid body, the IMU (and its benchmark, ignored
 # by CTest).

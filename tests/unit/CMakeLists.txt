@@ -3,6 +3,17 @@ foreach(suite so3 controller reference component)
   acs_add_cpputest(unit_${suite} SOURCES test_${suite}.cpp LIBS acs::fsw)
 endforeach()
 
+# Operations: command dispatch, the event log; the dictionary against the code, and
+# acs-dictionary's export of it, run and parsed.
+acs_add_cpputest(unit_commands SOURCES test_commands.cpp LIBS acs::fsw)
+acs_add_cpputest(unit_events SOURCES test_events.cpp LIBS acs::fsw)
+find_package(nlohmann_json 3 REQUIRED)
+acs_add_cpputest(unit_dictionary SOURCES test_dictionary.cpp
+                 LIBS acs::fsw nlohmann_json::nlohmann_json)
+target_compile_definitions(unit_dictionary PRIVATE
+                           ACS_DICTIONARY_TOOL="$<TARGET_FILE:acs-dictionary>")
+add_dependencies(unit_dictionary acs-dictionary)
+
 # Replaces the global operator new/delete, which libCppUTest already defines (leak detector):
 # a plain executable that returns non-zero on failure.
 add_executable(unit_allocations test_allocations.cpp)
