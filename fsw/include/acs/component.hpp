@@ -6,9 +6,14 @@
 // exceptions, no I/O, no clock.
 #pragma once
 
+#include <array>
+#include <cstddef>
 #include <cstdint>
+#include <optional>
 
+#include "acs/commands.hpp"
 #include "acs/controller.hpp"
+#include "acs/events.hpp"
 #include "acs/messages.hpp"
 #include "acs/reference.hpp"
 #include "acs/units.hpp"
@@ -32,6 +37,7 @@ struct ComponentLimits {
   static constexpr std::uint32_t kGoodToTrack = 3;  //!< consecutive valid samples to leave SAFE
   static constexpr double kGimbalWarningAngle = 70.0 * kRadPerDeg;  //!< [rad] |pitch| or |MGA|
   static constexpr double kGimbalAlarmAngle = 85.0 * kRadPerDeg;    //!< [rad]
+  static constexpr std::size_t kCommandsPerStep = 8;  //!< ground commands applied per step
 };
 
 //! What one sample tells the law: the attitude and rate it acts on, and when.
@@ -40,6 +46,7 @@ struct Estimate {
   double t_s = 0.0;                //!< [s]
   Quat q_NB = Quat::Identity();    //!< body to inertial
   Vec3 omega_BN_B = Vec3::Zero();  //!< [rad/s]
+  double gimbal_rad = 0.0;  //!< [rad] the measured angle that must stay off ±90° (pitch, MGA)
 };
 
 //! How a sample was taken this step.
@@ -50,12 +57,15 @@ enum class Input : std::uint8_t {
   Ignored,  //!< its step is not newer than the last accepted one: not answered
 };
 
-//! One step's result: the command for the sample of the same (run, step), and telemetry.
+//! One step's result: the command for the sample of the same (run, step), telemetry, and the
+//! responses to the ground commands applied at this step.
 template <class Command>
 struct StepOut {
   bool answered = false;  //!< false when the sample was ignored or absent: publish no command
   Command command{};
   Telemetry telemetry{};
+  std::array<CommandResponse, ComponentLimits::kCommandsPerStep> responses{};
+  std::size_t response_count = 0;
 };
 
 //! The study's vehicle: the plant's state measured perfectly, a continuous torque out, 50 Hz.
@@ -68,8 +78,8 @@ class IdealVehicle {
   void reset() {}
 
   //! Checks a state (finite, unit quaternion within tolerance, rate bounded) and, if valid,
-  //! makes it the estimate, renormalized.
-  bool accept(const StateIn& state, Estimate& estimate) const;
+  //! makes it the estimate, renormalized; otherwise says why.
+  std::optional<StateRejectReason> accept(const StateIn& state, Estimate& estimate) const;
 
   Command actuate(const Vec3& torque_B) const;
   Command off() const { return actuate(Vec3::Zero()); }
@@ -78,8 +88,7 @@ class IdealVehicle {
   //! SAFE damps the last valid rate, whatever this step brought (off before any).
   bool dampsInSafe(Input) const { return true; }
   Vec3 torqueOf(const Command& command) const { return command.torque_B; }
-  //! Gimbal flags from the measured 3-2-1 pitch (the middle angle).
-  std::uint32_t gimbalFlags(const Estimate& estimate) const;
+  void countFirings(const Command&, Telemetry&) const {}
 };
 
 template <class Vehicle>
@@ -93,7 +102,12 @@ class Component {
   Status configure(const ComponentConfig& config);
 
   //! One period. sample == nullptr: none arrived. newTarget: a target just received.
-  Out step(const Sample* sample, const TargetIn* newTarget);
+  //! commands: up to kCommandsPerStep ground commands, applied first, each answered once.
+  Out step(const Sample* sample, const TargetIn* newTarget, const CommandIn* commands = nullptr,
+           std::size_t command_count = 0);
+
+  //! The events raised since the last drain, oldest first (fsw/README.md, "Events").
+  DrainResult drainEvents(EventBatch& out) { return events_.drain(out); }
 
   //! Back to the just-configured state (a new run).
   void reset();
@@ -104,22 +118,33 @@ class Component {
  private:
   Input accept(const Sample* sample);
   void acceptTarget(const TargetIn& target);
+  void apply(const CommandIn& command, Out& out);
+  void applyAction(const CommandAction& action);
   void updateMode(Input input);
+  void setMode(Mode mode, ModeCause cause);
   void actuate(Input input);
+  void raiseGimbalEdges(std::uint32_t previous_faults);
 
-  ComponentConfig config_{};
+  ComponentConfig config_{};  //!< as configured; a new run starts from it
   bool configured_ = false;
   Vehicle vehicle_{};
-  AttitudeController controller_{};
+  AttitudeController controller_{};  //!< the law in force (ground may change its gains)
   ReferenceGenerator reference_{};
+  CommandDispatcher dispatcher_{};
+  EventLog events_{};
 
   Mode mode_ = Mode::Standby;
-  bool has_estimate_ = false;  //!< a valid sample was accepted since reset
+  Mode nominal_ = Mode::Standby;  //!< the mode out of SAFE: TRACK with a target, else STANDBY
+  bool safe_commanded_ = false;   //!< ground's SAFE holds until ground leaves it
+  bool has_estimate_ = false;     //!< a valid sample was accepted since reset
   bool has_target_ = false;
+  bool attitude_valid_ = false;     //!< the latest sample was valid
   Estimate estimate_{};             //!< from the last valid sample
-  Quat q_hold_ = Quat::Identity();  //!< STANDBY: the first valid attitude
+  Quat q_hold_ = Quat::Identity();  //!< STANDBY: the attitude held
   std::uint32_t bad_in_row_ = 0;
   std::uint32_t good_in_row_ = 0;
+  std::uint64_t safe_since_step_ = 0;
+  bool imu_lost_raised_ = false;
   Command command_{};
   Telemetry telemetry_{};
 };
