@@ -1,0 +1,33 @@
+// Attitude from the IMU (fsw/README.md, "The CSM vehicle: IMU"): the CDU counts of the three
+// gimbal angles give q_PB, and the platform's alignment q_NP gives q_NB = q_NP ⊗ q_PB.
+#pragma once
+
+#include <cstdint>
+
+#include "acs/eigen.hpp"
+#include "acs/messages.hpp"
+#include "acs/so3.hpp"
+
+namespace acs {
+
+enum class ImuStatus : std::uint8_t {
+  Ok = 0,
+  NoAttitude = 1,       //!< the sample says invalid: the platform is lost
+  CountOutOfRange = 2,  //!< a count no CDU reports, or |MGA| beyond 90°
+};
+
+//! Largest |MGA| count: the middle gimbal angle lies in [-90°, 90°].
+constexpr std::int32_t kMaxMiddleCount = 8192;
+
+//! Ok when the sample is valid and every count is one its gimbal can report.
+ImuStatus checkImuSample(const ImuSample& sample);
+
+//! The gimbal angles the counts stand for [rad] (no check).
+Gimbal231 gimbalAngles(const ImuSample& sample);
+
+//! q_NB = q_NP ⊗ q_PB(counts) for a unit q_NP (the platform's alignment, a configuration
+//! value) when checkImuSample is Ok; q_NB is left alone otherwise.
+//! Each angle is within half a count of the truth, so q_NB is within 1.5 counts (geodesic).
+ImuStatus imuAttitude(const ImuSample& sample, const Quat& q_NP, Quat& q_NB);
+
+}  // namespace acs
