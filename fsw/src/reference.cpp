@@ -14,6 +14,9 @@ constexpr double kMinSlewAngle = 1e-12;  //!< [rad] below this a slew is a step
 }  // namespace
 
 bool validReferenceConfig(const ReferenceConfig& c) {
+  if (c.profile != SlewProfile::Quintic && c.profile != SlewProfile::Trapezoid) {
+    return false;
+  }
   if (c.kind == ReferenceKind::Step) {
     return true;
   }
@@ -35,8 +38,16 @@ void ReferenceGenerator::command(const Reference& target, const Quat& q_now, dou
   q_start_ = q_now;
   axis_ = rotation / angle_;
   t_start_s_ = t_s;
-  duration_s_ = std::fmax(kQuinticPeakRate * angle_ / config_.slew_rate_max,
-                          std::sqrt(kQuinticPeakAccel * angle_ / config_.slew_accel_max));
+  const double w = config_.slew_rate_max;
+  const double a = config_.slew_accel_max;
+  if (config_.profile == SlewProfile::Trapezoid) {
+    // Reaches the rate limit when the angle covers both ramps (w²/a); else a triangle.
+    const bool coasts = angle_ >= w * w / a;
+    ramp_s_ = coasts ? w / a : std::sqrt(angle_ / a);
+    duration_s_ = coasts ? angle_ / w + w / a : 2.0 * ramp_s_;
+    return;
+  }
+  duration_s_ = std::fmax(kQuinticPeakRate * angle_ / w, std::sqrt(kQuinticPeakAccel * angle_ / a));
 }
 
 Reference ReferenceGenerator::at(double t_s) const {
@@ -44,17 +55,40 @@ Reference ReferenceGenerator::at(double t_s) const {
   if (duration_s_ <= 0.0 || elapsed >= duration_s_) {
     return target_;
   }
+  const Travel travel =
+      config_.profile == SlewProfile::Trapezoid ? trapezoid(elapsed) : quintic(elapsed);
+  Reference r;
+  r.q_ND = q_start_ * Exp(travel.angle * axis_);
+  r.omega_DN_D = travel.rate * axis_;
+  r.omega_dot_DN_D = travel.accel * axis_;
+  return r;
+}
+
+ReferenceGenerator::Travel ReferenceGenerator::quintic(double elapsed) const {
   const double T = duration_s_;
   const double tau = std::fmax(elapsed, 0.0) / T;
   const double tau2 = tau * tau;
   const double s = tau2 * tau * (10.0 - 15.0 * tau + 6.0 * tau2);
   const double s_dot = 30.0 * tau2 * (1.0 - 2.0 * tau + tau2) / T;
   const double s_ddot = 60.0 * tau * (1.0 - 3.0 * tau + 2.0 * tau2) / (T * T);
-  Reference r;
-  r.q_ND = q_start_ * Exp(angle_ * s * axis_);
-  r.omega_DN_D = angle_ * s_dot * axis_;
-  r.omega_dot_DN_D = angle_ * s_ddot * axis_;
-  return r;
+  return Travel{angle_ * s, angle_ * s_dot, angle_ * s_ddot};
+}
+
+//! θ = ½αt² while accelerating, ½αt_a² + ω_p(t - t_a) while coasting, Θ - ½α(T - t)² while
+//! decelerating, with t_a the ramp time and ω_p = α·t_a the peak rate.
+ReferenceGenerator::Travel ReferenceGenerator::trapezoid(double elapsed) const {
+  const double a = config_.slew_accel_max;
+  const double t = std::fmax(elapsed, 0.0);
+  const double t_a = ramp_s_;
+  const double to_go = duration_s_ - t;
+  if (t <= t_a) {
+    return Travel{0.5 * a * t * t, a * t, a};
+  }
+  if (to_go <= t_a) {
+    return Travel{angle_ - 0.5 * a * to_go * to_go, a * to_go, -a};
+  }
+  const double peak = a * t_a;
+  return Travel{0.5 * a * t_a * t_a + peak * (t - t_a), peak, 0.0};
 }
 
 }  // namespace acs

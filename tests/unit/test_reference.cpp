@@ -1,5 +1,6 @@
 // References of SPEC §5.1: the step, and the rest-to-rest eigenaxis slew checked against its
-// own geometry (geodesic, numerical derivatives of the angle) and its limits.
+// own geometry (geodesic, numerical derivatives of the angle) and its limits; the
+// trapezoidal profile against its closed form.
 #include <cmath>
 #include <limits>
 
@@ -246,4 +247,167 @@ TEST(ReferenceConfig, RejectsAnUnknownKind) {
   ReferenceConfig c{};
   c.kind = static_cast<ReferenceKind>(2);
   CHECK_FALSE(acs::validReferenceConfig(c));
+}
+
+// ---- Trapezoidal rate profile: constant acceleration, coast, constant deceleration ----------
+namespace {
+
+using acs::SlewProfile;
+
+//! The closed form of a trapezoid of angle Θ under the limits (w, a).
+struct Trapezoid {
+  double angle;  // [rad]
+  double w;      // [rad/s] rate limit
+  double a;      // [rad/s²]
+  bool coasts() const { return angle >= w * w / a; }
+  double peak() const { return coasts() ? w : std::sqrt(angle * a); }
+  double ramp() const { return peak() / a; }
+  double duration() const { return coasts() ? angle / w + w / a : 2.0 * ramp(); }
+  double travelled(double t) const {
+    const double to_go = duration() - t;
+    if (t <= ramp()) {
+      return 0.5 * a * t * t;
+    }
+    if (to_go <= ramp()) {
+      return angle - 0.5 * a * to_go * to_go;
+    }
+    return 0.5 * a * ramp() * ramp() + peak() * (t - ramp());
+  }
+  double rate(double t) const { return std::fmin(peak(), a * std::fmin(t, duration() - t)); }
+};
+
+ReferenceConfig trapezoidConfig(double w, double a) {
+  ReferenceConfig c = slewConfig(w, a);
+  c.profile = SlewProfile::Trapezoid;
+  return c;
+}
+
+//! A trapezoidal slew by `angle` about `axis` from q_0, commanded at t0_s.
+struct TrapezoidCase {
+  Trapezoid shape;
+  Quat q_0;
+  Vec3 axis;
+  double t0_s;
+  ReferenceGenerator commanded() const {
+    ReferenceGenerator gen;
+    gen.configure(trapezoidConfig(shape.w, shape.a));
+    Reference r;
+    r.q_ND = q_0 * axisAngle(shape.angle, axis);
+    gen.command(r, q_0, t0_s);
+    return gen;
+  }
+};
+
+constexpr double kDeg = acs::kRadPerDeg;
+// The CSM's slew (0.5°/s, 0.05°/s²) over trial 6's 129° (coasts), over 3° (coasts for 0.5 s
+// at most: w²/a = 5°, so 3° is a triangle) and one at the study's limits over 150° (coasts:
+// w²/a = 100°).
+const TrapezoidCase kTrapezoids[] = {
+    {{129.0 * kDeg, 0.5 * kDeg, 0.05 * kDeg}, Quat::Identity(), Vec3(1, -2, 0.7).normalized(), 0.0},
+    {{3.0 * kDeg, 0.5 * kDeg, 0.05 * kDeg}, axisAngle(0.4, Vec3::UnitZ()), Vec3::UnitY(), 12.3},
+    {{150.0 * kDeg, 20.0 * kDeg, 4.0 * kDeg},
+     axisAngle(-1.0, Vec3(0, 0.6, 0.8)),
+     Vec3::UnitX(),
+     7.0},
+};
+
+}  // namespace
+
+TEST_GROUP(TrapezoidSlew){};
+
+TEST(TrapezoidSlew, DefaultProfileIsTheQuintic) {
+  CHECK(ReferenceConfig{}.profile == SlewProfile::Quintic);
+  ReferenceConfig c = defaultSlew();
+  c.profile = static_cast<SlewProfile>(2);
+  CHECK_FALSE(acs::validReferenceConfig(c));
+  CHECK(acs::validReferenceConfig(trapezoidConfig(0.5 * kDeg, 0.05 * kDeg)));
+}
+
+TEST(TrapezoidSlew, DurationIsTheClosedForm) {
+  // 129° at 0.5°/s and 0.05°/s²: θ/ω + ω/α = 258 + 10 = 268 s.
+  DOUBLES_EQUAL(268.0, kTrapezoids[0].commanded().slewDuration(), 1e-12);
+  // 3°: a triangle, T = 2 sqrt(θ/α) = 2 sqrt(60) s.
+  CHECK_FALSE(kTrapezoids[1].shape.coasts());
+  DOUBLES_EQUAL(2.0 * std::sqrt(60.0), kTrapezoids[1].commanded().slewDuration(), 1e-12);
+  // 150° at 20°/s and 4°/s²: 7.5 + 5 = 12.5 s.
+  DOUBLES_EQUAL(12.5, kTrapezoids[2].commanded().slewDuration(), 1e-13);
+}
+
+TEST(TrapezoidSlew, AngleRateAndAccelerationFollowTheClosedForm) {
+  constexpr int kSamples = 5000;
+  for (const TrapezoidCase& c : kTrapezoids) {
+    const ReferenceGenerator gen = c.commanded();
+    const Trapezoid& s = c.shape;
+    const double T = s.duration();
+    for (int i = 0; i <= kSamples; ++i) {
+      const double t = T * (i + 0.37) / (kSamples + 1);  // never on a phase boundary
+      const Reference r = gen.at(c.t0_s + t);
+      // The angle from the quaternions: rounding of Exp, the products and Log (~1e-15 rad);
+      // the rates and accelerations are products of a few numbers (a few ulps).
+      DOUBLES_EQUAL(s.travelled(t), acs::minus(r.q_ND, c.q_0).dot(c.axis), 1e-14);
+      DOUBLES_EQUAL(0.0, acs::minus(r.q_ND, c.q_0).cross(c.axis).norm(), 1e-14);
+      CHECK_CLOSE(Vec3(s.rate(t) * c.axis), r.omega_DN_D, 8.0 * kEps * s.peak());
+      const double accel = t < s.ramp() ? s.a : (T - t < s.ramp() ? -s.a : 0.0);
+      CHECK_CLOSE(Vec3(accel * c.axis), r.omega_dot_DN_D, 4.0 * kEps * s.a);
+    }
+  }
+}
+
+TEST(TrapezoidSlew, PeakRateIsTheLimitOrTheTrianglesApex) {
+  constexpr int kSamples = 20000;
+  for (const TrapezoidCase& c : kTrapezoids) {
+    const ReferenceGenerator gen = c.commanded();
+    double peak = 0.0;
+    double peak_accel = 0.0;
+    for (int i = 0; i <= kSamples; ++i) {
+      const Reference r = gen.at(c.t0_s + c.shape.duration() * i / kSamples);
+      peak = std::fmax(peak, r.omega_DN_D.norm());
+      peak_accel = std::fmax(peak_accel, r.omega_dot_DN_D.norm());
+    }
+    // Coasting, the limit is held exactly; a triangle peaks at sqrt(θα) < ω at T/2, which
+    // the even sample count hits (to the rounding of T/2).
+    DOUBLES_EQUAL(c.shape.peak(), peak, 8.0 * kEps * c.shape.peak());
+    CHECK(peak <= c.shape.w * (1.0 + 4.0 * kEps));
+    DOUBLES_EQUAL(c.shape.a, peak_accel, 4.0 * kEps * c.shape.a);
+  }
+  CHECK(kTrapezoids[1].shape.peak() < kTrapezoids[1].shape.w);
+}
+
+TEST(TrapezoidSlew, RateIsContinuousAcrossEveryPhaseBoundary) {
+  // Across an edge the rate changes by at most α·2ε (the acceleration jumps, the rate does
+  // not); the angle by at most peak·2ε.
+  constexpr double kDt = 1e-7;  // [s]
+  for (const TrapezoidCase& c : kTrapezoids) {
+    const ReferenceGenerator gen = c.commanded();
+    const Trapezoid& s = c.shape;
+    for (double edge : {s.ramp(), s.duration() - s.ramp()}) {
+      const Reference before = gen.at(c.t0_s + edge - kDt);
+      const Reference after = gen.at(c.t0_s + edge + kDt);
+      DOUBLES_EQUAL(0.0, (after.omega_DN_D - before.omega_DN_D).norm(),
+                    2.0 * kDt * s.a * (1.0 + 1e-6) + 1e-15);
+      DOUBLES_EQUAL(0.0, acs::minus(after.q_ND, before.q_ND).norm(),
+                    2.0 * kDt * s.peak() * (1.0 + 1e-6) + 1e-14);
+    }
+  }
+}
+
+TEST(TrapezoidSlew, StartsAtRestAndEndsExactlyAtTheTarget) {
+  for (const TrapezoidCase& c : kTrapezoids) {
+    const ReferenceGenerator gen = c.commanded();
+    const Reference start = gen.at(c.t0_s);
+    CHECK_CLOSE(c.q_0.coeffs(), start.q_ND.coeffs(), 2.0 * kEps);
+    CHECK(start.omega_DN_D == Vec3::Zero());
+    const Quat target = c.q_0 * axisAngle(c.shape.angle, c.axis);
+    for (double after : {1e-9, 50.0}) {
+      const Reference end = gen.at(c.t0_s + c.shape.duration() + after);
+      CHECK(end.q_ND.coeffs() == target.coeffs());
+      CHECK(end.omega_DN_D == Vec3::Zero() && end.omega_dot_DN_D == Vec3::Zero());
+    }
+    // dt before the end the angle left is ½α·dt² and the rate left α·dt (dt itself carries
+    // the rounding of t0 + T - dt: ~ 1e-7 relative at T ~ 268 s).
+    constexpr double kDt = 1e-6;  // [s]
+    const Reference last = gen.at(c.t0_s + c.shape.duration() - kDt);
+    DOUBLES_EQUAL(0.5 * c.shape.a * kDt * kDt, acs::minus(last.q_ND, target).norm(), 1e-14);
+    DOUBLES_EQUAL(c.shape.a * kDt, last.omega_DN_D.norm(), 1e-6 * c.shape.a * kDt);
+  }
 }

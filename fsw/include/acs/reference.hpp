@@ -1,6 +1,6 @@
 // References (SPEC §5.1): a step to the commanded target, or a rest-to-rest eigenaxis slew
-// from the attitude at command time, with a quintic angle profile under rate and
-// acceleration limits.
+// from the attitude at command time, with a quintic or a trapezoidal-rate angle profile
+// under rate and acceleration limits.
 #pragma once
 
 #include <cstdint>
@@ -12,13 +12,19 @@ namespace acs {
 
 enum class ReferenceKind : std::uint8_t { Step, Slew };
 
+//! Angle profile of a slew: the quintic (smooth acceleration), or constant acceleration,
+//! coast at the rate limit, constant deceleration (fsw/README.md, "References").
+enum class SlewProfile : std::uint8_t { Quintic, Trapezoid };
+
 struct ReferenceConfig {
   ReferenceKind kind = ReferenceKind::Step;
   double slew_rate_max = 20.0 * kRadPerDeg;  //!< [rad/s]
   double slew_accel_max = 4.0 * kRadPerDeg;  //!< [rad/s²]
+  SlewProfile profile = SlewProfile::Quintic;
 };
 
-//! True when the kind is known and, for a slew, both limits are finite and positive.
+//! True when the kind and profile are known and, for a slew, both limits are finite and
+//! positive.
 bool validReferenceConfig(const ReferenceConfig& config);
 
 class ReferenceGenerator {
@@ -34,6 +40,15 @@ class ReferenceGenerator {
   double slewDuration() const { return duration_s_; }  //!< [s], 0 for a step
 
  private:
+  //! Angle travelled along the axis at some time, and its first two derivatives.
+  struct Travel {
+    double angle;  //!< [rad] in [0, angle_]
+    double rate;   //!< [rad/s]
+    double accel;  //!< [rad/s²]
+  };
+  Travel quintic(double elapsed_s) const;
+  Travel trapezoid(double elapsed_s) const;
+
   ReferenceConfig config_{};
   Reference target_{};
   Quat q_start_ = Quat::Identity();
@@ -41,6 +56,7 @@ class ReferenceGenerator {
   double angle_ = 0.0;         //!< [rad] total slew angle
   double t_start_s_ = 0.0;
   double duration_s_ = 0.0;
+  double ramp_s_ = 0.0;  //!< [s] trapezoid: time at constant acceleration, each end
 };
 
 }  // namespace acs
