@@ -13,6 +13,7 @@ add_library(acs_fsw STATIC
   src/eigen_assert.cpp
   src/executive.cpp
   src/imu_attitude.cpp
+  src/jet_selection.cpp
   src/reference.cpp
   src/so3.cpp)
 add_library(acs::fsw ALIAS acs_fsw)
