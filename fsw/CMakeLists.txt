@@ -14,6 +14,7 @@ add_library(acs_fsw STATIC
   src/executive.cpp
   src/imu_attitude.cpp
   src/jet_selection.cpp
+  src/rate_observer.cpp
   src/reference.cpp
   src/so3.cpp)
 add_library(acs::fsw ALIAS acs_fsw)
