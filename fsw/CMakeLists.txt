@@ -10,6 +10,7 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 add_library(acs_fsw STATIC
   src/component.cpp
   src/controller.cpp
+  src/csm_gains.cpp
   src/eigen_assert.cpp
   src/executive.cpp
   src/imu_attitude.cpp
