@@ -82,19 +82,19 @@ JetSelectionStatus JetSelector::configure(const JetSelectionConfig& config,
   if (!validJetSelectionConfig(config)) {
     return JetSelectionStatus::InvalidConfig;
   }
-  const JetTorques torques = jetTorques(jets);
+  const JetTorques per_jet = jetTorques(jets);
   const std::array<AxisCouples, kControlAxes> axes = controlCouples(config.roll_quads);
-  const Mat3 C = coupleTorques(torques, config.roll_quads);
+  const Mat3 C = coupleTorques(per_jet, config.roll_quads);
   const double volume = C.col(0).norm() * C.col(1).norm() * C.col(2).norm();
   bool valid = volume > 0.0 && std::fabs(C.determinant()) >= kMinBasisVolume * volume;
   for (const AxisCouples& axis : axes) {
-    valid = valid && balanced(jets, torques, axis);
+    valid = valid && balanced(jets, per_jet, axis);
   }
   if (!valid) {
     return JetSelectionStatus::InvalidTable;
   }
   config_ = config;
-  torque_B_ = torques;
+  torque_B_ = per_jet;
   couples_ = axes;
   per_couple_ = C.inverse();
   axis_torque_ = C.colwise().norm().transpose();

@@ -53,9 +53,7 @@ void RateObserver::propagate(const JetImpulse& jets) {
 
 void RateObserver::correct(const Quat& q_meas) {
   if (!initialized_) {
-    q_ = q_meas;
-    omega_ = Vec3::Zero();
-    innovation_ = Vec3::Zero();
+    q_ = q_meas;  // reset() left ω̂ = 0 and δ = 0
     initialized_ = true;
     return;
   }

@@ -246,6 +246,13 @@ TEST(Selection, SaturatesEachAxisAtItsCouple) {
     }
     CHECK(onTimesValid(out.on_ticks));
   }
+  // No wind-up: after saturated periods a demand inside the authority gets just its own
+  // on-time (300 N·m: 26.7 ticks, so 27).
+  s.reset();
+  for (int k = 0; k < 10; ++k) {
+    selectOnce(s, controlDemand(1e5, 0.0, 0.0));
+  }
+  LONGS_EQUAL(27, rollTicks(selectOnce(s, controlDemand(300.0, 0.0, 0.0))));
   // Pure body-axis demands saturate at the authority: y needs its A/C couple at full on.
   s.reset();
   const JetSelection y = selectOnce(s, Vec3(0.0, 5000.0, 0.0));

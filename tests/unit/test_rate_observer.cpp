@@ -341,6 +341,48 @@ TEST(RateObserver, ASinglePulseIsSeenWithinOnePeriod) {
   CHECK(bound < 0.15 * dw.norm());  // so at least 85 % of the pulse is in the estimate
 }
 
+TEST(RateObserver, ExactMeasurementsOfAPulseGiveItsRateAtOnce) {
+  // Without quantization the prediction is the whole story: one 40-tick pitch couple from
+  // rest gives ω̂ = J_m⁻¹ H and q̂ = q ⊗ Exp(J_m⁻¹ M) at the period's end. What the
+  // prediction leaves out is the gyroscopic torque during the pulse (ω_y ω_z (J_z - J_y) ~
+  // 2e-4 N·m: ~1e-9 rad/s); a moment taken as h·H instead of M would be off by
+  // J⁻¹ T τ²/2 = 6e-6 rad and 6e-7 rad/s after the correction.
+  RateObserver o = defaultObserver();
+  const acs::JetTorques torques = acs::jetTorques(rcs::nominalJets());
+  Truth truth(acs::Exp(Vec3(0.3, -0.4, 0.9)), Vec3::Zero());
+  o.correct(truth.q());
+  OnTicks pulse{};
+  pulse[static_cast<std::size_t>(rcs::jetIndex(0, 1))] = 40;  // A1
+  pulse[static_cast<std::size_t>(rcs::jetIndex(2, 2))] = 40;  // C2
+  truth.advance(pulse, torques);
+  o.propagate(acs::jetImpulse(pulse, torques));
+  o.correct(truth.q());
+  CHECK((o.rate() - truth.omega()).norm() <= 1e-8);
+  CHECK(acs::angleBetween(o.attitude(), truth.q()) <= 1e-9);
+}
+
+TEST(RateObserver, ExactMeasurementsOfAFastTumbleAreTrackedToTheHeldGyroscopicTerm) {
+  // 2°/s (KALCMANU's fastest) about a skew axis, torque-free: ω precesses under
+  // g = ω × J_m ω (~35 N·m, 4e-4 rad/s² on y). The observer holds g over each period, which
+  // misses (h²/2)|d(J⁻¹g)/dt| ~ 1e-7 rad/s a period, a lag of ~(2ζ/ω_n)·1e-6 rad/s²: about
+  // 2e-6 rad/s. Bound 1e-5 rad/s; no gyroscopic term (or its sign flipped) leaves
+  // (2ζ/ω_n)·|J⁻¹g| ~ 6e-4 rad/s.
+  RateObserver o = defaultObserver();
+  Truth truth(acs::Exp(Vec3(-0.2, 0.5, 0.1)),
+              2.0 * kRadPerDeg * Vec3(0.6, -0.5, 0.62).normalized());
+  double worst = 0.0;
+  for (int k = 0; k < 600; ++k) {
+    o.correct(truth.q());
+    if (k >= 300) {  // the start-up error (ω̂ = 0) is below 1e-10 of itself after 30 s
+      worst = std::fmax(worst, (o.rate() - truth.omega()).norm());
+    }
+    truth.advance(OnTicks{}, acs::JetTorques{});
+    o.propagate(JetImpulse{});
+  }
+  std::printf("\n  2 deg/s tumble, exact measurements: |w_est - w| max %.3g rad/s", worst);
+  CHECK(worst <= 1e-5);
+}
+
 TEST(RateObserver, ConfigurationsOutsideTheDesignRangeAreRefused) {
   CHECK(acs::validRateObserverConfig(RateObserverConfig{}));
   const double nan = std::numeric_limits<double>::quiet_NaN();
