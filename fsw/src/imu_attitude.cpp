@@ -1,5 +1,7 @@
 #include "acs/imu_attitude.hpp"
 
+#include <cmath>
+
 #include "acs/cdu.hpp"
 
 namespace acs {
@@ -7,6 +9,9 @@ namespace acs {
 ImuStatus checkImuSample(const ImuSample& s) {
   if (!s.valid) {
     return ImuStatus::NoAttitude;
+  }
+  if (!std::isfinite(s.t_s)) {
+    return ImuStatus::NonFiniteTime;
   }
   const bool counts = cdu::inRange(s.oga_cnt) && cdu::inRange(s.iga_cnt) &&
                       s.mga_cnt >= -kMaxMiddleCount && s.mga_cnt <= kMaxMiddleCount;

@@ -152,6 +152,18 @@ TEST(ImuAttitude, EachCountOutOfRangeIsRejectedAndLeavesTheAttitudeAlone) {
   CHECK(q.coeffs() == before.coeffs());
 }
 
+TEST(ImuAttitude, ANonFiniteTimeIsRejected) {
+  for (double t :
+       {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity(),
+        -std::numeric_limits<double>::infinity()}) {
+    ImuSample s = sample(1, 2, 3);
+    s.t_s = t;
+    Quat q = Quat::Identity();
+    CHECK(acs::imuAttitude(s, Quat::Identity(), q) == ImuStatus::NonFiniteTime);
+    CHECK(q.coeffs() == Quat::Identity().coeffs());
+  }
+}
+
 TEST(ImuAttitude, CountsMapToTheirGimbalAngles) {
   const Gimbal231 g = acs::gimbalAngles(sample(-300, 4096, 8192));
   CHECK(g.outer == -300.0 * kCount);

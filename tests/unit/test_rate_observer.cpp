@@ -250,8 +250,14 @@ TEST(RateObserver, StartsFromTheFirstMeasurementAtRestAndResets) {
   CHECK(o.initialized());
   CHECK(o.attitude().coeffs() == q.coeffs());
   CHECK(o.rate() == Vec3::Zero());
+  CHECK(o.innovation() == Vec3::Zero());
   o.propagate(kick);
   CHECK(o.rate().x() > 0.0);
+  // The innovation is the rotation from the prediction to the measurement.
+  const Quat predicted = o.attitude();
+  const Quat q_meas = q * acs::Exp(Vec3(0.0, 1e-3, 0.0));
+  o.correct(q_meas);
+  DOUBLES_EQUAL(0.0, (acs::minus(q_meas, predicted) - o.innovation()).norm(), 1e-15);
   o.reset();
   CHECK_FALSE(o.initialized());
   CHECK(o.rate() == Vec3::Zero());

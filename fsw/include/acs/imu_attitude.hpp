@@ -14,12 +14,13 @@ enum class ImuStatus : std::uint8_t {
   Ok = 0,
   NoAttitude = 1,       //!< the sample says invalid: the platform is lost
   CountOutOfRange = 2,  //!< a count no CDU reports, or |MGA| beyond 90°
+  NonFiniteTime = 3,    //!< t_s is NaN or infinite
 };
 
 //! Largest |MGA| count: the middle gimbal angle lies in [-90°, 90°].
 constexpr std::int32_t kMaxMiddleCount = 8192;
 
-//! Ok when the sample is valid and every count is one its gimbal can report.
+//! Ok when the sample is valid, its time finite and every count one its gimbal can report.
 ImuStatus checkImuSample(const ImuSample& sample);
 
 //! The gimbal angles the counts stand for [rad] (no check).

@@ -76,7 +76,7 @@ JetImpulse jetImpulse(const OnTicks& on_ticks, const JetTorques& torque_B);
 struct JetSelectionConfig {
   RollQuads roll_quads = RollQuads::AC;
   //! [N·m] a control axis whose demand is smaller is left alone and its remainder dropped:
-  //! about what the csm gains ask for one CDU count of attitude error
+  //! what the csm gains ask for one CDU count of yaw attitude error (5.9 N·m)
   double deadband_Nm = 6.0;
 };
 
@@ -112,7 +112,6 @@ class JetSelector {
   void reset();
 
   const Vec3& authority_B() const { return authority_B_; }  //!< [N·m] pureAxisAuthority
-  const JetTorques& torques() const { return torque_B_; }
 
  private:
   //! On-ticks of control axis k for a demand of d ticks (signed), updating its remainder.
