@@ -102,7 +102,8 @@ int rollTicks(const JetSelection& s) {
 TEST_GROUP(Jets){};
 
 TEST(Jets, EachJetsTorqueIsTheClosedForm) {
-  // SPEC figures: 898.0 N·m roll; 890.8 N·m with 113.3 N·m cross terms, at R = 2.05 m.
+  // The figures quoted for the table: 898.0 N·m roll; 890.8 N·m with 113.3 N·m cross terms,
+  // at R = 2.05 m.
   DOUBLES_EQUAL(898.0, kJetTorque, 0.05);
   DOUBLES_EQUAL(890.8, kJetTorque * kCos, 0.05);
   DOUBLES_EQUAL(113.3, kJetTorque * kSin, 0.05);

@@ -1,6 +1,6 @@
-// References of SPEC §5.1: the step, and the rest-to-rest eigenaxis slew checked against its
-// own geometry (geodesic, numerical derivatives of the angle) and its limits; the
-// trapezoidal profile against its closed form.
+// References (fsw/README.md, "References"): the step, and the rest-to-rest eigenaxis slew
+// checked against its own geometry (geodesic, numerical derivatives of the angle) and its
+// limits; the trapezoidal profile against its closed form.
 #include <cmath>
 #include <limits>
 

@@ -1,6 +1,6 @@
-// References (SPEC §5.1): a step to the commanded target, or a rest-to-rest eigenaxis slew
-// from the attitude at command time, with a quintic or a trapezoidal-rate angle profile
-// under rate and acceleration limits.
+// References (fsw/README.md, "References"): a step to the commanded target, or a rest-to-rest
+// eigenaxis slew from the attitude at command time, with a quintic or a trapezoidal-rate
+// angle profile under rate and acceleration limits.
 #pragma once
 
 #include <cstdint>
