@@ -12,7 +12,6 @@ add_library(acs_fsw STATIC
   src/controller.cpp
   src/csm_gains.cpp
   src/eigen_assert.cpp
-  src/executive.cpp
   src/imu_attitude.cpp
   src/jet_selection.cpp
   src/rate_observer.cpp
