@@ -11,8 +11,12 @@ add_library(acs_fsw STATIC
   src/commands.cpp
   src/component.cpp
   src/controller.cpp
+  src/csm_gains.cpp
   src/eigen_assert.cpp
   src/events.cpp
+  src/imu_attitude.cpp
+  src/jet_selection.cpp
+  src/rate_observer.cpp
   src/reference.cpp
   src/so3.cpp)
 add_library(acs::fsw ALIAS acs_fsw)
