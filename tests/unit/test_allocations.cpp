@@ -1,7 +1,12 @@
-// SPEC §10: zero heap allocations in the FSW library across >= 1e5 component steps, counted by
-// replacing the global allocation functions of this program.
+// Zero heap allocations in the flight library across >= 1e5 component steps
+// (fsw/README.md, "Flight rules"), counted at the C allocator so that every path is seen: a
+// new-expression, Eigen's dynamic matrices (std::malloc), a C library call. This program
+// defines malloc & co. (forwarding to glibc's __libc_* entry points) and every replaceable
+// operator new/delete (forwarding to those). Under AddressSanitizer, which owns malloc, its
+// allocation hooks count instead.
 // A plain executable (no CppUTest): libCppUTest defines operator new/delete itself for its leak
 // detector, so replacing them there is a multiple-definition link error.
+#include <cerrno>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -12,10 +17,90 @@
 
 namespace {
 
+// Plain counters: this program has one thread.
 std::uint64_t g_allocations = 0;
+std::uint64_t g_frees = 0;
+
+}  // namespace
+
+#if defined(__SANITIZE_ADDRESS__)
+// The sanitizer runtime's hooks, called for every allocation and deallocation it serves.
+extern "C" int __sanitizer_install_malloc_and_free_hooks(void (*malloc_hook)(const volatile void*,
+                                                                             std::size_t),
+                                                         void (*free_hook)(const volatile void*));
+
+namespace {
+void countAllocation(const volatile void* /*p*/, std::size_t /*n*/) { ++g_allocations; }
+void countFree(const volatile void* /*p*/) { ++g_frees; }
+void installCounters() { __sanitizer_install_malloc_and_free_hooks(countAllocation, countFree); }
+}  // namespace
+#else
+extern "C" {
+void* __libc_malloc(std::size_t n);
+void* __libc_calloc(std::size_t count, std::size_t n);
+void* __libc_realloc(void* p, std::size_t n);
+void* __libc_memalign(std::size_t alignment, std::size_t n);
+void* __libc_valloc(std::size_t n);
+void* __libc_pvalloc(std::size_t n);
+void __libc_free(void* p);
+
+void* malloc(std::size_t n) noexcept {
+  ++g_allocations;
+  return __libc_malloc(n);
+}
+void* calloc(std::size_t count, std::size_t n) noexcept {
+  ++g_allocations;
+  return __libc_calloc(count, n);
+}
+void* realloc(void* p, std::size_t n) noexcept {
+  ++g_allocations;
+  return __libc_realloc(p, n);
+}
+void* memalign(std::size_t alignment, std::size_t n) noexcept {
+  ++g_allocations;
+  return __libc_memalign(alignment, n);
+}
+void* aligned_alloc(std::size_t alignment, std::size_t n) noexcept {
+  ++g_allocations;
+  return __libc_memalign(alignment, n);
+}
+void* valloc(std::size_t n) noexcept {
+  ++g_allocations;
+  return __libc_valloc(n);
+}
+void* pvalloc(std::size_t n) noexcept {
+  ++g_allocations;
+  return __libc_pvalloc(n);
+}
+int posix_memalign(void** out, std::size_t alignment, std::size_t n) noexcept {
+  // The contract of POSIX: a power of two multiple of sizeof(void*), else EINVAL.
+  if (alignment % sizeof(void*) != 0 || (alignment & (alignment - 1)) != 0) {
+    return EINVAL;
+  }
+  ++g_allocations;
+  void* p = __libc_memalign(alignment, n);
+  if (p == nullptr) {
+    return ENOMEM;
+  }
+  *out = p;
+  return 0;
+}
+void free(void* p) noexcept {
+  if (p != nullptr) {
+    ++g_frees;
+  }
+  __libc_free(p);
+}
+}  // extern "C"
+
+namespace {
+void installCounters() {}
+}  // namespace
+#endif
+
+namespace {
 
 void* allocate(std::size_t size, std::size_t alignment) {
-  ++g_allocations;
   void* p = nullptr;
   const std::size_t a = alignment < sizeof(void*) ? sizeof(void*) : alignment;
   return posix_memalign(&p, a, size == 0 ? 1 : size) == 0 ? p : nullptr;
@@ -33,7 +118,7 @@ constexpr std::size_t kDefault = __STDCPP_DEFAULT_NEW_ALIGNMENT__;
 
 }  // namespace
 
-// Every replaceable global allocation and deallocation function.
+// Every replaceable global allocation and deallocation function, on top of the counted ones.
 void* operator new(std::size_t n) { return allocateOrThrow(n, kDefault); }
 void* operator new[](std::size_t n) { return allocateOrThrow(n, kDefault); }
 void* operator new(std::size_t n, std::align_val_t a) {
@@ -79,18 +164,53 @@ void expect(bool ok, const char* what) {
   }
 }
 
-// The volatile sinks keep the compiler from eliding these allocations.
+// Volatile sinks and pointers: the compiler may not elide these allocations or their frees.
+void* volatile g_sink = nullptr;
 int* volatile g_int = nullptr;
 double* volatile g_array = nullptr;
 
-//! The counter sees a plain and an array new-expression.
+//! expectCounted(what, call): call() allocates once and the allocation is freed; both counted.
+template <typename Call>
+void expectCounted(const char* what, Call call) {
+  const std::uint64_t allocations = g_allocations;
+  const std::uint64_t frees = g_frees;
+  call();
+  expect(g_allocations > allocations, what);
+  expect(g_frees > frees, what);
+}
+
+//! The counters see every allocation function a library could reach.
 void checkTheCounterWorks() {
-  const std::uint64_t before = g_allocations;
-  g_int = new int(1);
-  g_array = new double[4];
-  expect(g_allocations == before + 2, "the counter counts new and new[]");
-  delete g_int;
-  delete[] g_array;
+  expectCounted("new and delete counted", [] {
+    g_int = new int(1);
+    delete g_int;
+  });
+  expectCounted("new[] and delete[] counted", [] {
+    g_array = new double[4];
+    delete[] g_array;
+  });
+  expectCounted("malloc and free counted", [] {
+    g_sink = std::malloc(24);
+    std::free(g_sink);
+  });
+  expectCounted("calloc counted", [] {
+    g_sink = std::calloc(3, 8);
+    std::free(g_sink);
+  });
+  expectCounted("realloc counted", [] {
+    g_sink = std::realloc(nullptr, 24);
+    std::free(g_sink);
+  });
+  expectCounted("aligned_alloc counted", [] {
+    g_sink = std::aligned_alloc(64, 64);
+    std::free(g_sink);
+  });
+  expectCounted("posix_memalign counted", [] {
+    void* p = nullptr;
+    expect(posix_memalign(&p, 64, 24) == 0, "posix_memalign succeeds");
+    g_sink = p;
+    std::free(g_sink);
+  });
 }
 
 //! Steps of a component: a tumble with targets, invalid, missing and ignored states mixed in.
@@ -130,16 +250,20 @@ std::uint64_t run(acs::ErrorKind kind, std::uint64_t steps) {
 }  // namespace
 
 int main() {
+  installCounters();
   checkTheCounterWorks();
   constexpr std::uint64_t kSteps = 100000;  // per error kind
-  const std::uint64_t before = g_allocations;
+  const std::uint64_t allocations_before = g_allocations;
+  const std::uint64_t frees_before = g_frees;
   const std::uint64_t finite =
       run(acs::ErrorKind::Euler, kSteps) + run(acs::ErrorKind::Manifold, kSteps);
-  const std::uint64_t allocations = g_allocations - before;
+  const std::uint64_t allocations = g_allocations - allocations_before;
+  const std::uint64_t frees = g_frees - frees_before;
   expect(finite == 2 * kSteps, "every torque finite");
   expect(allocations == 0, "no allocation across the component steps");
-  std::printf("%llu component steps, %llu heap allocations\n",
+  expect(frees == 0, "no free across the component steps");
+  std::printf("%llu component steps, %llu heap allocations, %llu frees\n",
               static_cast<unsigned long long>(2 * kSteps),
-              static_cast<unsigned long long>(allocations));
+              static_cast<unsigned long long>(allocations), static_cast<unsigned long long>(frees));
   return g_failures == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
 }
