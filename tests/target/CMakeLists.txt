@@ -1,9 +1,13 @@
-# Target-side tests of the flight library (issue 5), built only when cross-compiling with
+# Target-side tests of the flight library, built only when cross-compiling with
 # tools/cmake/arm-none-eabi-cortex-m7.cmake (preset cortex-m7):
 #
 #   acs_fsw_symbols_target   nm -u over every object of acs_fsw: no heap, exceptions, stdio
+#                            (the list of tests/support/forbidden_symbols.cmake)
 #   acs_nm_check_canary      the same check must catch every sin of a deliberately bad object
-#   acs_pil_image_symbols    the linked PIL image defines no heap/stdio function either
+#   acs_nm_check_canary_defined  the defined-symbol check must catch forbidden functions and
+#                            RTTI data an object defines
+#   acs_nm_check_reads_symbols   a check that reads no symbol fails
+#   acs_pil*_symbols         each linked PIL image defines no forbidden symbol either
 #   acs_pil                  the PIL image on QEMU mps2-an500: closed loop on the target
 #   acs_pil_table_example    the PIL image replaying the example recorded-input table
 #   acs_pil_compare          the PIL comparison with the host: the image replays the inputs
@@ -48,6 +52,23 @@ add_test(NAME acs_nm_check_canary
           "-DFILES=$<TARGET_OBJECTS:acs_nm_canary>"
           "-DEXPECT_FORBIDDEN=malloc$<SEMICOLON>free$<SEMICOLON>_Znaj$<SEMICOLON>_ZdaPv$<SEMICOLON>printf$<SEMICOLON>abort"
           -P ${CMAKE_CURRENT_SOURCE_DIR}/check_symbols.cmake)
+# The defined-symbol check (the mode the PIL images are checked in) on an object defining
+# forbidden functions and RTTI data.
+add_library(acs_nm_canary_defined OBJECT nm_canary_defined.cpp)
+target_compile_options(acs_nm_canary_defined PRIVATE -frtti)  # the toolchain's -fno-rtti undone
+add_test(NAME acs_nm_check_canary_defined
+  COMMAND ${CMAKE_COMMAND} -DNM=${CMAKE_NM} -DMODE=defined
+          "-DFILES=$<TARGET_OBJECTS:acs_nm_canary_defined>"
+          "-DEXPECT_FORBIDDEN=malloc$<SEMICOLON>free$<SEMICOLON>printf$<SEMICOLON>_Znwj$<SEMICOLON>_ZdlPv$<SEMICOLON>_ZTI10RttiCanary$<SEMICOLON>_ZTS10RttiCanary"
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/check_symbols.cmake)
+# A check that reads no symbol (an "nm" that prints nothing: true) must fail, not pass.
+find_program(ACS_TRUE_PROGRAM true REQUIRED)
+add_test(NAME acs_nm_check_reads_symbols
+  COMMAND ${CMAKE_COMMAND} -DNM=${ACS_TRUE_PROGRAM} -DMODE=defined
+          "-DFILES=$<TARGET_OBJECTS:acs_nm_canary_defined>"
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/check_symbols.cmake)
+set_tests_properties(acs_nm_check_reads_symbols PROPERTIES
+  PASS_REGULAR_EXPRESSION "no symbol read from 1 file")
 
 # ---- PIL image ------------------------------------------------------------------------
 # Emulator for every executable made below (CTest prepends it to the test command): the

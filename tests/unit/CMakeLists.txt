@@ -17,14 +17,14 @@ function(acs_add_symbol_check name library)
 endfunction()
 acs_add_symbol_check(fsw_symbols acs_fsw)
 
-# ... and on a canary that calls operator new, which the check must catch: a checker that
-# stopped seeing symbols would otherwise pass silently.
-file(CONFIGURE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/symbols_canary.cpp
-     CONTENT "int* symbolsCanary() { return new int(0); }\n")
-add_library(symbols_canary STATIC ${CMAKE_CURRENT_BINARY_DIR}/symbols_canary.cpp)
+# ... and on the target check's canary (tests/target/nm_canary.cpp: new[] with its length check,
+# delete[], malloc, free, printf, abort), built for the host, which the check must catch in full: a checker
+# that stopped seeing symbols, or a list that lost an entry, would otherwise pass silently.
+# nm lists the symbols sorted by name, so they are caught in this order.
+add_library(symbols_canary STATIC ${PROJECT_SOURCE_DIR}/tests/target/nm_canary.cpp)
 acs_add_symbol_check(fsw_symbols_canary symbols_canary)
-set_tests_properties(fsw_symbols_canary PROPERTIES
-                     PASS_REGULAR_EXPRESSION "forbidden symbols referenced:.*_Znw")
+set_tests_properties(fsw_symbols_canary PROPERTIES PASS_REGULAR_EXPRESSION
+  "forbidden symbols referenced:.*: _ZdaPv.*: _Znam.*: __cxa_throw_bad_array_new_length.*: abort.*: free.*: malloc.*: printf")
 
 # The Eigen assertion hook of fsw/include/acs/eigen.hpp traps (no other suite reaches it).
 acs_add_cpputest(unit_eigen_assert SOURCES test_eigen_assert.cpp LIBS acs::fsw)

@@ -1,23 +1,15 @@
-# SPEC §9: the FSW objects reference no heap, exception or RTTI runtime symbols.
-# Lists every undefined symbol of each object (nm -u) and fails on a forbidden one.
+# The flight library's objects reference no forbidden symbol (heap, exceptions, RTTI, abort,
+# stdio, system calls, threads: tests/support/forbidden_symbols.cmake, the list the target
+# check uses too). Lists every undefined symbol of each object (nm -u) and fails on a
+# forbidden one.
 # Usage: cmake -DNM=<nm> -DLIBRARY=<static library or object> -P check_symbols.cmake
+cmake_minimum_required(VERSION 3.22)
 foreach(var NM LIBRARY)
   if(NOT ${var})
     message(FATAL_ERROR "check_symbols: -D${var}=... is required")
   endif()
 endforeach()
-
-# malloc & co., operator new/delete (_Znw*, _Zna*, _Zdl*, _Zda*), the C++ ABI runtime
-# (__cxa_*: exceptions, guards, pure virtuals), the unwinder and personality routine, and
-# RTTI (typeinfo objects _ZTI*, __dynamic_cast).
-set(forbidden
-  "^(malloc|calloc|realloc|free|aligned_alloc|posix_memalign|memalign)$"
-  "^_Z(nw|na|dl|da)"
-  "^__cxa_"
-  "^__gxx_personality"
-  "^_Unwind_"
-  "^_ZTI"
-  "^__dynamic_cast$")
+include("${CMAKE_CURRENT_LIST_DIR}/../support/forbidden_symbols.cmake")
 
 execute_process(COMMAND "${NM}" -u --format=posix "${LIBRARY}"
                 OUTPUT_VARIABLE listing ERROR_VARIABLE nm_error RESULT_VARIABLE nm_result)
@@ -37,14 +29,13 @@ foreach(line IN LISTS lines)
   elseif(line MATCHES "^([^ ]+) [Uwv]")
     set(symbol "${CMAKE_MATCH_1}")
     math(EXPR checked "${checked} + 1")
-    set(verdict "ok")
-    foreach(pattern IN LISTS forbidden)
-      if(symbol MATCHES "${pattern}")
-        set(verdict "FORBIDDEN")
-        list(APPEND offending "${object}: ${symbol}")
-      endif()
-    endforeach()
-    message(STATUS "${verdict}  ${object}: ${symbol}")
+    acs_forbidden_match("${symbol}" pattern)
+    if(pattern)
+      list(APPEND offending "${object}: ${symbol}")
+      message(STATUS "FORBIDDEN  ${object}: ${symbol}")
+    else()
+      message(STATUS "ok  ${object}: ${symbol}")
+    endif()
   endif()
 endforeach()
 
