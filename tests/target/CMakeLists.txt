@@ -8,7 +8,9 @@
 #                            RTTI data an object defines
 #   acs_nm_check_reads_symbols   a check that reads no symbol fails
 #   acs_pil*_symbols         each linked PIL image defines no forbidden symbol either
-#   acs_pil                  the PIL image on QEMU mps2-an500: closed loop on the target
+#   acs_pil                  the PIL image on QEMU mps2-an500: closed loop on the target,
+#                            step()'s measured stack within its 1 KiB budget
+#   acs_pil_stack_canary     an image whose measured call goes 1536 B deep must fail that
 #   acs_pil_table_example    the PIL image replaying the example recorded-input table
 #   acs_pil_compare          the PIL comparison with the host: the image replays the inputs
 #                            the host recorded (six trials x two error kinds, open loop) and
@@ -94,16 +96,20 @@ set(ACS_PIL_LINKER_SCRIPT "${CMAKE_CURRENT_SOURCE_DIR}/mps2_an500.ld")
 add_library(acs_pil_runtime STATIC startup.cpp semihosting.cpp pil_io.cpp stack_meter.cpp)
 target_compile_options(acs_pil_runtime PRIVATE -Wall -Wextra -Wpedantic -Werror)
 
-# acs_add_pil_image(NAME [INPUTS header] [NO_TEST]): one image, sim's plant compiled in,
-# registered as a QEMU test (unless NO_TEST: another test runs it) and a symbol check.
+# acs_add_pil_image(NAME [INPUTS header] [STACK_BALLAST bytes] [NO_TEST]): one image, sim's
+# plant compiled in, registered as a QEMU test (unless NO_TEST: another test runs it) and a
+# symbol check. STACK_BALLAST: a call of that many bytes of stack beside each measured step().
 function(acs_add_pil_image name)
-  cmake_parse_arguments(ARG "NO_TEST" "INPUTS" "" ${ARGN})
+  cmake_parse_arguments(ARG "NO_TEST" "INPUTS;STACK_BALLAST" "" ${ARGN})
   add_executable(${name} pil_main.cpp ${ACS_REPO_ROOT}/sim/src/plant.cpp)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
                                              ${ACS_REPO_ROOT}/sim/include)
   target_compile_options(${name} PRIVATE -Wall -Wextra -Wpedantic -Werror)
   if(ARG_INPUTS)
     target_compile_definitions(${name} PRIVATE "ACS_PIL_INPUTS_HEADER=\"${ARG_INPUTS}\"")
+  endif()
+  if(ARG_STACK_BALLAST)
+    target_compile_definitions(${name} PRIVATE "ACS_PIL_STACK_BALLAST=${ARG_STACK_BALLAST}")
   endif()
   # Whole-archive is not needed: the vector table is kept by the linker script (KEEP) and
   # Reset_Handler is the entry point.
@@ -132,6 +138,17 @@ else()
   acs_add_pil_image(acs_pil)
 endif()
 acs_add_pil_image(acs_pil_table_example INPUTS "${CMAKE_CURRENT_SOURCE_DIR}/pil_inputs_example.hpp")
+
+# The stack budget check of the image must refuse a step() deeper than 1 KiB: the canary
+# image adds a 1536 B call inside the measured region (within the 4096 B painted).
+acs_add_pil_image(acs_pil_stack_canary STACK_BALLAST 1536 NO_TEST)
+if(CMAKE_CROSSCOMPILING_EMULATOR)
+  add_test(NAME acs_pil_stack_canary COMMAND acs_pil_stack_canary)
+  set_tests_properties(acs_pil_stack_canary PROPERTIES
+    TIMEOUT ${ACS_PIL_TIMEOUT}
+    PASS_REGULAR_EXPRESSION "painted=4096 budget=1024 OVER BUDGET.*ACS-PIL FAIL"
+    FAIL_REGULAR_EXPRESSION "FAULT")
+endif()
 
 # ---- PIL comparison with the host -------------------------------------------------------
 # The host build's acs-pil-record (tests/target/host) records the inputs of the study's runs

@@ -1,18 +1,19 @@
-// Processor-in-the-loop test image for QEMU mps2-an500 (Arm Cortex-M7, issue 5).
+// Processor-in-the-loop test image for QEMU mps2-an500 (Arm Cortex-M7).
 //
 // 1. Start-up self-test: .data copied, .bss zeroed, static constructors run.
 // 2. Closed loop on the target: the component and the plant (sim's RigidBodyPlant,
 //    compiled into the image) fly the 90° roll step of trial 3 with the study's default
 //    configuration for 20 s at 50 Hz. Every step prints the state and the commanded torque
-//    as exact hex floats, and the step() stack use is measured by painting the stack.
+//    as exact hex floats, and the step() stack use is measured by painting the stack and
+//    held to its budget (fsw/README.md, "Target build": 1 KiB).
 // 3. When a recorded-input table is compiled in (ACS_PIL_INPUTS_HEADER, format in
 //    pil_inputs.hpp): the open loop over the host's recorded inputs (every torque printed
 //    as hex floats) and the table's closed loops, plant and component on the target (every
 //    state and torque printed). The host compares (acs-pil-record compare).
 //
 // Exit status 0 when the closed loop converged (|q ⊖ q_d| < 0.05° at t = 20 s) with finite
-// torques, the start-up self-test passed, every table run configured and every table closed
-// loop completed with finite torques; non-zero otherwise.
+// torques and step() within its stack budget, the start-up self-test passed, every table run
+// configured and every table closed loop completed with finite torques; non-zero otherwise.
 #include <cmath>
 #include <cstdint>
 
@@ -48,10 +49,12 @@ InitCanary g_init_canary;
 acs::AttitudeControlComponent g_component;
 acs::sim::RigidBodyPlant g_plant{acs::inertiaFull()};
 
-constexpr double kH = 0.02;                  // [s] control period
-constexpr std::uint64_t kSteps = 1000;       // t = 0 ... 20 s
-constexpr double kPassDeg = 0.05;            // final geodesic error bound [deg]
-constexpr std::uint32_t kStackPaint = 4096;  // [bytes] painted below the caller's sp
+constexpr double kH = 0.02;                   // [s] control period
+constexpr std::uint64_t kSteps = 1000;        // t = 0 ... 20 s
+constexpr double kPassDeg = 0.05;             // final geodesic error bound [deg]
+constexpr std::uint32_t kStackPaint = 4096;   // [bytes] painted below the caller's sp
+constexpr std::uint32_t kStackBudget = 1024;  // [bytes] one step() call tree
+static_assert(kStackBudget < kStackPaint, "a call over the budget must still be seen whole");
 
 void lineVec(Line& line, const acs::Vec3& v) {
   line.text(" ").hexDouble(v.x()).text(" ").hexDouble(v.y()).text(" ").hexDouble(v.z());
@@ -83,11 +86,25 @@ bool finite(const acs::Vec3& v) {
   return std::isfinite(v.x()) && std::isfinite(v.y()) && std::isfinite(v.z());
 }
 
+#ifdef ACS_PIL_STACK_BALLAST
+// The stack canary image (acs_pil_stack_canary): a call that uses ACS_PIL_STACK_BALLAST
+// bytes of stack inside the measured region, which the budget check must refuse.
+[[gnu::noinline]] void stackBallast() {
+  volatile std::uint8_t ballast[ACS_PIL_STACK_BALLAST];
+  for (std::uint32_t i = 0; i < sizeof(ballast); ++i) {
+    ballast[i] = static_cast<std::uint8_t>(i);
+  }
+}
+#endif
+
 // One measured call of step(): paint, call, read the high-water mark. The three calls
 // are made from this one frame so they see the same stack pointer.
 [[gnu::noinline]] acs::StepOut measuredStep(const acs::StateIn* state, const acs::TargetIn* target,
                                             std::uint32_t& stack_bytes) {
   acs_stack_paint(kStackPaint);
+#ifdef ACS_PIL_STACK_BALLAST
+  stackBallast();
+#endif
   acs::StepOut out = g_component.step(state, target);
   stack_bytes = acs_stack_used(kStackPaint);
   return out;
@@ -167,17 +184,21 @@ bool closedLoop() {
     line.text(" stale_steps=").dec(out.telemetry.stale_steps);
     line.emit();
   }
+  const bool stack_ok = stack_max <= kStackBudget;
   Line()
       .text("STACK step() measured_max_bytes=")
       .dec(stack_max)
       .text(" painted=")
       .dec(kStackPaint)
+      .text(" budget=")
+      .dec(kStackBudget)
+      .text(stack_ok ? " ok" : " OVER BUDGET")
       .emit();
-  const bool pass = ok && converged && tracking && stack_max < kStackPaint;
+  const bool pass = ok && converged && tracking && stack_ok;
   Line()
       .text("CL-RESULT ")
       .text(pass ? "PASS" : "FAIL")
-      .text(" (error < 0.05 deg, finite torques, TRACK)")
+      .text(" (error < 0.05 deg, finite torques, TRACK, step() stack <= 1024 B)")
       .emit();
   return pass;
 }

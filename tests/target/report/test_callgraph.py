@@ -35,10 +35,12 @@ def test_step_functions_by_demangled_name():
 
 
 def test_a_node_keeps_the_stack_figure_of_the_file_that_compiled_it():
-    nodes = graph()
-    assert nodes[UPDATE].stack == 400  # an ellipse (external) in component.cpp.ci
-    assert nodes[UPDATE].callees == ["atan2", "remainder"]
-    assert nodes["sin"].stack is None
+    texts = [fixture_text("component.cpp.ci"), fixture_text("controller.cpp.ci")]
+    for order in (texts, texts[::-1]):
+        nodes = callgraph.load_callgraph(order)
+        assert nodes[UPDATE].stack == 400  # an ellipse (external) in component.cpp.ci
+        assert nodes[UPDATE].callees == ["atan2", "remainder"]
+        assert nodes["sin"].stack is None
 
 
 def test_compiled_node_of_a_template_instance():
