@@ -29,6 +29,11 @@ acs_add_sil_test(sil_failures sil_failures.sh)
 acs_add_sil_test(sil_bad_input sil_bad_input.sh)
 acs_add_sil_test(sil_realtime sil_realtime.sh)
 acs_add_sil_test(sil_netns sil_netns.sh)
+# The skip-or-fail rule of common.sh, on sil_netns.sh without ip and nft. It starts no DDS
+# process, so it takes no domain of its own (the argument is only passed on).
+add_test(NAME sil_prerequisites
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sil_prerequisites.sh ${ACS_TEST_DOMAIN_BASE})
+set_tests_properties(sil_prerequisites PROPERTIES ENVIRONMENT "${SIL_ENV}" TIMEOUT 60)
 acs_add_sil_test(fault_realtime_restart sil_faults.sh realtime-restart)
 acs_add_sil_test(fault_plant_restart sil_faults.sh plant-restart)
 acs_add_sil_test(fault_kill_fsw sil_faults.sh kill-fsw)

@@ -13,6 +13,16 @@ cleanup() {
 }
 trap cleanup EXIT
 fail() { echo "FAIL: $*" >&2; exit 1; }
+# missing_prerequisite REASON: a prerequisite of the test is missing. Skips (CTest's skip
+# code 77) on a developer's machine; fails where every test must run (CI non-empty, or
+# ACS_REQUIRE_ALL=1, as .ci/run sets), so that a test cannot vanish from a run silently.
+missing_prerequisite() {
+  if [ -n "${CI:-}" ] || [ "${ACS_REQUIRE_ALL:-}" = 1 ]; then
+    fail "$* (every test must run here: CI='${CI:-}' ACS_REQUIRE_ALL='${ACS_REQUIRE_ALL:-}')"
+  fi
+  echo "SKIP: $*"
+  exit 77
+}
 # start NAME CMD...: runs CMD in the background, output in $tmp/NAME.{out,err}, pid in $NAME_pid.
 start() {
   local name=$1

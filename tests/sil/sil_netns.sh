@@ -1,11 +1,10 @@
 #!/usr/bin/env bash
 # Two hosts in network namespaces (tools/netns-sil): lockstep SIL of the six trials x both
 # error kinds is byte-identical to the direct run with 0 %, 10 % and 30 % UDP loss each way.
-# Skips (exit 77) without root, ip or nft.
+# Without root, ip or nft: skipped, or failed under CI / ACS_REQUIRE_ALL=1 (common.sh).
 source "$(dirname "$0")/common.sh"
 if [ "$(id -u)" -ne 0 ] || ! command -v ip >/dev/null || ! command -v nft >/dev/null; then
-  echo "SKIP: needs root with ip (iproute2) and nft (nftables) to create network namespaces"
-  exit 77
+  missing_prerequisite "needs root with ip (iproute2) and nft (nftables) to create network namespaces"
 fi
 "$bin/acs-trials" --out "$tmp/direct" >/dev/null
 for loss in ${ACS_NETNS_LOSSES:-0 0.1 0.3}; do
