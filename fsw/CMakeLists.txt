@@ -3,6 +3,12 @@
 cmake_minimum_required(VERSION 3.22)
 if(CMAKE_SOURCE_DIR STREQUAL CMAKE_CURRENT_SOURCE_DIR)
   project(acs_fsw VERSION 0.1.0 LANGUAGES CXX)
+  # Stand-alone with no build type, CMake would build without optimization and with Eigen's
+  # assertions: flight code is built Release unless asked otherwise.
+  if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+    set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+    message(STATUS "acs_fsw: no CMAKE_BUILD_TYPE given, building Release (optimized, asserts off)")
+  endif()
 endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)

@@ -37,10 +37,23 @@ def show_path(path):
 
 
 def size_section(tree, tools, objects):
-    """Section 1; True when over budget."""
+    """Section 1 from the build tree; True when over budget."""
     rows = [sizes.object_size(o.name.replace(".obj", ""), tools.size_berkeley(o),
                               tools.size_sysv(o)) for o in objects]
     print("\n1. Size of acs_fsw (arm-none-eabi-size, every object of the library)")
+    over = print_sizes(rows)
+    map_file = Path(str(tree.image()) + ".map")
+    linked = sizes.linked_sizes(map_file.read_text()) if map_file.exists() else None
+    if linked:
+        kept = linked["code"] + linked["rodata"] + linked["unwind"]
+        print(f"  kept in a linked image (acs_pil.elf, --gc-sections): text {kept} B "
+              f"(code {linked['code']} + rodata {linked['rodata']} + unwind {linked['unwind']}),"
+              f" data {linked['data']}, bss {linked['bss']}")
+    return over
+
+
+def print_sizes(rows):
+    """The size table of ROWS, their total and its verdicts; True when over budget."""
     print(f"  {'object':<22}{'text':>8}{'data':>8}{'bss':>8}   text = code + rodata + unwind")
     total = sizes.totals(rows)
     for r in rows + [total]:
@@ -51,14 +64,20 @@ def size_section(tree, tools, objects):
           f"{verdict(total.text, TEXT_BUDGET)}")
     print(f"  static data    {kib(static_data):<24} budget {budget_text(DATA_BUDGET)}:    "
           f"{verdict(static_data, DATA_BUDGET)}  (.data {total.data} + .bss {total.bss})")
-    map_file = Path(str(tree.image()) + ".map")
-    linked = sizes.linked_sizes(map_file.read_text()) if map_file.exists() else None
-    if linked:
-        kept = linked["code"] + linked["rodata"] + linked["unwind"]
-        print(f"  kept in a linked image (acs_pil.elf, --gc-sections): text {kept} B "
-              f"(code {linked['code']} + rodata {linked['rodata']} + unwind {linked['unwind']}),"
-              f" data {linked['data']}, bss {linked['bss']}")
     return total.text > TEXT_BUDGET or static_data > DATA_BUDGET
+
+
+def library_report(library, tools):
+    """--library: the size table of an installed or stand-alone libacs_fsw.a, judged by the
+    same budgets; True when over."""
+    if not Path(library).is_file():
+        raise UsageError(f"--library: no such file {library}")
+    print(f"ACS FSW library size: {library}")
+    print(f"  compiler   {tools.compiler_version()}")
+    rows = sizes.archive_sizes(tools.size_berkeley(library), tools.size_sysv(library))
+    if not rows:
+        raise UsageError(f"--library: {library} has no object (not an archive of acs_fsw?)")
+    return print_sizes(rows)
 
 
 def sizeof_section(probe_symbols):
@@ -278,6 +297,9 @@ def parse_args(argv):
     ap.add_argument("--no-run", action="store_true", help="do not run the PIL images on QEMU")
     ap.add_argument("--check", action="store_true",
                     help=f"exit {exit_codes.FAILURE} when a budget is exceeded or a PIL run failed")
+    ap.add_argument("--library", type=Path, metavar="LIB",
+                    help="only the size table of this libacs_fsw.a (built for the target "
+                         "elsewhere, e.g. stand-alone), judged by the size budgets")
     return ap.parse_args(argv)
 
 
@@ -285,12 +307,15 @@ def main(argv=None, make_toolchain=Toolchain):
     """The command line; MAKE_TOOLCHAIN(tree) gives what runs the arm-none-eabi tools."""
     args = parse_args(argv)
     try:
-        tree = configure_and_build(args.build_dir, args.no_build)
-        tools = make_toolchain(tree)
-        over = static_sections(tree, tools)
-        if not args.no_run:
-            over |= pil_section(tree.image())
-            over |= compare_section(tree, tools)
+        if args.library:
+            over = library_report(args.library, make_toolchain(None))
+        else:
+            tree = configure_and_build(args.build_dir, args.no_build)
+            tools = make_toolchain(tree)
+            over = static_sections(tree, tools)
+            if not args.no_run:
+                over |= pil_section(tree.image())
+                over |= compare_section(tree, tools)
     except UsageError as e:
         die(str(e))
     except subprocess.CalledProcessError as e:
@@ -298,5 +323,5 @@ def main(argv=None, make_toolchain=Toolchain):
               f"{(e.stderr or '').strip()}", file=sys.stderr)
         return exit_codes.FAILURE
     if over:
-        print("\ntarget-report: a budget is exceeded or a PIL run failed")
+        print("\ntarget-report: a budget is exceeded or a run failed (above)")
     return exit_codes.FAILURE if (args.check and over) else exit_codes.OK

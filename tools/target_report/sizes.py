@@ -49,6 +49,32 @@ def parse_sysv(text):
     return split
 
 
+def parse_berkeley_rows(text):
+    """[(member, text, data, bss)] from `size -B ARCHIVE`: one line per member, named
+    "member.obj (ex path/lib.a)"."""
+    rows = []
+    for line in text.splitlines()[1:]:
+        parts = line.split(None, 5)
+        if len(parts) == 6:
+            rows.append((parts[5].split(" (ex ")[0], *(int(v) for v in parts[:3])))
+    return rows
+
+
+def parse_sysv_members(text):
+    """{member: bytes per section class} from `size -A -d ARCHIVE`: a block per member,
+    headed "member.obj   (ex path/lib.a):"."""
+    blocks = re.split(r"^(\S+)\s+\(ex [^)]*\):$", text, flags=re.M)
+    return {name: parse_sysv(body) for name, body in zip(blocks[1::2], blocks[2::2])}
+
+
+def archive_sizes(berkeley_text, sysv_text):
+    """ObjectSize of every member of an archive."""
+    splits = parse_sysv_members(sysv_text)
+    return [ObjectSize(name.removesuffix(".obj").removesuffix(".o"), text, data, bss,
+                       splits.get(name, dict.fromkeys(CLASSES, 0)))
+            for name, text, data, bss in parse_berkeley_rows(berkeley_text)]
+
+
 def object_size(name, berkeley_text, sysv_text):
     text, data, bss = parse_berkeley(berkeley_text)
     return ObjectSize(name, text, data, bss, parse_sysv(sysv_text))

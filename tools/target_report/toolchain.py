@@ -94,8 +94,8 @@ def configure_and_build(path, no_build):
 
 
 class Toolchain:
-    """arm-none-eabi-<tool> next to the compiler the build was configured with; each method
-    returns what the tool printed."""
+    """arm-none-eabi-<tool> next to the compiler the build TREE was configured with (with no
+    tree: on the PATH); each method returns what the tool printed."""
 
     def __init__(self, tree):
         self.tree = tree
@@ -107,7 +107,7 @@ class Toolchain:
         return self.paths[name]
 
     def _locate(self, name):
-        compiler = self.tree.value("CMAKE_CXX_COMPILER")
+        compiler = self.tree.value("CMAKE_CXX_COMPILER") if self.tree else None
         if compiler:
             candidate = Path(compiler).with_name(f"arm-none-eabi-{name}")
             if candidate.exists():

@@ -145,3 +145,37 @@ def test_unknown_flag(capsys):
 
 def test_exit_codes_come_from_the_one_header():
     assert (exit_codes.OK, exit_codes.FAILURE, exit_codes.USAGE) == (0, 1, 2)
+
+
+def run_library(library, *flags, overrides=None):
+    return report.main(["--library", str(library), *flags],
+                       make_toolchain=lambda tree: CannedToolchain(tree, overrides))
+
+
+def test_library_sizes(tmp_path, capsys):
+    library = tmp_path / "libacs_fsw.a"
+    library.write_bytes(b"")
+    assert run_library(library, "--check") == exit_codes.OK
+    out = capsys.readouterr().out
+    assert "  component.cpp             3016       0       0   2960 + 56 + 0" in out  # 560 + 2400
+    assert "  so3.cpp                   2192       0       0   2176 + 0 + 16" in out
+    assert "  .text total    5208 B (5.09 KiB)        budget 32 KiB: ok" in out  # 3016 + 2192
+
+
+def test_library_with_static_data_fails_the_check(tmp_path, capsys):
+    library = tmp_path / "libacs_fsw.a"
+    library.write_bytes(b"")
+    berkeley = fixture_text("libacs_fsw.a.size-B.txt").replace(
+        "   2192\t      0\t      0\t", "   2192\t      8\t      4\t")
+    overrides = {"libacs_fsw.a.size-B.txt": berkeley}
+    assert run_library(library, overrides=overrides) == exit_codes.OK
+    assert run_library(library, "--check", overrides=overrides) == exit_codes.FAILURE
+    assert "static data    12 B (0.01 KiB)          budget 0 B:    OVER BUDGET" in \
+        capsys.readouterr().out
+
+
+def test_library_that_is_not_there(tmp_path, capsys):
+    with pytest.raises(SystemExit) as e:
+        run_library(tmp_path / "none.a")
+    assert e.value.code == exit_codes.USAGE
+    assert "--library: no such file" in capsys.readouterr().err
