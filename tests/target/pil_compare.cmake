@@ -1,4 +1,4 @@
-# The PIL comparison (issue 5, item 3) as one CTest step: run the image on the emulator under
+# The PIL comparison as one CTest step: run the image on the emulator under
 # a timeout, keep its console output, and let the host compare it with its own runs.
 #
 #   cmake -DEMULATOR=<command;args...> -DIMAGE=<elf> -DHOST_TOOL=<acs-pil-record>

@@ -1,4 +1,4 @@
-# Host side of the processor-in-the-loop comparison (issue 5, item 3): acs-pil-record
+# Host side of the processor-in-the-loop comparison: acs-pil-record
 # records the inputs of the study's trials for the Cortex-M7 image and compares the image's
 # output with the host. Built in the host build (hooked from tests/CMakeLists.txt with
 # `add_subdirectory(target/host)`); the cortex-m7 build finds it in ACS_HOST_BIN

@@ -1,4 +1,4 @@
-// acs-pil-record: the host side of the processor-in-the-loop comparison (issue 5, item 3).
+// acs-pil-record: the host side of the processor-in-the-loop comparison.
 //
 //   acs-pil-record header OUT.hpp
 //       Runs the six study trials for both error kinds (default configuration otherwise:
