@@ -28,6 +28,8 @@ acs_add_sil_test(sil_equivalence sil_equivalence.sh)
 acs_add_sil_test(sil_failures sil_failures.sh)
 acs_add_sil_test(sil_bad_input sil_bad_input.sh)
 acs_add_sil_test(sil_realtime sil_realtime.sh)
+# Its deadlines are wall-clock ones: no other test of the run beside it.
+set_tests_properties(sil_realtime PROPERTIES RUN_SERIAL TRUE)
 acs_add_sil_test(sil_netns sil_netns.sh)
 # The skip-or-fail rule of common.sh, on sil_netns.sh without ip and nft. It starts no DDS
 # process, so it takes no domain of its own (the argument is only passed on).
