@@ -125,8 +125,8 @@ def stack_bound(nodes, step, funcs):
           "argument")
     print("  reduction, entered only for |x| >= 2^20*pi/2 (1.6e6 rad). In the step() tree")
     print(f"  sin/cos are called from: {'; '.join(callers)}")
-    print("  with rotation angles (a few pi at most), so that path is never taken. Without it, "
-          f"deepest path: {depth} B")
+    print("  with rotation angles (a few pi at most), so that path is never taken.")
+    print(f"  Without it, deepest path: {depth} B")
     show_path(path)
     return depth
 
