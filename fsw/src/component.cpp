@@ -315,27 +315,23 @@ void Component<Vehicle>::actuate(Input input) {
     command_ = has_estimate_ && vehicle_.dampsInSafe(input)
                    ? vehicle_.actuate(controller_.rateDamping(estimate_.omega_BN_B))
                    : vehicle_.off();
-    vehicle_.countFirings(command_, telemetry_);
-    return;
-  }
-  if (input != Input::Valid) {
+  } else if (input != Input::Valid) {
     command_ = vehicle_.hold(command_);
-    vehicle_.countFirings(command_, telemetry_);
-    return;
-  }
-  Reference ref;
-  if (has_target_) {
-    ref = reference_.at(estimate_.t_s);
   } else {
-    ref.q_ND = q_hold_;
+    track();
   }
+  vehicle_.countFirings(command_, telemetry_);
+}
+
+template <class Vehicle>
+void Component<Vehicle>::track() {
+  const Reference ref = has_target_ ? reference_.at(estimate_.t_s) : Reference{q_hold_};
   const ControlOutput u = controller_.update(estimate_.q_NB, estimate_.omega_BN_B, ref);
   telemetry_.attitude_error = u.attitude_error;
   telemetry_.rate_error = u.rate_error;
   telemetry_.error_angle = u.error_angle;
   telemetry_.omega_est_B = estimate_.omega_BN_B;
   command_ = vehicle_.actuate(u.torque_B);
-  vehicle_.countFirings(command_, telemetry_);
 }
 
 template <class Vehicle>

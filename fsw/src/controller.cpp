@@ -41,10 +41,9 @@ void AttitudeController::configure(const ControllerConfig& config) {
 
 ControlOutput AttitudeController::update(const Quat& q, const Vec3& omega,
                                          const Reference& ref) const {
-  const Mat3 R = q.toRotationMatrix();
-  const Mat3 R_d = ref.q_ND.toRotationMatrix();
-  const Vec3 omega_r = R.transpose() * R_d * ref.omega_DN_D;      // desired rate in B
-  const Vec3 alpha_r = R.transpose() * R_d * ref.omega_dot_DN_D;  // desired accel in B
+  const Mat3 R_BD = q.toRotationMatrix().transpose() * ref.q_ND.toRotationMatrix();
+  const Vec3 omega_r = R_BD * ref.omega_DN_D;      // desired rate in B
+  const Vec3 alpha_r = R_BD * ref.omega_dot_DN_D;  // desired accel in B
 
   const Vec3 e_geodesic = minus(q, ref.q_ND);
   const Vec3 e_omega = omega - omega_r;

@@ -123,6 +123,9 @@ class Component {
   void updateMode(Input input);
   void setMode(Mode mode, ModeCause cause);
   void actuate(Input input);
+  //! The law on a valid sample, kept out of actuate() so that SAFE's temporaries are not on
+  //! the deepest stack path.
+  [[gnu::noinline]] void track();
   void raiseGimbalEdges(std::uint32_t previous_faults);
 
   ComponentConfig config_{};  //!< as configured; a new run starts from it

@@ -2,8 +2,6 @@
 // SIL FSW node uses.
 #pragma once
 
-#include <string>
-
 #include "acs/executive.hpp"
 
 namespace acs::sim {
@@ -22,19 +20,16 @@ class DirectLink {
     const typename Component::Out out = executive_.onSample(sample);
     command = out.command;
     telemetry_ = out.telemetry;
-    if (!out.answered) {
-      error_ = "the component did not answer step " + std::to_string(sample.step);
-    }
     return out.answered;
   }
 
   const Telemetry& telemetry() const { return telemetry_; }
-  const std::string& error() const { return error_; }
+  //! Why exchange() failed: the only way it can (it builds for the target: no string).
+  const char* error() const { return "the component did not answer the sample"; }
 
  private:
   LockstepExecutive<Component> executive_;
   Telemetry telemetry_{};
-  std::string error_;
 };
 
 }  // namespace acs::sim
