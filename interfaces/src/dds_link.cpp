@@ -53,6 +53,12 @@ bool DdsLink::command(const TargetIn& target) {
   return true;
 }
 
+bool DdsLink::send(const CommandIn& command) {
+  error_ = "command " + std::to_string(command.seq) +
+           ": ground commands do not cross the bus in this build";
+  return false;
+}
+
 bool DdsLink::publish(const StateIn& state) {
   wire::AttitudeState sample = toWire(state);
   if (!state_->write(&sample)) {

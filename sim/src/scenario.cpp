@@ -16,13 +16,13 @@ std::vector<RunSpec> studyTrials() {
   std::vector<RunSpec> runs;
   int index = 1;
   for (const Euler321& e : targets) {
-    runs.push_back(RunSpec{"trial" + std::to_string(index++), e, fromEuler321(e)});
+    runs.push_back(RunSpec{"trial" + std::to_string(index++), e, fromEuler321(e), {}});
   }
   return runs;
 }
 
 RunSpec userTarget(int index, const Euler321& target) {
-  return RunSpec{"target" + std::to_string(index), target, fromEuler321(target)};
+  return RunSpec{"target" + std::to_string(index), target, fromEuler321(target), {}};
 }
 
 TargetIn targetCommand(const RunSpec& run, std::uint32_t seq) {

@@ -40,6 +40,7 @@ std::string trialCsv(const ComponentConfig& config, const sim::RunSpec& spec) {
 struct SignFlippingLink {
   sim::DirectLink<AttitudeControlComponent> inner;
   bool flip_target;
+  bool send(const CommandIn& c) { return inner.send(c); }
   bool command(TargetIn t) {
     if (flip_target) {
       t.q_ND.coeffs() = -t.q_ND.coeffs();

@@ -141,6 +141,7 @@ int reportTrials(const tools::TrialListResult& r) {
 struct FreeFlightLink {
   tools::StoppableLink<bus::RealTimeLink>& link;
   bool command(const TargetIn&) const { return true; }
+  bool send(const CommandIn& c) { return link.send(c); }
   bool exchange(const StateIn& s, TorqueOut& c) { return link.exchange(s, c); }
 };
 

@@ -66,7 +66,7 @@ void runJobs(const std::vector<ComponentConfig>& configs,
   for (std::size_t job = board.next++; job < total; job = board.next++) {
     const std::size_t index = job / configs.size();
     const Quat& q_target = samples[index].q_target;
-    const sim::RunSpec spec{"sample" + std::to_string(index + 1), toEuler321(q_target), q_target};
+    const sim::RunSpec spec{"sample" + std::to_string(index + 1), toEuler321(q_target), q_target, {}};
     const sim::RigidBodyState initial{Quat::Identity(), samples[index].omega_0_B};
     // A fresh run number per trial resets the component, so no trial sees another's history.
     const sim::TrialResult r =

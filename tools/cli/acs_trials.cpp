@@ -41,6 +41,9 @@ std::optional<int> parse(int argc, char** argv, Options& o) {
   if (const std::string e = o.trials.timingError(); !e.empty()) {
     return tools::usageError(app, e);
   }
+  if (const std::string e = o.trials.loadScript(); !e.empty()) {
+    return tools::usageError(app, e);
+  }
   return std::nullopt;
 }
 

@@ -237,7 +237,19 @@ std::vector<sim::RunSpec> TrialFlags::runs(bool trialsGiven) const {
   for (const std::string& t : targets_deg) {
     runs.push_back(sim::userTarget(index++, *parseEulerDeg(t)));
   }
+  for (sim::RunSpec& run : runs) {
+    run.commands = script;
+  }
   return runs;
+}
+
+std::string TrialFlags::loadScript() {
+  if (commands_file.empty()) {
+    return {};
+  }
+  sim::CommandScript s = sim::readCommandScript(commands_file, rate_hz);
+  script = std::move(s.commands);
+  return s.error.empty() ? std::string() : "--commands: " + s.error;
 }
 
 std::string TrialFlags::timingError() const {
@@ -274,6 +286,9 @@ CLI::Option* addTrialFlags(CLI::App& app, TrialFlags& f) {
           },
           "R,P,Y"))
       ->allow_extra_args(false);
+  app.add_option("--commands", f.commands_file,
+                 "Ground commands to play in every run: a script of 'time opcode args' lines "
+                 "(sim/README.md, \"Command scripts\")");
   addTimingFlags(app, f);
   return trials;
 }

@@ -41,7 +41,11 @@ struct TrialFlags {
   std::vector<std::string> targets_deg;  //!< each "R,P,Y"
   double duration_s = 20.0;
   double rate_hz = 50.0;
+  std::string commands_file;                 //!< --commands: ground's script, played every run
+  std::vector<sim::ScriptedCommand> script;  //!< read by loadScript()
 
+  //! Reads --commands for the control rate; "" or the one-line error (FILE:LINE: reason).
+  std::string loadScript();
   //! The selected study trials, then the user targets; only the targets if --trials was not given.
   std::vector<sim::RunSpec> runs(bool trialsGiven) const;
   sim::Timing timing() const { return sim::Timing{rate_hz, duration_s}; }

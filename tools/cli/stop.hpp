@@ -28,6 +28,10 @@ class StoppableLink {
   bool command(const Target& target) {
     return stopSignal() == 0 && link_.command(target);
   }
+  template <class Command>
+  bool send(const Command& command) {
+    return stopSignal() == 0 && link_.send(command);
+  }
   template <class Sample, class Command>
   bool exchange(const Sample& sample, Command& command) {
     return stopSignal() == 0 && link_.exchange(sample, command);

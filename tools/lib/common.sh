@@ -70,15 +70,17 @@ acs_claim_output() {
   elif [ -n "$(ls -A "$dir")" ] && [ "$overwrite" != 1 ]; then
     acs_die "$name" "'$dir' holds files $name did not write (e.g. '$(ls -A "$dir" | head -1)'); give a new or empty folder, or --overwrite to write beside them"
   fi
-  touch "$dir/.acs-output-start"
+  # What is there now is not ours: the record lists only what appears after this.
+  (cd "$dir" && find . -type f | sort >.acs-output-before)
 }
 
-# acs_record_output DIR: lists in DIR/.acs-output every file written since acs_claim_output.
+# acs_record_output DIR: lists in DIR/.acs-output every file that appeared since
+# acs_claim_output (files there before, the user's, are never listed).
 acs_record_output() {
   local dir=$1
-  [ -f "$dir/.acs-output-start" ] || return 0
-  (cd "$dir" && find . -type f -newer .acs-output-start ! -name .acs-output ! -name .acs-output-start |
-    sed 's|^\./||' | sort >.acs-output && rm -f .acs-output-start)
+  [ -f "$dir/.acs-output-before" ] || return 0
+  (cd "$dir" && find . -type f ! -name .acs-output ! -name .acs-output-before | sort |
+    comm -13 .acs-output-before - | sed 's|^\./||' >.acs-output && rm -f .acs-output-before)
 }
 
 # acs_require_or_skip WHAT: for tests whose prerequisite WHAT is missing. Skips (exit 77, which

@@ -75,6 +75,7 @@ class RecordingLink {
   explicit RecordingLink(AttitudeControlComponent& component) : inner_(component) {}
   void start(Recording& recording) { recording_ = &recording; }
 
+  bool send(const CommandIn& command) { return inner_.send(command); }
   bool command(const TargetIn& target) {
     recording_->targets.push_back(target);
     return inner_.command(target);

@@ -26,6 +26,8 @@ class DdsLink {
 
   //! Publishes the target and waits until the FSW has it.
   bool command(const TargetIn& target);
+  //! A ground command for the next step.
+  bool send(const CommandIn& command);
   //! Lockstep: publishes the state and waits for its torque.
   bool exchange(const StateIn& state, TorqueOut& torque);
 
@@ -58,6 +60,7 @@ class RealTimeLink {
   RealTimeLink(DdsLink& link, double rate_hz) : link_(link), period_(1.0 / rate_hz) {}
 
   bool command(const TargetIn& target);
+  bool send(const CommandIn& command) { return link_.send(command); }
   //! Starts the clock without a target (free flight: ground commands the FSW itself).
   void start();
   bool exchange(const StateIn& state, TorqueOut& torque);

@@ -16,6 +16,9 @@ class DirectLink {
     return true;
   }
 
+  //! A ground command, applied at the next step.
+  bool send(const CommandIn& command) { return executive_.onCommand(command); }
+
   bool exchange(const typename Component::Sample& sample, typename Component::Command& command) {
     const typename Component::Out out = executive_.onSample(sample);
     command = out.command;

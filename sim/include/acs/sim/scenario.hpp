@@ -6,15 +6,17 @@
 #include <vector>
 
 #include "acs/component.hpp"
+#include "acs/sim/command_script.hpp"
 #include "acs/so3.hpp"
 
 namespace acs::sim {
 
-//! One run: a named step target from the identity.
+//! One run: a named target from the identity, and what ground commands during it.
 struct RunSpec {
   std::string name;         //!< trial1 … trial6, target1 …
   Euler321 target_euler{};  //!< [rad] as commanded (may be non-canonical)
   Quat q_ND = Quat::Identity();
+  std::vector<ScriptedCommand> commands;  //!< played by ground at their steps (--commands)
 };
 
 //! The six trials of SPEC §6, ordered by rotation size.

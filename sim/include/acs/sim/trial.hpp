@@ -49,7 +49,8 @@ TrialResult runTrial(Link& link, Plant& plant, std::uint32_t run, const RunSpec&
         if (writer) {
           writer->row(s, u, plant.csvColumns(sample, command));
         }
-      });
+      },
+      spec.commands);
   result.metrics = metrics.result();
   return result;
 }
