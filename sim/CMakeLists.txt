@@ -1,5 +1,6 @@
 # The host simulation library: plant, scenario, metrics, trial CSV and the closed loop.
 add_library(acs_sim STATIC
+  src/dispersions.cpp
   src/metrics.cpp
   src/plant.cpp
   src/sampling.cpp

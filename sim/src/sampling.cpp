@@ -7,12 +7,13 @@
 
 namespace acs::sim {
 
-std::uint64_t SplitMix64::next() {
-  std::uint64_t z = (state_ += 0x9E3779B97F4A7C15ULL);
+std::uint64_t mix64(std::uint64_t z) {
   z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
   z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
   return z ^ (z >> 31);
 }
+
+std::uint64_t SplitMix64::next() { return mix64(state_ += kGamma); }
 
 double SplitMix64::uniform() {
   constexpr double kTwoToMinus53 = 1.0 / 9007199254740992.0;
@@ -43,6 +44,14 @@ Vec3 uniformDirection(SplitMix64& rng) {
   return Vec3(r * std::cos(azimuth), r * std::sin(azimuth), z);
 }
 
+void normalPair(SplitMix64& rng, double& z1, double& z2) {
+  // 1 − u lies in (0, 1], so the logarithm is finite.
+  const double radius = std::sqrt(-2.0 * std::log(1.0 - rng.uniform()));
+  const double angle = 2.0 * kPi * rng.uniform();
+  z1 = radius * std::cos(angle);
+  z2 = radius * std::sin(angle);
+}
+
 Quat targetWithAngleAndPitch(double angle_rad, double pitch_rad) {
   // With roll = γ, yaw = −γ the 3-2-1 quaternion has w = c − (c + s) sin²(γ/2), c = cos(θ/2),
   // s = sin(θ/2) for the pitch θ; setting w = cos(angle/2) gives γ in closed form.
@@ -53,31 +62,40 @@ Quat targetWithAngleAndPitch(double angle_rad, double pitch_rad) {
   return fromEuler321(Euler321{gamma, pitch_rad, -gamma});
 }
 
-std::vector<SweepSample> randomSamples(std::size_t count, std::uint64_t seed, double rate_rad_s) {
+TargetDraw randomTarget(std::uint64_t seed, std::uint64_t index) {
+  constexpr std::uint64_t kDrawsPerSample = 5;
   SplitMix64 rng(seed);
-  std::vector<SweepSample> samples(count);
-  for (SweepSample& s : samples) {
-    s.q_target = uniformRotation(rng);
-    s.omega_0_B = rate_rad_s * uniformDirection(rng);
-  }
-  return samples;
+  rng.skip(kDrawsPerSample * index);
+  TargetDraw d;
+  d.q_target = uniformRotation(rng);
+  d.rate_direction_B = uniformDirection(rng);
+  return d;
 }
 
-std::vector<SweepSample> gridSamples(int divisions_per_90deg, std::uint64_t seed,
-                                     double rate_rad_s) {
-  SplitMix64 rng(seed);
+std::uint64_t gridCount(int divisions_per_90deg) {
+  const auto n = static_cast<std::uint64_t>(divisions_per_90deg);
+  // Angles i <= n have pitches 0 … i (i + 1 of them); the n beyond have n + 1 each.
+  return n * (n + 3) / 2 + n * (n + 1);
+}
+
+TargetDraw gridTarget(int divisions_per_90deg, std::uint64_t seed, std::uint64_t index) {
   const int n = divisions_per_90deg;
   const double step = 0.5 * kPi / n;
-  std::vector<SweepSample> samples;
-  for (int i = 1; i <= 2 * n; ++i) {
-    for (int j = 0; j <= std::min(i, n); ++j) {
-      SweepSample s;
-      s.q_target = targetWithAngleAndPitch(i * step, j * step);
-      s.omega_0_B = rate_rad_s * uniformDirection(rng);
-      samples.push_back(s);
+  std::uint64_t j = index;
+  int i = 1;
+  for (; i < 2 * n; ++i) {
+    const auto pitches = static_cast<std::uint64_t>(std::min(i, n) + 1);
+    if (j < pitches) {
+      break;
     }
+    j -= pitches;
   }
-  return samples;
+  SplitMix64 rng(seed);
+  rng.skip(2 * index);
+  TargetDraw d;
+  d.q_target = targetWithAngleAndPitch(i * step, static_cast<double>(j) * step);
+  d.rate_direction_B = uniformDirection(rng);
+  return d;
 }
 
 }  // namespace acs::sim

@@ -1,5 +1,7 @@
-# The study tools of issue 4: the sweep's sampler and determinism, the plots and the report.
+# The study tools: the sweep's sampler, dispersions and determinism (threads and MPI ranks),
+# the plots and the report.
 acs_add_cpputest(study_sampling SOURCES test_sampling.cpp LIBS acs::sim)
+acs_add_cpputest(study_dispersions SOURCES test_dispersions.cpp LIBS acs::sim)
 
 add_test(NAME study_acs_sweep
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_acs_sweep.sh $<TARGET_FILE:acs-sweep>)

@@ -1,5 +1,6 @@
-// The sweep's sampler: the generator's published stream, uniformity on SO(3) (Kolmogorov-
-// Smirnov against the Haar distribution of rotation angles), and the grid's angles and pitches.
+// The sweep's sampler: the generator's published stream and its skip, each sample's draws at
+// its own place in the stream, uniformity on SO(3) (Kolmogorov-Smirnov against the Haar
+// distribution of rotation angles), normals, and the grid's angles and pitches.
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -102,28 +103,69 @@ TEST(Sampling, DirectionsAreUnitAndUniform) {
   CHECK(mean.norm() < 0.01);
 }
 
-TEST(Sampling, RandomSamplesArePrefixesAndIgnoreTheRate) {
-  const std::vector<sim::SweepSample> small = sim::randomSamples(10, 9, 0.0);
-  const std::vector<sim::SweepSample> large = sim::randomSamples(100, 9, 0.05);
-  for (std::size_t i = 0; i < small.size(); ++i) {
-    CHECK(small[i].q_target.coeffs() == large[i].q_target.coeffs());
-    CHECK(small[i].omega_0_B.isZero(0.0));
-    DOUBLES_EQUAL(0.05, large[i].omega_0_B.norm(), 1e-15);
+TEST(Sampling, SkipLandsWhereDrawingWould) {
+  SplitMix64 drawn(77);
+  for (int i = 0; i < 1000; ++i) {
+    drawn.next();
   }
-  CHECK(sim::randomSamples(5, 10, 0.0)[0].q_target.coeffs() != small[0].q_target.coeffs());
+  SplitMix64 skipped(77);
+  skipped.skip(1000);
+  CHECK(drawn.next() == skipped.next());
 }
 
-TEST(Sampling, GridHasTheStatedAnglesAndPitches) {
+TEST(Sampling, RandomTargetIsWhereOneStreamInIndexOrderPutsIt) {
+  // One stream drawn sample after sample, target (3 uniforms) then rate direction (2): what a
+  // sweep drew before samples could be addressed alone, and what keeps its sweep.csv.
+  SplitMix64 stream(9);
+  for (std::uint64_t i = 0; i < 500; ++i) {
+    const Quat q = sim::uniformRotation(stream);
+    const Vec3 v = sim::uniformDirection(stream);
+    const sim::TargetDraw d = sim::randomTarget(9, i);
+    CHECK(d.q_target.coeffs() == q.coeffs());
+    CHECK(d.rate_direction_B == v);
+  }
+  CHECK(sim::randomTarget(10, 0).q_target.coeffs() != sim::randomTarget(9, 0).q_target.coeffs());
+}
+
+TEST(Sampling, NormalsHaveTheStandardDistribution) {
+  SplitMix64 rng(5);
+  std::vector<double> z(kDraws);
+  for (std::size_t i = 0; i < kDraws; i += 2) {
+    sim::normalPair(rng, z[i], z[i + 1]);
+  }
+  const auto phi = [](double x) { return 0.5 * std::erfc(-x / std::sqrt(2.0)); };
+  CHECK(ksDistance(z, phi) < kKsTolerance);
+  // The pair's second member is independent of the first: their correlation is within 4
+  // standard errors (1/sqrt(n/2)) of zero.
+  double product = 0.0;
+  for (std::size_t i = 0; i < kDraws; i += 2) {
+    product += z[i] * z[i + 1];
+  }
+  CHECK(std::fabs(product / (kDraws / 2)) < 4.0 / std::sqrt(kDraws / 2.0));
+}
+
+TEST(Sampling, GridCountIsTheNumberOfGridPoints) {
+  for (int n : {1, 3, 18, 900}) {
+    std::uint64_t count = 0;
+    for (int i = 1; i <= 2 * n; ++i) {
+      count += static_cast<std::uint64_t>(std::min(i, n) + 1);
+    }
+    CHECK(sim::gridCount(n) == count);
+  }
+}
+
+TEST(Sampling, GridHasTheStatedAnglesPitchesAndRates) {
   const int n = 18;  // 5°
-  const std::vector<sim::SweepSample> grid = sim::gridSamples(n, 1, 0.0);
-  // Angles 5° … 180°, pitches 0 … min(angle, 90°): 2+3+…+19 for the first 18, then 18 × 19.
-  LONGS_EQUAL(189 + 18 * 19, grid.size());
-  std::size_t k = 0;
+  LONGS_EQUAL(189 + 18 * 19, sim::gridCount(n));
+  // The rate directions are draws 2i and 2i + 1 of the seed's stream.
+  SplitMix64 stream(1);
+  std::uint64_t k = 0;
   for (int i = 1; i <= 2 * n; ++i) {
     for (int j = 0; j <= std::min(i, n); ++j) {
-      const Quat& q = grid[k++].q_target;
-      DOUBLES_EQUAL(i * 5.0, angleBetween(q, Quat::Identity()) * kDegPerRad, 1e-9);
-      DOUBLES_EQUAL(j * 5.0, toEuler321(q).pitch * kDegPerRad, 1e-6);  // asin near 90°
+      const sim::TargetDraw d = sim::gridTarget(n, 1, k++);
+      DOUBLES_EQUAL(i * 5.0, angleBetween(d.q_target, Quat::Identity()) * kDegPerRad, 1e-9);
+      DOUBLES_EQUAL(j * 5.0, toEuler321(d.q_target).pitch * kDegPerRad, 1e-6);  // asin near 90°
+      CHECK(d.rate_direction_B == sim::uniformDirection(stream));
     }
   }
 }

@@ -15,9 +15,13 @@ target_link_libraries(acs-trials PRIVATE acs_options acs_warnings)
 add_executable(acs-bench acs_bench.cpp)
 target_link_libraries(acs-bench PRIVATE acs_options acs_warnings)
 
+# The sweep's ranks talk MPI (OpenMPI from Debian); only its sweep_world module includes mpi.h.
 find_package(Threads REQUIRED)
-add_executable(acs-sweep acs_sweep.cpp)
-target_link_libraries(acs-sweep PRIVATE acs_options acs_warnings Threads::Threads)
+set(MPI_CXX_SKIP_MPICXX ON)  # the C API only: MPI's C++ bindings are deprecated
+find_package(MPI REQUIRED COMPONENTS CXX)
+add_executable(acs-sweep acs_sweep.cpp sweep_options.cpp sweep_output.cpp sweep_run.cpp
+                         sweep_sample.cpp sweep_workers.cpp sweep_world.cpp)
+target_link_libraries(acs-sweep PRIVATE acs_options acs_warnings Threads::Threads MPI::MPI_CXX)
 
 add_executable(acs-fsw acs_fsw.cpp)
 target_link_libraries(acs-fsw PRIVATE acs_options acs::bus acs_warnings)

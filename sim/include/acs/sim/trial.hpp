@@ -1,5 +1,5 @@
-// One trial through any link: the plant from rest at the identity (or a given state), the
-// metrics, and optionally the trial CSV.
+// One trial through any link: the plant from rest at the identity (or a given state, and a
+// given inertia), the metrics, and optionally the trial CSV.
 #pragma once
 
 #include <optional>
@@ -18,8 +18,9 @@ struct TrialResult {
 
 template <class Link>
 TrialResult runTrial(Link& link, std::uint32_t run, const RunSpec& spec, const Timing& timing,
-                     std::ostream* csv, const RigidBodyState& initial = {}) {
-  RigidBodyPlant plant(inertiaFull(), initial);
+                     std::ostream* csv, const RigidBodyState& initial = {},
+                     const Mat3& J_plant_B = inertiaFull()) {
+  RigidBodyPlant plant(J_plant_B, initial);
   MetricsAccumulator metrics(initial.q_NB, spec.q_target, timing.h());
   std::optional<TrialCsvWriter> writer;
   if (csv != nullptr) {

@@ -1,0 +1,266 @@
+// The sweep's dispersions: every drawn inertia physical (checked with closed-form eigenvalues,
+// not the solver the draw used), the scatter's sample statistics against the requested 1σ,
+// the bounded redraw, the initial attitude and rate distributions, and each quantity's draws
+// depending on (seed, sample) alone.
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <functional>
+#include <vector>
+
+#include <Eigen/Eigenvalues>
+
+#include "acs/mass_properties.hpp"
+#include "acs/sim/dispersions.hpp"
+#include "acs/so3.hpp"
+
+// CppUTest last: its operator-new macro breaks Eigen and the standard headers.
+// clang-format off
+#include <CppUTest/TestHarness.h>
+// clang-format on
+
+using namespace acs;
+using sim::SplitMix64;
+
+namespace {
+
+constexpr std::size_t kDraws = 20000;
+
+// Eigenvalues of a symmetric 3×3 matrix, ascending, by the trigonometric closed form of the
+// characteristic cubic (Smith 1961): independent of Eigen's iterative solver.
+Vec3 closedFormEigenvalues(const Mat3& A) {
+  const double p1 = A(0, 1) * A(0, 1) + A(0, 2) * A(0, 2) + A(1, 2) * A(1, 2);
+  const double q = A.trace() / 3.0;
+  const double p2 = (A(0, 0) - q) * (A(0, 0) - q) + (A(1, 1) - q) * (A(1, 1) - q) +
+                    (A(2, 2) - q) * (A(2, 2) - q) + 2.0 * p1;
+  const double p = std::sqrt(p2 / 6.0);
+  const Mat3 B = (A - q * Mat3::Identity()) / p;
+  const double phi = std::acos(std::clamp(B.determinant() / 2.0, -1.0, 1.0)) / 3.0;
+  const double largest = q + 2.0 * p * std::cos(phi);
+  const double smallest = q + 2.0 * p * std::cos(phi + 2.0 * kPi / 3.0);
+  return Vec3(smallest, 3.0 * q - largest - smallest, largest);
+}
+
+struct Moments {
+  double mean = 0.0;
+  double sd = 0.0;
+};
+
+Moments momentsOf(const std::vector<double>& x) {
+  Moments m;
+  for (double v : x) {
+    m.mean += v / static_cast<double>(x.size());
+  }
+  for (double v : x) {
+    m.sd += (v - m.mean) * (v - m.mean) / static_cast<double>(x.size() - 1);
+  }
+  m.sd = std::sqrt(m.sd);
+  return m;
+}
+
+// A sample of n normals N(0, σ²): the mean has standard error σ/√n and the sample standard
+// deviation σ/√(2(n − 1)) (its normal approximation, good at n = 20000). Four standard errors
+// leave a false failure at about 6e-5 per check; the fixed seed makes the test reproducible.
+void checkNormalScatter(const std::vector<double>& x, double sigma, const char* what) {
+  const Moments m = momentsOf(x);
+  const double n = static_cast<double>(x.size());
+  CHECK_TEXT(std::fabs(m.mean) < 4.0 * sigma / std::sqrt(n), what);
+  CHECK_TEXT(std::fabs(m.sd - sigma) < 4.0 * sigma / std::sqrt(2.0 * (n - 1.0)), what);
+}
+
+std::vector<Mat3> draws(const sim::InertiaScatter& scatter, std::uint64_t seed) {
+  std::vector<Mat3> out;
+  for (std::size_t i = 0; i < kDraws; ++i) {
+    SplitMix64 rng = sim::sampleStream(seed, i, sim::DrawFamily::Inertia);
+    const sim::InertiaDraw d = sim::drawInertia(inertiaFull(), scatter, rng);
+    CHECK(d.physical);
+    out.push_back(d.J_B);
+  }
+  return out;
+}
+
+}  // namespace
+
+TEST_GROUP(Dispersions){};
+
+TEST(Dispersions, PhysicalMeansSymmetricPositiveAndTriangle) {
+  CHECK(sim::physicalInertia(inertiaFull()));
+  CHECK(sim::physicalInertia(Vec3(1.0, 1.0, 2.0).asDiagonal()));  // a flat plate: λ₁ + λ₂ = λ₃
+  CHECK_FALSE(sim::physicalInertia(Vec3(1.0, 1.0, 2.1).asDiagonal()));
+  CHECK_FALSE(sim::physicalInertia(Vec3(-1.0, 3.0, 3.0).asDiagonal()));
+  Mat3 lopsided = inertiaFull();
+  lopsided(0, 1) += 1e-9;  // no longer symmetric
+  CHECK_FALSE(sim::physicalInertia(lopsided));
+  // Positive diagonal, but the products make it indefinite: eigenvalues 3 ± 4 and 1.
+  Mat3 indefinite;
+  indefinite << 3, 4, 0, 4, 3, 0, 0, 0, 1;
+  CHECK_FALSE(sim::physicalInertia(indefinite));
+}
+
+TEST(Dispersions, EveryDrawAtTheLargestScatterIsPhysical) {
+  const sim::InertiaScatter largest{0.3, 1.0, 10.0 * kRadPerDeg};  // acs-sweep's upper bounds
+  std::size_t redrawn = 0;
+  for (std::size_t i = 0; i < kDraws; ++i) {
+    SplitMix64 rng = sim::sampleStream(3, i, sim::DrawFamily::Inertia);
+    const sim::InertiaDraw d = sim::drawInertia(inertiaFull(), largest, rng);
+    CHECK(d.physical);
+    CHECK(d.J_B == d.J_B.transpose());
+    const Vec3 l = closedFormEigenvalues(d.J_B);
+    // The closed form rounds differently from the draw's solver: 1e-9 of the trace covers it.
+    const double slack = 1e-9 * d.J_B.trace();
+    CHECK(l(0) > 0.0);
+    CHECK(l(0) + l(1) >= l(2) - slack);
+    redrawn += d.redraws > 0 ? 1 : 0;
+  }
+  // The rejection is exercised: at this scatter the triangle fails often.
+  CHECK(redrawn > kDraws / 10);
+}
+
+TEST(Dispersions, RedrawingIsBounded) {
+  // Without scatter an unphysical nominal is drawn again and again: the loop gives up.
+  SplitMix64 rng(1);
+  const sim::InertiaDraw d =
+      sim::drawInertia(Vec3(1.0, 1.0, 3.0).asDiagonal(), sim::InertiaScatter{0.0, 0.0, 1e-12}, rng);
+  CHECK_FALSE(d.physical);
+  LONGS_EQUAL(sim::kMaxInertiaDraws, d.redraws);
+}
+
+TEST(Dispersions, MomentScatterHasTheRequestedSigma) {
+  const double sigma = 0.05;  // unphysical draws are ~2e-6 of these: no visible truncation
+  const std::vector<Mat3> J = draws(sim::InertiaScatter{sigma, 0.0, 0.0}, 11);
+  const Mat3 J0 = inertiaFull();
+  for (int a = 0; a < 3; ++a) {
+    std::vector<double> rel;
+    for (const Mat3& j : J) {
+      rel.push_back(j(a, a) / J0(a, a) - 1.0);
+      CHECK(j(0, 1) == J0(0, 1) && j(0, 2) == J0(0, 2) && j(1, 2) == J0(1, 2));
+    }
+    checkNormalScatter(rel, sigma, "moment");
+  }
+}
+
+TEST(Dispersions, ProductScatterHasTheRequestedSigma) {
+  const double sigma = 0.2;
+  const std::vector<Mat3> J = draws(sim::InertiaScatter{0.0, sigma, 0.0}, 12);
+  const Mat3 J0 = inertiaFull();
+  for (const auto& [a, b] : {std::pair{0, 1}, {0, 2}, {1, 2}}) {
+    std::vector<double> rel;
+    for (const Mat3& j : J) {
+      rel.push_back(j(a, b) / J0(a, b) - 1.0);
+      CHECK(j.diagonal() == J0.diagonal());
+    }
+    checkNormalScatter(rel, sigma, "product");
+  }
+}
+
+TEST(Dispersions, AxisMisalignmentHasTheRequestedSigma) {
+  // J = R J₀ Rᵀ: the principal axes turn by R, so R is recovered from the two eigenbases (the
+  // moments are distinct) and its rotation vector should be N(0, σ²) per axis.
+  const double sigma = 2.0 * kRadPerDeg;
+  const std::vector<Mat3> J = draws(sim::InertiaScatter{0.0, 0.0, sigma}, 13);
+  const Mat3 V0 = Eigen::SelfAdjointEigenSolver<Mat3>(inertiaFull()).eigenvectors();
+  std::vector<double> component[3];
+  for (const Mat3& j : J) {
+    Mat3 V = Eigen::SelfAdjointEigenSolver<Mat3>(j).eigenvectors();
+    for (int c = 0; c < 3; ++c) {  // an eigenvector's sign is arbitrary: take the near one
+      if (V.col(c).dot(V0.col(c)) < 0.0) {
+        V.col(c) = -V.col(c);
+      }
+    }
+    const Vec3 delta = Log(Quat(Mat3(V * V0.transpose())));
+    DOUBLES_EQUAL(inertiaFull().trace(), j.trace(), 1e-9 * j.trace());  // a rotation keeps it
+    for (int c = 0; c < 3; ++c) {
+      component[c].push_back(delta(c));
+    }
+  }
+  for (const std::vector<double>& c : component) {
+    checkNormalScatter(c, sigma, "axis");
+  }
+}
+
+TEST(Dispersions, UniformInitialAttitudeIsHaar) {
+  sim::SweepDesign design;
+  design.random_count = kDraws;
+  design.dispersions.attitude = sim::AttitudeDraw::Uniform;
+  std::vector<double> angles;
+  for (std::uint64_t i = 0; i < kDraws; ++i) {
+    angles.push_back(angleBetween(design.draw(i).initial.q_NB, Quat::Identity()));
+  }
+  std::sort(angles.begin(), angles.end());
+  double d = 0.0;
+  for (std::size_t i = 0; i < angles.size(); ++i) {
+    const double f = (angles[i] - std::sin(angles[i])) / kPi;  // Haar CDF of the angle
+    d = std::max({d, static_cast<double>(i + 1) / kDraws - f, f - static_cast<double>(i) / kDraws});
+  }
+  CHECK(d < 1.95 / std::sqrt(static_cast<double>(kDraws)));  // KS at the 0.1 % level
+}
+
+TEST(Dispersions, BallRateIsUniformInTheBall) {
+  // Uniform in the ball of radius r: (|ω|/r)³ is uniform on [0, 1], the direction on the sphere.
+  sim::SweepDesign design;
+  design.random_count = kDraws;
+  design.dispersions.rate = sim::RateDraw::Ball;
+  design.dispersions.rate_rad_s = 0.1;
+  std::vector<double> cubes;
+  Vec3 mean = Vec3::Zero();
+  for (std::uint64_t i = 0; i < kDraws; ++i) {
+    const Vec3 w = design.draw(i).initial.omega_BN_B;
+    CHECK(w.norm() <= 0.1);
+    cubes.push_back(std::pow(w.norm() / 0.1, 3));
+    mean += w / kDraws;
+  }
+  std::sort(cubes.begin(), cubes.end());
+  double d = 0.0;
+  for (std::size_t i = 0; i < cubes.size(); ++i) {
+    d = std::max({d, static_cast<double>(i + 1) / kDraws - cubes[i],
+                  cubes[i] - static_cast<double>(i) / kDraws});
+  }
+  CHECK(d < 1.95 / std::sqrt(static_cast<double>(kDraws)));
+  // Each component of ω has sd r/√5 (E|ω|² = 3r²/5): 4 standard errors of the mean vector.
+  CHECK(mean.norm() < 4.0 * std::sqrt(3.0) * 0.1 / std::sqrt(5.0 * kDraws));
+}
+
+TEST(Dispersions, EachQuantityHasItsOwnStream) {
+  sim::SweepDesign plain;
+  plain.seed = 21;
+  plain.random_count = 100;
+  plain.dispersions.rate_rad_s = 0.02;
+  sim::SweepDesign dispersed = plain;
+  dispersed.dispersions.inertia = sim::InertiaScatter{0.1, 0.1, 0.01};
+  dispersed.dispersions.attitude = sim::AttitudeDraw::Uniform;
+  sim::SweepDesign inertiaOnly = plain;
+  inertiaOnly.dispersions.inertia = dispersed.dispersions.inertia;
+  for (std::uint64_t i = 0; i < 100; ++i) {
+    const sim::SampleDraw a = plain.draw(i);
+    const sim::SampleDraw b = dispersed.draw(i);
+    const sim::SampleDraw c = inertiaOnly.draw(i);
+    // Dispersing more quantities moves neither the target nor the rate, nor the inertia.
+    CHECK(a.q_target.coeffs() == b.q_target.coeffs());
+    CHECK(a.initial.omega_BN_B == b.initial.omega_BN_B);
+    CHECK(b.inertia.J_B == c.inertia.J_B);
+    CHECK(a.inertia.J_B == inertiaFull());
+    CHECK(a.initial.q_NB.coeffs() == Quat::Identity().coeffs());
+    CHECK(b.initial.q_NB.coeffs() != b.q_target.coeffs());
+  }
+  // Streams differ between samples, families and seeds.
+  const auto first = [](std::uint64_t seed, std::uint64_t i, sim::DrawFamily f) {
+    return sim::sampleStream(seed, i, f).next();
+  };
+  CHECK(first(1, 0, sim::DrawFamily::Inertia) != first(1, 1, sim::DrawFamily::Inertia));
+  CHECK(first(1, 0, sim::DrawFamily::Inertia) != first(1, 0, sim::DrawFamily::InitialAttitude));
+  CHECK(first(1, 0, sim::DrawFamily::Inertia) != first(2, 0, sim::DrawFamily::Inertia));
+}
+
+TEST(Dispersions, PlainSweepsListNoDrawnColumns) {
+  sim::Dispersions d;
+  d.rate_rad_s = 0.1;  // a plain sweep may start spinning at a fixed magnitude
+  CHECK_FALSE(d.beyondTargets());
+  d.rate = sim::RateDraw::Ball;
+  CHECK(d.beyondTargets());
+  sim::Dispersions turned;
+  turned.q_NB_0 = Exp(Vec3(0.0, 0.0, 0.1));
+  CHECK(turned.beyondTargets());
+  sim::Dispersions inertia;
+  inertia.inertia.axis_rad = 1e-3;
+  CHECK(inertia.beyondTargets());
+}

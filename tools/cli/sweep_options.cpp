@@ -1,0 +1,400 @@
+#include "sweep_options.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <thread>
+
+#include "acs/sim/trial_csv.hpp"
+#include "acs/so3.hpp"
+#include "options.hpp"
+#include "output.hpp"
+
+namespace fs = std::filesystem;
+
+namespace acs::tools {
+
+namespace {
+
+constexpr const char* kDispersionGroup =
+    "Dispersions (the plant's truth; the keys of a --dispersions file)";
+
+// A bound as a person writes it: 0.3, not 0.29999999999999999.
+std::string shortNumber(double x) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.15g", x);
+  return text;
+}
+
+// Finite and in [low, high], with a message that says so.
+CLI::Validator finiteIn(double low, double high) {
+  return CLI::Validator(
+      [low, high](std::string& v) {
+        char* end = nullptr;
+        const double x = std::strtod(v.c_str(), &end);
+        if (end == v.c_str() || *end != '\0' || !(x >= low && x <= high)) {
+          return "'" + v + "' is not a number in [" + shortNumber(low) + ", " + shortNumber(high) +
+                 "]";
+        }
+        return std::string();
+      },
+      "NUMBER");
+}
+
+// Decimal digits within 64 bits: CLI11 alone would wrap "-1" or 2⁶⁴ around.
+CLI::Validator unsignedNumber(const std::string& range) {
+  return CLI::Validator(
+      [range](std::string& v) {
+        errno = 0;
+        const bool digits = !v.empty() && std::all_of(v.begin(), v.end(),
+                                                      [](char c) { return c >= '0' && c <= '9'; });
+        if (!digits || (std::strtoull(v.c_str(), nullptr, 10), errno == ERANGE)) {
+          return "'" + v + "' is not an integer in " + range;
+        }
+        return std::string();
+      },
+      "UINT64");
+}
+
+// One of a few words.
+CLI::Validator oneOf(const std::vector<std::string>& words) {
+  std::string names;
+  for (const std::string& w : words) {
+    names += (names.empty() ? "" : "|") + w;
+  }
+  return CLI::Validator(
+      [words, names](std::string& v) {
+        return std::find(words.begin(), words.end(), v) != words.end()
+                   ? std::string()
+                   : "'" + v + "' is not one of " + names;
+      },
+      names);
+}
+
+// A word as a POSIX shell reads it back.
+std::string shellQuoted(const std::string& word) {
+  const bool plain = !word.empty() && std::all_of(word.begin(), word.end(), [](char c) {
+    return std::isalnum(static_cast<unsigned char>(c)) != 0 || std::strchr("_-+.,:/=", c);
+  });
+  if (plain) {
+    return word;
+  }
+  std::string quoted = "'";
+  for (char c : word) {
+    quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  }
+  return quoted + "'";
+}
+
+// The given options as command-line words: --name, then the values joined by commas.
+template <class Options>
+void appendWords(const Options& options, std::vector<std::string>& words) {
+  for (const CLI::Option* o : options) {
+    if (o->count() == 0) {
+      continue;
+    }
+    words.push_back(o->get_name());
+    if (o->get_expected_max() == 0) {
+      continue;  // a flag
+    }
+    std::string joined;
+    for (const std::string& r : o->results()) {
+      joined += (joined.empty() ? "" : ",") + r;
+    }
+    words.push_back(joined);
+  }
+}
+
+// CLI11 names an option --name; in a file the key is the name alone.
+std::string asKey(std::string message) {
+  return message.rfind("--", 0) == 0 ? message.substr(2) : message;
+}
+
+// Top-level keys only, each a dispersion flag: CLI11 reads a section as a subcommand and would
+// silently skip one, so sections and unknown keys are told here, before the values are read.
+std::string checkKeys(std::istream& in, const std::vector<CLI::Option*>& options) {
+  std::string allowed;
+  for (const CLI::Option* o : options) {
+    allowed += (allowed.empty() ? "" : ", ") + o->get_name().substr(2);
+  }
+  for (const CLI::ConfigItem& item : CLI::ConfigBase().from_config(in)) {
+    if (!item.parents.empty()) {
+      return "section [" + item.parents.front() + "]: sections are not used; the keys are " +
+             allowed + ", at the top level";
+    }
+    const bool known = std::any_of(options.begin(), options.end(), [&](const CLI::Option* o) {
+      return o->get_name() == "--" + item.name;
+    });
+    if (!known) {
+      return "'" + item.name + "' is not a dispersion key; the keys are " + allowed;
+    }
+  }
+  return {};
+}
+
+unsigned defaultJobs() {
+  // Under Slurm a task gets its CPUs; under mpirun the ranks of a node share its cores.
+  if (const char* cpus = std::getenv("SLURM_CPUS_PER_TASK")) {
+    return std::max(1, std::atoi(cpus));
+  }
+  unsigned local_ranks = 1;
+  if (const char* local = std::getenv("OMPI_COMM_WORLD_LOCAL_SIZE")) {
+    local_ranks = static_cast<unsigned>(std::max(1, std::atoi(local)));
+  }
+  return std::max(1U, std::thread::hardware_concurrency() / local_ranks);
+}
+
+// Output on the standard streams from rank 0 only: the others parse the same line in silence.
+class Silence {
+ public:
+  explicit Silence(bool on)
+      : out_(on ? std::cout.rdbuf(nullptr) : nullptr),
+        err_(on ? std::cerr.rdbuf(nullptr) : nullptr),
+        on_(on) {}
+  ~Silence() {
+    if (on_) {
+      std::cout.rdbuf(out_);
+      std::cerr.rdbuf(err_);
+      std::cout.clear();
+      std::cerr.clear();
+    }
+  }
+  Silence(const Silence&) = delete;
+  Silence& operator=(const Silence&) = delete;
+
+ private:
+  std::streambuf* out_;
+  std::streambuf* err_;
+  bool on_;
+};
+
+}  // namespace
+
+sim::Dispersions DispersionFlags::dispersions() const {
+  sim::Dispersions d;
+  d.inertia.moment = moment;
+  d.inertia.product = product;
+  d.inertia.axis_rad = axis_deg * kRadPerDeg;
+  d.attitude = attitude == "uniform" ? sim::AttitudeDraw::Uniform : sim::AttitudeDraw::Fixed;
+  d.q_NB_0 =
+      fromEuler321(Euler321{initial_euler_deg[0] * kRadPerDeg, initial_euler_deg[1] * kRadPerDeg,
+                            initial_euler_deg[2] * kRadPerDeg});
+  d.rate = rate == "ball" ? sim::RateDraw::Ball : sim::RateDraw::Shell;
+  d.rate_rad_s = rate_deg_s * kRadPerDeg;
+  return d;
+}
+
+std::string DispersionFlags::error(const std::string& prefix) const {
+  const bool turned = std::any_of(initial_euler_deg.begin(), initial_euler_deg.end(),
+                                  [](double a) { return a != 0.0; });
+  if (attitude == "uniform" && turned) {
+    return prefix + "initial-euler-deg is the fixed initial attitude; it cannot go with " + prefix +
+           "initial-attitude uniform";
+  }
+  return {};
+}
+
+std::vector<CLI::Option*> addDispersionFlags(CLI::App& app, DispersionFlags& f) {
+  std::vector<CLI::Option*> options{
+      app.add_option("--inertia-moment-scatter", f.moment,
+                     "Relative 1-sigma of each moment of inertia (diagonal entry), e.g. 0.05")
+          ->check(finiteIn(0.0, 0.3)),
+      app.add_option("--inertia-product-scatter", f.product,
+                     "Relative 1-sigma of each product of inertia (off-diagonal pair)")
+          ->check(finiteIn(0.0, 1.0)),
+      app.add_option("--inertia-axis-deg", f.axis_deg,
+                     "1-sigma of each component of the principal axes' misalignment [deg]")
+          ->check(finiteIn(0.0, 10.0)),
+      app.add_option("--initial-attitude", f.attitude,
+                     "fixed (at --initial-euler-deg) or uniform on SO(3)")
+          ->check(oneOf({"fixed", "uniform"})),
+      app.add_option("--initial-euler-deg", f.initial_euler_deg,
+                     "The fixed initial attitude R,P,Y (3-2-1) [deg]")
+          ->delimiter(',')
+          ->expected(3)
+          ->check(finiteIn(-360.0, 360.0)),
+      app.add_option("--initial-rate-deg-s", f.rate_deg_s,
+                     "Initial body rate magnitude (shell) or bound (ball), direction uniform "
+                     "from the seed [deg/s]")
+          ->check(finiteIn(0.0, 500.0)),
+      app.add_option("--initial-rate-distribution", f.rate,
+                     "shell: |w| exactly the magnitude; ball: uniform in the ball |w| <= it")
+          ->check(oneOf({"shell", "ball"}))};
+  for (CLI::Option* o : options) {
+    o->group(kDispersionGroup)->capture_default_str();
+  }
+  return options;
+}
+
+std::string readDispersionFile(const std::string& path, DispersionFlags& flags,
+                               std::vector<std::string>& words) {
+  std::error_code ec;
+  if (!fs::is_regular_file(path, ec)) {
+    return path + ": not a readable file";
+  }
+  std::ifstream in(path);
+  if (!in) {
+    return path + ": cannot read: " + std::strerror(errno);
+  }
+  CLI::App keys{"dispersion keys"};
+  keys.allow_config_extras(CLI::config_extras_mode::error);
+  const std::vector<CLI::Option*> options = addDispersionFlags(keys, flags);
+  if (const std::string e = checkKeys(in, options); !e.empty()) {
+    return path + ": " + e;
+  }
+  in.clear();
+  in.seekg(0);
+  try {
+    keys.parse_from_stream(in);
+  } catch (const CLI::ParseError& e) {
+    return path + ": " + asKey(e.what());
+  }
+  if (const std::string e = flags.error(""); !e.empty()) {
+    return path + ": " + e;
+  }
+  appendWords(options, words);
+  return {};
+}
+
+namespace {
+
+// Everything the command line binds, and the options the checks after parsing look at.
+struct SweepFlags {
+  ControllerFlags controller;
+  TrialFlags trial;
+  DispersionFlags dispersion;
+  std::uint64_t sample_count = 1000;
+  std::uint64_t sample = 0;
+  double grid_step_deg = 5.0;
+  std::string dispersion_file;
+  CLI::Option* grid = nullptr;
+  CLI::Option* sampleOption = nullptr;
+  CLI::Option* file = nullptr;
+};
+
+void addSweepFlags(CLI::App& app, SweepFlags& f, SweepRequest& request) {
+  addControllerFlags(app, f.controller, true);
+  addTimingFlags(app, f.trial);  // the targets come from the sampler
+  CLI::Option* samples =
+      app.add_option("--samples", f.sample_count, "Random targets, uniform on SO(3)")
+          ->check(CLI::Range(std::uint64_t{1}, std::uint64_t{100000000}))
+          ->capture_default_str();
+  app.add_option("--seed", request.plan.design.seed,
+                 "Seed of the portable generator (every draw of every sample)")
+      ->check(unsignedNumber("[0, 2^64 - 1]"))
+      ->capture_default_str();
+  f.grid = app.add_flag("--grid",
+                        "Walk a grid of rotation angle (0-180 deg] x pitch [0, 90] deg "
+                        "instead of random targets")
+               ->excludes(samples);
+  app.add_option("--grid-step-deg", f.grid_step_deg, "Grid spacing; 90 must be a multiple of it")
+      ->check(finiteIn(0.1, 90.0))
+      ->needs(f.grid)
+      ->capture_default_str();
+  const std::vector<CLI::Option*> dispersions = addDispersionFlags(app, f.dispersion);
+  f.file = app.add_option("--dispersions", f.dispersion_file,
+                          "Read the dispersion set from FILE (TOML or INI: key = value, the keys "
+                          "being the dispersion flags without --) instead of flags");
+  for (CLI::Option* o : dispersions) {
+    f.file->excludes(o);
+  }
+  f.sampleOption = app.add_option("--sample", f.sample,
+                                  "Run sample N alone (sweep.csv's `sample`): its trial CSVs, "
+                                  "sweep rows and summary.csv under --out")
+                       ->check(unsignedNumber("[1, 2^64 - 1]"));
+  app.add_option("--jobs", request.jobs, "Worker threads per rank (default: the rank's cores)")
+      ->check(CLI::Range(1U, 1024U))
+      ->capture_default_str();
+  app.add_option("--out", request.out,
+                 "Write DIR/sweep.csv (one row per sample and error kind) and DIR/command.txt");
+}
+
+// The command that gives the same sweep.csv: what was given, the file's keys as flags, and
+// neither where the output goes nor how many threads make it.
+std::vector<std::string> commandWords(const CLI::App& app, const SweepFlags& f) {
+  std::vector<std::string> words{"build/bin/acs-sweep"};
+  appendWords(app.get_options([&](const CLI::Option* o) {
+    return o != f.file && o != f.sampleOption && o->get_name() != "--out" &&
+           o->get_name() != "--jobs" && o->get_name() != "--help";
+  }),
+              words);
+  return words;
+}
+
+// The checks CLI11 cannot make, the dispersion file, and the command; "" when all is well.
+std::string checkSweep(const CLI::App& app, SweepFlags& f, SweepRequest& request) {
+  if (const std::string e = f.trial.timingError(); !e.empty()) {
+    return e;
+  }
+  const double divisions = 90.0 / f.grid_step_deg;
+  if (std::fabs(divisions - std::round(divisions)) > 1e-9 * divisions) {
+    return "--grid-step-deg " + sim::exact(f.grid_step_deg) +
+           " does not divide 90 into a whole number of steps";
+  }
+  std::vector<std::string> words = commandWords(app, f);
+  if (!f.dispersion_file.empty()) {
+    if (const std::string e = readDispersionFile(f.dispersion_file, f.dispersion, words);
+        !e.empty()) {
+      return "--dispersions " + e;
+    }
+  } else if (const std::string e = f.dispersion.error("--"); !e.empty()) {
+    return e;
+  }
+  for (const std::string& w : words) {
+    request.command += (request.command.empty() ? "" : " ") + shellQuoted(w);
+  }
+  SweepPlan& plan = request.plan;
+  for (ErrorKind kind : f.controller.errorKinds()) {
+    plan.configs.push_back(f.controller.component(kind));
+    if (AttitudeControlComponent().configure(plan.configs.back()) != Status::Ok) {
+      return "the controller configuration was rejected";
+    }
+  }
+  plan.timing = f.trial.timing();
+  plan.design.grid_divisions = f.grid->count() > 0 ? static_cast<int>(std::lround(divisions)) : 0;
+  plan.design.random_count = f.sample_count;
+  plan.design.dispersions = f.dispersion.dispersions();
+  if (f.sampleOption->count() > 0) {
+    if (f.sample < 1 || f.sample > plan.design.count()) {
+      return "--sample " + std::to_string(f.sample) + " is not a sample of this sweep (1 to " +
+             std::to_string(plan.design.count()) + ")";
+    }
+    request.sample = f.sample - 1;
+  }
+  return {};
+}
+
+}  // namespace
+
+std::optional<int> parseSweep(int argc, char** argv, bool root, SweepRequest& request) {
+  const Silence silence(!root);
+  CLI::App app{
+      "Sweeps the closed loop of acs-trials over many step targets on SO(3): uniform "
+      "random (--samples, --seed) or a grid of rotation angle x pitch (--grid); both "
+      "error kinds by default; the plant's inertia, initial attitude and rate dispersed as "
+      "asked; every core, and every rank under mpirun or srun."};
+  app.name("acs-sweep");
+  SweepFlags flags;
+  request.jobs = defaultJobs();
+  addSweepFlags(app, flags, request);
+  if (const auto rc = parseCommandLine(app, argc, argv)) {
+    return rc;
+  }
+  if (const std::string e = checkSweep(app, flags, request); !e.empty()) {
+    return usageError(app, e);
+  }
+  std::error_code ec;
+  if (root && !request.out.empty() && (fs::create_directories(request.out, ec), ec)) {
+    return usageError(app, "--out " + request.out + ": cannot create the folder: " + ec.message());
+  }
+  return std::nullopt;
+}
+
+}  // namespace acs::tools

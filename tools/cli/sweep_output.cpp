@@ -1,0 +1,174 @@
+#include "sweep_output.hpp"
+
+#include <unistd.h>
+
+#include <cmath>
+#include <string>
+
+#include "acs/sim/summary.hpp"
+#include "acs/sim/trial_csv.hpp"
+#include "acs/so3.hpp"
+
+namespace acs::tools {
+
+namespace {
+
+constexpr double kConvergedErrorDeg = 0.1;
+constexpr double kAngleBinDeg = 30.0;
+constexpr int kAngleBins = 6;
+constexpr double kLockPitchDeg[] = {80.0, 85.0, 89.0};
+constexpr std::size_t kBins = 1 + kAngleBins + sizeof kLockPitchDeg / sizeof kLockPitchDeg[0];
+
+void writeAll(std::ostream& out, const double* values, std::size_t n) {
+  for (std::size_t i = 0; i < n; ++i) {
+    out << ',' << sim::exact(values[i]);
+  }
+}
+
+}  // namespace
+
+bool converged(const sim::Metrics& m) {
+  return m.settle_s.has_value() && m.final_error_deg < kConvergedErrorDeg;
+}
+
+SweepCsv::SweepCsv(std::ostream& out, const std::vector<ComponentConfig>& configs, bool drawn)
+    : out_(out), configs_(configs), drawn_(drawn) {
+  out_ << "sample,error,qdw,qdx,qdy,qdz,target_roll_deg,target_pitch_deg,target_yaw_deg,"
+       << sim::metricsHeader() << ",converged";
+  if (drawn_) {
+    out_ << ",q0w,q0x,q0y,q0z,w0x,w0y,w0z,Jxx,Jyy,Jzz,Jxy,Jxz,Jyz,inertia_redraws";
+  }
+  out_ << '\n';
+}
+
+void SweepCsv::rows(const SampleRecord& r) {
+  const Quat q = targetOf(r);
+  const Euler321 e = toEuler321(q);
+  for (std::size_t k = 0; k < configs_.size(); ++k) {
+    const sim::Metrics& m = r.metrics[k];
+    out_ << r.index + 1 << ',' << sim::name(configs_[k].controller.error) << ','
+         << sim::exact(q.w()) << ',' << sim::exact(q.x()) << ',' << sim::exact(q.y()) << ','
+         << sim::exact(q.z()) << ',' << sim::exact(e.roll * kDegPerRad) << ','
+         << sim::exact(e.pitch * kDegPerRad) << ',' << sim::exact(e.yaw * kDegPerRad) << ','
+         << sim::metricsCsv(m) << ',' << (converged(m) ? 1 : 0);
+    if (drawn_) {
+      writeAll(out_, r.q_NB_0, 4);
+      writeAll(out_, r.omega_BN_B_0, 3);
+      writeAll(out_, r.J_B, 6);
+      out_ << ',' << r.inertia_redraws;
+    }
+    out_ << '\n';
+  }
+}
+
+SweepSummary::SweepSummary(std::size_t kinds) : kinds_(kinds), bins_(kBins) {}
+
+void SweepSummary::add(const SampleRecord& r) {
+  const double angle_deg = r.metrics[0].initial_angle_deg;
+  const double pitch_deg = std::fabs(toEuler321(targetOf(r)).pitch) * kDegPerRad;
+  std::array<bool, kBins> in{};
+  in[0] = true;
+  for (int b = 0; b < kAngleBins; ++b) {
+    const double low = b * kAngleBinDeg;
+    const double high = low + kAngleBinDeg;
+    // The last bin is closed so that a half turn (180°) is counted.
+    in[1 + b] = angle_deg >= low && (angle_deg < high || b == kAngleBins - 1);
+  }
+  for (std::size_t p = 0; p < kBins - 1 - kAngleBins; ++p) {
+    in[1 + kAngleBins + p] = pitch_deg >= kLockPitchDeg[p];
+  }
+  for (std::size_t b = 0; b < kBins; ++b) {
+    if (!in[b]) {
+      continue;
+    }
+    ++bins_[b].count;
+    for (std::size_t k = 0; k < kinds_; ++k) {
+      bins_[b].hits[k] += converged(r.metrics[k]) ? 1 : 0;
+    }
+  }
+  redraws_ += r.inertia_redraws;
+  redrawn_samples_ += r.inertia_redraws > 0 ? 1 : 0;
+  most_redraws_ = std::max(most_redraws_, r.inertia_redraws);
+}
+
+void SweepSummary::print(std::FILE* out, const std::vector<ComponentConfig>& configs,
+                         bool inertia) const {
+  const ControllerConfig& c = configs.front().controller;
+  std::fprintf(out,
+               "convergence fraction (settled and final error < %.1f deg); fl %s, design "
+               "inertia %s, gains %s\n",
+               kConvergedErrorDeg, sim::onOff(c.feedback_linearization),
+               sim::name(c.design_inertia), sim::name(c.gains));
+  std::fprintf(out, "%-22s %8s", "bin", "targets");
+  for (const ComponentConfig& k : configs) {
+    std::fprintf(out, " %9s", sim::name(k.controller.error));
+  }
+  std::fprintf(out, "\n");
+  for (std::size_t b = 0; b < kBins; ++b) {
+    char label[32];
+    if (b == 0) {
+      std::snprintf(label, sizeof label, "all");
+    } else if (b <= kAngleBins) {
+      const double low = static_cast<double>(b - 1) * kAngleBinDeg;
+      std::snprintf(label, sizeof label, "angle %.0f-%.0f deg", low, low + kAngleBinDeg);
+    } else {
+      std::snprintf(label, sizeof label, "|pitch| >= %.0f deg", kLockPitchDeg[b - 1 - kAngleBins]);
+    }
+    std::fprintf(out, "%-22s %8llu", label, static_cast<unsigned long long>(bins_[b].count));
+    for (std::size_t k = 0; k < kinds_; ++k) {
+      if (bins_[b].count == 0) {
+        std::fprintf(out, " %9s", "-");
+      } else {
+        std::fprintf(out, " %9.4f",
+                     static_cast<double>(bins_[b].hits[k]) / static_cast<double>(bins_[b].count));
+      }
+    }
+    std::fprintf(out, "\n");
+  }
+  if (inertia) {
+    std::fprintf(out,
+                 "inertia draws: %llu unphysical tensors redrawn in %llu of %llu samples (at "
+                 "most %u in one)\n",
+                 static_cast<unsigned long long>(redraws_),
+                 static_cast<unsigned long long>(redrawn_samples_),
+                 static_cast<unsigned long long>(samples()), most_redraws_);
+  }
+}
+
+Progress::Progress(std::uint64_t total_trials)
+    : total_(total_trials), tty_(isatty(STDERR_FILENO) == 1), start_(Clock::now()), last_(start_) {}
+
+void Progress::show(std::uint64_t done) {
+  const Clock::time_point now = Clock::now();
+  if (now - last_ < (tty_ ? std::chrono::milliseconds(200) : std::chrono::milliseconds(5000))) {
+    return;
+  }
+  last_ = now;
+  const double elapsed = std::chrono::duration<double>(now - start_).count();
+  const double rate = elapsed > 0.0 ? static_cast<double>(done) / elapsed : 0.0;
+  const double eta = rate > 0.0 ? static_cast<double>(total_ - done) / rate : 0.0;
+  const double fraction = static_cast<double>(done) / static_cast<double>(total_);
+  const auto d = static_cast<unsigned long long>(done);
+  const auto t = static_cast<unsigned long long>(total_);
+  if (tty_) {
+    constexpr int kWidth = 30;
+    const int filled = static_cast<int>(fraction * kWidth);
+    std::fprintf(stderr, "\r[%s%s] %3.0f%% %llu/%llu trials  %.0f trials/s  ETA %.0f s ",
+                 std::string(static_cast<std::size_t>(filled), '#').c_str(),
+                 std::string(static_cast<std::size_t>(kWidth - filled), '.').c_str(),
+                 100.0 * fraction, d, t, rate, eta);
+  } else {
+    std::fprintf(stderr, "acs-sweep: %llu/%llu trials, %.0f trials/s, ETA %.0f s\n", d, t, rate,
+                 eta);
+  }
+}
+
+void Progress::finish() {
+  if (tty_) {
+    last_ = Clock::time_point{};
+    show(total_);
+    std::fputc('\n', stderr);
+  }
+}
+
+}  // namespace acs::tools

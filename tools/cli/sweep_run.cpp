@@ -1,0 +1,239 @@
+#include "sweep_run.hpp"
+
+#include <chrono>
+#include <csignal>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <optional>
+
+#include "acs/sim/trial_csv.hpp"
+#include "exit_codes.hpp"
+#include "output.hpp"
+#include "sweep_workers.hpp"
+
+namespace fs = std::filesystem;
+
+namespace acs::tools {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+volatile std::sig_atomic_t g_signal = 0;
+void onSignal(int signal) { g_signal = signal; }
+
+SweepOutcome failure(int code, std::string message, bool abort_all = false) {
+  SweepOutcome o;
+  o.exit_code = code;
+  o.error = std::move(message);
+  o.abort_all = abort_all;
+  return o;
+}
+
+SweepOutcome stopped() {
+  return failure(exit_code::kSignalBase + g_signal,
+                 "stopped by signal " + std::to_string(g_signal) + "; no sweep.csv written");
+}
+
+std::string describe(const SampleRecord& r, const SweepPlan& plan) {
+  const std::string sample = "sample " + std::to_string(r.index + 1);
+  if (r.failure == SampleFailure::NoPhysicalInertia) {
+    return sample + ": no physical inertia tensor in " + std::to_string(sim::kMaxInertiaDraws) +
+           " draws";
+  }
+  return sample + " (" + sim::name(plan.configs[r.failed_kind].controller.error) +
+         "): the component did not answer the state of step " + std::to_string(r.failed_step);
+}
+
+// The records of chunk c, one of this rank's, from its workers.
+bool fetchOwn(std::uint64_t c, const Partition& part, LocalRunner& runner,
+              std::vector<SampleRecord>& records, const Poll& poll) {
+  records.resize(part.chunkSize(c));
+  for (SampleRecord& r : records) {
+    while (!runner.next(r, std::chrono::milliseconds(200))) {
+      if (!poll()) {
+        return false;
+      }
+    }
+  }
+  return poll();
+}
+
+// Writes DIR/NAME through a temporary file; "" or why it could not.
+template <class Write>
+std::string writeFile(const fs::path& path, Write write) {
+  OutputFile file(path);
+  if (file.ok()) {
+    write(file.stream());
+  }
+  return file.commit() ? std::string() : file.error();
+}
+
+// Rank 0: every chunk in order, each record checked, written and counted.
+SweepOutcome gather(const SweepRequest& request, const SweepWorld& world, const Partition& part,
+                    LocalRunner& runner) {
+  const SweepPlan& plan = request.plan;
+  std::optional<ChunkInbox> inbox;
+  if (part.ranks > 1) {
+    inbox.emplace(part);
+  }
+  // Declared after the inbox, so that on any early return the partial file goes first.
+  std::optional<OutputFile> file;
+  std::optional<SweepCsv> csv;
+  if (!request.out.empty()) {
+    file.emplace(fs::path(request.out) / "sweep.csv");
+    if (!file->ok()) {
+      return failure(exit_code::kFailure, file->error());
+    }
+    csv.emplace(file->stream(), plan.configs, plan.design.dispersions.beyondTargets());
+  }
+  SweepOutcome outcome;
+  outcome.summary = SweepSummary(plan.configs.size());
+  const std::uint64_t kinds = plan.configs.size();
+  Progress progress(part.total * kinds);
+  const Poll poll = [&] {
+    progress.show(outcome.summary.samples() * kinds);
+    return g_signal == 0;
+  };
+  std::vector<SampleRecord> records;
+  for (std::uint64_t c = 0; c < part.chunks(); ++c) {
+    const bool fetched = part.owner(c) == 0 ? fetchOwn(c, part, runner, records, poll)
+                                            : inbox->take(c, records, poll);
+    if (!fetched) {
+      return stopped();
+    }
+    for (const SampleRecord& r : records) {
+      if (r.failure != SampleFailure::None) {
+        const std::string where =
+            world.distributed() ? "rank " + std::to_string(part.owner(c)) + ", " : "";
+        return failure(exit_code::kFailure, where + describe(r, plan), world.ranks() > 1);
+      }
+      if (csv) {
+        csv->rows(r);
+      }
+      outcome.summary.add(r);
+    }
+  }
+  progress.finish();
+  if (file) {
+    const std::string e = writeFile(fs::path(request.out) / "command.txt",
+                                    [&](std::ostream& out) { out << request.command << '\n'; });
+    if (!e.empty() || !file->commit()) {
+      return failure(exit_code::kFailure, e.empty() ? file->error() : e);
+    }
+  }
+  return outcome;
+}
+
+// Ranks above 0: their chunks in order to rank 0, which tells any failure.
+SweepOutcome contribute(const SweepWorld& world, const Partition& part, LocalRunner& runner) {
+  const Poll poll = [] { return g_signal == 0; };
+  std::vector<SampleRecord> records;
+  const auto n = static_cast<std::uint64_t>(part.ranks);
+  for (std::uint64_t c = static_cast<std::uint64_t>(part.rank); c < part.chunks(); c += n) {
+    if (!fetchOwn(c, part, runner, records, poll) || !world.send(records, poll)) {
+      return stopped();
+    }
+    for (const SampleRecord& r : records) {
+      if (r.failure != SampleFailure::None) {
+        return failure(exit_code::kFailure, "");  // rank 0 reports it and ends the run
+      }
+    }
+  }
+  return {};
+}
+
+// --sample: the sample's trial CSVs, its sweep rows and a summary.csv that tools/plot reads.
+SweepOutcome runOne(const SweepRequest& request) {
+  const SweepPlan& plan = request.plan;
+  const std::uint64_t index = *request.sample;
+  const std::string run = "sample" + std::to_string(index + 1);
+  std::vector<std::unique_ptr<OutputFile>> trials;
+  std::array<std::ostream*, kMaxKinds> streams{};
+  for (std::size_t k = 0; k < plan.configs.size() && !request.out.empty(); ++k) {
+    const fs::path dir = fs::path(request.out) / sim::name(plan.configs[k].controller.error);
+    if (const std::string e = makeOutputDir(dir); !e.empty()) {
+      return failure(exit_code::kFailure, e);
+    }
+    trials.push_back(std::make_unique<OutputFile>(dir / (run + ".csv")));
+    streams[k] = &trials.back()->stream();
+  }
+  const SampleRecord r = SampleRunner(plan).run(index, streams);
+  if (r.failure != SampleFailure::None) {
+    return failure(exit_code::kFailure, describe(r, plan));
+  }
+  SweepOutcome outcome;
+  for (std::size_t k = 0; k < plan.configs.size(); ++k) {
+    outcome.sample_rows.push_back(
+        sim::SummaryRow{run, plan.configs[k].controller, toEuler321(targetOf(r)), r.metrics[k]});
+  }
+  if (request.out.empty()) {
+    return outcome;
+  }
+  for (const std::unique_ptr<OutputFile>& t : trials) {
+    if (!t->commit()) {
+      return failure(exit_code::kFailure, t->error());
+    }
+  }
+  std::string e = writeFile(fs::path(request.out) / "summary.csv", [&](std::ostream& out) {
+    sim::writeSummaryCsv(out, outcome.sample_rows);
+  });
+  if (e.empty()) {
+    e = writeFile(fs::path(request.out) / "sweep.csv", [&](std::ostream& out) {
+      SweepCsv(out, plan.configs, plan.design.dispersions.beyondTargets()).rows(r);
+    });
+  }
+  return e.empty() ? outcome : failure(exit_code::kFailure, e);
+}
+
+}  // namespace
+
+SweepOutcome runSweep(const SweepRequest& request, const SweepWorld& world) {
+  std::signal(SIGINT, onSignal);
+  std::signal(SIGTERM, onSignal);
+  if (request.sample) {
+    return world.root() ? runOne(request) : SweepOutcome{};
+  }
+  const Clock::time_point start = Clock::now();
+  const std::uint64_t total = request.plan.design.count();
+  const Partition part{total, Partition::chunkFor(total, world.ranks()), world.rank(),
+                       world.ranks()};
+  LocalRunner runner(request.plan, part, request.jobs);
+  SweepOutcome outcome =
+      world.root() ? gather(request, world, part, runner) : contribute(world, part, runner);
+  outcome.elapsed_s = std::chrono::duration<double>(Clock::now() - start).count();
+  return outcome;
+}
+
+int reportSweep(const SweepRequest& request, const SweepOutcome& outcome, SweepWorld& world) {
+  if (!outcome.error.empty()) {
+    std::cerr << "acs-sweep: " << outcome.error << '\n';
+  }
+  if (outcome.abort_all) {
+    world.abort(outcome.exit_code);
+  }
+  if (!world.root() || outcome.exit_code != 0) {
+    return world.finish(outcome.exit_code);
+  }
+  const SweepPlan& plan = request.plan;
+  if (request.sample) {
+    sim::printSummaryTable(std::cout, outcome.sample_rows);
+    return world.finish(exit_code::kOk);
+  }
+  outcome.summary.print(stdout, plan.configs, plan.design.dispersions.inertia.any());
+  const std::uint64_t trials = outcome.summary.samples() * plan.configs.size();
+  const std::string jobs =
+      (world.distributed() ? std::to_string(world.ranks()) + " ranks x " : std::string()) +
+      std::to_string(request.jobs) + " jobs";
+  std::printf(
+      "%llu trials (%llu targets x %zu error kinds, %g s at %g Hz) in %.2f s with %s: "
+      "%.0f trials/s\n",
+      static_cast<unsigned long long>(trials),
+      static_cast<unsigned long long>(outcome.summary.samples()), plan.configs.size(),
+      plan.timing.duration_s, plan.timing.rate_hz, outcome.elapsed_s, jobs.c_str(),
+      static_cast<double>(trials) / outcome.elapsed_s);
+  return world.finish(exit_code::kOk);
+}
+
+}  // namespace acs::tools

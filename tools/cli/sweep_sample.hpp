@@ -1,0 +1,70 @@
+// acs-sweep's unit of work: one sample (its draws, then one trial per error kind), and the
+// record it leaves, which is all a sweep row and the summary need (tools/README.md, "acs-sweep").
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <ostream>
+#include <type_traits>
+#include <vector>
+
+#include "acs/component.hpp"
+#include "acs/sim/dispersions.hpp"
+#include "acs/sim/metrics.hpp"
+#include "acs/sim/scenario.hpp"
+
+namespace acs::tools {
+
+//! What every worker, on every rank, needs to run any sample.
+struct SweepPlan {
+  std::vector<ComponentConfig> configs;  //!< one per error kind, in sweep.csv's row order
+  sim::Timing timing;
+  sim::SweepDesign design;
+};
+
+constexpr std::size_t kMaxKinds = 2;
+
+enum class SampleFailure : std::uint8_t {
+  None,
+  NoPhysicalInertia,  //!< every inertia draw was unphysical
+  Stalled,            //!< the component did not answer a state
+};
+
+//! One sample's draws and outcomes. Plain data (trivially copyable), so it travels between
+//! ranks as bytes; quaternions are w, x, y, z and the tensor xx, yy, zz, xy, xz, yz.
+struct SampleRecord {
+  std::uint64_t index = 0;  //!< from 0; sweep.csv's `sample` is index + 1
+  SampleFailure failure = SampleFailure::None;
+  std::uint8_t failed_kind = 0;   //!< position in SweepPlan::configs, when Stalled
+  std::uint64_t failed_step = 0;  //!< the step the component did not answer, when Stalled
+  std::uint32_t inertia_redraws = 0;
+  double q_target[4] = {};
+  double q_NB_0[4] = {};
+  double omega_BN_B_0[3] = {};  //!< [rad/s]
+  double J_B[6] = {};           //!< [kg·m²]
+  sim::Metrics metrics[kMaxKinds] = {};
+};
+static_assert(std::is_trivially_copyable_v<SampleRecord>, "records are sent as bytes");
+
+Quat targetOf(const SampleRecord& r);
+
+//! Runs samples: one component and direct link per error kind, reused (a fresh run number
+//! resets the component, so no trial sees another's history). One per thread.
+class SampleRunner {
+ public:
+  explicit SampleRunner(const SweepPlan& plan);
+  ~SampleRunner();
+  SampleRunner(const SampleRunner&) = delete;
+  SampleRunner& operator=(const SampleRunner&) = delete;
+
+  //! Sample `index`; with `csv`, each kind's trial CSV goes to csv[kind] as well.
+  SampleRecord run(std::uint64_t index, const std::array<std::ostream*, kMaxKinds>& csv = {});
+
+ private:
+  struct KindLoop;
+  const SweepPlan& plan_;
+  std::vector<std::unique_ptr<KindLoop>> loops_;
+};
+
+}  // namespace acs::tools

@@ -1,0 +1,140 @@
+#include "sweep_world.hpp"
+
+#include <mpi.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdlib>
+#include <string>
+#include <thread>
+
+namespace acs::tools {
+
+namespace {
+
+constexpr int kRecordsTag = 1;
+
+bool launchedByMpi() {
+  for (const char* name : {"OMPI_COMM_WORLD_SIZE", "PMIX_RANK", "PMI_RANK"}) {
+    if (std::getenv(name) != nullptr) {
+      return true;
+    }
+  }
+  return false;
+}
+
+// Tests instead of blocking, so a rank's main thread sleeps rather than spins beside its
+// workers, and notices a signal.
+bool wait(MPI_Request& request, const Poll& poll) {
+  for (;;) {
+    int done = 0;
+    MPI_Test(&request, &done, MPI_STATUS_IGNORE);
+    if (done != 0) {
+      return true;
+    }
+    if (!poll()) {
+      return false;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+}
+
+int byteCount(std::size_t records) {
+  // A chunk is at most 256 records of a few hundred bytes: far below INT_MAX.
+  return static_cast<int>(records * sizeof(SampleRecord));
+}
+
+}  // namespace
+
+SweepWorld::SweepWorld(int& argc, char**& argv) {
+  if (!launchedByMpi()) {
+    return;
+  }
+  int provided = 0;
+  if (MPI_Init_thread(&argc, &argv, MPI_THREAD_FUNNELED, &provided) != MPI_SUCCESS) {
+    error_ = "MPI_Init_thread failed";
+    return;
+  }
+  distributed_ = true;
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank_);
+  MPI_Comm_size(MPI_COMM_WORLD, &ranks_);
+  if (provided < MPI_THREAD_FUNNELED) {
+    error_ = "this MPI library does not allow threads beside MPI (MPI_THREAD_FUNNELED)";
+  }
+}
+
+std::optional<int> SweepWorld::agree(std::optional<int> code) const {
+  if (!distributed_) {
+    return code;
+  }
+  const int mine = code.value_or(-1);
+  int worst = -1;
+  MPI_Allreduce(&mine, &worst, 1, MPI_INT, MPI_MAX, MPI_COMM_WORLD);
+  return worst < 0 ? std::nullopt : std::optional<int>(worst);
+}
+
+bool SweepWorld::send(const std::vector<SampleRecord>& records, const Poll& poll) const {
+  MPI_Request request = MPI_REQUEST_NULL;
+  MPI_Isend(records.data(), byteCount(records.size()), MPI_BYTE, 0, kRecordsTag, MPI_COMM_WORLD,
+            &request);
+  return wait(request, poll);
+}
+
+void SweepWorld::abort(int code) const {
+  MPI_Abort(MPI_COMM_WORLD, code);
+  std::exit(code);  // MPI_Abort does not return; this satisfies [[noreturn]]
+}
+
+int SweepWorld::finish(int code) {
+  if (distributed_) {
+    MPI_Finalize();
+    distributed_ = false;
+  }
+  return code;
+}
+
+struct ChunkInbox::Pending {
+  std::uint64_t chunk = 0;
+  std::vector<SampleRecord> records;
+  MPI_Request request = MPI_REQUEST_NULL;
+};
+
+ChunkInbox::ChunkInbox(const Partition& partition) : partition_(partition) {}
+
+ChunkInbox::~ChunkInbox() {
+  for (const std::unique_ptr<Pending>& p : pending_) {
+    if (p->request != MPI_REQUEST_NULL) {
+      MPI_Cancel(&p->request);
+      MPI_Wait(&p->request, MPI_STATUS_IGNORE);  // before the buffer goes
+    }
+  }
+}
+
+void ChunkInbox::post(std::uint64_t chunk) {
+  auto p = std::make_unique<Pending>();
+  p->chunk = chunk;
+  p->records.resize(partition_.chunkSize(chunk));
+  // Messages from one rank match posted receives in order, and each rank sends in chunk order.
+  MPI_Irecv(p->records.data(), byteCount(p->records.size()), MPI_BYTE, partition_.owner(chunk),
+            kRecordsTag, MPI_COMM_WORLD, &p->request);
+  pending_.push_back(std::move(p));
+}
+
+bool ChunkInbox::take(std::uint64_t chunk, std::vector<SampleRecord>& records, const Poll& poll) {
+  const std::uint64_t horizon =
+      std::min(partition_.chunks(), chunk + static_cast<std::uint64_t>(partition_.ranks));
+  for (posted_ = std::max(posted_, chunk); posted_ < horizon; ++posted_) {
+    if (partition_.owner(posted_) != 0) {
+      post(posted_);
+    }
+  }
+  Pending& head = *pending_.front();
+  if (head.chunk != chunk || !wait(head.request, poll)) {
+    return false;
+  }
+  records = std::move(head.records);
+  pending_.erase(pending_.begin());
+  return true;
+}
+
+}  // namespace acs::tools
