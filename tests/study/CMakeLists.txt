@@ -5,6 +5,16 @@ acs_add_cpputest(study_dispersions SOURCES test_dispersions.cpp LIBS acs::sim)
 
 add_test(NAME study_acs_sweep
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_acs_sweep.sh $<TARGET_FILE:acs-sweep>)
+add_test(NAME study_sweep_samples
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_sweep_samples.sh $<TARGET_FILE:acs-sweep>)
+add_test(NAME study_sweep_stream
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_sweep_stream.sh $<TARGET_FILE:acs-sweep>)
+# Real mpirun, oversubscribed; skipped (77) where OpenMPI is not installed.
+foreach(mode same kill)
+  add_test(NAME study_sweep_mpi_${mode}
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_sweep_mpi.sh ${mode} $<TARGET_FILE:acs-sweep>)
+  set_tests_properties(study_sweep_mpi_${mode} PROPERTIES SKIP_RETURN_CODE 77)
+endforeach()
 
 # One test per folder layout, so that CTest can run them side by side.
 foreach(mode trials configs sweep errors)

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# acs-sweep: a byte-identical sweep.csv whatever --jobs is, its layout, the grid, and a clear
-# one-line answer (exit 2) to bad input.
+# acs-sweep: a byte-identical sweep.csv whatever --jobs is, its layout, the grid, the command
+# it records, and a clear one-line answer (exit 2) to bad input.
 set -euo pipefail
 bin=$1
 out=$(mktemp -d)
@@ -29,6 +29,13 @@ grep -q 'trials/s$' "$out/summary1.txt" || fail "no trials/s in the summary"
 [ "$(cut -d, -f1-6 "$out/norate/sweep.csv")" = "$(grep -v ',euler,' "$csv" | cut -d, -f1-6)" ] ||
   fail "the targets depend on --initial-rate-deg-s or --error"
 
+# DIR/command.txt gives the same sweep.csv again (the flags that matter, none that do not).
+[ "$(cat "$out/j1/command.txt")" = "build/bin/acs-sweep --duration 2 --samples 60 --seed 11 --initial-rate-deg-s 2" ] ||
+  fail "command.txt is not the sweep's command: $(cat "$out/j1/command.txt")"
+read -ra again <"$out/j1/command.txt"
+"$bin" "${again[@]:1}" --out "$out/again" >/dev/null
+cmp "$out/j1/sweep.csv" "$out/again/sweep.csv" || fail "command.txt does not reproduce sweep.csv"
+
 # The grid at 30°: angles 30 … 180 by pitches 0 … min(angle, 90): 2+3+4 + 3×4 = 21 targets.
 "$bin" --grid --grid-step-deg 30 --duration 1 --out "$out/grid" >/dev/null
 [ "$(wc -l <"$out/grid/sweep.csv")" -eq 43 ] || fail "the 30° grid should have 21 targets"
@@ -48,4 +55,7 @@ check_bad "one of euler|manifold|both" --error foo
 check_bad "not a number in (0, 1e+12]" --kq 0
 check_bad "not expected" --trials 1
 check_bad "cannot create the folder" --out /dev/null/x
+check_bad "not a sample of this sweep (1 to 1000)" --sample 1001
+check_bad "not a sample of this sweep (1 to 21)" --grid --grid-step-deg 30 --sample 22
+check_bad "not an integer in \[1, 2^64 - 1\]" --sample x
 echo "acs-sweep: all checks passed"

@@ -31,9 +31,17 @@ SweepOutcome failure(int code, std::string message, bool abort_all = false) {
   return o;
 }
 
-SweepOutcome stopped() {
-  return failure(exit_code::kSignalBase + g_signal,
-                 "stopped by signal " + std::to_string(g_signal) + "; no sweep.csv written");
+// A signal ended the run while chunk c was awaited (from its rank, when distributed).
+SweepOutcome stopped(const Partition& part, std::uint64_t c, bool distributed) {
+  const std::uint64_t first = c * part.chunk + 1;
+  std::string where =
+      " at samples " + std::to_string(first) + "-" + std::to_string(first + part.chunkSize(c) - 1);
+  if (distributed) {
+    where += " of rank " + std::to_string(part.owner(c));
+  }
+  return failure(
+      exit_code::kSignalBase + g_signal,
+      "stopped by signal " + std::to_string(g_signal) + where + "; no sweep.csv written");
 }
 
 std::string describe(const SampleRecord& r, const SweepPlan& plan) {
@@ -101,7 +109,7 @@ SweepOutcome gather(const SweepRequest& request, const SweepWorld& world, const 
     const bool fetched = part.owner(c) == 0 ? fetchOwn(c, part, runner, records, poll)
                                             : inbox->take(c, records, poll);
     if (!fetched) {
-      return stopped();
+      return stopped(part, c, world.distributed());
     }
     for (const SampleRecord& r : records) {
       if (r.failure != SampleFailure::None) {
@@ -133,7 +141,7 @@ SweepOutcome contribute(const SweepWorld& world, const Partition& part, LocalRun
   const auto n = static_cast<std::uint64_t>(part.ranks);
   for (std::uint64_t c = static_cast<std::uint64_t>(part.rank); c < part.chunks(); c += n) {
     if (!fetchOwn(c, part, runner, records, poll) || !world.send(records, poll)) {
-      return stopped();
+      return stopped(part, c, true);
     }
     for (const SampleRecord& r : records) {
       if (r.failure != SampleFailure::None) {

@@ -4,6 +4,7 @@
 # The Debian packages the host build and its tests need.
 ACS_HOST_PACKAGES=(cmake g++ make pkg-config libeigen3-dev libcpputest-dev libcli11-dev
   libfastrtps-dev libfastcdr-dev fastddsgen
+  openmpi-bin libopenmpi-dev
   binutils python3)
 
 # Plots (tools/plot, tools/report) and the cross build.

@@ -1,0 +1,89 @@
+#!/usr/bin/env bash
+# acs-sweep under a real mpirun (OpenMPI), oversubscribed on this small machine:
+#   same  — sweep.csv byte-identical for --jobs 1 and 2 and for mpirun -np 1, 2 and 3 (also
+#           with threads in each rank, and with more ranks than chunks); one summary, by rank 0;
+#   kill  — a rank killed mid-run ends the job non-zero, with no sweep.csv and no partial file,
+#           and the message names the rank.
+#   test_sweep_mpi.sh same|kill ACS_SWEEP
+set -euo pipefail
+mode=$1
+bin=$2
+command -v mpirun >/dev/null || { echo "mpirun not installed: skipped"; exit 77; }
+out=$(mktemp -d)
+job=
+cleanup() {
+  # mpirun ends its ranks when it is ended.
+  [ -z "$job" ] || kill -TERM "$job" 2>/dev/null || true
+  [ -z "$job" ] || wait "$job" 2>/dev/null || true
+  rm -rf "$out"
+}
+trap cleanup EXIT
+fail() { echo "FAIL: $*" >&2; exit 1; }
+# OpenMPI refuses root unless told twice; --oversubscribe allows more ranks than cores.
+if [ "$(id -u)" -eq 0 ]; then
+  export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
+fi
+mpi=(mpirun --oversubscribe --mca btl self,vader)
+
+case $mode in
+  same)
+    flags=(--samples 90 --seed 13 --duration 2 --inertia-moment-scatter 0.1 --initial-rate-deg-s 1)
+    "$bin" "${flags[@]}" --jobs 1 --out "$out/j1" >/dev/null
+    "$bin" "${flags[@]}" --jobs 2 --out "$out/j2" >/dev/null
+    cmp "$out/j1/sweep.csv" "$out/j2/sweep.csv" || fail "--jobs 1 and 2 differ"
+    for np in 1 2 3; do
+      "${mpi[@]}" -np "$np" "$bin" "${flags[@]}" --jobs 1 --out "$out/np$np" >"$out/np$np.txt"
+      cmp "$out/j1/sweep.csv" "$out/np$np/sweep.csv" || fail "mpirun -np $np differs from --jobs 1"
+      [ "$(grep -c '^convergence fraction' "$out/np$np.txt")" -eq 1 ] ||
+        fail "-np $np printed the summary $(grep -c '^convergence fraction' "$out/np$np.txt") times"
+      grep -q "with $np ranks x 1 jobs: " "$out/np$np.txt" || fail "-np $np: no rank count in the summary"
+    done
+    "${mpi[@]}" -np 2 "$bin" "${flags[@]}" --jobs 2 --out "$out/np2j2" >/dev/null
+    cmp "$out/j1/sweep.csv" "$out/np2j2/sweep.csv" || fail "mpirun -np 2 --jobs 2 differs"
+    # Two samples over three ranks: one rank owns no chunk at all.
+    "$bin" --samples 2 --duration 1 --out "$out/small1" >/dev/null
+    "${mpi[@]}" -np 3 "$bin" --samples 2 --duration 1 --out "$out/small3" >/dev/null
+    cmp "$out/small1/sweep.csv" "$out/small3/sweep.csv" || fail "an idle rank changed the sweep"
+    # A bad flag: exit 2 from every rank, and one line from rank 0 only.
+    set +e
+    "${mpi[@]}" -np 2 "$bin" --samples 0 >/dev/null 2>"$out/err"
+    rc=$?
+    set -e
+    [ "$rc" -eq 2 ] || fail "a bad flag under mpirun exited $rc"
+    [ "$(grep -c '^acs-sweep: ' "$out/err")" -eq 1 ] || fail "not one message: $(cat "$out/err")"
+    ;;
+  kill)
+    # Long enough (about 20 s on one core per rank) that the kill lands mid-run.
+    "${mpi[@]}" -np 2 "$bin" --samples 40000 --duration 20 --jobs 1 --out "$out/run" \
+      >"$out/stdout" 2>"$out/stderr" &
+    job=$!
+    rank1=
+    for _ in $(seq 100); do
+      for p in $(pgrep -P "$job" || true); do
+        tr '\0' '\n' <"/proc/$p/environ" 2>/dev/null | grep -qx 'OMPI_COMM_WORLD_RANK=1' && rank1=$p
+      done
+      partial=$(find "$out/run" -name '.sweep.csv.partial-*' -size +20k 2>/dev/null | head -1 || true)
+      [ -n "$rank1" ] && [ -n "$partial" ] && break
+      sleep 0.1
+    done
+    [ -n "$rank1" ] && [ -n "$partial" ] || fail "the run did not get going: $(cat "$out/stderr")"
+    kill -KILL "$rank1"
+    set +e
+    wait "$job"
+    rc=$?
+    set -e
+    job=
+    [ "$rc" -ne 0 ] || fail "mpirun exited 0 after a rank was killed"
+    [ ! -e "$out/run/sweep.csv" ] || fail "a sweep.csv after a rank was killed"
+    [ -z "$(find "$out/run" -name '.sweep.csv.partial-*')" ] || fail "the partial file was left"
+    grep -q 'process rank 1 .*exited on signal 9' "$out/stderr" ||
+      fail "mpirun did not name rank 1: $(cat "$out/stderr")"
+    # Rank 0, ended by mpirun, says which samples it was waiting for and from which rank.
+    grep -q '^acs-sweep: stopped by signal 15 at samples [0-9]*-[0-9]* of rank [01]; no sweep.csv written$' \
+      "$out/stderr" || fail "rank 0 did not say where it stopped: $(cat "$out/stderr")"
+    ;;
+  *)
+    fail "unknown mode $mode"
+    ;;
+esac
+echo "acs-sweep under mpirun ($mode): all checks passed"
