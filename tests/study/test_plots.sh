@@ -2,7 +2,7 @@
 # tools/plot and tools/report on small results folders: every expected PNG, non-empty and of
 # the expected pixel size; a report that lists every run and links every figure; one-line
 # errors (exit 2) for a missing folder or file.
-#   test_plots.sh trials|configs|sweep|errors TOOLS_DIR BIN_DIR
+#   test_plots.sh trials|configs|sweep|dispersion|errors TOOLS_DIR BIN_DIR
 set -euo pipefail
 mode=$1
 tools=$2
@@ -74,6 +74,41 @@ case $mode in
       check_png "$dir/sweep_convergence.png" 1200 500
     done
     ;;
+  dispersion)
+    # Two scatter levels of a dispersion study, as tools/robustness lays them out.
+    for pct in 0 20; do
+      scatter=$(awk -v p="$pct" 'BEGIN { print p / 100 }')
+      "$bin/acs-sweep" --samples 12 --seed 4 --duration 2 --inertia-moment-scatter "$scatter" \
+        --inertia-product-scatter "$scatter" --out "$out/d/scatter-$pct" >/dev/null
+    done
+    "$tools/plot" "$out/d" >"$out/written"
+    [ "$(cat "$out/written")" = "$out/d/dispersion.png"$'\n'"$out/d/dispersion.md" ] ||
+      fail "expected dispersion.png and dispersion.md: $(cat "$out/written")"
+    check_png "$out/d/dispersion.png" 1400 550
+    md=$out/d/dispersion.md
+    # Each level's convergence fraction, counted here from its sweep.csv.
+    for pct in 0 20; do
+      for kind in euler manifold; do
+        fraction=$(awk -F, -v k="$kind" '$2==k { n++; c+=$17 } END { printf "%.4f", c/n }' \
+          "$out/d/scatter-$pct/sweep.csv")
+        grep -q "^| $pct % / $pct % | 0° | $kind | 12 | $fraction |" "$md" ||
+          fail "dispersion.md lacks $kind at $pct % with fraction $fraction"
+      done
+    done
+    # The worst samples' commands re-run them: the first one's rows equal its sweep's rows.
+    [ "$(grep -c '^| 20 % | manifold | ' "$md")" -eq 3 ] || fail "not 3 worst manifold samples at 20 %"
+    line=$(grep -m1 '^| 20 % | manifold | ' "$md")
+    sample=$(cut -d'|' -f4 <<<"$line" | tr -d ' ')
+    read -ra rerun <<<"$(sed 's/.*`\(.*\)`.*/\1/' <<<"$line")"
+    [ "${rerun[0]}" = build/bin/acs-sweep ] || fail "the re-run command is not acs-sweep's: ${rerun[*]}"
+    (cd "$out" && "$bin/acs-sweep" "${rerun[@]:1}" >/dev/null)
+    [ "$(grep "^$sample," "$out/d/scatter-20/sweep.csv")" = "$(tail -n +2 "$out/results/sample$sample/sweep.csv")" ] ||
+      fail "the listed command does not re-run sample $sample"
+    # Its folder plots as a run of acs-trials does, without the sweep's distribution figures.
+    "$tools/plot" "$out/results/sample$sample" >"$out/written"
+    [ "$(wc -l <"$out/written")" -eq 2 ] || fail "a --sample folder gave: $(cat "$out/written")"
+    check_png "$out/results/sample$sample/sample${sample}_error.png" 1400 800
+    ;;
   errors)
     check_bad() {
       local expect=$1
@@ -98,6 +133,10 @@ case $mode in
     check_bad "missing $out/r/manifold/trial1.csv" "$tools/plot" "$out/r"
     head -1 "$out/r/summary.csv" | cut -d, -f1-5 >"$out/s/summary.csv"
     check_bad "no column 'target_roll_deg'" "$tools/plot" "$out/s"
+    mkdir -p "$out/study/level"
+    "$bin/acs-sweep" --samples 2 --duration 1 --out "$out/study/level" >/dev/null
+    rm "$out/study/level/command.txt"
+    check_bad "missing $out/study/level/command.txt" "$tools/plot" "$out/study"
     ;;
   *)
     fail "unknown mode $mode"
