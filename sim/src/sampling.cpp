@@ -84,7 +84,7 @@ TargetDraw gridTarget(int divisions_per_90deg, std::uint64_t seed, std::uint64_t
   std::uint64_t j = index;
   int i = 1;
   for (; i < 2 * n; ++i) {
-    const auto pitches = static_cast<std::uint64_t>(std::min(i, n) + 1);
+    const std::uint64_t pitches = static_cast<std::uint64_t>(std::min(i, n)) + 1;
     if (j < pitches) {
       break;
     }

@@ -81,7 +81,8 @@ CLI::Validator oneOf(const std::vector<std::string>& words) {
 // A word as a POSIX shell reads it back.
 std::string shellQuoted(const std::string& word) {
   const bool plain = !word.empty() && std::all_of(word.begin(), word.end(), [](char c) {
-    return std::isalnum(static_cast<unsigned char>(c)) != 0 || std::strchr("_-+.,:/=", c);
+    return std::isalnum(static_cast<unsigned char>(c)) != 0 ||
+           std::strchr("_-+.,:/=", c) != nullptr;
   });
   if (plain) {
     return word;
@@ -113,7 +114,7 @@ void appendWords(const Options& options, std::vector<std::string>& words) {
 }
 
 // CLI11 names an option --name; in a file the key is the name alone.
-std::string asKey(std::string message) {
+std::string asKey(const std::string& message) {
   return message.rfind("--", 0) == 0 ? message.substr(2) : message;
 }
 
@@ -139,15 +140,23 @@ std::string checkKeys(std::istream& in, const std::vector<CLI::Option*>& options
   return {};
 }
 
+// A positive count from the environment, or 0 when absent or not a count.
+unsigned environmentCount(const char* name) {
+  const char* text = std::getenv(name);
+  if (text == nullptr) {
+    return 0;
+  }
+  char* end = nullptr;
+  const long n = std::strtol(text, &end, 10);
+  return end != text && *end == '\0' && n > 0 && n <= 1024 ? static_cast<unsigned>(n) : 0;
+}
+
 unsigned defaultJobs() {
   // Under Slurm a task gets its CPUs; under mpirun the ranks of a node share its cores.
-  if (const char* cpus = std::getenv("SLURM_CPUS_PER_TASK")) {
-    return std::max(1, std::atoi(cpus));
+  if (const unsigned cpus = environmentCount("SLURM_CPUS_PER_TASK"); cpus > 0) {
+    return cpus;
   }
-  unsigned local_ranks = 1;
-  if (const char* local = std::getenv("OMPI_COMM_WORLD_LOCAL_SIZE")) {
-    local_ranks = static_cast<unsigned>(std::max(1, std::atoi(local)));
-  }
+  const unsigned local_ranks = std::max(1U, environmentCount("OMPI_COMM_WORLD_LOCAL_SIZE"));
   return std::max(1U, std::thread::hardware_concurrency() / local_ranks);
 }
 
@@ -330,7 +339,7 @@ std::vector<std::string> commandWords(const CLI::App& app, const SweepFlags& f) 
 
 // The checks CLI11 cannot make, the dispersion file, and the command; "" when all is well.
 std::string checkSweep(const CLI::App& app, SweepFlags& f, SweepRequest& request) {
-  if (const std::string e = f.trial.timingError(); !e.empty()) {
+  if (std::string e = f.trial.timingError(); !e.empty()) {
     return e;
   }
   const double divisions = 90.0 / f.grid_step_deg;
@@ -344,7 +353,7 @@ std::string checkSweep(const CLI::App& app, SweepFlags& f, SweepRequest& request
         !e.empty()) {
       return "--dispersions " + e;
     }
-  } else if (const std::string e = f.dispersion.error("--"); !e.empty()) {
+  } else if (std::string e = f.dispersion.error("--"); !e.empty()) {
     return e;
   }
   for (const std::string& w : words) {

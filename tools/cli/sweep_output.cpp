@@ -19,9 +19,10 @@ constexpr int kAngleBins = 6;
 constexpr double kLockPitchDeg[] = {80.0, 85.0, 89.0};
 constexpr std::size_t kBins = 1 + kAngleBins + sizeof kLockPitchDeg / sizeof kLockPitchDeg[0];
 
-void writeAll(std::ostream& out, const double* values, std::size_t n) {
-  for (std::size_t i = 0; i < n; ++i) {
-    out << ',' << sim::exact(values[i]);
+template <std::size_t N>
+void writeAll(std::ostream& out, const double (&values)[N]) {
+  for (double v : values) {
+    out << ',' << sim::exact(v);
   }
 }
 
@@ -52,9 +53,9 @@ void SweepCsv::rows(const SampleRecord& r) {
          << sim::exact(e.pitch * kDegPerRad) << ',' << sim::exact(e.yaw * kDegPerRad) << ','
          << sim::metricsCsv(m) << ',' << (converged(m) ? 1 : 0);
     if (drawn_) {
-      writeAll(out_, r.q_NB_0, 4);
-      writeAll(out_, r.omega_BN_B_0, 3);
-      writeAll(out_, r.J_B, 6);
+      writeAll(out_, r.q_NB_0);
+      writeAll(out_, r.omega_BN_B_0);
+      writeAll(out_, r.J_B);
       out_ << ',' << r.inertia_redraws;
     }
     out_ << '\n';

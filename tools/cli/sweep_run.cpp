@@ -78,30 +78,68 @@ std::string writeFile(const fs::path& path, Write write) {
   return file.commit() ? std::string() : file.error();
 }
 
+// Where rank 0 puts the records: sweep.csv, through a temporary file, and the summary.
+class RecordSink {
+ public:
+  explicit RecordSink(const SweepRequest& request)
+      : request_(request), summary_(request.plan.configs.size()) {
+    if (!request.out.empty()) {
+      file_.emplace(fs::path(request.out) / "sweep.csv");
+      csv_.emplace(file_->stream(), request.plan.configs,
+                   request.plan.design.dispersions.beyondTargets());
+    }
+  }
+
+  std::string error() const { return file_ ? file_->error() : std::string(); }
+
+  void add(const SampleRecord& r) {
+    if (csv_) {
+      csv_->rows(r);
+    }
+    summary_.add(r);
+  }
+
+  //! command.txt, then sweep.csv renamed into place: its name appears only when all is there.
+  std::string commit() {
+    if (!file_) {
+      return {};
+    }
+    std::string e = writeFile(fs::path(request_.out) / "command.txt",
+                              [&](std::ostream& out) { out << request_.command << '\n'; });
+    return !e.empty() || file_->commit() ? e : file_->error();
+  }
+
+  const SweepSummary& summary() const { return summary_; }
+
+ private:
+  const SweepRequest& request_;
+  std::optional<OutputFile> file_;
+  std::optional<SweepCsv> csv_;
+  SweepSummary summary_;
+};
+
+// A failed sample, named with its rank when there are ranks.
+SweepOutcome failed(const SampleRecord& r, int rank, const SweepWorld& world,
+                    const SweepPlan& plan) {
+  const std::string where = world.distributed() ? "rank " + std::to_string(rank) + ", " : "";
+  return failure(exit_code::kFailure, where + describe(r, plan), world.ranks() > 1);
+}
+
 // Rank 0: every chunk in order, each record checked, written and counted.
 SweepOutcome gather(const SweepRequest& request, const SweepWorld& world, const Partition& part,
                     LocalRunner& runner) {
-  const SweepPlan& plan = request.plan;
   std::optional<ChunkInbox> inbox;
   if (part.ranks > 1) {
     inbox.emplace(part);
   }
-  // Declared after the inbox, so that on any early return the partial file goes first.
-  std::optional<OutputFile> file;
-  std::optional<SweepCsv> csv;
-  if (!request.out.empty()) {
-    file.emplace(fs::path(request.out) / "sweep.csv");
-    if (!file->ok()) {
-      return failure(exit_code::kFailure, file->error());
-    }
-    csv.emplace(file->stream(), plan.configs, plan.design.dispersions.beyondTargets());
+  RecordSink sink(request);  // after the inbox: on any early return the partial file goes first
+  if (!sink.error().empty()) {
+    return failure(exit_code::kFailure, sink.error());
   }
-  SweepOutcome outcome;
-  outcome.summary = SweepSummary(plan.configs.size());
-  const std::uint64_t kinds = plan.configs.size();
+  const std::uint64_t kinds = request.plan.configs.size();
   Progress progress(part.total * kinds);
   const Poll poll = [&] {
-    progress.show(outcome.summary.samples() * kinds);
+    progress.show(sink.summary().samples() * kinds);
     return g_signal == 0;
   };
   std::vector<SampleRecord> records;
@@ -113,24 +151,17 @@ SweepOutcome gather(const SweepRequest& request, const SweepWorld& world, const 
     }
     for (const SampleRecord& r : records) {
       if (r.failure != SampleFailure::None) {
-        const std::string where =
-            world.distributed() ? "rank " + std::to_string(part.owner(c)) + ", " : "";
-        return failure(exit_code::kFailure, where + describe(r, plan), world.ranks() > 1);
+        return failed(r, part.owner(c), world, request.plan);
       }
-      if (csv) {
-        csv->rows(r);
-      }
-      outcome.summary.add(r);
+      sink.add(r);
     }
   }
   progress.finish();
-  if (file) {
-    const std::string e = writeFile(fs::path(request.out) / "command.txt",
-                                    [&](std::ostream& out) { out << request.command << '\n'; });
-    if (!e.empty() || !file->commit()) {
-      return failure(exit_code::kFailure, e.empty() ? file->error() : e);
-    }
+  if (std::string e = sink.commit(); !e.empty()) {
+    return failure(exit_code::kFailure, std::move(e));
   }
+  SweepOutcome outcome;
+  outcome.summary = sink.summary();
   return outcome;
 }
 
