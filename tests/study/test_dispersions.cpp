@@ -68,6 +68,18 @@ void checkNormalScatter(const std::vector<double>& x, double sigma, const char* 
   CHECK_TEXT(std::fabs(m.sd - sigma) < 4.0 * sigma / std::sqrt(2.0 * (n - 1.0)), what);
 }
 
+// Independent draws: their sample correlation has standard error 1/√n; four of them again.
+void checkUncorrelated(const std::vector<double>& x, const std::vector<double>& y,
+                       const char* what) {
+  const Moments mx = momentsOf(x);
+  const Moments my = momentsOf(y);
+  double r = 0.0;
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    r += (x[i] - mx.mean) * (y[i] - my.mean) / (mx.sd * my.sd * static_cast<double>(x.size() - 1));
+  }
+  CHECK_TEXT(std::fabs(r) < 4.0 / std::sqrt(static_cast<double>(x.size())), what);
+}
+
 std::vector<Mat3> draws(const sim::InertiaScatter& scatter, std::uint64_t seed) {
   std::vector<Mat3> out;
   for (std::size_t i = 0; i < kDraws; ++i) {
@@ -129,28 +141,35 @@ TEST(Dispersions, MomentScatterHasTheRequestedSigma) {
   const double sigma = 0.05;  // unphysical draws are ~2e-6 of these: no visible truncation
   const std::vector<Mat3> J = draws(sim::InertiaScatter{sigma, 0.0, 0.0}, 11);
   const Mat3 J0 = inertiaFull();
+  std::vector<double> rel[3];
   for (int a = 0; a < 3; ++a) {
-    std::vector<double> rel;
     for (const Mat3& j : J) {
-      rel.push_back(j(a, a) / J0(a, a) - 1.0);
+      rel[a].push_back(j(a, a) / J0(a, a) - 1.0);
       CHECK(j(0, 1) == J0(0, 1) && j(0, 2) == J0(0, 2) && j(1, 2) == J0(1, 2));
     }
-    checkNormalScatter(rel, sigma, "moment");
+    checkNormalScatter(rel[a], sigma, "moment");
   }
+  checkUncorrelated(rel[0], rel[1], "moments xx, yy");
+  checkUncorrelated(rel[0], rel[2], "moments xx, zz");
+  checkUncorrelated(rel[1], rel[2], "moments yy, zz");
 }
 
 TEST(Dispersions, ProductScatterHasTheRequestedSigma) {
   const double sigma = 0.2;
   const std::vector<Mat3> J = draws(sim::InertiaScatter{0.0, sigma, 0.0}, 12);
   const Mat3 J0 = inertiaFull();
+  std::vector<double> rel[3];
+  int p = 0;
   for (const auto& [a, b] : {std::pair{0, 1}, {0, 2}, {1, 2}}) {
-    std::vector<double> rel;
     for (const Mat3& j : J) {
-      rel.push_back(j(a, b) / J0(a, b) - 1.0);
+      rel[p].push_back(j(a, b) / J0(a, b) - 1.0);
       CHECK(j.diagonal() == J0.diagonal());
     }
-    checkNormalScatter(rel, sigma, "product");
+    checkNormalScatter(rel[p++], sigma, "product");
   }
+  checkUncorrelated(rel[0], rel[1], "products xy, xz");
+  checkUncorrelated(rel[0], rel[2], "products xy, yz");
+  checkUncorrelated(rel[1], rel[2], "products xz, yz");
 }
 
 TEST(Dispersions, AxisMisalignmentHasTheRequestedSigma) {
@@ -176,6 +195,8 @@ TEST(Dispersions, AxisMisalignmentHasTheRequestedSigma) {
   for (const std::vector<double>& c : component) {
     checkNormalScatter(c, sigma, "axis");
   }
+  checkUncorrelated(component[0], component[1], "axes x, y");
+  checkUncorrelated(component[1], component[2], "axes y, z");
 }
 
 TEST(Dispersions, UniformInitialAttitudeIsHaar) {

@@ -75,10 +75,11 @@ case $mode in
     done
     ;;
   dispersion)
-    # Two scatter levels of a dispersion study, as tools/robustness lays them out.
+    # Two scatter levels of a dispersion study, as tools/robustness lays them out; 20 s lets
+    # the manifold controller converge, so the fractions are not all 0.
     for pct in 0 20; do
       scatter=$(awk -v p="$pct" 'BEGIN { print p / 100 }')
-      "$bin/acs-sweep" --samples 12 --seed 4 --duration 2 --inertia-moment-scatter "$scatter" \
+      "$bin/acs-sweep" --samples 12 --seed 4 --inertia-moment-scatter "$scatter" \
         --inertia-product-scatter "$scatter" --out "$out/d/scatter-$pct" >/dev/null
     done
     "$tools/plot" "$out/d" >"$out/written"
@@ -99,6 +100,9 @@ case $mode in
     [ "$(grep -c '^| 20 % | manifold | ' "$md")" -eq 3 ] || fail "not 3 worst manifold samples at 20 %"
     line=$(grep -m1 '^| 20 % | manifold | ' "$md")
     sample=$(cut -d'|' -f4 <<<"$line" | tr -d ' ')
+    worst=$(awk -F, '$2=="manifold" && (best=="" || $11+0 > max) { max=$11+0; best=$1 } END { print best }' \
+      "$out/d/scatter-20/sweep.csv")
+    [ "$sample" = "$worst" ] || fail "the first listed sample $sample is not the worst ($worst)"
     read -ra rerun <<<"$(sed 's/.*`\(.*\)`.*/\1/' <<<"$line")"
     [ "${rerun[0]}" = build/bin/acs-sweep ] || fail "the re-run command is not acs-sweep's: ${rerun[*]}"
     (cd "$out" && "$bin/acs-sweep" "${rerun[@]:1}" >/dev/null)

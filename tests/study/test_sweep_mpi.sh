@@ -68,6 +68,11 @@ case $mode in
     done
     [ -n "$rank1" ] && [ -n "$partial" ] || fail "the run did not get going: $(cat "$out/stderr")"
     kill -KILL "$rank1"
+    for _ in $(seq 300); do
+      kill -0 "$job" 2>/dev/null || break
+      sleep 0.1
+    done
+    ! kill -0 "$job" 2>/dev/null || fail "mpirun still running 30 s after a rank was killed"
     set +e
     wait "$job"
     rc=$?

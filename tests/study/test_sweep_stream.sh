@@ -27,6 +27,11 @@ done
 peak_kb=$(awk '/^VmHWM:/ { print $2 }' "/proc/$pid/status")
 [ "$peak_kb" -lt 65536 ] || fail "acs-sweep peaked at $peak_kb kB for 10^8 samples"
 kill -TERM "$pid"
+for _ in $(seq 100); do
+  kill -0 "$pid" 2>/dev/null || break
+  sleep 0.1
+done
+! kill -0 "$pid" 2>/dev/null || fail "acs-sweep still running 10 s after SIGTERM"
 set +e
 wait "$pid"
 rc=$?

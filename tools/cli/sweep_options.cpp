@@ -310,7 +310,8 @@ void addSweepFlags(CLI::App& app, SweepFlags& f, SweepRequest& request) {
   const std::vector<CLI::Option*> dispersions = addDispersionFlags(app, f.dispersion);
   f.file = app.add_option("--dispersions", f.dispersion_file,
                           "Read the dispersion set from FILE (TOML or INI: key = value, the keys "
-                          "being the dispersion flags without --) instead of flags");
+                          "being the dispersion flags without --) instead of flags")
+               ->type_name("FILE");
   for (CLI::Option* o : dispersions) {
     f.file->excludes(o);
   }
