@@ -23,7 +23,10 @@ fail() { echo "FAIL: $*" >&2; exit 1; }
 if [ "$(id -u)" -eq 0 ]; then
   export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
 fi
-mpi=(mpirun --oversubscribe --mca btl self,vader)
+# Under the asan preset: OpenMPI never frees its own start-up allocations (none of them ours),
+# so leak checking is off in the ranks; every other ASan check stays on.
+mpi=(env "ASAN_OPTIONS=${ASAN_OPTIONS:+$ASAN_OPTIONS:}detect_leaks=0"
+  mpirun --oversubscribe --mca btl self,vader)
 
 case $mode in
   same)
@@ -57,16 +60,19 @@ case $mode in
     "${mpi[@]}" -np 2 "$bin" --samples 40000 --duration 20 --jobs 1 --out "$out/run" \
       >"$out/stdout" 2>"$out/stderr" &
     job=$!
+    # Rank 0 opens the partial file when the ranks have agreed on the flags and the run begins
+    # (within seconds; the bound is generous for the slow sanitizer build).
     rank1=
-    for _ in $(seq 100); do
+    for _ in $(seq 300); do
       for p in $(pgrep -P "$job" || true); do
         tr '\0' '\n' <"/proc/$p/environ" 2>/dev/null | grep -qx 'OMPI_COMM_WORLD_RANK=1' && rank1=$p
       done
-      partial=$(find "$out/run" -name '.sweep.csv.partial-*' -size +20k 2>/dev/null | head -1 || true)
+      partial=$(find "$out/run" -name '.sweep.csv.partial-*' 2>/dev/null | head -1 || true)
       [ -n "$rank1" ] && [ -n "$partial" ] && break
       sleep 0.1
     done
     [ -n "$rank1" ] && [ -n "$partial" ] || fail "the run did not get going: $(cat "$out/stderr")"
+    sleep 1
     kill -KILL "$rank1"
     for _ in $(seq 300); do
       kill -0 "$job" 2>/dev/null || break

@@ -23,9 +23,11 @@ for _ in $(seq 100); do
 done
 [ -n "$partial" ] || fail "no growing partial sweep.csv after 10 s"
 [ ! -e "$out/big/sweep.csv" ] || fail "sweep.csv exists before the sweep ended"
-# The peak resident size stays small: a sweep of 10⁸ samples holds a window of records, not all.
+# The peak resident size stays small: a sweep of 10⁸ samples holds a window of records, not
+# all of them (~30 GB at 312 bytes each). About 6 MB here; the bound leaves room for the
+# sanitizer build, whose quarantine of freed memory holds up to 256 MB.
 peak_kb=$(awk '/^VmHWM:/ { print $2 }' "/proc/$pid/status")
-[ "$peak_kb" -lt 65536 ] || fail "acs-sweep peaked at $peak_kb kB for 10^8 samples"
+[ "$peak_kb" -lt 393216 ] || fail "acs-sweep peaked at $peak_kb kB for 10^8 samples"
 kill -TERM "$pid"
 for _ in $(seq 100); do
   kill -0 "$pid" 2>/dev/null || break
