@@ -20,7 +20,7 @@ awk -F, 'NR>1 && NF!=31 { exit 1 }' "$csv" || fail "a dispersed row without 31 c
 awk -F, 'NR>1 { key=$1; draws=""; for (i=18; i<=31; ++i) draws=draws","$i
                 if (NR%2==1 && draws!=seen[key]) { print "row " NR; exit 1 } seen[key]=draws }' "$csv" ||
   fail "the two error kinds of a sample have different draws"
-awk -F, 'NR>1 && sqrt($22^2+$23^2+$24^2) > 2*3.141592653589793/180 { exit 1 }' "$csv" ||
+awk -F, 'NR>1 && sqrt($22^2+$23^2+$24^2) > 2*atan2(0, -1)/180 { exit 1 }' "$csv" ||
   fail "an initial rate outside the ball"
 awk -F, 'NR>1 && $25==40823.16 { exit 1 }' "$csv" || fail "Jxx was not scattered"
 grep -q '^inertia draws: ' "$out/summary.txt" || fail "the summary does not report the redraws"
@@ -70,8 +70,8 @@ printf '[initial]\nattitude = "fixed"\ninitial-euler-deg = 10, 20, 30\n' >"$out/
 printf 'initial-euler-deg = 10, 20, 30\n' >"$out/flat.ini"
 "$bin" --samples 3 --duration 1 --dispersions "$out/flat.ini" --out "$out/ini" >/dev/null
 # Every sample starts at the 3-2-1 quaternion of (10°, 20°, 30°), from its half-angle products.
-awk -F, 'function c(a) { return cos(a * 3.141592653589793 / 360) }
-         function s(a) { return sin(a * 3.141592653589793 / 360) }
+awk -F, 'function c(a) { return cos(a * atan2(0, -1) / 360) }
+         function s(a) { return sin(a * atan2(0, -1) / 360) }
          function off(a, b) { return a - b > 1e-12 || b - a > 1e-12 }
          NR > 1 { w = c(10)*c(20)*c(30) + s(10)*s(20)*s(30); x = s(10)*c(20)*c(30) - c(10)*s(20)*s(30)
                   y = c(10)*s(20)*c(30) + s(10)*c(20)*s(30); z = c(10)*c(20)*s(30) - s(10)*s(20)*c(30)

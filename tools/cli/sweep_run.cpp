@@ -183,6 +183,43 @@ SweepOutcome contribute(const SweepWorld& world, const Partition& part, LocalRun
   return {};
 }
 
+// --sample's trial CSVs, DIR/<error>/sample<N>.csv, opened under temporary names.
+std::string openTrials(const SweepRequest& request, const std::string& run,
+                       std::vector<std::unique_ptr<OutputFile>>& files,
+                       std::array<std::ostream*, kMaxKinds>& streams) {
+  const std::vector<ComponentConfig>& configs = request.plan.configs;
+  for (std::size_t k = 0; k < configs.size() && !request.out.empty(); ++k) {
+    const fs::path dir = fs::path(request.out) / sim::name(configs[k].controller.error);
+    if (std::string e = makeOutputDir(dir); !e.empty()) {
+      return e;
+    }
+    files.push_back(std::make_unique<OutputFile>(dir / (run + ".csv")));
+    streams[k] = &files.back()->stream();
+  }
+  return {};
+}
+
+// The trial CSVs, then summary.csv, then the sample's sweep.csv rows; "" or the first error.
+std::string commitSample(const SweepRequest& request, const SampleRecord& r,
+                         const std::vector<sim::SummaryRow>& rows,
+                         const std::vector<std::unique_ptr<OutputFile>>& trials) {
+  for (const std::unique_ptr<OutputFile>& t : trials) {
+    if (!t->commit()) {
+      return t->error();
+    }
+  }
+  const fs::path dir(request.out);
+  std::string e =
+      writeFile(dir / "summary.csv", [&](std::ostream& out) { sim::writeSummaryCsv(out, rows); });
+  if (e.empty()) {
+    e = writeFile(dir / "sweep.csv", [&](std::ostream& out) {
+      const SweepPlan& plan = request.plan;
+      SweepCsv(out, plan.configs, plan.design.dispersions.beyondTargets()).rows(r);
+    });
+  }
+  return e;
+}
+
 // --sample: the sample's trial CSVs, its sweep rows and a summary.csv that tools/plot reads.
 SweepOutcome runOne(const SweepRequest& request) {
   const SweepPlan& plan = request.plan;
@@ -190,13 +227,8 @@ SweepOutcome runOne(const SweepRequest& request) {
   const std::string run = "sample" + std::to_string(index + 1);
   std::vector<std::unique_ptr<OutputFile>> trials;
   std::array<std::ostream*, kMaxKinds> streams{};
-  for (std::size_t k = 0; k < plan.configs.size() && !request.out.empty(); ++k) {
-    const fs::path dir = fs::path(request.out) / sim::name(plan.configs[k].controller.error);
-    if (const std::string e = makeOutputDir(dir); !e.empty()) {
-      return failure(exit_code::kFailure, e);
-    }
-    trials.push_back(std::make_unique<OutputFile>(dir / (run + ".csv")));
-    streams[k] = &trials.back()->stream();
+  if (std::string e = openTrials(request, run, trials, streams); !e.empty()) {
+    return failure(exit_code::kFailure, std::move(e));
   }
   const SampleRecord r = SampleRunner(plan).run(index, streams);
   if (r.failure != SampleFailure::None) {
@@ -210,20 +242,8 @@ SweepOutcome runOne(const SweepRequest& request) {
   if (request.out.empty()) {
     return outcome;
   }
-  for (const std::unique_ptr<OutputFile>& t : trials) {
-    if (!t->commit()) {
-      return failure(exit_code::kFailure, t->error());
-    }
-  }
-  std::string e = writeFile(fs::path(request.out) / "summary.csv", [&](std::ostream& out) {
-    sim::writeSummaryCsv(out, outcome.sample_rows);
-  });
-  if (e.empty()) {
-    e = writeFile(fs::path(request.out) / "sweep.csv", [&](std::ostream& out) {
-      SweepCsv(out, plan.configs, plan.design.dispersions.beyondTargets()).rows(r);
-    });
-  }
-  return e.empty() ? outcome : failure(exit_code::kFailure, e);
+  std::string e = commitSample(request, r, outcome.sample_rows, trials);
+  return e.empty() ? outcome : failure(exit_code::kFailure, std::move(e));
 }
 
 }  // namespace
