@@ -111,8 +111,9 @@ TEST(Dispersions, PhysicalMeansSymmetricPositiveAndTriangle) {
 
 TEST(Dispersions, EveryDrawAtTheLargestScatterIsPhysical) {
   const sim::InertiaScatter largest{0.3, 1.0, 10.0 * kRadPerDeg};  // acs-sweep's upper bounds
+  constexpr std::size_t kMany = 100000;
   std::size_t redrawn = 0;
-  for (std::size_t i = 0; i < kDraws; ++i) {
+  for (std::size_t i = 0; i < kMany; ++i) {
     SplitMix64 rng = sim::sampleStream(3, i, sim::DrawFamily::Inertia);
     const sim::InertiaDraw d = sim::drawInertia(inertiaFull(), largest, rng);
     CHECK(d.physical);
@@ -124,8 +125,8 @@ TEST(Dispersions, EveryDrawAtTheLargestScatterIsPhysical) {
     CHECK(l(0) + l(1) >= l(2) - slack);
     redrawn += d.redraws > 0 ? 1 : 0;
   }
-  // The rejection is exercised: at this scatter the triangle fails often.
-  CHECK(redrawn > kDraws / 10);
+  // The rejection is exercised: at this scatter about a third of the draws fail the triangle.
+  CHECK(redrawn > kMany / 10);
 }
 
 TEST(Dispersions, RedrawingIsBounded) {
