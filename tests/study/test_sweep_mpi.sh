@@ -54,6 +54,15 @@ case $mode in
     set -e
     [ "$rc" -eq 2 ] || fail "a bad flag under mpirun exited $rc"
     [ "$(grep -c '^acs-sweep: ' "$out/err")" -eq 1 ] || fail "not one message: $(cat "$out/err")"
+    # A file only rank 1 cannot read (as on a node without it): exit 2, and rank 0 says so.
+    set +e
+    "${mpi[@]}" -np 2 sh -c 'if [ "$OMPI_COMM_WORLD_RANK" = 1 ]; then set -- --dispersions /nonexistent.toml; fi
+                             exec "$0" --samples 2 --duration 1 "$@"' "$bin" >/dev/null 2>"$out/err"
+    rc=$?
+    set -e
+    [ "$rc" -eq 2 ] || fail "a rank's bad input exited $rc"
+    [ "$(grep -c '^acs-sweep: another rank rejected the input' "$out/err")" -eq 1 ] ||
+      fail "rank 0 did not say another rank rejected the input: $(cat "$out/err")"
     ;;
   kill)
     # Long enough (about 20 s on one core per rank) that the kill lands mid-run.

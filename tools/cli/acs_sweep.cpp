@@ -1,6 +1,7 @@
 // acs-sweep: the closed loop of acs-trials over many targets on SO(3), the plant's truth
 // dispersed as asked, on every core and, under mpirun or srun, on every rank.
 #include <iostream>
+#include <optional>
 
 #include "sweep_options.hpp"
 #include "sweep_run.hpp"
@@ -15,7 +16,11 @@ int main(int argc, char** argv) {
     return world.finish(1);
   }
   tools::SweepRequest request;
-  if (const auto rc = world.agree(tools::parseSweep(argc, argv, world.root(), request))) {
+  const std::optional<int> parsed = tools::parseSweep(argc, argv, world.root(), request);
+  if (const std::optional<int> rc = world.agree(parsed)) {
+    if (!parsed && world.root()) {  // another rank failed, silently: rank 0 says so
+      std::cerr << "acs-sweep: another rank rejected the input (is --dispersions on every node?)\n";
+    }
     return world.finish(*rc);
   }
   const tools::SweepOutcome outcome = tools::runSweep(request, world);
