@@ -1,6 +1,7 @@
-// Random draws for a sweep over SO(3), each addressable by sample index: a portable counter-
-// based generator, the distributions a sweep draws from, and the targets (uniform on SO(3), or
-// a deterministic grid of rotation angle × pitch) with their rate directions.
+// Random draws for a sweep over SO(3), each addressable by sample index (sim/README.md,
+// "Random streams"): a portable counter-based generator, the distributions a sweep draws from,
+// and the targets (uniform on SO(3), or a grid of rotation angle × pitch) with their rate
+// directions.
 #pragma once
 
 #include <cstdint>
