@@ -31,17 +31,28 @@ SweepOutcome failure(int code, std::string message, bool abort_all = false) {
   return o;
 }
 
-// A signal ended the run while chunk c was awaited (from its rank, when distributed).
-SweepOutcome stopped(const Partition& part, std::uint64_t c, bool distributed) {
+// "samples A-B" of chunk c, and "of rank R" when distributed.
+std::string chunkName(const Partition& part, std::uint64_t c, bool distributed) {
   const std::uint64_t first = c * part.chunk + 1;
-  std::string where =
-      " at samples " + std::to_string(first) + "-" + std::to_string(first + part.chunkSize(c) - 1);
-  if (distributed) {
-    where += " of rank " + std::to_string(part.owner(c));
+  return "samples " + std::to_string(first) + "-" + std::to_string(first + part.chunkSize(c) - 1) +
+         (distributed ? " of rank " + std::to_string(part.owner(c)) : std::string());
+}
+
+// A transfer of chunk c that did not complete: a signal ended the run, or MPI failed (the
+// other rank died). Either way the whole job ends (MPI_Abort, when there are ranks): the
+// others may not know, and a transfer left pending must not be waited for.
+SweepOutcome interrupted(const Transfer& t, const Partition& part, std::uint64_t c,
+                         bool distributed) {
+  const std::string where = chunkName(part, c, distributed);
+  if (!t.error.empty()) {
+    return failure(exit_code::kFailure,
+                   "MPI failed at " + where + " (" + t.error + "); no sweep.csv written",
+                   part.ranks > 1);
   }
   return failure(
       exit_code::kSignalBase + g_signal,
-      "stopped by signal " + std::to_string(g_signal) + where + "; no sweep.csv written");
+      "stopped by signal " + std::to_string(g_signal) + " at " + where + "; no sweep.csv written",
+      part.ranks > 1);
 }
 
 std::string describe(const SampleRecord& r, const SweepPlan& plan) {
@@ -55,17 +66,17 @@ std::string describe(const SampleRecord& r, const SweepPlan& plan) {
 }
 
 // The records of chunk c, one of this rank's, from its workers.
-bool fetchOwn(std::uint64_t c, const Partition& part, LocalRunner& runner,
-              std::vector<SampleRecord>& records, const Poll& poll) {
+Transfer fetchOwn(std::uint64_t c, const Partition& part, LocalRunner& runner,
+                  std::vector<SampleRecord>& records, const Poll& poll) {
   records.resize(part.chunkSize(c));
   for (SampleRecord& r : records) {
     while (!runner.next(r, std::chrono::milliseconds(200))) {
       if (!poll()) {
-        return false;
+        return Transfer{};
       }
     }
   }
-  return poll();
+  return Transfer{poll(), {}};
 }
 
 // Writes DIR/NAME through a temporary file; "" or why it could not.
@@ -144,10 +155,10 @@ SweepOutcome gather(const SweepRequest& request, const SweepWorld& world, const 
   };
   std::vector<SampleRecord> records;
   for (std::uint64_t c = 0; c < part.chunks(); ++c) {
-    const bool fetched = part.owner(c) == 0 ? fetchOwn(c, part, runner, records, poll)
-                                            : inbox->take(c, records, poll);
-    if (!fetched) {
-      return stopped(part, c, world.distributed());
+    const Transfer t = part.owner(c) == 0 ? fetchOwn(c, part, runner, records, poll)
+                                          : inbox->take(c, records, poll);
+    if (!t.done) {
+      return interrupted(t, part, c, world.distributed());
     }
     for (const SampleRecord& r : records) {
       if (r.failure != SampleFailure::None) {
@@ -171,8 +182,12 @@ SweepOutcome contribute(const SweepWorld& world, const Partition& part, LocalRun
   std::vector<SampleRecord> records;
   const auto n = static_cast<std::uint64_t>(part.ranks);
   for (std::uint64_t c = static_cast<std::uint64_t>(part.rank); c < part.chunks(); c += n) {
-    if (!fetchOwn(c, part, runner, records, poll) || !world.send(records, poll)) {
-      return stopped(part, c, true);
+    Transfer t = fetchOwn(c, part, runner, records, poll);
+    if (t.done) {
+      t = world.send(records, poll);
+    }
+    if (!t.done) {
+      return interrupted(t, part, c, true);
     }
     for (const SampleRecord& r : records) {
       if (r.failure != SampleFailure::None) {

@@ -21,17 +21,27 @@ bool launchedByMpi() {
                      [](const char* name) { return std::getenv(name) != nullptr; });
 }
 
+// MPI's words for an error code.
+std::string mpiError(int code) {
+  char text[MPI_MAX_ERROR_STRING];
+  int length = 0;
+  MPI_Error_string(code, text, &length);
+  return std::string(text, static_cast<std::size_t>(length));
+}
+
 // Tests instead of blocking, so a rank's main thread sleeps rather than spins beside its
 // workers, and notices a signal.
-bool wait(MPI_Request& request, const Poll& poll) {
+Transfer wait(MPI_Request& request, const Poll& poll) {
   for (;;) {
     int done = 0;
-    MPI_Test(&request, &done, MPI_STATUS_IGNORE);
+    if (const int rc = MPI_Test(&request, &done, MPI_STATUS_IGNORE); rc != MPI_SUCCESS) {
+      return Transfer{false, mpiError(rc)};
+    }
     if (done != 0) {
-      return true;
+      return Transfer{true, {}};
     }
     if (!poll()) {
-      return false;
+      return Transfer{};
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(1));
   }
@@ -54,6 +64,7 @@ SweepWorld::SweepWorld(int& argc, char**& argv) {
     return;
   }
   distributed_ = true;
+  MPI_Comm_set_errhandler(MPI_COMM_WORLD, MPI_ERRORS_RETURN);
   MPI_Comm_rank(MPI_COMM_WORLD, &rank_);
   MPI_Comm_size(MPI_COMM_WORLD, &ranks_);
   if (provided < MPI_THREAD_FUNNELED) {
@@ -71,10 +82,13 @@ std::optional<int> SweepWorld::agree(std::optional<int> code) const {
   return worst < 0 ? std::nullopt : std::optional<int>(worst);
 }
 
-bool SweepWorld::send(const std::vector<SampleRecord>& records, const Poll& poll) const {
+Transfer SweepWorld::send(const std::vector<SampleRecord>& records, const Poll& poll) const {
   MPI_Request request = MPI_REQUEST_NULL;
-  MPI_Isend(records.data(), byteCount(records.size()), MPI_BYTE, 0, kRecordsTag, MPI_COMM_WORLD,
-            &request);
+  if (const int rc = MPI_Isend(records.data(), byteCount(records.size()), MPI_BYTE, 0, kRecordsTag,
+                               MPI_COMM_WORLD, &request);
+      rc != MPI_SUCCESS) {
+    return Transfer{false, mpiError(rc)};
+  }
   return wait(request, poll);
 }
 
@@ -100,11 +114,11 @@ struct ChunkInbox::Pending {
 ChunkInbox::ChunkInbox(const Partition& partition) : partition_(partition) {}
 
 ChunkInbox::~ChunkInbox() {
-  for (const std::unique_ptr<Pending>& p : pending_) {
-    if (p->request != MPI_REQUEST_NULL) {
-      MPI_Cancel(&p->request);
-      MPI_Wait(&p->request, MPI_STATUS_IGNORE);  // before the buffer goes
-    }
+  // Receives are still posted only when the run was interrupted and the job is being ended:
+  // cancelling one that a dead rank was filling can end this process inside MPI before it
+  // reports, and MPI may still write into the buffer, so both are left to the process's end.
+  for (std::unique_ptr<Pending>& p : pending_) {
+    static_cast<void>(p.release());
   }
 }
 
@@ -118,7 +132,8 @@ void ChunkInbox::post(std::uint64_t chunk) {
   pending_.push_back(std::move(p));
 }
 
-bool ChunkInbox::take(std::uint64_t chunk, std::vector<SampleRecord>& records, const Poll& poll) {
+Transfer ChunkInbox::take(std::uint64_t chunk, std::vector<SampleRecord>& records,
+                          const Poll& poll) {
   const std::uint64_t horizon =
       std::min(partition_.chunks(), chunk + static_cast<std::uint64_t>(partition_.ranks));
   for (posted_ = std::max(posted_, chunk); posted_ < horizon; ++posted_) {
@@ -127,12 +142,12 @@ bool ChunkInbox::take(std::uint64_t chunk, std::vector<SampleRecord>& records, c
     }
   }
   Pending& head = *pending_.front();
-  if (head.chunk != chunk || !wait(head.request, poll)) {
-    return false;
+  const Transfer t = wait(head.request, poll);
+  if (t.done) {
+    records = std::move(head.records);
+    pending_.erase(pending_.begin());
   }
-  records = std::move(head.records);
-  pending_.erase(pending_.begin());
-  return true;
+  return t;
 }
 
 }  // namespace acs::tools

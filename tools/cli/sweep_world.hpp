@@ -19,10 +19,18 @@ namespace acs::tools {
 //! process is about to end, so the transfer is left as it is).
 using Poll = std::function<bool()>;
 
+//! How a transfer ended: done, abandoned by its Poll, or failed (MPI's words in `error`,
+//! e.g. when the other rank died).
+struct Transfer {
+  bool done = false;
+  std::string error;
+};
+
 class SweepWorld {
  public:
   //! MPI_Init_thread when a launcher's environment is present (OMPI_COMM_WORLD_SIZE,
-  //! PMIX_RANK or PMI_RANK), nothing otherwise.
+  //! PMIX_RANK or PMI_RANK), nothing otherwise. MPI errors are returned, not fatal, so that
+  //! a rank can say which samples it was waiting for and clean up before the job ends.
   SweepWorld(int& argc, char**& argv);
   SweepWorld(const SweepWorld&) = delete;
   SweepWorld& operator=(const SweepWorld&) = delete;
@@ -38,9 +46,10 @@ class SweepWorld {
   std::optional<int> agree(std::optional<int> code) const;
 
   //! Sends records to rank 0; a rank's sends arrive in the order made.
-  bool send(const std::vector<SampleRecord>& records, const Poll& poll) const;
+  Transfer send(const std::vector<SampleRecord>& records, const Poll& poll) const;
 
-  //! Ends every rank at once with `code` (MPI_Abort), for a failure one rank alone knows of.
+  //! Ends every rank at once with `code` (MPI_Abort), for a failure one rank alone knows of,
+  //! or a run interrupted with transfers pending.
   [[noreturn]] void abort(int code) const;
 
   //! MPI_Finalize when MPI was started; returns `code` for main.
@@ -63,7 +72,7 @@ class ChunkInbox {
   ChunkInbox& operator=(const ChunkInbox&) = delete;
 
   //! Chunk c, which another rank owns; chunks are taken in increasing order.
-  bool take(std::uint64_t chunk, std::vector<SampleRecord>& records, const Poll& poll);
+  Transfer take(std::uint64_t chunk, std::vector<SampleRecord>& records, const Poll& poll);
 
  private:
   struct Pending;
