@@ -55,11 +55,13 @@ TrialResult runTrial(Link& link, Plant& plant, std::uint32_t run, const RunSpec&
   return result;
 }
 
-//! The study's trial: the ideal vehicle with the full inertia, from `initial`.
+//! The study's trial: the ideal vehicle from `initial`, with the full inertia or a dispersed
+//! one (the plant's truth; the controller's design inertia never changes).
 template <class Link>
 TrialResult runTrial(Link& link, std::uint32_t run, const RunSpec& spec, const Timing& timing,
-                     std::ostream* csv, const RigidBodyState& initial = {}) {
-  IdealPlant plant(inertiaFull(), initial);
+                     std::ostream* csv, const RigidBodyState& initial = {},
+                     const Mat3& J_plant_B = inertiaFull()) {
+  IdealPlant plant(J_plant_B, initial);
   return runTrial(link, plant, run, spec, timing, csv);
 }
 
