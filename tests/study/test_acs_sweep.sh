@@ -41,15 +41,15 @@ cmp "$out/j1/sweep.csv" "$out/again/sweep.csv" || fail "command.txt does not rep
 [ "$(wc -l <"$out/grid/sweep.csv")" -eq 43 ] || fail "the 30° grid should have 21 targets"
 
 source "$(dirname "$0")/../cli/bad_input.sh"
-check_bad "not in range 1 to" --samples 0
+check_bad "not a whole number in \[1, 100000000\]" --samples 0
 check_bad "not an integer in \[0, 2^64 - 1\]" --seed -1
 check_bad "not an integer in \[0, 2^64 - 1\]" --seed 18446744073709551616
 check_bad "excludes" --grid --samples 5
 check_bad "requires --grid" --grid-step-deg 10
 check_bad "does not divide 90" --grid --grid-step-deg 7
-check_bad "not a number in \[0, 500\]" --initial-rate-deg-s nan
-check_bad "not a number in \[0, 500\]" --initial-rate-deg-s -1
-check_bad "not in range 1 to 1024" --jobs 0
+check_bad "not a decimal number in \[0, 500\]" --initial-rate-deg-s nan
+check_bad "not a decimal number in \[0, 500\]" --initial-rate-deg-s -1
+check_bad "not a whole number in \[1, 1024\]" --jobs 0
 check_bad "whole number of control periods" --duration 0.015
 check_bad "one of euler|manifold|both" --error foo
 check_bad "not a decimal number in (0, 1e12]" --kq 0

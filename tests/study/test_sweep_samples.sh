@@ -84,8 +84,8 @@ bad_file() {
   printf '%s\n' "$text" >"$out/bad.toml"
   check_bad "^acs-sweep: --dispersions $out/bad.toml: $expect" --dispersions "$out/bad.toml"
 }
-bad_file "inertia-moment-scatter: 'abc' is not a number in \[0, 0.3\]" "inertia-moment-scatter = abc"
-bad_file "inertia-product-scatter: '1.5' is not a number in \[0, 1\]" "inertia-product-scatter = 1.5"
+bad_file "inertia-moment-scatter: 'abc' is not a decimal number in \[0, 0.3\]" "inertia-moment-scatter = abc"
+bad_file "inertia-product-scatter: '1.5' is not a decimal number in \[0, 1\]" "inertia-product-scatter = 1.5"
 bad_file "'inertia_axis_deg' is not a dispersion key; the keys are inertia-moment-scatter," "inertia_axis_deg = 1"
 bad_file "'samples' is not a dispersion key" "samples = 5"
 bad_file "initial-attitude: 'sideways' is not one of fixed|uniform" "initial-attitude = sideways"
@@ -97,9 +97,9 @@ check_bad "^acs-sweep: --dispersions $out/set.ini: section \[initial\]: sections
   --dispersions "$out/set.ini"
 check_bad "^acs-sweep: --dispersions $out/absent.toml: not a readable file" --dispersions "$out/absent.toml"
 check_bad "excludes --dispersions" --dispersions "$out/set.toml" --inertia-axis-deg 1
-check_bad "inertia-moment-scatter: '0.31' is not a number in \[0, 0.3\]" --inertia-moment-scatter 0.31
-check_bad "inertia-axis-deg: 'inf' is not a number in \[0, 10\]" --inertia-axis-deg inf
-check_bad "initial-euler-deg: '1e9' is not a number in \[-360, 360\]" --initial-euler-deg 1e9,0,0
+check_bad "inertia-moment-scatter: '0.31' is not a decimal number in \[0, 0.3\]" --inertia-moment-scatter 0.31
+check_bad "inertia-axis-deg: 'inf' is not a decimal number in \[0, 10\]" --inertia-axis-deg inf
+check_bad "initial-euler-deg: '1e9' is not a decimal number in \[-360, 360\]" --initial-euler-deg 1e9,0,0
 check_bad "cannot go with --initial-attitude uniform" --initial-attitude uniform --initial-euler-deg 0,5,0
 check_bad "initial-attitude: 'random' is not one of fixed|uniform" --initial-attitude random
 echo "acs-sweep samples and dispersions: all checks passed"
