@@ -1,6 +1,8 @@
-# CppUTest suites, one executable per room, each registered with CTest.
+# CppUTest suites, one executable per room, each registered with CTest; every one gets the
+# shared scaffold of tests/support.
+add_subdirectory(support)
 add_library(acs_test_main STATIC test_main.cpp)
-target_link_libraries(acs_test_main PUBLIC PkgConfig::CPPUTEST)
+target_link_libraries(acs_test_main PUBLIC PkgConfig::CPPUTEST acs_test_support)
 
 # acs_add_cpputest(NAME SOURCES... LIBS ...): a CppUTest executable and its CTest entry.
 function(acs_add_cpputest name)

@@ -1,15 +1,15 @@
-// The PD law of SPEC §5 term by term, against values worked here from the spec's formulas
-// with rotations built by Eigen's AngleAxis and Rodrigues' formula (not by acs::so3).
+// The PD law term by term, against values worked here from its equations (fsw/README.md,
+// "Control law") with rotations built by Eigen's AngleAxis and Rodrigues' formula (not by
+// acs::so3).
 #include <cmath>
 #include <limits>
 #include <random>
 
 #include "acs/controller.hpp"
 #include "acs/mass_properties.hpp"
-
-// clang-format off
-#include <CppUTest/TestHarness.h>  // last: its operator new macro breaks Eigen
-// clang-format on
+#include "support/check.hpp"  // last: it includes CppUTest
+#include "support/inputs.hpp"
+#include "support/rotations.hpp"
 
 using acs::AttitudeController;
 using acs::ControllerConfig;
@@ -17,29 +17,26 @@ using acs::ControlOutput;
 using acs::DesignInertia;
 using acs::ErrorKind;
 using acs::GainShape;
+using acs::kPi;
 using acs::Mat3;
 using acs::Quat;
 using acs::Reference;
 using acs::Vec3;
+using acs::test::axisAngle;
+using acs::test::euler321;
+using acs::test::kInf;
+using acs::test::kNaN;
+using acs::test::negated;
+using acs::test::restAt;
+using acs::test::rodrigues;
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-constexpr double kInf = std::numeric_limits<double>::infinity();
 // Torques are sums of a few products of gains (<= 1e5) with angles and rates: relative
 // rounding of a few 1e-16 per operation; 1e-13 of the magnitude leaves a margin of ~100.
 constexpr double kRelTol = 1e-13;
 
-template <typename A, typename B>
-double maxAbsDiff(const Eigen::MatrixBase<A>& a, const Eigen::MatrixBase<B>& b) {
-  return (a - b).cwiseAbs().maxCoeff();
-}
-//! Vectors equal to kRelTol of the expected one's size.
-#define CHECK_VEC_REL(expected, actual) \
-  DOUBLES_EQUAL(0.0, maxAbsDiff(expected, actual), kRelTol*(expected).norm())
-
-//! SPEC §3, typed in from the spec.
+//! The mass properties, typed in from the vehicle's figures (not read from the code).
 Mat3 specInertia(DesignInertia which) {
   if (which == DesignInertia::Simplified) {
     return Vec3(40482.07, 90358.43, 98637.07).asDiagonal();
@@ -47,24 +44,6 @@ Mat3 specInertia(DesignInertia which) {
   Mat3 j;
   j << 40823.16, -1537.81, 3179.30, -1537.81, 90593.60, -128.58, 3179.30, -128.58, 98742.98;
   return j;
-}
-
-Quat axisAngle(double angle, const Vec3& axis) {
-  return Quat(Eigen::AngleAxisd(angle, axis.normalized()));
-}
-
-//! Rodrigues: rotation by |phi| about phi.
-Mat3 rodrigues(const Vec3& phi) {
-  const double angle = phi.norm();
-  Mat3 K;
-  const Vec3 a = phi / angle;
-  K << 0.0, -a.z(), a.y(), a.z(), 0.0, -a.x(), -a.y(), a.x(), 0.0;
-  return Mat3::Identity() + std::sin(angle) * K + (1.0 - std::cos(angle)) * K * K;
-}
-
-Quat fromEuler321(double roll, double pitch, double yaw) {
-  return Quat(Eigen::AngleAxisd(yaw, Vec3::UnitZ()) * Eigen::AngleAxisd(pitch, Vec3::UnitY()) *
-              Eigen::AngleAxisd(roll, Vec3::UnitX()));
 }
 
 ControllerConfig config(ErrorKind error, bool fl, DesignInertia inertia = DesignInertia::Simplified,
@@ -79,18 +58,8 @@ ControllerConfig config(ErrorKind error, bool fl, DesignInertia inertia = Design
 ControlOutput update(const ControllerConfig& c, const Quat& q, const Vec3& omega,
                      const Reference& ref) {
   CHECK(acs::validControllerConfig(c));
-  AttitudeController law;
-  law.configure(c);
-  return law.update(q, omega, ref);
+  return acs::test::lawOutput(c, q, omega, ref);
 }
-
-Reference stepTo(const Quat& q_d) {
-  Reference r;
-  r.q_ND = q_d;
-  return r;
-}
-
-Quat negated(const Quat& q) { return Quat(-q.coeffs()); }
 
 const DesignInertia kInertias[] = {DesignInertia::Simplified, DesignInertia::Full};
 const ErrorKind kKinds[] = {ErrorKind::Euler, ErrorKind::Manifold};
@@ -115,7 +84,7 @@ TEST(Controller, DefaultGainsAreTheStudys) {
   const ControllerConfig inertia = acs::defaultControllerConfig(GainShape::Inertia);
   DOUBLES_EQUAL(omega_n * omega_n, inertia.k_q, 1e-16);     // 0.25
   DOUBLES_EQUAL(2.0 * zeta * omega_n, inertia.k_w, 1e-16);  // 0.9
-  // The study's default configuration (§6): manifold, FL on, simplified inertia, no limit.
+  // The study's default configuration: manifold, FL on, simplified inertia, no limit.
   const ControllerConfig c{};
   CHECK(c.error == ErrorKind::Manifold && c.feedback_linearization && !c.torque_limited);
   CHECK(c.design_inertia == DesignInertia::Simplified && c.gains == GainShape::Scalar);
@@ -126,11 +95,11 @@ TEST(Controller, FeedbackTermWithScalarGains) {
   const Vec3 omega(0.01, -0.02, 0.03);
   for (DesignInertia inertia : kInertias) {  // the design inertia does not enter u_fb
     const ControlOutput out = update(config(ErrorKind::Manifold, false, inertia),
-                                     axisAngle(phi.norm(), phi), omega, stepTo(Quat::Identity()));
-    CHECK_VEC_REL(phi, out.attitude_error);
-    CHECK_VEC_REL(omega, out.rate_error);
+                                     axisAngle(phi.norm(), phi), omega, restAt(Quat::Identity()));
+    CHECK_CLOSE_REL(phi, out.attitude_error, kRelTol);
+    CHECK_CLOSE_REL(omega, out.rate_error, kRelTol);
     DOUBLES_EQUAL(phi.norm(), out.error_angle, kRelTol * phi.norm());
-    CHECK_VEC_REL(Vec3(-50000.0 * phi - 100000.0 * omega), out.torque_B);
+    CHECK_CLOSE_REL(Vec3(-50000.0 * phi - 100000.0 * omega), out.torque_B, kRelTol);
   }
 }
 
@@ -140,9 +109,9 @@ TEST(Controller, FeedbackTermWithInertiaGains) {
   for (DesignInertia inertia : kInertias) {
     const ControlOutput out =
         update(config(ErrorKind::Manifold, false, inertia, GainShape::Inertia),
-               axisAngle(phi.norm(), phi), omega, stepTo(Quat::Identity()));
+               axisAngle(phi.norm(), phi), omega, restAt(Quat::Identity()));
     const Mat3 J = specInertia(inertia);
-    CHECK_VEC_REL(Vec3(-0.25 * J * phi - 0.9 * J * omega), out.torque_B);
+    CHECK_CLOSE_REL(Vec3(-0.25 * J * phi - 0.9 * J * omega), out.torque_B, kRelTol);
   }
 }
 
@@ -152,11 +121,11 @@ TEST(Controller, FeedbackLinearizationTerm) {
   const Quat q_NB = q_ND * axisAngle(delta.norm(), delta);
   const Mat3 R_DB = rodrigues(delta);
   const Vec3 omega(0.05, -0.03, 0.08);
-  Reference ref = stepTo(q_ND);
+  Reference ref = restAt(q_ND);
   ref.omega_DN_D = Vec3(0.02, 0.04, -0.01);
   ref.omega_dot_DN_D = Vec3(0.003, -0.002, 0.001);
 
-  // SPEC §5, worked here: omega_r = R^T R_d omega_d = R_DB^T omega_d, alpha_r likewise.
+  // Worked here from the law: omega_r = R^T R_d omega_d = R_DB^T omega_d, alpha_r likewise.
   const Vec3 omega_r = R_DB.transpose() * ref.omega_DN_D;
   const Vec3 alpha_r = R_DB.transpose() * ref.omega_dot_DN_D;
   const Vec3 u_fb = -50000.0 * delta - 100000.0 * (omega - omega_r);
@@ -165,24 +134,24 @@ TEST(Controller, FeedbackLinearizationTerm) {
     const Vec3 u_ff = omega.cross(J * omega) - J * (omega.cross(omega_r) - alpha_r);
     const ControlOutput on = update(config(ErrorKind::Manifold, true, inertia), q_NB, omega, ref);
     const ControlOutput off = update(config(ErrorKind::Manifold, false, inertia), q_NB, omega, ref);
-    CHECK_VEC_REL(delta, on.attitude_error);
-    CHECK_VEC_REL(Vec3(omega - omega_r), on.rate_error);
-    CHECK_VEC_REL(u_fb, off.torque_B);
-    CHECK_VEC_REL(Vec3(u_fb + u_ff), on.torque_B);
+    CHECK_CLOSE_REL(delta, on.attitude_error, kRelTol);
+    CHECK_CLOSE_REL(Vec3(omega - omega_r), on.rate_error, kRelTol);
+    CHECK_CLOSE_REL(u_fb, off.torque_B, kRelTol);
+    CHECK_CLOSE_REL(Vec3(u_fb + u_ff), on.torque_B, kRelTol);
     // The feedforward term on its own, so it is not hidden under the larger u_fb.
-    CHECK_VEC_REL(u_ff, Vec3(on.torque_B - off.torque_B));
+    CHECK_CLOSE_REL(u_ff, Vec3(on.torque_B - off.torque_B), kRelTol);
   }
 }
 
 TEST(Controller, EulerErrorWrapsEachAngleDifferenceOntoItsOwnAxis) {
   // roll and yaw differences cross +-pi; all three differ so a permutation would show.
-  const Quat q = fromEuler321(3.0, 0.3, -3.1);
-  const Quat q_d = fromEuler321(-3.0, -0.4, 3.1);
+  const Quat q = euler321(3.0, 0.3, -3.1);
+  const Quat q_d = euler321(-3.0, -0.4, 3.1);
   const Vec3 e_expected(6.0 - 2.0 * kPi, 0.7, 2.0 * kPi - 6.2);
-  const ControlOutput out = update(config(ErrorKind::Euler, false), q, Vec3::Zero(), stepTo(q_d));
+  const ControlOutput out = update(config(ErrorKind::Euler, false), q, Vec3::Zero(), restAt(q_d));
   // Angles recovered by atan2/asin of products of the quaternion: a few ulps each.
-  DOUBLES_EQUAL(0.0, maxAbsDiff(e_expected, out.attitude_error), 1e-14);
-  DOUBLES_EQUAL(0.0, maxAbsDiff(Vec3(-50000.0 * e_expected), out.torque_B), 50000.0 * 1e-14);
+  CHECK_CLOSE(e_expected, out.attitude_error, 1e-14);
+  CHECK_CLOSE(Vec3(-50000.0 * e_expected), out.torque_B, 50000.0 * 1e-14);
   // error_angle stays the geodesic one whatever the error kind: acos((tr R_DB - 1) / 2).
   const Mat3 R_DB = q_d.toRotationMatrix().transpose() * q.toRotationMatrix();
   DOUBLES_EQUAL(std::acos((R_DB.trace() - 1.0) / 2.0), out.error_angle, 1e-12);
@@ -205,8 +174,8 @@ TEST(Controller, TorqueLimitBoundsEveryAxisAndKeepsDirection) {
     const Vec3 phi = scale * Vec3(uniform(rng), uniform(rng), uniform(rng));
     const Vec3 omega = 0.1 * scale * Vec3(uniform(rng), uniform(rng), uniform(rng));
     const Quat q = phi.norm() > 0.0 ? axisAngle(phi.norm(), phi) : Quat::Identity();
-    const Vec3 u = update(free, q, omega, stepTo(Quat::Identity())).torque_B;
-    const Vec3 u_lim = update(limited, q, omega, stepTo(Quat::Identity())).torque_B;
+    const Vec3 u = update(free, q, omega, restAt(Quat::Identity())).torque_B;
+    const Vec3 u_lim = update(limited, q, omega, restAt(Quat::Identity())).torque_B;
     const double ratio = (u.cwiseAbs().array() / L.array()).maxCoeff();
     if (ratio <= 1.0) {
       CHECK(u_lim == u);  // inside the limit: untouched, bit for bit
@@ -215,7 +184,7 @@ TEST(Controller, TorqueLimitBoundsEveryAxisAndKeepsDirection) {
     ++limited_cases;
     CHECK((u_lim.cwiseAbs().array() <= L.array()).all());
     // Scaled by min_i L_i / |u_i| = 1 / ratio: parallel, same sense, binding axis at its limit.
-    CHECK_VEC_REL(Vec3(u / ratio), u_lim);
+    CHECK_CLOSE_REL(Vec3(u / ratio), u_lim, kRelTol);
     DOUBLES_EQUAL(1.0, (u_lim.cwiseAbs().array() / L.array()).maxCoeff(), 1e-15);
   }
   CHECK(limited_cases > 50);  // the sample really exercised the limit
@@ -229,13 +198,13 @@ TEST(Controller, RateDampingIsMinusKwOmegaUnderTheLimit) {
     law.configure(c);
     const Mat3 S = gains == GainShape::Scalar ? Mat3::Identity() : specInertia(DesignInertia::Full);
     const Vec3 u = -c.k_w * S * omega;
-    CHECK_VEC_REL(u, law.rateDamping(omega));
+    CHECK_CLOSE_REL(u, law.rateDamping(omega), kRelTol);
     c.torque_limited = true;
     c.torque_limit_B = 0.5 * u.cwiseAbs();  // every axis saturated, the x axis binding hardest
     law.configure(c);
     const Vec3 u_lim = law.rateDamping(omega);
     CHECK((u_lim.cwiseAbs().array() <= c.torque_limit_B.array()).all());
-    CHECK_VEC_REL(Vec3(0.5 * u), u_lim);
+    CHECK_CLOSE_REL(Vec3(0.5 * u), u_lim, kRelTol);
   }
 }
 
@@ -246,8 +215,8 @@ TEST(Controller, EulerLawIsFiniteExactlyAtGimbalLock) {
   moving.omega_dot_DN_D = Vec3(-0.001, 0.002, 0.0);
   for (double pitch : {kPi / 2, -kPi / 2}) {
     for (double roll : {0.0, 0.7, -2.9}) {
-      const Quat locked = fromEuler321(roll, pitch, 1.3 - roll);
-      const Quat free = fromEuler321(-roll, 0.2, 0.4);
+      const Quat locked = euler321(roll, pitch, 1.3 - roll);
+      const Quat free = euler321(-roll, 0.2, 0.4);
       const Quat pairs[][2] = {{locked, free}, {free, locked}, {locked, locked}};
       for (const auto& pair : pairs) {
         for (DesignInertia inertia : kInertias) {
@@ -272,7 +241,7 @@ TEST(Controller, TorqueIsInvariantUnderQuaternionSign) {
   };
   for (int i = 0; i < 100; ++i) {
     const Quat q = randomQuat();
-    Reference ref = stepTo(i % 10 == 0 ? fromEuler321(0.3, kPi / 2, -1.0) : randomQuat());
+    Reference ref = restAt(i % 10 == 0 ? euler321(0.3, kPi / 2, -1.0) : randomQuat());
     ref.omega_DN_D = 0.1 * Vec3(normal(rng), normal(rng), normal(rng));
     ref.omega_dot_DN_D = 0.01 * Vec3(normal(rng), normal(rng), normal(rng));
     const Vec3 omega = 0.1 * Vec3(normal(rng), normal(rng), normal(rng));
@@ -294,13 +263,13 @@ TEST(Controller, TorqueIsInvariantUnderQuaternionSign) {
 
 TEST(Controller, TorqueIsInvariantUnderQuaternionSignAtAHalfTurnError) {
   // q_d^-1 q with w = 0 exactly: the error is a half turn, e.g. a target commanded as the
-  // quaternion [0, 1, 0, 0] from the identity. §5: the torque must not depend on the sign.
+  // quaternion [0, 1, 0, 0] from the identity. The torque must not depend on the sign.
   const Quat half_turns[] = {Quat(0.0, 1.0, 0.0, 0.0), Quat(0.0, 0.0, 0.6, 0.8)};
   for (const Quat& q_d : half_turns) {
     for (ErrorKind kind : kKinds) {
       const ControllerConfig c = config(kind, true);
-      const Vec3 u = update(c, Quat::Identity(), Vec3::Zero(), stepTo(q_d)).torque_B;
-      const Vec3 u_neg = update(c, Quat::Identity(), Vec3::Zero(), stepTo(negated(q_d))).torque_B;
+      const Vec3 u = update(c, Quat::Identity(), Vec3::Zero(), restAt(q_d)).torque_B;
+      const Vec3 u_neg = update(c, Quat::Identity(), Vec3::Zero(), restAt(negated(q_d))).torque_B;
       CHECK(u == u_neg);
     }
   }

@@ -1,14 +1,12 @@
-// References of SPEC §5.1: the step, and the rest-to-rest eigenaxis slew checked against its
-// own geometry (geodesic, numerical derivatives of the angle) and its limits.
+// References (fsw/README.md, "Reference"): the step, and the rest-to-rest eigenaxis slew
+// checked against its own geometry (geodesic, numerical derivatives of the angle) and its
+// limits.
 #include <cmath>
-#include <limits>
 
 #include "acs/reference.hpp"
 #include "acs/so3.hpp"
-
-// clang-format off
-#include <CppUTest/TestHarness.h>  // last: its operator new macro breaks Eigen
-// clang-format on
+#include "support/check.hpp"  // last: it includes CppUTest
+#include "support/rotations.hpp"
 
 using acs::Quat;
 using acs::Reference;
@@ -16,20 +14,13 @@ using acs::ReferenceConfig;
 using acs::ReferenceGenerator;
 using acs::ReferenceKind;
 using acs::Vec3;
+using acs::test::axisAngle;
+using acs::test::kEps;
+using acs::test::kInf;
+using acs::test::kNaN;
+using acs::test::negated;
 
 namespace {
-
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-constexpr double kInf = std::numeric_limits<double>::infinity();
-constexpr double kEps = std::numeric_limits<double>::epsilon();
-
-template <typename A, typename B>
-double maxAbsDiff(const Eigen::MatrixBase<A>& a, const Eigen::MatrixBase<B>& b) {
-  return (a - b).cwiseAbs().maxCoeff();
-}
-#define CHECK_CLOSE(expected, actual, tol) DOUBLES_EQUAL(0.0, maxAbsDiff(expected, actual), tol)
-
-Quat axisAngle(double angle, const Vec3& axis) { return Quat(Eigen::AngleAxisd(angle, axis)); }
 
 ReferenceConfig slewConfig(double rate_max, double accel_max) {
   ReferenceConfig c{};
@@ -62,7 +53,7 @@ struct SlewCase {
     gen.command(r, q_0, t0_s);
     return gen;
   }
-  //! SPEC brief: T = max(15 θ / (8 ω_max), sqrt((10/√3) θ / α_max)) for the quintic.
+  //! T = max(15 θ / (8 ω_max), sqrt((10/√3) θ / α_max)) for the quintic.
   double duration() const {
     return std::fmax(15.0 * angle / (8.0 * config.slew_rate_max),
                      std::sqrt(10.0 / std::sqrt(3.0) * angle / config.slew_accel_max));
@@ -114,7 +105,7 @@ TEST(Reference, SlewDurationIsTheSlowerOfTheRateAndAccelerationBounds) {
     ReferenceGenerator gen;
     gen.configure(s.config);
     Reference r;
-    r.q_ND = Quat(-s.target().coeffs());
+    r.q_ND = negated(s.target());
     gen.command(r, s.q_0, s.t0_s);
     DOUBLES_EQUAL(s.duration(), gen.slewDuration(), 4.0 * kEps * s.duration());
   }
@@ -209,7 +200,7 @@ TEST(Reference, SlewRespectsItsRateAndAccelerationLimits) {
 
 TEST(Reference, ZeroAngleSlewIsAStep) {
   const Quat q_now = axisAngle(0.9, Vec3(0.0, 0.0, 1.0));
-  for (const Quat& same : {q_now, Quat(-q_now.coeffs())}) {  // -q is the same attitude
+  for (const Quat& same : {q_now, negated(q_now)}) {  // -q is the same attitude
     ReferenceGenerator gen;
     gen.configure(defaultSlew());
     Reference target;

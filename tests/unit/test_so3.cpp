@@ -1,78 +1,27 @@
-// SO(3) toolkit (SPEC §2): Exp, Log, minus, 3-2-1 Euler angles, wrap.
+// The SO(3) toolkit (fsw/README.md, "Conventions"): Exp, Log, minus, 3-2-1 Euler angles, wrap.
 // Expected values come from closed forms written here (Rodrigues' formula, elementary
 // rotation matrices) or from Eigen's own AngleAxis, never from the code under test.
-#include <cfloat>
 #include <cmath>
 #include <random>
 #include <vector>
 
 #include "acs/so3.hpp"
-
-// clang-format off
-#include <CppUTest/TestHarness.h>  // last: its operator new macro breaks Eigen
-// clang-format on
+#include "support/check.hpp"  // last: it includes CppUTest
+#include "support/rotations.hpp"
 
 using acs::Euler321;
 using acs::kPi;
 using acs::Mat3;
 using acs::Quat;
 using acs::Vec3;
+using acs::test::euler321;  // by Eigen, independent of acs::fromEuler321
+using acs::test::euler321Matrix;
+using acs::test::kEps;
+using acs::test::maxAbsDiff;
+using acs::test::negated;
+using acs::test::rodrigues;
 
 namespace {
-
-constexpr double kEps = DBL_EPSILON;
-
-template <typename A, typename B>
-double maxAbsDiff(const Eigen::MatrixBase<A>& a, const Eigen::MatrixBase<B>& b) {
-  return (a - b).cwiseAbs().maxCoeff();
-}
-#define CHECK_CLOSE(expected, actual, tol) DOUBLES_EQUAL(0.0, maxAbsDiff(expected, actual), tol)
-
-//! Largest component difference between two quaternions taken as attitudes (q ~ -q).
-double attitudeDiff(const Quat& a, const Quat& b) {
-  return std::fmin(maxAbsDiff(a.coeffs(), b.coeffs()), maxAbsDiff(a.coeffs(), -b.coeffs()));
-}
-
-Mat3 crossMatrix(const Vec3& a) {
-  Mat3 m;
-  m << 0.0, -a.z(), a.y(), a.z(), 0.0, -a.x(), -a.y(), a.x(), 0.0;
-  return m;
-}
-
-//! Rodrigues: R = I + sin(t) K + (1 - cos(t)) K², K = [a]x for the unit axis a of phi.
-Mat3 rodrigues(const Vec3& phi) {
-  const double angle = phi.norm();
-  if (angle == 0.0) {
-    return Mat3::Identity();
-  }
-  const Mat3 K = crossMatrix(phi / angle);
-  return Mat3::Identity() + std::sin(angle) * K + (1.0 - std::cos(angle)) * K * K;
-}
-
-Mat3 rotX(double a) {
-  Mat3 m;
-  m << 1.0, 0.0, 0.0, 0.0, std::cos(a), -std::sin(a), 0.0, std::sin(a), std::cos(a);
-  return m;
-}
-Mat3 rotY(double a) {
-  Mat3 m;
-  m << std::cos(a), 0.0, std::sin(a), 0.0, 1.0, 0.0, -std::sin(a), 0.0, std::cos(a);
-  return m;
-}
-Mat3 rotZ(double a) {
-  Mat3 m;
-  m << std::cos(a), -std::sin(a), 0.0, std::sin(a), std::cos(a), 0.0, 0.0, 0.0, 1.0;
-  return m;
-}
-Mat3 euler321Matrix(double roll, double pitch, double yaw) {
-  return rotZ(yaw) * rotY(pitch) * rotX(roll);
-}
-
-//! The quaternion of 3-2-1 angles built by Eigen, independent of acs::fromEuler321.
-Quat eigenEuler321(double roll, double pitch, double yaw) {
-  return Quat(Eigen::AngleAxisd(yaw, Vec3::UnitZ()) * Eigen::AngleAxisd(pitch, Vec3::UnitY()) *
-              Eigen::AngleAxisd(roll, Vec3::UnitX()));
-}
 
 const Vec3 kAxes[] = {Vec3::UnitX(),
                       Vec3::UnitY(),
@@ -143,7 +92,7 @@ TEST(ExpLog, ExpInvertsLogUpToSignAndLogIsAtMostPi) {
     const Vec3 phi = acs::Log(q);
     // |Log| <= pi, allowing for the rounding of the norm itself.
     CHECK(phi.norm() <= kPi * (1.0 + 4.0 * kEps));
-    DOUBLES_EQUAL(0.0, attitudeDiff(q, acs::Exp(phi)), 4.0 * kEps);
+    CHECK_ATTITUDE_CLOSE(q, acs::Exp(phi), 4.0 * kEps);
   }
 }
 
@@ -152,24 +101,24 @@ TEST(ExpLog, LogNearMinusIdentityIsSmall) {
   for (const Vec3& axis : kAxes) {
     const Vec3 phi = 1e-7 * axis;
     const Quat q = acs::Exp(phi);
-    CHECK_CLOSE(phi, acs::Log(Quat(-q.coeffs())), 8.0 * kEps * 1e-7);
+    CHECK_CLOSE(phi, acs::Log(negated(q)), 8.0 * kEps * 1e-7);
   }
 }
 
 TEST(ExpLog, LogIsTheSameForQAndMinusQ) {
   for (const Quat& q : randomQuats(2000)) {
-    CHECK(acs::Log(q) == acs::Log(Quat(-q.coeffs())));
+    CHECK(acs::Log(q) == acs::Log(negated(q)));
   }
 }
 
 TEST(ExpLog, LogIsTheSameForQAndMinusQAtAHalfTurn) {
-  // w = 0 exactly: a half turn. q and -q are one attitude, so §2 and §5 (sign invariance)
-  // need one rotation vector for both, whichever of +-pi*a is chosen.
+  // w = 0 exactly: a half turn. q and -q are one attitude, so the conventions and the law (sign
+  // invariance) need one rotation vector for both, whichever of +-pi*a is chosen.
   for (const Vec3& axis : kAxes) {
     const Quat q(0.0, axis.x(), axis.y(), axis.z());
     const Vec3 phi = acs::Log(q);
     DOUBLES_EQUAL(kPi, phi.norm(), 4.0 * kEps);
-    CHECK_CLOSE(phi, acs::Log(Quat(-q.coeffs())), 0.0);
+    CHECK_CLOSE(phi, acs::Log(negated(q)), 0.0);
   }
 }
 
@@ -198,7 +147,7 @@ TEST(Minus, IsTheRotationFromDToBWithTheSameCoordinatesInBAndD) {
 }
 
 TEST(Minus, OfAKnownOffsetReturnsIt) {
-  const Quat q_ND = eigenEuler321(0.4, -0.7, 2.2);
+  const Quat q_ND = euler321(0.4, -0.7, 2.2);
   for (const Vec3& axis : kAxes) {
     const Vec3 delta = 1.3 * axis;
     const Quat q_NB = q_ND * Quat(Eigen::AngleAxisd(1.3, axis));
@@ -239,7 +188,7 @@ TEST(Euler, RoundTripsAwayFromGimbalLock) {
     for (int j = 0; j < kGrid; ++j) {
       for (int k = 0; k < kGrid; ++k) {
         const Euler321 in{gridAngle(i), gridPitch(j), gridAngle(k) - 0.05};
-        const Euler321 out = acs::toEuler321(eigenEuler321(in.roll, in.pitch, in.yaw));
+        const Euler321 out = acs::toEuler321(euler321(in.roll, in.pitch, in.yaw));
         // asin and atan2 lose 1/cos(pitch) of precision; 32 ulps covers the products.
         const double tol = 32.0 * kEps / std::cos(in.pitch);
         DOUBLES_EQUAL(0.0, acs::wrap(out.roll - in.roll), tol);
@@ -253,8 +202,8 @@ TEST(Euler, RoundTripsAwayFromGimbalLock) {
 }
 
 TEST(Euler, NonCanonicalAnglesComeBackCanonical) {
-  // SPEC §6 trial 5: (90°, 180°, 90°) is seen as (-90°, 0°, -90°).
-  const Euler321 out = acs::toEuler321(eigenEuler321(kPi / 2, kPi, kPi / 2));
+  // The study's trial 5: (90°, 180°, 90°) is seen as (-90°, 0°, -90°).
+  const Euler321 out = acs::toEuler321(euler321(kPi / 2, kPi, kPi / 2));
   DOUBLES_EQUAL(-kPi / 2, out.roll, 1e-15);
   DOUBLES_EQUAL(0.0, out.pitch, 1e-15);
   DOUBLES_EQUAL(-kPi / 2, out.yaw, 1e-15);
@@ -270,7 +219,7 @@ TEST(Euler, GimbalLockIsFiniteExactAndConsistent) {
       for (double roll : rolls) {
         for (double yaw : yaws) {
           const double pitch = sign * (kPi / 2 - offset);
-          const Quat q = eigenEuler321(roll, pitch, yaw);
+          const Quat q = euler321(roll, pitch, yaw);
           const Euler321 out = acs::toEuler321(q);
           CHECK(std::isfinite(out.roll) && std::isfinite(out.yaw));
           CHECK(out.pitch == sign * kPi / 2);
@@ -291,7 +240,7 @@ TEST(Euler, JustOutsideTheLockBandAllThreeAnglesAreResolved) {
   for (double d : {1e-5, 1e-4}) {
     for (double sign : {1.0, -1.0}) {
       const Euler321 in{0.7, sign * (kPi / 2 - d), -2.1};
-      const Euler321 out = acs::toEuler321(eigenEuler321(in.roll, in.pitch, in.yaw));
+      const Euler321 out = acs::toEuler321(euler321(in.roll, in.pitch, in.yaw));
       DOUBLES_EQUAL(in.roll, out.roll, 1e-9);
       DOUBLES_EQUAL(in.pitch, out.pitch, 1e-9);
       DOUBLES_EQUAL(in.yaw, out.yaw, 1e-9);
