@@ -9,8 +9,8 @@
 
 #include "acs/sim/imu.hpp"
 #include "acs/sim/rcs_actuator.hpp"
-
-#include <CppUTest/TestHarness.h>
+#include "support/check.hpp"  // last: it includes CppUTest
+#include "truth.hpp"
 
 using namespace acs;
 using Clock = std::chrono::steady_clock;
@@ -49,7 +49,7 @@ struct TrialTiming {
 template <class Commands>
 TrialTiming timeTrial(Commands commands) {
   sim::RigidBodyState start;
-  start.omega_BN_B = Vec3(0.012, -0.009, 0.015);  // [rad/s] about 1 °/s, off every axis
+  start.omega_BN_B = test::slowTumbleRate();
   sim::RigidBodyPlant body(inertiaFull(), start);
   sim::RcsActuator rcs;
   sim::Imu imu;

@@ -1,6 +1,7 @@
 // The CSM's IMU: gimbal angles read as CDU counts (round trips, roundings, the wrap at
 // ±180°), the platform lost for good at |MGA| = 85°, and the platform alignment q_NP, all
-// against gimbal angles taken from Eigen rotation matrices (no so3 code on the expected side).
+// against gimbal angles read off elementary rotation matrices (no so3 code on the expected
+// side).
 #include <Eigen/Geometry>
 #include <cmath>
 #include <cstdint>
@@ -8,12 +9,13 @@
 
 #include "acs/cdu.hpp"
 #include "acs/sim/imu.hpp"
-
-#include <CppUTest/TestHarness.h>
+#include "support/check.hpp"  // last: it includes CppUTest
+#include "support/rotations.hpp"
 
 using namespace acs;
 using acs::sim::cduCount;
 using acs::sim::Imu;
+using acs::test::euler321Matrix;
 
 namespace {
 
@@ -31,15 +33,7 @@ Angles gimbalsOf(const Mat3& R) {
 }
 
 Mat3 gimbalMatrix(double inner, double middle, double outer) {
-  return (Eigen::AngleAxisd(inner, Vec3::UnitY()) * Eigen::AngleAxisd(middle, Vec3::UnitZ()) *
-          Eigen::AngleAxisd(outer, Vec3::UnitX()))
-      .toRotationMatrix();
-}
-
-Mat3 matrix321(double roll, double pitch, double yaw) {
-  return (Eigen::AngleAxisd(yaw, Vec3::UnitZ()) * Eigen::AngleAxisd(pitch, Vec3::UnitY()) *
-          Eigen::AngleAxisd(roll, Vec3::UnitX()))
-      .toRotationMatrix();
+  return test::rotY(inner) * test::rotZ(middle) * test::rotX(outer);
 }
 
 Quat quatOf(const Mat3& R) { return Quat(R); }
@@ -165,10 +159,11 @@ TEST(Imu, PlatformAlignmentChangesTheGimbalAngles) {
   // The study's realigned platform, 3-2-1 (roll −40°, pitch 10°, yaw 26°), and the six
   // trial targets as 3-2-1 angles.
   const double d = kRadPerDeg;
-  const Mat3 R_NP = matrix321(-40.0 * d, 10.0 * d, 26.0 * d);
-  const Mat3 targets[] = {matrix321(0.1, -0.1, 0.2),          matrix321(0.0, 45 * d, 0.0),
-                          matrix321(90 * d, 0.0, 0.0),        matrix321(0.0, 90 * d, 0.0),
-                          matrix321(90 * d, 180 * d, 90 * d), matrix321(90 * d, 45 * d, -60 * d)};
+  const Mat3 R_NP = euler321Matrix(-40.0 * d, 10.0 * d, 26.0 * d);
+  const Mat3 targets[] = {
+      euler321Matrix(0.1, -0.1, 0.2),          euler321Matrix(0.0, 45 * d, 0.0),
+      euler321Matrix(90 * d, 0.0, 0.0),        euler321Matrix(0.0, 90 * d, 0.0),
+      euler321Matrix(90 * d, 180 * d, 90 * d), euler321Matrix(90 * d, 45 * d, -60 * d)};
   for (const Mat3& R_NB : targets) {
     Imu aligned(Euler321{-40.0 * d, 10.0 * d, 26.0 * d});
     Imu identity;
@@ -189,8 +184,8 @@ TEST(Imu, PlatformAlignmentChangesTheGimbalAngles) {
 TEST(Imu, Trial5PathLosesThePlatformUnlessRealigned) {
   // The eigenaxis path from the identity to trial 5's target, read at 300 points.
   const double d = kRadPerDeg;
-  const Eigen::AngleAxisd path(matrix321(90 * d, 180 * d, 90 * d));
-  const Mat3 R_NP = matrix321(-40.0 * d, 10.0 * d, 26.0 * d);
+  const Eigen::AngleAxisd path(euler321Matrix(90 * d, 180 * d, 90 * d));
+  const Mat3 R_NP = euler321Matrix(-40.0 * d, 10.0 * d, 26.0 * d);
   Imu identity;
   Imu aligned(Euler321{-40.0 * d, 10.0 * d, 26.0 * d});
   double first_lost_s = -1.0;

@@ -1,44 +1,38 @@
-// Metrics (SPEC §6.1) on synthetic trajectories whose values are known in closed form.
+// Metrics (sim/README.md, "Metrics") on synthetic trajectories whose values are known in
+// closed form.
 #include <cmath>
+#include <cstdio>
 
 #include "acs/sim/metrics.hpp"
 #include "acs/so3.hpp"
-
-#include <CppUTest/TestHarness.h>
+#include "support/check.hpp"  // last: it includes CppUTest
+#include "support/rotations.hpp"
 
 using namespace acs;
 using acs::sim::deviationFromArc;
 using acs::sim::MetricsAccumulator;
-
-namespace {
-// Rotation about a unit axis, written without Exp.
-Quat axisAngle(const Vec3& axis, double angle) {
-  Quat q(std::cos(0.5 * angle), 0.0, 0.0, 0.0);
-  q.vec() = std::sin(0.5 * angle) * axis;
-  return q;
-}
-}  // namespace
+using acs::test::axisAngle;  // (angle, axis), by Eigen's AngleAxis: no Exp
+using acs::test::negated;
 
 TEST_GROUP(Metrics){};
 
 TEST(Metrics, DeviationIsZeroOnTheArcAndTheOffsetOffIt) {
   const Vec3 z = Vec3::UnitZ();
-  const Quat q_d = axisAngle(z, 2.0);
+  const Quat q_d = axisAngle(2.0, z);
   for (double s : {0.0, 0.5, 1.3, 2.0}) {
-    DOUBLES_EQUAL(0.0, deviationFromArc(axisAngle(z, s), Quat::Identity(), q_d), 1e-12);
+    DOUBLES_EQUAL(0.0, deviationFromArc(axisAngle(s, z), Quat::Identity(), q_d), 1e-12);
     // Perpendicular offset δ from the point at s: the closest point is the one at s.
-    const Quat off = axisAngle(z, s) * axisAngle(Vec3::UnitX(), 0.3);
+    const Quat off = axisAngle(s, z) * axisAngle(0.3, Vec3::UnitX());
     DOUBLES_EQUAL(0.3, deviationFromArc(off, Quat::Identity(), q_d), 1e-12);
   }
   // Beyond the end of the arc the end point is closest.
-  DOUBLES_EQUAL(0.4, deviationFromArc(axisAngle(z, 2.4), Quat::Identity(), q_d), 1e-12);
-  DOUBLES_EQUAL(0.25, deviationFromArc(axisAngle(z, -0.25), Quat::Identity(), q_d), 1e-12);
+  DOUBLES_EQUAL(0.4, deviationFromArc(axisAngle(2.4, z), Quat::Identity(), q_d), 1e-12);
+  DOUBLES_EQUAL(0.25, deviationFromArc(axisAngle(-0.25, z), Quat::Identity(), q_d), 1e-12);
   // Either sign of either quaternion is the same arc.
-  DOUBLES_EQUAL(
-      0.3,
-      deviationFromArc(Quat(-(axisAngle(z, 1.0) * axisAngle(Vec3::UnitX(), 0.3)).coeffs()),
-                       Quat::Identity(), Quat(-q_d.coeffs())),
-      1e-12);
+  DOUBLES_EQUAL(0.3,
+                deviationFromArc(negated(axisAngle(1.0, z) * axisAngle(0.3, Vec3::UnitX())),
+                                 Quat::Identity(), negated(q_d)),
+                1e-12);
 }
 
 TEST(Metrics, EigenaxisRestToRestHasUnitPathRatio) {
@@ -48,22 +42,28 @@ TEST(Metrics, EigenaxisRestToRestHasUnitPathRatio) {
   const double h = 0.01;
   const int N = 1000;
   const Vec3 axis = Vec3(1.0, 2.0, -2.0) / 3.0;
-  const Quat q_d = axisAngle(axis, Theta);
+  const Quat q_d = axisAngle(Theta, axis);
   MetricsAccumulator m(Quat::Identity(), q_d, h);
   for (int k = 0; k <= N; ++k) {
     const double t = k * h;
     const double theta = 0.5 * Theta * (1.0 - std::cos(kPi * t / T));
     const double rate = 0.5 * Theta * kPi / T * std::sin(kPi * t / T);
-    m.add(t, axisAngle(axis, theta), rate * axis, Vec3(0.0, 2.0, 0.0), k == N);
+    m.add(t, axisAngle(theta, axis), rate * axis, Vec3(0.0, 2.0, 0.0), k == N);
   }
   const sim::Metrics r = m.result();
-  DOUBLES_EQUAL(Theta * kDegPerRad, r.initial_angle_deg, 1e-9);
+  // Angles in degrees to rounding: 10× the measured 1.4e-14° (initial) and 2.3e-14° (deviation).
+  DOUBLES_EQUAL(Theta * kDegPerRad, r.initial_angle_deg, 1.5e-13);
   DOUBLES_EQUAL(0.0, r.final_error_deg, 1e-9);
   CHECK_TRUE(r.path_ratio.has_value());
-  DOUBLES_EQUAL(1.0, *r.path_ratio, 1e-4);  // trapezoid error ~ h²
-  DOUBLES_EQUAL(0.0, r.max_deviation_deg, 1e-9);
+  // The trapezoid rule on |ω| = f(t) errs by (h²/12)(f'(T) − f'(0)) = −(h²/12) Θ (π/T)²
+  // (Euler–Maclaurin), so the ratio is 1 − (πh/T)²/12 = 1 − 8.2247e-7; the next term, of
+  // h⁴, is 1.4e-13, and the sum's rounding a few 1e-14.
+  const double trapezoid = 1.0 - std::pow(kPi * h / T, 2) / 12.0;
+  DOUBLES_EQUAL(trapezoid, *r.path_ratio, 1e-12);  // 7× the residual measured, 1.4e-13
+  DOUBLES_EQUAL(0.0, r.max_deviation_deg, 2.5e-13);
   DOUBLES_EQUAL(2.0, r.peak_torque_Nm, 1e-15);
-  DOUBLES_EQUAL(4.0 * N * h, r.effort, 1e-9);  // the last row's torque is not applied
+  // The last row's torque is not applied; the sum of 1000 terms rounds to 6.8e-13 (10× that).
+  DOUBLES_EQUAL(4.0 * N * h, r.effort, 7e-12);
   // Settles when θ > 0.98 Θ: 1 - cos(πt/T) > 1.96 → t > T acos(-0.96) / π.
   CHECK_TRUE(r.settle_s.has_value());
   const double t_settle = T * std::acos(-0.96) / kPi;
@@ -71,12 +71,12 @@ TEST(Metrics, EigenaxisRestToRestHasUnitPathRatio) {
 }
 
 TEST(Metrics, SettleIsTheLastEntryBelowAndEmptyWhenItLeaves) {
-  const Quat q_d = axisAngle(Vec3::UnitY(), 1.0);
+  const Quat q_d = axisAngle(1.0, Vec3::UnitY());
   const double errors[] = {1.0, 0.5, 0.01, 0.5, 0.015, 0.001};  // threshold 0.02
   MetricsAccumulator settles(Quat::Identity(), q_d, 1.0);
   MetricsAccumulator leaves(Quat::Identity(), q_d, 1.0);
   for (int k = 0; k < 6; ++k) {
-    const Quat q = axisAngle(Vec3::UnitY(), 1.0 - errors[k]);
+    const Quat q = axisAngle(1.0 - errors[k], Vec3::UnitY());
     settles.add(k, q, Vec3::Zero(), Vec3::Zero(), k == 5);
     leaves.add(k, k == 5 ? Quat::Identity() : q, Vec3::Zero(), Vec3::Zero(), k == 5);
   }

@@ -1,12 +1,12 @@
-// Plant (SPEC §4): order 4, torque-free conservation, exact principal-axis spin, and an
-// independent adaptive truth.
+// Plant (sim/README.md, "Plant"): order 4, torque-free conservation, exact principal-axis
+// spin, and an independent adaptive truth.
 #include <cmath>
+#include <cstdio>
 
 #include "acs/sim/plant.hpp"
 #include "acs/so3.hpp"
+#include "support/check.hpp"  // last: it includes CppUTest
 #include "truth.hpp"
-
-#include <CppUTest/TestHarness.h>
 
 using namespace acs;
 using acs::sim::RigidBodyPlant;
@@ -19,7 +19,7 @@ constexpr int kSteps = 1000;  // 20 s
 
 RigidBodyState tumble() {
   RigidBodyState s;
-  s.omega_BN_B = Vec3(0.3, -0.25, 0.3).normalized() * 0.5;  // |ω| = 0.5 rad/s, off every axis
+  s.omega_BN_B = test::fastTumbleRate();
   return s;
 }
 
@@ -46,26 +46,32 @@ TEST(Plant, GlobalOrderIsFour) {
   const double e_h2 = stateError(propagate(tumble(), kH / 2.0, kSteps * 2), reference);
   const double ratio = e_h / e_h2;
   CHECK_TRUE(e_h > 0.0);
-  CHECK_TRUE(ratio >= 12.0 && ratio <= 20.0);
+  CHECK_AT_LEAST(ratio, 12.0);
+  CHECK_AT_MOST(ratio, 20.0);
 }
 
 TEST(Plant, ConservesMomentumAndEnergyTorqueFree) {
   const Mat3 J = inertiaFull();
   RigidBodyPlant plant(J, tumble());
   const auto momentum = [&](const RigidBodyState& s) {
-    return (s.q_NB * (J * s.omega_BN_B)).norm();  // |H| in N
+    return test::momentum_N(J, s.q_NB, s.omega_BN_B);  // the vector H in N: attitude too
   };
-  const auto energy = [&](const RigidBodyState& s) {
-    return 0.5 * s.omega_BN_B.dot(J * s.omega_BN_B);
-  };
-  const double H0 = momentum(plant.state());
+  const auto energy = [&](const RigidBodyState& s) { return test::kineticEnergy(J, s.omega_BN_B); };
+  const Vec3 H0 = momentum(plant.state());
   const double T0 = energy(plant.state());
+  double drift_H = 0.0;
+  double drift_T = 0.0;
   for (int k = 0; k < kSteps; ++k) {
     plant.advance(Vec3::Zero(), kH);
-    CHECK_TRUE(std::fabs(momentum(plant.state()) / H0 - 1.0) <= 1e-9);
-    CHECK_TRUE(std::fabs(energy(plant.state()) / T0 - 1.0) <= 1e-9);
+    drift_H = std::fmax(drift_H, (momentum(plant.state()) - H0).norm() / H0.norm());
+    drift_T = std::fmax(drift_T, std::fabs(energy(plant.state()) / T0 - 1.0));
+    CHECK_AT_MOST(drift_H, 1e-9);  // the budget
+    CHECK_AT_MOST(drift_T, 1e-9);
     DOUBLES_EQUAL(1.0, plant.state().q_NB.norm(), 1e-14);
   }
+  // Measured: 2.8e-11 (RK4's attitude truncation at 0.5 rad/s) and 3.6e-13; 10× that.
+  CHECK_AT_MOST(drift_H, 3e-10);
+  CHECK_AT_MOST(drift_T, 4e-12);
 }
 
 TEST(Plant, PrincipalAxisSpinMatchesClosedForm) {
@@ -80,23 +86,39 @@ TEST(Plant, PrincipalAxisSpinMatchesClosedForm) {
       const double half = 0.5 * 0.5 * k * kH;
       Quat expected(std::cos(half), 0.0, 0.0, 0.0);
       expected.vec() = std::sin(half) * Vec3::Unit(axis);
-      CHECK_TRUE(angleBetween(plant.state().q_NB, expected) <= 1e-12);
-      CHECK_TRUE((plant.state().omega_BN_B - s.omega_BN_B).norm() <= 1e-15);
+      // Measured worst 3.4e-15 rad (rounding: RK4 is exact for a constant rate); 10× that.
+      CHECK_AT_MOST(angleBetween(plant.state().q_NB, expected), 3.5e-14);
+      CHECK_AT_MOST((plant.state().omega_BN_B - s.omega_BN_B).norm(), 1e-15);
     }
   }
 }
 
 TEST(Plant, MatchesAdaptiveTruthUnderConstantTorque) {
-  // A forced tumble: compare with Dormand–Prince at 1e-12 every step.
+  // A forced tumble: compare with Dormand–Prince at 1e-12 every step. The budget is the
+  // plant's accuracy requirement; the regression bounds hold what it achieves.
+  constexpr double kBudget_rad = 1e-6;
+  constexpr double kBudget_rad_s = 1e-8;
+  // Measured worst over the 20 s: 6.8e-10 rad, 1.0e-10 rad/s; the bounds are 10× that. A
+  // third-order plant (dexp⁻¹ without its Θ × (Θ × ω) / 12 term) is 3.6e-8 rad off.
+  constexpr double kRegression_rad = 7e-9;
+  constexpr double kRegression_rad_s = 1e-9;
   const Vec3 u(1500.0, -2500.0, 1200.0);  // [N·m]
   RigidBodyPlant plant(inertiaFull(), tumble());
-  test::State7 truth;
-  truth << 1.0, 0.0, 0.0, 0.0, tumble().omega_BN_B;
+  test::State7 truth = test::toState7(Quat::Identity(), tumble().omega_BN_B);
+  double worst_rad = 0.0;
+  double worst_rad_s = 0.0;
   for (int k = 0; k < kSteps; ++k) {
     plant.advance(u, kH);
     truth = test::integrateDopri(truth, kH, inertiaFull(), u, 1e-12);
-    const Quat q_truth(truth[0], truth[1], truth[2], truth[3]);
-    CHECK_TRUE(angleBetween(plant.state().q_NB, q_truth.normalized()) <= 1e-6);
-    CHECK_TRUE((plant.state().omega_BN_B - truth.tail<3>()).norm() <= 1e-8);
+    const double e_q = angleBetween(plant.state().q_NB, test::attitudeOf(truth));
+    const double e_w = (plant.state().omega_BN_B - test::rateOf(truth)).norm();
+    CHECK_AT_MOST(e_q, kBudget_rad);
+    CHECK_AT_MOST(e_w, kBudget_rad_s);
+    worst_rad = std::fmax(worst_rad, e_q);
+    worst_rad_s = std::fmax(worst_rad_s, e_w);
   }
+  std::printf("\n  plant vs truth, 20 s forced tumble: worst %.2e rad, %.2e rad/s\n", worst_rad,
+              worst_rad_s);
+  CHECK_AT_MOST(worst_rad, kRegression_rad);
+  CHECK_AT_MOST(worst_rad_s, kRegression_rad_s);
 }

@@ -10,9 +10,8 @@
 
 #include "acs/sim/rcs_actuator.hpp"
 #include "acs/so3.hpp"
+#include "support/check.hpp"  // last: it includes CppUTest
 #include "truth.hpp"
-
-#include <CppUTest/TestHarness.h>
 
 using namespace acs;
 using acs::sim::JetPeriod;
@@ -42,17 +41,11 @@ Vec3 jetTorque(int jet) { return rcs::nominalJets()[static_cast<std::size_t>(jet
 RigidBodyState slowTumble() {
   RigidBodyState s;
   s.q_NB = fromEuler321(Euler321{0.3, -0.2, 0.5});
-  s.omega_BN_B = Vec3(0.012, -0.009, 0.015);
+  s.omega_BN_B = test::slowTumbleRate();
   return s;
 }
 
-test::State7 toState7(const RigidBodyState& s) {
-  test::State7 x;
-  x << s.q_NB.w(), s.q_NB.x(), s.q_NB.y(), s.q_NB.z(), s.omega_BN_B;
-  return x;
-}
-
-Quat attitude(const test::State7& x) { return Quat(x[0], x[1], x[2], x[3]).normalized(); }
+test::State7 toState7(const RigidBodyState& s) { return test::toState7(s.q_NB, s.omega_BN_B); }
 
 // Dormand–Prince at 1e-12 over pieces of constant torque given by hand: (ticks, torque).
 test::State7 truthPeriod(test::State7 x, std::initializer_list<std::pair<int, Vec3>> pieces) {
@@ -83,11 +76,11 @@ TEST(RcsActuator, RollPulseFromRestMatchesClosedForm) {
     // Constant torque about a principal axis: ω linear and the angle quadratic in t, which
     // RK4 integrates exactly, so only rounding remains (1e-12 relative, 1e-15 absolute).
     DOUBLES_EQUAL(T * tau, Jxx * w.x(), 1e-12 * T * tau);  // angular impulse [N·m·s]
-    CHECK_TRUE(w.tail<2>().norm() <= 1e-15);
+    CHECK_AT_MOST(w.tail<2>().norm(), 1e-15);
     DOUBLES_EQUAL(angle, 2.0 * std::atan2(q.x(), q.w()), 1e-12 * angle);
-    CHECK_TRUE(q.vec().tail<2>().norm() <= 1e-15);
+    CHECK_AT_MOST(q.vec().tail<2>().norm(), 1e-15);
     DOUBLES_EQUAL(T * tau / kH, p.torque_avg_B.x(), 1e-12 * T);
-    CHECK_TRUE(p.torque_avg_B.tail<2>().norm() <= 1e-9);  // the table's rounding (0 here)
+    CHECK_AT_MOST(p.torque_avg_B.tail<2>().norm(), 1e-9);  // the table's rounding (0 here)
     LONGS_EQUAL(1U << rcs::jetIndex(kA, 3), p.on_mask);
     LONGS_EQUAL(1, p.starts);
     LONGS_EQUAL(sim::kNoBadJet, p.bad_jet);
@@ -111,17 +104,20 @@ TEST(RcsActuator, SplitAtEdgesBeatsAveragedTorqueOnAPulse) {
   for (int i = 0; i < 5; ++i) {
     averaged.advance(p.torque_avg_B, 0.02);
   }
-  const double e_split = angleBetween(split.state().q_NB, attitude(truth));
-  const double e_avg = angleBetween(averaged.state().q_NB, attitude(truth));
+  const double e_split = angleBetween(split.state().q_NB, test::attitudeOf(truth));
+  const double e_avg = angleBetween(averaged.state().q_NB, test::attitudeOf(truth));
   // Same impulse, but the averaged torque acts later on average: the attitude lags by
-  // |J⁻¹ T| τ (h − τ) / 2 (about 1.2e-5 rad here); 1 % covers the slow tumble's coupling.
+  // |J⁻¹ T| τ (h − τ) / 2 (about 1.2e-5 rad here), to the slow tumble's coupling.
   const double e_expected = (inertiaFull().inverse() * T).norm() * tau * (kH - tau) / 2.0;
-  DOUBLES_EQUAL(e_expected, e_avg, 0.01 * e_expected);
+  DOUBLES_EQUAL(e_expected, e_avg, 4e-4 * e_expected);  // measured 3.3e-5 of it: 10× that
   CHECK_TRUE(e_avg > 5e-6 && e_avg < 2e-5);
-  CHECK_TRUE(e_split * 100.0 <= e_avg);
-  const double r_split = (split.state().omega_BN_B - truth.tail<3>()).norm();
-  const double r_avg = (averaged.state().omega_BN_B - truth.tail<3>()).norm();
-  CHECK_TRUE(r_split <= 1e-12);
+  CHECK_AT_MOST(e_split * 100.0, e_avg);
+  // What the split achieves: 1.4e-17 rad and 1.7e-18 rad/s, rounding; the bounds allow about
+  // ten ulps of the unit quaternion and thirty of the 0.02 rad/s rate.
+  CHECK_AT_MOST(e_split, 1e-15);
+  const double r_split = (split.state().omega_BN_B - test::rateOf(truth)).norm();
+  const double r_avg = (averaged.state().omega_BN_B - test::rateOf(truth)).norm();
+  CHECK_AT_MOST(r_split, 1e-16);
   std::printf(
       "\n  23-tick pitch couple vs truth: averaged %.3e rad (closed form %.3e), %.2e rad/s;"
       " split %.2e rad, %.2e rad/s\n",
@@ -144,15 +140,15 @@ TEST(RcsActuator, StaggeredEdgesMatchAdaptiveTruthOverManyPeriods) {
   for (int k = 0; k < 20; ++k) {
     const JetPeriod p = rcs.apply(c, body);
     truth = truthPeriod(truth, {{23, t_all}, {38, t134}, {76, t13}, {23, t3}});
-    // The truth is good to its 1e-12 per step, some 100 steps a period; the bounds allow that
-    // over 20 periods. An edge one tick off is 8.5e-7 rad and 1.4e-5 rad/s off in one period.
-    e_q = std::max(e_q, angleBetween(body.state().q_NB, attitude(truth)));
-    e_w = std::max(e_w, (body.state().omega_BN_B - truth.tail<3>()).norm());
-    CHECK_TRUE(e_q <= 1e-10);
-    CHECK_TRUE(e_w <= 1e-11);
+    // Measured worst 4.5e-15 rad and 4.1e-16 rad/s over the 20 periods; the bounds are 10×
+    // that. An edge one tick off is 8.5e-7 rad and 1.4e-5 rad/s off in one period.
+    e_q = std::max(e_q, angleBetween(body.state().q_NB, test::attitudeOf(truth)));
+    e_w = std::max(e_w, (body.state().omega_BN_B - test::rateOf(truth)).norm());
+    CHECK_AT_MOST(e_q, 5e-14);
+    CHECK_AT_MOST(e_w, 5e-15);
     const Vec3 expected_avg =
         (137 * jetTorque(a1) + 23 * jetTorque(b1) + 160 * t3 + 61 * jetTorque(d4)) / 160.0;
-    CHECK_TRUE((p.torque_avg_B - expected_avg).norm() <= 1e-12 * expected_avg.norm());
+    CHECK_AT_MOST((p.torque_avg_B - expected_avg).norm(), 1e-12 * expected_avg.norm());
   }
   std::printf("\n  staggered edges, 20 periods vs truth: max %.2e rad, %.2e rad/s\n", e_q, e_w);
 }
@@ -162,10 +158,10 @@ TEST(RcsActuator, ConservesMomentumAndEnergyWithNoFiring) {
   RigidBodyState s;
   s.omega_BN_B = Vec3(0.02, -0.015, 0.025);  // [rad/s] about 2 °/s, off every axis
   RigidBodyPlant body(J, s);
-  const auto momentum_N = [&](const RigidBodyState& x) { return x.q_NB * (J * x.omega_BN_B); };
-  const auto energy = [&](const RigidBodyState& x) {
-    return 0.5 * x.omega_BN_B.dot(J * x.omega_BN_B);
+  const auto momentum_N = [&](const RigidBodyState& x) {
+    return test::momentum_N(J, x.q_NB, x.omega_BN_B);
   };
+  const auto energy = [&](const RigidBodyState& x) { return test::kineticEnergy(J, x.omega_BN_B); };
   const Vec3 H0 = momentum_N(body.state());
   const double E0 = energy(body.state());
   RcsActuator rcs;
@@ -177,8 +173,8 @@ TEST(RcsActuator, ConservesMomentumAndEnergyWithNoFiring) {
     // 2 °/s is below rounding; 15 000 steps of rounding stay far below 1e-12 relative.
     drift_H = std::max(drift_H, (momentum_N(body.state()) - H0).norm() / H0.norm());
     drift_E = std::max(drift_E, std::fabs(energy(body.state()) / E0 - 1.0));
-    CHECK_TRUE(drift_H <= 1e-12);
-    CHECK_TRUE(drift_E <= 1e-12);
+    CHECK_AT_MOST(drift_H, 1e-12);
+    CHECK_AT_MOST(drift_E, 1e-13);  // measured 9.8e-15: 10× that
   }
   std::printf("\n  300 s coast: max relative drift of H_N %.2e, of energy %.2e\n", drift_H,
               drift_E);
@@ -187,7 +183,7 @@ TEST(RcsActuator, ConservesMomentumAndEnergyWithNoFiring) {
 TEST(RcsActuator, NoFiringIsThePlantsOwnCoast) {
   // At the plant's fastest tumble (0.5 rad/s), where one 0.1 s RK4 step is 3e-10 rad off.
   RigidBodyState fast;
-  fast.omega_BN_B = Vec3(0.3, -0.25, 0.3).normalized() * 0.5;
+  fast.omega_BN_B = test::fastTumbleRate();
   RigidBodyPlant body(inertiaFull(), fast);
   RigidBodyPlant coast(inertiaFull(), fast);
   RcsActuator rcs;
@@ -197,8 +193,8 @@ TEST(RcsActuator, NoFiringIsThePlantsOwnCoast) {
       coast.advance(Vec3::Zero(), 0.02);
     }
     // Five sub-steps of 32 ticks: 32 × 0.625 ms is 0.02 s to an ulp.
-    CHECK_TRUE(angleBetween(body.state().q_NB, coast.state().q_NB) <= 1e-15);
-    CHECK_TRUE((body.state().omega_BN_B - coast.state().omega_BN_B).norm() <= 1e-17);
+    CHECK_AT_MOST(angleBetween(body.state().q_NB, coast.state().q_NB), 1e-15);
+    CHECK_AT_MOST((body.state().omega_BN_B - coast.state().omega_BN_B).norm(), 1e-17);
   }
 }
 
@@ -263,8 +259,8 @@ TEST(RcsActuator, ABadCommandFiresNothingAndTheBodyCoasts) {
   CHECK_TRUE(p.torque_avg_B.isZero(0.0) && p.propellant_kg == 0.0);
   LONGS_EQUAL(0, p.on_mask);
   LONGS_EQUAL(0, p.starts);
-  CHECK_TRUE(angleBetween(body.state().q_NB, coast.state().q_NB) <= 1e-15);
-  CHECK_TRUE((body.state().omega_BN_B - coast.state().omega_BN_B).norm() <= 1e-17);
+  CHECK_AT_MOST(angleBetween(body.state().q_NB, coast.state().q_NB), 1e-15);
+  CHECK_AT_MOST((body.state().omega_BN_B - coast.state().omega_BN_B).norm(), 1e-17);
   // A1 was cut by the refusal: firing it again is a start.
   LONGS_EQUAL(1, rcs.apply(command({{a1, 160}}), body).starts);
 }
@@ -277,10 +273,10 @@ TEST(RcsActuator, UsesTheJetTableItIsGiven) {
   RigidBodyPlant body;
   RcsActuator rcs(jets);
   const JetPeriod p = rcs.apply(command({{a3, 160}}), body);
-  CHECK_TRUE((p.torque_avg_B - 2.0 * jetTorque(a3)).norm() <= 1e-12 * jetTorque(a3).norm());
+  CHECK_AT_MOST((p.torque_avg_B - 2.0 * jetTorque(a3)).norm(), 1e-12 * jetTorque(a3).norm());
   RigidBodyPlant reference;
   for (int i = 0; i < 5; ++i) {
     reference.advance(2.0 * jetTorque(a3), 0.02);
   }
-  CHECK_TRUE((body.state().omega_BN_B - reference.state().omega_BN_B).norm() <= 1e-17);
+  CHECK_AT_MOST((body.state().omega_BN_B - reference.state().omega_BN_B).norm(), 1e-17);
 }

@@ -1,26 +1,26 @@
 // The closed loop: the study's finding, feedback linearization through the plant, sign
-// invariance, determinism, and the §4 accuracy against an independent truth loop.
+// invariance, determinism, and the plant's accuracy (sim/README.md, "Plant") against an
+// independent truth loop.
 #include <cmath>
+#include <cstdio>
 #include <sstream>
 #include <vector>
 
 #include "acs/sim/direct_link.hpp"
 #include "acs/sim/trial.hpp"
+#include "support/check.hpp"  // last: it includes CppUTest
+#include "support/inputs.hpp"
+#include "support/rotations.hpp"
 #include "truth.hpp"
 
-#include <CppUTest/TestHarness.h>
-
 using namespace acs;
+using acs::test::negated;
 
 namespace {
 
 const sim::Timing kTiming{};  // 50 Hz, 20 s
 
-ComponentConfig studyConfig(ErrorKind kind) {
-  ComponentConfig c;
-  c.controller.error = kind;
-  return c;
-}
+ComponentConfig studyConfig(ErrorKind kind) { return test::componentConfig(kind); }
 
 sim::TrialResult runDirect(const ComponentConfig& config, const sim::RunSpec& spec,
                            std::ostream* csv = nullptr) {
@@ -42,13 +42,13 @@ struct SignFlippingLink {
   bool flip_target;
   bool command(TargetIn t) {
     if (flip_target) {
-      t.q_ND.coeffs() = -t.q_ND.coeffs();
+      t.q_ND = negated(t.q_ND);
     }
     return inner.command(t);
   }
   bool exchange(StateIn s, TorqueOut& torque) {
     if (s.step % 2 == 1) {
-      s.q_NB.coeffs() = -s.q_NB.coeffs();
+      s.q_NB = negated(s.q_NB);
     }
     return inner.exchange(s, torque);
   }
@@ -59,9 +59,14 @@ struct SignFlippingLink {
 TEST_GROUP(Study){};
 
 TEST(Study, ManifoldSettlesEveryTrialWithinFiveHundredthsOfADegree) {
+  // The study's claim is 0.05°; the loop is deterministic and ends trial 5, the worst, at
+  // 0.0039°: the regression bound is 2× that.
+  constexpr double kClaim_deg = 0.05;
+  constexpr double kRegression_deg = 0.008;
   for (const sim::RunSpec& spec : sim::studyTrials()) {
     const sim::Metrics m = runDirect(studyConfig(ErrorKind::Manifold), spec).metrics;
-    CHECK_TRUE(m.final_error_deg < 0.05);
+    CHECK_AT_MOST(m.final_error_deg, kClaim_deg);
+    CHECK_AT_MOST(m.final_error_deg, kRegression_deg);
     CHECK_TRUE(m.settle_s.has_value());
   }
 }
@@ -79,7 +84,7 @@ TEST(Study, FeedbackLinearizationGivesLinearErrorDynamicsWithTheFullInertia) {
   // With J_m = J_full the law makes J ė_ω = −K_q e_q − K_ω e_ω at every t_k⁺, where
   // ė_ω = ω̇ + ω × ω_r − α_r and ω̇ is the plant's own dynamics under the held torque. On a
   // slew from the identity, so the feedforward is exercised; the reference is rebuilt here
-  // from SPEC §5.1's quintic. With J_simp the identity must fail.
+  // from the slew's quintic (fsw/README.md, "Reference"). With J_simp the identity must fail.
   const sim::RunSpec spec = sim::studyTrials()[5];
   for (DesignInertia inertia : {DesignInertia::Full, DesignInertia::Simplified}) {
     ComponentConfig c = studyConfig(ErrorKind::Manifold);
@@ -119,10 +124,12 @@ TEST(Study, FeedbackLinearizationGivesLinearErrorDynamicsWithTheFullInertia) {
           const Vec3 residual = J * (omega_dot + s.omega_BN_B.cross(omega_r) - alpha_r) - feedback;
           worst = std::fmax(worst, residual.norm() / (feedback.norm() + 1.0));
         });
+    // Measured: 2.3e-11 with J_full (the bound, 44× that, is rounding of 1e5-sized terms);
+    // 7.8 with J_simp, whose bound is a tenth of that.
     if (inertia == DesignInertia::Full) {
-      CHECK_TRUE(worst < 1e-9);
+      CHECK_AT_MOST(worst, 1e-9);
     } else {
-      CHECK_TRUE(worst > 1e-3);
+      CHECK_AT_LEAST(worst, 0.78);
     }
   }
 }
@@ -161,9 +168,22 @@ TEST(Study, RunsAreDeterministicAndAResetComponentRepeatsAFreshOne) {
 }
 
 TEST(Study, ClosedLoopMatchesAnIndependentAdaptiveTruth) {
-  // SPEC §4: the same ZOH closed loop with Dormand–Prince at 1e-12 per period; manifold on
-  // every trial, Euler on trials 1–3 (4–6 are chaotic under Euler error).
+  // The same ZOH closed loop with Dormand–Prince at 1e-12 per period; manifold on every
+  // trial, Euler on trials 1–3 (4–6 are chaotic under Euler error). The budgets are the
+  // plant's accuracy requirement; the regression bounds hold what the loop achieves.
+  constexpr double kBudget_rad = 1e-6;
+  constexpr double kBudget_rad_s = 1e-8;
+  constexpr double kBudgetTorque = 1e-6;  // of the run's peak torque
+  // Measured worst over the nine runs: 1.0e-10 rad, 8.6e-11 rad/s, 8.7e-11 of the peak
+  // torque; the bounds are 10× that. A third-order plant (dexp⁻¹ without its
+  // Θ × (Θ × ω) / 12 term) is 9.2e-9 rad and 3.9e-9 rad/s off.
+  constexpr double kRegression_rad = 1e-9;
+  constexpr double kRegression_rad_s = 9e-10;
+  constexpr double kRegressionTorque = 9e-10;
   const std::vector<sim::RunSpec> trials = sim::studyTrials();
+  double worst_rad = 0.0;
+  double worst_rad_s = 0.0;
+  double worst_torque = 0.0;
   for (ErrorKind kind : {ErrorKind::Manifold, ErrorKind::Euler}) {
     const std::size_t count = kind == ErrorKind::Manifold ? trials.size() : 3;
     for (std::size_t i = 0; i < count; ++i) {
@@ -186,21 +206,32 @@ TEST(Study, ClosedLoopMatchesAnIndependentAdaptiveTruth) {
       CHECK_TRUE(theirs.configure(studyConfig(kind)) == Status::Ok);
       LockstepExecutive executive(theirs);
       executive.onTarget(sim::targetCommand(trials[i], 1));
-      test::State7 x;
-      x << 1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0;
+      test::State7 x = test::toState7(Quat::Identity(), Vec3::Zero());
       for (std::size_t k = 0; k < states.size(); ++k) {
         StateIn s;
         s.run = 1;
         s.step = k;
         s.t_s = kTiming.time(k);
-        s.q_NB = Quat(x[0], x[1], x[2], x[3]).normalized();
-        s.omega_BN_B = x.tail<3>();
+        s.q_NB = test::attitudeOf(x);
+        s.omega_BN_B = test::rateOf(x);
         const Vec3 u = executive.onSample(s).command.torque_B;
-        CHECK_TRUE(angleBetween(states[k].q_NB, s.q_NB) <= 1e-6);
-        CHECK_TRUE((states[k].omega_BN_B - s.omega_BN_B).norm() <= 1e-8);
-        CHECK_TRUE((torques[k] - u).norm() <= 1e-6 * peak);
+        const double e_q = angleBetween(states[k].q_NB, s.q_NB);
+        const double e_w = (states[k].omega_BN_B - s.omega_BN_B).norm();
+        const double e_u = (torques[k] - u).norm() / peak;
+        CHECK_AT_MOST(e_q, kBudget_rad);
+        CHECK_AT_MOST(e_w, kBudget_rad_s);
+        CHECK_AT_MOST(e_u, kBudgetTorque);
+        worst_rad = std::fmax(worst_rad, e_q);
+        worst_rad_s = std::fmax(worst_rad_s, e_w);
+        worst_torque = std::fmax(worst_torque, e_u);
         x = test::integrateDopri(x, kTiming.h(), inertiaFull(), u, 1e-12);
       }
     }
   }
+  std::printf(
+      "\n  closed loop vs truth, 9 trials: worst %.2e rad, %.2e rad/s, %.2e of peak torque\n",
+      worst_rad, worst_rad_s, worst_torque);
+  CHECK_AT_MOST(worst_rad, kRegression_rad);
+  CHECK_AT_MOST(worst_rad_s, kRegression_rad_s);
+  CHECK_AT_MOST(worst_torque, kRegressionTorque);
 }

@@ -1,14 +1,48 @@
-// An independent truth for the plant: adaptive Dormand–Prince 5(4) on the plain ODE in R⁷,
-// q̇ = ½ q ⊗ [0, ω] written out by hand, J ω̇ = −ω × Jω + u. Shares no code with sim/.
+// An independent truth for the plant tests: adaptive Dormand–Prince 5(4) on the plain ODE in
+// R⁷, q̇ = ½ q ⊗ [0, ω] written out by hand, J ω̇ = −ω × Jω + u, its invariants, and the
+// tumbles the plant tests start from. Shares no code with sim/.
 #pragma once
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 
 namespace acs::test {
 
 using State7 = Eigen::Matrix<double, 7, 1>;  //!< [qw, qx, qy, qz, wx, wy, wz]
+
+inline State7 toState7(const Eigen::Quaterniond& q_NB, const Eigen::Vector3d& omega_BN_B) {
+  State7 x;
+  x << q_NB.w(), q_NB.x(), q_NB.y(), q_NB.z(), omega_BN_B;
+  return x;
+}
+
+//! The attitude of a truth state, normalized (the plain ODE lets |q| drift).
+inline Eigen::Quaterniond attitudeOf(const State7& x) {
+  return Eigen::Quaterniond(x[0], x[1], x[2], x[3]).normalized();
+}
+
+inline Eigen::Vector3d rateOf(const State7& x) { return x.tail<3>(); }
+
+//! The angular momentum in N, H_N = R(q_NB) J ω, conserved torque-free.
+inline Eigen::Vector3d momentum_N(const Eigen::Matrix3d& J, const Eigen::Quaterniond& q_NB,
+                                  const Eigen::Vector3d& omega_BN_B) {
+  return q_NB * (J * omega_BN_B);
+}
+
+//! The kinetic energy ½ ωᵀ J ω, conserved torque-free.
+inline double kineticEnergy(const Eigen::Matrix3d& J, const Eigen::Vector3d& omega_BN_B) {
+  return 0.5 * omega_BN_B.dot(J * omega_BN_B);
+}
+
+//! The plant's fastest tumble, |ω| = 0.5 rad/s off every axis.
+inline Eigen::Vector3d fastTumbleRate() {
+  return Eigen::Vector3d(0.3, -0.25, 0.3).normalized() * 0.5;
+}
+
+//! A slow tumble off every axis, at the rates a CSM slew reaches (about 1 °/s) [rad/s].
+inline Eigen::Vector3d slowTumbleRate() { return Eigen::Vector3d(0.012, -0.009, 0.015); }
 
 inline State7 rigidBodyRate(const State7& s, const Eigen::Matrix3d& J, const Eigen::Matrix3d& J_inv,
                             const Eigen::Vector3d& u) {

@@ -7,11 +7,8 @@
 #include <csignal>
 #include <cstdlib>
 
-#include "acs/eigen.hpp"  // first: it defines eigen_assert before Eigen is included
-
-// clang-format off
-#include <CppUTest/TestHarness.h>  // last: its operator new macro breaks Eigen
-// clang-format on
+#include "acs/eigen.hpp"      // first: it defines eigen_assert before Eigen is included
+#include "support/check.hpp"  // last: it includes CppUTest
 
 #ifdef ACS_HAVE_GCOV             // preset coverage: libgcov's reset and flush
 extern "C" void __gcov_reset();  // NOLINT(bugprone-reserved-identifier)

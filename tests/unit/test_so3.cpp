@@ -226,8 +226,10 @@ TEST(Euler, GimbalLockIsFiniteExactAndConsistent) {
           CHECK(out.roll == 0.0);
           CHECK(out.yaw > -kPi && out.yaw <= kPi);
           // Only yaw -+ roll is observable: Rz(y) Ry(+-pi/2) Rx(r) = Rz(y -+ r) Ry(+-pi/2).
-          DOUBLES_EQUAL(0.0, acs::wrap(out.yaw - (yaw - sign * roll)), 1e-9);
-          CHECK_CLOSE(q.toRotationMatrix(), euler321Matrix(out.roll, out.pitch, out.yaw), 1e-9);
+          // yaw to ~20 ulps of pi (measured 1 ulp); the matrix to 10× the measured 1e-13,
+          // the pitch offset from lock that the locked solution drops.
+          DOUBLES_EQUAL(0.0, acs::wrap(out.yaw - (yaw - sign * roll)), 1e-14);
+          CHECK_CLOSE(q.toRotationMatrix(), euler321Matrix(out.roll, out.pitch, out.yaw), 1e-12);
         }
       }
     }
@@ -242,7 +244,7 @@ TEST(Euler, JustOutsideTheLockBandAllThreeAnglesAreResolved) {
       const Euler321 in{0.7, sign * (kPi / 2 - d), -2.1};
       const Euler321 out = acs::toEuler321(euler321(in.roll, in.pitch, in.yaw));
       DOUBLES_EQUAL(in.roll, out.roll, 1e-9);
-      DOUBLES_EQUAL(in.pitch, out.pitch, 1e-9);
+      DOUBLES_EQUAL(in.pitch, out.pitch, 2e-11);  // measured 2e-12: 10× that
       DOUBLES_EQUAL(in.yaw, out.yaw, 1e-9);
     }
   }
