@@ -1,8 +1,10 @@
 # libFuzzer target of the flight component (preset fuzz: clang-14, ASan + UBSan, -O1 with
 # Eigen's assertions on). The root CMakeLists adds -fsanitize=address,undefined and
 # fuzzer-no-link to every object; the fuzzer's own main is linked here only.
+# The test scaffold's framework-free headers (numbers, rotations, outputs) serve it too.
+add_subdirectory(${PROJECT_SOURCE_DIR}/tests/support ${CMAKE_CURRENT_BINARY_DIR}/support)
 add_executable(fuzz_component fuzz_component.cpp)
-target_link_libraries(fuzz_component PRIVATE acs::fsw)
+target_link_libraries(fuzz_component PRIVATE acs::fsw acs_test_support)
 target_compile_options(fuzz_component PRIVATE -Wall -Wextra -Wpedantic -Werror)
 target_link_options(fuzz_component PRIVATE -fsanitize=fuzzer)
 

@@ -1,15 +1,17 @@
-// libFuzzer target of the FSW component (issue 6, item 4).
+// libFuzzer target of the FSW component.
 //
 // Decodes arbitrary bytes into a ComponentConfig and a sequence of operations: states
 // (valid, slightly off-unit, non-finite, raw bit patterns; new, repeated or older step
 // numbers), missing states (nullptr), targets (valid, too short, non-finite, raw), resets,
 // reconfigurations and bursts. Drives acs::AttitudeControlComponent directly or through
-// acs::LockstepExecutive, and after every step checks the rules of SPEC §7 against an
-// independent model; any violation prints what broke and aborts:
+// acs::LockstepExecutive, and after every step checks the component contract
+// (fsw/README.md, "Validation and modes") against an independent model that states the
+// contract's numbers itself; any violation prints what broke and aborts:
 //   - the torque is finite, and within the per-axis limit when the accepted configuration
 //     is torque-limited; it is zero in SAFE before any valid state; it is held on a bad,
 //     missing or ignored state outside SAFE;
-//   - the mode moves only as §7 allows: STANDBY -> TRACK once a valid target was accepted,
+//   - the mode moves only as the contract allows: STANDBY -> TRACK once a valid target was
+//   accepted,
 //     -> SAFE after (exactly when) 5 consecutive invalid or missing states, out of SAFE only
 //     after 3 consecutive valid states, never TRACK -> STANDBY; reset/configure -> STANDBY;
 //   - the counters (rejected states and targets, stale steps) never decrease except on a
@@ -32,12 +34,13 @@
 
 #include "acs/component.hpp"
 #include "acs/executive.hpp"
+#include "support/outputs.hpp"
+#include "support/rotations.hpp"
 
 namespace {
 
 using acs::AttitudeControlComponent;
 using acs::ComponentConfig;
-using acs::ComponentLimits;
 using acs::LockstepExecutive;
 using acs::Mode;
 using acs::Quat;
@@ -49,9 +52,18 @@ using acs::Telemetry;
 using acs::Vec3;
 namespace fault = acs::fault;
 
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-constexpr double kInf = std::numeric_limits<double>::infinity();
+using acs::kPi;
+using acs::test::kInf;
+using acs::test::kNaN;
+
+// The contract's numbers, stated here and not read from acs/component.hpp, so that a changed
+// threshold in the flight code is a violation instead of a changed model.
+constexpr std::uint32_t kBadToSafe = 5;          //!< consecutive invalid or missing states
+constexpr std::uint32_t kGoodToLeaveSafe = 3;    //!< consecutive valid states
+constexpr double kQuatNormTolerance = 1e-3;      //!< | |q| - 1 | allowed in a state
+constexpr double kMaxRate_rad_s = 10.0;          //!< |omega| of a state, |omega_d| of a target
+constexpr double kMinTargetNorm = 0.5;           //!< |q_d| below it: rejected
+constexpr double kMaxTargetAccel_rad_s2 = 10.0;  //!< |omega_dot_d| of a target
 
 [[noreturn]] void violation(const char* what, std::uint64_t op) {
   std::fprintf(stderr, "fuzz_component: invariant violated at operation %llu: %s\n",
@@ -121,8 +133,7 @@ class Reader {
     const double roll = angle();
     const double pitch = angle() / 2.0;
     const double yaw = angle();
-    return Quat(Eigen::AngleAxisd(yaw, Vec3::UnitZ()) * Eigen::AngleAxisd(pitch, Vec3::UnitY()) *
-                Eigen::AngleAxisd(roll, Vec3::UnitX()));
+    return acs::test::euler321(roll, pitch, yaw);
   }
 
   //! A vector with components in [-limit, limit) from three bytes.
@@ -268,16 +279,15 @@ TargetIn readTarget(Reader& in) {
   return t;
 }
 
-// ---- The model of SPEC §7 ---------------------------------------------------------------
+// ---- The model of the contract ------------------------------------------------------------
 
 enum class Input { Valid, Invalid, Missing, Ignored };
 
 bool validTarget(const TargetIn& t) {
   const double norm = t.q_ND.norm();
-  return std::isfinite(norm) && norm >= ComponentLimits::kMinTargetNorm &&
-         t.omega_DN_D.allFinite() && t.omega_dot_DN_D.allFinite() &&
-         t.omega_DN_D.norm() <= ComponentLimits::kMaxRate &&
-         t.omega_dot_DN_D.norm() <= ComponentLimits::kMaxTargetAccel;
+  return std::isfinite(norm) && norm >= kMinTargetNorm && t.omega_DN_D.allFinite() &&
+         t.omega_dot_DN_D.allFinite() && t.omega_DN_D.norm() <= kMaxRate_rad_s &&
+         t.omega_dot_DN_D.norm() <= kMaxTargetAccel_rad_s2;
 }
 
 class Model {
@@ -309,8 +319,8 @@ class Model {
     }
     const bool finite =
         std::isfinite(s->t_s) && s->q_NB.coeffs().allFinite() && s->omega_BN_B.allFinite();
-    if (!finite || std::fabs(s->q_NB.norm() - 1.0) > ComponentLimits::kQuatNormTolerance ||
-        !(s->omega_BN_B.norm() <= ComponentLimits::kMaxRate)) {
+    if (!finite || std::fabs(s->q_NB.norm() - 1.0) > kQuatNormTolerance ||
+        !(s->omega_BN_B.norm() <= kMaxRate_rad_s)) {
       return Input::Invalid;
     }
     return Input::Valid;
@@ -407,10 +417,10 @@ class Model {
       violation("an ignored state changed the mode", op);
     }
     if (after != before) {
-      if (after == Mode::Safe && bad < ComponentLimits::kBadToSafe) {
+      if (after == Mode::Safe && bad < kBadToSafe) {
         violation("SAFE before 5 consecutive invalid or missing states", op);
       }
-      if (before == Mode::Safe && good < ComponentLimits::kGoodToTrack) {
+      if (before == Mode::Safe && good < kGoodToLeaveSafe) {
         violation("left SAFE before 3 consecutive valid states", op);
       }
       if (after == Mode::Track && !has_target) {
@@ -421,10 +431,10 @@ class Model {
       }
     }
     if (input != Input::Ignored) {
-      if (bad >= ComponentLimits::kBadToSafe && after != Mode::Safe) {
+      if (bad >= kBadToSafe && after != Mode::Safe) {
         violation("not SAFE after 5 consecutive invalid or missing states", op);
       }
-      if (good >= ComponentLimits::kGoodToTrack && after == Mode::Safe) {
+      if (good >= kGoodToLeaveSafe && after == Mode::Safe) {
         violation("still SAFE after 3 consecutive valid states", op);
       }
       if (after != Mode::Safe && after != (has_target ? Mode::Track : Mode::Standby)) {
@@ -495,18 +505,6 @@ bool sameConfig(const ComponentConfig& a, const ComponentConfig& b) {
          a.reference.kind == b.reference.kind &&
          same(a.reference.slew_rate_max, b.reference.slew_rate_max) &&
          same(a.reference.slew_accel_max, b.reference.slew_accel_max);
-}
-
-bool sameOutput(const StepOut& a, const StepOut& b) {
-  const Telemetry& x = a.telemetry;
-  const Telemetry& y = b.telemetry;
-  return a.answered == b.answered && a.command.run == b.command.run &&
-         a.command.step == b.command.step && a.command.torque_B == b.command.torque_B &&
-         x.run == y.run && x.step == y.step && x.mode == y.mode && x.faults == y.faults &&
-         x.attitude_error == y.attitude_error && x.rate_error == y.rate_error &&
-         (x.error_angle == y.error_angle) && x.torque_B == y.torque_B &&
-         x.rejected_states == y.rejected_states && x.rejected_targets == y.rejected_targets &&
-         x.stale_steps == y.stale_steps;
 }
 
 // ---- Drivers ----------------------------------------------------------------------------
@@ -604,7 +602,8 @@ void runExecutive(Reader& in, AttitudeControlComponent& fsw, AttitudeControlComp
     const TargetIn* tp = pending ? &in_force : nullptr;
     pending = false;
     const StepOut expected = shadow.step(s, tp);
-    if (!sameOutput(out, expected)) {
+    if (const char* field = acs::test::firstDifference(expected, out)) {
+      std::fprintf(stderr, "fuzz_component: the executive's output differs in %s\n", field);
       violation("the executive differs from its documented rules", op);
     }
     model.check(s, tp, out, op);
