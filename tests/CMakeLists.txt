@@ -18,3 +18,5 @@ add_subdirectory(cli)
 add_subdirectory(study)
 add_subdirectory(sil)
 add_subdirectory(target/host)
+# The PIL recorder builds its study configuration from the scaffold too.
+target_link_libraries(acs-pil-record PRIVATE acs_test_support)

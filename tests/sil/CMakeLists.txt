@@ -1,7 +1,7 @@
 # SIL over real Fast DDS processes. Each test uses its own domain (two pairs on one domain
 # would cross-talk) and kills what it starts.
 add_executable(sil_probe sil_probe.cpp)
-target_link_libraries(sil_probe PRIVATE acs::bus acs_warnings)
+target_link_libraries(sil_probe PRIVATE acs::bus acs_test_support acs_warnings)
 
 set(SIL_ENV "ACS_BIN=${CMAKE_RUNTIME_OUTPUT_DIRECTORY}")
 # The tests take the domains BASE .. BASE+9. Build trees whose suites may run at the same

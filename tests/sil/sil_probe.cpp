@@ -7,8 +7,11 @@
 
 #include "acs/bus/dds_link.hpp"
 #include "acs/bus/wire.hpp"
+#include "support/inputs.hpp"
+#include "support/rotations.hpp"
 
 using namespace acs;
+using acs::test::stateAt;
 
 namespace {
 
@@ -50,33 +53,21 @@ int badInput(bus::Participant& p) {
   if (!link.connect() || !bus::waitForMatch(telemetry, bus::Seconds(10.0))) {
     return fail(link.error());
   }
-  TargetIn target;
-  target.seq = 1;
-  target.q_ND = Quat(std::cos(0.5), std::sin(0.5), 0.0, 0.0);
+  const TargetIn target = test::targetAt(test::axisAngle(1.0, Vec3::UnitX()));
   if (!link.command(target)) {
     return fail(link.error());
   }
-  const double nan = std::nan("");
   struct Case {
     const char* what;
     StateIn state;
     bool answered;
   };
-  const auto state = [](std::uint64_t step, Quat q, Vec3 w) {
-    StateIn s;
-    s.run = 7;
-    s.step = step;
-    s.t_s = 0.02 * static_cast<double>(step);
-    s.q_NB = q;
-    s.omega_BN_B = w;
-    return s;
-  };
   const Case cases[] = {
-      {"valid", state(0, Quat::Identity(), Vec3::Zero()), true},
-      {"NaN rate", state(1, Quat::Identity(), Vec3(nan, 0.0, 0.0)), true},
-      {"non-unit quaternion", state(2, Quat(2.0, 0.0, 0.0, 0.0), Vec3::Zero()), true},
-      {"valid", state(3, Quat::Identity(), Vec3::Zero()), true},
-      {"old step number", state(1, Quat::Identity(), Vec3::Zero()), false},
+      {"valid", stateAt(0, Quat::Identity(), Vec3::Zero()), true},
+      {"NaN rate", stateAt(1, Quat::Identity(), Vec3(test::kNaN, 0.0, 0.0)), true},
+      {"non-unit quaternion", stateAt(2, Quat(2.0, 0.0, 0.0, 0.0), Vec3::Zero()), true},
+      {"valid", stateAt(3, Quat::Identity(), Vec3::Zero()), true},
+      {"old step number", stateAt(1, Quat::Identity(), Vec3::Zero()), false},
   };
   std::uint32_t expected_rejections = 0;
   for (const Case& c : cases) {
@@ -105,7 +96,7 @@ int badInput(bus::Participant& p) {
   if (!link.command(zero)) {
     return fail(link.error());
   }
-  const StateIn next = state(4, Quat::Identity(), Vec3::Zero());
+  const StateIn next = stateAt(4, Quat::Identity(), Vec3::Zero());
   link.publish(next);
   const auto torque = link.awaitTorque(next.run, next.step, bus::Seconds(2.0));
   const auto t = telemetryOf(telemetry, next.step);

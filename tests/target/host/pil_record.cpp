@@ -1,4 +1,4 @@
-// acs-pil-record: the host side of the processor-in-the-loop comparison (issue 5, item 3).
+// acs-pil-record: the host side of the processor-in-the-loop comparison.
 //
 //   acs-pil-record header OUT.hpp
 //       Runs the six study trials for both error kinds (default configuration otherwise:
@@ -37,6 +37,7 @@
 #include "acs/sim/direct_link.hpp"
 #include "acs/sim/trial.hpp"
 #include "acs/so3.hpp"
+#include "support/inputs.hpp"
 
 using namespace acs;
 
@@ -61,13 +62,8 @@ struct Recording {
 
 const char* kindName(ErrorKind kind) { return kind == ErrorKind::Euler ? "euler" : "manifold"; }
 
-// The study's default configuration with the given error kind.
-ComponentConfig studyConfig(ErrorKind kind) {
-  ComponentConfig c;
-  c.controller = defaultControllerConfig(GainShape::Scalar);
-  c.controller.error = kind;
-  return c;
-}
+// The study's default configuration (scalar gains) with the given error kind.
+ComponentConfig studyConfig(ErrorKind kind) { return test::componentConfig(kind); }
 
 // A Link for sim::runClosedLoop: the DirectLink, with every message it carries recorded.
 class RecordingLink {
