@@ -2,9 +2,7 @@
 # acs-trials: the output layout and formats, and a clear one-line answer (exit 2) to bad input.
 set -euo pipefail
 bin=$1
-out=$(mktemp -d)
-trap 'rm -rf "$out"' EXIT
-fail() { echo "FAIL: $*" >&2; exit 1; }
+source "$(dirname "$0")/bad_input.sh"
 
 "$bin" --out "$out/r" >"$out/table.txt"
 csvs=$(find "$out/r" -name '*.csv' ! -name summary.csv | wc -l)
@@ -40,7 +38,6 @@ grep -q '^trial6 ' "$out/table.txt" || fail "the table was not printed"
 [ -f "$out/c/manifold-fl-off-full/manifold/trial1.csv" ] || fail "missing manifold-fl-off-full run"
 
 # Bad input: exit 2 and one line naming the flag and what is allowed.
-source "$(dirname "$0")/bad_input.sh"
 check_bad "one of euler|manifold|both" --error foo
 check_bad "not a decimal number in (0, 1e12]" --kq -1
 check_bad "not a decimal number in (0, 1e12]" --kw nan

@@ -6,24 +6,7 @@
 set -euo pipefail
 bin=$1
 root=$(cd "$(dirname "$0")/../.." && pwd)
-out=$(mktemp -d)
-trap 'rm -rf "$out"' EXIT
-fail() { echo "FAIL: $*" >&2; exit 1; }
-source "$root/tools/lib/common.sh"
-# expect RC PATTERN CMD...: CMD exits RC and prints exactly one stderr line matching PATTERN.
-expect() {
-  local want=$1 pattern=$2
-  shift 2
-  set +e
-  "$@" >"$out/stdout" 2>"$out/stderr"
-  local rc=$?
-  set -e
-  [ "$rc" -eq "$want" ] || fail "'$*' exited $rc, not $want: $(cat "$out/stderr")"
-  [ "$(wc -l <"$out/stderr")" -eq 1 ] || fail "'$*' printed not one line: $(cat "$out/stderr")"
-  grep -q -- "$pattern" "$out/stderr" || fail "'$*' says '$(cat "$out/stderr")', not '$pattern'"
-}
-# no_partials DIR: no temporary file of an unfinished write is left behind.
-no_partials() { [ -z "$(find "$1" -name '.*.partial-*')" ] || fail "partial files left in $1"; }
+source "$root/tests/cli/bad_input.sh"
 
 # tools/study never empties a folder it did not write, and --help prints usage.
 mkdir -p "$out/mine/experiments"

@@ -105,20 +105,16 @@ TEST(Plant, MatchesAdaptiveTruthUnderConstantTorque) {
   const Vec3 u(1500.0, -2500.0, 1200.0);  // [N·m]
   RigidBodyPlant plant(inertiaFull(), tumble());
   test::State7 truth = test::toState7(Quat::Identity(), tumble().omega_BN_B);
-  double worst_rad = 0.0;
-  double worst_rad_s = 0.0;
+  test::BudgetedWorst e_q("attitude error [rad] within its budget", kBudget_rad);
+  test::BudgetedWorst e_w("rate error [rad/s] within its budget", kBudget_rad_s);
   for (int k = 0; k < kSteps; ++k) {
     plant.advance(u, kH);
     truth = test::integrateDopri(truth, kH, inertiaFull(), u, 1e-12);
-    const double e_q = angleBetween(plant.state().q_NB, test::attitudeOf(truth));
-    const double e_w = (plant.state().omega_BN_B - test::rateOf(truth)).norm();
-    CHECK_AT_MOST(e_q, kBudget_rad);
-    CHECK_AT_MOST(e_w, kBudget_rad_s);
-    worst_rad = std::fmax(worst_rad, e_q);
-    worst_rad_s = std::fmax(worst_rad_s, e_w);
+    e_q.add(angleBetween(plant.state().q_NB, test::attitudeOf(truth)));
+    e_w.add((plant.state().omega_BN_B - test::rateOf(truth)).norm());
   }
-  std::printf("\n  plant vs truth, 20 s forced tumble: worst %.2e rad, %.2e rad/s\n", worst_rad,
-              worst_rad_s);
-  CHECK_AT_MOST(worst_rad, kRegression_rad);
-  CHECK_AT_MOST(worst_rad_s, kRegression_rad_s);
+  std::printf("\n  plant vs truth, 20 s forced tumble: worst %.2e rad, %.2e rad/s\n", e_q.worst(),
+              e_w.worst());
+  CHECK_AT_MOST(e_q.worst(), kRegression_rad);
+  CHECK_AT_MOST(e_w.worst(), kRegression_rad_s);
 }

@@ -181,9 +181,9 @@ TEST(Study, ClosedLoopMatchesAnIndependentAdaptiveTruth) {
   constexpr double kRegression_rad_s = 9e-10;
   constexpr double kRegressionTorque = 9e-10;
   const std::vector<sim::RunSpec> trials = sim::studyTrials();
-  double worst_rad = 0.0;
-  double worst_rad_s = 0.0;
-  double worst_torque = 0.0;
+  test::BudgetedWorst e_q("attitude error [rad] within its budget", kBudget_rad);
+  test::BudgetedWorst e_w("rate error [rad/s] within its budget", kBudget_rad_s);
+  test::BudgetedWorst e_u("torque error [of the peak] within its budget", kBudgetTorque);
   for (ErrorKind kind : {ErrorKind::Manifold, ErrorKind::Euler}) {
     const std::size_t count = kind == ErrorKind::Manifold ? trials.size() : 3;
     for (std::size_t i = 0; i < count; ++i) {
@@ -215,23 +215,17 @@ TEST(Study, ClosedLoopMatchesAnIndependentAdaptiveTruth) {
         s.q_NB = test::attitudeOf(x);
         s.omega_BN_B = test::rateOf(x);
         const Vec3 u = executive.onSample(s).command.torque_B;
-        const double e_q = angleBetween(states[k].q_NB, s.q_NB);
-        const double e_w = (states[k].omega_BN_B - s.omega_BN_B).norm();
-        const double e_u = (torques[k] - u).norm() / peak;
-        CHECK_AT_MOST(e_q, kBudget_rad);
-        CHECK_AT_MOST(e_w, kBudget_rad_s);
-        CHECK_AT_MOST(e_u, kBudgetTorque);
-        worst_rad = std::fmax(worst_rad, e_q);
-        worst_rad_s = std::fmax(worst_rad_s, e_w);
-        worst_torque = std::fmax(worst_torque, e_u);
+        e_q.add(angleBetween(states[k].q_NB, s.q_NB));
+        e_w.add((states[k].omega_BN_B - s.omega_BN_B).norm());
+        e_u.add((torques[k] - u).norm() / peak);
         x = test::integrateDopri(x, kTiming.h(), inertiaFull(), u, 1e-12);
       }
     }
   }
   std::printf(
       "\n  closed loop vs truth, 9 trials: worst %.2e rad, %.2e rad/s, %.2e of peak torque\n",
-      worst_rad, worst_rad_s, worst_torque);
-  CHECK_AT_MOST(worst_rad, kRegression_rad);
-  CHECK_AT_MOST(worst_rad_s, kRegression_rad_s);
-  CHECK_AT_MOST(worst_torque, kRegressionTorque);
+      e_q.worst(), e_w.worst(), e_u.worst());
+  CHECK_AT_MOST(e_q.worst(), kRegression_rad);
+  CHECK_AT_MOST(e_w.worst(), kRegression_rad_s);
+  CHECK_AT_MOST(e_u.worst(), kRegressionTorque);
 }

@@ -1,4 +1,4 @@
-# A user's build of the flight library, stand-alone (issue 5, item 5): it consumes acs_fsw
+# A user's build of the flight library, stand-alone: it consumes acs_fsw
 # either as an installed CMake package or as a source subdirectory, for the host or, with
 # -DCMAKE_TOOLCHAIN_FILE=tools/cmake/arm-none-eabi-cortex-m7.cmake, for the target.
 #

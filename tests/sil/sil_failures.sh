@@ -6,9 +6,7 @@ source "$(dirname "$0")/common.sh"
 # No FSW: the plant gives up within its discovery timeout, naming the domain.
 t0=$(now)
 start lonely "$bin/acs-plant" --domain "$domain" --timeout-s 2 --trials 1
-wait_for "$lonely_pid" 10
-[ "$rc" != 0 ] && [ "$rc" != timeout ] || fail "plant without FSW: exit $rc"
-grep -q "domain $domain" "$tmp/lonely.err" || fail "plant message does not name the domain: $(cat "$tmp/lonely.err")"
+expect_exit lonely 10 failure "domain $domain"
 echo "no FSW: exit $rc after $(elapsed "$t0") s: $(cat "$tmp/lonely.err")"
 
 # FSW killed -9 mid-run: the plant reports the step it stalled at and exits within 5 s.
@@ -17,9 +15,7 @@ start plant1 "$bin/acs-plant" --domain "$domain" --trials 6 --duration 600
 sleep 1.5
 kill -KILL "$fsw1_pid"
 t0=$(now)
-wait_for "$plant1_pid" 5
-[ "$rc" != 0 ] && [ "$rc" != timeout ] || fail "plant after FSW kill: exit $rc"
-grep -q "stalled at step" "$tmp/plant1.err" || fail "plant did not report the stall: $(cat "$tmp/plant1.err")"
+expect_exit plant1 5 failure "stalled at step"
 echo "FSW killed: plant exit $rc after $(elapsed "$t0") s: $(cat "$tmp/plant1.err")"
 
 # Plant killed -9 mid-run: the FSW goes to SAFE, stays up, and serves the next run.

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Process faults (issue 6): one case per call. Each case prints one outcome line.
+# Process faults: one case per call. Each case prints one outcome line.
 #   realtime-restart  real time: kill -9 the FSW at t = 5 s, restart it at 7 s; the new FSW
 #                     gets the target in force, is in TRACK within 3 steps of its first
 #                     state, and the trial converges
@@ -55,13 +55,11 @@ kill_one() {
   else
     survivor=fsw; report='went away after run [0-9]* step [0-9]*'
   fi
-  local victim_pid=${victim}_pid survivor_pid=${survivor}_pid
+  local victim_pid=${victim}_pid
   kill -KILL "${!victim_pid}"
   local t0
   t0=$(now)
-  wait_for "${!survivor_pid}" 5
-  [ "$rc" != 0 ] && [ "$rc" != timeout ] || fail "$survivor after the $victim kill: exit $rc"
-  grep -q "$report" "$tmp/$survivor.err" || fail "no report from $survivor: $(cat "$tmp/$survivor.err")"
+  expect_exit "$survivor" 5 failure "$report"
   echo "kill-$victim: $survivor exit $rc after $(elapsed "$t0") s ($(grep -o "$report" "$tmp/$survivor.err"))"
 }
 

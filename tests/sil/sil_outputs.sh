@@ -3,9 +3,7 @@
 # SIGINT or SIGTERM, or left by a stalled FSW, leaves no file under a final name that is not
 # complete and says so in one line with its exit code; unwritable output is a clear error.
 source "$(dirname "$0")/common.sh"
-source tools/lib/common.sh
 lines() { wc -l <"$1"; }
-no_partials() { [ -z "$(find "$1" -name '.*.partial-*')" ] || fail "partial files left in $1"; }
 
 # tools/sil into an acs-trials --config all folder keeps the eight configuration summaries.
 "$bin/acs-trials" --config all --trials 1 --duration 1 --out "$tmp/all" >/dev/null
@@ -22,14 +20,11 @@ for sig in INT TERM; do
   start fsw "$bin/acs-fsw" --domain "$domain" --error manifold --quiet
   start plant "$bin/acs-plant" --domain "$domain" --error manifold --trials 3,6 --duration 600 \
     --out "$tmp/$sig"
-  for _ in $(seq 100); do [ -f "$tmp/$sig/.trial3.csv.partial-$plant_pid" ] && break; sleep 0.05; done
+  wait_for_file "$tmp/$sig/.trial3.csv.partial-$plant_pid"
   sleep 0.5
   kill -"$sig" "$plant_pid"
-  wait_for "$plant_pid" 10
-  want=$((ACS_EXIT_SIGNAL_BASE + $(kill -l "$sig")))
-  [ "$rc" = "$want" ] || fail "acs-plant after SIG$sig exited $rc, not $want"
-  grep -q "run trial3 interrupted by SIG$sig at step [0-9]*; trial3.csv not written" "$tmp/plant.err" ||
-    fail "no interruption line: $(cat "$tmp/plant.err")"
+  expect_exit plant 10 $((ACS_EXIT_SIGNAL_BASE + $(kill -l "$sig"))) \
+    "run trial3 interrupted by SIG$sig at step [0-9]*; trial3.csv not written"
   [ -z "$(ls -A "$tmp/$sig")" ] || fail "SIG$sig left files: $(ls -A "$tmp/$sig")"
   kill -KILL "$fsw_pid"
   echo "acs-plant SIG$sig: exit $rc: $(tail -1 "$tmp/plant.err")"
@@ -39,33 +34,22 @@ done
 start fsw "$bin/acs-fsw" --domain "$domain" --error manifold --quiet
 start plant "$bin/acs-plant" --domain "$domain" --error manifold --trials 1,3 --timeout-s 1 \
   --discovery-timeout-s 10 --duration 600 --out "$tmp/stall"
-for _ in $(seq 100); do [ -f "$tmp/stall/.trial1.csv.partial-$plant_pid" ] && break; sleep 0.05; done
+wait_for_file "$tmp/stall/.trial1.csv.partial-$plant_pid"
 sleep 0.5
 kill -STOP "$fsw_pid"
-wait_for "$plant_pid" 10
+expect_exit plant 10 "$ACS_EXIT_STALLED" "run trial1 stalled at step [0-9]*: .*; trial1.csv not written"
 kill -KILL "$fsw_pid"
-[ "$rc" = "$ACS_EXIT_STALLED" ] || fail "the plant of a stalled FSW exited $rc, not $ACS_EXIT_STALLED"
-grep -q "run trial1 stalled at step [0-9]*: .*; trial1.csv not written" "$tmp/plant.err" ||
-  fail "no stall line: $(cat "$tmp/plant.err")"
 [ -z "$(ls -A "$tmp/stall")" ] || fail "a stall left files: $(ls -A "$tmp/stall")"
 echo "FSW stalled: exit $rc: $(tail -1 "$tmp/plant.err")"
 
 # Unwritable output after discovery: exit 1 and one line with the path and the reason.
 start fsw "$bin/acs-fsw" --domain "$domain" --error manifold --quiet
-set +e
-"$bin/acs-plant" --domain "$domain" --trials 1 --out /proc/x >/dev/null 2>"$tmp/proc.err"
-rc=$?
+expect "$ACS_EXIT_FAILURE" "cannot create /proc/x: No such file or directory" \
+  "$bin/acs-plant" --domain "$domain" --trials 1 --out /proc/x
 mkdir -p "$tmp/folder/summary.csv"
-"$bin/acs-plant" --domain "$domain" --trials 1 --duration 1 --out "$tmp/folder" >/dev/null 2>"$tmp/folder.err"
-rc2=$?
+expect "$ACS_EXIT_FAILURE" "cannot write $tmp/folder/summary.csv: it is a folder" \
+  "$bin/acs-plant" --domain "$domain" --trials 1 --duration 1 --out "$tmp/folder"
 kill -KILL "$fsw_pid"
-tools/sil --domain "$domain" --trials 1 --duration 1 --out /proc/x >/dev/null 2>"$tmp/sil.err"
-rc3=$?
-set -e
-[ "$rc" = "$ACS_EXIT_FAILURE" ] && grep -q "cannot create /proc/x: No such file or directory" "$tmp/proc.err" ||
-  fail "acs-plant --out /proc/x: exit $rc: $(cat "$tmp/proc.err")"
-[ "$rc2" = "$ACS_EXIT_FAILURE" ] && grep -q "cannot write $tmp/folder/summary.csv: it is a folder" "$tmp/folder.err" ||
-  fail "acs-plant with summary.csv a folder: exit $rc2: $(cat "$tmp/folder.err")"
-[ "$rc3" = "$ACS_EXIT_FAILURE" ] && grep -q "cannot create /proc/x" "$tmp/sil.err" ||
-  fail "tools/sil --out /proc/x: exit $rc3: $(cat "$tmp/sil.err")"
+expect_among "$ACS_EXIT_FAILURE" "cannot create /proc/x" \
+  tools/sil --domain "$domain" --trials 1 --duration 1 --out /proc/x
 echo "unwritable output: exit 1 with the path and the reason, from acs-plant and tools/sil"

@@ -1,4 +1,5 @@
-# Host unit tests of the flight library (SPEC §2, §5, §5.1, §7, §9, §10).
+# Host unit tests of the flight library: SO(3), the law, the references, the component, the
+# symbol check and the allocation count (fsw/README.md).
 foreach(suite so3 controller reference component)
   acs_add_cpputest(unit_${suite} SOURCES test_${suite}.cpp LIBS acs::fsw)
 endforeach()
@@ -9,7 +10,7 @@ add_executable(unit_allocations test_allocations.cpp)
 target_link_libraries(unit_allocations PRIVATE acs::fsw acs_warnings)
 add_test(NAME unit_allocations COMMAND unit_allocations)
 
-# The symbol check of §9 on the library ...
+# The symbol check on the library (no heap, exception or RTTI runtime symbols) ...
 function(acs_add_symbol_check name library)
   add_test(NAME ${name}
            COMMAND ${CMAKE_COMMAND} -DNM=${CMAKE_NM} -DLIBRARY=$<TARGET_FILE:${library}>

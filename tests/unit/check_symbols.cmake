@@ -1,4 +1,4 @@
-# SPEC §9: the FSW objects reference no heap, exception or RTTI runtime symbols.
+# The FSW objects reference no heap, exception or RTTI runtime symbols.
 # Lists every undefined symbol of each object (nm -u) and fails on a forbidden one.
 # Usage: cmake -DNM=<nm> -DLIBRARY=<static library or object> -P check_symbols.cmake
 foreach(var NM LIBRARY)

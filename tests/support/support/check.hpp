@@ -7,6 +7,8 @@
 //   CHECK_ATTITUDE_CLOSE(expected, actual, tol) the same for quaternions, up to their sign
 //   CHECK_AT_MOST(value, bound)                value <= bound (a NaN fails)
 //   CHECK_AT_LEAST(value, bound)               value >= bound (a NaN fails)
+//   BudgetedWorst                              each value of a run within a budget, and the
+//                                              worst kept for a regression bound
 #pragma once
 
 #include <cstddef>
@@ -79,6 +81,23 @@ inline void checkBound(double value, double bound, bool at_most, const char* wha
            file, line);
   }
 }
+
+//! The worst of an error over a run: each value added is checked against the budget (at the
+//! caller's line), the worst is kept for CHECK_AT_MOST(w.worst(), regression_bound).
+class BudgetedWorst {
+ public:
+  BudgetedWorst(const char* what, double budget) : what_(what), budget_(budget) {}
+  void add(double value, const char* file = __builtin_FILE(), int line = __builtin_LINE()) {
+    checkBound(value, budget_, true, what_, file, static_cast<std::size_t>(line));
+    worst_ = std::fmax(worst_, value);
+  }
+  double worst() const { return worst_; }
+
+ private:
+  const char* what_;
+  double budget_;
+  double worst_ = 0.0;
+};
 
 }  // namespace acs::test
 
