@@ -21,13 +21,15 @@
 
 namespace acs::test {
 
-//! The coefficients, row by row: [a, b, c] or [a, b; c, d].
+//! The coefficients: a vector as [a, b, c], a matrix row by row as [a, b; c, d].
 template <typename M>
 SimpleString describe(const Eigen::MatrixBase<M>& m) {
+  const bool vector = m.cols() == 1;
   SimpleString s = "[";
   for (Eigen::Index r = 0; r < m.rows(); ++r) {
     for (Eigen::Index c = 0; c < m.cols(); ++c) {
-      s += StringFromFormat("%s%.17g", c > 0 ? ", " : (r > 0 ? "; " : ""), m(r, c));
+      const bool first = r == 0 && c == 0;
+      s += StringFromFormat("%s%.17g", first ? "" : (c > 0 || vector ? ", " : "; "), m(r, c));
     }
   }
   return s + "]";
