@@ -58,12 +58,8 @@ const TargetIn kOtherTarget = targetAt(axisAngle(1.5, Vec3(0.0, 1.0, 0.0)), Vec3
 
 //! Every kind of invalid state of the contract, made from a good one.
 std::vector<StateIn> invalidVariants(const StateIn& good) {
-  std::vector<StateIn> out;
-  const auto add = [&](auto edit) {
-    StateIn s = good;
-    edit(s);
-    out.push_back(s);
-  };
+  acs::test::Variants<StateIn> out(good);
+  const auto add = [&](auto edit) { out.add(edit); };
   for (double bad : {kNaN, kInf, -kInf}) {
     add([&](StateIn& s) { s.t_s = bad; });
     for (int i = 0; i < 4; ++i) {
@@ -77,17 +73,13 @@ std::vector<StateIn> invalidVariants(const StateIn& good) {
     add([&](StateIn& s) { s.q_NB.coeffs() *= scale; });
   }
   add([&](StateIn& s) { s.omega_BN_B = Vec3(6.0, 8.0, 0.0) * (1.0 + 1e-9); });  // |ω| > 10
-  return out;
+  return out.all();
 }
 
 //! Every kind of invalid target of the contract (and the implementation's rate bounds).
 std::vector<TargetIn> invalidTargets(const TargetIn& good) {
-  std::vector<TargetIn> out;
-  const auto add = [&](auto edit) {
-    TargetIn t = good;
-    edit(t);
-    out.push_back(t);
-  };
+  acs::test::Variants<TargetIn> out(good);
+  const auto add = [&](auto edit) { out.add(edit); };
   for (double bad : {kNaN, kInf}) {
     for (int i = 0; i < 4; ++i) {
       add([&](TargetIn& t) { t.q_ND.coeffs()[i] = bad; });
@@ -103,7 +95,7 @@ std::vector<TargetIn> invalidTargets(const TargetIn& good) {
   // ComponentLimits: |ω_d| <= kMaxRate, |ω̇_d| <= kMaxTargetAccel.
   add([&](TargetIn& t) { t.omega_DN_D = Vec3(0.0, 10.001, 0.0); });
   add([&](TargetIn& t) { t.omega_dot_DN_D = Vec3(0.0, 0.0, -10.001); });
-  return out;
+  return out.all();
 }
 
 }  // namespace

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <vector>
 
 #include "acs/component.hpp"
 #include "acs/controller.hpp"
@@ -67,5 +68,23 @@ inline ControlOutput lawOutput(const ControllerConfig& c, const Quat& q_NB, cons
   law.configure(c);
   return law.update(q_NB, omega_BN_B, ref);
 }
+
+//! Copies of one good input, each changed by one edit: the bad inputs of a validation test.
+template <class Input>
+class Variants {
+ public:
+  explicit Variants(const Input& good) : good_(good) {}
+  template <class Edit>
+  void add(Edit edit) {
+    Input v = good_;
+    edit(v);
+    all_.push_back(v);
+  }
+  const std::vector<Input>& all() const { return all_; }
+
+ private:
+  Input good_;
+  std::vector<Input> all_;
+};
 
 }  // namespace acs::test
