@@ -9,8 +9,9 @@
 
 #include "acs/sim/imu.hpp"
 #include "acs/sim/rcs_actuator.hpp"
-#include "support/check.hpp"  // last: it includes CppUTest
 #include "truth.hpp"
+
+#include "support/check.hpp"  // last: it includes CppUTest
 
 using namespace acs;
 using Clock = std::chrono::steady_clock;

@@ -9,8 +9,9 @@
 
 #include "acs/cdu.hpp"
 #include "acs/sim/imu.hpp"
-#include "support/check.hpp"  // last: it includes CppUTest
 #include "support/rotations.hpp"
+
+#include "support/check.hpp"  // last: it includes CppUTest
 
 using namespace acs;
 using acs::sim::cduCount;
@@ -148,7 +149,7 @@ TEST(Imu, PlatformIsLostAtMga85AndStaysLost) {
 
 TEST(Imu, ANonFiniteAttitudeLosesThePlatform) {
   Imu imu;
-  const ImuSample s = imu.read(Quat(std::nan(""), 0.0, 0.0, 0.0), 1, 4, 0.4);
+  const ImuSample s = imu.read(Quat(test::kNaN, 0.0, 0.0, 0.0), 1, 4, 0.4);
   CHECK_FALSE(s.valid);
   CHECK_TRUE(countsZero(s));
   DOUBLES_EQUAL(0.4, *imu.lostAt_s(), 0.0);

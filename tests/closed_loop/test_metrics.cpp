@@ -5,8 +5,9 @@
 
 #include "acs/sim/metrics.hpp"
 #include "acs/so3.hpp"
-#include "support/check.hpp"  // last: it includes CppUTest
 #include "support/rotations.hpp"
+
+#include "support/check.hpp"  // last: it includes CppUTest
 
 using namespace acs;
 using acs::sim::deviationFromArc;

@@ -5,8 +5,9 @@
 
 #include "acs/sim/plant.hpp"
 #include "acs/so3.hpp"
-#include "support/check.hpp"  // last: it includes CppUTest
 #include "truth.hpp"
+
+#include "support/check.hpp"  // last: it includes CppUTest
 
 using namespace acs;
 using acs::sim::RigidBodyPlant;

@@ -10,8 +10,9 @@
 
 #include "acs/sim/rcs_actuator.hpp"
 #include "acs/so3.hpp"
-#include "support/check.hpp"  // last: it includes CppUTest
 #include "truth.hpp"
+
+#include "support/check.hpp"  // last: it includes CppUTest
 
 using namespace acs;
 using acs::sim::JetPeriod;

@@ -8,10 +8,11 @@
 
 #include "acs/sim/direct_link.hpp"
 #include "acs/sim/trial.hpp"
-#include "support/check.hpp"  // last: it includes CppUTest
 #include "support/inputs.hpp"
 #include "support/rotations.hpp"
 #include "truth.hpp"
+
+#include "support/check.hpp"  // last: it includes CppUTest
 
 using namespace acs;
 using acs::test::negated;
@@ -113,7 +114,7 @@ TEST(Study, FeedbackLinearizationGivesLinearErrorDynamicsWithTheFullInertia) {
               Theta * (30 * tau * tau - 60 * std::pow(tau, 3) + 30 * std::pow(tau, 4)) / T;
           const double accel =
               Theta * (60 * tau - 180 * tau * tau + 120 * std::pow(tau, 3)) / (T * T);
-          const Quat q_d(Eigen::AngleAxisd(angle, axis));
+          const Quat q_d = test::axisAngle(angle, axis);
           const Mat3 R_BD = s.q_NB.toRotationMatrix().transpose() * q_d.toRotationMatrix();
           const Vec3 omega_r = R_BD * (rate * axis);
           const Vec3 alpha_r = R_BD * (accel * axis);

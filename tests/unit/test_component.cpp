@@ -8,9 +8,10 @@
 
 #include "acs/component.hpp"
 #include "acs/so3.hpp"
-#include "support/component_tester.hpp"  // last: it includes CppUTest
 #include "support/inputs.hpp"
 #include "support/rotations.hpp"
+
+#include "support/component_tester.hpp"  // last: it includes CppUTest
 
 using acs::AttitudeControlComponent;
 using acs::ComponentConfig;

@@ -7,9 +7,10 @@
 
 #include "acs/controller.hpp"
 #include "acs/mass_properties.hpp"
-#include "support/check.hpp"  // last: it includes CppUTest
 #include "support/inputs.hpp"
 #include "support/rotations.hpp"
+
+#include "support/check.hpp"  // last: it includes CppUTest
 
 using acs::AttitudeController;
 using acs::ControllerConfig;

@@ -7,7 +7,8 @@
 #include <csignal>
 #include <cstdlib>
 
-#include "acs/eigen.hpp"      // first: it defines eigen_assert before Eigen is included
+#include "acs/eigen.hpp"  // first: it defines eigen_assert before Eigen is included
+
 #include "support/check.hpp"  // last: it includes CppUTest
 
 #ifdef ACS_HAVE_GCOV             // preset coverage: libgcov's reset and flush

@@ -5,8 +5,9 @@
 
 #include "acs/reference.hpp"
 #include "acs/so3.hpp"
-#include "support/check.hpp"  // last: it includes CppUTest
 #include "support/rotations.hpp"
+
+#include "support/check.hpp"  // last: it includes CppUTest
 
 using acs::Quat;
 using acs::Reference;

@@ -6,8 +6,9 @@
 #include <vector>
 
 #include "acs/so3.hpp"
-#include "support/check.hpp"  // last: it includes CppUTest
 #include "support/rotations.hpp"
+
+#include "support/check.hpp"  // last: it includes CppUTest
 
 using acs::Euler321;
 using acs::kPi;
@@ -150,7 +151,7 @@ TEST(Minus, OfAKnownOffsetReturnsIt) {
   const Quat q_ND = euler321(0.4, -0.7, 2.2);
   for (const Vec3& axis : kAxes) {
     const Vec3 delta = 1.3 * axis;
-    const Quat q_NB = q_ND * Quat(Eigen::AngleAxisd(1.3, axis));
+    const Quat q_NB = q_ND * acs::test::axisAngle(1.3, axis);
     CHECK_CLOSE(delta, acs::minus(q_NB, q_ND), 8.0 * kEps * kPi);
   }
 }

@@ -17,8 +17,9 @@
 #include <cstdint>
 
 #include "acs/component.hpp"
-#include "support/check.hpp"  // last: it includes CppUTest
 #include "support/outputs.hpp"
+
+#include "support/check.hpp"  // last: it includes CppUTest
 
 namespace acs::test {
 
