@@ -9,7 +9,7 @@ domain=$1
 sandbox=$(mktemp -d)
 trap 'rm -rf "$sandbox"' EXIT
 mkdir "$sandbox/bin"
-for tool in bash dirname mktemp id rm; do
+for tool in bash dirname mktemp id rm sed awk; do
   ln -s "$(command -v "$tool")" "$sandbox/bin/$tool"
 done
 
