@@ -1,6 +1,6 @@
 # Host unit tests of the flight library: SO(3), the law, the references, the component, the
 # CSM's DAP parts, the symbol check and the allocation count (fsw/README.md).
-foreach(suite so3 controller reference component gimbal imu_attitude jet_selection
+foreach(suite so3 controller reference component component_commands gimbal imu_attitude jet_selection
               rate_observer csm_gains dap_cost)
   acs_add_cpputest(unit_${suite} SOURCES test_${suite}.cpp LIBS acs::fsw)
 endforeach()

@@ -14,6 +14,7 @@
 #include <new>
 
 #include "acs/component.hpp"
+#include "acs/executive.hpp"
 
 namespace {
 
@@ -213,8 +214,44 @@ void checkTheCounterWorks() {
   });
 }
 
-//! Steps of a component: a tumble with targets, invalid, missing and ignored states mixed in.
-//! Returns the number of finite torques, so the work cannot be optimized away.
+//! A ground command of every kind, good and bad, chosen by the step number.
+acs::CommandIn commandFor(std::uint64_t k) {
+  acs::CommandIn c;
+  c.seq = static_cast<std::uint32_t>(k);
+  switch (k % 7) {
+    case 0:
+      c.opcode = static_cast<std::uint16_t>(acs::Opcode::SlewTo);
+      c.args = {0.2, -0.1, 0.4, 0.05, 0.01, 0.0};
+      break;
+    case 1:
+      c.opcode = static_cast<std::uint16_t>(acs::Opcode::SetGains);
+      c.args = {4e4, 9e4, 0.0, 0.0, 0.0, 0.0};
+      break;
+    case 2:
+      c.opcode = static_cast<std::uint16_t>(acs::Opcode::SetMode);
+      c.args[0] = static_cast<double>(k % 3);
+      break;
+    case 3:
+      c.opcode = static_cast<std::uint16_t>(acs::Opcode::SetTorqueLimit);
+      c.args = {2e4, 2e4, 2e4, 0.0, 0.0, 0.0};
+      break;
+    case 4:
+      c.opcode = static_cast<std::uint16_t>(acs::Opcode::ClearCounters);
+      break;
+    case 5:
+      c.opcode = 999;  // unknown
+      break;
+    default:
+      c.opcode = static_cast<std::uint16_t>(acs::Opcode::SetGains);
+      c.args[0] = -1.0;  // a bad argument
+  }
+  return c;
+}
+
+//! Steps of a component through the lockstep executive: a tumble with targets, invalid,
+//! missing and ignored states, ground commands of every kind and the events they raise,
+//! drained each step. Returns the number of finite torques, so the work cannot be optimized
+//! away.
 std::uint64_t run(acs::ErrorKind kind, std::uint64_t steps) {
   acs::ComponentConfig config{};
   config.controller.error = kind;
@@ -222,7 +259,10 @@ std::uint64_t run(acs::ErrorKind kind, std::uint64_t steps) {
       kind == acs::ErrorKind::Euler ? acs::ReferenceKind::Step : acs::ReferenceKind::Slew;
   acs::AttitudeControlComponent fsw;
   expect(fsw.configure(config) == acs::Status::Ok, "configure");
+  acs::LockstepExecutive executive(fsw);
+  static acs::EventBatch events;
   std::uint64_t finite = 0;
+  std::uint64_t responses = 0;
   for (std::uint64_t k = 0; k < steps; ++k) {
     const double t = static_cast<double>(k) / 50.0;
     acs::StateIn s;
@@ -239,12 +279,20 @@ std::uint64_t run(acs::ErrorKind kind, std::uint64_t steps) {
     if (k % 2003 == 11) {
       target.q_ND.coeffs().setZero();  // rejected
     }
-    const bool send_target = k % 500 == 0 || k % 2003 == 11;
+    if (k % 500 == 0 || k % 2003 == 11) {
+      executive.onTarget(target);
+    }
+    if (k % 13 == 0) {
+      executive.onCommand(commandFor(k / 13));
+    }
     const bool missing = k % 89 == 3 || (k % 5000 >= 100 && k % 5000 < 106);  // and SAFE
     const acs::AttitudeControlComponent::Out out =
-        fsw.step(missing ? nullptr : &s, send_target ? &target : nullptr);
+        missing ? executive.onMissingSample() : executive.onSample(s);
     finite += out.command.torque_B.allFinite() ? 1 : 0;
+    responses += out.response_count;
+    fsw.drainEvents(events);
   }
+  expect(responses > 0, "commands answered");
   return finite;
 }
 
@@ -261,7 +309,7 @@ int main() {
   const std::uint64_t allocations = g_allocations - allocations_before;
   const std::uint64_t frees = g_frees - frees_before;
   expect(finite == 2 * kSteps, "every torque finite");
-  expect(allocations == 0, "no allocation across the component steps");
+  expect(allocations == 0, "no allocation across the component steps, commands and events");
   expect(frees == 0, "no free across the component steps");
   std::printf("%llu component steps, %llu heap allocations, %llu frees\n",
               static_cast<unsigned long long>(2 * kSteps),

@@ -15,6 +15,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <initializer_list>
 
 #include "acs/component.hpp"
 #include "support/outputs.hpp"
@@ -51,6 +52,14 @@ class ComponentTester {
   Out step(const Sample& sample, const TargetIn* target = nullptr,
            const char* file = __builtin_FILE(), int line = __builtin_LINE()) {
     return step(&sample, target, file, line);
+  }
+  //! One period with ground commands, applied first at the step boundary, in order.
+  Out step(const Sample& sample, std::initializer_list<CommandIn> commands,
+           const TargetIn* target = nullptr, const char* file = __builtin_FILE(),
+           int line = __builtin_LINE()) {
+    const Out out = component_.step(&sample, target, commands.begin(), commands.size());
+    checkEveryOutput(out, file, at(line));
+    return out;
   }
   //! A period in which no sample arrived.
   Out missing(const TargetIn* target = nullptr, const char* file = __builtin_FILE(),
