@@ -1,4 +1,5 @@
-// The PD attitude law of SPEC §5: u = -K_q e_q - K_w e_w + u_ff, then the optional limit.
+// The PD attitude law (fsw/README.md, "Control law"): u = -K_q e_q - K_w e_w + u_ff, then the
+// optional limit.
 #pragma once
 
 #include <cstdint>

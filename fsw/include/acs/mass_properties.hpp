@@ -1,4 +1,4 @@
-// Apollo CSM mass properties (SPEC §3).
+// Apollo CSM mass properties (fsw/README.md, "Mass properties").
 #pragma once
 
 #include "acs/eigen.hpp"

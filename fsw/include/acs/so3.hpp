@@ -1,4 +1,5 @@
-// SO(3) on unit quaternions (SPEC §2): Exp, Log, minus, 3-2-1 Euler angles, wrap.
+// SO(3) on unit quaternions (fsw/README.md, "Conventions"): Exp, Log, minus, 3-2-1 Euler
+// angles, 2-3-1 gimbal angles, wrap.
 // Small free functions with explicit small-angle branches, shared by fsw and sim.
 #pragma once
 
@@ -29,7 +30,7 @@ double angleBetween(const Quat& a, const Quat& b);
 //! Maps an angle into (-pi, pi].
 double wrap(double angle);
 
-//! 3-2-1 angles of q with the gimbal-lock rule of SPEC §2; always finite.
+//! 3-2-1 angles of q with the gimbal-lock rule (fsw/README.md, "Conventions"); always finite.
 Euler321 toEuler321(const Quat& q);
 
 //! Unit quaternion of 3-2-1 angles (any real values).

@@ -1,4 +1,5 @@
-// Trial metrics (SPEC §6.1), accumulated row by row so a sweep needs no stored trajectory.
+// Trial metrics (sim/README.md, "Metrics"), accumulated row by row so a sweep needs no stored
+// trajectory.
 #pragma once
 
 #include <cstdint>

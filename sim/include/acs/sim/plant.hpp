@@ -1,6 +1,6 @@
-// The rigid-body plant (SPEC §4): J ω̇ = −ω × (J ω) + u, q̇ = ½ q ⊗ [0, ω], torque held over
-// each step, integrated by RKMK4 on the group (attitude advanced through Exp).
-// Uses only Eigen and fsw's SO(3) functions, so it builds for the target too.
+// The rigid-body plant (sim/README.md, "Plant"): J ω̇ = −ω × (J ω) + u, q̇ = ½ q ⊗ [0, ω], torque
+// held over each step, integrated by RKMK4 on the group (attitude advanced through Exp). Uses only
+// Eigen and fsw's SO(3) functions, so it builds for the target too.
 #pragma once
 
 #include "acs/eigen.hpp"

@@ -1,4 +1,5 @@
-// The study's scenario (SPEC §6): the six step trials, user targets, and the run timing.
+// The study's scenario (sim/README.md, "Trials"): the six step trials, user targets, and the
+// run timing.
 #pragma once
 
 #include <cstdint>
@@ -19,7 +20,7 @@ struct RunSpec {
   std::vector<ScriptedCommand> commands;  //!< played by ground at their steps (--commands)
 };
 
-//! The six trials of SPEC §6, ordered by rotation size.
+//! The six trials of the study, ordered by rotation size.
 std::vector<RunSpec> studyTrials();
 
 //! A user target named target<index> (1-based) from 3-2-1 angles [rad].

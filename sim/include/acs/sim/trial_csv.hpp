@@ -1,4 +1,4 @@
-// The trial CSV of SPEC §6.2: one row per step, numbers that round-trip exactly.
+// The trial CSV (sim/README.md, "Trial CSV"): one row per step, numbers that round-trip exactly.
 #pragma once
 
 #include <ostream>
