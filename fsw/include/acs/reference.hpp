@@ -1,4 +1,4 @@
-// References (fsw/README.md, "References"): a step to the commanded target, or a rest-to-rest
+// References (fsw/README.md, "Reference"): a step to the commanded target, or a rest-to-rest
 // eigenaxis slew from the attitude at command time, with a quintic or a trapezoidal-rate
 // angle profile under rate and acceleration limits.
 #pragma once
@@ -13,7 +13,7 @@ namespace acs {
 enum class ReferenceKind : std::uint8_t { Step, Slew };
 
 //! Angle profile of a slew: the quintic (smooth acceleration), or constant acceleration,
-//! coast at the rate limit, constant deceleration (fsw/README.md, "References").
+//! coast at the rate limit, constant deceleration (fsw/README.md, "Reference").
 enum class SlewProfile : std::uint8_t { Quintic, Trapezoid };
 
 struct ReferenceConfig {
