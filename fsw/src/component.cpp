@@ -177,7 +177,8 @@ Input Component<Vehicle>::accept(const Sample* sample) {
     events_.rejected(Streak::State, number(static_cast<std::uint8_t>(*reason)),
                      static_cast<double>(sample->step));
     if (*reason == StateRejectReason::ImuInvalid && !imu_lost_raised_) {
-      events_.raise(EventId::ImuLost, {sample->t_s, estimate_.gimbal_rad, 0.0, 0.0});
+      events_.raise(EventId::ImuLost,
+                    {estimate_.gimbal_rad, static_cast<double>(estimate_.step), 0.0, 0.0});
       imu_lost_raised_ = true;
     }
     attitude_valid_ = false;
