@@ -4,12 +4,14 @@ add_subdirectory(support)
 add_library(acs_test_main STATIC test_main.cpp)
 target_link_libraries(acs_test_main PUBLIC PkgConfig::CPPUTEST acs_test_support)
 
-# acs_add_cpputest(NAME SOURCES... LIBS ...): a CppUTest executable and its CTest entry.
+# acs_add_cpputest(NAME SOURCES... LIBS ...): a CppUTest executable and its CTest entry,
+# labelled "fast": in process, seconds in all (ctest --preset fast runs only these).
 function(acs_add_cpputest name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE acs_test_main acs_warnings ${ARG_LIBS})
   add_test(NAME ${name} COMMAND ${name})
+  set_tests_properties(${name} PROPERTIES LABELS fast)
 endfunction()
 
 add_subdirectory(unit)

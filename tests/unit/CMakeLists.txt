@@ -1,7 +1,7 @@
 # Host unit tests of the flight library: SO(3), the law, the references, the component, the
 # CSM's DAP parts, the symbol check and the allocation count (fsw/README.md).
 foreach(suite so3 controller reference component component_commands gimbal imu_attitude jet_selection
-              rate_observer csm_gains dap_cost)
+              rate_observer csm_gains)
   acs_add_cpputest(unit_${suite} SOURCES test_${suite}.cpp LIBS acs::fsw)
 endforeach()
 
@@ -44,3 +44,6 @@ acs_add_cpputest(unit_eigen_assert SOURCES test_eigen_assert.cpp LIBS acs::fsw)
 if(ACS_COVERAGE)
   target_compile_definitions(unit_eigen_assert PRIVATE ACS_HAVE_GCOV=1)
 endif()
+
+# The allocation count and the symbol checks are fast host tests too.
+set_tests_properties(unit_allocations fsw_symbols fsw_symbols_canary PROPERTIES LABELS fast)

@@ -111,7 +111,7 @@ struct ErrorModel {
   double rateNoiseGain() const {
     Eigen::Vector2d x = K;
     double sum = 0.0;
-    for (int k = 0; k < 20000; ++k) {  // |z| = 0.92 per period: converged long before
+    for (int k = 0; k < 2000; ++k) {  // |z| = 0.92 per period: 0.92^2000 < 1e-72, and no subnormals
       sum += std::fabs(x[1]);
       x = M * x;
     }
@@ -121,7 +121,7 @@ struct ErrorModel {
   double rateFromInitialAttitude() const {
     Eigen::Vector2d x(1.0, 0.0);
     double peak = 0.0;
-    for (int k = 0; k < 20000; ++k) {
+    for (int k = 0; k < 2000; ++k) {
       x = M * x;
       peak = std::fmax(peak, std::fabs(x[1]));
     }
@@ -131,7 +131,7 @@ struct ErrorModel {
   double rateWhiteNoiseGain() const {
     Eigen::Vector2d x = K;
     double sum = 0.0;
-    for (int k = 0; k < 20000; ++k) {
+    for (int k = 0; k < 2000; ++k) {
       sum += x[1] * x[1];
       x = M * x;
     }
