@@ -1,4 +1,5 @@
-// acs-bench: timing figures of SPEC §10 for the in-process parts. A benchmark, not a test.
+// acs-bench: timing figures of the in-process parts (tools/README.md, "acs-bench"). A
+// benchmark, not a test.
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
