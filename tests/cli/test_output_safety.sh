@@ -29,6 +29,15 @@ acs_claim_output tools/study "$out/ours" 0
   fail "a rerun did not replace exactly the files it had written"
 echo "tools/study: refuses a foreign folder, replaces only its own files, --help prints usage"
 
+# tools/robustness likewise: a foreign folder refused before any work, bad numbers refused.
+expect "$ACS_EXIT_USAGE" "holds files tools/robustness did not write" "$root/tools/robustness" "$out/mine"
+[ "$(cat "$out/mine/README" "$out/mine/experiments/notes.txt")" = "$(printf 'keep\nkeep')" ] ||
+  fail "tools/robustness touched a folder it did not write"
+"$root/tools/robustness" --help | grep -q "Usage: tools/robustness" || fail "tools/robustness --help"
+expect "$ACS_EXIT_USAGE" "SAMPLES 'many' is not a whole number" "$root/tools/robustness" "$out/r" many
+expect "$ACS_EXIT_USAGE" "unknown flag '--bogus'" "$root/tools/robustness" --bogus
+echo "tools/robustness: refuses a foreign folder and bad numbers, --help prints usage"
+
 # An interrupted long run leaves only complete trial CSVs, no summary, and says so (130).
 "$bin/acs-trials" --trials 1,2,3,4,5,6 --error manifold --duration 3600 --out "$out/long" \
   >/dev/null 2>"$out/long.err" &
