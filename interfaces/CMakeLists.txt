@@ -24,6 +24,7 @@ add_library(acs_bus STATIC
   src/dds_link.cpp
   src/fsw_node.cpp
   src/participant.cpp
+  src/roster.cpp
   src/wire.cpp)
 add_library(acs::bus ALIAS acs_bus)
 target_include_directories(acs_bus PUBLIC include)

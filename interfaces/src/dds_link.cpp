@@ -1,6 +1,8 @@
 #include "acs/bus/dds_link.hpp"
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <thread>
 
 #include "acs/bus/wire.hpp"
@@ -8,6 +10,14 @@
 namespace acs::bus {
 
 using Clock = std::chrono::steady_clock;
+
+namespace {
+//! A torque from another FSW than the one answering is a second FSW, unless the first has
+//! been quiet this long (then it is a restarted FSW).
+constexpr Seconds kFswQuiet{1.0};
+//! For the FSW to acknowledge the end of service, when the plant leaves [s].
+constexpr double kEndOfServiceAckS = 1.0;
+}  // namespace
 
 DdsLink::DdsLink(Participant& participant, const LinkTimeouts& timeouts)
     : participant_(participant), timeouts_(timeouts) {
@@ -21,6 +31,22 @@ DdsLink::DdsLink(Participant& participant, const LinkTimeouts& timeouts)
   }
 }
 
+DdsLink::~DdsLink() {
+  if (!answered_ || !error_.empty()) {
+    return;  // a plant that gave up or failed leaves without it: its run is aborted
+  }
+  StateIn end;
+  end.run = run_;
+  end.step = kEndOfService;
+  end.t_s = std::nan("");
+  end.q_NB = Quat(end.t_s, end.t_s, end.t_s, end.t_s);
+  end.omega_BN_B = Vec3::Constant(end.t_s);
+  wire::AttitudeState sample = toWire(end);
+  if (state_->write(&sample)) {
+    state_->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(kEndOfServiceAckS));
+  }
+}
+
 bool DdsLink::connect() {
   if (!error_.empty()) {
     return false;
@@ -30,12 +56,21 @@ bool DdsLink::connect() {
   const bool found = waitForMatch(state_, left()) && waitForMatch(target_, left()) &&
                      waitForMatch(torque_, left());
   discovery_s_ = Seconds(Clock::now() - start).count();
+  const std::string domain = std::to_string(participant_.domain());
   if (!found) {
-    error_ = "no FSW found on DDS domain " + std::to_string(participant_.domain()) + " within " +
-             std::to_string(timeouts_.discovery.count()) + " s (is acs-fsw running with --domain " +
-             std::to_string(participant_.domain()) + "?)";
+    error_ = "no FSW found on DDS domain " + domain + " within " +
+             std::to_string(timeouts_.discovery.count()) +
+             " s (is acs-fsw running with --domain " + domain + "?)";
+    return false;
   }
-  return found;
+  const Roster& roster = participant_.roster();
+  const std::vector<PeerId> fsws = roster.writersOf(topicName(TopicId::Torque));
+  if (fsws.size() > 1) {
+    error_ = std::to_string(fsws.size()) + " FSWs on DDS domain " + domain + ": " +
+             roster.describe(fsws) + " (a run has exactly one FSW and one plant: stop all but one)";
+    return false;
+  }
+  return true;
 }
 
 bool DdsLink::command(const TargetIn& target) {
@@ -54,6 +89,7 @@ bool DdsLink::command(const TargetIn& target) {
 }
 
 bool DdsLink::publish(const StateIn& state) {
+  run_ = state.run;
   wire::AttitudeState sample = toWire(state);
   if (!state_->write(&sample)) {
     error_ = "cannot publish state " + std::to_string(state.step);
@@ -62,20 +98,49 @@ bool DdsLink::publish(const StateIn& state) {
   return true;
 }
 
+// The FSW answering is the one whose torque came first; a torque from another while it
+// still answers means two FSWs serve this plant.
+bool DdsLink::acceptFsw(const PeerId& from) {
+  const auto now = Clock::now();
+  if (fsw_ && *fsw_ != from && now - fsw_heard_ < kFswQuiet) {
+    error_ = "two FSWs answer on DDS domain " + std::to_string(participant_.domain()) + ": " +
+             participant_.roster().describe({*fsw_, from}) +
+             " (a run has exactly one FSW and one plant: stop all but one)";
+    return false;
+  }
+  fsw_ = from;
+  fsw_heard_ = now;
+  return true;
+}
+
 std::optional<TorqueOut> DdsLink::awaitTorque(std::uint32_t run, std::uint64_t step,
                                               Seconds timeout) {
   const auto deadline = Clock::now() + timeout;
   for (;;) {
     const Seconds left = deadline - Clock::now();
-    const std::optional<wire::TorqueCommand> sample =
-        takeNext<wire::TorqueCommand>(torque_, left > Seconds::zero() ? left : Seconds::zero());
-    if (!sample) {
+    PeerId from;
+    const std::optional<wire::TorqueCommand> sample = takeNext<wire::TorqueCommand>(
+        torque_, std::max(left, Seconds::zero()), &from);
+    if (!sample || !acceptFsw(from)) {
+      return std::nullopt;
+    }
+    if (sample->run() == run && sample->step() == kRunRefused) {
+      error_ = "the FSW on DDS domain " + std::to_string(participant_.domain()) +
+               " refused run " + std::to_string(run) + ": it serves another plant" +
+               otherPlants() + " (a run has exactly one FSW and one plant)";
       return std::nullopt;
     }
     if (sample->run() == run && sample->step() == step) {
+      answered_ = true;
       return fromWire(*sample);
     }
   }
+}
+
+// ", 'acs-plant (pid 7 on host)'": the other plants this one knows of, if any.
+std::string DdsLink::otherPlants() const {
+  const std::vector<PeerId> plants = participant_.roster().writersOf(topicName(TopicId::State));
+  return plants.empty() ? "" : ", " + participant_.roster().describe(plants);
 }
 
 bool DdsLink::exchange(const StateIn& state, TorqueOut& torque) {
@@ -86,14 +151,15 @@ bool DdsLink::exchange(const StateIn& state, TorqueOut& torque) {
   // The first torque may wait as long as discovery: the FSW's writer may not know us yet.
   const Seconds timeout = answered_ ? timeouts_.torque : timeouts_.discovery;
   const std::optional<TorqueOut> answer = awaitTorque(state.run, state.step, timeout);
-  if (!answer) {
+  if (!answer && error_.empty()) {
     error_ = "no torque for run " + std::to_string(state.run) + " step " +
              std::to_string(state.step) + " within " + std::to_string(timeout.count()) +
              " s: the FSW on domain " + std::to_string(participant_.domain()) +
              " stopped answering";
+  }
+  if (!answer) {
     return false;
   }
-  answered_ = true;
   round_trips_us_.push_back(
       std::chrono::duration<double, std::micro>(Clock::now() - start).count());
   torque = *answer;
@@ -123,6 +189,8 @@ bool RealTimeLink::exchange(const StateIn& state, TorqueOut& torque) {
                                             budget > Seconds::zero() ? budget : Seconds::zero())) {
     latencies_us_.push_back(std::chrono::duration<double, std::micro>(Clock::now() - sent).count());
     held_ = *answer;
+  } else if (!link_.error().empty()) {
+    return false;  // a second FSW, or the FSW serves another plant
   } else {
     ++late_;
   }

@@ -1,5 +1,7 @@
 #include "acs/bus/fsw_node.hpp"
 
+#include <cmath>
+#include <limits>
 #include <thread>
 
 #include "acs/bus/wire.hpp"
@@ -11,10 +13,39 @@ using Clock = std::chrono::steady_clock;
 namespace {
 constexpr Seconds kPoll{0.1};             //!< how often a waiting node looks at its stop flag
 constexpr Seconds kFirstTargetWait{0.2};  //!< for the target in force, before a first step
+//! The plant in service silent this long while another asks: it is taken for gone (killed,
+//! its lease not yet out) and the other is served.
+constexpr Seconds kSilentPlant{1.0};
+
+std::uint32_t saturatingSum(std::uint32_t a, std::uint32_t b) {
+  return a > std::numeric_limits<std::uint32_t>::max() - b
+             ? std::numeric_limits<std::uint32_t>::max()
+             : a + b;
+}
+
+std::string plural(std::uint64_t n, const char* noun) {
+  return std::to_string(n) + " " + noun + (n == 1 ? "" : "s");
+}
 }  // namespace
 
+std::string summaryOf(const FswNodeReport& r) {
+  std::string line = std::to_string(r.runs_completed) + " runs completed, " +
+                     std::to_string(r.runs_aborted) + " aborted";
+  if (r.last_aborted) {
+    line += " (the last: run " + std::to_string(r.last_aborted->run) + " after step " +
+            std::to_string(r.last_aborted->step) + ")";
+  }
+  line += ", " + std::to_string(r.steps) + " steps, " + std::to_string(r.cycle_slips) +
+          " cycle slips";
+  if (r.states_refused > 0 || r.targets_refused > 0) {
+    line += ", " + plural(r.states_refused, "state") + " and " +
+            plural(r.targets_refused, "target") + " of another plant refused";
+  }
+  return line;
+}
+
 FswNode::FswNode(Participant& participant, AttitudeControlComponent& component)
-    : executive_(component) {
+    : executive_(component), roster_(participant.roster()), domain_(participant.domain()) {
   if (participant.ok()) {
     state_ = participant.reader(TopicId::State);
     target_ = participant.reader(TopicId::Target);
@@ -31,10 +62,87 @@ void FswNode::drainTargets(Seconds wait_for_first) {
   // transient-local sample, discovered separately from the states) time to arrive; once.
   Seconds wait = awaited_target_ ? Seconds::zero() : wait_for_first;
   awaited_target_ = awaited_target_ || wait_for_first > Seconds::zero();
+  PeerId from;
   while (const std::optional<wire::AttitudeTarget> t =
-             takeNext<wire::AttitudeTarget>(target_, wait)) {
-    executive_.onTarget(fromWire(*t));
+             takeNext<wire::AttitudeTarget>(target_, wait, &from)) {
+    onTarget(from, fromWire(*t));
     wait = Seconds::zero();
+  }
+}
+
+// The plant in service plays ground: a target from anyone else (a second ground) is refused
+// while it is served, and kept for when its sender is served.
+void FswNode::onTarget(const PeerId& from, const TargetIn& target) {
+  targets_[from] = target;
+  if (plant_ && from != *plant_) {
+    nameRefused(from);
+    ++report_.targets_refused;
+    ++refusals_.targets;
+    refusals_.faults |= fault::kTargetRejected;
+    return;
+  }
+  executive_.onTarget(target);
+}
+
+// The state to step, if this sample is one. The first plant heard while none is served is
+// served until it ends its service, goes away or falls silent; another plant's states are
+// refused.
+std::optional<StateIn> FswNode::admit(const PeerId& from, const StateIn& state) {
+  const auto now = Clock::now();
+  if (plant_ && from != *plant_ && now - heard_ >= kSilentPlant) {
+    onPlantLost("went silent");
+  }
+  if (!plant_) {
+    startService(from);
+  }
+  if (from != *plant_) {
+    refuse(from, state);
+    return std::nullopt;
+  }
+  heard_ = now;
+  if (state.step == kEndOfService) {
+    if (in_run_ && state.run == run_) {
+      endRun(true);
+    }
+    log("the plant ended its service after run " + std::to_string(run_) + " step " +
+        std::to_string(step_));
+    plant_.reset();
+    return std::nullopt;
+  }
+  return state;
+}
+
+void FswNode::startService(const PeerId& plant) {
+  plant_ = plant;
+  refused_.clear();
+  for (auto it = targets_.begin(); it != targets_.end();) {  // forget senders gone
+    const bool gone = !roster_.writes(it->first, topicName(TopicId::Target));
+    it = gone && it->first != plant ? targets_.erase(it) : std::next(it);
+  }
+  if (const auto it = targets_.find(plant); it != targets_.end()) {
+    executive_.onTarget(it->second);  // its own target, whoever sent one last
+  }
+  log("serving " + roster_.describe(plant) + " on domain " + std::to_string(domain_));
+}
+
+// Counted, flagged, not stepped, and answered with a refusal that the plant reports.
+void FswNode::refuse(const PeerId& from, const StateIn& state) {
+  nameRefused(from);
+  ++report_.states_refused;
+  ++refusals_.states;
+  refusals_.faults |= fault::kStateIgnored;
+  TorqueOut refusal;
+  refusal.run = state.run;
+  refusal.step = kRunRefused;
+  refusal.torque_B = Vec3::Constant(std::nan(""));
+  wire::TorqueCommand sample = toWire(refusal);
+  torque_->write(&sample);
+}
+
+void FswNode::nameRefused(const PeerId& from) {
+  if (refused_.insert(from).second) {
+    log("refusing the states and targets of " + roster_.describe(from) + ": serving " +
+        roster_.describe(*plant_) + " (a run has one FSW and one plant)");
   }
 }
 
@@ -50,7 +158,10 @@ void FswNode::publish(const AttitudeControlComponent::Out& out, std::uint32_t ex
     torque_->write(&torque);
   }
   Telemetry t = out.telemetry;
-  t.faults |= extra_faults;
+  t.faults |= extra_faults | refusals_.faults;
+  t.rejected_states = saturatingSum(t.rejected_states, refusals_.states);
+  t.rejected_targets = saturatingSum(t.rejected_targets, refusals_.targets);
+  refusals_.faults = 0;
   wire::AcsTelemetry sample = toWire(t);
   telemetry_->write(&sample);
   if (mode_ != t.mode) {
@@ -63,64 +174,84 @@ void FswNode::publish(const AttitudeControlComponent::Out& out, std::uint32_t ex
 
 void FswNode::endRun(bool completed) {
   ++(completed ? report_.runs_completed : report_.runs_aborted);
+  if (!completed) {
+    report_.last_aborted = AbortedRun{run_, step_};
+  }
   in_run_ = false;
 }
 
-void FswNode::onPlantLost() {
-  log("the plant went away after run " + std::to_string(run_) + " step " + std::to_string(step_));
-  // No more states: the executive reports missing ones until the component is in SAFE.
-  for (std::uint32_t i = 0; i < ComponentLimits::kBadToSafe; ++i) {
-    publish(executive_.onMissingSample(), 0);
+// The plant in service is gone (or silent) without ending its service: a run in progress
+// is aborted.
+void FswNode::onPlantLost(const char* how) {
+  if (in_run_) {
+    log("the plant " + std::string(how) + " after run " + std::to_string(run_) + " step " +
+        std::to_string(step_));
+    // No more states: the executive reports missing ones until the component is in SAFE.
+    for (std::uint32_t i = 0; i < ComponentLimits::kBadToSafe; ++i) {
+      publish(executive_.onMissingSample(), 0);
+    }
+    endRun(false);
   }
-  endRun(!options_.last_step.has_value());
+  plant_.reset();
+}
+
+bool FswNode::done() const {
+  return *stop_ != 0 ||
+         (options_.runs > 0 &&
+          (report_.runs_completed >= options_.runs || report_.runs_aborted > 0));
+}
+
+void FswNode::serveState(const StateIn& state, bool slipped) {
+  if (!in_run_ || state.run != run_) {
+    if (in_run_) {
+      endRun(!options_.last_step.has_value());  // replaced by the plant's next run
+    }
+    if (done()) {
+      return;
+    }
+    in_run_ = true;
+    run_ = state.run;
+    refusals_ = Refusals{};
+    log("run " + std::to_string(run_) + ": first state at step " + std::to_string(state.step));
+  }
+  publish(executive_.onSample(state), slipped ? fault::kCycleSlip : 0);
+  step_ = state.step;
+  ++report_.steps;
+  if (options_.last_step && state.step >= *options_.last_step) {
+    endRun(true);
+  }
 }
 
 // One loop for both executives (lockstep and real time), kept whole so that its timing reads
-// in one place: above clang-tidy's cognitive-complexity threshold on purpose.
-// NOLINTNEXTLINE(readability-function-cognitive-complexity)
+// in one place.
 FswNodeReport FswNode::serve(const FswNodeOptions& options,
                              const volatile std::sig_atomic_t* stop) {
   options_ = options;
-  const auto done = [&] {
-    return *stop != 0 || (options.runs > 0 &&
-                          (report_.runs_completed >= options.runs || report_.runs_aborted > 0));
-  };
+  stop_ = stop;
   const Seconds period(1.0 / options.rate_hz);
   auto next = Clock::now();
+  PeerId from;
   while (!done()) {
     std::optional<StateIn> state;
     bool slipped = false;
     if (options.mode == RunMode::RealTime) {
       next += std::chrono::duration_cast<Clock::duration>(period);
       std::this_thread::sleep_until(next);
-      while (const auto s = takeNext<wire::AttitudeState>(state_, Seconds::zero())) {
-        state = fromWire(*s);  // the newest state wins
+      while (const auto s = takeNext<wire::AttitudeState>(state_, Seconds::zero(), &from)) {
+        if (const auto admitted = admit(from, fromWire(*s))) {
+          state = admitted;  // the newest state wins
+        }
       }
       slipped = Clock::now() > next + period || (in_run_ && !state);
-    } else if (const auto s = takeNext<wire::AttitudeState>(state_, kPoll)) {
-      state = fromWire(*s);
+    } else if (const auto s = takeNext<wire::AttitudeState>(state_, kPoll, &from)) {
+      state = admit(from, fromWire(*s));
+    }
+    if (!state && plant_ && !roster_.writes(*plant_, topicName(TopicId::State))) {
+      onPlantLost("went away");
     }
     drainTargets(state ? kFirstTargetWait : Seconds::zero());
     if (state) {
-      if (!in_run_ || state->run != run_) {
-        if (in_run_) {
-          endRun(!options.last_step.has_value());  // replaced by a new run
-        }
-        if (done()) {
-          break;
-        }
-        in_run_ = true;
-        run_ = state->run;
-        log("run " + std::to_string(run_) + ": first state at step " + std::to_string(state->step));
-      }
-      publish(executive_.onSample(*state), slipped ? fault::kCycleSlip : 0);
-      step_ = state->step;
-      ++report_.steps;
-      if (options.last_step && state->step >= *options.last_step) {
-        endRun(true);
-      }
-    } else if (in_run_ && matchedCount(state_) == 0) {
-      onPlantLost();
+      serveState(*state, slipped);
     } else if (in_run_ && options.mode == RunMode::RealTime) {
       publish(executive_.onMissingSample(), fault::kCycleSlip);
     }

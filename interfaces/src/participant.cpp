@@ -2,6 +2,8 @@
 
 #include <thread>
 
+#include <unistd.h>
+
 #include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
 #include <fastrtps/utils/IPLocator.h>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
@@ -79,9 +81,16 @@ eprosima::fastrtps::rtps::Locator_t udpLocator(const std::string& address) {
   return l;
 }
 
+// Named with its process and host, so that a message about a peer says which one it is.
+std::string participantName(const std::string& name) {
+  char host[256] = {};
+  gethostname(host, sizeof host - 1);
+  return name + " (pid " + std::to_string(getpid()) + " on " + host + ")";
+}
+
 dds::DomainParticipantQos participantQos(const BusOptions& o) {
   dds::DomainParticipantQos qos;
-  qos.name(o.name);
+  qos.name(participantName(o.name));
   // UDP only, on the chosen interfaces (loopback by default): no shared memory, no
   // multicast out of every interface.
   qos.transport().use_builtin_transports = false;
@@ -122,11 +131,13 @@ const char* topicName(TopicId topic) {
 
 Participant::Participant(const BusOptions& options) : domain_(options.domain) {
   auto* factory = dds::DomainParticipantFactory::get_instance();
-  participant_ = factory->create_participant(options.domain, participantQos(options));
+  participant_ = factory->create_participant(options.domain, participantQos(options), &roster_,
+                                             dds::StatusMask::none());
   if (participant_ == nullptr) {
     error_ = "cannot create a DDS participant on domain " + std::to_string(options.domain);
     return;
   }
+  roster_.setSelf(participant_->guid().guidPrefix);
   publisher_ = participant_->create_publisher(dds::PUBLISHER_QOS_DEFAULT);
   subscriber_ = participant_->create_subscriber(dds::SUBSCRIBER_QOS_DEFAULT);
   if (publisher_ == nullptr || subscriber_ == nullptr) {
@@ -217,14 +228,12 @@ bool waitForMatch(dds::DataWriter* writer, Seconds timeout) {
   });
 }
 
-int matchedCount(dds::DataReader* reader) {
-  dds::SubscriptionMatchedStatus s;
-  reader->get_subscription_matched_status(s);
-  return s.current_count;
-}
-
 bool waitForMatch(dds::DataReader* reader, Seconds timeout) {
-  return pollUntil(timeout, [reader] { return matchedCount(reader) > 0; });
+  return pollUntil(timeout, [reader] {
+    dds::SubscriptionMatchedStatus s;
+    reader->get_subscription_matched_status(s);
+    return s.current_count > 0;
+  });
 }
 
 }  // namespace acs::bus

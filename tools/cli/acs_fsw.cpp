@@ -67,8 +67,6 @@ int main(int argc, char** argv) {
   }
   serve.log = quiet ? nullptr : &std::cerr;
   const bus::FswNodeReport report = node.serve(serve, &g_stop);
-  std::cerr << "acs-fsw: domain " << bus.domain << ", " << report.runs_completed
-            << " runs completed, " << report.runs_aborted << " aborted, " << report.steps
-            << " steps, " << report.cycle_slips << " cycle slips\n";
+  std::cerr << "acs-fsw: domain " << bus.domain << ", " << bus::summaryOf(report) << '\n';
   return runs > 0 && report.runs_aborted > 0 ? 4 : 0;
 }

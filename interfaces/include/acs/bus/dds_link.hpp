@@ -1,5 +1,7 @@
 // The plant's side of the bus: the Link of sim's closed loop over DDS. exchange() publishes
-// acs/state and waits, with a timeout, for the acs/torque of the same (run, step).
+// acs/state and waits, with a timeout, for the acs/torque of the same (run, step). It fails,
+// naming them, when two FSWs answer or when the FSW serves another plant (ICD.md, "One FSW,
+// one plant").
 #pragma once
 
 #include <optional>
@@ -19,8 +21,14 @@ struct LinkTimeouts {
 class DdsLink {
  public:
   DdsLink(Participant& participant, const LinkTimeouts& timeouts);
+  //! After a last exchange that succeeded, ends the plant's service: the FSW then counts
+  //! its run as completed (without it, as aborted).
+  ~DdsLink();
+  DdsLink(const DdsLink&) = delete;
+  DdsLink& operator=(const DdsLink&) = delete;
 
-  //! Waits until the FSW's readers and writer are matched; false (and error()) on timeout.
+  //! Waits until the FSW's readers and writer are matched; false (and error()) on timeout
+  //! or when more than one FSW is on the domain.
   bool connect();
   double discoverySeconds() const { return discovery_s_; }
 
@@ -30,7 +38,9 @@ class DdsLink {
   bool exchange(const StateIn& state, TorqueOut& torque);
 
   //! Real-time primitives: publish a state; take the torque of (run, step) if it arrives
-  //! before the deadline (older torques are dropped).
+  //! before the deadline (older torques are dropped). Nothing on a timeout, and also, with
+  //! error() set, when a second FSW answers or the FSW refuses the run (it serves another
+  //! plant).
   bool publish(const StateIn& state);
   std::optional<TorqueOut> awaitTorque(std::uint32_t run, std::uint64_t step, Seconds timeout);
 
@@ -45,9 +55,15 @@ class DdsLink {
   eprosima::fastdds::dds::DataWriter* state_ = nullptr;
   eprosima::fastdds::dds::DataWriter* target_ = nullptr;
   eprosima::fastdds::dds::DataReader* torque_ = nullptr;
+  bool acceptFsw(const PeerId& from);
+  std::string otherPlants() const;
+
   std::string error_;
   double discovery_s_ = 0.0;
   bool answered_ = false;  //!< a torque has arrived since connect()
+  std::uint32_t run_ = 0;  //!< of the last state published
+  std::optional<PeerId> fsw_;                            //!< the FSW answering
+  std::chrono::steady_clock::time_point fsw_heard_{};    //!< its last torque
   std::vector<double> round_trips_us_;
 };
 

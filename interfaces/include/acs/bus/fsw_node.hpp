@@ -1,12 +1,16 @@
 // The FSW's side of the bus: the component behind an executive. Lockstep: each state sample
 // is answered by one step() and one torque of the same (run, step). Real time: its own
-// fixed-rate executive on absolute deadlines, stepping on the newest state.
+// fixed-rate executive on absolute deadlines, stepping on the newest state. One plant at a
+// time is served; another plant's states and targets are refused (ICD.md, "One FSW, one
+// plant").
 #pragma once
 
 #include <csignal>
 #include <cstdint>
+#include <map>
 #include <optional>
 #include <ostream>
+#include <set>
 #include <string>
 
 #include "acs/bus/participant.hpp"
@@ -25,12 +29,26 @@ struct FswNodeOptions {
   std::ostream* log = nullptr;  //!< run starts, mode changes, a lost plant
 };
 
+struct AbortedRun {
+  std::uint32_t run = 0;
+  std::uint64_t step = 0;  //!< the last state answered
+};
+
 struct FswNodeReport {
   std::uint32_t runs_completed = 0;
-  std::uint32_t runs_aborted = 0;  //!< the plant went away before the run's last step
+  //! The plant went away before the run's last step (with --duration), or without ending its
+  //! service (without): it gave up, was killed or was lost.
+  std::uint32_t runs_aborted = 0;
+  std::optional<AbortedRun> last_aborted;
   std::uint64_t steps = 0;
-  std::uint64_t cycle_slips = 0;  //!< real time: overruns and periods without a state
+  std::uint64_t cycle_slips = 0;      //!< real time: overruns and periods without a state
+  std::uint64_t states_refused = 0;   //!< states of a plant not in service, not answered
+  std::uint64_t targets_refused = 0;  //!< targets of another participant than the plant served
 };
+
+//! "2 runs completed, 1 aborted (the last: run 7 after step 812), 2103 steps, 0 cycle
+//! slips, 1 state and 1 target of another plant refused": the FSW's summary line.
+std::string summaryOf(const FswNodeReport& report);
 
 class FswNode {
  public:
@@ -44,12 +62,28 @@ class FswNode {
 
  private:
   void drainTargets(Seconds wait_for_first);
+  void onTarget(const PeerId& from, const TargetIn& target);
+  std::optional<StateIn> admit(const PeerId& from, const StateIn& state);
+  void startService(const PeerId& plant);
+  void refuse(const PeerId& from, const StateIn& state);
+  void nameRefused(const PeerId& from);
+  void serveState(const StateIn& state, bool slipped);
   void publish(const AttitudeControlComponent::Out& out, std::uint32_t extra_faults);
-  void onPlantLost();
+  void onPlantLost(const char* how);
   void endRun(bool completed);
+  bool done() const;
   void log(const std::string& line) const;
 
+  //! Refusals counted into the telemetry of the run in progress (reset with its counters).
+  struct Refusals {
+    std::uint32_t states = 0;
+    std::uint32_t targets = 0;
+    std::uint32_t faults = 0;  //!< fault bits not yet published
+  };
+
   LockstepExecutive<AttitudeControlComponent> executive_;
+  const Roster& roster_;
+  std::uint32_t domain_;
   eprosima::fastdds::dds::DataReader* state_ = nullptr;
   eprosima::fastdds::dds::DataReader* target_ = nullptr;
   eprosima::fastdds::dds::DataWriter* torque_ = nullptr;
@@ -61,6 +95,12 @@ class FswNode {
   std::uint32_t run_ = 0;
   std::uint64_t step_ = 0;  //!< the last state answered
   std::optional<Mode> mode_;
+  std::optional<PeerId> plant_;                 //!< the plant in service
+  std::chrono::steady_clock::time_point heard_;  //!< its last state
+  std::map<PeerId, TargetIn> targets_;          //!< the newest target of each sender
+  std::set<PeerId> refused_;                    //!< named in the log already
+  Refusals refusals_{};
+  const volatile std::sig_atomic_t* stop_ = nullptr;
   FswNodeReport report_{};
 };
 

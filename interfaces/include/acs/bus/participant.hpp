@@ -3,6 +3,7 @@
 
 #include <chrono>
 #include <cstdint>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <string>
@@ -13,6 +14,7 @@
 #include <fastdds/dds/subscriber/DataReader.hpp>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 
+#include "acs/bus/roster.hpp"
 #include "acs/bus/run_mode.hpp"
 
 namespace acs::bus {
@@ -24,7 +26,7 @@ const char* topicName(TopicId topic);
 
 struct BusOptions {
   std::uint32_t domain = 0;
-  std::string name = "acs";
+  std::string name = "acs";  //!< the participant is named "<name> (pid P on HOST)"
   //! Empty: loopback only, unicast discovery to 127.0.0.1. Otherwise the UDP interfaces
   //! to use and the discovery peers (addresses), for SIL across hosts.
   std::vector<std::string> interfaces;
@@ -44,6 +46,8 @@ class Participant {
   bool ok() const { return participant_ != nullptr; }
   const std::string& error() const { return error_; }
   std::uint32_t domain() const { return domain_; }
+  //! The other participants on the domain and what they write.
+  const Roster& roster() const { return roster_; }
 
   //! A writer or reader with the topic's QoS; nullptr (and error()) on failure.
   eprosima::fastdds::dds::DataWriter* writer(TopicId topic);
@@ -54,26 +58,39 @@ class Participant {
 
   std::uint32_t domain_;
   std::string error_;
+  Roster roster_;  //!< the participant's listener; outlives it (deleted in ~Participant)
   eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;
   eprosima::fastdds::dds::Publisher* publisher_ = nullptr;
   eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;
   eprosima::fastdds::dds::Topic* topics_[4] = {};
 };
 
+//! A step number no control step has (2^64 − 1), for the two service samples (their other
+//! fields NaN; ICD.md, "One FSW, one plant"). On acs/state, kEndOfService: the run it names
+//! ended normally and no state follows. On acs/torque, kRunRefused: the FSW serves another
+//! plant and will not answer the run it names.
+constexpr std::uint64_t kNoStep = std::numeric_limits<std::uint64_t>::max();
+constexpr std::uint64_t kEndOfService = kNoStep;
+constexpr std::uint64_t kRunRefused = kNoStep;
+
 //! Waits until the writer (reader) is matched with at least one remote endpoint.
 bool waitForMatch(eprosima::fastdds::dds::DataWriter* writer, Seconds timeout);
 bool waitForMatch(eprosima::fastdds::dds::DataReader* reader, Seconds timeout);
-int matchedCount(eprosima::fastdds::dds::DataReader* reader);
 
-//! Takes the next valid sample, waiting up to timeout for one.
+//! Takes the next valid sample, waiting up to timeout for one; *from is its writer's
+//! participant.
 template <class T>
-std::optional<T> takeNext(eprosima::fastdds::dds::DataReader* reader, Seconds timeout) {
+std::optional<T> takeNext(eprosima::fastdds::dds::DataReader* reader, Seconds timeout,
+                          PeerId* from = nullptr) {
   const auto deadline = std::chrono::steady_clock::now() + timeout;
   for (;;) {
     T sample;
     eprosima::fastdds::dds::SampleInfo info;
     while (reader->take_next_sample(&sample, &info) == ReturnCode_t::RETCODE_OK) {
       if (info.valid_data) {
+        if (from != nullptr) {
+          *from = info.sample_identity.writer_guid().guidPrefix;
+        }
         return sample;
       }
     }
