@@ -15,6 +15,11 @@ namespace {
 //! A torque from another FSW than the one answering is a second FSW, unless the first has
 //! been quiet this long (then it is a restarted FSW).
 constexpr Seconds kFswQuiet{1.0};
+//! For a second FSW to show, once the first is matched: on loopback the endpoints of FSWs
+//! already running are matched within milliseconds of each other.
+constexpr Seconds kDiscoverySettle{0.1};
+//! For the plant the FSW serves instead to show, so that a refusal can name it.
+constexpr Seconds kOtherPlantShow{1.0};
 //! For the FSW to acknowledge the end of service, when the plant leaves [s].
 constexpr double kEndOfServiceAckS = 1.0;
 }  // namespace
@@ -59,12 +64,13 @@ bool DdsLink::connect() {
   const std::string domain = std::to_string(participant_.domain());
   if (!found) {
     error_ = "no FSW found on DDS domain " + domain + " within " +
-             std::to_string(timeouts_.discovery.count()) +
-             " s (is acs-fsw running with --domain " + domain + "?)";
+             std::to_string(timeouts_.discovery.count()) + " s (is acs-fsw running with --domain " +
+             domain + "?)";
     return false;
   }
   const Roster& roster = participant_.roster();
-  const std::vector<PeerId> fsws = roster.writersOf(topicName(TopicId::Torque));
+  const std::vector<PeerId> fsws =
+      roster.awaitWritersOf(topicName(TopicId::Torque), 2, kDiscoverySettle);
   if (fsws.size() > 1) {
     error_ = std::to_string(fsws.size()) + " FSWs on DDS domain " + domain + ": " +
              roster.describe(fsws) + " (a run has exactly one FSW and one plant: stop all but one)";
@@ -119,15 +125,15 @@ std::optional<TorqueOut> DdsLink::awaitTorque(std::uint32_t run, std::uint64_t s
   for (;;) {
     const Seconds left = deadline - Clock::now();
     PeerId from;
-    const std::optional<wire::TorqueCommand> sample = takeNext<wire::TorqueCommand>(
-        torque_, std::max(left, Seconds::zero()), &from);
+    const std::optional<wire::TorqueCommand> sample =
+        takeNext<wire::TorqueCommand>(torque_, std::max(left, Seconds::zero()), &from);
     if (!sample || !acceptFsw(from)) {
       return std::nullopt;
     }
     if (sample->run() == run && sample->step() == kRunRefused) {
-      error_ = "the FSW on DDS domain " + std::to_string(participant_.domain()) +
-               " refused run " + std::to_string(run) + ": it serves another plant" +
-               otherPlants() + " (a run has exactly one FSW and one plant)";
+      error_ = "the FSW on DDS domain " + std::to_string(participant_.domain()) + " refused run " +
+               std::to_string(run) + ": it serves another plant" + otherPlants() +
+               " (a run has exactly one FSW and one plant)";
       return std::nullopt;
     }
     if (sample->run() == run && sample->step() == step) {
@@ -137,9 +143,10 @@ std::optional<TorqueOut> DdsLink::awaitTorque(std::uint32_t run, std::uint64_t s
   }
 }
 
-// ", 'acs-plant (pid 7 on host)'": the other plants this one knows of, if any.
+// ", 'acs-plant (pid 7 on host)'": the plant served instead, once discovered.
 std::string DdsLink::otherPlants() const {
-  const std::vector<PeerId> plants = participant_.roster().writersOf(topicName(TopicId::State));
+  const std::vector<PeerId> plants =
+      participant_.roster().awaitWritersOf(topicName(TopicId::State), 1, kOtherPlantShow);
   return plants.empty() ? "" : ", " + participant_.roster().describe(plants);
 }
 

@@ -35,8 +35,8 @@ std::string summaryOf(const FswNodeReport& r) {
     line += " (the last: run " + std::to_string(r.last_aborted->run) + " after step " +
             std::to_string(r.last_aborted->step) + ")";
   }
-  line += ", " + std::to_string(r.steps) + " steps, " + std::to_string(r.cycle_slips) +
-          " cycle slips";
+  line +=
+      ", " + std::to_string(r.steps) + " steps, " + std::to_string(r.cycle_slips) + " cycle slips";
   if (r.states_refused > 0 || r.targets_refused > 0) {
     line += ", " + plural(r.states_refused, "state") + " and " +
             plural(r.targets_refused, "target") + " of another plant refused";
@@ -196,9 +196,8 @@ void FswNode::onPlantLost(const char* how) {
 }
 
 bool FswNode::done() const {
-  return *stop_ != 0 ||
-         (options_.runs > 0 &&
-          (report_.runs_completed >= options_.runs || report_.runs_aborted > 0));
+  return *stop_ != 0 || (options_.runs > 0 &&
+                         (report_.runs_completed >= options_.runs || report_.runs_aborted > 0));
 }
 
 void FswNode::serveState(const StateIn& state, bool slipped) {

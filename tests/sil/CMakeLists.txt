@@ -4,12 +4,12 @@ add_executable(sil_probe sil_probe.cpp)
 target_link_libraries(sil_probe PRIVATE acs::bus acs_warnings)
 
 set(SIL_ENV "ACS_BIN=${CMAKE_RUNTIME_OUTPUT_DIRECTORY}")
-# The tests take the domains BASE .. BASE+8. Build trees whose suites may run at the same
-# time on one machine need bases at least 9 apart (the presets asan and coverage have their
+# The tests take the domains BASE .. BASE+9. Build trees whose suites may run at the same
+# time on one machine need bases at least 10 apart (the presets asan and coverage have their
 # own); a domain id is at most 232 with Fast DDS's default port mapping.
-set(ACS_TEST_DOMAIN_BASE 21 CACHE STRING "First DDS domain of the SIL tests (0-224)")
-if(NOT ACS_TEST_DOMAIN_BASE MATCHES "^[0-9]+$" OR ACS_TEST_DOMAIN_BASE GREATER 224)
-  message(FATAL_ERROR "ACS_TEST_DOMAIN_BASE must be a whole number in 0-224, not "
+set(ACS_TEST_DOMAIN_BASE 21 CACHE STRING "First DDS domain of the SIL tests (0-223)")
+if(NOT ACS_TEST_DOMAIN_BASE MATCHES "^[0-9]+$" OR ACS_TEST_DOMAIN_BASE GREATER 223)
+  message(FATAL_ERROR "ACS_TEST_DOMAIN_BASE must be a whole number in 0-223, not "
                       "'${ACS_TEST_DOMAIN_BASE}'")
 endif()
 set(acs_next_domain ${ACS_TEST_DOMAIN_BASE})
@@ -23,6 +23,20 @@ function(acs_add_sil_test name script)
   math(EXPR next "${acs_next_domain} + 1")
   set(acs_next_domain ${next} PARENT_SCOPE)
 endfunction()
+# acs_add_sil_cases(SCRIPT CASE...): one test per case, named bus_<case>, all on the next
+# domain and so never run at the same time.
+function(acs_add_sil_cases script)
+  foreach(case ${ARGN})
+    string(REPLACE "-" "_" name "bus_${case}")
+    add_test(NAME ${name}
+      COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/${script} ${acs_next_domain} ${case}
+      WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+    set_tests_properties(${name} PROPERTIES ENVIRONMENT "${SIL_ENV}" TIMEOUT 600
+      SKIP_RETURN_CODE 77 RESOURCE_LOCK "dds_domain_${acs_next_domain}")
+  endforeach()
+  math(EXPR next "${acs_next_domain} + 1")
+  set(acs_next_domain ${next} PARENT_SCOPE)
+endfunction()
 
 acs_add_sil_test(sil_equivalence sil_equivalence.sh)
 acs_add_sil_test(sil_failures sil_failures.sh)
@@ -33,3 +47,4 @@ acs_add_sil_test(fault_realtime_restart sil_faults.sh realtime-restart)
 acs_add_sil_test(fault_plant_restart sil_faults.sh plant-restart)
 acs_add_sil_test(fault_kill_fsw sil_faults.sh kill-fsw)
 acs_add_sil_test(fault_kill_plant sil_faults.sh kill-plant)
+acs_add_sil_cases(sil_one_fsw_one_plant.sh two-fsws two-plants second-plant abandoned)

@@ -1,5 +1,7 @@
 // A test peer on the bus. `watch`: waits for an FSW telemetry mode. `bad-input`: plays a
 // plant that sends bad states and a bad target, and checks the FSW's answers.
+// `second-plant`: plays two plants, the second one's target and state arriving while the
+// first one's run is in progress, and checks that the FSW refuses and counts them.
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -122,22 +124,91 @@ int badInput(bus::Participant& p) {
   return 0;
 }
 
+bus::BusOptions probeOptions(std::uint32_t domain, const std::string& name) {
+  bus::BusOptions options;
+  options.domain = domain;
+  options.name = name;
+  return options;
+}
+
+StateIn restState(std::uint32_t run, std::uint64_t step) {
+  StateIn s;
+  s.run = run;
+  s.step = step;
+  s.t_s = 0.02 * static_cast<double>(step);
+  return s;
+}
+
+// Plant A (1 rad roll target) is in a run; plant B (its own participant, 0.5 rad pitch
+// target) sends its target and a state. B must get no torque but a refusal; A's next step must
+// still track A's target (error angle 1 rad: B's would give 0.5) and its telemetry count B's
+// state and target.
+int secondPlant(std::uint32_t domain) {
+  bus::Participant pa(probeOptions(domain, "sil-probe plant A"));
+  bus::Participant pb(probeOptions(domain, "sil-probe plant B"));
+  bus::DdsLink a(pa, bus::LinkTimeouts{});
+  bus::DdsLink b(pb, bus::LinkTimeouts{});
+  auto* telemetry = pa.reader(bus::TopicId::Telemetry);
+  if (!a.connect() || !b.connect() || !bus::waitForMatch(telemetry, bus::Seconds(10.0))) {
+    return fail(a.error() + b.error());
+  }
+  TargetIn target_a;
+  target_a.seq = 1;
+  target_a.q_ND = Quat(std::cos(0.5), std::sin(0.5), 0.0, 0.0);
+  TargetIn target_b;
+  target_b.seq = 1;
+  target_b.q_ND = Quat(std::cos(0.25), 0.0, std::sin(0.25), 0.0);
+  TorqueOut torque;
+  if (!a.command(target_a) || !a.exchange(restState(11, 0), torque) || !b.command(target_b)) {
+    return fail("plant A's first step: " + a.error() + b.error());
+  }
+  if (b.exchange(restState(22, 0), torque)) {
+    return fail("plant B was answered while plant A's run was in progress");
+  }
+  if (b.error().find("refused run 22") == std::string::npos) {
+    return fail("plant B was not told it was refused: " + b.error());
+  }
+  std::printf("sil_probe: plant B: %s\n", b.error().c_str());
+  if (!a.exchange(restState(11, 1), torque)) {
+    return fail("plant A's second step: " + a.error());
+  }
+  const auto t = telemetryOf(telemetry, 1);
+  if (!t || t->run != 11) {
+    return fail("no telemetry of plant A's step 1");
+  }
+  std::printf(
+      "sil_probe: plant A step 1: error_angle=%.9f rejected_states=%u "
+      "rejected_targets=%u faults=0x%x\n",
+      t->error_angle, t->rejected_states, t->rejected_targets, t->faults);
+  // A's states are valid: the one rejection of each kind is B's.
+  if (std::fabs(t->error_angle - 1.0) > 1e-9) {
+    return fail("plant B's target replaced plant A's");
+  }
+  if (t->rejected_states != 1 || t->rejected_targets != 1 ||
+      (t->faults & fault::kStateIgnored) == 0 || (t->faults & fault::kTargetRejected) == 0) {
+    return fail("plant B's state and target are not counted in plant A's telemetry");
+  }
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   if (argc < 3) {
     std::fprintf(stderr,
-                 "usage: sil_probe DOMAIN watch MODE TIMEOUT_S | sil_probe DOMAIN bad-input\n");
+                 "usage: sil_probe DOMAIN watch MODE TIMEOUT_S | sil_probe DOMAIN bad-input | "
+                 "sil_probe DOMAIN second-plant\n");
     return 2;
   }
-  bus::BusOptions options;
-  options.domain = static_cast<std::uint32_t>(std::atoi(argv[1]));
-  options.name = "sil-probe";
-  bus::Participant p(options);
+  const auto domain = static_cast<std::uint32_t>(std::atoi(argv[1]));
+  const std::string command = argv[2];
+  if (command == "second-plant") {
+    return secondPlant(domain);
+  }
+  bus::Participant p(probeOptions(domain, "sil-probe"));
   if (!p.ok()) {
     return fail(p.error());
   }
-  const std::string command = argv[2];
   if (command == "watch" && argc == 5) {
     return watch(p, argv[3], std::atof(argv[4]));
   }

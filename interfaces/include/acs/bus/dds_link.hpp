@@ -60,10 +60,10 @@ class DdsLink {
 
   std::string error_;
   double discovery_s_ = 0.0;
-  bool answered_ = false;  //!< a torque has arrived since connect()
-  std::uint32_t run_ = 0;  //!< of the last state published
-  std::optional<PeerId> fsw_;                            //!< the FSW answering
-  std::chrono::steady_clock::time_point fsw_heard_{};    //!< its last torque
+  bool answered_ = false;                              //!< a torque has arrived since connect()
+  std::uint32_t run_ = 0;                              //!< of the last state published
+  std::optional<PeerId> fsw_;                          //!< the FSW answering
+  std::chrono::steady_clock::time_point fsw_heard_{};  //!< its last torque
   std::vector<double> round_trips_us_;
 };
 

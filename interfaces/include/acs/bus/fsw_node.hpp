@@ -95,10 +95,10 @@ class FswNode {
   std::uint32_t run_ = 0;
   std::uint64_t step_ = 0;  //!< the last state answered
   std::optional<Mode> mode_;
-  std::optional<PeerId> plant_;                 //!< the plant in service
+  std::optional<PeerId> plant_;                  //!< the plant in service
   std::chrono::steady_clock::time_point heard_;  //!< its last state
-  std::map<PeerId, TargetIn> targets_;          //!< the newest target of each sender
-  std::set<PeerId> refused_;                    //!< named in the log already
+  std::map<PeerId, TargetIn> targets_;           //!< the newest target of each sender
+  std::set<PeerId> refused_;                     //!< named in the log already
   Refusals refusals_{};
   const volatile std::sig_atomic_t* stop_ = nullptr;
   FswNodeReport report_{};

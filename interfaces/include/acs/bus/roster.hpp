@@ -3,13 +3,15 @@
 // names the plant it refuses (ICD.md, "One FSW, one plant").
 #pragma once
 
+#include <chrono>
+#include <condition_variable>
 #include <map>
 #include <mutex>
 #include <string>
 #include <vector>
 
-#include <fastdds/dds/domain/DomainParticipantListener.hpp>
 #include <fastdds/rtps/common/Guid.h>
+#include <fastdds/dds/domain/DomainParticipantListener.hpp>
 
 namespace acs::bus {
 
@@ -23,6 +25,9 @@ class Roster : public eprosima::fastdds::dds::DomainParticipantListener {
 
   //! The remote participants with a writer on the topic.
   std::vector<PeerId> writersOf(const std::string& topic) const;
+  //! The same, once there are at least `count` of them or the timeout has passed.
+  std::vector<PeerId> awaitWritersOf(const std::string& topic, std::size_t count,
+                                     std::chrono::duration<double> timeout) const;
   bool writes(const PeerId& peer, const std::string& topic) const;
   //! "'acs-fsw (pid 42 on host)'", or its GUID prefix while its name is not known.
   std::string describe(const PeerId& peer) const;
@@ -35,7 +40,10 @@ class Roster : public eprosima::fastdds::dds::DomainParticipantListener {
                               eprosima::fastrtps::rtps::WriterDiscoveryInfo&& info) override;
 
  private:
+  std::vector<PeerId> writersOfLocked(const std::string& topic) const;
+
   mutable std::mutex mutex_;
+  mutable std::condition_variable changed_;
   PeerId self_{};
   std::map<PeerId, std::string> names_;
   std::map<eprosima::fastrtps::rtps::GUID_t, std::string> writers_;  //!< writer → its topic
