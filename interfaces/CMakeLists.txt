@@ -23,6 +23,7 @@ target_link_libraries(acs_idl PUBLIC fastrtps fastcdr)
 add_library(acs_bus STATIC
   src/dds_link.cpp
   src/fsw_node.cpp
+  src/inbox.cpp
   src/participant.cpp
   src/roster.cpp
   src/wire.cpp)

@@ -24,6 +24,7 @@ using eprosima::fastrtps::Duration_t;
 namespace {
 
 constexpr const char* kLoopback = "127.0.0.1";
+const Duration_t kHeartbeatPeriod(0, 5000000);
 
 struct TopicQos {
   bool reliable;
@@ -129,7 +130,8 @@ const char* topicName(TopicId topic) {
   return "acs/telemetry";
 }
 
-Participant::Participant(const BusOptions& options) : domain_(options.domain) {
+Participant::Participant(const BusOptions& options)
+    : domain_(options.domain), baseline_(options.baseline) {
   auto* factory = dds::DomainParticipantFactory::get_instance();
   participant_ = factory->create_participant(options.domain, participantQos(options), &roster_,
                                              dds::StatusMask::none());
@@ -176,9 +178,18 @@ dds::DataWriter* Participant::writer(TopicId id) {
   applyCommon(qos, qosOf(id));
   // Frequent heartbeats and no response delays: a lost sample is repaired in milliseconds,
   // not the default 3 s (heartbeats only go out while a sample is unacknowledged).
-  qos.reliable_writer_qos().times.heartbeatPeriod = Duration_t(0, 5000000);
+  qos.reliable_writer_qos().times.heartbeatPeriod = kHeartbeatPeriod;
   qos.reliable_writer_qos().times.nackResponseDelay = Duration_t(0, 0);
   qos.reliable_writer_qos().times.initialHeartbeatDelay = Duration_t(0, 0);
+  if (!baseline_) {
+    // No timer per sample: NACKs of a sample just sent are ignored for one heartbeat period
+    // (the default, none, woke Fast DDS's event thread after every write), and heartbeats
+    // go out on their period only, not after every sample once the history is full (each
+    // one drew an ACKNACK, sent from the reader's event thread). In lockstep a lost sample
+    // was repaired on the periodic heartbeat anyway: no next sample comes to carry one.
+    qos.reliable_writer_qos().times.nackSupressionDuration = kHeartbeatPeriod;
+    qos.reliable_writer_qos().disable_heartbeat_piggyback = true;
+  }
   // Telemetry goes out from Fast DDS's own thread, so it never delays the next torque.
   qos.publish_mode().kind =
       id == TopicId::Telemetry ? dds::ASYNCHRONOUS_PUBLISH_MODE : dds::SYNCHRONOUS_PUBLISH_MODE;
@@ -199,9 +210,18 @@ dds::DataReader* Participant::reader(TopicId id) {
   qos.reliable_reader_qos().times.heartbeatResponseDelay = Duration_t(0, 0);
   // Ask for a transient-local history (the target in force) as soon as a writer matches.
   qos.reliable_reader_qos().times.initialAcknackDelay = Duration_t(0, 0);
-  dds::DataReader* r = subscriber_->create_datareader(t, qos);
+  // Samples are taken as they arrive, into an Inbox (in the baseline, polled for).
+  auto inbox = baseline_ ? nullptr
+                         : std::make_unique<Inbox>(typeOf(id),
+                                                   static_cast<std::size_t>(qos.history().depth));
+  dds::DataReader* r = subscriber_->create_datareader(
+      t, qos, inbox.get(), inbox ? dds::StatusMask::data_available() : dds::StatusMask::none());
   if (r == nullptr) {
     error_ = std::string("cannot create a reader on ") + topicName(id);
+    return nullptr;
+  }
+  if (inbox) {
+    inboxes_.push_back(std::move(inbox));
   }
   return r;
 }

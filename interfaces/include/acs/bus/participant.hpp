@@ -14,6 +14,7 @@
 #include <fastdds/dds/subscriber/DataReader.hpp>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 
+#include "acs/bus/inbox.hpp"
 #include "acs/bus/roster.hpp"
 #include "acs/bus/run_mode.hpp"
 
@@ -31,6 +32,10 @@ struct BusOptions {
   //! to use and the discovery peers (addresses), for SIL across hosts.
   std::vector<std::string> interfaces;
   std::vector<std::string> peers;
+  //! The bus as it was before its latency work (ICD.md, "Waiting and timing"): takeNext
+  //! polls the reader, and every sample restarts Fast DDS's NACK-suppression timer and
+  //! carries a heartbeat. Only for tools/sil-bench's before-and-after figures.
+  bool baseline = false;
 };
 
 using Seconds = std::chrono::duration<double>;
@@ -57,8 +62,10 @@ class Participant {
   eprosima::fastdds::dds::Topic* topic(TopicId id);
 
   std::uint32_t domain_;
+  bool baseline_;
   std::string error_;
   Roster roster_;  //!< the participant's listener; outlives it (deleted in ~Participant)
+  std::vector<std::unique_ptr<Inbox>> inboxes_;  //!< the readers' listeners, likewise
   eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;
   eprosima::fastdds::dds::Publisher* publisher_ = nullptr;
   eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;
@@ -82,6 +89,17 @@ bool waitForMatch(eprosima::fastdds::dds::DataReader* reader, Seconds timeout);
 template <class T>
 std::optional<T> takeNext(eprosima::fastdds::dds::DataReader* reader, Seconds timeout,
                           PeerId* from = nullptr) {
+  // Participant::reader gave the reader an Inbox as its listener, unless in the baseline.
+  if (const auto* listener = reader->get_listener(); listener != nullptr) {
+    const auto sample = const_cast<Inbox*>(static_cast<const Inbox*>(listener))->next(timeout);
+    if (!sample) {
+      return std::nullopt;
+    }
+    if (from != nullptr) {
+      *from = sample->from;
+    }
+    return *static_cast<const T*>(sample->data.get());
+  }
   const auto deadline = std::chrono::steady_clock::now() + timeout;
   for (;;) {
     T sample;
