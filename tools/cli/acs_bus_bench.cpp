@@ -1,19 +1,35 @@
-// acs-bus-bench: the floor under SIL — a raw Fast DDS ping-pong with the SIL's own message
-// types, topics, QoS and transport, but no component and no plant. `--role echo` answers
-// every acs/state with an acs/torque of the same (run, step); `--role ping` times them.
+// acs-bus-bench: the floors under SIL. `--role echo` answers every acs/state with an acs/torque
+// of the same (run, step), `--role ping` times them: a raw Fast DDS ping-pong with the SIL's
+// own message types, topics, QoS and transport, but no component and no plant (`--baseline`:
+// the bus before its latency work, on both sides). `--role udp-echo` and `udp-ping` do the same
+// with bare UDP datagrams on loopback: the operating system's floor.
+#include <arpa/inet.h>
+#include <netinet/in.h>
+#include <sys/socket.h>
+#include <unistd.h>
+
+#include <array>
+#include <cerrno>
+#include <chrono>
 #include <csignal>
 #include <cstdio>
+#include <cstring>
 #include <iostream>
 
 #include "acs/bus/dds_link.hpp"
 #include "acs/bus/wire.hpp"
+#include "exit_codes.hpp"
 #include "options.hpp"
 
 using namespace acs;
+using Clock = std::chrono::steady_clock;
 
 namespace {
 volatile std::sig_atomic_t g_stop = 0;
 void requestStop(int) { g_stop = 1; }
+
+// About an RTPS datagram carrying one state sample (headers and the 80-byte payload).
+constexpr std::size_t kUdpBytes = 136;
 
 int echo(bus::Participant& p) {
   auto* states = p.reader(bus::TopicId::State);
@@ -21,11 +37,12 @@ int echo(bus::Participant& p) {
   auto* targets = p.reader(bus::TopicId::Target);  // the endpoints an FSW has, so ping can match
   if (states == nullptr || torques == nullptr || targets == nullptr) {
     std::cerr << "acs-bus-bench: " << p.error() << '\n';
-    return 1;
+    return tools::exit_code::kFailure;
   }
   bool matched = false;
   while (g_stop == 0) {
-    if (const auto s = bus::takeNext<bus::wire::AttitudeState>(states, bus::Seconds(0.1))) {
+    const auto s = bus::takeNext<bus::wire::AttitudeState>(states, bus::Seconds(0.1));
+    if (s && s->step() != bus::kEndOfService) {
       matched = matched || bus::waitForMatch(torques, bus::Seconds(2.0));
       bus::wire::TorqueCommand t;
       t.run(s->run());
@@ -36,11 +53,17 @@ int echo(bus::Participant& p) {
   return 0;
 }
 
-int ping(bus::Participant& p, std::uint64_t samples) {
+void printSpread(const char* what, std::uint64_t samples, const std::vector<double>& us) {
+  const tools::Spread rt = tools::spreadOf(us);
+  std::printf("%s: %llu round trips; median %.0f us p99 %.0f us max %.0f us\n", what,
+              static_cast<unsigned long long>(samples), rt.median, rt.p99, rt.max);
+}
+
+int ping(bus::Participant& p, std::uint64_t samples, bool baseline) {
   bus::DdsLink link(p, bus::LinkTimeouts{});
   if (!link.connect()) {
     std::cerr << "acs-bus-bench: " << link.error() << '\n';
-    return 3;
+    return tools::exit_code::kNoPeer;
   }
   StateIn s;
   s.run = 1;
@@ -49,43 +72,136 @@ int ping(bus::Participant& p, std::uint64_t samples) {
     TorqueOut torque;
     if (!link.exchange(s, torque)) {
       std::cerr << "acs-bus-bench: " << link.error() << '\n';
-      return 4;
+      return tools::exit_code::kStalled;
     }
   }
-  const tools::Spread rt = tools::spreadOf(link.roundTripsUs());
-  std::printf(
-      "raw ping-pong: %llu round trips; median %.0f us p99 %.0f us max %.0f us; "
-      "discovery %.3f s\n",
-      static_cast<unsigned long long>(samples), rt.median, rt.p99, rt.max, link.discoverySeconds());
+  printSpread(baseline ? "raw Fast DDS ping-pong, baseline bus" : "raw Fast DDS ping-pong", samples,
+              link.roundTripsUs());
+  return 0;
+}
+
+// The echo's port: above the ports Fast DDS gives the domain's participants (7400 + 250·d
+// + 0 … 11 + 2·id), so that the UDP floor runs beside DDS on the same domain.
+std::uint16_t udpPort(unsigned domain) {
+  return static_cast<std::uint16_t>(7400 + 250 * domain + 200);
+}
+
+int udpSocket(std::uint16_t port, double timeout_s) {
+  const int fd = socket(AF_INET, SOCK_DGRAM, 0);
+  sockaddr_in addr{};
+  addr.sin_family = AF_INET;
+  addr.sin_port = htons(port);
+  addr.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  timeval tv{};
+  tv.tv_sec = static_cast<time_t>(timeout_s);
+  tv.tv_usec = static_cast<suseconds_t>((timeout_s - static_cast<double>(tv.tv_sec)) * 1e6);
+  if (fd < 0 || setsockopt(fd, SOL_SOCKET, SO_RCVTIMEO, &tv, sizeof tv) != 0 ||
+      bind(fd, reinterpret_cast<const sockaddr*>(&addr), sizeof addr) != 0) {
+    std::cerr << "acs-bus-bench: cannot bind a UDP socket to 127.0.0.1:" << port << ": "
+              << std::strerror(errno) << '\n';
+    if (fd >= 0) {
+      close(fd);
+    }
+    return -1;
+  }
+  return fd;
+}
+
+int udpEcho(unsigned domain) {
+  const int fd = udpSocket(udpPort(domain), 0.1);  // wakes to look at the stop flag
+  if (fd < 0) {
+    return tools::exit_code::kFailure;
+  }
+  std::array<char, kUdpBytes> buffer{};
+  while (g_stop == 0) {
+    sockaddr_in from{};
+    socklen_t length = sizeof from;
+    const ssize_t n =
+        recvfrom(fd, buffer.data(), buffer.size(), 0, reinterpret_cast<sockaddr*>(&from), &length);
+    if (n > 0) {
+      sendto(fd, buffer.data(), static_cast<std::size_t>(n), 0,
+             reinterpret_cast<const sockaddr*>(&from), length);
+    }
+  }
+  close(fd);
+  return 0;
+}
+
+int udpPing(unsigned domain, std::uint64_t samples) {
+  const int fd = udpSocket(0, 2.0);
+  if (fd < 0) {
+    return tools::exit_code::kFailure;
+  }
+  sockaddr_in echo{};
+  echo.sin_family = AF_INET;
+  echo.sin_port = htons(udpPort(domain));
+  echo.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  std::array<char, kUdpBytes> buffer{};
+  std::vector<double> us;
+  for (std::uint64_t k = 0; k < samples; ++k) {
+    std::memcpy(buffer.data(), &k, sizeof k);
+    const auto start = Clock::now();
+    bool sent = sendto(fd, buffer.data(), buffer.size(), 0,
+                       reinterpret_cast<const sockaddr*>(&echo), sizeof echo) >= 0;
+    std::uint64_t answer = ~k;
+    while (sent && answer != k) {  // a late answer to an earlier datagram is dropped
+      sent = recv(fd, buffer.data(), buffer.size(), 0) == static_cast<ssize_t>(buffer.size());
+      std::memcpy(&answer, buffer.data(), sizeof answer);
+    }
+    if (!sent) {
+      std::cerr << "acs-bus-bench: no UDP echo on 127.0.0.1:" << udpPort(domain)
+                << " within 2 s (is acs-bus-bench --role udp-echo running with --domain " << domain
+                << "?)\n";
+      close(fd);
+      return tools::exit_code::kStalled;
+    }
+    us.push_back(std::chrono::duration<double, std::micro>(Clock::now() - start).count());
+  }
+  close(fd);
+  printSpread("raw UDP ping-pong (loopback)", samples, us);
   return 0;
 }
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"Raw Fast DDS ping-pong on the SIL's topics and QoS: the round-trip floor."};
+  CLI::App app{
+      "Round-trip floors under SIL: a raw Fast DDS ping-pong on the SIL's topics and QoS, and "
+      "a bare UDP ping-pong on loopback."};
   app.name("acs-bus-bench");
   tools::BusFlags bus;
   std::string role;
   std::uint64_t samples = 10000;
+  bool baseline = false;
   tools::addBusFlags(app, bus);
-  app.add_option("--role", role, "echo (answers states) or ping (times round trips)")
+  app.add_option("--role", role,
+                 "echo (answers states), ping (times round trips), udp-echo, udp-ping")
       ->required()
-      ->check(CLI::IsMember({"echo", "ping"}));
+      ->check(CLI::IsMember({"echo", "ping", "udp-echo", "udp-ping"}));
   app.add_option("--samples", samples, "Round trips to time")->check(CLI::Range(1, 100000000));
+  app.add_flag("--baseline", baseline,
+               "The bus before its latency work (polled waits, timers per sample); give it to "
+               "both echo and ping");
   if (const auto rc = tools::parseCommandLine(app, argc, argv)) {
     return *rc;
   }
   std::signal(SIGINT, requestStop);
   std::signal(SIGTERM, requestStop);
+  if (role == "udp-echo") {
+    return udpEcho(bus.domain);
+  }
+  if (role == "udp-ping") {
+    return udpPing(bus.domain, samples);
+  }
   bus::BusOptions options;
   options.domain = bus.domain;
   options.name = "acs-bus-bench-" + role;
   options.interfaces = bus.interfaces;
   options.peers = bus.peers;
+  options.baseline = baseline;
   bus::Participant p(options);
   if (!p.ok()) {
     std::cerr << "acs-bus-bench: " << p.error() << '\n';
-    return 1;
+    return tools::exit_code::kFailure;
   }
-  return role == "echo" ? echo(p) : ping(p, samples);
+  return role == "echo" ? echo(p) : ping(p, samples, baseline);
 }
