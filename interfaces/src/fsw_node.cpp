@@ -100,6 +100,9 @@ std::optional<StateIn> FswNode::admit(const PeerId& from, const StateIn& state) 
     return std::nullopt;
   }
   heard_ = now;
+  if (!in_run_ || state.run != run_) {
+    refusals_ = Refusals{};  // a new run: from here on counted in its telemetry
+  }
   if (state.step == kEndOfService) {
     if (in_run_ && state.run == run_) {
       endRun(true);
@@ -210,7 +213,6 @@ void FswNode::serveState(const StateIn& state, bool slipped) {
     }
     in_run_ = true;
     run_ = state.run;
-    refusals_ = Refusals{};
     log("run " + std::to_string(run_) + ": first state at step " + std::to_string(state.step));
   }
   publish(executive_.onSample(state), slipped ? fault::kCycleSlip : 0);

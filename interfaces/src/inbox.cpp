@@ -9,7 +9,7 @@ namespace dds = eprosima::fastdds::dds;
 
 Inbox::Inbox(dds::TypeSupport type, std::size_t depth) : type_(std::move(type)), depth_(depth) {}
 
-std::optional<Inbox::Sample> Inbox::next(std::chrono::duration<double> timeout) {
+std::optional<Inbox::Sample> Inbox::next(std::chrono::duration<double> timeout) const {
   std::unique_lock<std::mutex> lock(mutex_);
   // Not even a zero wait when there is nothing: the kernel's timer slack makes one last
   // about 50 µs.

@@ -24,7 +24,9 @@ using eprosima::fastrtps::Duration_t;
 namespace {
 
 constexpr const char* kLoopback = "127.0.0.1";
-const Duration_t kHeartbeatPeriod(0, 5000000);
+constexpr std::size_t kInboxDepth = 16;
+
+Duration_t heartbeatPeriod() { return {0, 5000000}; }
 
 struct TopicQos {
   bool reliable;
@@ -178,7 +180,7 @@ dds::DataWriter* Participant::writer(TopicId id) {
   applyCommon(qos, qosOf(id));
   // Frequent heartbeats and no response delays: a lost sample is repaired in milliseconds,
   // not the default 3 s (heartbeats only go out while a sample is unacknowledged).
-  qos.reliable_writer_qos().times.heartbeatPeriod = kHeartbeatPeriod;
+  qos.reliable_writer_qos().times.heartbeatPeriod = heartbeatPeriod();
   qos.reliable_writer_qos().times.nackResponseDelay = Duration_t(0, 0);
   qos.reliable_writer_qos().times.initialHeartbeatDelay = Duration_t(0, 0);
   if (!baseline_) {
@@ -187,7 +189,7 @@ dds::DataWriter* Participant::writer(TopicId id) {
     // go out on their period only, not after every sample once the history is full (each
     // one drew an ACKNACK, sent from the reader's event thread). In lockstep a lost sample
     // was repaired on the periodic heartbeat anyway: no next sample comes to carry one.
-    qos.reliable_writer_qos().times.nackSupressionDuration = kHeartbeatPeriod;
+    qos.reliable_writer_qos().times.nackSupressionDuration = heartbeatPeriod();
     qos.reliable_writer_qos().disable_heartbeat_piggyback = true;
   }
   // Telemetry goes out from Fast DDS's own thread, so it never delays the next torque.
@@ -210,10 +212,10 @@ dds::DataReader* Participant::reader(TopicId id) {
   qos.reliable_reader_qos().times.heartbeatResponseDelay = Duration_t(0, 0);
   // Ask for a transient-local history (the target in force) as soon as a writer matches.
   qos.reliable_reader_qos().times.initialAcknackDelay = Duration_t(0, 0);
-  // Samples are taken as they arrive, into an Inbox (in the baseline, polled for).
-  auto inbox = baseline_ ? nullptr
-                         : std::make_unique<Inbox>(typeOf(id),
-                                                   static_cast<std::size_t>(qos.history().depth));
+  // Samples are taken as they arrive, into an Inbox (in the baseline, polled for), which
+  // holds 16 of every topic: the FSW keeps the newest target of each sender, so two senders'
+  // targets must both reach it although the topic keeps one.
+  auto inbox = baseline_ ? nullptr : std::make_unique<Inbox>(typeOf(id), kInboxDepth);
   dds::DataReader* r = subscriber_->create_datareader(
       t, qos, inbox.get(), inbox ? dds::StatusMask::data_available() : dds::StatusMask::none());
   if (r == nullptr) {

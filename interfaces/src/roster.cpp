@@ -1,5 +1,6 @@
 #include "acs/bus/roster.hpp"
 
+#include <algorithm>
 #include <sstream>
 
 namespace acs::bus {
@@ -41,12 +42,9 @@ std::vector<PeerId> Roster::writersOfLocked(const std::string& topic) const {
 
 bool Roster::writes(const PeerId& peer, const std::string& topic) const {
   const std::lock_guard<std::mutex> lock(mutex_);
-  for (const auto& [guid, writer_topic] : writers_) {
-    if (guid.guidPrefix == peer && writer_topic == topic) {
-      return true;
-    }
-  }
-  return false;
+  return std::any_of(writers_.begin(), writers_.end(), [&](const auto& writer) {
+    return writer.first.guidPrefix == peer && writer.second == topic;
+  });
 }
 
 std::string Roster::describe(const PeerId& peer) const {
@@ -68,7 +66,7 @@ std::string Roster::describe(const std::vector<PeerId>& peers) const {
   return text;
 }
 
-void Roster::on_participant_discovery(eprosima::fastdds::dds::DomainParticipant*,
+void Roster::on_participant_discovery(eprosima::fastdds::dds::DomainParticipant* /*participant*/,
                                       rtps::ParticipantDiscoveryInfo&& info) {
   const std::lock_guard<std::mutex> lock(mutex_);
   changed_.notify_all();
@@ -85,7 +83,7 @@ void Roster::on_participant_discovery(eprosima::fastdds::dds::DomainParticipant*
   }
 }
 
-void Roster::on_publisher_discovery(eprosima::fastdds::dds::DomainParticipant*,
+void Roster::on_publisher_discovery(eprosima::fastdds::dds::DomainParticipant* /*participant*/,
                                     rtps::WriterDiscoveryInfo&& info) {
   const std::lock_guard<std::mutex> lock(mutex_);
   changed_.notify_all();

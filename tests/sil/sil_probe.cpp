@@ -139,10 +139,10 @@ StateIn restState(std::uint32_t run, std::uint64_t step) {
   return s;
 }
 
-// Plant A (1 rad roll target) is in a run; plant B (its own participant, 0.5 rad pitch
-// target) sends its target and a state. B must get no torque but a refusal; A's next step must
-// still track A's target (error angle 1 rad: B's would give 0.5) and its telemetry count B's
-// state and target.
+// Plants A (1 rad roll target) and B (its own participant, 0.5 rad pitch targets) both send
+// a target while the FSW serves no plant; A's run begins; B sends a second target and a
+// state. B must get no torque but a refusal; A's next step must still track A's target (error
+// angle 1 rad: B's would give 0.5) and its telemetry count B's state and both targets.
 int secondPlant(std::uint32_t domain) {
   bus::Participant pa(probeOptions(domain, "sil-probe plant A"));
   bus::Participant pb(probeOptions(domain, "sil-probe plant B"));
@@ -159,8 +159,12 @@ int secondPlant(std::uint32_t domain) {
   target_b.seq = 1;
   target_b.q_ND = Quat(std::cos(0.25), 0.0, std::sin(0.25), 0.0);
   TorqueOut torque;
-  if (!a.command(target_a) || !a.exchange(restState(11, 0), torque) || !b.command(target_b)) {
+  if (!a.command(target_a) || !b.command(target_b) || !a.exchange(restState(11, 0), torque)) {
     return fail("plant A's first step: " + a.error() + b.error());
+  }
+  target_b.seq = 2;
+  if (!b.command(target_b)) {
+    return fail("plant B's second target: " + b.error());
   }
   if (b.exchange(restState(22, 0), torque)) {
     return fail("plant B was answered while plant A's run was in progress");
@@ -180,11 +184,11 @@ int secondPlant(std::uint32_t domain) {
       "sil_probe: plant A step 1: error_angle=%.9f rejected_states=%u "
       "rejected_targets=%u faults=0x%x\n",
       t->error_angle, t->rejected_states, t->rejected_targets, t->faults);
-  // A's states are valid: the one rejection of each kind is B's.
+  // A's states and targets are valid: the rejections are B's state and two targets.
   if (std::fabs(t->error_angle - 1.0) > 1e-9) {
     return fail("plant B's target replaced plant A's");
   }
-  if (t->rejected_states != 1 || t->rejected_targets != 1 ||
+  if (t->rejected_states != 1 || t->rejected_targets != 2 ||
       (t->faults & fault::kStateIgnored) == 0 || (t->faults & fault::kTargetRejected) == 0) {
     return fail("plant B's state and target are not counted in plant A's telemetry");
   }

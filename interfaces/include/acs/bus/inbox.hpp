@@ -21,15 +21,16 @@ namespace acs::bus {
 
 class Inbox : public eprosima::fastdds::dds::DataReaderListener {
  public:
-  //! Holds at most `depth` samples (the reader's history depth): the oldest go first.
+  //! Holds at most `depth` samples: the oldest go first.
   Inbox(eprosima::fastdds::dds::TypeSupport type, std::size_t depth);
 
   struct Sample {
     std::shared_ptr<const void> data;  //!< of the reader's type
     PeerId from;                       //!< its writer's participant
   };
-  //! The oldest sample not handed out yet, waiting up to timeout for one.
-  std::optional<Sample> next(std::chrono::duration<double> timeout);
+  //! The oldest sample not handed out yet, waiting up to timeout for one. Const because Fast
+  //! DDS hands a reader's listener back const; what it changes is the queue it guards.
+  std::optional<Sample> next(std::chrono::duration<double> timeout) const;
 
   //! In Fast DDS's receive thread: takes every valid sample and wakes the waiting thread.
   void on_data_available(eprosima::fastdds::dds::DataReader* reader) override;
@@ -37,9 +38,9 @@ class Inbox : public eprosima::fastdds::dds::DataReaderListener {
  private:
   eprosima::fastdds::dds::TypeSupport type_;
   std::size_t depth_;
-  std::mutex mutex_;
-  std::condition_variable arrived_;
-  std::deque<Sample> samples_;
+  mutable std::mutex mutex_;
+  mutable std::condition_variable arrived_;
+  mutable std::deque<Sample> samples_;
 };
 
 }  // namespace acs::bus

@@ -89,9 +89,10 @@ bool waitForMatch(eprosima::fastdds::dds::DataReader* reader, Seconds timeout);
 template <class T>
 std::optional<T> takeNext(eprosima::fastdds::dds::DataReader* reader, Seconds timeout,
                           PeerId* from = nullptr) {
-  // Participant::reader gave the reader an Inbox as its listener, unless in the baseline.
-  if (const auto* listener = reader->get_listener(); listener != nullptr) {
-    const auto sample = const_cast<Inbox*>(static_cast<const Inbox*>(listener))->next(timeout);
+  // Participant::reader gives each reader an Inbox as its listener (not in the baseline); a
+  // reader without one, or whose listener was replaced, is polled.
+  if (const auto* inbox = dynamic_cast<const Inbox*>(reader->get_listener())) {
+    const auto sample = inbox->next(timeout);
     if (!sample) {
       return std::nullopt;
     }
