@@ -13,8 +13,8 @@ using Clock = std::chrono::steady_clock;
 namespace {
 constexpr Seconds kPoll{0.1};             //!< how often a waiting node looks at its stop flag
 constexpr Seconds kFirstTargetWait{0.2};  //!< for the target in force, before a first step
-//! The plant in service silent this long while another asks: it is taken for gone (killed,
-//! its lease not yet out) and the other is served.
+//! The plant in service silent this long while another's state is held: it is taken for gone
+//! (killed, its lease not yet out) and the other is served.
 constexpr Seconds kSilentPlant{1.0};
 
 std::uint32_t saturatingSum(std::uint32_t a, std::uint32_t b) {
@@ -85,21 +85,24 @@ void FswNode::onTarget(const PeerId& from, const TargetIn& target) {
 }
 
 // The state to step, if this sample is one. The first plant heard while none is served is
-// served until it ends its service, goes away or falls silent; another plant's states are
-// refused.
+// served until it ends its service, goes away or falls silent. Another plant's state is held:
+// refused when the plant in service is heard again, served if that one turns out gone.
 std::optional<StateIn> FswNode::admit(const PeerId& from, const StateIn& state) {
-  const auto now = Clock::now();
-  if (plant_ && from != *plant_ && now - heard_ >= kSilentPlant) {
-    onPlantLost("went silent");
-  }
   if (!plant_) {
     startService(from);
   }
   if (from != *plant_) {
-    refuse(from, state);
+    if (waiting_ && waiting_->first != from) {
+      refuse(waiting_->first, waiting_->second);
+    }
+    waiting_ = std::make_pair(from, state);
     return std::nullopt;
   }
-  heard_ = now;
+  heard_ = Clock::now();
+  if (waiting_) {
+    refuse(waiting_->first, waiting_->second);  // the plant in service is alive
+    waiting_.reset();
+  }
   if (!in_run_ || state.run != run_) {
     refusals_ = Refusals{};  // a new run: from here on counted in its telemetry
   }
@@ -110,9 +113,19 @@ std::optional<StateIn> FswNode::admit(const PeerId& from, const StateIn& state) 
     log("the plant ended its service after run " + std::to_string(run_) + " step " +
         std::to_string(step_));
     plant_.reset();
-    return std::nullopt;
+    return takeWaiting();
   }
   return state;
+}
+
+// The state held, once the plant in service is over, if its plant is still there.
+std::optional<StateIn> FswNode::takeWaiting() {
+  if (!waiting_) {
+    return std::nullopt;
+  }
+  const auto [plant, state] = *waiting_;
+  waiting_.reset();
+  return roster_.writes(plant, topicName(TopicId::State)) ? admit(plant, state) : std::nullopt;
 }
 
 void FswNode::startService(const PeerId& plant) {
@@ -249,6 +262,10 @@ FswNodeReport FswNode::serve(const FswNodeOptions& options,
     }
     if (!state && plant_ && !roster_.writes(*plant_, topicName(TopicId::State))) {
       onPlantLost("went away");
+      state = takeWaiting();
+    } else if (!state && waiting_ && Clock::now() - heard_ >= kSilentPlant) {
+      onPlantLost("went silent");  // killed, its lease not yet out
+      state = takeWaiting();
     }
     drainTargets(state ? kFirstTargetWait : Seconds::zero());
     if (state) {

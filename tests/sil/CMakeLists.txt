@@ -47,4 +47,5 @@ acs_add_sil_test(fault_realtime_restart sil_faults.sh realtime-restart)
 acs_add_sil_test(fault_plant_restart sil_faults.sh plant-restart)
 acs_add_sil_test(fault_kill_fsw sil_faults.sh kill-fsw)
 acs_add_sil_test(fault_kill_plant sil_faults.sh kill-plant)
-acs_add_sil_cases(sil_one_fsw_one_plant.sh two-fsws two-plants second-plant abandoned)
+acs_add_sil_cases(sil_one_fsw_one_plant.sh two-fsws two-plants second-plant abandoned
+  replaced)

@@ -11,8 +11,11 @@
 #   abandoned      without --duration: a run completed, a run abandoned by its plant (the FSW
 #                  paused with SIGSTOP) and a run whose plant was killed: the FSW's summary
 #                  line counts 1 completed, 2 aborted, the last with its run and step
+#   replaced       a plant killed -9 mid-run and a new one started at once, before the first
+#                  one's lease runs out: the new one is served (byte-identical), the run of
+#                  the killed one counted as aborted
 source "$(dirname "$0")/common.sh"
-case_name=${2:?a case: two-fsws, two-plants, second-plant or abandoned}
+case_name=${2:?a case: two-fsws, two-plants, second-plant, abandoned or replaced}
 
 # expect_failure NAME LIMIT_S: the process NAME exits non-zero within LIMIT_S seconds.
 expect_failure() {
@@ -131,10 +134,31 @@ abandoned() {
   echo "abandoned: plant stalled at run $run step $step; FSW: $line"
 }
 
+replaced() {
+  start fsw "$bin/acs-fsw" --domain "$domain" --error manifold
+  "$bin/acs-trials" --error manifold --trials 3 --out "$tmp/direct" >/dev/null
+  start killed "$bin/acs-plant" --domain "$domain" --error manifold --trials 6 --duration 600
+  sleep 1.5
+  kill -KILL "$killed_pid"
+  local t0
+  t0=$(now)
+  "$bin/acs-plant" --domain "$domain" --error manifold --trials 3 --out "$tmp/new" >"$tmp/new.out" 2>&1 ||
+    fail "the new plant was not served: $(cat "$tmp/new.out")"
+  local took
+  took=$(elapsed "$t0")
+  cmp -s "$tmp/new/trial3.csv" "$tmp/direct/manifold/trial3.csv" || fail "the new plant's run differs from direct"
+  kill -TERM "$fsw_pid"
+  wait_for "$fsw_pid" 5
+  grep -q ", 1 runs completed, 1 aborted" "$tmp/fsw.err" ||
+    fail "the FSW does not count the killed plant's run aborted: $(tail -1 "$tmp/fsw.err")"
+  echo "replaced: the new plant served in $took s, byte-identical; FSW: $(grep -o 'the plant went [a-z]* after run [0-9]* step [0-9]*' "$tmp/fsw.err"); $(tail -1 "$tmp/fsw.err")"
+}
+
 case $case_name in
   two-fsws) two_fsws ;;
   two-plants) two_plants ;;
   second-plant) second_plant ;;
   abandoned) abandoned ;;
+  replaced) replaced ;;
   *) echo "unknown case '$case_name'" >&2; exit 2 ;;
 esac

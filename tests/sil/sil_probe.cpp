@@ -141,8 +141,9 @@ StateIn restState(std::uint32_t run, std::uint64_t step) {
 
 // Plants A (1 rad roll target) and B (its own participant, 0.5 rad pitch targets) both send
 // a target while the FSW serves no plant; A's run begins; B sends a second target and a
-// state. B must get no torque but a refusal; A's next step must still track A's target (error
-// angle 1 rad: B's would give 0.5) and its telemetry count B's state and both targets.
+// state, and A its next state. B must get no torque but a refusal; A's next step must still
+// track A's target (error angle 1 rad: B's would give 0.5) and its telemetry count B's state
+// and both targets.
 int secondPlant(std::uint32_t domain) {
   bus::Participant pa(probeOptions(domain, "sil-probe plant A"));
   bus::Participant pb(probeOptions(domain, "sil-probe plant B"));
@@ -166,16 +167,17 @@ int secondPlant(std::uint32_t domain) {
   if (!b.command(target_b)) {
     return fail("plant B's second target: " + b.error());
   }
-  if (b.exchange(restState(22, 0), torque)) {
+  // B's state comes while A's run goes on: A's next state is answered, B's refused.
+  if (!b.publish(restState(22, 0)) || !a.exchange(restState(11, 1), torque)) {
+    return fail("plant A's second step: " + a.error() + b.error());
+  }
+  if (b.awaitTorque(22, 0, bus::Seconds(2.0))) {
     return fail("plant B was answered while plant A's run was in progress");
   }
   if (b.error().find("refused run 22") == std::string::npos) {
     return fail("plant B was not told it was refused: " + b.error());
   }
   std::printf("sil_probe: plant B: %s\n", b.error().c_str());
-  if (!a.exchange(restState(11, 1), torque)) {
-    return fail("plant A's second step: " + a.error());
-  }
   const auto t = telemetryOf(telemetry, 1);
   if (!t || t->run != 11) {
     return fail("no telemetry of plant A's step 1");

@@ -12,6 +12,7 @@
 #include <ostream>
 #include <set>
 #include <string>
+#include <utility>
 
 #include "acs/bus/participant.hpp"
 #include "acs/component.hpp"
@@ -64,6 +65,7 @@ class FswNode {
   void drainTargets(Seconds wait_for_first);
   void onTarget(const PeerId& from, const TargetIn& target);
   std::optional<StateIn> admit(const PeerId& from, const StateIn& state);
+  std::optional<StateIn> takeWaiting();
   void startService(const PeerId& plant);
   void refuse(const PeerId& from, const StateIn& state);
   void nameRefused(const PeerId& from);
@@ -95,10 +97,11 @@ class FswNode {
   std::uint32_t run_ = 0;
   std::uint64_t step_ = 0;  //!< the last state answered
   std::optional<Mode> mode_;
-  std::optional<PeerId> plant_;                  //!< the plant in service
-  std::chrono::steady_clock::time_point heard_;  //!< its last state
-  std::map<PeerId, TargetIn> targets_;           //!< the newest target of each sender
-  std::set<PeerId> refused_;                     //!< named in the log already
+  std::optional<PeerId> plant_;                        //!< the plant in service
+  std::chrono::steady_clock::time_point heard_;        //!< its last state
+  std::optional<std::pair<PeerId, StateIn>> waiting_;  //!< another plant's state, held
+  std::map<PeerId, TargetIn> targets_;                 //!< the newest target of each sender
+  std::set<PeerId> refused_;                           //!< named in the log already
   Refusals refusals_{};
   const volatile std::sig_atomic_t* stop_ = nullptr;
   FswNodeReport report_{};
