@@ -35,5 +35,16 @@ wait_for() {
   rc=0
   wait "$pid" 2>/dev/null || rc=$?
 }
+# run_started FSW [N]: waits (at most 10 s) until the FSW process named FSW has logged the
+# first state of N runs (default 1), so that a kill lands mid-run even when processes start
+# slowly (under ASan, about 1 s).
+run_started() {
+  local waited=0
+  until [ "$(grep -c "first state at step" "$tmp/$1.err")" -ge "${2:-1}" ]; do
+    sleep 0.1
+    waited=$((waited + 1))
+    [ "$waited" -lt 100 ] || fail "no run started within 10 s: $(cat "$tmp/$1.err")"
+  done
+}
 now() { date +%s.%N; }
 elapsed() { awk -v a="$(now)" -v b="$1" 'BEGIN { printf "%.2f", a - b }'; }

@@ -14,7 +14,8 @@ echo "no FSW: exit $rc after $(elapsed "$t0") s: $(cat "$tmp/lonely.err")"
 # FSW killed -9 mid-run: the plant reports the step it stalled at and exits within 5 s.
 start fsw1 "$bin/acs-fsw" --domain "$domain"
 start plant1 "$bin/acs-plant" --domain "$domain" --trials 6 --duration 600
-sleep 1.5
+run_started fsw1
+sleep 1
 kill -KILL "$fsw1_pid"
 t0=$(now)
 wait_for "$plant1_pid" 5
@@ -26,7 +27,8 @@ echo "FSW killed: plant exit $rc after $(elapsed "$t0") s: $(cat "$tmp/plant1.er
 start fsw2 "$bin/acs-fsw" --domain "$domain" --error manifold
 start watch "$bin/sil_probe" "$domain" watch SAFE 20
 start plant2 "$bin/acs-plant" --domain "$domain" --error manifold --trials 6 --duration 600
-sleep 1.5
+run_started fsw2
+sleep 1
 kill -KILL "$plant2_pid"
 wait_for "$watch_pid" 20
 [ "$rc" = 0 ] || fail "FSW did not report SAFE after the plant died ($rc): $(cat "$tmp/watch.err")"

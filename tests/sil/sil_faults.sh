@@ -49,6 +49,7 @@ kill_one() {
   local victim=$1 survivor report
   start fsw "$bin/acs-fsw" --domain "$domain" --error manifold --runs 1 --duration 600
   start plant "$bin/acs-plant" --domain "$domain" --error manifold --trials 6 --duration 600
+  run_started fsw
   sleep "$(random_delay)"
   if [ "$victim" = fsw ]; then
     survivor=plant; report='stalled at step [0-9]*'

@@ -46,8 +46,11 @@ two_fsws() {
   at_start="exit $rc: $(cat "$tmp/plant.err")"
   kill -TERM "$fsw2_pid"
   wait_for "$fsw2_pid" 5
+  local runs_before
+  runs_before=$(grep -c "first state at step" "$tmp/fsw1.err" || true)
   start long "$bin/acs-plant" --domain "$domain" --error euler --trials 6 --duration 600
-  sleep 1
+  run_started fsw1 $((runs_before + 1))
+  sleep 0.5
   kill -0 "$long_pid" 2>/dev/null || fail "the plant failed with one FSW: $(cat "$tmp/long.err")"
   start fsw3 "$bin/acs-fsw" --domain "$domain" --error manifold
   local t0
@@ -59,10 +62,12 @@ two_fsws() {
 
 two_plants() {
   start fsw "$bin/acs-fsw" --domain "$domain" --error manifold
-  "$bin/acs-trials" --error manifold --trials 2,3,4 --out "$tmp/direct" >/dev/null
+  # 100 s trials (5001 steps, about a second each here): the first plant's run is still in
+  # progress when the other's first state comes.
+  "$bin/acs-trials" --error manifold --trials 2,3,4 --duration 100 --out "$tmp/direct" >/dev/null
   sleep 1
-  start p1 "$bin/acs-plant" --domain "$domain" --error manifold --trials 3,4 --out "$tmp/p1"
-  start p2 "$bin/acs-plant" --domain "$domain" --error manifold --trials 2 --out "$tmp/p2"
+  start p1 "$bin/acs-plant" --domain "$domain" --error manifold --trials 3,4 --duration 100 --out "$tmp/p1"
+  start p2 "$bin/acs-plant" --domain "$domain" --error manifold --trials 2 --duration 100 --out "$tmp/p2"
   wait_for "$p1_pid" 30
   local rc1=$rc
   wait_for "$p2_pid" 30
@@ -84,7 +89,7 @@ two_plants() {
   names "$tmp/$loser.err" "${!winner_pid}"
   grep -q "refusing the states and targets of 'acs-plant (pid ${!loser_pid} on " "$tmp/fsw.err" ||
     fail "the FSW does not name the plant it refused: $(cat "$tmp/fsw.err")"
-  "$bin/acs-plant" --domain "$domain" --error manifold --trials 2 --out "$tmp/next" >/dev/null ||
+  "$bin/acs-plant" --domain "$domain" --error manifold --trials 2 --duration 100 --out "$tmp/next" >/dev/null ||
     fail "the next plant failed"
   cmp -s "$tmp/next/trial2.csv" "$tmp/direct/manifold/trial2.csv" || fail "the next plant differs from direct"
   kill -TERM "$fsw_pid"
@@ -105,6 +110,7 @@ abandoned() {
   "$bin/acs-plant" --domain "$domain" --error manifold --trials 3 >/dev/null || fail "the normal run failed"
   # Abandoned: the FSW paused at a random step; the plant gives up after its 2 s torque timeout.
   start paused "$bin/acs-plant" --domain "$domain" --error manifold --trials 6 --duration 600
+  run_started fsw 2
   sleep "$(awk -v r="$RANDOM" 'BEGIN { printf "%.2f", 0.5 + r / 32767 * 1.5 }')"
   kill -STOP "$fsw_pid"
   expect_failure paused 10
@@ -116,7 +122,8 @@ abandoned() {
   [ -n "$run" ] && [ -n "$step" ] || fail "the plant did not report its stall: $(cat "$tmp/paused.err")"
   # Killed: no end of service either; the FSW notices when its lease (2 s) runs out.
   start killed "$bin/acs-plant" --domain "$domain" --error manifold --trials 6 --duration 600
-  sleep 1
+  run_started fsw 3
+  sleep 0.5
   kill -KILL "$killed_pid"
   wait_for "$killed_pid" 5
   sleep 3
@@ -138,7 +145,8 @@ replaced() {
   start fsw "$bin/acs-fsw" --domain "$domain" --error manifold
   "$bin/acs-trials" --error manifold --trials 3 --out "$tmp/direct" >/dev/null
   start killed "$bin/acs-plant" --domain "$domain" --error manifold --trials 6 --duration 600
-  sleep 1.5
+  run_started fsw
+  sleep 0.5
   kill -KILL "$killed_pid"
   local t0
   t0=$(now)
