@@ -15,9 +15,10 @@ namespace {
 //! A torque from another FSW than the one answering is a second FSW, unless the first has
 //! been quiet this long (then it is a restarted FSW).
 constexpr Seconds kFswQuiet{1.0};
-//! For a second FSW to show, once the first is matched: on loopback the endpoints of FSWs
-//! already running are matched within milliseconds of each other.
-constexpr Seconds kDiscoverySettle{0.1};
+//! Once the FSW is matched, for the writers of every other participant discovered to show
+//! (a second FSW among them); a participant with no writer at all makes the plant wait it out.
+//! A second FSW not even discovered yet (here up to 0.5 s later) is caught at its first answer.
+constexpr Seconds kDiscoverySettle{0.5};
 //! For the plant the FSW serves instead to show, so that a refusal can name it.
 constexpr Seconds kOtherPlantShow{1.0};
 //! For the FSW to acknowledge the end of service, when the plant leaves [s].
@@ -69,8 +70,8 @@ bool DdsLink::connect() {
     return false;
   }
   const Roster& roster = participant_.roster();
-  const std::vector<PeerId> fsws =
-      roster.awaitWritersOf(topicName(TopicId::Torque), 2, kDiscoverySettle);
+  roster.awaitEndpoints(kDiscoverySettle);
+  const std::vector<PeerId> fsws = roster.writersOf(topicName(TopicId::Torque));
   if (fsws.size() > 1) {
     error_ = std::to_string(fsws.size()) + " FSWs on DDS domain " + domain + ": " +
              roster.describe(fsws) + " (a run has exactly one FSW and one plant: stop all but one)";

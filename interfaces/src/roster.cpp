@@ -28,6 +28,17 @@ std::vector<PeerId> Roster::awaitWritersOf(const std::string& topic, std::size_t
   return peers;
 }
 
+void Roster::awaitEndpoints(std::chrono::duration<double> timeout) const {
+  std::unique_lock<std::mutex> lock(mutex_);
+  changed_.wait_for(lock, timeout, [&] {
+    return std::all_of(names_.begin(), names_.end(), [&](const auto& participant) {
+      return std::any_of(writers_.begin(), writers_.end(), [&](const auto& writer) {
+        return writer.first.guidPrefix == participant.first;
+      });
+    });
+  });
+}
+
 std::vector<PeerId> Roster::writersOfLocked(const std::string& topic) const {
   std::vector<PeerId> peers;
   for (const auto& [guid, writer_topic] : writers_) {

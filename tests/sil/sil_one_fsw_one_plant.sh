@@ -41,6 +41,8 @@ two_fsws() {
   start plant "$bin/acs-plant" --domain "$domain" --error manifold --trials 3,4 --out "$tmp/out"
   expect_failure plant 15
   names "$tmp/plant.err" "$fsw1_pid" "$fsw2_pid"
+  # Refused at start (exit 3), or, when the second FSW is discovered late (up to 0.5 s here),
+  # stopped at its first answer (exit 4); never a summary.
   [ ! -e "$tmp/out/summary.csv" ] || fail "a summary was written with two FSWs"
   local at_start
   at_start="exit $rc: $(cat "$tmp/plant.err")"

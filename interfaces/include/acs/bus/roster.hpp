@@ -28,6 +28,9 @@ class Roster : public eprosima::fastdds::dds::DomainParticipantListener {
   //! The same, once there are at least `count` of them or the timeout has passed.
   std::vector<PeerId> awaitWritersOf(const std::string& topic, std::size_t count,
                                      std::chrono::duration<double> timeout) const;
+  //! Waits until every participant discovered has shown a writer (its endpoints are known),
+  //! at most the timeout.
+  void awaitEndpoints(std::chrono::duration<double> timeout) const;
   bool writes(const PeerId& peer, const std::string& topic) const;
   //! "'acs-fsw (pid 42 on host)'", or its GUID prefix while its name is not known.
   std::string describe(const PeerId& peer) const;
