@@ -21,7 +21,7 @@ constexpr Seconds kFswQuiet{1.0};
 constexpr Seconds kDiscoverySettle{0.5};
 //! For the plant the FSW serves instead to show, so that a refusal can name it.
 constexpr Seconds kOtherPlantShow{1.0};
-//! For the FSW to acknowledge the end of service, when the plant leaves [s].
+//! For the FSW to acknowledge the end of service [s].
 constexpr double kEndOfServiceAckS = 1.0;
 }  // namespace
 
@@ -37,7 +37,7 @@ DdsLink::DdsLink(Participant& participant, const LinkTimeouts& timeouts)
   }
 }
 
-DdsLink::~DdsLink() {
+void DdsLink::endService() {
   if (!answered_ || !error_.empty()) {
     return;  // a plant that gave up or failed leaves without it: its run is aborted
   }
@@ -93,6 +93,12 @@ bool DdsLink::command(const TargetIn& target) {
     return false;
   }
   return true;
+}
+
+bool DdsLink::send(const CommandIn& command) {
+  error_ = "command " + std::to_string(command.seq) +
+           ": ground commands do not cross the bus in this build";
+  return false;
 }
 
 bool DdsLink::publish(const StateIn& state) {
@@ -175,12 +181,22 @@ bool DdsLink::exchange(const StateIn& state, TorqueOut& torque) {
 }
 
 bool RealTimeLink::command(const TargetIn& target) {
-  held_ = TorqueOut{};
   if (!link_.command(target)) {
     return false;
   }
-  start_ = Clock::now();
+  start();
   return true;
+}
+
+void RealTimeLink::clearFigures() {
+  late_ = 0;
+  latencies_us_.clear();
+  jitters_us_.clear();
+}
+
+void RealTimeLink::start() {
+  held_ = TorqueOut{};
+  start_ = Clock::now();
 }
 
 bool RealTimeLink::exchange(const StateIn& state, TorqueOut& torque) {

@@ -75,6 +75,7 @@ int ping(bus::Participant& p, std::uint64_t samples, bool baseline) {
       return tools::exit_code::kStalled;
     }
   }
+  link.endService();
   printSpread(baseline ? "raw Fast DDS ping-pong, baseline bus" : "raw Fast DDS ping-pong", samples,
               link.roundTripsUs());
   return 0;

@@ -21,11 +21,6 @@ struct LinkTimeouts {
 class DdsLink {
  public:
   DdsLink(Participant& participant, const LinkTimeouts& timeouts);
-  //! After a last exchange that succeeded, ends the plant's service: the FSW then counts
-  //! its run as completed (without it, as aborted).
-  ~DdsLink();
-  DdsLink(const DdsLink&) = delete;
-  DdsLink& operator=(const DdsLink&) = delete;
 
   //! Waits until the FSW's readers and writer are matched; false (and error()) on timeout
   //! or when more than one FSW is on the domain.
@@ -34,6 +29,12 @@ class DdsLink {
 
   //! Publishes the target and waits until the FSW has it.
   bool command(const TargetIn& target);
+  //! Every run this plant started has completed: tells the FSW (which counts its last run as
+  //! completed; a plant that leaves without it aborts the run in progress) and waits up to
+  //! 1 s for it to have it. Nothing after a failed exchange.
+  void endService();
+  //! A ground command for the next step.
+  bool send(const CommandIn& command);
   //! Lockstep: publishes the state and waits for its torque.
   bool exchange(const StateIn& state, TorqueOut& torque);
 
@@ -74,7 +75,14 @@ class RealTimeLink {
   RealTimeLink(DdsLink& link, double rate_hz) : link_(link), period_(1.0 / rate_hz) {}
 
   bool command(const TargetIn& target);
+  bool send(const CommandIn& command) { return link_.send(command); }
+  //! Starts the clock without a target (free flight: ground commands the FSW itself).
+  void start();
   bool exchange(const StateIn& state, TorqueOut& torque);
+
+  const std::string& error() const { return link_.error(); }
+  //! Forgets the late count, latencies and jitters (a new run's figures).
+  void clearFigures();
 
   std::uint64_t lateTorques() const { return late_; }
   const std::vector<double>& latenciesUs() const { return latencies_us_; }

@@ -16,6 +16,9 @@ class DirectLink {
     return true;
   }
 
+  //! A ground command, applied at the next step.
+  bool send(const CommandIn& command) { return executive_.onCommand(command); }
+
   bool exchange(const typename Component::Sample& sample, typename Component::Command& command) {
     const typename Component::Out out = executive_.onSample(sample);
     command = out.command;
@@ -24,6 +27,8 @@ class DirectLink {
   }
 
   const Telemetry& telemetry() const { return telemetry_; }
+  //! Why exchange() failed: the only way it can (it builds for the target: no string).
+  const char* error() const { return "the component did not answer the sample"; }
 
  private:
   LockstepExecutive<Component> executive_;

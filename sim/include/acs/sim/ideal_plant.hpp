@@ -2,6 +2,9 @@
 // actuator holds the commanded torque over the period.
 #pragma once
 
+#include <string>
+
+#include "acs/component.hpp"
 #include "acs/messages.hpp"
 #include "acs/sim/plant.hpp"
 
@@ -27,7 +30,17 @@ class IdealPlant {
 
   void actuate(const TorqueOut& command, double h) { body_.advance(command.torque_B, h); }
 
+  //! Non-finite, or spinning faster than the FSW accepts a state (ComponentLimits::kMaxRate).
+  bool diverged() const {
+    const RigidBodyState& s = body_.state();
+    return !(s.q_NB.coeffs().allFinite() && s.omega_BN_B.norm() <= ComponentLimits::kMaxRate);
+  }
+
   const RigidBodyPlant& body() const { return body_; }
+  Vec3 torqueOf(const TorqueOut& command) const { return command.torque_B; }
+  //! The trial CSV has no columns beyond the 23 of every vehicle.
+  static const char* csvHeader() { return ""; }
+  std::string csvColumns(const StateIn&, const TorqueOut&) const { return {}; }
 
  private:
   RigidBodyPlant body_;
