@@ -160,6 +160,9 @@ int flyFree(const Options& o, bus::DdsLink& link) {
   const sim::LoopOutcome outcome =
       sim::runClosedLoop(free, plant, std::random_device{}() & 0x7fffffffU, TargetIn{}, endless,
                          [](const StateIn&, const TorqueOut&) {});
+  if (!outcome.diverged) {
+    link.endService();  // a stop signal is a free flight's end: its run completed
+  }
   const tools::Spread latency = tools::spreadOf(realtime.latenciesUs());
   std::printf(
       "acs-plant: free flight ended by %s after %llu steps (%.1f s): %llu late torques; "
