@@ -23,7 +23,9 @@ target_link_libraries(acs_idl PUBLIC fastrtps fastcdr)
 add_library(acs_bus STATIC
   src/dds_link.cpp
   src/fsw_node.cpp
+  src/inbox.cpp
   src/participant.cpp
+  src/roster.cpp
   src/wire.cpp)
 add_library(acs::bus ALIAS acs_bus)
 target_include_directories(acs_bus PUBLIC include)

@@ -2,6 +2,8 @@
 
 #include <thread>
 
+#include <unistd.h>
+
 #include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
 #include <fastrtps/utils/IPLocator.h>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
@@ -22,6 +24,9 @@ using eprosima::fastrtps::Duration_t;
 namespace {
 
 constexpr const char* kLoopback = "127.0.0.1";
+constexpr std::size_t kInboxDepth = 16;
+
+Duration_t heartbeatPeriod() { return {0, 5000000}; }
 
 struct TopicQos {
   bool reliable;
@@ -79,9 +84,16 @@ eprosima::fastrtps::rtps::Locator_t udpLocator(const std::string& address) {
   return l;
 }
 
+// Named with its process and host, so that a message about a peer says which one it is.
+std::string participantName(const std::string& name) {
+  char host[256] = {};
+  gethostname(host, sizeof host - 1);
+  return name + " (pid " + std::to_string(getpid()) + " on " + host + ")";
+}
+
 dds::DomainParticipantQos participantQos(const BusOptions& o) {
   dds::DomainParticipantQos qos;
-  qos.name(o.name);
+  qos.name(participantName(o.name));
   // UDP only, on the chosen interfaces (loopback by default): no shared memory, no
   // multicast out of every interface.
   qos.transport().use_builtin_transports = false;
@@ -120,13 +132,16 @@ const char* topicName(TopicId topic) {
   return "acs/telemetry";
 }
 
-Participant::Participant(const BusOptions& options) : domain_(options.domain) {
+Participant::Participant(const BusOptions& options)
+    : domain_(options.domain), baseline_(options.baseline) {
   auto* factory = dds::DomainParticipantFactory::get_instance();
-  participant_ = factory->create_participant(options.domain, participantQos(options));
+  participant_ = factory->create_participant(options.domain, participantQos(options), &roster_,
+                                             dds::StatusMask::none());
   if (participant_ == nullptr) {
     error_ = "cannot create a DDS participant on domain " + std::to_string(options.domain);
     return;
   }
+  roster_.setSelf(participant_->guid().guidPrefix);
   publisher_ = participant_->create_publisher(dds::PUBLISHER_QOS_DEFAULT);
   subscriber_ = participant_->create_subscriber(dds::SUBSCRIBER_QOS_DEFAULT);
   if (publisher_ == nullptr || subscriber_ == nullptr) {
@@ -165,9 +180,18 @@ dds::DataWriter* Participant::writer(TopicId id) {
   applyCommon(qos, qosOf(id));
   // Frequent heartbeats and no response delays: a lost sample is repaired in milliseconds,
   // not the default 3 s (heartbeats only go out while a sample is unacknowledged).
-  qos.reliable_writer_qos().times.heartbeatPeriod = Duration_t(0, 5000000);
+  qos.reliable_writer_qos().times.heartbeatPeriod = heartbeatPeriod();
   qos.reliable_writer_qos().times.nackResponseDelay = Duration_t(0, 0);
   qos.reliable_writer_qos().times.initialHeartbeatDelay = Duration_t(0, 0);
+  if (!baseline_) {
+    // No timer per sample: NACKs of a sample just sent are ignored for one heartbeat period
+    // (the default, none, woke Fast DDS's event thread after every write), and heartbeats
+    // go out on their period only, not after every sample once the history is full (each
+    // one drew an ACKNACK, sent from the reader's event thread). In lockstep a lost sample
+    // was repaired on the periodic heartbeat anyway: no next sample comes to carry one.
+    qos.reliable_writer_qos().times.nackSupressionDuration = heartbeatPeriod();
+    qos.reliable_writer_qos().disable_heartbeat_piggyback = true;
+  }
   // Telemetry goes out from Fast DDS's own thread, so it never delays the next torque.
   qos.publish_mode().kind =
       id == TopicId::Telemetry ? dds::ASYNCHRONOUS_PUBLISH_MODE : dds::SYNCHRONOUS_PUBLISH_MODE;
@@ -188,9 +212,18 @@ dds::DataReader* Participant::reader(TopicId id) {
   qos.reliable_reader_qos().times.heartbeatResponseDelay = Duration_t(0, 0);
   // Ask for a transient-local history (the target in force) as soon as a writer matches.
   qos.reliable_reader_qos().times.initialAcknackDelay = Duration_t(0, 0);
-  dds::DataReader* r = subscriber_->create_datareader(t, qos);
+  // Samples are taken as they arrive, into an Inbox (in the baseline, polled for), which
+  // holds 16 of every topic: the FSW keeps the newest target of each sender, so two senders'
+  // targets must both reach it although the topic keeps one.
+  auto inbox = baseline_ ? nullptr : std::make_unique<Inbox>(typeOf(id), kInboxDepth);
+  dds::DataReader* r = subscriber_->create_datareader(
+      t, qos, inbox.get(), inbox ? dds::StatusMask::data_available() : dds::StatusMask::none());
   if (r == nullptr) {
     error_ = std::string("cannot create a reader on ") + topicName(id);
+    return nullptr;
+  }
+  if (inbox) {
+    inboxes_.push_back(std::move(inbox));
   }
   return r;
 }
@@ -217,14 +250,12 @@ bool waitForMatch(dds::DataWriter* writer, Seconds timeout) {
   });
 }
 
-int matchedCount(dds::DataReader* reader) {
-  dds::SubscriptionMatchedStatus s;
-  reader->get_subscription_matched_status(s);
-  return s.current_count;
-}
-
 bool waitForMatch(dds::DataReader* reader, Seconds timeout) {
-  return pollUntil(timeout, [reader] { return matchedCount(reader) > 0; });
+  return pollUntil(timeout, [reader] {
+    dds::SubscriptionMatchedStatus s;
+    reader->get_subscription_matched_status(s);
+    return s.current_count > 0;
+  });
 }
 
 }  // namespace acs::bus

@@ -55,9 +55,7 @@ std::optional<int> parse(int argc, char** argv, Options& o) {
 }
 
 int report(const Options& o, const bus::FswNodeReport& r) {
-  std::cerr << "acs-fsw: domain " << o.bus.domain << ", " << r.runs_completed << " runs completed, "
-            << r.runs_aborted << " aborted, " << r.steps << " steps, " << r.cycle_slips
-            << " cycle slips\n";
+  std::cerr << "acs-fsw: domain " << o.bus.domain << ", " << bus::summaryOf(r) << '\n';
   return o.serve.runs > 0 && r.runs_aborted > 0 ? tools::exit_code::kStalled
                                                 : tools::exit_code::kOk;
 }

@@ -120,6 +120,9 @@ tools::TrialListResult runTrials(const Options& o, bus::DdsLink& link) {
   tools::TrialListResult r = o.bus.mode == bus::RunMode::RealTime
                                  ? tools::runTrialList(realtime, list, done)
                                  : tools::runTrialList(link, list, done);
+  if (r.error.empty()) {
+    link.endService();  // every run completed: the FSW counts the last one completed too
+  }
   if (r.error.empty() && !o.out.empty()) {
     r.error = tools::writeSummary(o.out / "summary.csv", r.rows);
     r.exit_code = r.error.empty() ? tools::exit_code::kOk : tools::exit_code::kFailure;
@@ -157,6 +160,9 @@ int flyFree(const Options& o, bus::DdsLink& link) {
   const sim::LoopOutcome outcome =
       sim::runClosedLoop(free, plant, std::random_device{}() & 0x7fffffffU, TargetIn{}, endless,
                          [](const StateIn&, const TorqueOut&) {});
+  if (!outcome.diverged) {
+    link.endService();  // a stop signal is a free flight's end: its run completed
+  }
   const tools::Spread latency = tools::spreadOf(realtime.latenciesUs());
   std::printf(
       "acs-plant: free flight ended by %s after %llu steps (%.1f s): %llu late torques; "

@@ -1,5 +1,7 @@
 // The plant's side of the bus: the Link of sim's closed loop over DDS. exchange() publishes
-// acs/state and waits, with a timeout, for the acs/torque of the same (run, step).
+// acs/state and waits, with a timeout, for the acs/torque of the same (run, step). It fails,
+// naming them, when two FSWs answer or when the FSW serves another plant (ICD.md, "One FSW,
+// one plant").
 #pragma once
 
 #include <optional>
@@ -20,19 +22,26 @@ class DdsLink {
  public:
   DdsLink(Participant& participant, const LinkTimeouts& timeouts);
 
-  //! Waits until the FSW's readers and writer are matched; false (and error()) on timeout.
+  //! Waits until the FSW's readers and writer are matched; false (and error()) on timeout
+  //! or when more than one FSW is on the domain.
   bool connect();
   double discoverySeconds() const { return discovery_s_; }
 
   //! Publishes the target and waits until the FSW has it.
   bool command(const TargetIn& target);
+  //! Every run this plant started has completed: tells the FSW (which counts its last run as
+  //! completed; a plant that leaves without it aborts the run in progress) and waits up to
+  //! 1 s for it to have it. Nothing after a failed exchange.
+  void endService();
   //! A ground command for the next step.
   bool send(const CommandIn& command);
   //! Lockstep: publishes the state and waits for its torque.
   bool exchange(const StateIn& state, TorqueOut& torque);
 
   //! Real-time primitives: publish a state; take the torque of (run, step) if it arrives
-  //! before the deadline (older torques are dropped).
+  //! before the deadline (older torques are dropped). Nothing on a timeout, and also, with
+  //! error() set, when a second FSW answers or the FSW refuses the run (it serves another
+  //! plant).
   bool publish(const StateIn& state);
   std::optional<TorqueOut> awaitTorque(std::uint32_t run, std::uint64_t step, Seconds timeout);
 
@@ -47,9 +56,15 @@ class DdsLink {
   eprosima::fastdds::dds::DataWriter* state_ = nullptr;
   eprosima::fastdds::dds::DataWriter* target_ = nullptr;
   eprosima::fastdds::dds::DataReader* torque_ = nullptr;
+  bool acceptFsw(const PeerId& from);
+  std::string otherPlants() const;
+
   std::string error_;
   double discovery_s_ = 0.0;
-  bool answered_ = false;  //!< a torque has arrived since connect()
+  bool answered_ = false;                              //!< a torque has arrived since connect()
+  std::uint32_t run_ = 0;                              //!< of the last state published
+  std::optional<PeerId> fsw_;                          //!< the FSW answering
+  std::chrono::steady_clock::time_point fsw_heard_{};  //!< its last torque
   std::vector<double> round_trips_us_;
 };
 
