@@ -18,6 +18,7 @@ add_library(acs_fsw STATIC
   src/component.cpp
   src/controller.cpp
   src/csm_gains.cpp
+  src/csm_vehicle.cpp
   src/eigen_assert.cpp
   src/events.cpp
   src/imu_attitude.cpp

@@ -3,6 +3,7 @@
 add_library(acs_sim STATIC
   src/command_script.cpp
   src/csm_plant.cpp
+  src/csm_study.cpp
   src/imu.cpp
   src/metrics.cpp
   src/plant.cpp

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "acs/csm_vehicle.hpp"
 #include "acs/so3.hpp"
 
 namespace acs {
@@ -81,6 +82,9 @@ Status Component<Vehicle>::configure(const ComponentConfig& config) {
   }
   if (!validReferenceConfig(config.reference)) {
     return Status::InvalidReference;
+  }
+  if (!Vehicle::validConfig(config)) {
+    return Status::InvalidVehicle;
   }
   config_ = config;
   vehicle_.configure(config);
@@ -340,5 +344,6 @@ void Component<Vehicle>::raiseGimbalEdges(std::uint32_t previous_faults) {
 }
 
 template class Component<IdealVehicle>;
+template class Component<CsmVehicle>;
 
 }  // namespace acs

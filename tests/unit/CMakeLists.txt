@@ -1,6 +1,6 @@
 # Host unit tests of the flight library (SPEC §2, §5, §5.1, §7, §9, §10).
 foreach(suite so3 controller reference component gimbal imu_attitude jet_selection
-              rate_observer csm_gains dap_cost)
+              rate_observer csm_gains dap_cost csm_vehicle)
   acs_add_cpputest(unit_${suite} SOURCES test_${suite}.cpp LIBS acs::fsw)
 endforeach()
 

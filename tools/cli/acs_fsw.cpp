@@ -27,6 +27,7 @@ std::optional<int> parse(int argc, char** argv, Options& o) {
   app.name("acs-fsw");
   tools::TrialFlags timing;
   bool quiet = false;
+  tools::addVehicleFlags(app, o.controller);
   tools::addControllerFlags(app, o.controller, false);
   tools::addBusFlags(app, o.bus);
   app.add_option("--runs", o.serve.runs,
@@ -37,6 +38,12 @@ std::optional<int> parse(int argc, char** argv, Options& o) {
   tools::addFlag(app, "--quiet", quiet, "No log of run starts and mode changes on stderr");
   if (const auto rc = tools::parseCommandLine(app, argc, argv)) {
     return rc;
+  }
+  for (const std::string& e :
+       {tools::busVehicleError(o.controller), tools::applyVehicle(app, o.controller, nullptr)}) {
+    if (!e.empty()) {
+      return tools::usageError(app, e);
+    }
   }
   o.config = o.controller.component(o.controller.errorKinds().front());
   if (AttitudeControlComponent().configure(o.config) != Status::Ok) {

@@ -33,6 +33,7 @@ std::optional<int> parse(int argc, char** argv, Options& o) {
       "and takes acs/torque from acs-fsw over DDS. Controller flags only label the "
       "summary; the FSW process decides."};
   app.name("acs-plant");
+  tools::addVehicleFlags(app, o.controller);
   tools::addControllerFlags(app, o.controller, false);
   CLI::Option* trials = tools::addTrialFlags(app, o.trials);
   tools::addBusFlags(app, o.bus);
@@ -57,6 +58,12 @@ std::optional<int> parse(int argc, char** argv, Options& o) {
     return rc;
   }
   o.trials_given = trials->count() > 0;
+  for (const std::string& e :
+       {tools::busVehicleError(o.controller), tools::applyVehicle(app, o.controller, &o.trials)}) {
+    if (!e.empty()) {
+      return tools::usageError(app, e);
+    }
+  }
   o.timeouts.discovery = bus::Seconds(discovery_s.value_or(timeout_s.value_or(10.0)));
   o.timeouts.torque = bus::Seconds(timeout_s.value_or(2.0));
   if (o.free_flight && o.bus.mode != bus::RunMode::RealTime) {
@@ -118,8 +125,8 @@ tools::TrialListResult runTrials(const Options& o, bus::DdsLink& link) {
     start = Clock::now();
   };
   tools::TrialListResult r = o.bus.mode == bus::RunMode::RealTime
-                                 ? tools::runTrialList(realtime, list, done)
-                                 : tools::runTrialList(link, list, done);
+                                 ? tools::runTrialList<sim::IdealPlant>(realtime, list, done)
+                                 : tools::runTrialList<sim::IdealPlant>(link, list, done);
   if (r.error.empty() && !o.out.empty()) {
     r.error = tools::writeSummary(o.out / "summary.csv", r.rows);
     r.exit_code = r.error.empty() ? tools::exit_code::kOk : tools::exit_code::kFailure;

@@ -1,7 +1,10 @@
-// acs-trials: the study's trials in one process, the component stepped directly.
+// acs-trials: the study's trials in one process, the component stepped directly; for the
+// csm vehicle also each run's rate-estimator error (DIR/rate_estimator.csv).
 #include <filesystem>
 #include <iostream>
 
+#include "acs/csm_vehicle.hpp"
+#include "acs/sim/csm_study.hpp"
 #include "acs/sim/direct_link.hpp"
 #include "acs/sim/summary.hpp"
 #include "options.hpp"
@@ -23,8 +26,10 @@ struct Options {
 std::optional<int> parse(int argc, char** argv, Options& o) {
   CLI::App app{
       "Runs the study's trials in process: the FSW component stepped directly by the "
-      "closed loop, the plant integrated with RK4 on SO(3)."};
+      "closed loop, the plant integrated with RK4 on SO(3). --vehicle csm flies them as "
+      "trapezoidal slews on the RCS jets with the IMU (10 Hz, 300 s by default)."};
   app.name("acs-trials");
+  tools::addVehicleFlags(app, o.controller);
   tools::addControllerFlags(app, o.controller, true);
   CLI::Option* trials = tools::addTrialFlags(app, o.trials);
   std::string config;
@@ -38,6 +43,9 @@ std::optional<int> parse(int argc, char** argv, Options& o) {
   }
   o.trials_given = trials->count() > 0;
   o.all_configs = config == "all";
+  if (const std::string e = tools::applyVehicle(app, o.controller, &o.trials); !e.empty()) {
+    return tools::usageError(app, e);
+  }
   if (const std::string e = o.trials.timingError(); !e.empty()) {
     return tools::usageError(app, e);
   }
@@ -64,43 +72,84 @@ std::vector<ComponentConfig> configurations(const Options& o) {
   return configs;
 }
 
-// One configuration's trials into DIR (its summary too when it is one of several).
-tools::TrialListResult runConfiguration(const Options& o, const ComponentConfig& c) {
-  AttitudeControlComponent component;
+// What the runs wrote besides the trial CSVs: summary.csv, and for the csm rate_estimator.csv.
+struct Written {
+  tools::TrialListResult list;
+  std::vector<sim::RateErrorRow> rates;
+};
+
+// The files of a set of runs into DIR; the error line, or empty.
+std::string writeFiles(const Options& o, const fs::path& dir, const Written& w) {
+  std::string e = tools::writeSummary(dir / "summary.csv", w.list.rows);
+  if (e.empty() && o.controller.vehicle == tools::VehicleChoice::Csm) {
+    tools::OutputFile out(dir / "rate_estimator.csv");
+    if (out.ok()) {
+      sim::writeRateErrorCsv(out.stream(), w.rates);
+      out.commit();
+    }
+    e = out.error();
+  }
+  return e;
+}
+
+void finish(const Options& o, const fs::path& dir, Written& w) {
+  if (w.list.error.empty() && !o.out.empty()) {
+    w.list.error = writeFiles(o, dir, w);
+    w.list.exit_code = w.list.error.empty() ? tools::exit_code::kOk : tools::exit_code::kFailure;
+  }
+}
+
+// One configuration's trials into DIR (its summary too when it is one of several), the rate
+// estimate compared with the truth at every row.
+template <class Component, class Plant>
+Written runConfiguration(const Options& o, const ComponentConfig& c) {
+  Component component;
   if (component.configure(c) != Status::Ok) {
-    return {{}, tools::exit_code::kUsage, "the controller configuration was rejected"};
+    return {{{}, tools::exit_code::kUsage, "the controller configuration was rejected"}, {}};
   }
   const fs::path dir = o.all_configs ? o.out / sim::configurationName(c.controller) : o.out;
-  tools::TrialList list{o.trials.runs(o.trials_given), o.trials.timing(), c.controller, 1, {}};
+  tools::TrialList list{o.trials.runs(o.trials_given), o.trials.timing(), c.controller, 1, {},
+                        o.controller.platform_321};
   if (!o.out.empty()) {
     list.csv_dir = dir / sim::name(c.controller.error);
     if (std::string e = tools::makeOutputDir(list.csv_dir); !e.empty()) {
-      return {{}, tools::exit_code::kFailure, e};
+      return {{{}, tools::exit_code::kFailure, e}, {}};
     }
   }
   sim::DirectLink link(component);
-  tools::TrialListResult r = tools::runTrialList(link, list, [](auto&&...) {});
-  if (r.error.empty() && o.all_configs && !o.out.empty()) {
-    r.error = tools::writeSummary(dir / "summary.csv", r.rows);
-    r.exit_code = r.error.empty() ? tools::exit_code::kOk : tools::exit_code::kFailure;
+  sim::RateErrorAccumulator rate;
+  Written w;
+  w.list = tools::runTrialList<Plant>(
+      link, list,
+      [&](const sim::RunSpec& spec, const sim::TrialResult&) {
+        w.rates.push_back({spec.name, c.controller.error, rate.result()});
+        rate.reset();
+      },
+      [&](const StateIn& truth) { rate.add(link.telemetry(), truth.omega_BN_B); });
+  if (o.all_configs) {
+    finish(o, dir, w);
   }
-  return r;
+  return w;
+}
+
+Written runConfiguration(const Options& o, const ComponentConfig& c) {
+  return o.controller.vehicle == tools::VehicleChoice::Csm
+             ? runConfiguration<CsmDapComponent, sim::CsmPlant>(o, c)
+             : runConfiguration<AttitudeControlComponent, sim::IdealPlant>(o, c);
 }
 
 tools::TrialListResult run(const Options& o) {
-  tools::TrialListResult all;
+  Written all;
   for (const ComponentConfig& c : configurations(o)) {
-    tools::TrialListResult r = runConfiguration(o, c);
-    all.rows.insert(all.rows.end(), r.rows.begin(), r.rows.end());
-    if (!r.error.empty()) {
-      return {all.rows, r.exit_code, r.error};
+    Written w = runConfiguration(o, c);
+    all.list.rows.insert(all.list.rows.end(), w.list.rows.begin(), w.list.rows.end());
+    all.rates.insert(all.rates.end(), w.rates.begin(), w.rates.end());
+    if (!w.list.error.empty()) {
+      return {all.list.rows, w.list.exit_code, w.list.error};
     }
   }
-  if (!o.out.empty()) {
-    all.error = tools::writeSummary(o.out / "summary.csv", all.rows);
-    all.exit_code = all.error.empty() ? tools::exit_code::kOk : tools::exit_code::kFailure;
-  }
-  return all;
+  finish(o, o.out, all);
+  return all.list;
 }
 
 int report(const tools::TrialListResult& r) {

@@ -9,6 +9,9 @@
 #include <set>
 #include <sstream>
 
+#include "acs/csm_gains.hpp"
+#include "acs/rcs.hpp"
+
 namespace acs::tools {
 
 namespace {
@@ -168,8 +171,9 @@ std::vector<ErrorKind> ControllerFlags::errorKinds() const {
 }
 
 ComponentConfig ControllerFlags::component(ErrorKind kind) const {
+  const bool csm = vehicle == VehicleChoice::Csm;
   ComponentConfig c;
-  c.controller = defaultControllerConfig(gains);
+  c.controller = csm ? csm::controllerConfig(kind) : defaultControllerConfig(gains);
   c.controller.error = kind;
   c.controller.feedback_linearization = feedback_linearization;
   c.controller.design_inertia = design_inertia;
@@ -182,6 +186,10 @@ ComponentConfig ControllerFlags::component(ErrorKind kind) const {
   c.reference.kind = reference;
   c.reference.slew_rate_max = slew_rate_deg_s * kRadPerDeg;
   c.reference.slew_accel_max = slew_accel_deg_s2 * kRadPerDeg;
+  if (csm) {
+    c.reference.profile = csm::referenceConfig().profile;
+    c.csm.q_NP = fromEuler321(platform_321);
+  }
   return c;
 }
 
@@ -222,6 +230,68 @@ void addControllerFlags(CLI::App& app, ControllerFlags& f, bool allowBoth) {
   app.add_option("--slew-accel-deg-s2", f.slew_accel_deg_s2, "Slew acceleration limit [deg/s²]")
       ->check(numberIn(0.0, 360.0))
       ->capture_default_str();
+}
+
+void addVehicleFlags(CLI::App& app, ControllerFlags& f) {
+  addChoice<VehicleChoice>(app, "--vehicle", f.vehicle,
+                           {{"ideal", VehicleChoice::Ideal}, {"csm", VehicleChoice::Csm}},
+                           "ideal: the study's (continuous torque, true state, 50 Hz); csm: RCS "
+                           "jets, IMU gimbal angles, rate observer, 10 Hz, slews at 0.5 deg/s");
+  app.add_option_function<std::string>(
+         "--platform-euler-deg", [&f](const std::string& v) { f.platform_321 = *parseEulerDeg(v); },
+         "csm: the IMU platform's alignment q_NP, 3-2-1 R,P,Y [deg] (default 0,0,0: P = N)")
+      ->check(CLI::Validator(
+          [](std::string& v) {
+            return parseEulerDeg(v) ? std::string()
+                                    : "'" + v + "' is not three finite numbers R,P,Y";
+          },
+          "R,P,Y"));
+}
+
+namespace {
+constexpr double kCsmMaxSlewRateDegS = 2.0;  //!< KALCMANU's fastest
+constexpr double kCsmDurationS = 300.0;
+
+bool given(const CLI::App& app, const std::string& flag) {
+  const CLI::Option* option = app.get_option_no_throw(flag);
+  return option != nullptr && option->count() > 0;
+}
+}  // namespace
+
+std::string applyVehicle(const CLI::App& app, ControllerFlags& c, TrialFlags* trials) {
+  if (c.vehicle == VehicleChoice::Ideal) {
+    return given(app, "--platform-euler-deg") ? "--platform-euler-deg needs --vehicle csm" : "";
+  }
+  if (given(app, "--gains")) {
+    return "--gains does not apply to --vehicle csm: it flies the csm gain set (--kq, --kw "
+           "override its gains)";
+  }
+  c.reference = given(app, "--reference") ? c.reference : csm::referenceConfig().kind;
+  c.slew_rate_deg_s = given(app, "--slew-rate-deg-s") ? c.slew_rate_deg_s : csm::kSlewRateDeg;
+  c.slew_accel_deg_s2 =
+      given(app, "--slew-accel-deg-s2") ? c.slew_accel_deg_s2 : csm::kSlewAccelDeg;
+  if (c.slew_rate_deg_s > kCsmMaxSlewRateDegS) {
+    return "--slew-rate-deg-s " + human(c.slew_rate_deg_s) + " is above " +
+           human(kCsmMaxSlewRateDegS) +
+           ", the fastest csm slew (KALCMANU offered 0.05, 0.2, 0.5 and 2 deg/s)";
+  }
+  if (trials == nullptr) {
+    return {};
+  }
+  const double rate_hz = 1.0 / rcs::kPeriod_s;
+  if (given(app, "--rate") && trials->rate_hz != rate_hz) {
+    return "--vehicle csm runs at 10 Hz (its DAP period is 0.1 s), not --rate " +
+           human(trials->rate_hz);
+  }
+  trials->rate_hz = rate_hz;
+  trials->duration_s = given(app, "--duration") ? trials->duration_s : kCsmDurationS;
+  return trials->timingError();
+}
+
+std::string busVehicleError(const ControllerFlags& f) {
+  return f.vehicle == VehicleChoice::Csm
+             ? "--vehicle csm is not yet over the bus; fly it direct with acs-trials --vehicle csm"
+             : "";
 }
 
 std::vector<sim::RunSpec> TrialFlags::runs(bool trialsGiven) const {

@@ -16,7 +16,13 @@ namespace acs::tools {
 
 enum class ErrorChoice { Euler, Manifold, Both };
 
+//! The vehicle the component flies: the study's (continuous torque, truth, 50 Hz) or the CSM's
+//! (RCS jets, IMU counts, rate observer, 10 Hz).
+enum class VehicleChoice { Ideal, Csm };
+
 struct ControllerFlags {
+  VehicleChoice vehicle = VehicleChoice::Ideal;
+  Euler321 platform_321{0.0, 0.0, 0.0};  //!< [rad] csm: the IMU's alignment q_NP (3-2-1)
   ErrorChoice error = ErrorChoice::Both;
   bool feedback_linearization = true;
   DesignInertia design_inertia = DesignInertia::Simplified;
@@ -29,12 +35,26 @@ struct ControllerFlags {
   double slew_accel_deg_s2 = 4.0;
 
   std::vector<ErrorKind> errorKinds() const;
-  //! The component configuration for one error kind (gains default by shape).
+  //! The component configuration for one error kind (gains default by shape; for the csm,
+  //! the csm gain set, trapezoidal slews and the platform alignment).
   ComponentConfig component(ErrorKind kind) const;
 };
 
 //! --error, --fl, --design-inertia, --gains, --kq, --kw, --torque-limit, --reference, --slew-*.
 void addControllerFlags(CLI::App& app, ControllerFlags& flags, bool allowBoth);
+
+//! --vehicle ideal|csm and --platform-euler-deg R,P,Y (csm only).
+void addVehicleFlags(CLI::App& app, ControllerFlags& flags);
+
+struct TrialFlags;
+
+//! After parsing, for --vehicle csm: every flag not given takes the csm's default (trapezoidal
+//! slews at 0.5 °/s and 0.05 °/s², and with trials: 10 Hz, 300 s). Returns why the flags do
+//! not fit the vehicle (one line), or empty.
+std::string applyVehicle(const CLI::App& app, ControllerFlags& controller, TrialFlags* trials);
+
+//! Why a tool on the bus cannot fly this vehicle yet, or empty.
+std::string busVehicleError(const ControllerFlags& flags);
 
 struct TrialFlags {
   std::string trials = "all";

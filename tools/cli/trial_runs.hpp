@@ -21,9 +21,10 @@ namespace acs::tools {
 struct TrialList {
   std::vector<sim::RunSpec> runs;
   sim::Timing timing;
-  ControllerConfig controller;    //!< the label of the summary rows
-  std::uint32_t first_run = 1;    //!< run numbers first_run, first_run + 1, …
-  std::filesystem::path csv_dir;  //!< empty: no trial CSVs
+  ControllerConfig controller;           //!< the label of the summary rows
+  std::uint32_t first_run = 1;           //!< run numbers first_run, first_run + 1, …
+  std::filesystem::path csv_dir;         //!< empty: no trial CSVs
+  Euler321 platform_321{0.0, 0.0, 0.0};  //!< [rad] the CSM plant's IMU alignment
 };
 
 struct TrialListResult {
@@ -40,9 +41,11 @@ std::string writeSummary(const std::filesystem::path& file,
 TrialListResult stoppedAt(const sim::RunSpec& spec, const sim::LoopOutcome& outcome,
                           const std::string& link_error, bool wrote_csv);
 
-//! Runs the list; after each completed trial calls done(spec, result).
-template <class Link, class Done>
-TrialListResult runTrialList(Link& link, const TrialList& list, Done&& done) {
+//! Runs the list with a plant vehicle of type Plant (sim::IdealPlant or sim::CsmPlant, built
+//! afresh for each trial); probe(truth) sees every row (sim::runTrial); after each completed
+//! trial calls done(spec, result).
+template <class Plant, class Link, class Done, class Probe = sim::NoProbe>
+TrialListResult runTrialList(Link& link, const TrialList& list, Done&& done, Probe&& probe = {}) {
   TrialListResult result;
   std::uint32_t run = list.first_run;
   for (const sim::RunSpec& spec : list.runs) {
@@ -54,8 +57,9 @@ TrialListResult runTrialList(Link& link, const TrialList& list, Done&& done) {
       }
     }
     StoppableLink<Link> stoppable(link);
-    const sim::TrialResult r =
-        sim::runTrial(stoppable, run++, spec, list.timing, csv ? &csv->stream() : nullptr);
+    Plant plant = sim::trialPlant<Plant>(list.platform_321);
+    const sim::TrialResult r = sim::runTrial(stoppable, plant, run++, spec, list.timing,
+                                             csv ? &csv->stream() : nullptr, probe);
     if (!r.outcome.completed) {
       TrialListResult stopped = stoppedAt(spec, r.outcome, link.error(), csv.has_value());
       stopped.rows = result.rows;
@@ -64,8 +68,8 @@ TrialListResult runTrialList(Link& link, const TrialList& list, Done&& done) {
     if (csv && !csv->commit()) {
       return TrialListResult{result.rows, exit_code::kFailure, csv->error()};
     }
-    result.rows.push_back(
-        sim::SummaryRow{spec.name, list.controller, spec.target_euler, r.metrics, list.timing});
+    result.rows.push_back(sim::SummaryRow{spec.name, list.controller, spec.target_euler, r.metrics,
+                                          list.timing, r.csm});
     done(spec, r);
   }
   return result;

@@ -14,18 +14,31 @@
 #include "acs/commands.hpp"
 #include "acs/controller.hpp"
 #include "acs/events.hpp"
+#include "acs/jet_selection.hpp"
 #include "acs/messages.hpp"
+#include "acs/rate_observer.hpp"
 #include "acs/reference.hpp"
 #include "acs/units.hpp"
 
 namespace acs {
 
+//! What the csm vehicle needs beyond the law (fsw/README.md, "The csm vehicle"); the ideal
+//! vehicle ignores it.
+struct CsmConfig {
+  Quat q_NP = Quat::Identity();  //!< platform to inertial: the IMU's alignment (REFSMMAT)
+  //! The rate observer's gains; its design inertia is the controller's and its period the
+  //! DAP's (rcs::kPeriod_s), whatever these two fields say.
+  RateObserverConfig observer{};
+  JetSelectionConfig jets{};
+};
+
 struct ComponentConfig {
   ControllerConfig controller{};
   ReferenceConfig reference{};
+  CsmConfig csm{};
 };
 
-enum class Status : std::uint8_t { Ok, InvalidController, InvalidReference };
+enum class Status : std::uint8_t { Ok, InvalidController, InvalidReference, InvalidVehicle };
 
 //! Thresholds of the component contract (fsw/README.md, "Validation and modes").
 struct ComponentLimits {
@@ -74,6 +87,8 @@ class IdealVehicle {
   using Sample = StateIn;
   using Command = TorqueOut;
 
+  //! Nothing of its own to configure: every configuration the component accepts is valid.
+  static bool validConfig(const ComponentConfig&) { return true; }
   void configure(const ComponentConfig&) {}
   void reset() {}
 
@@ -98,7 +113,8 @@ class Component {
   using Command = typename Vehicle::Command;
   using Out = StepOut<Command>;
 
-  //! Validates and applies the configuration, then resets; on error keeps the old one.
+  //! Validates and applies the configuration (the vehicle's part by the vehicle), then
+  //! resets; on error keeps the old one.
   Status configure(const ComponentConfig& config);
 
   //! One period. sample == nullptr: none arrived. newTarget: a target just received.
@@ -114,6 +130,7 @@ class Component {
 
   Mode mode() const { return mode_; }
   const ComponentConfig& config() const { return config_; }
+  const Vehicle& vehicle() const { return vehicle_; }  //!< its sensor and actuator state
 
  private:
   Input accept(const Sample* sample);

@@ -10,9 +10,11 @@
 
 namespace acs::csm {
 
-constexpr double kSlewRate = 0.5 * kRadPerDeg;    //!< [rad/s] KALCMANU's 0.5°/s
-constexpr double kSlewAccel = 0.05 * kRadPerDeg;  //!< [rad/s²]
-constexpr double kZeta = 0.9;                     //!< damping of the tracking error
+constexpr double kSlewRateDeg = 0.5;                       //!< [°/s] KALCMANU's 0.5°/s
+constexpr double kSlewAccelDeg = 0.05;                     //!< [°/s²]
+constexpr double kSlewRate = kSlewRateDeg * kRadPerDeg;    //!< [rad/s]
+constexpr double kSlewAccel = kSlewAccelDeg * kRadPerDeg;  //!< [rad/s²]
+constexpr double kZeta = 0.9;                              //!< damping of the tracking error
 
 //! ω_n that gives a rate error of the whole slew rate half of the acceleration left after
 //! the slew's feedforward, on the axis with the least: with K = k·J_m,

@@ -111,7 +111,8 @@ class JetSelector {
   //! Drops the remainders and the memory of the last period's firings.
   void reset();
 
-  const Vec3& authority_B() const { return authority_B_; }  //!< [N·m] pureAxisAuthority
+  const Vec3& authority_B() const { return authority_B_; }      //!< [N·m] pureAxisAuthority
+  const JetTorques& jetTorques_B() const { return torque_B_; }  //!< [N·m] of the table taken
 
  private:
   //! On-ticks of control axis k for a demand of d ticks (signed), updating its remainder.

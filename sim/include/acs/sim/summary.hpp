@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "acs/controller.hpp"
+#include "acs/sim/csm_plant.hpp"
 #include "acs/sim/metrics.hpp"
 #include "acs/sim/scenario.hpp"
 #include "acs/so3.hpp"
@@ -29,9 +30,12 @@ struct SummaryRow {
   ControllerConfig controller;
   Euler321 target{};  //!< [rad] as commanded
   Metrics metrics;
-  Timing timing;  //!< control rate and duration of the run
+  Timing timing;                  //!< control rate and duration of the run
+  std::optional<CsmMetrics> csm;  //!< the CSM's own figures; empty for the ideal vehicle
 };
 
+//! The csm columns (propellant_kg, firings, max_mga_deg, imu_lost_s) follow the others when a
+//! row has them; a summary of the ideal vehicle has none.
 void writeSummaryCsv(std::ostream& out, const std::vector<SummaryRow>& rows);
 void printSummaryTable(std::ostream& out, const std::vector<SummaryRow>& rows);
 

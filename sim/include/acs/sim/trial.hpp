@@ -6,6 +6,7 @@
 #include <ostream>
 
 #include "acs/sim/closed_loop.hpp"
+#include "acs/sim/csm_plant.hpp"
 #include "acs/sim/ideal_plant.hpp"
 #include "acs/sim/metrics.hpp"
 #include "acs/sim/trial_csv.hpp"
@@ -15,6 +16,29 @@ namespace acs::sim {
 struct TrialResult {
   LoopOutcome outcome;
   Metrics metrics;
+  std::optional<CsmMetrics> csm;  //!< the CSM's own figures; empty for the ideal vehicle
+};
+
+//! A plant vehicle's own figures of a trial, beyond §6.1's.
+inline std::optional<CsmMetrics> csmMetricsOf(const IdealPlant&) { return std::nullopt; }
+inline std::optional<CsmMetrics> csmMetricsOf(const CsmPlant& plant) { return plant.metrics(); }
+
+//! The plant vehicle of a study trial: the full inertia, at rest at the identity; the CSM's
+//! IMU aligned to platform_321 (the ideal vehicle has no platform).
+template <class Plant>
+Plant trialPlant(const Euler321& platform_321);
+template <>
+inline IdealPlant trialPlant<IdealPlant>(const Euler321&) {
+  return IdealPlant(inertiaFull());
+}
+template <>
+inline CsmPlant trialPlant<CsmPlant>(const Euler321& platform_321) {
+  return CsmPlant(inertiaFull(), RigidBodyState{}, platform_321);
+}
+
+//! A probe that looks at nothing.
+struct NoProbe {
+  void operator()(const StateIn&) const {}
 };
 
 //! The plant vehicle's true state as the trial CSV's row of a sample's (run, step, t_s).
@@ -29,10 +53,12 @@ StateIn truthOf(const RigidBodyState& truth, const Sample& sample) {
   return s;
 }
 
-//! A trial of a plant vehicle as it was built (the ideal one, or the CSM's).
-template <class Link, class Plant>
+//! A trial of a plant vehicle as it was built (the ideal one, or the CSM's). probe(truth) sees
+//! each row's true state right after the link answered its sample (a direct run reads the
+//! FSW's telemetry of that step beside it).
+template <class Link, class Plant, class Probe = NoProbe>
 TrialResult runTrial(Link& link, Plant& plant, std::uint32_t run, const RunSpec& spec,
-                     const Timing& timing, std::ostream* csv) {
+                     const Timing& timing, std::ostream* csv, Probe&& probe = {}) {
   MetricsAccumulator metrics(plant.body().state().q_NB, spec.q_ND, timing.h());
   std::optional<TrialCsvWriter> writer;
   if (csv != nullptr) {
@@ -49,8 +75,10 @@ TrialResult runTrial(Link& link, Plant& plant, std::uint32_t run, const RunSpec&
         if (writer) {
           writer->row(s, u, plant.csvColumns(sample, command));
         }
+        probe(s);
       });
   result.metrics = metrics.result();
+  result.csm = csmMetricsOf(plant);
   return result;
 }
 

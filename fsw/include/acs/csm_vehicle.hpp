@@ -1,0 +1,79 @@
+// The csm vehicle of the component (fsw/README.md, "The csm vehicle"): the IMU's CDU counts
+// in, the attitude from them and the platform's alignment, the body rate from the rate
+// observer, and the 16 RCS jets out, one 0.1 s DAP period a step (10 Hz). The component
+// brings validation, modes, the reference and the law.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+
+#include "acs/component.hpp"
+#include "acs/jet_selection.hpp"
+#include "acs/messages.hpp"
+#include "acs/rate_observer.hpp"
+
+namespace acs {
+
+class CsmVehicle {
+ public:
+  using Sample = ImuSample;
+  using Command = JetCommand;
+
+  //! Periods the observer dead-reckons over between two samples; a longer gap restarts it.
+  static constexpr std::uint64_t kMaxCoastPeriods = 100;
+
+  //! q_NP finite and unit within ComponentLimits::kQuatNormTolerance, the observer's gains
+  //! and the jet selection's configuration valid.
+  static bool validConfig(const ComponentConfig& config);
+
+  //! Takes a configuration validConfig accepted (q_NP renormalized), then resets.
+  void configure(const ComponentConfig& config);
+
+  //! A new run: no estimate, no remainders, no jet firing.
+  void reset();
+
+  //! Advances the observer to the sample's step with the jets of the command that answered
+  //! the previous sample (none fired in the periods between), then checks the sample: invalid
+  //! (lost platform, counts out of range, non-finite time) says why and the observer
+  //! dead-reckons; valid corrects the observer and gives its attitude and rate, and the MGA.
+  std::optional<StateRejectReason> accept(const ImuSample& sample, Estimate& estimate);
+
+  //! The jets' on-times for a torque demand [N·m], by the jet selection.
+  JetCommand actuate(const Vec3& torque_B);
+  //! No firing (remainders dropped).
+  JetCommand off();
+  //! A bad or missing sample: no firing (holding a pulse train has no meaning).
+  JetCommand hold(const JetCommand&) { return off(); }
+  //! SAFE damps through the jets only on a valid attitude; with none (IMU lost) all are off.
+  bool dampsInSafe(Input input) const { return input == Input::Valid; }
+  //! The period average Σ τ_j (r_j × F_j) / h of a command [N·m].
+  Vec3 torqueOf(const JetCommand& command) const;
+  //! jets_on of this period and jet_firings += the jets that started in it.
+  void countFirings(const JetCommand& command, Telemetry& telemetry) const;
+
+  const RateObserver& observer() const { return observer_; }
+
+ private:
+  //! The observer from the step it is at to `step`: the answered jets, then coasting.
+  void propagateTo(std::uint64_t step);
+  //! Remembers what a command for the sample just seen fires (a period without a sample
+  //! sends no command, so what fired before it stays the observer's input).
+  void fired(const JetSelection& selection);
+
+  Quat q_NP_ = Quat::Identity();
+  RateObserver observer_{};
+  JetSelector selector_{};
+  JetSelection selection_{};         //!< the last selection (a member: off the step's stack)
+  std::uint64_t observer_step_ = 0;  //!< the step of the last sample seen
+  bool seen_sample_ = false;         //!< a sample since reset: observer_step_ is meaningful
+  bool answering_ = false;           //!< a sample seen, its command not made yet
+  JetImpulse fired_{};               //!< the jets of the command answering observer_step_
+  std::uint16_t starts_ = 0;         //!< jet starts of the last command made
+};
+
+extern template class Component<CsmVehicle>;
+
+//! The csm vehicle's component: the DAP.
+using CsmDapComponent = Component<CsmVehicle>;
+
+}  // namespace acs
