@@ -3,3 +3,6 @@ add_test(NAME cli_acs_trials
 add_test(NAME cli_output_safety
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_output_safety.sh ${CMAKE_RUNTIME_OUTPUT_DIRECTORY})
 set_tests_properties(cli_output_safety PROPERTIES SKIP_RETURN_CODE 77)
+add_test(NAME cli_acs_trials_csm
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_acs_trials_csm.sh $<TARGET_FILE:acs-trials>
+          $<TARGET_FILE:acs-fsw> $<TARGET_FILE:acs-plant>)

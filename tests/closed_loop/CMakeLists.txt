@@ -6,3 +6,5 @@ acs_add_cpputest(closed_loop_tests
 acs_add_cpputest(csm_plant_tests
   SOURCES test_rcs_actuator.cpp test_imu.cpp bench_csm_plant.cpp
   LIBS acs::sim)
+# The CSM study in process: the csm component on the CSM plant, both platform alignments.
+acs_add_cpputest(csm_study_tests SOURCES test_csm_study.cpp LIBS acs::sim)

@@ -8,15 +8,18 @@
 #                            RTTI data an object defines
 #   acs_nm_check_reads_symbols   a check that reads no symbol fails
 #   acs_pil*_symbols         each linked PIL image defines no forbidden symbol either
-#   acs_pil                  the PIL image on QEMU mps2-an500: closed loop on the target,
-#                            step()'s measured stack within its 1 KiB budget
+#   acs_pil                  the PIL image on QEMU mps2-an500: closed loops on the target
+#                            (the ideal vehicle and the csm), each step()'s measured stack
+#                            within its 1 KiB budget
 #   acs_pil_stack_canary     an image whose measured call goes 1536 B deep must fail that
 #   acs_pil_table_example    the PIL image replaying the example recorded-input table
 #   acs_pil_compare          the PIL comparison with the host: the image replays the inputs
 #                            the host recorded (six trials x two error kinds, open loop) and
-#                            flies the six manifold trials closed loop; the host compares
-#                            (torques bit-identical or within 1e-12 of the peak, attitude
-#                            within 1e-9 rad). Needs the host build's acs-pil-record
+#                            flies the six manifold trials closed loop, and replays the
+#                            IMU samples of the six CSM trials x two error kinds; the host
+#                            compares (torques bit-identical or within 1e-12 of the peak,
+#                            attitude within 1e-9 rad, jet on-times identical in whole
+#                            ticks). Needs the host build's acs-pil-record
 #                            (ACS_HOST_BIN, default build/bin); skipped when it is absent.
 #
 # The PIL images link with -nostartfiles and no system-call stubs (no nosys/rdimon
@@ -101,7 +104,8 @@ target_compile_options(acs_pil_runtime PRIVATE -Wall -Wextra -Wpedantic -Werror)
 # symbol check. STACK_BALLAST: a call of that many bytes of stack beside each measured step().
 function(acs_add_pil_image name)
   cmake_parse_arguments(ARG "NO_TEST" "INPUTS;STACK_BALLAST" "" ${ARGN})
-  add_executable(${name} pil_main.cpp ${ACS_REPO_ROOT}/sim/src/plant.cpp)
+  add_executable(${name} pil_main.cpp ${ACS_REPO_ROOT}/sim/src/plant.cpp
+                         ${ACS_REPO_ROOT}/sim/src/imu.cpp ${ACS_REPO_ROOT}/sim/src/rcs_actuator.cpp)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
                                              ${ACS_REPO_ROOT}/sim/include)
   target_compile_options(${name} PRIVATE -Wall -Wextra -Wpedantic -Werror)

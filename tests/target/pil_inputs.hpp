@@ -28,11 +28,21 @@
 //     CLT-END <closed-loop run index> completed=<0|1> steps=<rows printed>
 //
 // Every double is printed as a hex float, for the host to compare with its own run.
+//
+// CSM runs (the csm vehicle's component, open loop): for each CsmRun it configures the
+// component from the run's CsmRunConfig (csmComponentConfig below, the host's configuration
+// too), then steps it through the recorded IMU samples (sample k at step k, t = k * h, the
+// target with sample 0) and prints each period's jet on-times in ticks, A1 ... D4:
+//
+//     CSM <csm run index> <k> <answered 0|1> <16 on-times>
+//     CSM-END <csm run index> samples=<n>
 #pragma once
 
 #include <cstdint>
 
+#include "acs/component.hpp"
 #include "acs/controller.hpp"
+#include "acs/csm_gains.hpp"
 
 namespace acs::pil {
 
@@ -84,12 +94,47 @@ struct ClosedLoopRun {
   std::uint32_t last_step;  //!< steps k = 0 ... last_step
 };
 
+//! What varies between the CSM runs: the error kind and the platform alignment.
+struct CsmRunConfig {
+  ErrorKind error = ErrorKind::Manifold;
+  double q_NP[4] = {1.0, 0.0, 0.0, 0.0};  //!< [w, x, y, z]
+};
+
+//! The csm component's configuration of a run: the csm gain set, trapezoidal slews.
+inline ComponentConfig csmComponentConfig(const CsmRunConfig& run) {
+  ComponentConfig c;
+  c.controller = csm::controllerConfig(run.error);
+  c.reference = csm::referenceConfig();
+  c.csm.q_NP = Quat(run.q_NP[0], run.q_NP[1], run.q_NP[2], run.q_NP[3]);
+  return c;
+}
+
+//! One IMU sample's counts (acs::ImuSample; its step is its index, its time index * h).
+struct ImuRecord {
+  std::int16_t oga_cnt;
+  std::int16_t iga_cnt;
+  std::int16_t mga_cnt;
+  bool valid;
+};
+
+struct CsmRun {
+  const char* name;
+  CsmRunConfig config;
+  std::uint32_t run;  //!< ImuSample::run of every sample
+  TargetRecord target;
+  double h;  //!< [s] DAP period; t_k = k * h
+  const ImuRecord* samples;
+  std::uint32_t sample_count;
+};
+
 struct Table {
   const Run* runs;
   std::uint32_t run_count;
   const ClosedLoopRun* closed_loop;  //!< may be nullptr when closed_loop_count == 0
   std::uint32_t closed_loop_count;
   std::uint64_t fingerprint;  //!< the generator's hash of the records (0: none)
+  const CsmRun* csm;          //!< may be nullptr when csm_count == 0
+  std::uint32_t csm_count;
 };
 
 }  // namespace acs::pil

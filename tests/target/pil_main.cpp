@@ -6,20 +6,30 @@
 //    configuration for 20 s at 50 Hz. Every step prints the state and the commanded torque
 //    as exact hex floats, and the step() stack use is measured by painting the stack and
 //    held to its budget (fsw/README.md, "Target build": 1 KiB).
-// 3. When a recorded-input table is compiled in (ACS_PIL_INPUTS_HEADER, format in
+// 3. The csm vehicle's closed loop on the target: its component (IMU counts, rate observer,
+//    jets) and its plant (sim's RigidBodyPlant, Imu and RcsActuator, compiled into the image)
+//    fly trial 6 (129°) as a 0.5 °/s trapezoidal slew, 300 s at 10 Hz, the platform at N;
+//    step()'s stack measured and held to the same budget.
+// 4. When a recorded-input table is compiled in (ACS_PIL_INPUTS_HEADER, format in
 //    pil_inputs.hpp): the open loop over the host's recorded inputs (every torque printed
-//    as hex floats) and the table's closed loops, plant and component on the target (every
-//    state and torque printed). The host compares (acs-pil-record compare).
+//    as hex floats), the table's closed loops, plant and component on the target (every
+//    state and torque printed), and the csm runs over the host's recorded IMU samples
+//    (every period's jet on-times printed). The host compares (acs-pil-record compare).
 //
-// Exit status 0 when the closed loop converged (|q ⊖ q_d| < 0.05° at t = 20 s) with finite
-// torques and step() within its stack budget, the start-up self-test passed, every table run
-// configured and every table closed loop completed with finite torques; non-zero otherwise.
+// Exit status 0 when both closed loops converged (ideal: |q ⊖ q_d| < 0.05° at t = 20 s;
+// csm: < 0.5° at t = 300 s, every jet command one the jets take) with finite outputs and
+// step() within its stack budget, the start-up self-test passed, every table run configured
+// and every table closed loop completed with finite torques; non-zero otherwise.
 #include <cmath>
 #include <cstdint>
 
 #include "acs/component.hpp"
+#include "acs/csm_gains.hpp"
+#include "acs/csm_vehicle.hpp"
 #include "acs/sim/direct_link.hpp"
+#include "acs/sim/imu.hpp"
 #include "acs/sim/plant.hpp"
+#include "acs/sim/rcs_actuator.hpp"
 #include "acs/so3.hpp"
 #include "pil_inputs.hpp"
 #include "pil_io.hpp"
@@ -48,6 +58,9 @@ InitCanary g_init_canary;
 // constructor (it inverts J) runs from .init_array too.
 acs::AttitudeControlComponent g_component;
 acs::sim::RigidBodyPlant g_plant{acs::inertiaFull()};
+acs::CsmDapComponent g_csm;
+acs::sim::Imu g_imu;  // the platform at N
+acs::sim::RcsActuator g_rcs;
 
 constexpr double kH = 0.02;                   // [s] control period
 constexpr std::uint64_t kSteps = 1000;        // t = 0 ... 20 s
@@ -79,6 +92,7 @@ void printSizes() {
   line.text(" StateIn=").dec(sizeof(acs::StateIn));
   line.text(" TargetIn=").dec(sizeof(acs::TargetIn));
   line.text(" RigidBodyPlant=").dec(sizeof(acs::sim::RigidBodyPlant));
+  line.text(" CsmDapComponent=").dec(sizeof(acs::CsmDapComponent));
   line.emit();
 }
 
@@ -97,112 +111,93 @@ bool finite(const acs::Vec3& v) {
 }
 #endif
 
-// One measured call of step(): paint, call, read the high-water mark. The three calls
-// are made from this one frame so they see the same stack pointer.
-[[gnu::noinline]] acs::AttitudeControlComponent::Out measuredStep(const acs::StateIn* state,
-                                                                  const acs::TargetIn* target,
-                                                                  std::uint32_t& stack_bytes) {
+// One measured call of step(): paint, call, read the high-water mark. Every call is made
+// from this one frame so they see the same stack pointer.
+template <class Component>
+[[gnu::noinline]] typename Component::Out measuredStep(Component& component,
+                                                       const typename Component::Sample* sample,
+                                                       const acs::TargetIn* target,
+                                                       std::uint32_t& stack_bytes) {
   acs_stack_paint(kStackPaint);
 #ifdef ACS_PIL_STACK_BALLAST
   stackBallast();
 #endif
-  acs::AttitudeControlComponent::Out out = g_component.step(state, target);
+  typename Component::Out out = component.step(sample, target);
   stack_bytes = acs_stack_used(kStackPaint);
   return out;
 }
 
-bool closedLoop() {
-  acs::ComponentConfig config;
-  config.controller = acs::defaultControllerConfig(acs::GainShape::Scalar);
-  const acs::Status status = g_component.configure(config);
-  if (status != acs::Status::Ok) {
-    Line().text("CL configure failed status=").dec(static_cast<unsigned>(status)).emit();
-    return false;
-  }
-
-  acs::TargetIn target;
-  target.seq = 1;
-  target.q_ND = acs::fromEuler321({acs::kPi / 2.0, 0.0, 0.0});  // trial 3: roll 90°
-  g_plant.setState(acs::sim::RigidBodyState{});                 // rest at the identity
-
-  Line()
-      .text("CL-BEGIN trial=3 roll=90deg error=manifold fl=on inertia=simplified ")
-      .text("k_q=50000 k_w=100000 h=0.02 steps=1000")
-      .emit();
-  Line().text("CL-COLUMNS step qw qx qy qz wx wy wz ux uy uz").emit();
-
-  bool ok = true;
-  std::uint32_t stack_max = 0;
-  acs::AttitudeControlComponent::Out out;
-  for (std::uint64_t k = 0; k <= kSteps; ++k) {
-    acs::StateIn state;
-    state.run = 1;
-    state.step = k;
-    state.t_s = static_cast<double>(k) * kH;
-    state.q_NB = g_plant.state().q_NB;
-    state.omega_BN_B = g_plant.state().omega_BN_B;
-
-    std::uint32_t stack_bytes = 0;
-    out = measuredStep(&state, k == 0 ? &target : nullptr, stack_bytes);
-    stack_max = stack_bytes > stack_max ? stack_bytes : stack_max;
-    ok = ok && out.answered && finite(out.command.torque_B);
-
-    Line line;
-    line.text("CL ").dec(k);
-    line.text(" ").hexDouble(state.q_NB.w()).text(" ").hexDouble(state.q_NB.x());
-    line.text(" ").hexDouble(state.q_NB.y()).text(" ").hexDouble(state.q_NB.z());
-    lineVec(line, state.omega_BN_B);
-    lineVec(line, out.command.torque_B);
-    line.emit();
-
-    if (k < kSteps) {
-      g_plant.advance(out.command.torque_B, kH);  // torque held over [t_k, t_k+1)
-    }
-  }
-
-  const double error_deg = acs::angleBetween(g_plant.state().q_NB, target.q_ND) * acs::kDegPerRad;
-  const bool converged = error_deg < kPassDeg;
-  const bool tracking = out.telemetry.mode == acs::Mode::Track;
-  {
-    Line line;
-    line.text("CL-FINAL t=20 error_deg=").fixed(error_deg, 9).text(" (").hexDouble(error_deg);
-    line.text(") telemetry_error_rad=").hexDouble(out.telemetry.error_angle);
-    line.emit();
-  }
-  {
-    Line line;
-    line.text("CL-FINAL torque_Nm=");
-    lineVec(line, out.command.torque_B);
-    line.text(" (")
-        .fixed(out.command.torque_B.x(), 6)
-        .text(", ")
-        .fixed(out.command.torque_B.y(), 6);
-    line.text(", ").fixed(out.command.torque_B.z(), 6).text(")");
-    line.emit();
-  }
-  {
-    Line line;
-    line.text("CL-FINAL mode=").dec(static_cast<unsigned>(out.telemetry.mode));
-    line.text(" faults=").hex32(out.telemetry.faults);
-    line.text(" rejected_states=").dec(out.telemetry.rejected_states);
-    line.text(" stale_steps=").dec(out.telemetry.stale_steps);
-    line.emit();
-  }
-  const bool stack_ok = stack_max <= kStackBudget;
-  Line()
-      .text("STACK step() measured_max_bytes=")
-      .dec(stack_max)
-      .text(" painted=")
-      .dec(kStackPaint)
-      .text(" budget=")
-      .dec(kStackBudget)
-      .text(stack_ok ? " ok" : " OVER BUDGET")
-      .emit();
+bool stackLine(std::uint32_t stack_max, const char* vehicle) {
+  const bool stack_ok = stackLine(stack_max, "ideal");
   const bool pass = ok && converged && tracking && stack_ok;
   Line()
       .text("CL-RESULT ")
       .text(pass ? "PASS" : "FAIL")
       .text(" (error < 0.05 deg, finite torques, TRACK, step() stack <= 1024 B)")
+      .emit();
+  return pass;
+}
+
+bool allOff(const acs::JetCommand& c) {
+  bool off = true;
+  for (std::uint16_t ticks : c.on_ticks) {
+    off = off && ticks == 0;
+  }
+  return off;
+}
+
+// The csm closed loop: trial 6 as the CSM study flies it, the plant stepped as sim's CsmPlant
+// does (sense, step, fire one period).
+bool csmClosedLoop() {
+  constexpr std::uint64_t kPeriods = 3000;  // t = 0 ... 300 s
+  constexpr double kCsmPassDeg = 0.5;
+  acs::ComponentConfig config;
+  config.controller = acs::csm::controllerConfig(acs::ErrorKind::Manifold);
+  config.reference = acs::csm::referenceConfig();
+  if (g_csm.configure(config) != acs::Status::Ok) {
+    Line().text("CSM-CL configure failed").emit();
+    return false;
+  }
+  acs::TargetIn target;
+  target.seq = 1;
+  target.q_ND = acs::fromEuler321({acs::kPi / 2.0, acs::kPi / 4.0, -acs::kPi / 3.0});
+  acs::sim::RigidBodyPlant body{acs::inertiaFull()};
+  Line().text("CSM-CL-BEGIN trial=6 error=manifold platform=N h=0.1 steps=3000").emit();
+  bool ok = true;
+  std::uint32_t stack_max = 0;
+  double propellant_kg = 0.0;
+  std::uint64_t starts = 0;
+  std::uint64_t firing_periods = 0;
+  for (std::uint64_t k = 0; k <= kPeriods; ++k) {
+    const acs::ImuSample sample =
+        g_imu.read(body.state().q_NB, 1, k, static_cast<double>(k) * acs::rcs::kPeriod_s);
+    std::uint32_t stack_bytes = 0;
+    const acs::CsmDapComponent::Out out =
+        measuredStep(g_csm, &sample, k == 0 ? &target : nullptr, stack_bytes);
+    stack_max = stack_bytes > stack_max ? stack_bytes : stack_max;
+    ok = ok && out.answered && finite(out.telemetry.torque_B) && finite(out.telemetry.omega_est_B);
+    firing_periods += allOff(out.command) ? 0 : 1;
+    if (k < kPeriods) {
+      const acs::sim::JetPeriod period = g_rcs.apply(out.command, body);
+      ok = ok && period.bad_jet == acs::sim::kNoBadJet;
+      propellant_kg += period.propellant_kg;
+      starts += period.starts;
+    }
+  }
+  const double error_deg = acs::angleBetween(body.state().q_NB, target.q_ND) * acs::kDegPerRad;
+  const bool converged = error_deg < kCsmPassDeg && !g_imu.lostAt_s();
+  Line line;
+  line.text("CSM-CL-FINAL t=300 error_deg=").fixed(error_deg, 6);
+  line.text(" propellant_kg=").fixed(propellant_kg, 4).text(" jet_starts=").dec(starts);
+  line.text(" firing_periods=").dec(firing_periods);
+  line.text(" max_mga_deg=").fixed(g_imu.maxMga_rad() * acs::kDegPerRad, 3);
+  line.emit();
+  const bool stack_ok = stackLine(stack_max, "csm");
+  const bool pass = ok && converged && stack_ok;
+  Line()
+      .text("CSM-CL-RESULT ")
+      .text(pass ? "PASS" : "FAIL")
+      .text(" (error < 0.5 deg, IMU kept, valid jet commands, finite, step() stack <= 1024 B)")
       .emit();
   return pass;
 }
@@ -240,6 +235,8 @@ void printTable() {
       .dec(table.run_count)
       .text(" closed_loop=")
       .dec(table.closed_loop_count)
+      .text(" csm=")
+      .dec(table.csm_count)
       .emit();
 }
 
@@ -346,6 +343,51 @@ bool closedLoopRuns() {
   }
   return ok;
 }
+
+// The csm runs: the recorded IMU samples replayed into the csm component, open loop.
+bool csmRuns() {
+  const acs::pil::Table& table = acs::pil::recorded::kTable;
+  bool ok = true;
+  for (std::uint32_t index = 0; index < table.csm_count; ++index) {
+    const acs::pil::CsmRun& run = table.csm[index];
+    const acs::Status status = g_csm.configure(acs::pil::csmComponentConfig(run.config));
+    Line()
+        .text("CSM-RUN ")
+        .dec(index)
+        .text(" ")
+        .text(run.name)
+        .text(" samples=")
+        .dec(run.sample_count)
+        .text(" status=")
+        .dec(static_cast<unsigned>(status))
+        .emit();
+    if (status != acs::Status::Ok) {
+      ok = false;
+      continue;
+    }
+    const acs::TargetIn target = targetIn(run.target);
+    for (std::uint32_t k = 0; k < run.sample_count; ++k) {
+      const acs::pil::ImuRecord& r = run.samples[k];
+      acs::ImuSample sample;
+      sample.run = run.run;
+      sample.step = k;
+      sample.t_s = static_cast<double>(k) * run.h;
+      sample.oga_cnt = r.oga_cnt;
+      sample.iga_cnt = r.iga_cnt;
+      sample.mga_cnt = r.mga_cnt;
+      sample.valid = r.valid;
+      const acs::CsmDapComponent::Out out = g_csm.step(&sample, k == 0 ? &target : nullptr);
+      Line line;
+      line.text("CSM ").dec(index).text(" ").dec(k).text(out.answered ? " 1" : " 0");
+      for (std::uint16_t ticks : out.command.on_ticks) {
+        line.text(" ").dec(ticks);
+      }
+      line.emit();
+    }
+    Line().text("CSM-END ").dec(index).text(" samples=").dec(run.sample_count).emit();
+  }
+  return ok;
+}
 #endif
 
 }  // namespace
@@ -356,15 +398,17 @@ extern "C" int acs_image_main() {
   const bool startup = startupSelfTest();
   printSizes();
   const bool closed = closedLoop();
+  const bool csm = csmClosedLoop();
   bool open = true;
 #ifdef ACS_PIL_INPUTS_HEADER
   printTable();
   open = openLoop();
   open = closedLoopRuns() && open;
+  open = csmRuns() && open;
 #else
   Line().text("OL-SKIPPED no recorded-input table compiled in (ACS_PIL_INPUTS)").emit();
 #endif
-  const bool pass = startup && closed && open;
+  const bool pass = startup && closed && csm && open;
   Line().text("ACS-PIL ").text(pass ? "PASS" : "FAIL").emit();
   return pass ? 0 : 1;
 }

@@ -1,6 +1,7 @@
 // Compile-time cost probe for tools/target-report: each array's size in the symbol table
 // (`nm -S`) is the sizeof of a type as the target compiler lays it out. Never linked.
 #include "acs/component.hpp"
+#include "acs/csm_vehicle.hpp"
 
 extern "C" {
 extern const unsigned char
@@ -13,4 +14,8 @@ extern const unsigned char
     acs_alignof_AttitudeControlComponent[alignof(acs::AttitudeControlComponent)];
 const unsigned char acs_alignof_AttitudeControlComponent[alignof(acs::AttitudeControlComponent)] = {
     1};
+extern const unsigned char acs_sizeof_CsmDapComponent[sizeof(acs::CsmDapComponent)];
+const unsigned char acs_sizeof_CsmDapComponent[sizeof(acs::CsmDapComponent)] = {1};
+extern const unsigned char acs_sizeof_CsmStepOut[sizeof(acs::CsmDapComponent::Out)];
+const unsigned char acs_sizeof_CsmStepOut[sizeof(acs::CsmDapComponent::Out)] = {1};
 }

@@ -1,10 +1,15 @@
-// acs-bench: timing figures of SPEC §10 for the in-process parts. A benchmark, not a test.
+// acs-bench: timing figures of SPEC §10 for the in-process parts, the csm vehicle's too. A
+// benchmark, not a test: each figure is printed with the machine's load at the time.
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <functional>
 #include <vector>
 
+#include "acs/csm_gains.hpp"
+#include "acs/csm_vehicle.hpp"
+#include "acs/sim/csm_study.hpp"
 #include "acs/sim/direct_link.hpp"
 #include "acs/sim/trial.hpp"
 #include "options.hpp"
@@ -36,9 +41,17 @@ Figures timeCalls(std::size_t calls, const std::function<void(std::size_t)>& cal
   return Figures{at(0.5), at(0.9999)};
 }
 
+// The 1-minute load average now: the machine may be shared.
+double load() {
+  double avg[1] = {0.0};
+  return getloadavg(avg, 1) == 1 ? avg[0] : -1.0;
+}
+
 void print(const char* what, const Figures& f, std::size_t calls, double target_ns) {
-  std::printf("%-34s median %8.1f ns   p99.99 %9.1f ns   (%zu calls; target median <= %.0f ns)\n",
-              what, f.median_ns, f.p9999_ns, calls, target_ns);
+  std::printf(
+      "%-34s median %8.1f ns   p99.99 %9.1f ns   (%zu calls; target median <= %.0f ns; "
+      "load %.2f)\n",
+      what, f.median_ns, f.p9999_ns, calls, target_ns, load());
 }
 
 // Every state of a 20 s trial 6 run, the inputs the benchmarks cycle through.
@@ -55,17 +68,85 @@ std::vector<StateIn> recordedStates(ErrorKind kind) {
   return states;
 }
 
+// The csm study's configuration: the csm gain set, trapezoid slews, the platform at N.
+ComponentConfig csmConfig(ErrorKind kind) {
+  ComponentConfig c;
+  c.controller = csm::controllerConfig(kind);
+  c.reference = csm::referenceConfig();
+  return c;
+}
+
+const sim::Timing kCsmTiming{10.0, 300.0};
+
+// Every IMU sample of a direct 300 s csm trial 6 (129°, MGA up to 45°), manifold law.
+std::vector<ImuSample> recordedImuSamples() {
+  CsmDapComponent dap;
+  dap.configure(csmConfig(ErrorKind::Manifold));
+  sim::DirectLink link(dap);
+  sim::CsmPlant plant = sim::trialPlant<sim::CsmPlant>(Euler321{0.0, 0.0, 0.0});
+  std::vector<ImuSample> samples;
+  sim::runClosedLoop(link, plant, 1, sim::targetCommand(sim::studyTrials()[5], 1), kCsmTiming,
+                     [&](const ImuSample& s, const JetCommand&) { samples.push_back(s); });
+  return samples;
+}
+
+// The csm component step on the recorded samples, steps numbered on so none is ignored.
+double benchCsmStep(std::size_t calls) {
+  const std::vector<ImuSample> samples = recordedImuSamples();
+  CsmDapComponent dap;
+  dap.configure(csmConfig(ErrorKind::Manifold));
+  const TargetIn target = sim::targetCommand(sim::studyTrials()[5], 1);
+  dap.step(&samples[0], &target);
+  ImuSample s = samples[0];
+  double sink = 0.0;
+  const Figures f = timeCalls(calls, [&](std::size_t i) {
+    const ImuSample& r = samples[i % samples.size()];
+    s = r;
+    s.step = i + 1;
+    sink += dap.step(&s, nullptr).telemetry.jets_on;
+  });
+  print("csm component step (manifold)", f, calls, 1000);
+  return sink;
+}
+
+// Direct 300 s csm trials (trial 6, 3001 periods): the median and the maximum.
+double benchCsmTrial(std::size_t trials) {
+  CsmDapComponent dap;
+  dap.configure(csmConfig(ErrorKind::Manifold));
+  sim::DirectLink link(dap);
+  const sim::RunSpec spec = sim::studyTrials()[5];
+  std::vector<double> us;
+  double sink = 0.0;
+  for (std::size_t i = 0; i < trials; ++i) {
+    sim::CsmPlant plant = sim::trialPlant<sim::CsmPlant>(Euler321{0.0, 0.0, 0.0});
+    const auto start = Clock::now();
+    const sim::TrialResult r =
+        sim::runTrial(link, plant, static_cast<std::uint32_t>(i + 1), spec, kCsmTiming, nullptr);
+    us.push_back(std::chrono::duration<double, std::micro>(Clock::now() - start).count());
+    sink += r.metrics.final_error_deg;
+  }
+  std::sort(us.begin(), us.end());
+  std::printf(
+      "direct 300 s csm trial 6 (manifold)  median %8.3f ms   max %11.3f ms   (%zu trials; "
+      "target <= 5 ms; load %.2f)\n",
+      us[us.size() / 2] / 1000.0, us.back() / 1000.0, trials, load());
+  return sink;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{
-      "Times the controller step, the component step, the plant step and one direct "
-      "20 s trial (median and 99.99th percentile)."};
+      "Times the controller step, the component step (ideal and csm), the plant step, one "
+      "direct 20 s trial and one direct 300 s csm trial (median and 99.99th percentile)."};
   app.name("acs-bench");
   std::size_t calls = 1000000;
   std::size_t trials = 500;
+  std::size_t csm_trials = 50;
   app.add_option("--calls", calls, "Calls per step benchmark")->check(CLI::Range(1000, 100000000));
   app.add_option("--trials", trials, "Direct 20 s trials to time")->check(CLI::Range(10, 100000));
+  app.add_option("--csm-trials", csm_trials, "Direct 300 s csm trials to time")
+      ->check(CLI::Range(10, 100000));
   if (const auto rc = tools::parseCommandLine(app, argc, argv)) {
     return *rc;
   }
@@ -136,10 +217,12 @@ int main(int argc, char** argv) {
     std::sort(us.begin(), us.end());
     std::printf(
         "direct 20 s trial 6 (%-8s)       median %8.3f ms   max %11.3f ms   (%zu trials; "
-        "target <= 2 ms)\n",
+        "target <= 2 ms; load %.2f)\n",
         kind == ErrorKind::Euler ? "euler" : "manifold", us[us.size() / 2] / 1000.0,
-        us.back() / 1000.0, trials);
+        us.back() / 1000.0, trials, load());
   }
+  sink.x() += benchCsmStep(calls);
+  sink.x() += benchCsmTrial(csm_trials);
   std::printf("(checksum %g)\n", sink.norm());
   return 0;
 }

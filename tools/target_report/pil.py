@@ -6,7 +6,8 @@ import subprocess
 import time
 from dataclasses import dataclass, field
 
-STACK = re.compile(r"^STACK step\(\) measured_max_bytes=(\d+)")
+# One line per vehicle the image flies; a line without vehicle= is the ideal vehicle's.
+STACK = re.compile(r"^STACK step\(\) measured_max_bytes=(\d+)(?:.* vehicle=(\S+))?")
 
 
 @dataclass
@@ -15,8 +16,9 @@ class PilRun:
     seconds: float = 0.0
     text: str = ""
     error: str = ""  # set when the image did not run to its end
-    stack: int = None  # [B] step()'s measured stack, when the image printed it
-    figures: dict = field(default_factory=dict)  # SIZEOF / CL-FINAL lines, by key
+    stack: int = None  # [B] the largest step() stack measured, when the image printed one
+    stacks: dict = field(default_factory=dict)  # [B] step()'s measured stack by vehicle
+    figures: dict = field(default_factory=dict)  # SIZEOF / CL-FINAL / CSM-CL-FINAL lines, by key
 
     @property
     def lines(self):
@@ -28,13 +30,16 @@ def parse_log(text, rc=0, seconds=0.0):
     run = PilRun(rc=rc, seconds=seconds, text=text)
     for line in run.lines:
         if m := STACK.match(line):
-            run.stack = int(m.group(1))
+            run.stacks[m.group(2) or "ideal"] = int(m.group(1))
         elif line.startswith("CL-FINAL t=20"):
             run.figures["final"] = line
         elif line.startswith("CL-FINAL torque"):
             run.figures["torque"] = line
         elif line.startswith("SIZEOF"):
             run.figures["sizeof"] = line
+        elif line.startswith("CSM-CL-FINAL"):
+            run.figures["csm"] = line
+    run.stack = max(run.stacks.values()) if run.stacks else None
     return run
 
 

@@ -87,6 +87,8 @@ def sizeof_section(probe_symbols):
           f" B, alignof = {s.get('acs_alignof_AttitudeControlComponent')}")
     print(f"  sizeof(acs::StepOut) = {s.get('acs_sizeof_StepOut')} B (step()'s return value,"
           " in the caller's frame)")
+    print(f"  sizeof(acs::CsmDapComponent) = {s.get('acs_sizeof_CsmDapComponent')} B, "
+          f"its StepOut {s.get('acs_sizeof_CsmStepOut')} B")
 
 
 def find_steps(tools, symbols, nodes):
@@ -174,7 +176,8 @@ def stack_section(tools, objects, image):
 def pil_section(image):
     """Section 4; True when the run failed or step()'s measured stack is over budget."""
     run = pil.run_image(image)
-    print("\n4. PIL image on QEMU mps2-an500 (acs_pil.elf, closed loop, 1001 steps)")
+    print("\n4. PIL image on QEMU mps2-an500 (acs_pil.elf, closed loops: the ideal vehicle 1001 "
+          "steps, the csm 3001 periods)")
     if run is None:
         print("  qemu-system-arm not found: not run")
         return False
@@ -182,10 +185,10 @@ def pil_section(image):
         print(f"  {run.error}")
         return pil_failed(run)
     print(f"  exit status {run.rc}, QEMU wall time {run.seconds:.2f} s")
-    if run.stack is not None:
-        print(f"  step() stack measured (painted stack, max over all steps): {run.stack} B   "
-              f"budget {budget_text(STACK_BUDGET)}: {verdict(run.stack, STACK_BUDGET)}")
-    for key in ("sizeof", "final", "torque"):
+    for vehicle, stack in run.stacks.items():
+        print(f"  step() stack measured, {vehicle} (painted stack, max over all steps): {stack} B"
+              f"   budget {budget_text(STACK_BUDGET)}: {verdict(stack, STACK_BUDGET)}")
+    for key in ("sizeof", "final", "torque", "csm"):
         if key in run.figures:
             print(f"  {run.figures[key]}")
     return pil_failed(run)
@@ -216,7 +219,7 @@ def compare_section(tree, tools):
     if run.error:
         print(f"  {run.error}")
         return True
-    steps = sum(1 for line in run.lines if line.startswith(("OL ", "CLT ")))
+    steps = sum(1 for line in run.lines if line.startswith(("OL ", "CLT ", "CSM ")))
     print(f"  exit status {run.rc}, QEMU wall time {run.seconds:.2f} s "
           f"({steps} steps printed, {len(run.text) / 1e6:.1f} MB of console output)")
     for line in run.lines:
@@ -254,6 +257,12 @@ def print_comparison(text):
     print(f"    largest attitude difference from the host: {f(cl, 'max_attitude_diff_rad')} rad"
           f" ({pil.field_note(cl, 'max_attitude_diff_rad')}; tolerance 1e-9 rad); "
           f"bit-identical states: {f(cl, 'bit_identical_states')} of {f(cl, 'steps')}")
+    csm = figures.get("PIL-CSM-SUMMARY", [""])[0]
+    print("  csm: the six CSM trials x {euler, manifold}, every recorded IMU sample replayed on the"
+          " target")
+    print(f"    periods with the host's jet on-times to the tick: {f(csm, 'identical_periods')} of "
+          f"{f(csm, 'periods')} ({f(csm, 'periods_firing')} firing); largest difference "
+          f"{f(csm, 'max_tick_difference')} ticks (tolerance 0)")
     for line in text.splitlines():
         if line.startswith("PIL-PROBLEM"):
             print(f"  {line}")

@@ -5,6 +5,8 @@
 # (default build/bin) to generate its table and to compare.
 add_executable(acs-pil-record pil_record.cpp)
 target_link_libraries(acs-pil-record PRIVATE acs::sim acs_warnings)
+# The table format (and the csm runs' configuration) the image reads.
+target_include_directories(acs-pil-record PRIVATE ${PROJECT_SOURCE_DIR}/tests/target)
 
 # The replay protocol itself, on the host: the recorded inputs stepped into a fresh
 # component as the target image does must give the host's closed-loop torques bit for bit,

@@ -6,12 +6,14 @@
 //       sim::runTrial over a sim::DirectLink, records every StateIn and the TargetIn the
 //       component received, and writes them as the recorded-input table of the Cortex-M7
 //       image (format: tests/target/pil_inputs.hpp), with the six manifold trials as the
-//       image's closed loops.
+//       image's closed loops; and the six CSM trials for both error kinds (the csm component
+//       on sim::CsmPlant, 300 s at 10 Hz, the platform at N) with every IMU sample.
 //   acs-pil-record compare LOG [--summary FILE]
 //       Runs the same trials on the host again and compares the image's console output (LOG,
 //       from QEMU): open loop, every torque bit-identical or within 1e-12 of the run's peak
 //       torque; closed loop, the attitude within 1e-9 rad (acs::angleBetween) of the host's
-//       at every step. Prints the figures (PIL-... lines, also to FILE); exit 0 on pass.
+//       at every step; CSM, every period's jet on-times identical in whole ticks. Prints the
+//       figures (PIL-... lines, also to FILE); exit 0 on pass.
 //   acs-pil-record selfcheck
 //       The protocol on the host alone: replaying the recorded inputs into a fresh component
 //       as the image does gives the host's torques bit for bit, and the comparison accepts
@@ -34,9 +36,11 @@
 #include <vector>
 
 #include "acs/component.hpp"
+#include "acs/csm_vehicle.hpp"
 #include "acs/sim/direct_link.hpp"
 #include "acs/sim/trial.hpp"
 #include "acs/so3.hpp"
+#include "pil_inputs.hpp"
 
 using namespace acs;
 
@@ -121,6 +125,87 @@ std::vector<Recording> record() {
   return out;
 }
 
+// ---- the CSM runs -------------------------------------------------------------------------
+
+const sim::Timing kCsmTiming{10.0, 300.0};  // 3000 DAP periods
+
+struct CsmRecording {
+  std::string name;  // trial<N>-<error kind>
+  pil::CsmRunConfig config;
+  std::uint32_t run = 0;
+  std::vector<TargetIn> targets;     // as commanded (one, before step 0)
+  std::vector<ImuSample> samples;    // every sample handed to the component
+  std::vector<JetCommand> commands;  // the host's answer to each
+  std::vector<bool> answered;
+  bool completed = false;
+};
+
+// A Link for sim::runClosedLoop: the DirectLink to the csm component, every message recorded.
+class CsmRecordingLink {
+ public:
+  explicit CsmRecordingLink(CsmDapComponent& component) : inner_(component) {}
+  void start(CsmRecording& recording) { recording_ = &recording; }
+
+  bool command(const TargetIn& target) {
+    recording_->targets.push_back(target);
+    return inner_.command(target);
+  }
+
+  bool exchange(const ImuSample& sample, JetCommand& command) {
+    const bool ok = inner_.exchange(sample, command);
+    recording_->samples.push_back(sample);
+    recording_->commands.push_back(command);
+    recording_->answered.push_back(ok);
+    return ok;
+  }
+
+ private:
+  sim::DirectLink<CsmDapComponent> inner_;
+  CsmRecording* recording_ = nullptr;
+};
+
+// Both error kinds (Euler first), the six study targets as csm slews each, the platform at N.
+std::vector<CsmRecording> recordCsm() {
+  std::vector<CsmRecording> out;
+  for (ErrorKind kind : {ErrorKind::Euler, ErrorKind::Manifold}) {
+    pil::CsmRunConfig config;
+    config.error = kind;
+    CsmDapComponent component;
+    if (component.configure(pil::csmComponentConfig(config)) != Status::Ok) {
+      std::cerr << "acs-pil-record: the csm configuration was rejected\n";
+      std::exit(2);
+    }
+    CsmRecordingLink link(component);
+    std::uint32_t run = 1;
+    for (const sim::RunSpec& spec : sim::studyTrials()) {
+      CsmRecording r;
+      r.name = spec.name + "-" + kindName(kind) + "-csm";
+      r.config = config;
+      r.run = run;
+      link.start(r);
+      sim::CsmPlant plant = sim::trialPlant<sim::CsmPlant>(Euler321{0.0, 0.0, 0.0});
+      r.completed = sim::runTrial(link, plant, run, spec, kCsmTiming, nullptr).outcome.completed;
+      out.push_back(std::move(r));
+      ++run;
+    }
+  }
+  return out;
+}
+
+//! What acs-pil-record records: the study's runs and the CSM runs.
+struct Records {
+  std::vector<Recording> study;
+  std::vector<CsmRecording> csm;
+};
+
+Records recordAll() { return Records{record(), recordCsm()}; }
+
+std::uint64_t bitsOf(double v) {
+  std::uint64_t b = 0;
+  std::memcpy(&b, &v, sizeof b);
+  return b;
+}
+
 // ---- fingerprint of the records (FNV-1a, 64 bit) ---------------------------------------
 
 class Fnv {
@@ -154,8 +239,25 @@ class Fnv {
   std::uint64_t hash_ = 0xcbf29ce484222325ULL;
 };
 
-std::uint64_t fingerprint(const std::vector<Recording>& recs) {
+std::uint64_t fingerprint(const Records& all) {
   Fnv h;
+  for (const CsmRecording& r : all.csm) {
+    h.bytes(r.name.data(), r.name.size());
+    h.u64(static_cast<std::uint64_t>(r.config.error));
+    for (double c : r.config.q_NP) {
+      h.f64(c);
+    }
+    h.u64(r.run);
+    for (const ImuSample& s : r.samples) {
+      h.u64(s.step);
+      h.f64(s.t_s);
+      h.u64(static_cast<std::uint64_t>(static_cast<std::uint32_t>(s.oga_cnt)) << 32 |
+            static_cast<std::uint32_t>(s.iga_cnt));
+      h.u64(static_cast<std::uint64_t>(static_cast<std::uint32_t>(s.mga_cnt)) << 1 |
+            (s.valid ? 1U : 0U));
+    }
+  }
+  const std::vector<Recording>& recs = all.study;
   for (const Recording& r : recs) {
     h.bytes(r.name.data(), r.name.size());
     h.u64(static_cast<std::uint64_t>(r.error));
@@ -219,14 +321,59 @@ bool representable(const ComponentConfig& c) {
   return !c.controller.torque_limited && c.reference.kind == plain.reference.kind;
 }
 
+// A CSM run fits the table when each sample's step is its index, its time index * h, and
+// its run the run's.
+bool representable(const CsmRecording& r) {
+  bool ok = r.targets.size() == 1 && !r.samples.empty();
+  for (std::size_t k = 0; ok && k < r.samples.size(); ++k) {
+    const ImuSample& s = r.samples[k];
+    ok = s.step == k && bitsOf(s.t_s) == bitsOf(kCsmTiming.time(k)) && s.run == r.run;
+  }
+  return ok;
+}
+
+std::string csmRunConfig(const pil::CsmRunConfig& c) {
+  return std::string("CsmRunConfig{ErrorKind::") +
+         (c.error == ErrorKind::Euler ? "Euler" : "Manifold") + ", {" + hex(c.q_NP[0]) + ", " +
+         hex(c.q_NP[1]) + ", " + hex(c.q_NP[2]) + ", " + hex(c.q_NP[3]) + "}}";
+}
+
+// The CSM runs' samples and their table, after the study's; false when one does not fit.
+bool writeCsmTable(const std::vector<CsmRecording>& runs, std::ostringstream& out) {
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    if (!representable(runs[i])) {
+      std::cerr << "acs-pil-record: run " << runs[i].name << " cannot be written as a csm run\n";
+      return false;
+    }
+    out << "\n// " << runs[i].name << ": the IMU samples (oga, iga, mga, valid)\n"
+        << "inline constexpr ImuRecord kImu" << i << "[] = {\n";
+    for (const ImuSample& s : runs[i].samples) {
+      out << "    {" << s.oga_cnt << ", " << s.iga_cnt << ", " << s.mga_cnt << ", "
+          << (s.valid ? "true" : "false") << "},\n";
+    }
+    out << "};\n";
+  }
+  out << "\ninline constexpr CsmRun kCsm[] = {\n";
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    const CsmRecording& r = runs[i];
+    out << "    {\"" << r.name << "\", " << csmRunConfig(r.config) << ", " << r.run << "u, "
+        << targetRecord(r.targets[0]) << ", " << hex(kCsmTiming.h()) << ", kImu" << i << ", "
+        << r.samples.size() << "},\n";
+  }
+  out << "};\n";
+  return true;
+}
+
 int writeHeader(const std::string& path) {
-  const std::vector<Recording> recs = record();
+  const Records all = recordAll();
+  const std::vector<Recording>& recs = all.study;
   const sim::Timing timing;
   std::ostringstream out;
   out << "// Generated by acs-pil-record (tests/target/host/pil_record.cpp) from the host's runs:\n"
          "// do not edit. Format: tests/target/pil_inputs.hpp. Open loop: the six study trials\n"
          "// for both error kinds, every state and target the component received; closed loop:\n"
-         "// the six manifold trials.\n"
+         "// the six manifold trials; csm: the six CSM trials for both error kinds, every IMU\n"
+         "// sample.\n"
          "#pragma once\n\n#include \"pil_inputs.hpp\"\n\nnamespace acs::pil::recorded {\n";
   std::size_t index = 0;
   for (const Recording& r : recs) {
@@ -263,10 +410,14 @@ int writeHeader(const std::string& path) {
       ++closed;
     }
   }
+  out << "};\n";
+  if (!writeCsmTable(all.csm, out)) {
+    return 2;
+  }
   char fp[32];
-  std::snprintf(fp, sizeof fp, "0x%016" PRIx64 "ULL", fingerprint(recs));
-  out << "};\n\ninline constexpr Table kTable = {kRuns, " << recs.size() << ", kClosedLoop, "
-      << closed << ", " << fp << "};\n\n}  // namespace acs::pil::recorded\n";
+  std::snprintf(fp, sizeof fp, "0x%016" PRIx64 "ULL", fingerprint(all));
+  out << "\ninline constexpr Table kTable = {kRuns, " << recs.size() << ", kClosedLoop, " << closed
+      << ", " << fp << ", kCsm, " << all.csm.size() << "};\n\n}  // namespace acs::pil::recorded\n";
 
   const std::string tmp = path + ".tmp";
   {
@@ -285,8 +436,13 @@ int writeHeader(const std::string& path) {
   for (const Recording& r : recs) {
     steps += r.states.size();
   }
+  std::size_t samples = 0;
+  for (const CsmRecording& r : all.csm) {
+    samples += r.samples.size();
+  }
   std::cout << "acs-pil-record: " << path << ": " << recs.size() << " runs, " << steps
-            << " recorded steps, " << closed << " closed loops, fingerprint " << fp << "\n";
+            << " recorded steps, " << closed << " closed loops, " << all.csm.size()
+            << " csm runs of " << samples << " IMU samples, fingerprint " << fp << "\n";
   return 0;
 }
 
@@ -309,6 +465,8 @@ struct TargetLog {
   std::map<std::size_t, std::map<std::size_t, TargetOpenLoopRow>> open;        // run -> record
   std::map<std::size_t, std::map<std::uint64_t, TargetClosedLoopRow>> closed;  // run -> k
   std::map<std::size_t, bool> closed_completed;
+  std::map<std::size_t, std::map<std::size_t, JetCommand>> csm;  // csm run -> k (on-times)
+  std::map<std::size_t, std::map<std::size_t, bool>> csm_answered;
   bool pass_line = false;
   bool fail_line = false;
   std::vector<std::string> problems;
@@ -372,6 +530,21 @@ TargetLog parseLog(std::istream& in) {
       }
       log.closed[run][k] = {Quat(v[0], v[1], v[2], v[3]), Vec3(v[4], v[5], v[6]),
                             Vec3(v[7], v[8], v[9])};
+    } else if (tag == "CSM") {
+      std::size_t run = 0;
+      std::size_t k = 0;
+      int answered = 0;
+      JetCommand c;
+      bool read = static_cast<bool>(words >> run >> k >> answered);
+      for (std::uint16_t& ticks : c.on_ticks) {
+        read = read && static_cast<bool>(words >> ticks);
+      }
+      if (!read) {
+        bad();
+        continue;
+      }
+      log.csm[run][k] = c;
+      log.csm_answered[run][k] = answered == 1;
     } else if (tag == "CLT-END") {
       std::size_t run = 0;
       std::string completed;
@@ -390,12 +563,6 @@ TargetLog parseLog(std::istream& in) {
 }
 
 // ---- comparison ---------------------------------------------------------------------------
-
-std::uint64_t bitsOf(double v) {
-  std::uint64_t b = 0;
-  std::memcpy(&b, &v, sizeof b);
-  return b;
-}
 
 // Distance in units in the last place: doubles mapped to integers in their order (±0 → 0).
 std::uint64_t ulps(double a, double b) {
@@ -590,12 +757,67 @@ void compareClosedLoop(const std::vector<Recording>& recs, const TargetLog& log,
            " max_attitude_diff_rad=" + fmt("%.3g", max_angle) + " (" + where + ") tolerance=1e-9");
 }
 
-Report compare(const std::vector<Recording>& recs, const TargetLog& log) {
+std::string ticksText(const JetCommand& c) {
+  std::string text;
+  for (std::uint16_t ticks : c.on_ticks) {
+    text += (text.empty() ? "" : " ") + std::to_string(ticks);
+  }
+  return text;
+}
+
+// Every period's on-times of every jet, whole ticks: identical, or the difference is shown.
+void compareCsm(const std::vector<CsmRecording>& runs, const TargetLog& log, Report& rep) {
+  std::size_t periods = 0;
+  std::size_t identical = 0;
+  std::size_t firing = 0;
+  int max_ticks = 0;
+  for (std::size_t run = 0; run < runs.size(); ++run) {
+    const CsmRecording& r = runs[run];
+    const auto found = log.csm.find(run);
+    const std::size_t printed = found == log.csm.end() ? 0 : found->second.size();
+    if (printed != r.samples.size()) {
+      rep.fail("csm " + r.name + ": the image printed " + std::to_string(printed) + " of " +
+               std::to_string(r.samples.size()) + " periods");
+    }
+    std::size_t run_identical = 0;
+    for (std::size_t k = 0; k < r.samples.size() && found != log.csm.end(); ++k) {
+      const auto row = found->second.find(k);
+      if (row == found->second.end()) {
+        continue;
+      }
+      ++periods;
+      const JetCommand& host = r.commands[k];
+      bool same = log.csm_answered.at(run).at(k) == r.answered[k];
+      for (std::size_t j = 0; j < host.on_ticks.size(); ++j) {
+        const int d = std::abs(int{host.on_ticks[j]} - int{row->second.on_ticks[j]});
+        max_ticks = std::max(max_ticks, d);
+        same = same && d == 0;
+      }
+      firing += ticksText(host) == ticksText(JetCommand{}) ? 0 : 1;
+      if (same) {
+        ++run_identical;
+      } else {
+        rep.fail("csm " + r.name + " period " + std::to_string(k) + ": host on-times " +
+                 ticksText(host) + ", target " + ticksText(row->second));
+      }
+    }
+    identical += run_identical;
+    rep.line("PIL-CSM run=" + std::to_string(run) + " " + r.name +
+             " periods=" + std::to_string(printed) + " identical=" + std::to_string(run_identical));
+  }
+  rep.line("PIL-CSM-SUMMARY runs=" + std::to_string(runs.size()) + " periods=" +
+           std::to_string(periods) + " identical_periods=" + std::to_string(identical) +
+           " periods_firing=" + std::to_string(firing) +
+           " max_tick_difference=" + std::to_string(max_ticks) + " tolerance=0");
+}
+
+Report compare(const Records& all, const TargetLog& log) {
+  const std::vector<Recording>& recs = all.study;
   Report rep;
   for (const std::string& p : log.problems) {
     rep.fail(p);
   }
-  const std::uint64_t expected = fingerprint(recs);
+  const std::uint64_t expected = fingerprint(all);
   if (!log.has_table) {
     rep.fail("the image printed no TABLE line: no recorded-input table compiled in");
   } else if (log.fingerprint != expected) {
@@ -610,6 +832,7 @@ Report compare(const std::vector<Recording>& recs, const TargetLog& log) {
   }
   compareOpenLoop(recs, log, rep);
   compareClosedLoop(recs, log, rep);
+  compareCsm(all.csm, log, rep);
   rep.line(std::string("PIL-COMPARE ") + (rep.pass ? "PASS" : "FAIL"));
   return rep;
 }
@@ -620,7 +843,7 @@ int compareCommand(const std::string& log_path, const std::string& summary_path)
     std::cerr << "acs-pil-record: cannot read " << log_path << "\n";
     return 2;
   }
-  const Report rep = compare(record(), parseLog(in));
+  const Report rep = compare(recordAll(), parseLog(in));
   std::cout << rep.text.str();
   if (!summary_path.empty()) {
     std::ofstream out(summary_path, std::ios::trunc);
@@ -631,13 +854,36 @@ int compareCommand(const std::string& log_path, const std::string& summary_path)
 
 // ---- self-check on the host -----------------------------------------------------------------
 
-// What the image prints, produced on the host: the open loop by replaying the records into
+// The CSM runs as the image prints them, by replaying the recorded IMU samples into a fresh
+// csm component exactly as pil_main.cpp does; true when that gives the host's on-times.
+bool csmHostLog(const std::vector<CsmRecording>& runs, std::ostringstream& out) {
+  bool identical = true;
+  CsmDapComponent component;
+  for (std::size_t run = 0; run < runs.size(); ++run) {
+    const CsmRecording& r = runs[run];
+    component.configure(pil::csmComponentConfig(r.config));
+    for (std::size_t k = 0; k < r.samples.size(); ++k) {
+      const CsmDapComponent::Out o =
+          component.step(&r.samples[k], k == 0 ? &r.targets[0] : nullptr);
+      identical =
+          identical && o.answered == r.answered[k] && o.command.on_ticks == r.commands[k].on_ticks;
+      out << "CSM " << run << " " << k << (o.answered ? " 1 " : " 0 ") << ticksText(o.command)
+          << "\n";
+    }
+    out << "CSM-END " << run << " samples=" << r.samples.size() << "\n";
+  }
+  return identical;
+}
+
+// What the image prints, produced on the host: the open loops by replaying the records into
 // a fresh component exactly as pil_main.cpp does, the closed loop from the host's own run.
-std::string hostLog(const std::vector<Recording>& recs, bool& replay_identical) {
+std::string hostLog(const Records& all, bool& replay_identical) {
+  const std::vector<Recording>& recs = all.study;
   std::ostringstream out;
   char fp[32];
-  std::snprintf(fp, sizeof fp, "0x%016" PRIx64, fingerprint(recs));
-  out << "TABLE fingerprint=" << fp << " runs=" << recs.size() << " closed_loop=6\n";
+  std::snprintf(fp, sizeof fp, "0x%016" PRIx64, fingerprint(all));
+  out << "TABLE fingerprint=" << fp << " runs=" << recs.size()
+      << " closed_loop=6 csm=" << all.csm.size() << "\n";
   replay_identical = true;
   AttitudeControlComponent component;
   for (std::size_t run = 0; run < recs.size(); ++run) {
@@ -671,8 +917,21 @@ std::string hostLog(const std::vector<Recording>& recs, bool& replay_identical) 
         << " steps=" << r.states.size() << "\n";
     ++index;
   }
+  replay_identical = csmHostLog(all.csm, out) && replay_identical;
   out << "ACS-PIL PASS\n";
   return out.str();
+}
+
+// The first command of a run that fires a jet for less than a whole period.
+const JetCommand& firstFiring(const CsmRecording& r) {
+  for (const JetCommand& c : r.commands) {
+    for (std::uint16_t ticks : c.on_ticks) {
+      if (ticks > 0 && ticks < 160) {
+        return c;
+      }
+    }
+  }
+  return r.commands.front();
 }
 
 std::string replaceFirst(std::string text, const std::string& from, const std::string& to) {
@@ -684,7 +943,8 @@ std::string replaceFirst(std::string text, const std::string& from, const std::s
 }
 
 int selfcheck() {
-  const std::vector<Recording> recs = record();
+  const Records all = recordAll();
+  const std::vector<Recording>& recs = all.study;
   bool ok = true;
   auto check = [&](bool condition, const std::string& what) {
     std::cout << (condition ? "ok    " : "FAIL  ") << what << "\n";
@@ -696,24 +956,31 @@ int selfcheck() {
     complete = complete && r.completed && r.states.size() == 1001 && r.targets.size() == 1;
   }
   check(complete, "every run completed 1001 steps with one target");
+  bool csm_complete = all.csm.size() == 12;
+  for (const CsmRecording& r : all.csm) {
+    csm_complete = csm_complete && r.completed && r.samples.size() == 3001 && representable(r);
+  }
+  check(csm_complete, "12 csm runs (6 trials x 2 error kinds) of 3001 periods, each one table run");
 
   bool replay_identical = false;
-  const std::string log = hostLog(recs, replay_identical);
+  const std::string log = hostLog(all, replay_identical);
   check(replay_identical,
-        "replaying the records into a fresh component gives the host's torques bit for bit");
+        "replaying the records into a fresh component gives the host's torques bit for bit and "
+        "its jet on-times tick for tick");
 
   std::istringstream in(log);
-  const Report same = compare(recs, parseLog(in));
+  const Report same = compare(all, parseLog(in));
   check(same.pass && same.text.str().find("max_ulps=0 ") != std::string::npos &&
-            same.text.str().find("max_attitude_diff_rad=0 ") != std::string::npos,
-        "the comparison accepts the host's own output with 0 ulps and 0 rad");
+            same.text.str().find("max_attitude_diff_rad=0 ") != std::string::npos &&
+            same.text.str().find("identical_periods=36012 ") != std::string::npos,
+        "the comparison accepts the host's own output with 0 ulps, 0 rad and every csm period");
 
   // One torque one ulp off: reported, still within tolerance.
   const Recording& r = recs[2];
   const std::string exact = "OL 2 500 1 " + hex(r.torques[500].x()) + " ";
   const double nudged = std::nextafter(r.torques[500].x(), 1e300);
   std::istringstream one(replaceFirst(log, exact, "OL 2 500 1 " + hex(nudged) + " "));
-  const Report one_ulp = compare(recs, parseLog(one));
+  const Report one_ulp = compare(all, parseLog(one));
   check(one_ulp.pass && one_ulp.text.str().find("PIL-OL-SUMMARY") != std::string::npos &&
             one_ulp.text.str().find(" max_ulps=1 ") != std::string::npos,
         "a torque 1 ulp off is counted (max_ulps=1) and passes");
@@ -721,13 +988,26 @@ int selfcheck() {
   // A torque off by 1e-9 of the peak: rejected.
   std::istringstream far(
       replaceFirst(log, exact, "OL 2 500 1 " + hex(r.torques[500].x() + 1e-9 * r.peak) + " "));
-  check(!compare(recs, parseLog(far)).pass, "a torque off by 1e-9 of the peak fails");
+  check(!compare(all, parseLog(far)).pass, "a torque off by 1e-9 of the peak fails");
 
   // A missing closed-loop row and a stale fingerprint: rejected.
   std::istringstream missing(replaceFirst(log, "CLT 3 1000 ", "XX 3 1000 "));
-  check(!compare(recs, parseLog(missing)).pass, "a missing closed-loop step fails");
+  check(!compare(all, parseLog(missing)).pass, "a missing closed-loop step fails");
   std::istringstream stale(replaceFirst(log, "TABLE fingerprint=0x", "TABLE fingerprint=0x1"));
-  check(!compare(recs, parseLog(stale)).pass, "a stale table (fingerprint) fails");
+  check(!compare(all, parseLog(stale)).pass, "a stale table (fingerprint) fails");
+
+  // One jet one tick longer in one csm period, and a missing csm period: rejected.
+  const JetCommand& fired = firstFiring(all.csm[7]);
+  const std::string row = " 1 " + ticksText(fired) + "\n";
+  JetCommand longer = fired;
+  for (std::uint16_t& ticks : longer.on_ticks) {
+    ticks = static_cast<std::uint16_t>(ticks > 0 && ticks < 160 ? ticks + 1 : ticks);
+  }
+  const std::string where = "CSM 7 " + std::to_string(&fired - all.csm[7].commands.data());
+  std::istringstream tick(replaceFirst(log, where + row, where + " 1 " + ticksText(longer) + "\n"));
+  check(!compare(all, parseLog(tick)).pass, "a csm on-time one tick off fails");
+  std::istringstream lost(replaceFirst(log, "CSM 4 2999 ", "XX 4 2999 "));
+  check(!compare(all, parseLog(lost)).pass, "a missing csm period fails");
   return ok ? 0 : 1;
 }
 
@@ -759,7 +1039,7 @@ int main(int argc, char** argv) {
   if (args.size() == 2 && args[0] == "hostlog") {
     bool replay_identical = false;
     std::ofstream out(args[1], std::ios::trunc);
-    out << hostLog(record(), replay_identical);
+    out << hostLog(recordAll(), replay_identical);
     return out && replay_identical ? 0 : 1;
   }
   return usage();
