@@ -16,6 +16,7 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 add_library(acs_fsw STATIC
   src/commands.cpp
   src/component.cpp
+  src/component_core.cpp
   src/controller.cpp
   src/csm_gains.cpp
   src/csm_vehicle.cpp
@@ -24,6 +25,7 @@ add_library(acs_fsw STATIC
   src/imu_attitude.cpp
   src/jet_selection.cpp
   src/rate_observer.cpp
+  src/rcs.cpp
   src/reference.cpp
   src/so3.cpp)
 add_library(acs::fsw ALIAS acs_fsw)

@@ -48,13 +48,11 @@ void CsmVehicle::configure(const ComponentConfig& c) {
 
 void CsmVehicle::reset() {
   observer_.reset();
-  selector_.reset();
-  selection_ = JetSelection{};
   observer_step_ = 0;
   seen_sample_ = false;
   answering_ = false;
   fired_ = JetImpulse{};
-  starts_ = 0;
+  off();  // no remainders, no jet firing
 }
 
 std::optional<StateRejectReason> CsmVehicle::accept(const ImuSample& sample, Estimate& estimate) {
@@ -98,7 +96,6 @@ void CsmVehicle::fired(const JetSelection& selection) {
     fired_ = selection.effect;
     answering_ = false;
   }
-  starts_ = selection.jet_starts;
 }
 
 JetCommand CsmVehicle::actuate(const Vec3& torque_B) {
@@ -120,14 +117,10 @@ Vec3 CsmVehicle::torqueOf(const JetCommand& command) const {
   return jetImpulse(command.on_ticks, selector_.jetTorques_B()).impulse_B / rcs::kPeriod_s;
 }
 
-void CsmVehicle::countFirings(const JetCommand& command, Telemetry& telemetry) const {
-  std::uint16_t on = 0;
-  for (const std::uint16_t ticks : command.on_ticks) {
-    on = static_cast<std::uint16_t>(on + (ticks > 0 ? 1 : 0));
-  }
-  telemetry.jets_on = on;
+void CsmVehicle::countFirings(const JetCommand&, Telemetry& telemetry) const {
+  telemetry.jets_on = selection_.jets_on;
   const std::uint32_t room = std::numeric_limits<std::uint32_t>::max() - telemetry.jet_firings;
-  telemetry.jet_firings += starts_ < room ? starts_ : room;
+  telemetry.jet_firings += selection_.jet_starts < room ? selection_.jet_starts : room;
 }
 
 }  // namespace acs

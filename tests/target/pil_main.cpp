@@ -128,6 +128,98 @@ template <class Component>
 }
 
 bool stackLine(std::uint32_t stack_max, const char* vehicle) {
+  const bool stack_ok = stack_max <= kStackBudget;
+  Line()
+      .text("STACK step() measured_max_bytes=")
+      .dec(stack_max)
+      .text(" painted=")
+      .dec(kStackPaint)
+      .text(" budget=")
+      .dec(kStackBudget)
+      .text(stack_ok ? " ok" : " OVER BUDGET")
+      .text(" vehicle=")
+      .text(vehicle)
+      .emit();
+  return stack_ok;
+}
+
+bool closedLoop() {
+  acs::ComponentConfig config;
+  config.controller = acs::defaultControllerConfig(acs::GainShape::Scalar);
+  const acs::Status status = g_component.configure(config);
+  if (status != acs::Status::Ok) {
+    Line().text("CL configure failed status=").dec(static_cast<unsigned>(status)).emit();
+    return false;
+  }
+
+  acs::TargetIn target;
+  target.seq = 1;
+  target.q_ND = acs::fromEuler321({acs::kPi / 2.0, 0.0, 0.0});  // trial 3: roll 90°
+  g_plant.setState(acs::sim::RigidBodyState{});                 // rest at the identity
+
+  Line()
+      .text("CL-BEGIN trial=3 roll=90deg error=manifold fl=on inertia=simplified ")
+      .text("k_q=50000 k_w=100000 h=0.02 steps=1000")
+      .emit();
+  Line().text("CL-COLUMNS step qw qx qy qz wx wy wz ux uy uz").emit();
+
+  bool ok = true;
+  std::uint32_t stack_max = 0;
+  acs::AttitudeControlComponent::Out out;
+  for (std::uint64_t k = 0; k <= kSteps; ++k) {
+    acs::StateIn state;
+    state.run = 1;
+    state.step = k;
+    state.t_s = static_cast<double>(k) * kH;
+    state.q_NB = g_plant.state().q_NB;
+    state.omega_BN_B = g_plant.state().omega_BN_B;
+
+    std::uint32_t stack_bytes = 0;
+    out = measuredStep(g_component, &state, k == 0 ? &target : nullptr, stack_bytes);
+    stack_max = stack_bytes > stack_max ? stack_bytes : stack_max;
+    ok = ok && out.answered && finite(out.command.torque_B);
+
+    Line line;
+    line.text("CL ").dec(k);
+    line.text(" ").hexDouble(state.q_NB.w()).text(" ").hexDouble(state.q_NB.x());
+    line.text(" ").hexDouble(state.q_NB.y()).text(" ").hexDouble(state.q_NB.z());
+    lineVec(line, state.omega_BN_B);
+    lineVec(line, out.command.torque_B);
+    line.emit();
+
+    if (k < kSteps) {
+      g_plant.advance(out.command.torque_B, kH);  // torque held over [t_k, t_k+1)
+    }
+  }
+
+  const double error_deg = acs::angleBetween(g_plant.state().q_NB, target.q_ND) * acs::kDegPerRad;
+  const bool converged = error_deg < kPassDeg;
+  const bool tracking = out.telemetry.mode == acs::Mode::Track;
+  {
+    Line line;
+    line.text("CL-FINAL t=20 error_deg=").fixed(error_deg, 9).text(" (").hexDouble(error_deg);
+    line.text(") telemetry_error_rad=").hexDouble(out.telemetry.error_angle);
+    line.emit();
+  }
+  {
+    Line line;
+    line.text("CL-FINAL torque_Nm=");
+    lineVec(line, out.command.torque_B);
+    line.text(" (")
+        .fixed(out.command.torque_B.x(), 6)
+        .text(", ")
+        .fixed(out.command.torque_B.y(), 6);
+    line.text(", ").fixed(out.command.torque_B.z(), 6).text(")");
+    line.emit();
+  }
+  {
+    Line line;
+    line.text("CL-FINAL mode=").dec(static_cast<unsigned>(out.telemetry.mode));
+    line.text(" faults=").hex32(out.telemetry.faults);
+    line.text(" rejected_states=").dec(out.telemetry.rejected_states);
+    line.text(" stale_steps=").dec(out.telemetry.stale_steps);
+    line.emit();
+  }
   const bool stack_ok = stackLine(stack_max, "ideal");
   const bool pass = ok && converged && tracking && stack_ok;
   Line()

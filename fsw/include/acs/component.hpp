@@ -70,15 +70,20 @@ enum class Input : std::uint8_t {
   Ignored,  //!< its step is not newer than the last accepted one: not answered
 };
 
-//! One step's result: the command for the sample of the same (run, step), telemetry, and the
-//! responses to the ground commands applied at this step.
-template <class Command>
-struct StepOut {
+//! What a step reports whatever the vehicle: telemetry and the responses to the ground
+//! commands applied at this step.
+struct StepReport {
+  StepReport();           //!< the initializers below (out of line: one copy for every vehicle)
   bool answered = false;  //!< false when the sample was ignored or absent: publish no command
-  Command command{};
   Telemetry telemetry{};
   std::array<CommandResponse, ComponentLimits::kCommandsPerStep> responses{};
   std::size_t response_count = 0;
+};
+
+//! One step's result: the command for the sample of the same (run, step), and the report.
+template <class Command>
+struct StepOut : StepReport {
+  Command command{};
 };
 
 //! The study's vehicle: the plant's state measured perfectly, a continuous torque out, 50 Hz.
@@ -106,8 +111,81 @@ class IdealVehicle {
   void countFirings(const Command&, Telemetry&) const {}
 };
 
+//! What the component does the same for every vehicle, compiled once: validation of the
+//! rest, modes, the reference and the law, ground commands, counters, events and telemetry.
+//! Component<Vehicle> adds the vehicle's sample, command, sensor and actuator.
+class ComponentCore {
+ public:
+  //! The events raised since the last drain, oldest first (fsw/README.md, "Events").
+  DrainResult drainEvents(EventBatch& out) { return events_.drain(out); }
+
+  Mode mode() const { return mode_; }
+  const ComponentConfig& config() const { return config_; }
+
+ protected:
+  using Responses = std::array<CommandResponse, ComponentLimits::kCommandsPerStep>;
+
+  //! Ok when the controller and the reference parts are valid, or which one is not.
+  static Status checkLaw(const ComponentConfig& config);
+  //! Takes a configuration the checks accepted (the vehicle's part is the vehicle's).
+  void take(const ComponentConfig& config);
+  //! All but the vehicle back to the just-configured state.
+  void resetCore();
+
+  //! Opens a step (stamped with the sample's run and step when one came); returns the
+  //! previous step's fault bits.
+  std::uint32_t beginStep(bool has_sample, std::uint32_t run, std::uint64_t step);
+  //! Applies up to kCommandsPerStep ground commands, each answered once.
+  void applyCommands(const CommandIn* commands, std::size_t count, Responses& responses,
+                     std::size_t& response_count);
+  //! No sample this period: counted as stale.
+  Input missing();
+  //! True (counted, an event) when a sample's step is not newer than the last accepted one.
+  bool ignored(std::uint64_t step);
+  //! The vehicle's verdict on the sample of (step, t_s): a rejection counted, or its estimate
+  //! taken.
+  Input judged(const std::optional<StateRejectReason>& reason, Estimate& next, std::uint64_t step,
+               double t_s);
+  void acceptTarget(const TargetIn& target);
+  void updateMode(Input input);
+  //! The law on the latest estimate: its torque demand [N·m], its errors in telemetry. Kept
+  //! out of the vehicle's actuate() so that SAFE's temporaries are not on the deepest stack
+  //! path.
+  [[gnu::noinline]] Vec3 law();
+  //! The gimbal flags of the latest estimate (their edges as events) and the mode.
+  void finishStep(std::uint32_t previous_faults);
+  //! The step's report: answered or not, and the telemetry.
+  void report(bool answered, StepReport& out) const;
+
+  ComponentConfig config_{};  //!< as configured; a new run starts from it
+  bool configured_ = false;
+  AttitudeController controller_{};  //!< the law in force (ground may change its gains)
+  Mode mode_ = Mode::Standby;
+  bool has_estimate_ = false;  //!< a valid sample was accepted since reset
+  Estimate estimate_{};        //!< from the last valid sample
+  Telemetry telemetry_{};
+
+ private:
+  void apply(const CommandIn& command, Responses& responses, std::size_t& response_count);
+  void applyAction(const CommandAction& action);
+  void setMode(Mode mode, ModeCause cause);
+
+  ReferenceGenerator reference_{};
+  CommandDispatcher dispatcher_{};
+  EventLog events_{};
+  Mode nominal_ = Mode::Standby;  //!< the mode out of SAFE: TRACK with a target, else STANDBY
+  bool safe_commanded_ = false;   //!< ground's SAFE holds until ground leaves it
+  bool has_target_ = false;
+  bool attitude_valid_ = false;     //!< the latest sample was valid
+  Quat q_hold_ = Quat::Identity();  //!< STANDBY: the attitude held
+  std::uint32_t bad_in_row_ = 0;
+  std::uint32_t good_in_row_ = 0;
+  std::uint64_t safe_since_step_ = 0;
+  bool imu_lost_raised_ = false;
+};
+
 template <class Vehicle>
-class Component {
+class Component : public ComponentCore {
  public:
   using Sample = typename Vehicle::Sample;
   using Command = typename Vehicle::Command;
@@ -122,51 +200,17 @@ class Component {
   Out step(const Sample* sample, const TargetIn* newTarget, const CommandIn* commands = nullptr,
            std::size_t command_count = 0);
 
-  //! The events raised since the last drain, oldest first (fsw/README.md, "Events").
-  DrainResult drainEvents(EventBatch& out) { return events_.drain(out); }
-
   //! Back to the just-configured state (a new run).
   void reset();
 
-  Mode mode() const { return mode_; }
-  const ComponentConfig& config() const { return config_; }
   const Vehicle& vehicle() const { return vehicle_; }  //!< its sensor and actuator state
 
  private:
   Input accept(const Sample* sample);
-  void acceptTarget(const TargetIn& target);
-  void apply(const CommandIn& command, Out& out);
-  void applyAction(const CommandAction& action);
-  void updateMode(Input input);
-  void setMode(Mode mode, ModeCause cause);
   void actuate(Input input);
-  //! The law on a valid sample, kept out of actuate() so that SAFE's temporaries are not on
-  //! the deepest stack path.
-  [[gnu::noinline]] void track();
-  void raiseGimbalEdges(std::uint32_t previous_faults);
 
-  ComponentConfig config_{};  //!< as configured; a new run starts from it
-  bool configured_ = false;
   Vehicle vehicle_{};
-  AttitudeController controller_{};  //!< the law in force (ground may change its gains)
-  ReferenceGenerator reference_{};
-  CommandDispatcher dispatcher_{};
-  EventLog events_{};
-
-  Mode mode_ = Mode::Standby;
-  Mode nominal_ = Mode::Standby;  //!< the mode out of SAFE: TRACK with a target, else STANDBY
-  bool safe_commanded_ = false;   //!< ground's SAFE holds until ground leaves it
-  bool has_estimate_ = false;     //!< a valid sample was accepted since reset
-  bool has_target_ = false;
-  bool attitude_valid_ = false;     //!< the latest sample was valid
-  Estimate estimate_{};             //!< from the last valid sample
-  Quat q_hold_ = Quat::Identity();  //!< STANDBY: the attitude held
-  std::uint32_t bad_in_row_ = 0;
-  std::uint32_t good_in_row_ = 0;
-  std::uint64_t safe_since_step_ = 0;
-  bool imu_lost_raised_ = false;
   Command command_{};
-  Telemetry telemetry_{};
 };
 
 extern template class Component<IdealVehicle>;

@@ -48,7 +48,8 @@ class CsmVehicle {
   bool dampsInSafe(Input input) const { return input == Input::Valid; }
   //! The period average Σ τ_j (r_j × F_j) / h of a command [N·m].
   Vec3 torqueOf(const JetCommand& command) const;
-  //! jets_on of this period and jet_firings += the jets that started in it.
+  //! jets_on of this period and jet_firings += the jets that started in it, for the command
+  //! last made (the component gives it).
   void countFirings(const JetCommand& command, Telemetry& telemetry) const;
 
   const RateObserver& observer() const { return observer_; }
@@ -68,7 +69,6 @@ class CsmVehicle {
   bool seen_sample_ = false;         //!< a sample since reset: observer_step_ is meaningful
   bool answering_ = false;           //!< a sample seen, its command not made yet
   JetImpulse fired_{};               //!< the jets of the command answering observer_step_
-  std::uint16_t starts_ = 0;         //!< jet starts of the last command made
 };
 
 extern template class Component<CsmVehicle>;
