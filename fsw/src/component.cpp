@@ -98,7 +98,7 @@ Input Component<Vehicle>::accept(const Sample* sample) {
   }
   Estimate next = estimate_;
   const std::optional<StateRejectReason> reason = vehicle_.accept(*sample, next);
-  return judged(reason, next, sample->step, sample->t_s);
+  return judged(reason, next, sample->step);
 }
 
 template <class Vehicle>

@@ -124,14 +124,15 @@ bool ComponentCore::ignored(std::uint64_t step) {
 }
 
 Input ComponentCore::judged(const std::optional<StateRejectReason>& reason, Estimate& next,
-                            std::uint64_t step, double t_s) {
+                            std::uint64_t step) {
   if (reason) {
     saturatingIncrement(telemetry_.rejected_states);
     telemetry_.faults |= fault::kStateRejected;
     events_.rejected(Streak::State, number(static_cast<std::uint8_t>(*reason)),
                      static_cast<double>(step));
     if (*reason == StateRejectReason::ImuInvalid && !imu_lost_raised_) {
-      events_.raise(EventId::ImuLost, {t_s, estimate_.gimbal_rad, 0.0, 0.0});
+      events_.raise(EventId::ImuLost,
+                    {estimate_.gimbal_rad, static_cast<double>(estimate_.step), 0.0, 0.0});
       imu_lost_raised_ = true;
     }
     attitude_valid_ = false;

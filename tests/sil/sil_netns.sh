@@ -4,7 +4,7 @@
 # Without root, ip or nft: skipped, or failed under CI / ACS_REQUIRE_ALL=1 (common.sh).
 source "$(dirname "$0")/common.sh"
 if [ "$(id -u)" -ne 0 ] || ! command -v ip >/dev/null || ! command -v nft >/dev/null; then
-  missing_prerequisite "needs root with ip (iproute2) and nft (nftables) to create network namespaces"
+  acs_require_or_skip "root with ip (iproute2) and nft (nftables) to create network namespaces"
 fi
 "$bin/acs-trials" --out "$tmp/direct" >/dev/null
 for loss in ${ACS_NETNS_LOSSES:-0 0.1 0.3}; do

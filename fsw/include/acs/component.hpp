@@ -142,10 +142,9 @@ class ComponentCore {
   Input missing();
   //! True (counted, an event) when a sample's step is not newer than the last accepted one.
   bool ignored(std::uint64_t step);
-  //! The vehicle's verdict on the sample of (step, t_s): a rejection counted, or its estimate
-  //! taken.
-  Input judged(const std::optional<StateRejectReason>& reason, Estimate& next, std::uint64_t step,
-               double t_s);
+  //! The vehicle's verdict on the sample of `step`: a rejection counted (IMU_LOST once, with
+  //! the last valid sample's MGA and step), or its estimate taken.
+  Input judged(const std::optional<StateRejectReason>& reason, Estimate& next, std::uint64_t step);
   void acceptTarget(const TargetIn& target);
   void updateMode(Input input);
   //! The law on the latest estimate: its torque demand [N·m], its errors in telemetry. Kept

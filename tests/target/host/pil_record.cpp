@@ -41,6 +41,7 @@
 #include "acs/sim/trial.hpp"
 #include "acs/so3.hpp"
 #include "pil_inputs.hpp"
+#include "support/inputs.hpp"
 
 using namespace acs;
 
@@ -65,13 +66,8 @@ struct Recording {
 
 const char* kindName(ErrorKind kind) { return kind == ErrorKind::Euler ? "euler" : "manifold"; }
 
-// The study's default configuration with the given error kind.
-ComponentConfig studyConfig(ErrorKind kind) {
-  ComponentConfig c;
-  c.controller = defaultControllerConfig(GainShape::Scalar);
-  c.controller.error = kind;
-  return c;
-}
+// The study's default configuration (scalar gains) with the given error kind.
+ComponentConfig studyConfig(ErrorKind kind) { return test::componentConfig(kind); }
 
 // A Link for sim::runClosedLoop: the DirectLink, with every message it carries recorded.
 class RecordingLink {
@@ -79,6 +75,7 @@ class RecordingLink {
   explicit RecordingLink(AttitudeControlComponent& component) : inner_(component) {}
   void start(Recording& recording) { recording_ = &recording; }
 
+  bool send(const CommandIn& command) { return inner_.send(command); }
   bool command(const TargetIn& target) {
     recording_->targets.push_back(target);
     return inner_.command(target);

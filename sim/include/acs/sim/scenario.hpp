@@ -1,4 +1,5 @@
-// The study's scenario (SPEC §6): the six step trials, user targets, and the run timing.
+// The study's scenario (sim/README.md, "Trials"): the six step trials, user targets, and the
+// run timing.
 #pragma once
 
 #include <cstdint>
@@ -6,18 +7,20 @@
 #include <vector>
 
 #include "acs/component.hpp"
+#include "acs/sim/command_script.hpp"
 #include "acs/so3.hpp"
 
 namespace acs::sim {
 
-//! One run: a named step target from the identity.
+//! One run: a named target from the identity, and what ground commands during it.
 struct RunSpec {
   std::string name;         //!< trial1 … trial6, target1 …
   Euler321 target_euler{};  //!< [rad] as commanded (may be non-canonical)
   Quat q_ND = Quat::Identity();
+  std::vector<ScriptedCommand> commands;  //!< played by ground at their steps (--commands)
 };
 
-//! The six trials of SPEC §6, ordered by rotation size.
+//! The six trials of the study, ordered by rotation size.
 std::vector<RunSpec> studyTrials();
 
 //! A user target named target<index> (1-based) from 3-2-1 angles [rad].
