@@ -1,4 +1,4 @@
-// The csm vehicle of the component (fsw/README.md, "The csm vehicle"): IMU samples checked
+// The csm vehicle of the component (fsw/README.md, "The CSM vehicle"): IMU samples checked
 // and turned into the attitude of their counts, the rate observer fed with the jets that
 // answered the previous sample, the jets out, and the component's rules (rejections counted,
 // SAFE, gimbal flags) on this vehicle. Expected attitudes come from Eigen's rotation

@@ -1,4 +1,4 @@
-// acs-bench: timing figures of SPEC §10 for the in-process parts, the csm vehicle's too. A
+// acs-bench: timing figures of the in-process parts, the csm vehicle's too. A
 // benchmark, not a test: each figure is printed with the machine's load at the time.
 #include <algorithm>
 #include <chrono>

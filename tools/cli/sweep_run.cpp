@@ -251,8 +251,9 @@ SweepOutcome runOne(const SweepRequest& request) {
   }
   SweepOutcome outcome;
   for (std::size_t k = 0; k < plan.configs.size(); ++k) {
-    outcome.sample_rows.push_back(sim::SummaryRow{
-        run, plan.configs[k].controller, toEuler321(targetOf(r)), r.metrics[k], plan.timing});
+    outcome.sample_rows.push_back(
+        sim::SummaryRow{run, plan.configs[k].controller, toEuler321(targetOf(r)), r.metrics[k],
+                        plan.timing, std::nullopt});  // the sweep flies the ideal vehicle
   }
   if (request.out.empty()) {
     return outcome;

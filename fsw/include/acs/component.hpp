@@ -22,7 +22,7 @@
 
 namespace acs {
 
-//! What the csm vehicle needs beyond the law (fsw/README.md, "The csm vehicle"); the ideal
+//! What the csm vehicle needs beyond the law (fsw/README.md, "The CSM vehicle"); the ideal
 //! vehicle ignores it.
 struct CsmConfig {
   Quat q_NP = Quat::Identity();  //!< platform to inertial: the IMU's alignment (REFSMMAT)

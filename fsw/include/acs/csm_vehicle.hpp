@@ -1,4 +1,4 @@
-// The csm vehicle of the component (fsw/README.md, "The csm vehicle"): the IMU's CDU counts
+// The csm vehicle of the component (fsw/README.md, "The CSM vehicle"): the IMU's CDU counts
 // in, the attitude from them and the platform's alignment, the body rate from the rate
 // observer, and the 16 RCS jets out, one 0.1 s DAP period a step (10 Hz). The component
 // brings validation, modes, the reference and the law.

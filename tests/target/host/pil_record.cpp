@@ -143,6 +143,7 @@ class CsmRecordingLink {
   explicit CsmRecordingLink(CsmDapComponent& component) : inner_(component) {}
   void start(CsmRecording& recording) { recording_ = &recording; }
 
+  bool send(const CommandIn& command) { return inner_.send(command); }
   bool command(const TargetIn& target) {
     recording_->targets.push_back(target);
     return inner_.command(target);
