@@ -40,6 +40,13 @@ TopicQos qosOf(TopicId topic) {
       return {true, true, 16};
     case TopicId::Target:
       return {true, true, 1};  // a late or restarted FSW gets the target in force
+    case TopicId::Command:
+      // Volatile: a restarted FSW must never get an old command again.
+      return {true, false, 32};
+    case TopicId::CommandResponse:
+      return {true, false, 32};
+    case TopicId::Event:
+      return {true, true, 64};  // a late ground gets the recent events
     case TopicId::Telemetry:
       break;
   }
@@ -54,6 +61,12 @@ dds::TypeSupport typeOf(TopicId topic) {
       return dds::TypeSupport(new TorqueCommandPubSubType());
     case TopicId::Target:
       return dds::TypeSupport(new AttitudeTargetPubSubType());
+    case TopicId::Command:
+      return dds::TypeSupport(new CommandPubSubType());
+    case TopicId::CommandResponse:
+      return dds::TypeSupport(new AcsCommandResponsePubSubType());
+    case TopicId::Event:
+      return dds::TypeSupport(new EventPubSubType());
     case TopicId::Telemetry:
       break;
   }
@@ -114,6 +127,12 @@ const char* topicName(TopicId topic) {
       return "acs/torque";
     case TopicId::Target:
       return "acs/target";
+    case TopicId::Command:
+      return "acs/command";
+    case TopicId::CommandResponse:
+      return "acs/command_response";
+    case TopicId::Event:
+      return "acs/event";
     case TopicId::Telemetry:
       break;
   }

@@ -118,4 +118,62 @@ Telemetry fromWire(const wire::AcsTelemetry& w) {
   return t;
 }
 
+wire::Command toWire(const CommandIn& c) {
+  wire::Command w;
+  w.seq(c.seq);
+  w.opcode(c.opcode);
+  w.args(c.args);
+  return w;
+}
+
+CommandIn fromWire(const wire::Command& w) {
+  CommandIn c;
+  c.seq = w.seq();
+  c.opcode = w.opcode();
+  c.args = w.args();
+  return c;
+}
+
+wire::AcsCommandResponse toWire(const CommandResponse& r) {
+  wire::AcsCommandResponse w;
+  w.run(r.run);
+  w.step(r.step);
+  w.seq(r.seq);
+  w.opcode(r.opcode);
+  w.status(static_cast<uint8_t>(r.status));
+  w.argument(r.argument);
+  return w;
+}
+
+CommandResponse fromWire(const wire::AcsCommandResponse& w) {
+  CommandResponse r;
+  r.run = w.run();
+  r.step = w.step();
+  r.seq = w.seq();
+  r.opcode = w.opcode();
+  r.status = static_cast<CommandStatus>(w.status());
+  r.argument = w.argument();
+  return r;
+}
+
+wire::Event toWire(const EventRecord& e) {
+  wire::Event w;
+  w.run(e.run);
+  w.step(e.step);
+  w.id(e.id);
+  w.severity(static_cast<uint8_t>(e.severity));
+  w.values(e.values);
+  return w;
+}
+
+EventRecord fromWire(const wire::Event& w) {
+  EventRecord e;
+  e.run = w.run();
+  e.step = w.step();
+  e.id = w.id();
+  e.severity = static_cast<Severity>(w.severity());
+  e.values = w.values();
+  return e;
+}
+
 }  // namespace acs::bus

@@ -1,4 +1,4 @@
-// One DDS participant with the four ACS topics and their QoS (ICD.md), in one place.
+// One DDS participant with the ACS topics and their QoS (ICD.md), in one place.
 #pragma once
 
 #include <chrono>
@@ -17,9 +17,11 @@
 
 namespace acs::bus {
 
-enum class TopicId { State, Torque, Target, Telemetry };
+enum class TopicId { State, Torque, Target, Telemetry, Command, CommandResponse, Event };
+constexpr int kTopicCount = 7;
 
-//! "acs/state", "acs/torque", "acs/target", "acs/telemetry"
+//! "acs/state", "acs/torque", "acs/target", "acs/telemetry", "acs/command",
+//! "acs/command_response", "acs/event"
 const char* topicName(TopicId topic);
 
 struct BusOptions {
@@ -57,7 +59,7 @@ class Participant {
   eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;
   eprosima::fastdds::dds::Publisher* publisher_ = nullptr;
   eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;
-  eprosima::fastdds::dds::Topic* topics_[4] = {};
+  eprosima::fastdds::dds::Topic* topics_[kTopicCount] = {};
 };
 
 //! Waits until the writer (reader) is matched with at least one remote endpoint.

@@ -10,9 +10,12 @@ namespace acs::bus {
 //! The generated types (IDL module acs, ICD.md), always spelled wire::… in the bus code so
 //! that they read apart from fsw's types (wire::Quaternion beside Quat).
 namespace wire {
+using ::acs::AcsCommandResponse;
 using ::acs::AcsTelemetry;
 using ::acs::AttitudeState;
 using ::acs::AttitudeTarget;
+using ::acs::Command;
+using ::acs::Event;
 using ::acs::Quaternion;
 using ::acs::TorqueCommand;
 using ::acs::Vector3;
@@ -29,5 +32,15 @@ TargetIn fromWire(const wire::AttitudeTarget& w);
 
 wire::AcsTelemetry toWire(const Telemetry& t);
 Telemetry fromWire(const wire::AcsTelemetry& w);
+
+wire::Command toWire(const CommandIn& c);
+CommandIn fromWire(const wire::Command& w);
+
+//! The status and argument octets cross unchanged, so an unknown status reaches the ground.
+wire::AcsCommandResponse toWire(const CommandResponse& r);
+CommandResponse fromWire(const wire::AcsCommandResponse& w);
+
+wire::Event toWire(const EventRecord& e);
+EventRecord fromWire(const wire::Event& w);
 
 }  // namespace acs::bus
