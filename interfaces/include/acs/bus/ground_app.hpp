@@ -1,0 +1,36 @@
+// acs-ground's work between its flags and its summary: the dictionary, the recorder, the
+// bus or the replay, and the server, set up in that order and run until a signal.
+#pragma once
+
+#include <csignal>
+#include <filesystem>
+#include <optional>
+#include <ostream>
+#include <string>
+
+#include "acs/bus/ground_feed.hpp"
+#include "acs/bus/ground_server.hpp"
+#include "acs/bus/participant.hpp"
+
+namespace acs::bus {
+
+struct GroundOptions {
+  BusOptions bus;
+  ServerOptions server;
+  FeedOptions feed;
+  std::filesystem::path dictionary;
+  std::optional<std::filesystem::path> record;
+  std::optional<std::filesystem::path> replay;  //!< set: no bus at all
+  double replay_speed = 1.0;
+};
+
+struct GroundOutcome {
+  int exit_code = 0;
+  std::string summary;  //!< one line: what was served, or what went wrong
+};
+
+//! Runs the bridge until *stop is set; the ready line ("serving http://…") goes to out.
+GroundOutcome runGround(const GroundOptions& options, const volatile std::sig_atomic_t* stop,
+                        std::ostream& out);
+
+}  // namespace acs::bus

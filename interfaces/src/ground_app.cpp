@@ -1,0 +1,122 @@
+#include "acs/bus/ground_app.hpp"
+
+#include <fstream>
+#include <memory>
+#include <sstream>
+
+#include "acs/bus/ground_bus.hpp"
+#include "acs/bus/ground_mcap.hpp"
+#include "acs/bus/ground_replay.hpp"
+
+namespace acs::bus {
+
+namespace {
+
+constexpr int kUsage = 2;  // tools/cli/exit_codes.hpp: a bad input file, found before any work
+constexpr int kFailure = 1;
+
+std::optional<std::string> readText(const std::filesystem::path& path, std::size_t limit) {
+  std::ifstream in(path, std::ios::binary);
+  std::string text(limit + 1, '\0');
+  in.read(text.data(), static_cast<std::streamsize>(text.size()));
+  if (in.bad() || (!in && !in.eof())) {
+    return std::nullopt;
+  }
+  text.resize(static_cast<std::size_t>(in.gcount()));
+  return text;
+}
+
+std::string summaryOf(const Feed& feed, const ServerReport& r, const McapWriter* recorder) {
+  std::ostringstream s;
+  std::uint64_t total = 0;
+  std::string topics;
+  const auto counts = feed.counts();
+  for (const GroundTopic& t : groundTopics()) {
+    const std::uint64_t n = counts[static_cast<std::size_t>(t.id)];
+    total += n;
+    if (n > 0) {
+      topics +=
+          (topics.empty() ? "" : ", ") + std::string(topicName(t.id)) + " " + std::to_string(n);
+    }
+  }
+  s << "stopped; " << total << " messages (" << (topics.empty() ? "none" : topics) << "); "
+    << r.commands_sent << " commands sent, " << r.commands_answered << " answered, "
+    << r.commands_lost << " lost, " << r.commands_unsent << " not sent; " << r.pages
+    << " pages served, " << r.dropped << " dropped for lagging; " << r.refused << " refused, "
+    << r.bad_requests << " bad requests";
+  if (recorder != nullptr) {
+    s << "; recorded " << recorder->path().string() << " (" << recorder->messages() << " messages, "
+      << recorder->bytes() << " bytes)";
+  }
+  return s.str();
+}
+
+}  // namespace
+
+GroundOutcome runGround(const GroundOptions& o, const volatile std::sig_atomic_t* stop,
+                        std::ostream& out) {
+  const std::optional<std::string> text = readText(o.dictionary, kMaxDictionary);
+  if (!text) {
+    return {kUsage, "cannot read the dictionary " + o.dictionary.string()};
+  }
+  std::string error;
+  const std::optional<Dictionary> dictionary = Dictionary::parse(*text, &error);
+  if (!dictionary) {
+    return {kUsage, o.dictionary.string() + ": " + error};
+  }
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(o.server.page_dir / "index.html", ec)) {
+    return {kUsage, "no index.html in the page folder " + o.server.page_dir.string()};
+  }
+  std::uint64_t recorded_messages = 0;
+  if (o.replay) {
+    if (std::string e = Replay::check(*o.replay, &recorded_messages); !e.empty()) {
+      return {kUsage, e};
+    }
+  }
+  std::unique_ptr<McapWriter> recorder;
+  if (o.record) {
+    recorder = std::make_unique<McapWriter>(*o.record, "acs-ground");
+    if (!recorder->ok()) {
+      return {kFailure, recorder->error()};
+    }
+  }
+  Feed feed(*dictionary, o.feed, recorder.get());
+  ServerOptions serverOptions = o.server;
+  std::unique_ptr<Replay> replay;
+  if (o.replay) {
+    replay = std::make_unique<Replay>(*o.replay, feed, o.replay_speed);
+    serverOptions.replay_ended = &replay->ended();
+    serverOptions.source = "replay of " + o.replay->filename().string();
+  } else {
+    serverOptions.source = "bus domain " + std::to_string(o.bus.domain);
+  }
+  Server server(serverOptions, *dictionary, feed);
+  if (std::string e = server.listen(); !e.empty()) {
+    return {kFailure, e};
+  }
+  // The bus after the server: it is destroyed first, so no response reaches a dead server.
+  std::unique_ptr<GroundBus> bus;
+  if (!o.replay) {
+    bus = std::make_unique<GroundBus>(o.bus, feed,
+                                      [&server](const CommandResponse& r) { server.deliver(r); });
+    if (!bus->ok()) {
+      return {kFailure, bus->error()};
+    }
+    server.setCommandLink(bus.get());
+  }
+  out << "acs-ground: serving http://" << o.server.listen << ":" << server.port() << "/ ("
+      << serverOptions.source
+      << (o.replay ? ", " + std::to_string(recorded_messages) + " messages" : std::string())
+      << (recorder ? "; recording to " + o.record->string() : std::string()) << ")" << std::endl;
+  server.run(stop);
+  bus.reset();
+  replay.reset();
+  const ServerReport report = server.report();
+  if (recorder && !recorder->close()) {
+    return {kFailure, recorder->error()};
+  }
+  return {0, summaryOf(feed, report, recorder.get())};
+}
+
+}  // namespace acs::bus

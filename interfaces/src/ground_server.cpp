@@ -1,0 +1,720 @@
+// Boost.Beast lives in this one translation unit: it is template-heavy, and nothing else of
+// the bridge needs to see it.
+#include "acs/bus/ground_server.hpp"
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <deque>
+#include <fstream>
+#include <map>
+#include <optional>
+#include <sstream>
+
+#include <boost/asio.hpp>
+#include <boost/beast/core.hpp>
+#include <boost/beast/http.hpp>
+#include <boost/beast/websocket.hpp>
+
+namespace acs::bus {
+
+namespace beast = boost::beast;
+namespace http = beast::http;
+namespace websocket = beast::websocket;
+namespace net = boost::asio;
+using tcp = net::ip::tcp;
+using nlohmann::json;
+using Request = http::request<http::string_body>;
+using Response = http::response<http::string_body>;
+using SteadyClock = std::chrono::steady_clock;
+
+namespace {
+
+constexpr std::size_t kMaxHeader = 8192;
+constexpr std::size_t kMaxPageMessage = 1024;  // the page sends nothing; anything is dropped
+constexpr auto kIdle = std::chrono::seconds(30);
+constexpr auto kLinger = std::chrono::seconds(2);
+constexpr auto kFlushPeriod = std::chrono::seconds(1);
+// The page loads only its own files and talks only to its own origin; nobody may frame it.
+constexpr const char* kPolicy =
+    "default-src 'self'; style-src 'self' 'unsafe-inline'; img-src 'self' data: blob:; "
+    "connect-src 'self'; frame-ancestors 'none'";
+
+// Client text may be anything: never let a byte that is not UTF-8 throw.
+std::string text(const json& j) { return j.dump(-1, ' ', false, json::error_handler_t::replace); }
+std::string errorBody(const std::string& message) { return text(json{{"error", message}}); }
+
+Response respond(unsigned version, bool keep_alive, http::status status, std::string body,
+                 const char* type = "application/json") {
+  Response res{status, version};
+  res.set(http::field::server, "acs-ground");
+  res.set(http::field::content_type, type);
+  res.set(http::field::cache_control, "no-cache");
+  res.set("X-Content-Type-Options", "nosniff");
+  res.set("X-Frame-Options", "DENY");
+  res.set("Content-Security-Policy", kPolicy);
+  res.keep_alive(keep_alive);
+  res.body() = std::move(body);
+  res.prepare_payload();
+  return res;
+}
+
+Response respond(const Request& req, http::status status, std::string body,
+                 const char* type = "application/json") {
+  return respond(req.version(), req.keep_alive(), status, std::move(body), type);
+}
+
+const char* mimeOf(const std::filesystem::path& p) {
+  const std::string ext = p.extension().string();
+  if (ext == ".html") return "text/html; charset=utf-8";
+  if (ext == ".js" || ext == ".mjs") return "text/javascript; charset=utf-8";
+  if (ext == ".css") return "text/css; charset=utf-8";
+  if (ext == ".json") return "application/json";
+  if (ext == ".svg") return "image/svg+xml";
+  if (ext == ".png") return "image/png";
+  return nullptr;
+}
+
+// The file a GET names inside the page folder, or nullopt: only plain names, no "..", no
+// hidden files, no query.
+std::optional<std::filesystem::path> pageFile(std::string_view target,
+                                              const std::filesystem::path& root) {
+  target = target.substr(0, target.find('?'));
+  if (target.empty() || target[0] != '/') {
+    return std::nullopt;
+  }
+  std::string rel(target.substr(1));
+  if (rel.empty()) {
+    rel = "index.html";
+  }
+  for (const char c : rel) {
+    const bool plain = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
+                       c == '.' || c == '_' || c == '-' || c == '/';
+    if (!plain) {
+      return std::nullopt;
+    }
+  }
+  if (rel.find("//") != std::string::npos || rel[0] == '.' || rel.find("/.") != std::string::npos ||
+      rel.back() == '/') {
+    return std::nullopt;
+  }
+  return root / rel;
+}
+
+std::optional<std::string> readFile(const std::filesystem::path& p) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(p, ec)) {
+    return std::nullopt;
+  }
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return in ? std::optional<std::string>(s.str()) : std::nullopt;
+}
+
+bool sameSecret(std::string_view a, std::string_view b) {
+  unsigned diff = a.size() == b.size() ? 0U : 1U;
+  for (std::size_t i = 0; i < a.size() && i < b.size(); ++i) {
+    diff |= static_cast<unsigned>(a[i] ^ b[i]);
+  }
+  return diff == 0;
+}
+
+double millisSince(SteadyClock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(SteadyClock::now() - t0).count();
+}
+
+bool isLoopback(const std::string& address) { return address.rfind("127.", 0) == 0; }
+
+}  // namespace
+
+class HttpSession;
+class PageSession;
+
+class Server::Impl {
+ public:
+  Impl(const ServerOptions& options, const Dictionary& dictionary, Feed& feed);
+
+  std::string listen();
+  void run(const volatile std::sig_atomic_t* stop);
+  void route(const std::shared_ptr<HttpSession>& session, Request&& req);
+  void onResponse(const CommandResponse& r);
+  bool admitPage();
+  void join(const std::shared_ptr<PageSession>& page);
+  void countDropped() { ++report_.dropped; }
+  void countBad() { ++report_.bad_requests; }
+  std::size_t backlog() const { return options_.client_backlog; }
+
+  net::io_context io_{1};  // first member: it outlives every session and timer below
+  ServerOptions options_;
+  const Dictionary& dictionary_;
+  Feed& feed_;
+  CommandLink* link_ = nullptr;
+  ServerReport report_;
+
+ private:
+  struct Pending {
+    std::shared_ptr<HttpSession> session;
+    unsigned version;
+    bool keep_alive;
+    CommandIn command;
+    std::unique_ptr<net::steady_timer> timer;
+    SteadyClock::time_point sent;
+  };
+  void accept();
+  void tick();
+  void shutdown();
+  bool hostAllowed(const Request& req) const;
+  bool originAllowed(const Request& req) const;
+  std::optional<Response> refusal(const Request& req, bool needs_origin);
+  void command(const std::shared_ptr<HttpSession>& session, const Request& req);
+  void answer(std::uint32_t seq, http::status status, const json& body);
+  Response staticFile(const Request& req) const;
+  std::string status() const;
+  std::string hello() const;
+
+  tcp::acceptor acceptor_{io_};
+  net::steady_timer ticker_{io_};
+  const volatile std::sig_atomic_t* stop_ = nullptr;
+  std::vector<std::weak_ptr<PageSession>> pages_;
+  std::vector<std::weak_ptr<HttpSession>> connections_;
+  std::vector<std::string> hosts_;
+  std::vector<std::string> origins_;
+  std::map<std::uint32_t, Pending> pending_;
+  std::uint32_t next_seq_;
+  SteadyClock::time_point last_flush_ = SteadyClock::now();
+  bool replay_end_sent_ = false;
+  bool stopping_ = false;
+};
+
+// ---- A page's WebSocket: hello, history, then every live batch -----------------------------
+
+class PageSession : public std::enable_shared_from_this<PageSession> {
+ public:
+  PageSession(tcp::socket&& socket, Server::Impl& server)
+      : ws_(std::move(socket)), server_(server) {}
+
+  void accept(Request&& req) {
+    request_ = std::move(req);  // kept until the handshake is done
+    ws_.set_option(websocket::stream_base::timeout::suggested(beast::role_type::server));
+    ws_.set_option(websocket::stream_base::decorator(
+        [](websocket::response_type& res) { res.set(http::field::server, "acs-ground"); }));
+    ws_.read_message_max(kMaxPageMessage);
+    ws_.async_accept(request_, [self = shared_from_this()](beast::error_code ec) {
+      if (!ec) {
+        self->server_.join(self);
+        self->read();
+      }
+    });
+  }
+
+  //! Queues a text; a page more than the backlog of live batches behind is dropped.
+  void send(const Batch& text, bool live) {
+    if (closed_) {
+      return;
+    }
+    if (live && live_queued_ >= server_.backlog()) {
+      server_.countDropped();
+      close();
+      return;
+    }
+    queue_.push_back(Queued{text, live});
+    live_queued_ += live ? 1 : 0;
+    if (!writing_) {
+      write();
+    }
+  }
+
+  void close() {
+    closed_ = true;
+    beast::error_code ec;
+    beast::get_lowest_layer(ws_).socket().close(ec);
+  }
+  bool closed() const { return closed_; }
+
+ private:
+  struct Queued {
+    Batch text;
+    bool live;
+  };
+
+  void read() {
+    ws_.async_read(in_, [self = shared_from_this()](beast::error_code ec, std::size_t) {
+      if (ec) {
+        self->closed_ = true;
+        return;
+      }
+      self->in_.consume(self->in_.size());
+      self->read();
+    });
+  }
+
+  void write() {
+    writing_ = true;
+    ws_.text(true);
+    ws_.async_write(net::buffer(*queue_.front().text),
+                    [self = shared_from_this()](beast::error_code ec, std::size_t) {
+                      self->live_queued_ -= self->queue_.front().live ? 1 : 0;
+                      self->queue_.pop_front();
+                      self->writing_ = false;
+                      if (ec) {
+                        self->closed_ = true;
+                      } else if (!self->queue_.empty() && !self->closed_) {
+                        self->write();
+                      }
+                    });
+  }
+
+  websocket::stream<beast::tcp_stream> ws_;
+  Server::Impl& server_;
+  Request request_;
+  beast::flat_buffer in_;
+  std::deque<Queued> queue_;
+  std::size_t live_queued_ = 0;
+  bool writing_ = false;
+  bool closed_ = false;
+};
+
+// ---- One HTTP connection: requests in turn, each answered once -----------------------------
+
+class HttpSession : public std::enable_shared_from_this<HttpSession> {
+ public:
+  HttpSession(tcp::socket&& socket, Server::Impl& server)
+      : stream_(std::move(socket)), server_(server) {}
+
+  void read() {
+    parser_.emplace();
+    parser_->header_limit(kMaxHeader);
+    parser_->body_limit(kMaxCommandBody);
+    stream_.expires_after(kIdle);
+    http::async_read(
+        stream_, buffer_, *parser_,
+        [self = shared_from_this()](beast::error_code ec, std::size_t) { self->onRead(ec); });
+  }
+
+  void reply(Response&& res) {
+    auto shared = std::make_shared<Response>(std::move(res));
+    stream_.expires_after(kIdle);
+    http::async_write(stream_, *shared,
+                      [self = shared_from_this(), shared](beast::error_code ec, std::size_t) {
+                        if (ec || !shared->keep_alive()) {
+                          self->close();
+                        } else {
+                          self->read();
+                        }
+                      });
+  }
+
+  void upgrade(Request&& req) {
+    stream_.expires_never();  // the WebSocket keeps its own timeouts
+    std::make_shared<PageSession>(stream_.release_socket(), server_)->accept(std::move(req));
+  }
+
+  //! Ends the connection: what the client still sends is read and dropped for a moment, so
+  //! that the close does not reset the connection before the client has read the answer.
+  void close() {
+    beast::error_code ec;
+    stream_.socket().shutdown(tcp::socket::shutdown_send, ec);
+    stream_.expires_after(kLinger);
+    drain();
+  }
+
+ private:
+  void drain() {
+    stream_.async_read_some(net::buffer(discard_),
+                            [self = shared_from_this()](beast::error_code ec, std::size_t) {
+                              if (ec) {
+                                self->stream_.close();
+                              } else {
+                                self->drain();
+                              }
+                            });
+  }
+
+  void onRead(beast::error_code ec) {
+    if (ec == http::error::body_limit) {
+      server_.countBad();
+      reply(respond(
+          11, false, http::status::payload_too_large,
+          errorBody("a request body is at most " + std::to_string(kMaxCommandBody) + " bytes")));
+      return;
+    }
+    if (ec == http::error::header_limit) {
+      server_.countBad();
+      reply(respond(
+          11, false, http::status::request_header_fields_too_large,
+          errorBody("request headers are at most " + std::to_string(kMaxHeader) + " bytes")));
+      return;
+    }
+    if (ec && ec.category() == http::make_error_code(http::error::end_of_stream).category() &&
+        ec != http::error::end_of_stream && ec != http::error::partial_message) {
+      server_.countBad();
+      reply(respond(11, false, http::status::bad_request,
+                    errorBody("malformed HTTP request: " + ec.message())));
+      return;
+    }
+    if (ec) {
+      close();  // closed, reset or idle: nothing to answer
+      return;
+    }
+    server_.route(shared_from_this(), parser_->release());
+  }
+
+  beast::tcp_stream stream_;
+  Server::Impl& server_;
+  beast::flat_buffer buffer_;
+  std::optional<http::request_parser<http::string_body>> parser_;
+  std::array<char, 4096> discard_{};
+};
+
+// ---- The server ----------------------------------------------------------------------------
+
+Server::Impl::Impl(const ServerOptions& options, const Dictionary& dictionary, Feed& feed)
+    : options_(options),
+      dictionary_(dictionary),
+      feed_(feed),
+      // Sequence numbers from the wall clock in ms (modulo 2^32, 49.7 days): a restarted
+      // bridge, or a second one, never reuses a recent one unless it sent more than one
+      // command per millisecond since it started.
+      next_seq_(static_cast<std::uint32_t>(std::chrono::duration_cast<std::chrono::milliseconds>(
+                                               std::chrono::system_clock::now().time_since_epoch())
+                                               .count())) {}
+
+std::string Server::Impl::listen() {
+  beast::error_code ec;
+  const net::ip::address address = net::ip::make_address(options_.listen, ec);
+  if (ec) {
+    return "--listen " + options_.listen + " is not an IP address";
+  }
+  const tcp::endpoint endpoint(address, options_.port);
+  acceptor_.open(endpoint.protocol(), ec);
+  if (!ec) {
+    acceptor_.set_option(net::socket_base::reuse_address(true), ec);
+    acceptor_.bind(endpoint, ec);
+  }
+  if (!ec) {
+    acceptor_.listen(net::socket_base::max_listen_connections, ec);
+  }
+  if (ec) {
+    return "cannot listen on " + options_.listen + ":" + std::to_string(options_.port) + ": " +
+           ec.message();
+  }
+  options_.port = acceptor_.local_endpoint().port();
+  // The names the page may be reached by: its address (and localhost on loopback), plus the
+  // origins given. A browser omits port 80.
+  const std::string port = ":" + std::to_string(options_.port);
+  std::vector<std::string> names{options_.listen};
+  if (isLoopback(options_.listen)) {
+    names.emplace_back("localhost");
+  }
+  for (const std::string& n : names) {
+    hosts_.push_back(n + port);
+    if (options_.port == 80) {
+      hosts_.push_back(n);
+    }
+  }
+  for (const std::string& h : hosts_) {
+    origins_.push_back("http://" + h);
+  }
+  for (const std::string& o : options_.origins) {
+    origins_.push_back(o);
+    hosts_.push_back(o.substr(o.find("://") + 3));
+  }
+  return {};
+}
+
+void Server::Impl::run(const volatile std::sig_atomic_t* stop) {
+  stop_ = stop;
+  accept();
+  tick();
+  io_.run();
+}
+
+void Server::Impl::accept() {
+  acceptor_.async_accept([this](beast::error_code ec, tcp::socket socket) {
+    if (stopping_) {
+      return;
+    }
+    if (!ec) {
+      connections_.erase(std::remove_if(connections_.begin(), connections_.end(),
+                                        [](const auto& w) { return w.expired(); }),
+                         connections_.end());
+      if (connections_.size() < options_.max_connections) {
+        auto session = std::make_shared<HttpSession>(std::move(socket), *this);
+        connections_.push_back(session);
+        session->read();
+      }  // else: the socket closes as it goes out of scope
+    }
+    accept();
+  });
+}
+
+void Server::Impl::tick() {
+  if (*stop_ != 0) {
+    shutdown();
+    return;
+  }
+  pages_.erase(std::remove_if(pages_.begin(), pages_.end(),
+                              [](const auto& w) {
+                                const auto p = w.lock();
+                                return !p || p->closed();
+                              }),
+               pages_.end());
+  std::vector<Batch> out;
+  if (Batch b = feed_.takeBatch()) {
+    out.push_back(b);
+  }
+  if (options_.replay_ended != nullptr && *options_.replay_ended && !replay_end_sent_) {
+    replay_end_sent_ = true;
+    out.push_back(std::make_shared<const std::string>(R"({"type":"replay_end"})"));
+  }
+  for (const Batch& b : out) {
+    for (const auto& w : pages_) {
+      if (const auto p = w.lock()) {
+        p->send(b, true);
+      }
+    }
+  }
+  if (SteadyClock::now() - last_flush_ >= kFlushPeriod) {
+    feed_.flushRecorder();
+    last_flush_ = SteadyClock::now();
+  }
+  ticker_.expires_after(std::chrono::duration_cast<SteadyClock::duration>(
+      std::chrono::duration<double>(options_.batch_period_s)));
+  ticker_.async_wait([this](beast::error_code ec) {
+    if (!ec) {
+      tick();
+    }
+  });
+}
+
+void Server::Impl::shutdown() {
+  stopping_ = true;
+  beast::error_code ec;
+  acceptor_.close(ec);
+  io_.stop();
+}
+
+bool Server::Impl::hostAllowed(const Request& req) const {
+  const std::string host(req[http::field::host]);
+  return std::find(hosts_.begin(), hosts_.end(), host) != hosts_.end();
+}
+
+bool Server::Impl::originAllowed(const Request& req) const {
+  const std::string origin(req[http::field::origin]);
+  return std::find(origins_.begin(), origins_.end(), origin) != origins_.end();
+}
+
+// 403 for a foreign Host (DNS rebinding) or, where it matters, a foreign Origin.
+std::optional<Response> Server::Impl::refusal(const Request& req, bool needs_origin) {
+  std::string why;
+  if (!hostAllowed(req)) {
+    why = "Host \"" + std::string(req[http::field::host]) +
+          "\" is not this bridge's address (DNS rebinding guard); open " + origins_.front() + "/";
+  } else if (needs_origin && !originAllowed(req)) {
+    why = "Origin \"" + std::string(req[http::field::origin]) +
+          "\" is not this bridge's page: commands and the stream are for " + origins_.front() +
+          " only";
+  }
+  if (why.empty()) {
+    return std::nullopt;
+  }
+  ++report_.refused;
+  return respond(req.version(), false, http::status::forbidden, errorBody(why));
+}
+
+void Server::Impl::route(const std::shared_ptr<HttpSession>& session, Request&& req) {
+  try {
+    const bool upgrade = websocket::is_upgrade(req);
+    const bool post = req.method() == http::verb::post;
+    if (auto refused = refusal(req, upgrade || post)) {
+      session->reply(std::move(*refused));
+      return;
+    }
+    const std::string target(req.target().substr(0, req.target().find('?')));
+    if (upgrade && target == "/ws") {
+      if (!admitPage()) {
+        session->reply(respond(
+            req, http::status::service_unavailable,
+            errorBody("too many pages open (at most " + std::to_string(options_.max_pages) + ")")));
+        return;
+      }
+      session->upgrade(std::move(req));
+    } else if (post && target == "/command") {
+      command(session, req);
+    } else if (req.method() != http::verb::get) {
+      ++report_.bad_requests;
+      session->reply(respond(req, http::status::method_not_allowed,
+                             errorBody("only GET, and POST /command, are served")));
+    } else if (target == "/dictionary") {
+      session->reply(respond(req, http::status::ok, dictionary_.text()));
+    } else if (target == "/status") {
+      session->reply(respond(req, http::status::ok, status()));
+    } else {
+      session->reply(staticFile(req));
+    }
+  } catch (const std::exception& e) {
+    // A last guard: whatever went wrong with this request, the bridge keeps serving.
+    ++report_.bad_requests;
+    session->reply(respond(req, http::status::internal_server_error, errorBody(e.what())));
+  }
+}
+
+Response Server::Impl::staticFile(const Request& req) const {
+  const auto file =
+      pageFile(std::string_view(req.target().data(), req.target().size()), options_.page_dir);
+  const char* type = file ? mimeOf(*file) : nullptr;
+  const auto body = type != nullptr ? readFile(*file) : std::nullopt;
+  if (!body) {
+    return respond(req, http::status::not_found,
+                   errorBody("no page file " + std::string(req.target())));
+  }
+  return respond(req, http::status::ok, *body, type);
+}
+
+bool Server::Impl::admitPage() {
+  std::size_t open = 0;
+  for (const auto& w : pages_) {
+    const auto p = w.lock();
+    open += p && !p->closed() ? 1 : 0;
+  }
+  return open < options_.max_pages;
+}
+
+void Server::Impl::join(const std::shared_ptr<PageSession>& page) {
+  ++report_.pages;
+  page->send(std::make_shared<const std::string>(hello()), false);
+  for (const Batch& b : feed_.history()) {
+    page->send(b, false);
+  }
+  pages_.push_back(page);
+}
+
+std::string Server::Impl::hello() const {
+  const bool replay = options_.replay_ended != nullptr;
+  return text(json{{"type", "hello"},
+                   {"source", options_.source},
+                   {"replay", replay},
+                   {"replay_ended", replay && *options_.replay_ended},
+                   {"token_required", !options_.token.empty()},
+                   {"batch_period_ms", options_.batch_period_s * 1e3}});
+}
+
+std::string Server::Impl::status() const {
+  json counts = json::object();
+  const auto c = feed_.counts();
+  for (const GroundTopic& t : groundTopics()) {
+    counts[topicName(t.id)] = c[static_cast<std::size_t>(t.id)];
+  }
+  std::size_t open = 0;
+  for (const auto& w : pages_) {
+    const auto p = w.lock();
+    open += p && !p->closed() ? 1 : 0;
+  }
+  return text(json{{"source", options_.source},
+                   {"replay", options_.replay_ended != nullptr},
+                   {"token_required", !options_.token.empty()},
+                   {"messages", counts},
+                   {"pages_open", open},
+                   {"pages_served", report_.pages},
+                   {"pages_dropped", report_.dropped},
+                   {"refused", report_.refused},
+                   {"bad_requests", report_.bad_requests},
+                   {"commands_sent", report_.commands_sent},
+                   {"commands_answered", report_.commands_answered},
+                   {"commands_lost", report_.commands_lost},
+                   {"commands_unsent", report_.commands_unsent},
+                   {"commands_pending", pending_.size()}});
+}
+
+void Server::Impl::command(const std::shared_ptr<HttpSession>& session, const Request& req) {
+  const auto fail = [&](http::status s, const std::string& e) {
+    ++(s == http::status::unauthorized ? report_.refused : report_.bad_requests);
+    session->reply(respond(req, s, errorBody(e)));
+  };
+  if (!options_.token.empty()) {
+    const std::string auth(req[http::field::authorization]);
+    const std::string bearer = "Bearer ";
+    if (auth.rfind(bearer, 0) != 0 || !sameSecret(auth.substr(bearer.size()), options_.token)) {
+      return fail(http::status::unauthorized,
+                  "this bridge takes commands only with its token (Authorization: Bearer …)");
+    }
+  }
+  if (link_ == nullptr) {
+    return fail(http::status::service_unavailable, "a replay has no bus: commands are refused");
+  }
+  if (req[http::field::content_type].substr(0, 16) != "application/json") {
+    return fail(http::status::unsupported_media_type, "a command is sent as application/json");
+  }
+  const DecodedCommand decoded = decodeCommand(req.body(), dictionary_);
+  if (!decoded.command) {
+    return fail(http::status::bad_request, decoded.error);
+  }
+  if (pending_.size() >= options_.max_pending_commands) {
+    return fail(http::status::service_unavailable,
+                std::to_string(pending_.size()) + " commands await their answers; retry later");
+  }
+  CommandIn c = *decoded.command;
+  c.seq = next_seq_++;
+  feed_.noteCommand(c);
+  if (!link_->send(c)) {
+    ++report_.commands_unsent;
+    session->reply(respond(req, http::status::service_unavailable,
+                           errorBody("no FSW reads acs/command on this domain: command " +
+                                     std::to_string(c.seq) + " not sent")));
+    return;
+  }
+  ++report_.commands_sent;
+  auto timer = std::make_unique<net::steady_timer>(io_);
+  timer->expires_after(std::chrono::duration_cast<SteadyClock::duration>(
+      std::chrono::duration<double>(options_.command_timeout_s)));
+  timer->async_wait([this, seq = c.seq](beast::error_code ec) {
+    if (ec || pending_.count(seq) == 0) {
+      return;
+    }
+    ++report_.commands_lost;
+    std::ostringstream why;
+    why << "no response within " << options_.command_timeout_s << " s; not re-sent";
+    answer(seq, http::status::gateway_timeout, {{"status", "LOST"}, {"reason", why.str()}});
+  });
+  pending_.emplace(c.seq, Pending{session, req.version(), req.keep_alive(), c, std::move(timer),
+                                  SteadyClock::now()});
+}
+
+void Server::Impl::answer(std::uint32_t seq, http::status status, const json& extra) {
+  auto it = pending_.find(seq);
+  Pending& p = it->second;
+  json body = {{"seq", seq},
+               {"opcode", p.command.opcode},
+               {"command", commandJson(p.command, dictionary_)},
+               {"round_trip_ms", millisSince(p.sent)}};
+  body.update(extra);
+  p.session->reply(respond(p.version, p.keep_alive, status, text(body)));
+  pending_.erase(it);
+}
+
+void Server::Impl::onResponse(const CommandResponse& r) {
+  const auto it = pending_.find(r.seq);
+  if (it == pending_.end()) {
+    return;  // not ours, or answered LOST already: the stream shows it to the pages
+  }
+  ++report_.commands_answered;
+  it->second.timer->cancel();
+  answer(r.seq, http::status::ok, responseJson(r, &it->second.command, dictionary_));
+}
+
+// ---- Server: the pimpl's face ----------------------------------------------------------------
+
+Server::Server(const ServerOptions& options, const Dictionary& dictionary, Feed& feed)
+    : impl_(std::make_unique<Impl>(options, dictionary, feed)) {}
+Server::~Server() = default;
+std::string Server::listen() { return impl_->listen(); }
+std::uint16_t Server::port() const { return impl_->options_.port; }
+void Server::setCommandLink(CommandLink* link) { impl_->link_ = link; }
+void Server::deliver(const CommandResponse& response) {
+  net::post(impl_->io_, [impl = impl_.get(), response] { impl->onResponse(response); });
+}
+void Server::run(const volatile std::sig_atomic_t* stop) { impl_->run(stop); }
+ServerReport Server::report() const { return impl_->report_; }
+
+}  // namespace acs::bus
