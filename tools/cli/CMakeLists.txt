@@ -27,3 +27,12 @@ target_link_libraries(acs-plant PRIVATE acs_options acs::bus acs_warnings)
 
 add_executable(acs-bus-bench acs_bus_bench.cpp)
 target_link_libraries(acs-bus-bench PRIVATE acs_options acs::bus acs_warnings)
+
+# The ground console's bridge; it serves the page assembled in the build tree
+# (tools/console-page: its files and its npm packages' files).
+add_executable(acs-ground acs_ground.cpp ground_flags.cpp)
+target_link_libraries(acs-ground PRIVATE acs_options acs::ground acs_warnings)
+target_compile_definitions(acs-ground PRIVATE
+  ACS_CONSOLE_PAGE_DIR="${CMAKE_BINARY_DIR}/console-page")
+include(${PROJECT_SOURCE_DIR}/tools/console-page/page.cmake)
+add_dependencies(acs-ground acs-console-page)

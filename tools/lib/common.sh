@@ -6,6 +6,12 @@ ACS_HOST_PACKAGES=(cmake g++ make pkg-config libeigen3-dev libcpputest-dev libcl
   libfastrtps-dev libfastcdr-dev fastddsgen
   binutils python3)
 
+# The ground console (acs-ground, tools/console): Boost.Beast, nlohmann-json, and for the page
+# and its tests Node with npm and Chromium. NodeSource's nodejs carries npm; Debian's does not.
+ACS_GROUND_PACKAGES=(libboost-dev nlohmann-json3-dev nodejs chromium)
+command -v npm >/dev/null 2>&1 || ACS_GROUND_PACKAGES+=(npm)
+ACS_HOST_PACKAGES+=("${ACS_GROUND_PACKAGES[@]}")
+
 # Plots (tools/plot, tools/report) and the cross build.
 ACS_STUDY_PACKAGES=(python3-matplotlib)
 ACS_TARGET_PACKAGES=(gcc-arm-none-eabi libstdc++-arm-none-eabi-newlib)
