@@ -16,3 +16,20 @@ add_test(NAME fuzz_component_smoke
           -DRUNS=${ACS_FUZZ_SMOKE_RUNS}
           -P ${CMAKE_CURRENT_SOURCE_DIR}/smoke.cmake)
 set_tests_properties(fuzz_component_smoke PROPERTIES TIMEOUT 240)
+
+# libFuzzer target of the console's JSON command decoder, built from its own unit without
+# Fast DDS (interfaces/src/ground_command.cpp needs only fsw's headers and nlohmann-json).
+find_package(nlohmann_json 3.10 REQUIRED)
+add_executable(fuzz_ground_command fuzz_ground_command.cpp
+  ${PROJECT_SOURCE_DIR}/interfaces/src/ground_command.cpp)
+target_include_directories(fuzz_ground_command PRIVATE ${PROJECT_SOURCE_DIR}/interfaces/include)
+target_link_libraries(fuzz_ground_command PRIVATE acs::fsw nlohmann_json::nlohmann_json)
+target_compile_options(fuzz_ground_command PRIVATE -Wall -Wextra -Wpedantic -Werror)
+target_link_options(fuzz_ground_command PRIVATE -fsanitize=fuzzer)
+add_test(NAME fuzz_ground_command_smoke
+  COMMAND ${CMAKE_COMMAND} -DFUZZER=$<TARGET_FILE:fuzz_ground_command>
+          -DSEEDS=${CMAKE_CURRENT_SOURCE_DIR}/corpus_ground
+          -DWORK=${CMAKE_CURRENT_BINARY_DIR}/smoke-corpus-ground
+          -DRUNS=${ACS_FUZZ_SMOKE_RUNS}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/smoke.cmake)
+set_tests_properties(fuzz_ground_command_smoke PROPERTIES TIMEOUT 240)

@@ -1,0 +1,46 @@
+# The ground console: unit tests of its parts, and its tests in a real headless Chromium
+# (playwright-core under node --test) against real acs-ground, acs-fsw and acs-plant
+# processes. The browser tests share one DDS domain, ACS_TEST_DOMAIN_BASE + 9 (the SIL tests
+# take BASE … BASE + 8), so they run one at a time (RESOURCE_LOCK).
+acs_add_cpputest(ground_units SOURCES test_ground.cpp LIBS acs::ground)
+target_compile_definitions(ground_units PRIVATE
+  ACS_STANDIN_DICTIONARY="${PROJECT_SOURCE_DIR}/tools/console-page/dictionary-standin.json")
+
+# A stand-in for the FSW's command handling and events (the file says its rule).
+add_executable(ground_probe ground_probe.cpp)
+target_link_libraries(ground_probe PRIVATE acs::bus acs_warnings)
+
+# The tests' npm packages (package-lock.json), installed in the build tree beside copies of
+# the test files, so that their imports resolve there.
+set(node_dir ${CMAKE_CURRENT_BINARY_DIR}/node)
+find_program(NODE node REQUIRED)
+find_program(NPM npm REQUIRED)
+add_custom_command(
+  OUTPUT ${node_dir}/node_modules/.package-lock.json
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${node_dir}
+  COMMAND ${CMAKE_COMMAND} -E copy ${CMAKE_CURRENT_SOURCE_DIR}/package.json
+          ${CMAKE_CURRENT_SOURCE_DIR}/package-lock.json ${node_dir}
+  COMMAND ${NPM} ci --no-audit --no-fund --loglevel=error --prefix ${node_dir}
+  DEPENDS package.json package-lock.json
+  COMMENT "npm ci: the console tests' packages"
+  VERBATIM)
+add_custom_target(ground_test_packages ALL DEPENDS ${node_dir}/node_modules/.package-lock.json)
+foreach(file lib.mjs console.test.mjs commands.test.mjs e2e_slew.test.mjs bench.mjs)
+  configure_file(${file} ${node_dir}/${file} COPYONLY)
+endforeach()
+
+math(EXPR ground_domain "${ACS_TEST_DOMAIN_BASE} + 9")
+set(ground_env
+  "ACS_BIN=${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
+  "ACS_GROUND_DOMAIN=${ground_domain}"
+  "ACS_GROUND_ARTIFACTS=${CMAKE_CURRENT_BINARY_DIR}/artifacts")
+# acs_add_ground_test(NAME FILE [--e2e]): one browser test file as a CTest test.
+function(acs_add_ground_test name file)
+  add_test(NAME ${name}
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_node_test.sh ${ARGN} ${node_dir}/${file})
+  set_tests_properties(${name} PROPERTIES ENVIRONMENT "${ground_env}" TIMEOUT 600
+    SKIP_RETURN_CODE 77 RESOURCE_LOCK acs_ground_domain)
+endfunction()
+acs_add_ground_test(ground_console console.test.mjs)
+acs_add_ground_test(ground_commands commands.test.mjs)
+acs_add_ground_test(ground_e2e_slew e2e_slew.test.mjs --e2e)

@@ -1,0 +1,289 @@
+// Commands and the bridge's guards, with ground_probe standing in for the FSW's command
+// handling (tests/ground/ground_probe.cpp says its rule): the answers and their reasons, the
+// command panel, the Origin and Host guards, the token, bad and oversized input, junk on the
+// socket, the start-up refusal of a non-loopback listener without a token, and (as root) a
+// listener on a veth address in a network namespace that takes commands only with its token.
+import assert from 'node:assert/strict';
+import { execFileSync } from 'node:child_process';
+import { mkdirSync, writeFileSync } from 'node:fs';
+import path from 'node:path';
+import { after, before, test } from 'node:test';
+
+import {
+  artifacts, bin, domain, launchBrowser, openConsole, postCommand, rawExchange, request, sleep,
+  start, startBridge, stopAll, textOf, upgradeRequest, waitUntil,
+} from './lib.mjs';
+
+const work = path.join(artifacts, 'commands');
+const token = 'acs-test-token-0123456789abcdef';
+const tokenFile = path.join(work, 'token');
+let probe;
+let bridge;
+let guarded;
+let browser;
+
+before(async () => {
+  mkdirSync(work, { recursive: true });
+  writeFileSync(tokenFile, `${token}\n`);
+  probe = start('ground_probe', [`${bin}/ground_probe`, '--domain', domain, '--respond']);
+  await probe.waitFor(/ready/);
+  bridge = await startBridge(['--domain', domain, '--command-timeout-s', '1']);
+  guarded = await startBridge(['--domain', domain, '--token-file', tokenFile], 'acs-ground-token');
+  browser = await launchBrowser();
+  // The probe's command reader must be matched before the first command counts.
+  await waitUntil(async () => (await postCommand(bridge, { opcode: 'NOOP' })).status === 200,
+    15000, 'the probe answering');
+});
+
+after(async () => {
+  if (browser) {
+    await browser.close();
+  }
+  await stopAll([bridge, guarded, probe]);
+});
+
+//! The arguments the probe received for command seq, as IEEE-754 bit patterns.
+function receivedBits(seq) {
+  const line = probe.out.split('\n').find((l) => l.startsWith(`command ${seq} `));
+  return line ? line.split(' ').slice(3) : null;
+}
+function bitsOf(x) {
+  const view = new DataView(new ArrayBuffer(8));
+  view.setFloat64(0, x);
+  return view.getBigUint64(0).toString(16).padStart(16, '0');
+}
+
+test('each command gets its one answer: OK, BAD_ARGUMENT with its reason, UNKNOWN_OPCODE, LOST', async () => {
+  const ok = await postCommand(bridge, { opcode: 'SET_GAINS', args: { k_q: 2e4, k_w: 5e4 } });
+  assert.equal(ok.status, 200);
+  assert.equal(ok.json.status, 'OK');
+  assert.equal(ok.json.name, 'SET_GAINS');
+  assert.deepEqual(receivedBits(ok.json.seq), [2e4, 5e4, 0, 0, 0, 0].map(bitsOf));
+
+  const bad = await postCommand(bridge, { opcode: 'SET_GAINS', args: { k_q: -1, k_w: 5e4 } });
+  assert.equal(bad.json.status, 'BAD_ARGUMENT');
+  assert.equal(bad.json.argument, 'k_q');
+  assert.match(bad.json.reason, /rejected k_q \(index 0, value -1\).*allows \(0, 1e\+12\]/);
+  assert.equal(bad.json.seq, ok.json.seq + 1, 'the next sequence number');
+
+  const unknown = await postCommand(bridge, { opcode: 77, args: [1, 2] });
+  assert.equal(unknown.json.status, 'UNKNOWN_OPCODE');
+  assert.match(unknown.json.reason, /does not know opcode 77/);
+
+  const t0 = Date.now();
+  const lost = await postCommand(bridge, { opcode: 65535, args: [] });
+  const waited = Date.now() - t0;
+  assert.equal(lost.status, 504);
+  assert.equal(lost.json.status, 'LOST');
+  assert.match(lost.json.reason, /no response within 1 s; not re-sent/);
+  assert.ok(waited >= 1000 && waited < 3000, `answered LOST after ${waited} ms`);
+  await sleep(1500);
+  const sent = probe.out.split('\n').filter((l) => l.startsWith(`command ${lost.json.seq} `));
+  assert.equal(sent.length, 1, 'sent once, never again');
+});
+
+test('the command panel sends a slew in degrees and shows its answer, event and commanded attitude', async () => {
+  const page = await openConsole(browser, bridge.url);
+  await waitUntil(async () => (await textOf(page, 'conn')) === 'live', 15000, 'live');
+  await waitUntil(async () => (await page.$$('#cmd-name option')).length === 6, 5000, 'the dictionary');
+  await page.selectOption('#cmd-name', 'SLEW_TO');
+  const typed = { roll: 30, pitch: 20, yaw: -40, rate: 0.5, accel: 0.05 };
+  for (const [name, value] of Object.entries(typed)) {
+    await page.fill(`#arg-${name}`, String(value));
+  }
+  await page.click('#cmd-send');
+  await waitUntil(async () => (await page.getAttribute('#cmd-result', 'data-status')) === 'OK',
+    5000, 'the answer OK');
+  const result = await textOf(page, 'cmd-result');
+  const seq = Number(result.match(/SLEW_TO seq ([0-9]+): OK/)[1]);
+  // The bridge converted each degree value once, to x * pi / 180 (computed here).
+  assert.deepEqual(receivedBits(seq),
+    [...Object.values(typed).map((v) => v * (Math.PI / 180)), 0].map(bitsOf));
+  // The stream brings the response and the probe's event to every page.
+  await waitUntil(async () => (await page.$$eval('#responses tr', (r) => r.map((tr) => tr.textContent)))
+    .some((t) => t.startsWith(`${seq}SLEW_TOOK`)), 5000, 'the response row');
+  await waitUntil(async () => (await page.$$eval('#events tr td:nth-child(3)', (c) => c.map((td) => td.textContent)))
+    .includes('event 102'), 5000, 'the event row');
+  for (const [k, v] of [['roll', 30], ['pitch', 20], ['yaw', -40]]) {
+    assert.ok(Math.abs(Number(await textOf(page, `cmd-${k}`)) - v) <= 0.0006, `commanded ${k}`);
+  }
+  await page.selectOption('#cmd-name', 'SET_GAINS');
+  await page.fill('#arg-k_q', '-1');
+  await page.fill('#arg-k_w', '1');
+  await page.click('#cmd-send');
+  await waitUntil(async () => (await page.getAttribute('#cmd-result', 'data-status')) === 'BAD_ARGUMENT',
+    5000, 'BAD_ARGUMENT');
+  assert.match(await textOf(page, 'cmd-result'), /rejected k_q .*allows \(0, 1e\+12\]/);
+  assert.deepEqual(page.errors, []);
+  await page.screenshot({ path: path.join(artifacts, 'console-commands.png'), fullPage: true });
+  await page.close();
+});
+
+test('a foreign Origin is refused for the WebSocket and for commands; a foreign Host for everything', async () => {
+  const refusedWs = await rawExchange(bridge.port, upgradeRequest(bridge, 'http://evil.example'));
+  assert.match(refusedWs, /^HTTP\/1\.1 403/);
+  assert.match(refusedWs, /is not this bridge's page/);
+  const noOriginWs = await rawExchange(bridge.port, upgradeRequest(bridge, null));
+  assert.match(noOriginWs, /^HTTP\/1\.1 403/);
+  const acceptedWs = await rawExchange(bridge.port, upgradeRequest(bridge, bridge.origin), { read: false });
+  assert.match(acceptedWs, /^HTTP\/1\.1 101/);
+
+  for (const origin of ['http://evil.example', `http://127.0.0.1:${bridge.port + 1}`, 'null']) {
+    const r = await postCommand(bridge, { opcode: 'NOOP' }, { Origin: origin });
+    assert.equal(r.status, 403, origin);
+  }
+  const noOrigin = await request(`${bridge.origin}/command`, {
+    method: 'POST', headers: { 'Content-Type': 'application/json' }, body: '{"opcode":"NOOP"}',
+  });
+  assert.equal(noOrigin.status, 403);
+  // DNS rebinding: a page of evil.example resolved to 127.0.0.1 sends its own Host.
+  for (const target of ['/', '/status', '/dictionary']) {
+    const r = await request(`${bridge.origin}${target}`, { headers: { Host: `evil.example:${bridge.port}` } });
+    assert.equal(r.status, 403, target);
+    assert.match(r.json.error, /DNS rebinding guard/);
+  }
+  const local = await request(`${bridge.origin}/status`, { headers: { Host: `localhost:${bridge.port}` } });
+  assert.equal(local.status, 200);
+});
+
+test('bad and oversized JSON get a clear error, and the bridge keeps serving', async () => {
+  const cases = [
+    [{ opcode: 'NOOP', args: [' '.repeat(5000)] }, 413, /at most 4096 bytes/],
+    ['{"opcode":', 400, /^not JSON: parse error/],
+    ['\u00ff\u00fe garbage', 400, /^not JSON/],
+    ['{"opcode":"NOOP","extra":1}', 400, /unknown field "extra"/],
+    ['{"opcode":"SLEW_TO","args":{"roll":1e999}}', 400, /^not JSON: number overflow/],
+    ['{"opcode":"FLY"}', 400, /"FLY" is not in the dictionary/],
+  ];
+  for (const [body, status, error] of cases) {
+    const r = await postCommand(bridge, body);
+    assert.equal(r.status, status, String(body).slice(0, 60));
+    assert.match(r.json.error, error);
+  }
+  const plain = await postCommand(bridge, '{"opcode":"NOOP"}', { 'Content-Type': 'text/plain' });
+  assert.equal(plain.status, 415);
+  const put = await request(`${bridge.origin}/command`, { method: 'PUT', headers: { Origin: bridge.origin } });
+  assert.equal(put.status, 405);
+  assert.equal((await postCommand(bridge, { opcode: 'NOOP' })).json.status, 'OK');
+});
+
+test('junk on the socket cannot crash the bridge', async () => {
+  const junk = [
+    'NOT HTTP AT ALL\r\n\r\n',
+    `GET / HTTP/1.1\r\nHost: 127.0.0.1:${bridge.port}\r\nX-Big: ${'a'.repeat(10000)}\r\n\r\n`,
+    `POST /command HTTP/1.1\r\nHost: 127.0.0.1:${bridge.port}\r\nContent-Length: 99999999\r\n\r\n{`,
+    `POST /command HTTP/1.1\r\nHost: 127.0.0.1:${bridge.port}\r\nTransfer-Encoding: chunked\r\n\r\nZZ\r\n`,
+    `GET /../../etc/passwd HTTP/1.1\r\nHost: 127.0.0.1:${bridge.port}\r\n\r\n`,
+    `GET /%2e%2e/secret HTTP/1.1\r\nHost: 127.0.0.1:${bridge.port}\r\n\r\n`,
+    Buffer.from(Array.from({ length: 4096 }, (_, i) => (i * 7919) % 256)),
+  ];
+  const answers = [];
+  for (const bytes of junk) {
+    answers.push((await rawExchange(bridge.port, bytes)).split('\r\n')[0]);
+  }
+  assert.equal(answers[0], 'HTTP/1.1 400 Bad Request');
+  assert.equal(answers[1], 'HTTP/1.1 431 Request Header Fields Too Large');
+  assert.equal(answers[2], 'HTTP/1.1 413 Payload Too Large');
+  assert.equal(answers[3], 'HTTP/1.1 400 Bad Request');
+  assert.equal(answers[4], 'HTTP/1.1 404 Not Found');
+  assert.equal(answers[5], 'HTTP/1.1 404 Not Found');
+  // A page that sends a message larger than the bridge reads is closed; the bridge stays.
+  const ws = await rawExchange(bridge.port, Buffer.concat([
+    Buffer.from(upgradeRequest(bridge, bridge.origin)),
+    Buffer.from([0x81, 0xFE, 0x08, 0x00, 1, 2, 3, 4]), Buffer.alloc(2048, 0x41)]), { ms: 5000 });
+  assert.match(ws, /^HTTP\/1\.1 101/);
+  const status = await request(`${bridge.origin}/status`, { headers: { Host: `127.0.0.1:${bridge.port}` } });
+  assert.equal(status.status, 200);
+  assert.ok(status.json.bad_requests >= 4);
+  assert.equal((await postCommand(bridge, { opcode: 'NOOP' })).json.status, 'OK');
+  assert.equal(bridge.code, undefined);
+});
+
+test('with --token-file every command carries the token', async () => {
+  const none = await postCommand(guarded, { opcode: 'NOOP' });
+  assert.equal(none.status, 401);
+  assert.match(none.json.error, /only with its token/);
+  const wrong = await postCommand(guarded, { opcode: 'NOOP' }, { Authorization: `Bearer ${token}x` });
+  assert.equal(wrong.status, 401);
+  const right = await postCommand(guarded, { opcode: 'NOOP' }, { Authorization: `Bearer ${token}` });
+  assert.equal(right.status, 200);
+  assert.equal(right.json.status, 'OK');
+  // The page asks for the token and sends it.
+  const page = await openConsole(browser, guarded.url);
+  await waitUntil(async () => page.isVisible('#token'), 10000, 'the token field');
+  await waitUntil(async () => (await page.$$('#cmd-name option')).length === 6, 5000, 'the dictionary');
+  await page.click('#cmd-send');
+  await waitUntil(async () => /only with its token/.test(await textOf(page, 'cmd-result')), 5000, 'refused');
+  await page.fill('#token', token);
+  await page.click('#cmd-send');
+  await waitUntil(async () => (await page.getAttribute('#cmd-result', 'data-status')) === 'OK', 5000, 'OK');
+  await page.close();
+});
+
+test('bad flags and a non-loopback listener without a token are refused at start (exit 2)', async () => {
+  writeFileSync(path.join(work, 'short'), 'abc\n');
+  const cases = [
+    [['--listen', '198.18.7.2'], /--listen 198\.18\.7\.2 is not a loopback address: give --token-file FILE/],
+    [['--listen', '0.0.0.0'], /is not a loopback address/],
+    [['--listen', 'localhost'], /not IPv4/],
+    [['--token-file', path.join(work, 'short')], /16-256 printable characters/],
+    [['--port', '70000'], /--port/],
+    [['--origin', 'https://x/y'], /is not http:\/\/HOST\[:PORT\]/],
+    [['--record', path.join(work, 'a.mcap'), '--replay', tokenFile], /exclude each other/],
+    [['--replay', tokenFile], /not an MCAP file/],
+    [['--dictionary', tokenFile], /dictionary: not JSON/],
+  ];
+  for (const [args, message] of cases) {
+    const p = start('acs-ground', [`${bin}/acs-ground`, '--domain', domain, '--port', '0', ...args]);
+    const t0 = Date.now();
+    const { code } = await p.exited;
+    assert.equal(code, 2, `${args.join(' ')}: ${p.err}`);
+    assert.ok(Date.now() - t0 < 5000);
+    const lines = p.err.trim().split('\n');
+    assert.equal(lines.length, 1, p.err);
+    assert.match(lines[0], message);
+  }
+});
+
+const netnsReason = process.getuid && process.getuid() !== 0 ? 'needs root (network namespaces)' : false;
+test('a listener on a veth address in a network namespace serves, and takes commands only with its token', { skip: netnsReason }, async () => {
+  const ns = `acsg-${process.pid}`;
+  const veth = `acsg${process.pid}`;
+  const ip = (...args) => execFileSync('ip', args, { stdio: 'pipe' });
+  let inside = [];
+  try {
+    ip('netns', 'add', ns);
+    ip('link', 'add', `${veth}a`, 'type', 'veth', 'peer', 'name', `${veth}b`);
+    ip('link', 'set', `${veth}b`, 'netns', ns);
+    ip('addr', 'add', '198.18.7.1/30', 'dev', `${veth}a`);
+    ip('link', 'set', `${veth}a`, 'up');
+    ip('-n', ns, 'addr', 'add', '198.18.7.2/30', 'dev', `${veth}b`);
+    ip('-n', ns, 'link', 'set', `${veth}b`, 'up');
+    ip('-n', ns, 'link', 'set', 'lo', 'up');
+    // The probe and the bridge inside (DDS on the namespace's own loopback); this test's
+    // clients outside, as a browser on another host.
+    const nsProbe = start('ground_probe-ns', ['ip', 'netns', 'exec', ns, `${bin}/ground_probe`, '--domain', domain, '--respond']);
+    inside.push(nsProbe);
+    await nsProbe.waitFor(/ready/);
+    const nsBridge = start('acs-ground-ns', ['ip', 'netns', 'exec', ns, `${bin}/acs-ground`, '--domain', domain,
+      '--listen', '198.18.7.2', '--port', '8088', '--token-file', tokenFile]);
+    inside.push(nsBridge);
+    await nsBridge.waitFor(/serving http:\/\/198\.18\.7\.2:8088\//);
+    const remote = { origin: 'http://198.18.7.2:8088', port: 8088 };
+    const pageFile = await request(`${remote.origin}/`);
+    assert.equal(pageFile.status, 200);
+    assert.match(pageFile.text, /ACS ground console/);
+    assert.equal((await postCommand(remote, { opcode: 'NOOP' })).status, 401);
+    const answer = await waitUntil(async () => {
+      const r = await postCommand(remote, { opcode: 'NOOP' }, { Authorization: `Bearer ${token}` });
+      return r.status === 200 && r;
+    }, 15000, 'the namespace\'s probe answering');
+    assert.equal(answer.json.status, 'OK');
+    assert.equal((await postCommand(remote, { opcode: 'NOOP' }, { Origin: 'http://127.0.0.1:8088', Authorization: `Bearer ${token}` })).status, 403);
+  } finally {
+    await stopAll(inside);
+    inside = [];
+    try { ip('netns', 'del', ns); } catch { /* not made */ }
+    try { ip('link', 'del', `${veth}a`); } catch { /* went with the namespace */ }
+  }
+});

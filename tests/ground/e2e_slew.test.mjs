@@ -1,0 +1,92 @@
+// The operator's slew, end to end, on the real FSW and a free-flying real-time plant: from
+// the command panel, SLEW_TO (30, 20, -40) deg is answered OK, the error angle falls below
+// 0.1 deg, the mode lamp and the event log change, and an out-of-range gain is answered
+// BAD_ARGUMENT with its reason. Runs only with ACS_GROUND_E2E=1 (run_node_test.sh skips it
+// otherwise): it needs the FSW's command handling (acs-fsw answering acs/command on
+// acs/command_response and raising acs/event) and `acs-plant --mode realtime` without
+// --duration (open-ended, starting at rest).
+import assert from 'node:assert/strict';
+import path from 'node:path';
+import { after, before, test } from 'node:test';
+
+import {
+  artifacts, bin, domain, launchBrowser, numberOf, openConsole, start, startBridge, stopAll,
+  textOf, waitForStates, waitUntil,
+} from './lib.mjs';
+
+const target = { roll: 30, pitch: 20, yaw: -40 };
+// Eigenaxis angle of (30, 20, -40) deg from the identity is about 55 deg: at 2 deg/s with
+// 0.5 deg/s^2 the profile takes 55 / 2 + 2 / 0.5 = 31.5 s; the rest is margin.
+const slew = { rate: 2, accel: 0.5 };
+const settleMs = 120000;
+let fsw;
+let plant;
+let bridge;
+let browser;
+
+before(async () => {
+  fsw = start('acs-fsw', [`${bin}/acs-fsw`, '--domain', domain, '--error', 'manifold',
+    '--mode', 'realtime']);
+  plant = start('acs-plant', [`${bin}/acs-plant`, '--domain', domain, '--mode', 'realtime']);
+  bridge = await startBridge(['--domain', domain]);
+  await waitForStates(bridge);
+  browser = await launchBrowser();
+});
+
+after(async () => {
+  if (browser) {
+    await browser.close();
+  }
+  await stopAll([bridge, plant, fsw]);
+});
+
+async function send(page, name, args) {
+  await page.selectOption('#cmd-name', name);
+  for (const [k, v] of Object.entries(args)) {
+    if (await page.$(`select#arg-${k}`)) {
+      await page.selectOption(`#arg-${k}`, String(v));
+    } else {
+      await page.fill(`#arg-${k}`, String(v));
+    }
+  }
+  await page.click('#cmd-send');
+  await waitUntil(async () => !['pending', ''].includes(await page.getAttribute('#cmd-result', 'data-status')),
+    5000, `the answer to ${name}`);
+  return { status: await page.getAttribute('#cmd-result', 'data-status'), text: await textOf(page, 'cmd-result') };
+}
+
+const rowsOf = (page) => page.$$eval('#events tr', (trs) => trs.map((tr) => tr.textContent));
+const modeOf = (page) => textOf(page, 'mode');
+
+test('a slew commanded from the panel is flown, seen in the lamps and the event log', async () => {
+  const page = await openConsole(browser, bridge.url);
+  await waitUntil(async () => (await textOf(page, 'conn')) === 'live', 15000, 'live');
+  await waitUntil(async () => (await page.$$('#cmd-name option')).length > 0, 5000, 'the dictionary');
+  await waitUntil(async () => (await modeOf(page)) !== '–', 10000, 'telemetry');
+  const modeBefore = await modeOf(page);
+  const eventsBefore = (await rowsOf(page)).length;
+
+  const answer = await send(page, 'SLEW_TO', { ...target, ...slew });
+  assert.equal(answer.status, 'OK', answer.text);
+  for (const k of ['roll', 'pitch', 'yaw']) {
+    assert.ok(Math.abs((await numberOf(page, `cmd-${k}`)) - target[k]) <= 0.0006, `commanded ${k}`);
+  }
+  await waitUntil(async () => (await numberOf(page, 'error-angle')) < 0.1, settleMs,
+    'the error angle below 0.1 deg');
+  for (const k of ['roll', 'pitch', 'yaw']) {
+    assert.ok(Math.abs((await numberOf(page, `att-${k}`)) - target[k]) < 0.1, `actual ${k}`);
+  }
+  assert.equal(await modeOf(page), 'TRACK');
+  assert.equal(await page.getAttribute('#mode-track', 'data-on'), 'true');
+  const events = await rowsOf(page);
+  assert.ok(events.length > eventsBefore, `events ${eventsBefore} -> ${events.length}`);
+  if (modeBefore !== 'TRACK') {
+    assert.notEqual(modeBefore, await modeOf(page), 'the mode lamp changed');
+  }
+
+  const bad = await send(page, 'SET_GAINS', { k_q: -1, k_w: 1 });
+  assert.equal(bad.status, 'BAD_ARGUMENT', bad.text);
+  assert.match(bad.text, /k_q/);
+  assert.deepEqual(page.errors, []);
+  await page.screenshot({ path: path.join(artifacts, 'console-e2e-slew.png'), fullPage: true });
+});

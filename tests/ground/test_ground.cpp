@@ -1,0 +1,507 @@
+// The console's units without a network: the bus mapping of commands, responses and events
+// (bit for bit through CDR), the JSON command decoder, the dictionary, the response texts,
+// the JSON forms and their schemas, the MCAP writer and reader, and the Feed's history.
+// Expected values come from closed forms or the ICD, never from the code under test.
+#include <unistd.h>
+
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <sstream>
+#include <string>
+
+#include "acs/bus/ground_command.hpp"
+#include "acs/bus/ground_feed.hpp"
+#include "acs/bus/ground_json.hpp"
+#include "acs/bus/ground_mcap.hpp"
+#include "acs/bus/wire.hpp"
+#include "acsPubSubTypes.h"
+
+// clang-format off
+#include <CppUTest/TestHarness.h>  // last: its operator new macro breaks Eigen and the STL
+// clang-format on
+
+using namespace acs;
+using nlohmann::json;
+namespace fs = std::filesystem;
+
+namespace {
+
+std::uint64_t bitsOf(double x) {
+  std::uint64_t b = 0;
+  std::memcpy(&b, &x, sizeof b);
+  return b;
+}
+double fromBits(std::uint64_t b) {
+  double x = 0.0;
+  std::memcpy(&x, &b, sizeof x);
+  return x;
+}
+// Doubles that a lossy mapping would change: a NaN payload, -0, a subnormal, infinity.
+const double kOdd[6] = {fromBits(0x7FF8000000000ABCULL),         -0.0,      4.9e-324,
+                        std::numeric_limits<double>::infinity(), 1.0 / 3.0, -1e300};
+
+//! The wire type through the real CDR encoding and back.
+template <class PubSub, class Wire>
+Wire cdrTrip(Wire w) {
+  PubSub type;
+  eprosima::fastrtps::rtps::SerializedPayload_t payload(type.getSerializedSizeProvider(&w)());
+  CHECK(type.serialize(&w, &payload));
+  Wire back;
+  CHECK(type.deserialize(&payload, &back));
+  return back;
+}
+
+bus::Dictionary standin() {
+  std::ifstream in(ACS_STANDIN_DICTIONARY);
+  std::stringstream s;
+  s << in.rdbuf();
+  std::string error;
+  const auto d = bus::Dictionary::parse(s.str(), &error);
+  if (!d) {
+    FAIL(error.c_str());
+  }
+  return *d;
+}
+
+bool contains(const std::string& text, const std::string& part) {
+  return text.find(part) != std::string::npos;
+}
+#define CHECK_CONTAINS(text, part) \
+  CHECK_TEXT(contains(text, part), ("\"" + std::string(text) + "\" lacks \"" + part + "\"").c_str())
+
+// The tables built on first use (topics, schemas, the CRC table), built before any test so
+// that CppUTest's leak check does not count them against the first test that uses them.
+const bool kTablesBuilt = [] {
+  for (const bus::GroundTopic& t : bus::groundTopics()) {
+    (void)bus::jsonSchema(t.id);
+  }
+  return bus::crc32("") == 0;
+}();
+
+fs::path scratch(const std::string& name) {
+  return fs::temp_directory_path() / ("acs_ground_test_" + std::to_string(::getpid()) + name);
+}
+
+}  // namespace
+
+// ---- Bus mapping ----------------------------------------------------------------------------
+
+TEST_GROUP(GroundWire){};
+
+TEST(GroundWire, CommandCrossesBitForBit) {
+  CommandIn c;
+  c.seq = 0xDEADBEEF;
+  c.opcode = 0xFFFE;
+  std::copy(std::begin(kOdd), std::end(kOdd), c.args.begin());
+  const CommandIn back = bus::fromWire(cdrTrip<::acs::CommandPubSubType>(bus::toWire(c)));
+  UNSIGNED_LONGS_EQUAL(c.seq, back.seq);
+  UNSIGNED_LONGS_EQUAL(c.opcode, back.opcode);
+  for (int i = 0; i < kCommandArgs; ++i) {
+    UNSIGNED_LONGLONGS_EQUAL(bitsOf(kOdd[i]), bitsOf(back.args[static_cast<std::size_t>(i)]));
+  }
+}
+
+TEST(GroundWire, ResponseCrossesWithUnknownStatusKept) {
+  CommandResponse r;
+  r.run = 7;
+  r.step = 0x1234567890ULL;
+  r.seq = 99;
+  r.opcode = 3;
+  r.status = static_cast<CommandStatus>(9);  // not in the ICD: the ground must still see it
+  r.argument = 1;
+  const CommandResponse back =
+      bus::fromWire(cdrTrip<::acs::AcsCommandResponsePubSubType>(bus::toWire(r)));
+  UNSIGNED_LONGS_EQUAL(7, back.run);
+  UNSIGNED_LONGLONGS_EQUAL(0x1234567890ULL, back.step);
+  UNSIGNED_LONGS_EQUAL(99, back.seq);
+  UNSIGNED_LONGS_EQUAL(3, back.opcode);
+  UNSIGNED_LONGS_EQUAL(9, static_cast<unsigned>(back.status));
+  UNSIGNED_LONGS_EQUAL(1, back.argument);
+}
+
+TEST(GroundWire, EventCrossesBitForBit) {
+  EventRecord e;
+  e.run = 5;
+  e.step = 77;
+  e.id = 0xABCD;
+  e.severity = Severity::WarningHi;
+  std::copy(kOdd, kOdd + kEventValues, e.values.begin());
+  const EventRecord back = bus::fromWire(cdrTrip<::acs::EventPubSubType>(bus::toWire(e)));
+  UNSIGNED_LONGS_EQUAL(5, back.run);
+  UNSIGNED_LONGLONGS_EQUAL(77, back.step);
+  UNSIGNED_LONGS_EQUAL(0xABCD, back.id);
+  UNSIGNED_LONGS_EQUAL(4, static_cast<unsigned>(back.severity));
+  for (int i = 0; i < kEventValues; ++i) {
+    UNSIGNED_LONGLONGS_EQUAL(bitsOf(kOdd[i]), bitsOf(back.values[static_cast<std::size_t>(i)]));
+  }
+}
+
+// ---- Command decoder ------------------------------------------------------------------------
+
+TEST_GROUP(GroundDecoder) { bus::Dictionary d = standin(); };
+
+TEST(GroundDecoder, NamedArgumentsInDegreesAreConvertedOnce) {
+  const auto r = bus::decodeCommand(
+      R"({"opcode":"SLEW_TO","args":{"roll":{"value":30,"unit":"deg"},"pitch":0.25,)"
+      R"("yaw":{"value":-40,"unit":"deg"},"rate":{"value":0.5,"unit":"deg/s"},)"
+      R"("accel":{"value":0.05,"unit":"rad/s^2"}}})",
+      d);
+  CHECK_TEXT(r.command.has_value(), r.error.c_str());
+  // pi as acos(-1), computed here: the conversion must be x * pi / 180, nothing else.
+  const double radPerDeg = std::acos(-1.0) / 180.0;
+  UNSIGNED_LONGS_EQUAL(2, r.command->opcode);
+  UNSIGNED_LONGLONGS_EQUAL(bitsOf(30 * radPerDeg), bitsOf(r.command->args[0]));
+  UNSIGNED_LONGLONGS_EQUAL(bitsOf(0.25), bitsOf(r.command->args[1]));
+  UNSIGNED_LONGLONGS_EQUAL(bitsOf(-40 * radPerDeg), bitsOf(r.command->args[2]));
+  UNSIGNED_LONGLONGS_EQUAL(bitsOf(0.5 * radPerDeg), bitsOf(r.command->args[3]));
+  UNSIGNED_LONGLONGS_EQUAL(bitsOf(0.05), bitsOf(r.command->args[4]));
+  UNSIGNED_LONGLONGS_EQUAL(0, bitsOf(r.command->args[5]));
+}
+
+TEST(GroundDecoder, NumericOpcodesAndRawLists) {
+  auto r = bus::decodeCommand(R"({"opcode":3,"args":{"k_q":2,"k_w":5}})", d);
+  CHECK(r.command.has_value());
+  UNSIGNED_LONGS_EQUAL(3, r.command->opcode);
+  DOUBLES_EQUAL(5.0, r.command->args[1], 0.0);
+  // An opcode the dictionary lacks goes out as given, for the FSW to answer UNKNOWN_OPCODE.
+  r = bus::decodeCommand(R"({"opcode":65535,"args":[1,-2.5]})", d);
+  CHECK(r.command.has_value());
+  UNSIGNED_LONGS_EQUAL(65535, r.command->opcode);
+  DOUBLES_EQUAL(-2.5, r.command->args[1], 0.0);
+  DOUBLES_EQUAL(0.0, r.command->args[2], 0.0);
+  r = bus::decodeCommand(R"({"opcode":"NOOP"})", d);
+  CHECK(r.command.has_value());
+  UNSIGNED_LONGS_EQUAL(0, r.command->opcode);
+}
+
+TEST(GroundDecoder, EveryBadBodyGetsItsOwnReason) {
+  const struct {
+    const char* body;
+    const char* reason;
+  } cases[] = {
+      {"{\"opcode\":", "not JSON: parse error"},
+      {"[1,2]", "a command is a JSON object"},
+      {R"({"opcode":"NOOP","token":"x"})", "unknown field \"token\""},
+      {R"({"args":[]})", "needs \"opcode\""},
+      {R"({"opcode":"FLY"})", "\"FLY\" is not in the dictionary; known: NOOP, SET_MODE"},
+      {R"({"opcode":65536})", "integer 0-65535"},
+      {R"({"opcode":-1})", "integer 0-65535"},
+      {R"({"opcode":1.5})", "integer 0-65535"},
+      {R"({"opcode":77,"args":{"a":1}})",
+       "opcode 77 is not in the dictionary: give \"args\" as a list"},
+      {R"({"opcode":"SET_GAINS","args":{"k_q":1}})", "needs argument \"k_w\""},
+      {R"({"opcode":"SET_GAINS","args":{"k_q":1,"k_w":2,"k_z":3}})",
+       "no argument \"k_z\"; its arguments: k_q, k_w"},
+      {R"({"opcode":"SET_GAINS","args":{"k_q":"1","k_w":2}})",
+       "argument k_q must be a finite number"},
+      {R"({"opcode":"SET_GAINS","args":{"k_q":{"value":1,"unit":"deg"},"k_w":2}})",
+       "unit \"deg\" is not \"no unit\""},
+      {R"({"opcode":"SLEW_TO","args":{"roll":{"value":1,"unit":"furlong"}}})",
+       "unit \"furlong\" is not rad or deg"},
+      {R"({"opcode":"SLEW_TO","args":{"roll":{"value":1}}})",
+       "an object must be {\"value\": x, \"unit\": rad or deg}"},
+      {R"({"opcode":"SLEW_TO","args":{"roll":{"value":null,"unit":"deg"}}})",
+       "\"value\" must be a finite number"},
+      {R"({"opcode":"SLEW_TO","args":[1,2,3,4,5,6,7]})", "at most 6 numbers"},
+      {R"({"opcode":"SLEW_TO","args":[1,"x"]})", "\"args\"[1] must be a finite number"},
+      {R"({"opcode":"SLEW_TO","args":"roll"})",
+       "must be an object naming roll, pitch, yaw, rate, accel"},
+      // JSON has no infinity; a literal beyond the doubles is refused, not sent as inf.
+      {R"({"opcode":"SET_GAINS","args":{"k_q":1e999,"k_w":1}})", "not JSON: number overflow"},
+  };
+  for (const auto& c : cases) {
+    const auto r = bus::decodeCommand(c.body, d);
+    CHECK_TEXT(!r.command.has_value(), c.body);
+    CHECK_CONTAINS(r.error, c.reason);
+  }
+}
+
+TEST(GroundDecoder, OversizedBodiesAreRefusedBeforeParsing) {
+  const std::string body = R"({"opcode":"NOOP","args":[)" + std::string(5000, ' ') + "]}";
+  const auto r = bus::decodeCommand(body, d);
+  CHECK(!r.command.has_value());
+  CHECK_CONTAINS(r.error, "at most 4096 bytes");
+}
+
+// ---- Dictionary -----------------------------------------------------------------------------
+
+TEST_GROUP(GroundDictionary){};
+
+TEST(GroundDictionary, TheStandinHasTheOpcodesOfTheFlightCode) {
+  const bus::Dictionary d = standin();
+  const std::pair<const char*, Opcode> opcodes[] = {{"NOOP", Opcode::Noop},
+                                                    {"SET_MODE", Opcode::SetMode},
+                                                    {"SLEW_TO", Opcode::SlewTo},
+                                                    {"SET_GAINS", Opcode::SetGains},
+                                                    {"SET_TORQUE_LIMIT", Opcode::SetTorqueLimit},
+                                                    {"CLEAR_COUNTERS", Opcode::ClearCounters}};
+  for (const auto& [name, opcode] : opcodes) {
+    const bus::CommandSpec* c = d.byName(name);
+    CHECK_TEXT(c != nullptr, name);
+    UNSIGNED_LONGS_EQUAL(static_cast<unsigned>(opcode), c->opcode);
+  }
+  STRCMP_EQUAL("(0, 1e+12]", d.byName("SET_GAINS")->args[0].rangeText().c_str());
+}
+
+TEST(GroundDictionary, RejectsWhatCannotBeADictionary) {
+  const struct {
+    const char* text;
+    const char* reason;
+  } cases[] = {
+      {"{}", "non-empty list \"commands\""},
+      {R"({"commands":[]})", "non-empty list \"commands\""},
+      {R"({"commands":[{"name":"noop","opcode":0}]})", "upper-case"},
+      {R"({"commands":[{"name":"A","opcode":70000}]})", "\"opcode\" must be an integer 0-65535"},
+      {R"({"commands":[{"name":"A","opcode":1},{"name":"B","opcode":1}]})", "given twice"},
+      {R"({"commands":[{"name":"A","opcode":1,"args":[{"name":"x"},{"name":"x"}]}]})",
+       "argument x given twice"},
+      {R"({"commands":[{"name":"A","opcode":1,"args":[{"name":"x","min":2,"max":1}]}]})",
+       "min is above max"},
+      {R"({"commands":[{"name":"A","opcode":1,"args":[1,2,3,4,5,6,7]}]})", "at most 6"},
+      {R"({"commands":[{"name":"A","opcode":1}],"events":[{"id":-1,"name":"x"}]})",
+       "an event needs"},
+  };
+  for (const auto& c : cases) {
+    std::string error;
+    CHECK_TEXT(!bus::Dictionary::parse(c.text, &error).has_value(), c.text);
+    CHECK_CONTAINS(error, c.reason);
+  }
+}
+
+// ---- Responses ------------------------------------------------------------------------------
+
+TEST_GROUP(GroundResponse) { bus::Dictionary d = standin(); };
+
+TEST(GroundResponse, BadArgumentIsNamedWithItsValueAndRange) {
+  CommandIn sent;
+  sent.seq = 12;
+  sent.opcode = static_cast<std::uint16_t>(Opcode::SetGains);
+  sent.args[0] = -1.0;
+  const CommandResponse r{3, 40, 12, sent.opcode, CommandStatus::BadArgument, 0};
+  const json j = bus::responseJson(r, &sent, d);
+  STRCMP_EQUAL("BAD_ARGUMENT", j["status"].get<std::string>().c_str());
+  STRCMP_EQUAL("SET_GAINS", j["name"].get<std::string>().c_str());
+  STRCMP_EQUAL("k_q", j["argument"].get<std::string>().c_str());
+  CHECK_CONTAINS(j["reason"].get<std::string>(), "rejected k_q (index 0, value -1)");
+  CHECK_CONTAINS(j["reason"].get<std::string>(), "allows (0, 1e+12]");
+}
+
+TEST(GroundResponse, OkHasNoReasonAndUnknownStatusesAreNamed) {
+  const CommandResponse ok{1, 2, 3, 0, CommandStatus::Ok, kNoArgument};
+  const json j = bus::responseJson(ok, nullptr, d);
+  STRCMP_EQUAL("OK", j["status"].get<std::string>().c_str());
+  CHECK(j["reason"].is_null());
+  CHECK(j["argument"].is_null());
+  const CommandResponse odd{1, 2, 3, 0, static_cast<CommandStatus>(9), kNoArgument};
+  STRCMP_EQUAL("STATUS_9", bus::responseJson(odd, nullptr, d)["status"].get<std::string>().c_str());
+  const CommandResponse dup{1, 2, 44, 0, CommandStatus::Duplicate, kNoArgument};
+  CHECK_CONTAINS(bus::responseJson(dup, nullptr, d)["reason"].get<std::string>(),
+                 "sequence number 44 was already answered");
+}
+
+// ---- JSON forms -----------------------------------------------------------------------------
+
+TEST_GROUP(GroundJson) { bus::Dictionary d = standin(); };
+
+TEST(GroundJson, EveryFieldOfEveryTypeIsInItsSchemaAndNoOther) {
+  const json forms[] = {bus::toJson(StateIn{}),    bus::toJson(TorqueOut{}),
+                        bus::toJson(TargetIn{}),   bus::toJson(Telemetry{}),
+                        bus::toJson(CommandIn{}),  bus::toJson(CommandResponse{}),
+                        bus::toJson(EventRecord{})};
+  for (const bus::GroundTopic& t : bus::groundTopics()) {
+    const json schema = json::parse(bus::jsonSchema(t.id));
+    const json& form = forms[static_cast<std::size_t>(t.id)];
+    UNSIGNED_LONGS_EQUAL(form.size(), schema["required"].size());
+    for (const auto& item : form.items()) {
+      CHECK_TEXT(schema["properties"].contains(item.key()), item.key().c_str());
+    }
+  }
+}
+
+TEST(GroundJson, ThePageGetsEulerAnglesOfTheQuaternionInDegrees) {
+  // A rotation of 30 deg about z: yaw 30, roll and pitch 0 (3-2-1, closed form).
+  const double half = 15.0 * std::acos(-1.0) / 180.0;
+  StateIn s;
+  s.q_NB = Quat(std::cos(half), 0.0, 0.0, std::sin(half));
+  s.omega_BN_B = Vec3(std::acos(-1.0), 0.0, 0.0);  // pi rad/s = 180 deg/s
+  json m = bus::toJson(s);
+  bus::Annotator(d).annotate(bus::TopicId::State, m);
+  DOUBLES_EQUAL(30.0, m["page"]["euler321_deg"]["yaw"].get<double>(), 1e-12);
+  DOUBLES_EQUAL(0.0, m["page"]["euler321_deg"]["roll"].get<double>(), 1e-12);
+  DOUBLES_EQUAL(180.0, m["page"]["omega_deg_s"]["x"].get<double>(), 1e-12);
+  // A quaternion that is no attitude gets no angles, and nothing throws.
+  json bad = bus::toJson(s);
+  bad["q_NB"]["w"] = 5.0;
+  bus::Annotator(d).annotate(bus::TopicId::State, bad);
+  CHECK(!bad["page"].contains("euler321_deg"));
+  json junk = {{"q_NB", "text"}, {"omega_BN_B", {1, 2}}};
+  bus::Annotator(d).annotate(bus::TopicId::State, junk);
+  CHECK(junk["page"].empty());
+}
+
+TEST(GroundJson, AnAcceptedSlewGivesTheCommandedAttitude) {
+  bus::Annotator a(d);
+  CommandIn c;
+  c.seq = 5;
+  c.opcode = static_cast<std::uint16_t>(Opcode::SlewTo);
+  c.args = {0.5, -0.25, 1.0, 0.01, 0.001, 0.0};
+  json cmd = bus::toJson(c);
+  a.annotate(bus::TopicId::Command, cmd);  // seen on acs/command, as a recording has it
+  json ok = bus::toJson(CommandResponse{1, 2, 5, c.opcode, CommandStatus::Ok, kNoArgument});
+  a.annotate(bus::TopicId::CommandResponse, ok);
+  const double degPerRad = 180.0 / std::acos(-1.0);
+  DOUBLES_EQUAL(0.5 * degPerRad, ok["page"]["target_euler321_deg"]["roll"].get<double>(), 1e-12);
+  DOUBLES_EQUAL(1.0 * degPerRad, ok["page"]["target_euler321_deg"]["yaw"].get<double>(), 1e-12);
+  DOUBLES_EQUAL(-0.25 * degPerRad, ok["page"]["command"]["args"]["pitch_deg"].get<double>(), 1e-12);
+  json refused = bus::toJson(CommandResponse{1, 2, 5, c.opcode, CommandStatus::Refused, 0});
+  a.annotate(bus::TopicId::CommandResponse, refused);
+  CHECK(!refused["page"].contains("target_euler321_deg"));
+}
+
+// ---- MCAP -----------------------------------------------------------------------------------
+
+TEST_GROUP(GroundMcap){};
+
+TEST(GroundMcap, Crc32IsTheIeeeOne) {
+  // The CRC-32 check value of "123456789" (IEEE 802.3 / zlib).
+  UNSIGNED_LONGS_EQUAL(0xCBF43926U, bus::crc32("123456789"));
+  UNSIGNED_LONGS_EQUAL(0xCBF43926U, bus::crc32("6789", bus::crc32("12345")));
+}
+
+TEST(GroundMcap, WhatIsWrittenIsReadBack) {
+  const fs::path path = scratch("roundtrip.mcap");
+  {
+    bus::McapWriter w(path, "test");
+    CHECK_TEXT(w.ok(), w.error().c_str());
+    const auto s = w.addSchema("T", R"({"type":"object"})");
+    const auto a = w.addChannel(s, "acs/a");
+    const auto b = w.addChannel(s, "acs/b");
+    w.write(a, 100, 90, R"({"k":1})");
+    w.write(b, 200, 0, R"({"k":2})");
+    w.write(a, 300, 290, R"({"k":3})");
+    CHECK(fs::exists(path.string() + ".partial"));
+    CHECK(w.close());
+  }
+  CHECK(!fs::exists(path.string() + ".partial"));
+  bus::McapReader r(path);
+  CHECK_TEXT(r.ok(), r.error().c_str());
+  const char* topics[] = {"acs/a", "acs/b", "acs/a"};
+  const std::uint64_t times[] = {100, 200, 300};
+  const std::uint32_t sequences[] = {0, 0, 1};
+  for (int i = 0; i < 3; ++i) {
+    const auto m = r.next();
+    CHECK(m.has_value());
+    STRCMP_EQUAL(topics[i], m->topic.c_str());
+    STRCMP_EQUAL("json", m->encoding.c_str());
+    UNSIGNED_LONGLONGS_EQUAL(times[i], m->log_time_ns);
+    UNSIGNED_LONGS_EQUAL(sequences[i], m->sequence);
+    STRCMP_EQUAL(("{\"k\":" + std::to_string(i + 1) + "}").c_str(), m->data.c_str());
+  }
+  CHECK(!r.next().has_value());
+  CHECK(r.ok());
+  fs::remove(path);
+}
+
+TEST(GroundMcap, ACutFileEndsWhereItWasCutAndJunkIsRefused) {
+  const fs::path path = scratch("cut.mcap");
+  {
+    bus::McapWriter w(path, "test");
+    const auto c = w.addChannel(w.addSchema("T", "{}"), "acs/a");
+    for (int i = 0; i < 10; ++i) {
+      w.write(c, static_cast<std::uint64_t>(i), 0, R"({"k":0})");
+    }
+    w.close();
+  }
+  // Cut in the middle of the 6th message record: five messages, then a clear error.
+  const std::uintmax_t size = fs::file_size(path);
+  std::ifstream in(path, std::ios::binary);
+  std::string bytes(size, '\0');
+  in.read(bytes.data(), static_cast<std::streamsize>(size));
+  std::size_t sixth = 0;
+  for (int i = 0; i < 6; ++i) {
+    sixth = bytes.find("{\"k\":0}", sixth) + 1;
+  }
+  std::ofstream(path, std::ios::binary).write(bytes.data(), static_cast<std::streamsize>(sixth));
+  bus::McapReader r(path);
+  int n = 0;
+  while (r.next()) {
+    ++n;
+  }
+  LONGS_EQUAL(5, n);
+  CHECK_CONTAINS(r.error(), "truncated record");
+  std::ofstream(path, std::ios::binary) << "not an mcap file at all";
+  bus::McapReader junk(path);
+  CHECK(!junk.ok());
+  CHECK_CONTAINS(junk.error(), "not an MCAP file");
+  fs::remove(path);
+}
+
+// ---- Feed -----------------------------------------------------------------------------------
+
+TEST_GROUP(GroundFeed) { bus::Dictionary d = standin(); };
+
+TEST(GroundFeed, HistoryKeepsTheWindowAndEveryEvent) {
+  bus::FeedOptions o;
+  o.history_s = 10.0;
+  o.history_batch_messages = 7;
+  bus::Feed feed(d, o, nullptr);
+  const std::uint64_t s = 1000000000ULL;
+  for (std::uint64_t k = 0; k < 30; ++k) {  // one state a second for 30 s, events at 0 and 29
+    StateIn st;
+    st.step = k;
+    feed.accept(bus::TopicId::State, bus::toJson(st), k * s, 0);
+    if (k == 0 || k == 29) {
+      EventRecord e;
+      e.step = k;
+      feed.accept(bus::TopicId::Event, bus::toJson(e), k * s, 0);
+    }
+    feed.accept(bus::TopicId::Torque, bus::toJson(TorqueOut{}), k * s, 0);  // not streamed
+    CHECK(feed.takeBatch() != nullptr);
+  }
+  CHECK(feed.takeBatch() == nullptr);  // nothing new
+  std::vector<std::uint64_t> states;
+  int events = 0;
+  for (const bus::Batch& b : feed.history()) {
+    const json batch = json::parse(*b);
+    CHECK(batch["history"].get<bool>());
+    CHECK(batch["messages"].size() <= 7);
+    for (const json& m : batch["messages"]) {
+      const std::string topic = m["topic"];
+      CHECK(topic != "acs/torque");
+      if (topic == "acs/state") {
+        states.push_back(m["data"]["step"]);
+      }
+      events += topic == "acs/event" ? 1 : 0;
+    }
+  }
+  // The window: the newest is 29 s, so steps 19 ... 29 (age <= 10 s), oldest first.
+  LONGS_EQUAL(11, states.size());
+  for (std::size_t i = 0; i < states.size(); ++i) {
+    UNSIGNED_LONGLONGS_EQUAL(19 + i, states[i]);
+  }
+  LONGS_EQUAL(2, events);  // the one at 0 s too, whatever its age
+  UNSIGNED_LONGLONGS_EQUAL(30, feed.counts()[static_cast<std::size_t>(bus::TopicId::Torque)]);
+}
+
+TEST(GroundFeed, TheRecorderGetsEveryTopicUnannotated) {
+  const fs::path path = scratch("feed.mcap");
+  {
+    bus::McapWriter w(path, "test");
+    bus::Feed feed(d, bus::FeedOptions{}, &w);
+    feed.accept(bus::TopicId::Torque, bus::toJson(TorqueOut{}), 5, 4);
+    feed.accept(bus::TopicId::State, bus::toJson(StateIn{}), 6, 3);
+    w.close();
+  }
+  bus::McapReader r(path);
+  const auto torque = r.next();
+  const auto state = r.next();
+  CHECK(torque && state);
+  STRCMP_EQUAL("acs/torque", torque->topic.c_str());
+  UNSIGNED_LONGLONGS_EQUAL(4, torque->publish_time_ns);
+  STRCMP_EQUAL("acs/state", state->topic.c_str());
+  CHECK(!json::parse(state->data).contains("page"));
+  fs::remove(path);
+}
