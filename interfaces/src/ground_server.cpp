@@ -32,6 +32,7 @@ namespace {
 
 constexpr std::size_t kMaxHeader = 8192;
 constexpr std::size_t kMaxPageMessage = 1024;  // the page sends nothing; anything is dropped
+constexpr int kSendBuffer = 64 * 1024;         // [bytes] per page, in the kernel
 constexpr auto kIdle = std::chrono::seconds(30);
 constexpr auto kLinger = std::chrono::seconds(2);
 constexpr auto kFlushPeriod = std::chrono::seconds(1);
@@ -200,6 +201,11 @@ class PageSession : public std::enable_shared_from_this<PageSession> {
     ws_.set_option(websocket::stream_base::decorator(
         [](websocket::response_type& res) { res.set(http::field::server, "acs-ground"); }));
     ws_.read_message_max(kMaxPageMessage);
+    // A small kernel buffer: a page that stops reading is seen lagging in seconds, not after
+    // megabytes, and costs little meanwhile.
+    beast::error_code ec;
+    beast::get_lowest_layer(ws_).socket().set_option(
+        net::socket_base::send_buffer_size(kSendBuffer), ec);
     ws_.async_accept(request_, [self = shared_from_this()](beast::error_code ec) {
       if (!ec) {
         self->server_.join(self);

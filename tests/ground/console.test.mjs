@@ -79,7 +79,32 @@ test('the page shows live steps and the attitude the plant flies to', async () =
   assert.equal(await page.getAttribute('#lamp-gimbal-alarm', 'data-on'), 'false');
   assert.match(await textOf(page, 'render-mode'), /3D \(WebGL\)|2D fallback/);
   assert.deepEqual(page.errors, []);
+  assert.deepEqual(page.consoleErrors, [], 'no resource refused, no policy violated');
   await page.screenshot({ path: path.join(artifacts, 'console-live.png'), fullPage: true });
+});
+
+test('without WebGL the page draws the attitude in 2D and shows the same numbers', async () => {
+  const flat = await launchBrowser(['--disable-webgl']);
+  try {
+    const p = await openConsole(flat, bridge.url);
+    await liveStep(p);
+    assert.equal(await textOf(p, 'render-mode'), '2D fallback');
+    // The drawing is there: the canvas holds more than its background colour.
+    const colours = await p.evaluate(() => {
+      const c = document.getElementById('view');
+      const d = c.getContext('2d').getImageData(0, 0, c.width, c.height).data;
+      const seen = new Set();
+      for (let i = 0; i < d.length; i += 4 * 97) { seen.add(`${d[i]},${d[i + 1]},${d[i + 2]}`); }
+      return seen.size;
+    });
+    assert.ok(colours > 3, `${colours} colours on the canvas`);
+    for (const k of ['roll', 'pitch', 'yaw']) {
+      assert.ok(Math.abs((await numberOf(p, `att-${k}`)) - target[k]) < 0.01, k);
+    }
+    await p.screenshot({ path: path.join(artifacts, 'console-2d.png') });
+  } finally {
+    await flat.close();
+  }
 });
 
 test('events written before the bridge started are in the event log', async () => {
@@ -234,7 +259,8 @@ test('a chunked recording written by @mcap/core itself replays too', async () =>
   try {
     const p = await openConsole(browser, replay.url);
     await waitUntil(async () => (await textOf(p, 'conn')) === 'replay ended', 30000, 'the end');
-    assert.equal(await numberOf(p, 'step'), 199);
+    // Played in 80 ms, maybe before the page connected: then it comes as the history.
+    await waitUntil(async () => (await numberOf(p, 'step')) === 199, 10000, 'the last step');
     assert.ok(Math.abs((await numberOf(p, 'att-yaw')) - 99.5) <= 0.0006);
     assert.ok(Math.abs(await numberOf(p, 'att-roll')) <= 0.0006);
     await p.close();

@@ -71,11 +71,17 @@ test('a slew commanded from the panel is flown, seen in the lamps and the event 
   for (const k of ['roll', 'pitch', 'yaw']) {
     assert.ok(Math.abs((await numberOf(page, `cmd-${k}`)) - target[k]) <= 0.0006, `commanded ${k}`);
   }
-  await waitUntil(async () => (await numberOf(page, 'error-angle')) < 0.1, settleMs,
-    'the error angle below 0.1 deg');
-  for (const k of ['roll', 'pitch', 'yaw']) {
-    assert.ok(Math.abs((await numberOf(page, `att-${k}`)) - target[k]) < 0.1, `actual ${k}`);
-  }
+  // The error angle is to the slew's moving reference: small all along a well-tracked
+  // slew, so the attitude must also have reached the target.
+  const arrived = async () => {
+    for (const k of ['roll', 'pitch', 'yaw']) {
+      if (!(Math.abs((await numberOf(page, `att-${k}`)) - target[k]) < 0.1)) {
+        return false;
+      }
+    }
+    return (await numberOf(page, 'error-angle')) < 0.1;
+  };
+  await waitUntil(arrived, settleMs, 'the attitude at the target, error angle below 0.1 deg');
   assert.equal(await modeOf(page), 'TRACK');
   assert.equal(await page.getAttribute('#mode-track', 'data-on'), 'true');
   const events = await rowsOf(page);

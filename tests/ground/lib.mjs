@@ -167,13 +167,14 @@ export function upgradeRequest(bridge, origin) {
 
 // ---- The browser -----------------------------------------------------------------------------
 
-export async function launchBrowser() {
+export async function launchBrowser(extraArgs = []) {
   return chromium.launch({
     executablePath: chromiumPath,
     headless: true,
     args: ['--no-sandbox', '--disable-gpu', '--disable-background-networking',
       '--disable-dev-shm-usage', '--disable-extensions', '--disable-component-update',
-      '--disable-default-apps', '--disable-sync', '--no-first-run', '--mute-audio'],
+      '--disable-default-apps', '--disable-sync', '--no-first-run', '--mute-audio',
+      ...extraArgs],
   });
 }
 
@@ -181,7 +182,9 @@ export async function launchBrowser() {
 export async function openConsole(browser, url) {
   const page = await browser.newPage({ viewport: { width: 1400, height: 1100 } });
   page.errors = [];
+  page.consoleErrors = [];   // a refused resource, a CSP violation, a failed WebSocket …
   page.on('pageerror', (e) => page.errors.push(e.message));
+  page.on('console', (m) => { if (m.type() === 'error') { page.consoleErrors.push(m.text()); } });
   await page.goto(url);
   return page;
 }

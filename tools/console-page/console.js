@@ -126,7 +126,7 @@ function makePlot(id, title, labels, extraAxes) {
   const plot = new uPlot({
     title, width: el.clientWidth || 700, height: 170,
     series: [{ label: 't [s]' }, ...labels],
-    axes: [{}, {}, ...(extraAxes || [])],
+    axes: [{}, { size: 64 }, ...(extraAxes || [])],   // room for "-5,000"
     scales: { x: { time: false } },
   }, data, el);
   return { plot, data };
