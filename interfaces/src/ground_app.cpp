@@ -51,28 +51,34 @@ std::string summaryOf(const Feed& feed, const ServerReport& r, const McapWriter*
   return s.str();
 }
 
+// The dictionary, the page folder and a replay file, checked before anything starts: "" or
+// the usage error (one line).
+std::string loadInputs(const GroundOptions& o, std::optional<Dictionary>& dictionary,
+                       std::uint64_t& replay_messages) {
+  const std::optional<std::string> text = readText(o.dictionary, kMaxDictionary);
+  if (!text) {
+    return "cannot read the dictionary " + o.dictionary.string();
+  }
+  std::string error;
+  dictionary = Dictionary::parse(*text, &error);
+  if (!dictionary) {
+    return o.dictionary.string() + ": " + error;
+  }
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(o.server.page_dir / "index.html", ec)) {
+    return "no index.html in the page folder " + o.server.page_dir.string();
+  }
+  return o.replay ? Replay::check(*o.replay, &replay_messages) : std::string();
+}
+
 }  // namespace
 
 GroundOutcome runGround(const GroundOptions& o, const volatile std::sig_atomic_t* stop,
                         std::ostream& out) {
-  const std::optional<std::string> text = readText(o.dictionary, kMaxDictionary);
-  if (!text) {
-    return {kUsage, "cannot read the dictionary " + o.dictionary.string()};
-  }
-  std::string error;
-  const std::optional<Dictionary> dictionary = Dictionary::parse(*text, &error);
-  if (!dictionary) {
-    return {kUsage, o.dictionary.string() + ": " + error};
-  }
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(o.server.page_dir / "index.html", ec)) {
-    return {kUsage, "no index.html in the page folder " + o.server.page_dir.string()};
-  }
+  std::optional<Dictionary> dictionary;
   std::uint64_t recorded_messages = 0;
-  if (o.replay) {
-    if (std::string e = Replay::check(*o.replay, &recorded_messages); !e.empty()) {
-      return {kUsage, e};
-    }
+  if (std::string e = loadInputs(o, dictionary, recorded_messages); !e.empty()) {
+    return {kUsage, e};
   }
   std::unique_ptr<McapWriter> recorder;
   if (o.record) {

@@ -352,67 +352,98 @@ const CommandIn* Annotator::command(std::uint32_t seq) const {
   return it == commands_.end() ? nullptr : &it->second;
 }
 
+namespace {
+
+json statePage(const json& m) {
+  json page = json::object();
+  if (const auto q = quatAt(m, "q_NB")) {
+    page["euler321_deg"] = eulerDeg(*q);
+  }
+  if (const auto w = vecAt(m, "omega_BN_B")) {
+    page["omega_deg_s"] = vec(*w * kDegPerRad);
+  }
+  return page;
+}
+
+json targetPage(const json& m) {
+  const auto q = quatAt(m, "q_ND");
+  return q ? json{{"euler321_deg", eulerDeg(*q)}} : json::object();
+}
+
+json telemetryPage(const json& m) {
+  json page = json::object();
+  if (const auto a = numberAt(m, "error_angle")) {
+    page["error_angle_deg"] = *a * kDegPerRad;
+  }
+  if (const auto mode = unsignedAt<std::uint8_t>(m, "mode")) {
+    page["mode_name"] = modeName(*mode);
+  }
+  return page;
+}
+
+json eventPage(const json& m, const Dictionary& d) {
+  json page = json::object();
+  if (const auto s = unsignedAt<std::uint8_t>(m, "severity")) {
+    page["severity_name"] = severityName(*s);
+  }
+  if (const auto id = unsignedAt<std::uint16_t>(m, "id")) {
+    const EventSpec* e = d.event(*id);
+    page["name"] = e != nullptr ? json(e->name) : json();
+  }
+  return page;
+}
+
+}  // namespace
+
+json Annotator::responsePage(const json& m) const {
+  const auto r = responseFromJson(m);
+  if (!r) {
+    return json::object();
+  }
+  const CommandIn* sent = command(r->seq);
+  json page = responseJson(*r, sent, dictionary_);
+  if (sent == nullptr) {
+    return page;
+  }
+  page["command"] = commandJson(*sent, dictionary_);
+  // The attitude a slew commands, by the opcode's contract (3-2-1 angles in args 0-2).
+  if (r->status == CommandStatus::Ok &&
+      sent->opcode == static_cast<std::uint16_t>(Opcode::SlewTo)) {
+    page["target_euler321_deg"] = {{"roll", sent->args[0] * kDegPerRad},
+                                   {"pitch", sent->args[1] * kDegPerRad},
+                                   {"yaw", sent->args[2] * kDegPerRad}};
+  }
+  return page;
+}
+
 void Annotator::annotate(TopicId topic, json& m) {
   if (!m.is_object()) {
     return;
   }
-  json page = json::object();
   switch (topic) {
     case TopicId::State:
-      if (const auto q = quatAt(m, "q_NB")) {
-        page["euler321_deg"] = eulerDeg(*q);
-      }
-      if (const auto w = vecAt(m, "omega_BN_B")) {
-        page["omega_deg_s"] = vec(*w * kDegPerRad);
-      }
+      m["page"] = statePage(m);
       break;
     case TopicId::Target:
-      if (const auto q = quatAt(m, "q_ND")) {
-        page["euler321_deg"] = eulerDeg(*q);
-      }
+      m["page"] = targetPage(m);
       break;
     case TopicId::Telemetry:
-      if (const auto a = numberAt(m, "error_angle")) {
-        page["error_angle_deg"] = *a * kDegPerRad;
-      }
-      if (const auto mode = unsignedAt<std::uint8_t>(m, "mode")) {
-        page["mode_name"] = modeName(*mode);
-      }
+      m["page"] = telemetryPage(m);
+      break;
+    case TopicId::CommandResponse:
+      m["page"] = responsePage(m);
+      break;
+    case TopicId::Event:
+      m["page"] = eventPage(m, dictionary_);
       break;
     case TopicId::Command:
       if (const auto c = commandFromJson(m)) {
         noteCommand(*c);
       }
-      return;
-    case TopicId::CommandResponse:
-      if (const auto r = responseFromJson(m)) {
-        const CommandIn* sent = command(r->seq);
-        page = responseJson(*r, sent, dictionary_);
-        if (sent != nullptr) {
-          page["command"] = commandJson(*sent, dictionary_);
-        }
-        // The attitude a slew commands, by the opcode's contract (3-2-1 angles in args 0-2).
-        if (sent != nullptr && r->status == CommandStatus::Ok &&
-            sent->opcode == static_cast<std::uint16_t>(Opcode::SlewTo)) {
-          page["target_euler321_deg"] = {{"roll", sent->args[0] * kDegPerRad},
-                                         {"pitch", sent->args[1] * kDegPerRad},
-                                         {"yaw", sent->args[2] * kDegPerRad}};
-        }
-      }
-      break;
-    case TopicId::Event:
-      if (const auto s = unsignedAt<std::uint8_t>(m, "severity")) {
-        page["severity_name"] = severityName(*s);
-      }
-      if (const auto id = unsignedAt<std::uint16_t>(m, "id")) {
-        const EventSpec* e = dictionary_.event(*id);
-        page["name"] = e != nullptr ? json(e->name) : json();
-      }
       break;
     case TopicId::Torque:
-      return;
+      break;
   }
-  m["page"] = page;
 }
 
 }  // namespace acs::bus

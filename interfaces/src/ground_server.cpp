@@ -162,13 +162,17 @@ class Server::Impl {
     std::unique_ptr<net::steady_timer> timer;
     SteadyClock::time_point sent;
   };
+  void allowNames();
   void accept();
   void tick();
   void shutdown();
   bool hostAllowed(const Request& req) const;
   bool originAllowed(const Request& req) const;
   std::optional<Response> refusal(const Request& req, bool needs_origin);
+  std::optional<std::pair<http::status, std::string>> commandRefusal(const Request& req) const;
   void command(const std::shared_ptr<HttpSession>& session, const Request& req);
+  void awaitResponse(const std::shared_ptr<HttpSession>& session, const Request& req,
+                     const CommandIn& c);
   void answer(std::uint32_t seq, http::status status, const json& body);
   Response staticFile(const Request& req) const;
   std::string status() const;
@@ -406,8 +410,13 @@ std::string Server::Impl::listen() {
            ec.message();
   }
   options_.port = acceptor_.local_endpoint().port();
-  // The names the page may be reached by: its address (and localhost on loopback), plus the
-  // origins given. A browser omits port 80.
+  allowNames();
+  return {};
+}
+
+// The names the page may be reached by: its address (and localhost on loopback), plus the
+// origins given. A browser omits port 80.
+void Server::Impl::allowNames() {
   const std::string port = ":" + std::to_string(options_.port);
   std::vector<std::string> names{options_.listen};
   if (isLoopback(options_.listen)) {
@@ -426,7 +435,6 @@ std::string Server::Impl::listen() {
     origins_.push_back(o);
     hosts_.push_back(o.substr(o.find("://") + 3));
   }
-  return {};
 }
 
 void Server::Impl::run(const volatile std::sig_atomic_t* stop) {
@@ -633,32 +641,41 @@ std::string Server::Impl::status() const {
                    {"commands_pending", pending_.size()}});
 }
 
-void Server::Impl::command(const std::shared_ptr<HttpSession>& session, const Request& req) {
-  const auto fail = [&](http::status s, const std::string& e) {
-    ++(s == http::status::unauthorized ? report_.refused : report_.bad_requests);
-    session->reply(respond(req, s, errorBody(e)));
-  };
+std::optional<std::pair<http::status, std::string>> Server::Impl::commandRefusal(
+    const Request& req) const {
+  using Refusal = std::pair<http::status, std::string>;
   if (!options_.token.empty()) {
     const std::string auth(req[http::field::authorization]);
     const std::string bearer = "Bearer ";
     if (auth.rfind(bearer, 0) != 0 || !sameSecret(auth.substr(bearer.size()), options_.token)) {
-      return fail(http::status::unauthorized,
-                  "this bridge takes commands only with its token (Authorization: Bearer …)");
+      return Refusal{http::status::unauthorized,
+                     "this bridge takes commands only with its token (Authorization: Bearer …)"};
     }
   }
   if (link_ == nullptr) {
-    return fail(http::status::service_unavailable, "a replay has no bus: commands are refused");
+    return Refusal{http::status::service_unavailable, "a replay has no bus: commands are refused"};
   }
   if (req[http::field::content_type].substr(0, 16) != "application/json") {
-    return fail(http::status::unsupported_media_type, "a command is sent as application/json");
-  }
-  const DecodedCommand decoded = decodeCommand(req.body(), dictionary_);
-  if (!decoded.command) {
-    return fail(http::status::bad_request, decoded.error);
+    return Refusal{http::status::unsupported_media_type, "a command is sent as application/json"};
   }
   if (pending_.size() >= options_.max_pending_commands) {
-    return fail(http::status::service_unavailable,
-                std::to_string(pending_.size()) + " commands await their answers; retry later");
+    return Refusal{http::status::service_unavailable,
+                   std::to_string(pending_.size()) + " commands await their answers; retry later"};
+  }
+  return std::nullopt;
+}
+
+void Server::Impl::command(const std::shared_ptr<HttpSession>& session, const Request& req) {
+  auto refusal = commandRefusal(req);
+  const DecodedCommand decoded =
+      refusal ? DecodedCommand{} : decodeCommand(req.body(), dictionary_);
+  if (!refusal && !decoded.command) {
+    refusal = {http::status::bad_request, decoded.error};
+  }
+  if (refusal) {
+    ++(refusal->first == http::status::unauthorized ? report_.refused : report_.bad_requests);
+    session->reply(respond(req, refusal->first, errorBody(refusal->second)));
+    return;
   }
   CommandIn c = *decoded.command;
   c.seq = next_seq_++;
@@ -671,6 +688,12 @@ void Server::Impl::command(const std::shared_ptr<HttpSession>& session, const Re
     return;
   }
   ++report_.commands_sent;
+  awaitResponse(session, req, c);
+}
+
+// The answer comes with the response (onResponse) or, after the timeout, as LOST.
+void Server::Impl::awaitResponse(const std::shared_ptr<HttpSession>& session, const Request& req,
+                                 const CommandIn& c) {
   auto timer = std::make_unique<net::steady_timer>(io_);
   timer->expires_after(std::chrono::duration_cast<SteadyClock::duration>(
       std::chrono::duration<double>(options_.command_timeout_s)));

@@ -3,7 +3,8 @@
 // the bus part of it (write to the bridge's receipt, from the recording); the bridge's CPU
 // and memory with 1 and with 4 pages open; the recording's size per minute.
 //   ACS_GROUND_DOMAIN=N node build/tests/ground/node/bench.mjs [SECONDS per phase, default 60]
-import { readFileSync, rmSync } from 'node:fs';
+import { mkdirSync, readFileSync, rmSync } from 'node:fs';
+import os from 'node:os';
 import path from 'node:path';
 
 import {
@@ -30,7 +31,7 @@ function spread(values) {
 }
 
 async function phase(bridge, pages) {
-  await sleep(5000);   // warm-up: history sent, plots filled
+  await sleep(10000);   // warm-up: history sent and drawn
   await Promise.all(pages.map((p) => p.evaluate(() => { window.acsConsole.latencies.length = 0; })));
   const pid = bridge.proc.pid;
   const t0 = Date.now();
@@ -45,11 +46,11 @@ async function phase(bridge, pages) {
   return { latency: spread(latencies), cpu, rss };
 }
 
+mkdirSync(artifacts, { recursive: true });
 rmSync(recording, { force: true });
 const fsw = start('acs-fsw', [`${bin}/acs-fsw`, '--domain', domain, '--error', 'manifold', '--quiet']);
 const plant = start('acs-plant', [`${bin}/acs-plant`, '--domain', domain, '--mode', 'realtime',
   '--duration', String(4 * seconds + 120), '--error', 'manifold', '--target-euler-deg', '30,20,-40']);
-await plant.waitFor(/FSW found/, 30000);
 const bridge = await startBridge(['--domain', domain, '--record', recording]);
 await waitForStates(bridge);
 const browser = await launchBrowser();
@@ -67,7 +68,7 @@ try {
   const bus = spread(states.filter((m) => m.publishTime > 0n).map((m) => Number(m.logTime - m.publishTime) / 1e6));
   const minutes = Number(states[states.length - 1].logTime - states[0].logTime) / 60e9;
   const f = (x) => x.toFixed(1);
-  console.log(`phases of ${seconds} s, 50 Hz states; latency = plant's write -> value in the page's DOM`);
+  console.log(`phases of ${seconds} s, 50 Hz states; latency = plant's write -> value in the page's DOM; load average at the end ${os.loadavg().map((l) => l.toFixed(1)).join(' ')} on ${os.cpus().length} cores`);
   for (const [name, r] of [['1 page ', one], ['4 pages', four]]) {
     console.log(`${name}: latency median ${f(r.latency.median)} ms p99 ${f(r.latency.p99)} ms max ${f(r.latency.max)} ms (${r.latency.n} states); bridge CPU ${f(100 * r.cpu)} % of a core, RSS max ${f(r.rss)} MiB`);
   }

@@ -56,6 +56,8 @@ class Annotator {
   const CommandIn* command(std::uint32_t seq) const;
 
  private:
+  nlohmann::json responsePage(const nlohmann::json& message) const;
+
   static constexpr std::size_t kRemembered = 256;
   const Dictionary& dictionary_;
   std::map<std::uint32_t, CommandIn> commands_;
