@@ -1,5 +1,6 @@
 #include "acs/bus/ground_command.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -23,16 +24,10 @@ std::string number(double x) {
 }
 
 bool isName(const std::string& s, bool upper) {
-  if (s.empty() || s.size() > kMaxName) {
-    return false;
-  }
-  for (const char c : s) {
+  return !s.empty() && s.size() <= kMaxName && std::all_of(s.begin(), s.end(), [upper](char c) {
     const bool letter = upper ? (c >= 'A' && c <= 'Z') : (c >= 'a' && c <= 'z');
-    if (!letter && !(c >= '0' && c <= '9') && c != '_') {
-      return false;
-    }
-  }
-  return true;
+    return letter || (c >= '0' && c <= '9') || c == '_';
+  });
 }
 
 // The degree form of an SI angle unit ("rad/s" -> "deg/s"); empty for other units.
@@ -55,6 +50,26 @@ std::optional<double> finiteNumber(const json& v) {
   return std::nullopt;
 }
 
+// An optional range bound of an argument; "" or why it is not one.
+std::string parseBound(const json& a, const char* key, std::optional<double>& bound) {
+  if (!a.contains(key)) {
+    return {};
+  }
+  bound = finiteNumber(a[key]);
+  return bound ? std::string() : "\"" + std::string(key) + "\" must be a finite number";
+}
+
+std::string parseFlag(const json& a, const char* key, bool& flag) {
+  if (!a.contains(key)) {
+    return {};
+  }
+  if (!a[key].is_boolean()) {
+    return "\"" + std::string(key) + "\" must be true or false";
+  }
+  flag = a[key].get<bool>();
+  return {};
+}
+
 // One argument of the dictionary; "" or why it is not one.
 std::string parseArgument(const json& a, ArgumentSpec& spec) {
   if (!a.is_object() || !a.contains("name") || !a["name"].is_string() ||
@@ -68,21 +83,11 @@ std::string parseArgument(const json& a, ArgumentSpec& spec) {
     }
     spec.unit = a["unit"].get<std::string>();
   }
-  for (const char* bound : {"min", "max"}) {
-    if (a.contains(bound)) {
-      const std::optional<double> x = finiteNumber(a[bound]);
-      if (!x) {
-        return "argument " + spec.name + ": \"" + bound + "\" must be a finite number";
-      }
-      (bound[1] == 'i' ? spec.min : spec.max) = x;
-    }
-  }
-  for (const char* flag : {"min_exclusive", "max_exclusive"}) {
-    if (a.contains(flag)) {
-      if (!a[flag].is_boolean()) {
-        return "argument " + spec.name + ": \"" + flag + "\" must be true or false";
-      }
-      (flag[1] == 'i' ? spec.min_exclusive : spec.max_exclusive) = a[flag].get<bool>();
+  for (const std::string& e : {parseBound(a, "min", spec.min), parseBound(a, "max", spec.max),
+                               parseFlag(a, "min_exclusive", spec.min_exclusive),
+                               parseFlag(a, "max_exclusive", spec.max_exclusive)}) {
+    if (!e.empty()) {
+      return "argument " + spec.name + ": " + e;
     }
   }
   if (spec.min && spec.max && *spec.min > *spec.max) {

@@ -31,7 +31,7 @@ void Feed::accept(TopicId topic, json message, std::uint64_t receive_ns, std::ui
   const json m = {{"topic", topicName(topic)},
                   {"t", t_ms},
                   {"src_t", source_ns != 0 ? json(static_cast<double>(source_ns) * 1e-6) : json()},
-                  {"data", std::move(message)}};
+                  {"data", message}};
   pending_.emplace_back(topic, Entry{t_ms, std::make_shared<const std::string>(m.dump())});
 }
 
@@ -74,7 +74,8 @@ Batch Feed::takeBatch() {
         responses_.push_back(std::move(entry));
         break;
       case TopicId::Target:
-        target_.assign(1, std::move(entry));
+        target_.clear();  // the newest only
+        target_.push_back(std::move(entry));
         break;
       default:
         timed_bytes_ += entry.text->size();

@@ -66,13 +66,19 @@ Response respond(const Request& req, http::status status, std::string body,
 }
 
 const char* mimeOf(const std::filesystem::path& p) {
+  static const std::pair<const char*, const char*> types[] = {
+      {".html", "text/html; charset=utf-8"},
+      {".js", "text/javascript; charset=utf-8"},
+      {".css", "text/css; charset=utf-8"},
+      {".json", "application/json"},
+      {".svg", "image/svg+xml"},
+      {".png", "image/png"}};
   const std::string ext = p.extension().string();
-  if (ext == ".html") return "text/html; charset=utf-8";
-  if (ext == ".js" || ext == ".mjs") return "text/javascript; charset=utf-8";
-  if (ext == ".css") return "text/css; charset=utf-8";
-  if (ext == ".json") return "application/json";
-  if (ext == ".svg") return "image/svg+xml";
-  if (ext == ".png") return "image/png";
+  for (const auto& [extension, type] : types) {
+    if (ext == extension) {
+      return type;
+    }
+  }
   return nullptr;
 }
 
@@ -145,7 +151,15 @@ class Server::Impl {
   void countDropped() { ++report_.dropped; }
   void countBad() { ++report_.bad_requests; }
   std::size_t backlog() const { return options_.client_backlog; }
+  std::uint16_t port() const { return options_.port; }
+  void setLink(CommandLink* link) { link_ = link; }
+  //! From any thread: handled on the server's.
+  void deliver(const CommandResponse& r) {
+    net::post(io_, [this, r] { onResponse(r); });
+  }
+  ServerReport report() const { return report_; }
 
+ private:
   net::io_context io_{1};  // first member: it outlives every session and timer below
   ServerOptions options_;
   const Dictionary& dictionary_;
@@ -153,7 +167,6 @@ class Server::Impl {
   CommandLink* link_ = nullptr;
   ServerReport report_;
 
- private:
   struct Pending {
     std::shared_ptr<HttpSession> session;
     unsigned version;
@@ -228,7 +241,7 @@ class PageSession : public std::enable_shared_from_this<PageSession> {
       close();
       return;
     }
-    queue_.push_back(Queued{text, live});
+    queue_.emplace_back(text, live);
     live_queued_ += live ? 1 : 0;
     if (!writing_) {
       write();
@@ -243,11 +256,6 @@ class PageSession : public std::enable_shared_from_this<PageSession> {
   bool closed() const { return closed_; }
 
  private:
-  struct Queued {
-    Batch text;
-    bool live;
-  };
-
   void read() {
     ws_.async_read(in_, [self = shared_from_this()](beast::error_code ec, std::size_t) {
       if (ec) {
@@ -262,9 +270,9 @@ class PageSession : public std::enable_shared_from_this<PageSession> {
   void write() {
     writing_ = true;
     ws_.text(true);
-    ws_.async_write(net::buffer(*queue_.front().text),
+    ws_.async_write(net::buffer(*queue_.front().first),
                     [self = shared_from_this()](beast::error_code ec, std::size_t) {
-                      self->live_queued_ -= self->queue_.front().live ? 1 : 0;
+                      self->live_queued_ -= self->queue_.front().second ? 1 : 0;
                       self->queue_.pop_front();
                       self->writing_ = false;
                       if (ec) {
@@ -279,7 +287,7 @@ class PageSession : public std::enable_shared_from_this<PageSession> {
   Server::Impl& server_;
   Request request_;
   beast::flat_buffer in_;
-  std::deque<Queued> queue_;
+  std::deque<std::pair<Batch, bool>> queue_;  //!< texts to send, each live or not
   std::size_t live_queued_ = 0;
   bool writing_ = false;
   bool closed_ = false;
@@ -417,13 +425,13 @@ std::string Server::Impl::listen() {
 // The names the page may be reached by: its address (and localhost on loopback), plus the
 // origins given. A browser omits port 80.
 void Server::Impl::allowNames() {
-  const std::string port = ":" + std::to_string(options_.port);
+  const std::string suffix = ":" + std::to_string(options_.port);
   std::vector<std::string> names{options_.listen};
   if (isLoopback(options_.listen)) {
     names.emplace_back("localhost");
   }
   for (const std::string& n : names) {
-    hosts_.push_back(n + port);
+    hosts_.push_back(n + suffix);
     if (options_.port == 80) {
       hosts_.push_back(n);
     }
@@ -570,7 +578,7 @@ void Server::Impl::route(const std::shared_ptr<HttpSession>& session, Request&& 
   } catch (const std::exception& e) {
     // A last guard: whatever went wrong with this request, the bridge keeps serving.
     ++report_.bad_requests;
-    session->reply(respond(req, http::status::internal_server_error, errorBody(e.what())));
+    session->reply(respond(11, false, http::status::internal_server_error, errorBody(e.what())));
   }
 }
 
@@ -666,15 +674,15 @@ std::optional<std::pair<http::status, std::string>> Server::Impl::commandRefusal
 }
 
 void Server::Impl::command(const std::shared_ptr<HttpSession>& session, const Request& req) {
-  auto refusal = commandRefusal(req);
+  auto refused = commandRefusal(req);
   const DecodedCommand decoded =
-      refusal ? DecodedCommand{} : decodeCommand(req.body(), dictionary_);
-  if (!refusal && !decoded.command) {
-    refusal = {http::status::bad_request, decoded.error};
+      refused ? DecodedCommand{} : decodeCommand(req.body(), dictionary_);
+  if (!refused && !decoded.command) {
+    refused = {http::status::bad_request, decoded.error};
   }
-  if (refusal) {
-    ++(refusal->first == http::status::unauthorized ? report_.refused : report_.bad_requests);
-    session->reply(respond(req, refusal->first, errorBody(refusal->second)));
+  if (refused) {
+    ++(refused->first == http::status::unauthorized ? report_.refused : report_.bad_requests);
+    session->reply(respond(req, refused->first, errorBody(refused->second)));
     return;
   }
   CommandIn c = *decoded.command;
@@ -738,12 +746,10 @@ Server::Server(const ServerOptions& options, const Dictionary& dictionary, Feed&
     : impl_(std::make_unique<Impl>(options, dictionary, feed)) {}
 Server::~Server() = default;
 std::string Server::listen() { return impl_->listen(); }
-std::uint16_t Server::port() const { return impl_->options_.port; }
-void Server::setCommandLink(CommandLink* link) { impl_->link_ = link; }
-void Server::deliver(const CommandResponse& response) {
-  net::post(impl_->io_, [impl = impl_.get(), response] { impl->onResponse(response); });
-}
+std::uint16_t Server::port() const { return impl_->port(); }
+void Server::setCommandLink(CommandLink* link) { impl_->setLink(link); }
+void Server::deliver(const CommandResponse& response) { impl_->deliver(response); }
 void Server::run(const volatile std::sig_atomic_t* stop) { impl_->run(stop); }
-ServerReport Server::report() const { return impl_->report_; }
+ServerReport Server::report() const { return impl_->report(); }
 
 }  // namespace acs::bus

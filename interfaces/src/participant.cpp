@@ -40,9 +40,7 @@ TopicQos qosOf(TopicId topic) {
       return {true, true, 16};
     case TopicId::Target:
       return {true, true, 1};  // a late or restarted FSW gets the target in force
-    case TopicId::Command:
-      // Volatile: a restarted FSW must never get an old command again.
-      return {true, false, 32};
+    case TopicId::Command:     // volatile: a restarted FSW must never get an old command again
     case TopicId::CommandResponse:
       return {true, false, 32};
     case TopicId::Event:

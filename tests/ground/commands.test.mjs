@@ -42,10 +42,13 @@ after(async () => {
   await stopAll([bridge, guarded, probe]);
 });
 
-//! The arguments the probe received for command seq, as IEEE-754 bit patterns.
+//! The arguments the probe received for command seq, as IEEE-754 bit patterns (its line
+//! may come through its pipe after the answer came through the bridge).
 function receivedBits(seq) {
-  const line = probe.out.split('\n').find((l) => l.startsWith(`command ${seq} `));
-  return line ? line.split(' ').slice(3) : null;
+  return waitUntil(() => {
+    const line = probe.out.split('\n').find((l) => l.startsWith(`command ${seq} `));
+    return line && line.split(' ').slice(3);
+  }, 5000, `the probe's line for command ${seq}`);
 }
 function bitsOf(x) {
   const view = new DataView(new ArrayBuffer(8));
@@ -58,7 +61,7 @@ test('each command gets its one answer: OK, BAD_ARGUMENT with its reason, UNKNOW
   assert.equal(ok.status, 200);
   assert.equal(ok.json.status, 'OK');
   assert.equal(ok.json.name, 'SET_GAINS');
-  assert.deepEqual(receivedBits(ok.json.seq), [2e4, 5e4, 0, 0, 0, 0].map(bitsOf));
+  assert.deepEqual(await receivedBits(ok.json.seq), [2e4, 5e4, 0, 0, 0, 0].map(bitsOf));
 
   const bad = await postCommand(bridge, { opcode: 'SET_GAINS', args: { k_q: -1, k_w: 5e4 } });
   assert.equal(bad.json.status, 'BAD_ARGUMENT');
@@ -97,7 +100,7 @@ test('the command panel sends a slew in degrees and shows its answer, event and 
   const result = await textOf(page, 'cmd-result');
   const seq = Number(result.match(/SLEW_TO seq ([0-9]+): OK/)[1]);
   // The bridge converted each degree value once, to x * pi / 180 (computed here).
-  assert.deepEqual(receivedBits(seq),
+  assert.deepEqual(await receivedBits(seq),
     [...Object.values(typed).map((v) => v * (Math.PI / 180)), 0].map(bitsOf));
   // The stream brings the response and the probe's event to every page.
   await waitUntil(async () => (await page.$$eval('#responses tr', (r) => r.map((tr) => tr.textContent)))

@@ -21,6 +21,8 @@ class GroundBus : public CommandLink {
   GroundBus(const BusOptions& options, Feed& feed,
             std::function<void(const CommandResponse&)> on_response);
   ~GroundBus() override;
+  GroundBus(const GroundBus&) = delete;
+  GroundBus& operator=(const GroundBus&) = delete;
 
   bool ok() const { return error_.empty(); }
   const std::string& error() const { return error_; }

@@ -19,7 +19,10 @@ namespace acs::bus {
 //! Where commands go: the bus, or nowhere (a replay).
 class CommandLink {
  public:
+  CommandLink() = default;
   virtual ~CommandLink() = default;
+  CommandLink(const CommandLink&) = delete;
+  CommandLink& operator=(const CommandLink&) = delete;
   //! Writes the command; false, and nothing written, when no FSW reads commands.
   virtual bool send(const CommandIn& command) = 0;
 };
