@@ -32,6 +32,7 @@ endforeach()
 math(EXPR ground_domain "${ACS_TEST_DOMAIN_BASE} + 9")
 set(ground_env
   "ACS_BIN=${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
+  "ACS_NODE=${NODE}"
   "ACS_GROUND_DOMAIN=${ground_domain}"
   "ACS_GROUND_ARTIFACTS=${CMAKE_CURRENT_BINARY_DIR}/artifacts")
 # acs_add_ground_test(NAME FILE [--e2e]): one browser test file as a CTest test.

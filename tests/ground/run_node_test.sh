@@ -24,4 +24,4 @@ if [ "$e2e" = 1 ] && [ "${ACS_GROUND_E2E:-0}" != 1 ]; then
   exit 77
 fi
 mkdir -p "${ACS_GROUND_ARTIFACTS:?}"
-exec node --test --test-reporter=spec "$1"
+exec "${ACS_NODE:-node}" --test --test-reporter=spec "$1"
