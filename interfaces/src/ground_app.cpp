@@ -12,9 +12,6 @@ namespace acs::bus {
 
 namespace {
 
-constexpr int kUsage = 2;  // tools/cli/exit_codes.hpp: a bad input file, found before any work
-constexpr int kFailure = 1;
-
 std::optional<std::string> readText(const std::filesystem::path& path, std::size_t limit) {
   std::ifstream in(path, std::ios::binary);
   std::string text(limit + 1, '\0');
@@ -78,13 +75,13 @@ GroundOutcome runGround(const GroundOptions& o, const volatile std::sig_atomic_t
   std::optional<Dictionary> dictionary;
   std::uint64_t recorded_messages = 0;
   if (std::string e = loadInputs(o, dictionary, recorded_messages); !e.empty()) {
-    return {kUsage, e};
+    return {GroundEnd::BadInput, e};
   }
   std::unique_ptr<McapWriter> recorder;
   if (o.record) {
     recorder = std::make_unique<McapWriter>(*o.record, "acs-ground");
     if (!recorder->ok()) {
-      return {kFailure, recorder->error()};
+      return {GroundEnd::Failed, recorder->error()};
     }
   }
   Feed feed(*dictionary, o.feed, recorder.get());
@@ -99,7 +96,7 @@ GroundOutcome runGround(const GroundOptions& o, const volatile std::sig_atomic_t
   }
   Server server(serverOptions, *dictionary, feed);
   if (std::string e = server.listen(); !e.empty()) {
-    return {kFailure, e};
+    return {GroundEnd::Failed, e};
   }
   // The bus after the server: it is destroyed first, so no response reaches a dead server.
   std::unique_ptr<GroundBus> bus;
@@ -107,7 +104,7 @@ GroundOutcome runGround(const GroundOptions& o, const volatile std::sig_atomic_t
     bus = std::make_unique<GroundBus>(o.bus, feed,
                                       [&server](const CommandResponse& r) { server.deliver(r); });
     if (!bus->ok()) {
-      return {kFailure, bus->error()};
+      return {GroundEnd::Failed, bus->error()};
     }
     server.setCommandLink(bus.get());
   }
@@ -120,9 +117,9 @@ GroundOutcome runGround(const GroundOptions& o, const volatile std::sig_atomic_t
   replay.reset();
   const ServerReport report = server.report();
   if (recorder && !recorder->close()) {
-    return {kFailure, recorder->error()};
+    return {GroundEnd::Failed, recorder->error()};
   }
-  return {0, summaryOf(feed, report, recorder.get())};
+  return {GroundEnd::Stopped, summaryOf(feed, report, recorder.get())};
 }
 
 }  // namespace acs::bus

@@ -228,9 +228,11 @@ test('bad flags and a non-loopback listener without a token are refused at start
   const cases = [
     [['--listen', '198.18.7.2'], /--listen 198\.18\.7\.2 is not a loopback address: give --token-file FILE/],
     [['--listen', '0.0.0.0'], /is not a loopback address/],
-    [['--listen', 'localhost'], /not IPv4/],
+    [['--listen', 'localhost'], /'localhost' is not an IPv4 address/],
     [['--token-file', path.join(work, 'short')], /16-256 printable characters/],
-    [['--port', '70000'], /--port/],
+    [['--port', '70000'], /--port.*'70000' is not a whole number in \[0, 65535\]/],
+    [['--replay-speed', '0x10'], /--replay-speed.*not a decimal number in \[0\.1, 100\]/],
+    [['--mode', 'realtime'], /--mode/],
     [['--origin', 'https://x/y'], /is not http:\/\/HOST\[:PORT\]/],
     [['--record', path.join(work, 'a.mcap'), '--replay', tokenFile], /exclude each other/],
     [['--replay', tokenFile], /not an MCAP file/],

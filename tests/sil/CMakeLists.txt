@@ -1,10 +1,10 @@
 # SIL over real Fast DDS processes. Each test uses its own domain (two pairs on one domain
 # would cross-talk) and kills what it starts.
 add_executable(sil_probe sil_probe.cpp)
-target_link_libraries(sil_probe PRIVATE acs::bus acs_warnings)
+target_link_libraries(sil_probe PRIVATE acs::bus acs_test_support acs_warnings)
 
 set(SIL_ENV "ACS_BIN=${CMAKE_RUNTIME_OUTPUT_DIRECTORY}")
-# The tests take the domains BASE .. BASE+8. Build trees whose suites may run at the same
+# The tests take the domains BASE .. BASE+9. Build trees whose suites may run at the same
 # time on one machine need bases at least 9 apart (the presets asan and coverage have their
 # own); a domain id is at most 232 with Fast DDS's default port mapping.
 set(ACS_TEST_DOMAIN_BASE 21 CACHE STRING "First DDS domain of the SIL tests (0-224)")
@@ -28,8 +28,16 @@ acs_add_sil_test(sil_equivalence sil_equivalence.sh)
 acs_add_sil_test(sil_failures sil_failures.sh)
 acs_add_sil_test(sil_bad_input sil_bad_input.sh)
 acs_add_sil_test(sil_realtime sil_realtime.sh)
+# Its deadlines are wall-clock ones: no other test of the run beside it.
+set_tests_properties(sil_realtime PROPERTIES RUN_SERIAL TRUE)
 acs_add_sil_test(sil_netns sil_netns.sh)
+# The skip-or-fail rule of common.sh, on sil_netns.sh without ip and nft. It starts no DDS
+# process, so it takes no domain of its own (the argument is only passed on).
+add_test(NAME sil_prerequisites
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sil_prerequisites.sh ${ACS_TEST_DOMAIN_BASE})
+set_tests_properties(sil_prerequisites PROPERTIES ENVIRONMENT "${SIL_ENV}" TIMEOUT 60)
 acs_add_sil_test(fault_realtime_restart sil_faults.sh realtime-restart)
 acs_add_sil_test(fault_plant_restart sil_faults.sh plant-restart)
 acs_add_sil_test(fault_kill_fsw sil_faults.sh kill-fsw)
 acs_add_sil_test(fault_kill_plant sil_faults.sh kill-plant)
+acs_add_sil_test(sil_outputs sil_outputs.sh)

@@ -1,18 +1,19 @@
-// Processor-in-the-loop test image for QEMU mps2-an500 (Arm Cortex-M7, issue 5).
+// Processor-in-the-loop test image for QEMU mps2-an500 (Arm Cortex-M7).
 //
 // 1. Start-up self-test: .data copied, .bss zeroed, static constructors run.
 // 2. Closed loop on the target: the component and the plant (sim's RigidBodyPlant,
 //    compiled into the image) fly the 90° roll step of trial 3 with the study's default
 //    configuration for 20 s at 50 Hz. Every step prints the state and the commanded torque
-//    as exact hex floats, and the step() stack use is measured by painting the stack.
+//    as exact hex floats, and the step() stack use is measured by painting the stack and
+//    held to its budget (fsw/README.md, "Target build": 1 KiB).
 // 3. When a recorded-input table is compiled in (ACS_PIL_INPUTS_HEADER, format in
 //    pil_inputs.hpp): the open loop over the host's recorded inputs (every torque printed
 //    as hex floats) and the table's closed loops, plant and component on the target (every
 //    state and torque printed). The host compares (acs-pil-record compare).
 //
 // Exit status 0 when the closed loop converged (|q ⊖ q_d| < 0.05° at t = 20 s) with finite
-// torques, the start-up self-test passed, every table run configured and every table closed
-// loop completed with finite torques; non-zero otherwise.
+// torques and step() within its stack budget, the start-up self-test passed, every table run
+// configured and every table closed loop completed with finite torques; non-zero otherwise.
 #include <cmath>
 #include <cstdint>
 
@@ -48,10 +49,12 @@ InitCanary g_init_canary;
 acs::AttitudeControlComponent g_component;
 acs::sim::RigidBodyPlant g_plant{acs::inertiaFull()};
 
-constexpr double kH = 0.02;                  // [s] control period
-constexpr std::uint64_t kSteps = 1000;       // t = 0 ... 20 s
-constexpr double kPassDeg = 0.05;            // final geodesic error bound [deg]
-constexpr std::uint32_t kStackPaint = 4096;  // [bytes] painted below the caller's sp
+constexpr double kH = 0.02;                   // [s] control period
+constexpr std::uint64_t kSteps = 1000;        // t = 0 ... 20 s
+constexpr double kPassDeg = 0.05;             // final geodesic error bound [deg]
+constexpr std::uint32_t kStackPaint = 4096;   // [bytes] painted below the caller's sp
+constexpr std::uint32_t kStackBudget = 1024;  // [bytes] one step() call tree
+static_assert(kStackBudget < kStackPaint, "a call over the budget must still be seen whole");
 
 void lineVec(Line& line, const acs::Vec3& v) {
   line.text(" ").hexDouble(v.x()).text(" ").hexDouble(v.y()).text(" ").hexDouble(v.z());
@@ -72,7 +75,7 @@ bool startupSelfTest() {
 void printSizes() {
   Line line;
   line.text("SIZEOF AttitudeControlComponent=").dec(sizeof(acs::AttitudeControlComponent));
-  line.text(" StepOut=").dec(sizeof(acs::StepOut));
+  line.text(" StepOut=").dec(sizeof(acs::AttitudeControlComponent::Out));
   line.text(" StateIn=").dec(sizeof(acs::StateIn));
   line.text(" TargetIn=").dec(sizeof(acs::TargetIn));
   line.text(" RigidBodyPlant=").dec(sizeof(acs::sim::RigidBodyPlant));
@@ -83,12 +86,27 @@ bool finite(const acs::Vec3& v) {
   return std::isfinite(v.x()) && std::isfinite(v.y()) && std::isfinite(v.z());
 }
 
+#ifdef ACS_PIL_STACK_BALLAST
+// The stack canary image (acs_pil_stack_canary): a call that uses ACS_PIL_STACK_BALLAST
+// bytes of stack inside the measured region, which the budget check must refuse.
+[[gnu::noinline]] void stackBallast() {
+  volatile std::uint8_t ballast[ACS_PIL_STACK_BALLAST];
+  for (std::uint32_t i = 0; i < sizeof(ballast); ++i) {
+    ballast[i] = static_cast<std::uint8_t>(i);
+  }
+}
+#endif
+
 // One measured call of step(): paint, call, read the high-water mark. The three calls
 // are made from this one frame so they see the same stack pointer.
-[[gnu::noinline]] acs::StepOut measuredStep(const acs::StateIn* state, const acs::TargetIn* target,
-                                            std::uint32_t& stack_bytes) {
+[[gnu::noinline]] acs::AttitudeControlComponent::Out measuredStep(const acs::StateIn* state,
+                                                                  const acs::TargetIn* target,
+                                                                  std::uint32_t& stack_bytes) {
   acs_stack_paint(kStackPaint);
-  acs::StepOut out = g_component.step(state, target);
+#ifdef ACS_PIL_STACK_BALLAST
+  stackBallast();
+#endif
+  acs::AttitudeControlComponent::Out out = g_component.step(state, target);
   stack_bytes = acs_stack_used(kStackPaint);
   return out;
 }
@@ -115,7 +133,7 @@ bool closedLoop() {
 
   bool ok = true;
   std::uint32_t stack_max = 0;
-  acs::StepOut out;
+  acs::AttitudeControlComponent::Out out;
   for (std::uint64_t k = 0; k <= kSteps; ++k) {
     acs::StateIn state;
     state.run = 1;
@@ -127,18 +145,18 @@ bool closedLoop() {
     std::uint32_t stack_bytes = 0;
     out = measuredStep(&state, k == 0 ? &target : nullptr, stack_bytes);
     stack_max = stack_bytes > stack_max ? stack_bytes : stack_max;
-    ok = ok && out.answered && finite(out.torque.torque_B);
+    ok = ok && out.answered && finite(out.command.torque_B);
 
     Line line;
     line.text("CL ").dec(k);
     line.text(" ").hexDouble(state.q_NB.w()).text(" ").hexDouble(state.q_NB.x());
     line.text(" ").hexDouble(state.q_NB.y()).text(" ").hexDouble(state.q_NB.z());
     lineVec(line, state.omega_BN_B);
-    lineVec(line, out.torque.torque_B);
+    lineVec(line, out.command.torque_B);
     line.emit();
 
     if (k < kSteps) {
-      g_plant.advance(out.torque.torque_B, kH);  // torque held over [t_k, t_k+1)
+      g_plant.advance(out.command.torque_B, kH);  // torque held over [t_k, t_k+1)
     }
   }
 
@@ -154,9 +172,12 @@ bool closedLoop() {
   {
     Line line;
     line.text("CL-FINAL torque_Nm=");
-    lineVec(line, out.torque.torque_B);
-    line.text(" (").fixed(out.torque.torque_B.x(), 6).text(", ").fixed(out.torque.torque_B.y(), 6);
-    line.text(", ").fixed(out.torque.torque_B.z(), 6).text(")");
+    lineVec(line, out.command.torque_B);
+    line.text(" (")
+        .fixed(out.command.torque_B.x(), 6)
+        .text(", ")
+        .fixed(out.command.torque_B.y(), 6);
+    line.text(", ").fixed(out.command.torque_B.z(), 6).text(")");
     line.emit();
   }
   {
@@ -167,17 +188,21 @@ bool closedLoop() {
     line.text(" stale_steps=").dec(out.telemetry.stale_steps);
     line.emit();
   }
+  const bool stack_ok = stack_max <= kStackBudget;
   Line()
       .text("STACK step() measured_max_bytes=")
       .dec(stack_max)
       .text(" painted=")
       .dec(kStackPaint)
+      .text(" budget=")
+      .dec(kStackBudget)
+      .text(stack_ok ? " ok" : " OVER BUDGET")
       .emit();
-  const bool pass = ok && converged && tracking && stack_max < kStackPaint;
+  const bool pass = ok && converged && tracking && stack_ok;
   Line()
       .text("CL-RESULT ")
       .text(pass ? "PASS" : "FAIL")
-      .text(" (error < 0.05 deg, finite torques, TRACK)")
+      .text(" (error < 0.05 deg, finite torques, TRACK, step() stack <= 1024 B)")
       .emit();
   return pass;
 }
@@ -258,11 +283,11 @@ bool openLoop() {
       if (has_target) {
         target = targetIn(run.targets[r.target]);
       }
-      const acs::StepOut out =
+      const acs::AttitudeControlComponent::Out out =
           g_component.step(r.present ? &state : nullptr, has_target ? &target : nullptr);
       Line line;
       line.text("OL ").dec(run_index).text(" ").dec(i).text(out.answered ? " 1" : " 0");
-      lineVec(line, out.torque.torque_B);
+      lineVec(line, out.command.torque_B);
       line.emit();
     }
   }
@@ -292,8 +317,8 @@ bool closedLoopRuns() {
       state.t_s = static_cast<double>(k) * run.h;
       state.q_NB = g_plant.state().q_NB;
       state.omega_BN_B = g_plant.state().omega_BN_B;
-      acs::Vec3 torque_B = acs::Vec3::Zero();
-      if (!link.exchange(state, torque_B)) {
+      acs::TorqueOut torque;
+      if (!link.exchange(state, torque)) {
         completed = false;
         break;
       }
@@ -303,11 +328,11 @@ bool closedLoopRuns() {
       line.text(" ").hexDouble(state.q_NB.w()).text(" ").hexDouble(state.q_NB.x());
       line.text(" ").hexDouble(state.q_NB.y()).text(" ").hexDouble(state.q_NB.z());
       lineVec(line, state.omega_BN_B);
-      lineVec(line, torque_B);
+      lineVec(line, torque.torque_B);
       line.emit();
-      ok = ok && finite(torque_B);
+      ok = ok && finite(torque.torque_B);
       if (k < run.last_step) {
-        g_plant.advance(torque_B, run.h);  // torque held over [t_k, t_k+1)
+        g_plant.advance(torque.torque_B, run.h);  // torque held over [t_k, t_k+1)
       }
     }
     Line()

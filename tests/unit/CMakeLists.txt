@@ -1,7 +1,20 @@
-# Host unit tests of the flight library (SPEC §2, §5, §5.1, §7, §9, §10).
-foreach(suite so3 controller reference component)
+# Host unit tests of the flight library: SO(3), the law, the references, the component, the
+# CSM's DAP parts, the symbol check and the allocation count (fsw/README.md).
+foreach(suite so3 controller reference component component_commands gimbal imu_attitude jet_selection
+              rate_observer csm_gains)
   acs_add_cpputest(unit_${suite} SOURCES test_${suite}.cpp LIBS acs::fsw)
 endforeach()
+
+# Operations: command dispatch, the event log; the dictionary against the code, and
+# acs-dictionary's export of it, run and parsed.
+acs_add_cpputest(unit_commands SOURCES test_commands.cpp LIBS acs::fsw)
+acs_add_cpputest(unit_events SOURCES test_events.cpp LIBS acs::fsw)
+find_package(nlohmann_json 3 REQUIRED)
+acs_add_cpputest(unit_dictionary SOURCES test_dictionary.cpp
+                 LIBS acs::fsw nlohmann_json::nlohmann_json)
+target_compile_definitions(unit_dictionary PRIVATE
+                           ACS_DICTIONARY_TOOL="$<TARGET_FILE:acs-dictionary>")
+add_dependencies(unit_dictionary acs-dictionary)
 
 # Replaces the global operator new/delete, which libCppUTest already defines (leak detector):
 # a plain executable that returns non-zero on failure.
@@ -9,7 +22,7 @@ add_executable(unit_allocations test_allocations.cpp)
 target_link_libraries(unit_allocations PRIVATE acs::fsw acs_warnings)
 add_test(NAME unit_allocations COMMAND unit_allocations)
 
-# The symbol check of §9 on the library ...
+# The symbol check on the library (no heap, exception or RTTI runtime symbols) ...
 function(acs_add_symbol_check name library)
   add_test(NAME ${name}
            COMMAND ${CMAKE_COMMAND} -DNM=${CMAKE_NM} -DLIBRARY=$<TARGET_FILE:${library}>
@@ -17,17 +30,20 @@ function(acs_add_symbol_check name library)
 endfunction()
 acs_add_symbol_check(fsw_symbols acs_fsw)
 
-# ... and on a canary that calls operator new, which the check must catch: a checker that
-# stopped seeing symbols would otherwise pass silently.
-file(CONFIGURE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/symbols_canary.cpp
-     CONTENT "int* symbolsCanary() { return new int(0); }\n")
-add_library(symbols_canary STATIC ${CMAKE_CURRENT_BINARY_DIR}/symbols_canary.cpp)
+# ... and on the target check's canary (tests/target/nm_canary.cpp: new[] with its length check,
+# delete[], malloc, free, printf, abort), built for the host, which the check must catch in full: a checker
+# that stopped seeing symbols, or a list that lost an entry, would otherwise pass silently.
+# nm lists the symbols sorted by name, so they are caught in this order.
+add_library(symbols_canary STATIC ${PROJECT_SOURCE_DIR}/tests/target/nm_canary.cpp)
 acs_add_symbol_check(fsw_symbols_canary symbols_canary)
-set_tests_properties(fsw_symbols_canary PROPERTIES
-                     PASS_REGULAR_EXPRESSION "forbidden symbols referenced:.*_Znw")
+set_tests_properties(fsw_symbols_canary PROPERTIES PASS_REGULAR_EXPRESSION
+  "forbidden symbols referenced:.*: _ZdaPv.*: _Znam.*: __cxa_throw_bad_array_new_length.*: abort.*: free.*: malloc.*: printf")
 
 # The Eigen assertion hook of fsw/include/acs/eigen.hpp traps (no other suite reaches it).
 acs_add_cpputest(unit_eigen_assert SOURCES test_eigen_assert.cpp LIBS acs::fsw)
 if(ACS_COVERAGE)
   target_compile_definitions(unit_eigen_assert PRIVATE ACS_HAVE_GCOV=1)
 endif()
+
+# The allocation count and the symbol checks are fast host tests too.
+set_tests_properties(unit_allocations fsw_symbols fsw_symbols_canary PROPERTIES LABELS fast)

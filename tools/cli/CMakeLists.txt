@@ -1,6 +1,6 @@
 # The host tools users run. One options module defines the shared flags.
 find_package(CLI11 CONFIG QUIET)
-add_library(acs_options STATIC options.cpp output.cpp)
+add_library(acs_options STATIC options.cpp output.cpp stop.cpp trial_runs.cpp)
 # The bus's --mode vocabulary is a header of interfaces/ (no Fast DDS in it).
 target_include_directories(acs_options PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
                                               ${PROJECT_SOURCE_DIR}/interfaces/include)
@@ -15,9 +15,13 @@ target_link_libraries(acs-trials PRIVATE acs_options acs_warnings)
 add_executable(acs-bench acs_bench.cpp)
 target_link_libraries(acs-bench PRIVATE acs_options acs_warnings)
 
+# The sweep's ranks talk MPI (OpenMPI from Debian); only its sweep_world module includes mpi.h.
 find_package(Threads REQUIRED)
-add_executable(acs-sweep acs_sweep.cpp)
-target_link_libraries(acs-sweep PRIVATE acs_options acs_warnings Threads::Threads)
+set(MPI_CXX_SKIP_MPICXX ON)  # the C API only: MPI's C++ bindings are deprecated
+find_package(MPI REQUIRED COMPONENTS CXX)
+add_executable(acs-sweep acs_sweep.cpp sweep_options.cpp sweep_output.cpp sweep_run.cpp
+                         sweep_sample.cpp sweep_workers.cpp sweep_world.cpp)
+target_link_libraries(acs-sweep PRIVATE acs_options acs_warnings Threads::Threads MPI::MPI_CXX)
 
 add_executable(acs-fsw acs_fsw.cpp)
 target_link_libraries(acs-fsw PRIVATE acs_options acs::bus acs_warnings)
@@ -27,6 +31,11 @@ target_link_libraries(acs-plant PRIVATE acs_options acs::bus acs_warnings)
 
 add_executable(acs-bus-bench acs_bus_bench.cpp)
 target_link_libraries(acs-bus-bench PRIVATE acs_options acs::bus acs_warnings)
+
+# The operations dictionary of the flight code, as JSON for the ground side.
+find_package(nlohmann_json 3 REQUIRED)
+add_executable(acs-dictionary acs_dictionary.cpp)
+target_link_libraries(acs-dictionary PRIVATE acs_options nlohmann_json::nlohmann_json acs_warnings)
 
 # The ground console's bridge; it serves the page assembled in the build tree
 # (tools/console-page: its files and its npm packages' files).

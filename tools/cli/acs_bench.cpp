@@ -48,10 +48,10 @@ std::vector<StateIn> recordedStates(ErrorKind kind) {
   AttitudeControlComponent component;
   component.configure(c);
   sim::DirectLink link(component);
-  sim::RigidBodyPlant plant;
+  sim::IdealPlant plant;
   std::vector<StateIn> states;
   sim::runClosedLoop(link, plant, 1, sim::targetCommand(sim::studyTrials()[5], 1), sim::Timing{},
-                     [&](const StateIn& s, const Vec3&) { states.push_back(s); });
+                     [&](const StateIn& s, const TorqueOut&) { states.push_back(s); });
   return states;
 }
 
@@ -72,7 +72,7 @@ int main(int argc, char** argv) {
   const Figures clock = timeCalls(calls, [](std::size_t) {});
   std::printf("timer overhead (empty call)        median %8.1f ns (included in every figure)\n",
               clock.median_ns);
-  const Quat q_d = sim::studyTrials()[5].q_target;
+  const Quat q_d = sim::studyTrials()[5].q_ND;
   Vec3 sink = Vec3::Zero();  // consumed at the end so no call is optimized away
   for (ErrorKind kind : {ErrorKind::Euler, ErrorKind::Manifold}) {
     const std::vector<StateIn> states = recordedStates(kind);
@@ -102,7 +102,7 @@ int main(int argc, char** argv) {
       s.t_s = r.t_s;
       s.q_NB = r.q_NB;
       s.omega_BN_B = r.omega_BN_B;
-      sink += component.step(&s, nullptr).torque.torque_B;
+      sink += component.step(&s, nullptr).command.torque_B;
     });
     print("component step (manifold)", f, calls, 300);
   }

@@ -1,35 +1,54 @@
 // acs-ground: the ground console's bridge. A Fast DDS participant on every topic and an HTTP
 // and WebSocket server for the page; records to MCAP, or replays a recording without a bus.
-#include <csignal>
 #include <iostream>
 
+#include "exit_codes.hpp"
 #include "ground_flags.hpp"
+#include "stop.hpp"
 
 using namespace acs;
 
 namespace {
-volatile std::sig_atomic_t g_stop = 0;
-void requestStop(int) { g_stop = 1; }
-}  // namespace
 
-int main(int argc, char** argv) {
+std::optional<int> parse(int argc, char** argv, tools::GroundFlags& flags) {
   CLI::App app{
       "The ground console's bridge: serves the page, streams acs/state, acs/telemetry, "
       "acs/event and the command responses to it, sends its commands (POST /command) on "
       "acs/command; --record FILE writes every topic to MCAP, --replay FILE serves a "
-      "recording instead of the bus. Ends cleanly on SIGINT/SIGTERM."};
+      "recording instead of the bus. Ends cleanly on SIGINT/SIGTERM (exit 0)."};
   app.name("acs-ground");
-  tools::GroundFlags flags;
   tools::addGroundFlags(app, flags);
   if (const auto rc = tools::parseCommandLine(app, argc, argv)) {
-    return *rc;
+    return rc;
   }
   if (const std::string e = tools::finishGroundFlags(flags); !e.empty()) {
     return tools::usageError(app, e);
   }
-  std::signal(SIGINT, requestStop);
-  std::signal(SIGTERM, requestStop);
-  const bus::GroundOutcome outcome = bus::runGround(flags.options, &g_stop, std::cout);
-  (outcome.exit_code == 0 ? std::cout : std::cerr) << "acs-ground: " << outcome.summary << '\n';
-  return outcome.exit_code;
+  return std::nullopt;
+}
+
+// Stopping is the bridge's normal end, so a signal is exit 0, not 128 + N.
+int report(const bus::GroundOutcome& outcome) {
+  (outcome.end == bus::GroundEnd::Stopped ? std::cout : std::cerr)
+      << "acs-ground: " << outcome.summary << '\n';
+  switch (outcome.end) {
+    case bus::GroundEnd::Stopped:
+      return tools::exit_code::kOk;
+    case bus::GroundEnd::BadInput:
+      return tools::exit_code::kUsage;
+    case bus::GroundEnd::Failed:
+      break;
+  }
+  return tools::exit_code::kFailure;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  tools::GroundFlags flags;
+  if (const auto rc = parse(argc, argv, flags)) {
+    return *rc;
+  }
+  tools::catchStopSignals();
+  return report(bus::runGround(flags.options, tools::stopFlag(), std::cout));
 }

@@ -1,7 +1,8 @@
 #include "ground_flags.hpp"
 
-#include <cstdio>
 #include <fstream>
+
+#include "bus_options.hpp"
 
 namespace acs::tools {
 
@@ -11,13 +12,6 @@ namespace {
 
 constexpr std::size_t kMinToken = 16;
 constexpr std::size_t kMaxToken = 256;
-
-bool isIpv4(const std::string& v) {
-  unsigned a = 0, b = 0, c = 0, d = 0;
-  char end = 0;
-  return std::sscanf(v.c_str(), "%u.%u.%u.%u%c", &a, &b, &c, &d, &end) == 4 && a < 256 && b < 256 &&
-         c < 256 && d < 256;
-}
 
 // http://HOST[:PORT] and nothing more: the form a browser sends in Origin.
 bool isOrigin(const std::string& v) {
@@ -62,15 +56,13 @@ std::string readToken(const std::string& path, std::string& token) {
 
 void addGroundFlags(CLI::App& app, GroundFlags& f) {
   bus::ServerOptions& s = f.options.server;
-  addBusFlags(app, f.bus);
+  addParticipantFlags(app, f.bus);
   app.add_option("--listen", s.listen,
                  "IPv4 address to serve the page on; another than loopback needs --token-file")
-      ->check(CLI::Validator(
-          [](std::string& v) { return isIpv4(v) ? std::string() : "'" + v + "' is not IPv4"; },
-          "IPV4"))
+      ->check(ipv4Address())
       ->capture_default_str();
   app.add_option("--port", s.port, "TCP port (0: any free one, printed)")
-      ->check(CLI::Range(0, 65535))
+      ->check(wholeNumberIn(0, 65535))
       ->capture_default_str();
   app.add_option("--page-dir", f.page_dir, "The page's folder (default: the build's)");
   app.add_option("--dictionary", f.dictionary,
@@ -80,7 +72,7 @@ void addGroundFlags(CLI::App& app, GroundFlags& f) {
   app.add_option("--replay", f.replay, "Serve this MCAP recording instead of the bus")
       ->check(CLI::ExistingFile);
   app.add_option("--replay-speed", f.options.replay_speed, "Replay pace, times the recorded")
-      ->check(CLI::Range(0.1, 100.0))
+      ->check(numberIn(0.1, 100.0, true))
       ->capture_default_str();
   app.add_option("--token-file", f.token_file,
                  "File whose first line is the token every command must carry "
@@ -95,11 +87,11 @@ void addGroundFlags(CLI::App& app, GroundFlags& f) {
           "URL"));
   app.add_option("--history-s", f.options.feed.history_s,
                  "Seconds of state and telemetry a page opened late is sent")
-      ->check(CLI::Range(1.0, 3600.0))
+      ->check(numberIn(1.0, 3600.0, true))
       ->capture_default_str();
   app.add_option("--command-timeout-s", s.command_timeout_s,
                  "Wait for a command's response, then answer LOST")
-      ->check(CLI::Range(0.1, 60.0))
+      ->check(numberIn(0.1, 60.0, true))
       ->capture_default_str();
 }
 
@@ -118,10 +110,7 @@ std::string finishGroundFlags(GroundFlags& f) {
       return e;
     }
   }
-  o.bus.domain = f.bus.domain;
-  o.bus.name = "acs-ground";
-  o.bus.interfaces = f.bus.interfaces;
-  o.bus.peers = f.bus.peers;
+  o.bus = busOptions(f.bus, "acs-ground");
   o.server.page_dir = f.page_dir.empty() ? std::string(ACS_CONSOLE_PAGE_DIR) : f.page_dir;
   o.dictionary =
       f.dictionary.empty() ? o.server.page_dir / "dictionary-standin.json" : fs::path(f.dictionary);

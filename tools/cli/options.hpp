@@ -41,7 +41,11 @@ struct TrialFlags {
   std::vector<std::string> targets_deg;  //!< each "R,P,Y"
   double duration_s = 20.0;
   double rate_hz = 50.0;
+  std::string commands_file;                 //!< --commands: ground's script, played every run
+  std::vector<sim::ScriptedCommand> script;  //!< read by loadScript()
 
+  //! Reads --commands for the control rate; "" or the one-line error (FILE:LINE: reason).
+  std::string loadScript();
   //! The selected study trials, then the user targets; only the targets if --trials was not given.
   std::vector<sim::RunSpec> runs(bool trialsGiven) const;
   sim::Timing timing() const { return sim::Timing{rate_hz, duration_s}; }
@@ -62,8 +66,30 @@ struct BusFlags {
   bus::RunMode mode = bus::RunMode::Lockstep;
 };
 
-//! --domain, --interface, --peer, --mode.
+//! --domain, --interface, --peer: what a participant needs (acs-ground has no loop to pace).
+void addParticipantFlags(CLI::App& app, BusFlags& flags);
+
+//! The participant's flags and --mode.
 void addBusFlags(CLI::App& app, BusFlags& flags);
+
+//! Accepts a dotted IPv4 address ("127.0.0.1").
+CLI::Validator ipv4Address();
+
+//! A finite decimal number as a person types it ("-0.5", "1e12"); no hex, no nan or inf.
+std::optional<double> decimalNumber(const std::string& text);
+
+//! The shortest text that reads back as the same double, with a plain exponent ("1e12").
+std::string human(double value);
+
+//! Accepts decimal numbers in (low, high], or [low, high] when low_closed; the message gives the
+//! value as typed and the interval as a person writes it.
+CLI::Validator numberIn(double low, double high, bool low_closed = false);
+
+//! Accepts whole decimal numbers (digits only, no sign, no hex) in [low, high].
+CLI::Validator wholeNumberIn(unsigned long long low, unsigned long long high);
+
+//! A flag that takes no value (--quiet=2 is an error, not a count).
+CLI::Option* addFlag(CLI::App& app, const std::string& name, bool& target, const std::string& help);
 
 //! Median, 99th percentile and maximum of a sample (zeros when empty).
 struct Spread {

@@ -1,4 +1,5 @@
-// The PD attitude law of SPEC §5: u = -K_q e_q - K_w e_w + u_ff, then the optional limit.
+// The PD attitude law (fsw/README.md, "Control law"): u = -K_q e_q - K_w e_w + u_ff, then the
+// optional limit.
 #pragma once
 
 #include <cstdint>
@@ -35,8 +36,8 @@ struct Reference {
 struct ControlOutput {
   Vec3 attitude_error = Vec3::Zero();  //!< [rad] e_q of the configured error kind
   Vec3 rate_error = Vec3::Zero();      //!< [rad/s] e_omega = omega - omega_r, in B
-  double error_angle = 0.0;      //!< [rad] geodesic |q ⊖ q_d|, whatever the error kind
-  Vec3 torque_B = Vec3::Zero();  //!< [N·m]
+  double error_angle = 0.0;            //!< [rad] geodesic |q ⊖ q_d|, whatever the error kind
+  Vec3 torque_B = Vec3::Zero();        //!< [N·m]
 };
 
 class AttitudeController {

@@ -1,4 +1,4 @@
-// acs-pil-record: the host side of the processor-in-the-loop comparison (issue 5, item 3).
+// acs-pil-record: the host side of the processor-in-the-loop comparison.
 //
 //   acs-pil-record header OUT.hpp
 //       Runs the six study trials for both error kinds (default configuration otherwise:
@@ -37,6 +37,7 @@
 #include "acs/sim/direct_link.hpp"
 #include "acs/sim/trial.hpp"
 #include "acs/so3.hpp"
+#include "support/inputs.hpp"
 
 using namespace acs;
 
@@ -61,13 +62,8 @@ struct Recording {
 
 const char* kindName(ErrorKind kind) { return kind == ErrorKind::Euler ? "euler" : "manifold"; }
 
-// The study's default configuration with the given error kind.
-ComponentConfig studyConfig(ErrorKind kind) {
-  ComponentConfig c;
-  c.controller = defaultControllerConfig(GainShape::Scalar);
-  c.controller.error = kind;
-  return c;
-}
+// The study's default configuration (scalar gains) with the given error kind.
+ComponentConfig studyConfig(ErrorKind kind) { return test::componentConfig(kind); }
 
 // A Link for sim::runClosedLoop: the DirectLink, with every message it carries recorded.
 class RecordingLink {
@@ -75,13 +71,15 @@ class RecordingLink {
   explicit RecordingLink(AttitudeControlComponent& component) : inner_(component) {}
   void start(Recording& recording) { recording_ = &recording; }
 
+  bool send(const CommandIn& command) { return inner_.send(command); }
   bool command(const TargetIn& target) {
     recording_->targets.push_back(target);
     return inner_.command(target);
   }
 
-  bool exchange(const StateIn& state, Vec3& torque_B) {
-    const bool ok = inner_.exchange(state, torque_B);
+  bool exchange(const StateIn& state, TorqueOut& torque) {
+    const bool ok = inner_.exchange(state, torque);
+    const Vec3& torque_B = torque.torque_B;
     recording_->states.push_back(state);
     recording_->torques.push_back(torque_B);
     recording_->answered.push_back(ok);
@@ -90,7 +88,7 @@ class RecordingLink {
   }
 
  private:
-  sim::DirectLink inner_;
+  sim::DirectLink<AttitudeControlComponent> inner_;
   Recording* recording_ = nullptr;
 };
 
@@ -643,8 +641,9 @@ std::string hostLog(const std::vector<Recording>& recs, bool& replay_identical) 
     const Recording& r = recs[run];
     component.configure(studyConfig(r.error));
     for (std::size_t i = 0; i < r.states.size(); ++i) {
-      const StepOut o = component.step(&r.states[i], i == 0 ? &r.targets[0] : nullptr);
-      const Vec3& u = o.torque.torque_B;
+      const AttitudeControlComponent::Out o =
+          component.step(&r.states[i], i == 0 ? &r.targets[0] : nullptr);
+      const Vec3& u = o.command.torque_B;
       replay_identical = replay_identical && o.answered == r.answered[i] &&
                          bitsOf(u.x()) == bitsOf(r.torques[i].x()) &&
                          bitsOf(u.y()) == bitsOf(r.torques[i].y()) &&

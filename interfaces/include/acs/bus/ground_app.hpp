@@ -24,8 +24,15 @@ struct GroundOptions {
   double replay_speed = 1.0;
 };
 
+//! How the bridge ended; the main maps it to its exit code.
+enum class GroundEnd {
+  Stopped,   //!< by the stop flag, after serving
+  BadInput,  //!< the dictionary, the page folder or the replay file, before anything started
+  Failed,    //!< a recording, the listener or the participant could not be made or finished
+};
+
 struct GroundOutcome {
-  int exit_code = 0;
+  GroundEnd end = GroundEnd::Stopped;
   std::string summary;  //!< one line: what was served, or what went wrong
 };
 
