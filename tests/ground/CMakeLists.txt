@@ -8,7 +8,7 @@ target_compile_definitions(ground_units PRIVATE
 
 # A stand-in for the FSW's command handling and events (the file says its rule).
 add_executable(ground_probe ground_probe.cpp)
-target_link_libraries(ground_probe PRIVATE acs::bus acs_warnings)
+target_link_libraries(ground_probe PRIVATE acs_options acs::bus acs_warnings)
 
 # The tests' npm packages (package-lock.json), installed in the build tree beside copies of
 # the test files, so that their imports resolve there.

@@ -11,7 +11,6 @@
 //               command, each argument's IEEE-754 bits in hex.
 //   --events N  publishes N events {id 7, WARNING_LO, values k, 2k, 3k, 4k}, k = 1 … N, first.
 // Prints "ready" once its endpoints exist; runs until SIGINT or SIGTERM.
-#include <csignal>
 #include <cstdio>
 #include <cstring>
 #include <set>
@@ -20,16 +19,15 @@
 
 #include "acs/bus/participant.hpp"
 #include "acs/bus/wire.hpp"
+#include "exit_codes.hpp"
+#include "stop.hpp"
 
 using namespace acs;
 
 namespace {
 
-volatile std::sig_atomic_t g_stop = 0;
-void requestStop(int) { g_stop = 1; }
-
 constexpr std::uint16_t kSilent = 65535;
-constexpr std::uint16_t kLastOpcode = 5;
+constexpr auto kLastOpcode = static_cast<std::uint16_t>(Opcode::ClearCounters);
 
 CommandResponse answer(const CommandIn& c, std::set<std::uint32_t>& answered) {
   CommandResponse r{1, 100 + c.seq % 1000, c.seq, c.opcode, CommandStatus::Ok, kNoArgument};
@@ -59,51 +57,42 @@ void print(const CommandIn& c) {
   std::fflush(stdout);
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
-  bus::BusOptions options;
-  options.name = "ground_probe";
+struct ProbeOptions {
+  bus::BusOptions bus;
   bool respond = false;
   int events = 0;
+};
+
+bool parse(int argc, char** argv, ProbeOptions& o) {
+  o.bus.name = "ground_probe";
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--domain" && i + 1 < argc) {
-      options.domain = static_cast<std::uint32_t>(std::stoul(argv[++i]));
+      o.bus.domain = static_cast<std::uint32_t>(std::stoul(argv[++i]));
     } else if (a == "--events" && i + 1 < argc) {
-      events = std::stoi(argv[++i]);
+      o.events = std::stoi(argv[++i]);
     } else if (a == "--respond") {
-      respond = true;
+      o.respond = true;
     } else {
-      std::fprintf(stderr, "usage: ground_probe --domain D [--respond] [--events N]\n");
-      return 2;
+      return false;
     }
   }
-  std::signal(SIGINT, requestStop);
-  std::signal(SIGTERM, requestStop);
-  bus::Participant p(options);
-  auto* commands = p.reader(bus::TopicId::Command);
-  auto* responses = p.writer(bus::TopicId::CommandResponse);
-  auto* eventWriter = p.writer(bus::TopicId::Event);
-  if (!p.ok() || commands == nullptr || responses == nullptr || eventWriter == nullptr) {
-    std::fprintf(stderr, "ground_probe: %s\n", p.error().c_str());
-    return 1;
-  }
-  for (int k = 1; k <= events; ++k) {
-    EventRecord e{1,
-                  static_cast<std::uint64_t>(k),
-                  7,
-                  Severity::WarningLo,
-                  {1.0 * k, 2.0 * k, 3.0 * k, 4.0 * k}};
-    bus::wire::Event w = bus::toWire(e);
-    eventWriter->write(&w);
-  }
-  std::printf("ready\n");
-  std::fflush(stdout);
+  return true;
+}
+
+void writeEvent(eprosima::fastdds::dds::DataWriter* writer, const EventRecord& e) {
+  bus::wire::Event w = bus::toWire(e);
+  writer->write(&w);
+}
+
+// Answers each command (and raises its event) until a stop signal.
+void serve(eprosima::fastdds::dds::DataReader* commands,
+           eprosima::fastdds::dds::DataWriter* responses,
+           eprosima::fastdds::dds::DataWriter* events) {
   std::set<std::uint32_t> answered;
-  while (g_stop == 0) {
+  while (tools::stopSignal() == 0) {
     const auto w = bus::takeNext<bus::wire::Command>(commands, bus::Seconds(0.1));
-    if (!w || !respond) {
+    if (!w) {
       continue;
     }
     const CommandIn c = bus::fromWire(*w);
@@ -115,14 +104,47 @@ int main(int argc, char** argv) {
     bus::wire::AcsCommandResponse wr = bus::toWire(r);
     responses->write(&wr);
     if (r.status == CommandStatus::Ok) {
-      EventRecord e{r.run,
-                    r.step,
-                    static_cast<std::uint16_t>(100 + c.opcode),
-                    Severity::ActivityHi,
-                    {c.args[0], c.args[1], c.args[2], c.args[3]}};
-      bus::wire::Event we = bus::toWire(e);
-      eventWriter->write(&we);
+      writeEvent(events, {r.run,
+                          r.step,
+                          static_cast<std::uint16_t>(100 + c.opcode),
+                          Severity::ActivityHi,
+                          {c.args[0], c.args[1], c.args[2], c.args[3]}});
     }
   }
-  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  ProbeOptions o;
+  if (!parse(argc, argv, o)) {
+    std::fprintf(stderr, "usage: ground_probe --domain D [--respond] [--events N]\n");
+    return tools::exit_code::kUsage;
+  }
+  tools::catchStopSignals();
+  bus::Participant p(o.bus);
+  auto* commands = p.reader(bus::TopicId::Command);
+  auto* responses = p.writer(bus::TopicId::CommandResponse);
+  auto* events = p.writer(bus::TopicId::Event);
+  if (!p.ok() || commands == nullptr || responses == nullptr || events == nullptr) {
+    std::fprintf(stderr, "ground_probe: %s\n", p.error().c_str());
+    return tools::exit_code::kFailure;
+  }
+  for (int k = 1; k <= o.events; ++k) {
+    writeEvent(events, {1,
+                        static_cast<std::uint64_t>(k),
+                        7,
+                        Severity::WarningLo,
+                        {1.0 * k, 2.0 * k, 3.0 * k, 4.0 * k}});
+  }
+  std::printf("ready\n");
+  std::fflush(stdout);
+  if (o.respond) {
+    serve(commands, responses, events);
+  } else {
+    while (tools::stopSignal() == 0) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    }
+  }
+  return tools::exit_code::kOk;
 }
