@@ -25,3 +25,4 @@ add_subdirectory(target/report)
 add_subdirectory(consumer/recipe)
 # The PIL recorder builds its study configuration from the scaffold too.
 target_link_libraries(acs-pil-record PRIVATE acs_test_support)
+add_subdirectory(ground)

@@ -373,7 +373,20 @@ CLI::Option* addTimingFlags(CLI::App& app, TrialFlags& f) {
   return duration;
 }
 
-void addBusFlags(CLI::App& app, BusFlags& f) {
+CLI::Validator ipv4Address() {
+  return CLI::Validator(
+      [](std::string& v) {
+        unsigned a = 0, b = 0, c = 0, d = 0;
+        char end = 0;
+        return std::sscanf(v.c_str(), "%u.%u.%u.%u%c", &a, &b, &c, &d, &end) == 4 && a < 256 &&
+                       b < 256 && c < 256 && d < 256
+                   ? std::string()
+                   : "'" + v + "' is not an IPv4 address";
+      },
+      "IPV4");
+}
+
+void addParticipantFlags(CLI::App& app, BusFlags& f) {
   app.add_option("--domain", f.domain, "DDS domain id")
       ->check(CLI::Validator(
           [](std::string& v) {
@@ -384,21 +397,15 @@ void addBusFlags(CLI::App& app, BusFlags& f) {
           },
           "0-232"))
       ->capture_default_str();
-  const CLI::Validator ipv4(
-      [](std::string& v) {
-        unsigned a = 0, b = 0, c = 0, d = 0;
-        char end = 0;
-        return std::sscanf(v.c_str(), "%u.%u.%u.%u%c", &a, &b, &c, &d, &end) == 4 && a < 256 &&
-                       b < 256 && c < 256 && d < 256
-                   ? std::string()
-                   : "'" + v + "' is not an IPv4 address";
-      },
-      "IPV4");
   app.add_option("--interface", f.interfaces,
                  "Local IPv4 address DDS may use (repeatable); default loopback 127.0.0.1 only")
-      ->check(ipv4);
+      ->check(ipv4Address());
   app.add_option("--peer", f.peers, "Discovery peer IPv4 address (repeatable); default 127.0.0.1")
-      ->check(ipv4);
+      ->check(ipv4Address());
+}
+
+void addBusFlags(CLI::App& app, BusFlags& f) {
+  addParticipantFlags(app, f);
   addChoice<bus::RunMode>(
       app, "--mode", f.mode,
       {{"lockstep", bus::RunMode::Lockstep}, {"realtime", bus::RunMode::RealTime}},

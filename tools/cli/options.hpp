@@ -86,8 +86,14 @@ struct BusFlags {
   bus::RunMode mode = bus::RunMode::Lockstep;
 };
 
-//! --domain, --interface, --peer, --mode.
+//! --domain, --interface, --peer: what a participant needs (acs-ground has no loop to pace).
+void addParticipantFlags(CLI::App& app, BusFlags& flags);
+
+//! The participant's flags and --mode.
 void addBusFlags(CLI::App& app, BusFlags& flags);
+
+//! Accepts a dotted IPv4 address ("127.0.0.1").
+CLI::Validator ipv4Address();
 
 //! A finite decimal number as a person types it ("-0.5", "1e12"); no hex, no nan or inf.
 std::optional<double> decimalNumber(const std::string& text);
