@@ -137,16 +137,6 @@ tools::TrialListResult runTrials(const Options& o, bus::DdsLink& link) {
   return r;
 }
 
-int reportTrials(const tools::TrialListResult& r) {
-  if (!r.error.empty()) {
-    std::cerr << "acs-plant: " << r.error << " (" << r.rows.size()
-              << " runs completed; no summary written)\n";
-    return r.exit_code;
-  }
-  sim::printSummaryTable(std::cout, r.rows);
-  return tools::exit_code::kOk;
-}
-
 // Free flight has no target from the plant: ground commands the FSW itself.
 struct FreeFlightLink {
   tools::StoppableLink<bus::RealTimeLink>& link;
@@ -197,5 +187,6 @@ int main(int argc, char** argv) {
   }
   std::printf("acs-plant: domain %u, FSW found in %.3f s (discovery)\n", options.bus.domain,
               link.discoverySeconds());
-  return options.free_flight ? flyFree(options, link) : reportTrials(runTrials(options, link));
+  return options.free_flight ? flyFree(options, link)
+                             : tools::reportTrialList("acs-plant", runTrials(options, link));
 }

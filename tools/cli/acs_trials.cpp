@@ -155,16 +155,6 @@ tools::TrialListResult run(const Options& o) {
   return all.list;
 }
 
-int report(const tools::TrialListResult& r) {
-  if (!r.error.empty()) {
-    std::cerr << "acs-trials: " << r.error << " (" << r.rows.size()
-              << " runs completed; no summary written)\n";
-    return r.exit_code;
-  }
-  sim::printSummaryTable(std::cout, r.rows);
-  return tools::exit_code::kOk;
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -173,5 +163,5 @@ int main(int argc, char** argv) {
     return *rc;
   }
   tools::catchStopSignals();
-  return report(run(options));
+  return tools::reportTrialList("acs-trials", run(options));
 }

@@ -1,5 +1,7 @@
 #include "trial_runs.hpp"
 
+#include <iostream>
+
 #include "options.hpp"
 
 namespace acs::tools {
@@ -32,6 +34,16 @@ TrialListResult stoppedAt(const sim::RunSpec& spec, const sim::LoopOutcome& outc
     r.error = "run " + spec.name + " stalled" + at + ": " + link_error + unwritten;
   }
   return r;
+}
+
+int reportTrialList(const char* tool, const TrialListResult& result) {
+  if (!result.error.empty()) {
+    std::cerr << tool << ": " << result.error << " (" << result.rows.size()
+              << " runs completed; no summary written)\n";
+    return result.exit_code;
+  }
+  sim::printSummaryTable(std::cout, result.rows);
+  return exit_code::kOk;
 }
 
 }  // namespace acs::tools

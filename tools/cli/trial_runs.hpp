@@ -37,6 +37,10 @@ struct TrialListResult {
 std::string writeSummary(const std::filesystem::path& file,
                          const std::vector<sim::SummaryRow>& rows);
 
+//! The report of a trial list: the summary table on stdout, or `tool: error (N runs
+//! completed; no summary written)` on stderr; its exit code.
+int reportTrialList(const char* tool, const TrialListResult& result);
+
 //! Why one trial did not complete, and its exit code.
 TrialListResult stoppedAt(const sim::RunSpec& spec, const sim::LoopOutcome& outcome,
                           const std::string& link_error, bool wrote_csv);
