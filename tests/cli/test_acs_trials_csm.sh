@@ -7,9 +7,7 @@ set -euo pipefail
 trials_bin=$1
 fsw_bin=$2
 plant_bin=$3
-out=$(mktemp -d)
-trap 'rm -rf "$out"' EXIT
-fail() { echo "FAIL: $*" >&2; exit 1; }
+source "$(dirname "$0")/bad_input.sh"
 
 base="t,step,qw,qx,qy,qz,wx,wy,wz,ux,uy,uz,qdw,qdx,qdy,qdz,roll_deg,pitch_deg,yaw_deg,roll_d_deg,pitch_d_deg,yaw_d_deg,error_deg"
 extra="oga_cnt,iga_cnt,mga_cnt,imu_valid,on_A1,on_A2,on_A3,on_A4,on_B1,on_B2,on_B3,on_B4,on_C1,on_C2,on_C3,on_C4,on_D1,on_D2,on_D3,on_D4,propellant_kg"
@@ -63,7 +61,6 @@ cmp -s "$out/table.txt" "$out/table2.txt" || fail "two direct csm runs printed d
 diff -r "$out/i1" "$out/i2" >/dev/null || fail "--vehicle ideal is not the default"
 [ ! -e "$out/i1/rate_estimator.csv" ] || fail "the ideal vehicle wrote rate_estimator.csv"
 
-source "$(dirname "$0")/bad_input.sh"
 bin=$trials_bin
 check_bad "'bogus' is not one of ideal|csm" --vehicle bogus
 check_bad "--slew-rate-deg-s 2.01 is above 2" --vehicle csm --slew-rate-deg-s 2.01

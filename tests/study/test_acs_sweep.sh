@@ -3,9 +3,7 @@
 # it records, and a clear one-line answer (exit 2) to bad input.
 set -euo pipefail
 bin=$1
-out=$(mktemp -d)
-trap 'rm -rf "$out"' EXIT
-fail() { echo "FAIL: $*" >&2; exit 1; }
+source "$(dirname "$0")/../cli/bad_input.sh"
 
 # Short trials keep it fast; initial rates exercise the second draw per sample.
 for jobs in 1 2; do
@@ -40,7 +38,6 @@ cmp "$out/j1/sweep.csv" "$out/again/sweep.csv" || fail "command.txt does not rep
 "$bin" --grid --grid-step-deg 30 --duration 1 --out "$out/grid" >/dev/null
 [ "$(wc -l <"$out/grid/sweep.csv")" -eq 43 ] || fail "the 30° grid should have 21 targets"
 
-source "$(dirname "$0")/../cli/bad_input.sh"
 check_bad "not a whole number in \[1, 100000000\]" --samples 0
 check_bad "not an integer in \[0, 2^64 - 1\]" --seed -1
 check_bad "not an integer in \[0, 2^64 - 1\]" --seed 18446744073709551616

@@ -7,9 +7,7 @@ set -euo pipefail
 mode=$1
 tools=$2
 bin=$3
-out=$(mktemp -d)
-trap 'rm -rf "$out"' EXIT
-fail() { echo "FAIL: $*" >&2; exit 1; }
+source "$(dirname "$0")/../cli/bad_input.sh"
 
 # The PNG signature, then width and height from the IHDR chunk (big-endian, bytes 16-23).
 check_png() {

@@ -8,8 +8,9 @@
 set -euo pipefail
 mode=$1
 bin=$2
-command -v mpirun >/dev/null || { echo "mpirun not installed: skipped"; exit 77; }
 out=$(mktemp -d)
+source "$(dirname "$0")/../cli/bad_input.sh"
+command -v mpirun >/dev/null || acs_require_or_skip mpirun
 job=
 cleanup() {
   # mpirun ends its ranks when it is ended.
@@ -18,7 +19,6 @@ cleanup() {
   rm -rf "$out"
 }
 trap cleanup EXIT
-fail() { echo "FAIL: $*" >&2; exit 1; }
 # OpenMPI refuses root unless told twice; --oversubscribe allows more ranks than cores.
 if [ "$(id -u)" -eq 0 ]; then
   export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1

@@ -5,9 +5,7 @@
 # sweep; a longer sweep extending a shorter one; bad dispersion files and flags in one line.
 set -euo pipefail
 bin=$1
-out=$(mktemp -d)
-trap 'rm -rf "$out"' EXIT
-fail() { echo "FAIL: $*" >&2; exit 1; }
+source "$(dirname "$0")/../cli/bad_input.sh"
 
 flags=(--samples 40 --seed 5 --duration 2 --inertia-moment-scatter 0.1 --inertia-product-scatter 0.2
   --inertia-axis-deg 1 --initial-attitude uniform --initial-rate-deg-s 2 --initial-rate-distribution ball)
@@ -78,7 +76,6 @@ awk -F, 'function c(a) { return cos(a * atan2(0, -1) / 360) }
                   if (off($18, w) || off($19, x) || off($20, y) || off($21, z)) exit 1 }' \
   "$out/ini/sweep.csv" || fail "an INI list did not fix the start at (10, 20, 30) deg"
 
-source "$(dirname "$0")/../cli/bad_input.sh"
 bad_file() {
   local expect=$1 text=$2
   printf '%s\n' "$text" >"$out/bad.toml"

@@ -5,13 +5,13 @@
 set -euo pipefail
 bin=$1
 out=$(mktemp -d)
+source "$(dirname "$0")/../cli/bad_input.sh"
 pid=
 cleanup() {
   [ -z "$pid" ] || kill -KILL "$pid" 2>/dev/null || true
   rm -rf "$out"
 }
 trap cleanup EXIT
-fail() { echo "FAIL: $*" >&2; exit 1; }
 
 # One-step trials: the writer is what runs, so the file grows as fast as it can.
 "$bin" --samples 100000000 --duration 0.02 --jobs 2 --out "$out/big" >"$out/stdout" 2>"$out/stderr" &
