@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <functional>
+#include <optional>
 #include <vector>
 
 #include "acs/csm_gains.hpp"
@@ -12,6 +13,7 @@
 #include "acs/sim/csm_study.hpp"
 #include "acs/sim/direct_link.hpp"
 #include "acs/sim/trial.hpp"
+#include "exit_codes.hpp"
 #include "options.hpp"
 
 using namespace acs;
@@ -133,28 +135,10 @@ double benchCsmTrial(std::size_t trials) {
   return sink;
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
-  CLI::App app{
-      "Times the controller step, the component step (ideal and csm), the plant step, one "
-      "direct 20 s trial and one direct 300 s csm trial (median and 99.99th percentile)."};
-  app.name("acs-bench");
-  std::size_t calls = 1000000;
-  std::size_t trials = 500;
-  std::size_t csm_trials = 50;
-  app.add_option("--calls", calls, "Calls per step benchmark")->check(CLI::Range(1000, 100000000));
-  app.add_option("--trials", trials, "Direct 20 s trials to time")->check(CLI::Range(10, 100000));
-  app.add_option("--csm-trials", csm_trials, "Direct 300 s csm trials to time")
-      ->check(CLI::Range(10, 100000));
-  if (const auto rc = tools::parseCommandLine(app, argc, argv)) {
-    return *rc;
-  }
-  const Figures clock = timeCalls(calls, [](std::size_t) {});
-  std::printf("timer overhead (empty call)        median %8.1f ns (included in every figure)\n",
-              clock.median_ns);
+// The controller update of both error kinds on the states of a trial 6 run.
+double benchController(std::size_t calls) {
   const Quat q_d = sim::studyTrials()[5].q_ND;
-  Vec3 sink = Vec3::Zero();  // consumed at the end so no call is optimized away
+  Vec3 sink = Vec3::Zero();
   for (ErrorKind kind : {ErrorKind::Euler, ErrorKind::Manifold}) {
     const std::vector<StateIn> states = recordedStates(kind);
     ControllerConfig cc;
@@ -170,35 +154,47 @@ int main(int argc, char** argv) {
     print(kind == ErrorKind::Euler ? "controller update (euler)" : "controller update (manifold)",
           f, calls, 300);
   }
-  {
-    const std::vector<StateIn> states = recordedStates(ErrorKind::Manifold);
-    AttitudeControlComponent component;
-    component.configure(ComponentConfig{});
-    const TargetIn target = sim::targetCommand(sim::studyTrials()[5], 1);
-    component.step(&states[0], &target);
-    StateIn s = states[0];
-    const Figures f = timeCalls(calls, [&](std::size_t i) {
-      const StateIn& r = states[i % states.size()];
-      s.step = i + 1;
-      s.t_s = r.t_s;
-      s.q_NB = r.q_NB;
-      s.omega_BN_B = r.omega_BN_B;
-      sink += component.step(&s, nullptr).command.torque_B;
-    });
-    print("component step (manifold)", f, calls, 300);
-  }
-  {
-    sim::RigidBodyPlant plant;
-    const Vec3 u(1500.0, -2500.0, 1200.0);
-    const Figures f = timeCalls(calls, [&](std::size_t i) {
-      if (i % 1000 == 0) {
-        plant.setState(sim::RigidBodyState{});
-      }
-      plant.advance(u, 0.02);
-    });
-    sink += plant.state().omega_BN_B;
-    print("plant RK4 step", f, calls, 400);
-  }
+  return sink.norm();
+}
+
+// The ideal component step on those states, steps numbered on so none is ignored.
+double benchComponentStep(std::size_t calls) {
+  const std::vector<StateIn> states = recordedStates(ErrorKind::Manifold);
+  AttitudeControlComponent component;
+  component.configure(ComponentConfig{});
+  const TargetIn target = sim::targetCommand(sim::studyTrials()[5], 1);
+  component.step(&states[0], &target);
+  StateIn s = states[0];
+  Vec3 sink = Vec3::Zero();
+  const Figures f = timeCalls(calls, [&](std::size_t i) {
+    const StateIn& r = states[i % states.size()];
+    s.step = i + 1;
+    s.t_s = r.t_s;
+    s.q_NB = r.q_NB;
+    s.omega_BN_B = r.omega_BN_B;
+    sink += component.step(&s, nullptr).command.torque_B;
+  });
+  print("component step (manifold)", f, calls, 300);
+  return sink.norm();
+}
+
+// One RK4 step of the plant under a constant torque, restarted every 1000 steps.
+double benchPlantStep(std::size_t calls) {
+  sim::RigidBodyPlant plant;
+  const Vec3 u(1500.0, -2500.0, 1200.0);
+  const Figures f = timeCalls(calls, [&](std::size_t i) {
+    if (i % 1000 == 0) {
+      plant.setState(sim::RigidBodyState{});
+    }
+    plant.advance(u, 0.02);
+  });
+  print("plant RK4 step", f, calls, 400);
+  return plant.state().omega_BN_B.norm();
+}
+
+// Direct 20 s trials 6 of both error kinds: the median and the maximum.
+double benchTrials(std::size_t trials) {
+  double sink = 0.0;
   for (ErrorKind kind : {ErrorKind::Euler, ErrorKind::Manifold}) {
     ComponentConfig c;
     c.controller.error = kind;
@@ -212,7 +208,7 @@ int main(int argc, char** argv) {
       const auto start = Clock::now();
       const sim::TrialResult r = sim::runTrial(link, run++, spec, sim::Timing{}, nullptr);
       us.push_back(std::chrono::duration<double, std::micro>(Clock::now() - start).count());
-      sink.x() += r.metrics.final_error_deg;
+      sink += r.metrics.final_error_deg;
     }
     std::sort(us.begin(), us.end());
     std::printf(
@@ -221,8 +217,45 @@ int main(int argc, char** argv) {
         kind == ErrorKind::Euler ? "euler" : "manifold", us[us.size() / 2] / 1000.0,
         us.back() / 1000.0, trials, load());
   }
-  sink.x() += benchCsmStep(calls);
-  sink.x() += benchCsmTrial(csm_trials);
-  std::printf("(checksum %g)\n", sink.norm());
-  return 0;
+  return sink;
+}
+
+struct Options {
+  std::size_t calls = 1000000;
+  std::size_t trials = 500;
+  std::size_t csm_trials = 50;
+};
+
+std::optional<int> parse(int argc, char** argv, Options& o) {
+  CLI::App app{
+      "Times the controller step, the component step (ideal and csm), the plant step, one "
+      "direct 20 s trial and one direct 300 s csm trial (median and 99.99th percentile)."};
+  app.name("acs-bench");
+  app.add_option("--calls", o.calls, "Calls per step benchmark")
+      ->check(CLI::Range(1000, 100000000));
+  app.add_option("--trials", o.trials, "Direct 20 s trials to time")->check(CLI::Range(10, 100000));
+  app.add_option("--csm-trials", o.csm_trials, "Direct 300 s csm trials to time")
+      ->check(CLI::Range(10, 100000));
+  return tools::parseCommandLine(app, argc, argv);
+}
+
+// Every benchmark in turn, each printing its figures; the sum of what they computed.
+double run(const Options& o) {
+  const Figures clock = timeCalls(o.calls, [](std::size_t) {});
+  std::printf("timer overhead (empty call)        median %8.1f ns (included in every figure)\n",
+              clock.median_ns);
+  return benchController(o.calls) + benchComponentStep(o.calls) + benchPlantStep(o.calls) +
+         benchTrials(o.trials) + benchCsmStep(o.calls) + benchCsmTrial(o.csm_trials);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Options options;
+  if (const auto rc = parse(argc, argv, options)) {
+    return *rc;
+  }
+  // The checksum keeps every timed call from being optimized away.
+  std::printf("(checksum %g)\n", run(options));
+  return tools::exit_code::kOk;
 }

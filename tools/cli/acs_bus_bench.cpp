@@ -15,18 +15,20 @@
 #include <cstdio>
 #include <cstring>
 #include <iostream>
+#include <optional>
+#include <string>
 
 #include "acs/bus/dds_link.hpp"
 #include "acs/bus/wire.hpp"
+#include "bus_options.hpp"
 #include "exit_codes.hpp"
 #include "options.hpp"
+#include "stop.hpp"
 
 using namespace acs;
 using Clock = std::chrono::steady_clock;
 
 namespace {
-volatile std::sig_atomic_t g_stop = 0;
-void requestStop(int) { g_stop = 1; }
 
 // About an RTPS datagram carrying one state sample (headers and the 80-byte payload).
 constexpr std::size_t kUdpBytes = 136;
@@ -40,7 +42,7 @@ int echo(bus::Participant& p) {
     return tools::exit_code::kFailure;
   }
   bool matched = false;
-  while (g_stop == 0) {
+  while (tools::stopSignal() == 0) {
     const auto s = bus::takeNext<bus::wire::AttitudeState>(states, bus::Seconds(0.1));
     if (s && s->step() != bus::kEndOfService) {
       matched = matched || bus::waitForMatch(torques, bus::Seconds(2.0));
@@ -114,7 +116,7 @@ int udpEcho(unsigned domain) {
     return tools::exit_code::kFailure;
   }
   std::array<char, kUdpBytes> buffer{};
-  while (g_stop == 0) {
+  while (tools::stopSignal() == 0) {
     sockaddr_in from{};
     socklen_t length = sizeof from;
     const ssize_t n =
@@ -162,47 +164,57 @@ int udpPing(unsigned domain, std::uint64_t samples) {
   printSpread("raw UDP ping-pong (loopback)", samples, us);
   return 0;
 }
-}  // namespace
 
-int main(int argc, char** argv) {
-  CLI::App app{
-      "Round-trip floors under SIL: a raw Fast DDS ping-pong on the SIL's topics and QoS, and "
-      "a bare UDP ping-pong on loopback."};
-  app.name("acs-bus-bench");
+struct Options {
   tools::BusFlags bus;
   std::string role;
   std::uint64_t samples = 10000;
   bool baseline = false;
-  tools::addBusFlags(app, bus);
-  app.add_option("--role", role,
+};
+
+std::optional<int> parse(int argc, char** argv, Options& o) {
+  CLI::App app{
+      "Round-trip floors under SIL: a raw Fast DDS ping-pong on the SIL's topics and QoS, and "
+      "a bare UDP ping-pong on loopback."};
+  app.name("acs-bus-bench");
+  tools::addBusFlags(app, o.bus);
+  app.add_option("--role", o.role,
                  "echo (answers states), ping (times round trips), udp-echo, udp-ping")
       ->required()
       ->check(CLI::IsMember({"echo", "ping", "udp-echo", "udp-ping"}));
-  app.add_option("--samples", samples, "Round trips to time")->check(CLI::Range(1, 100000000));
-  app.add_flag("--baseline", baseline,
+  app.add_option("--samples", o.samples, "Round trips to time")->check(CLI::Range(1, 100000000));
+  app.add_flag("--baseline", o.baseline,
                "The bus before its latency work (polled waits, timers per sample); give it to "
                "both echo and ping");
-  if (const auto rc = tools::parseCommandLine(app, argc, argv)) {
-    return *rc;
+  return tools::parseCommandLine(app, argc, argv);
+}
+
+// The role's ping-pong until its samples are done or a stop signal; its exit code.
+int run(const Options& o) {
+  if (o.role == "udp-echo") {
+    return udpEcho(o.bus.domain);
   }
-  std::signal(SIGINT, requestStop);
-  std::signal(SIGTERM, requestStop);
-  if (role == "udp-echo") {
-    return udpEcho(bus.domain);
+  if (o.role == "udp-ping") {
+    return udpPing(o.bus.domain, o.samples);
   }
-  if (role == "udp-ping") {
-    return udpPing(bus.domain, samples);
-  }
-  bus::BusOptions options;
-  options.domain = bus.domain;
-  options.name = "acs-bus-bench-" + role;
-  options.interfaces = bus.interfaces;
-  options.peers = bus.peers;
-  options.baseline = baseline;
+  bus::BusOptions options = tools::busOptions(o.bus, "acs-bus-bench");
+  options.name += "-" + o.role;
+  options.baseline = o.baseline;
   bus::Participant p(options);
   if (!p.ok()) {
     std::cerr << "acs-bus-bench: " << p.error() << '\n';
     return tools::exit_code::kFailure;
   }
-  return role == "echo" ? echo(p) : ping(p, samples, baseline);
+  return o.role == "echo" ? echo(p) : ping(p, o.samples, o.baseline);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Options options;
+  if (const auto rc = parse(argc, argv, options)) {
+    return *rc;
+  }
+  tools::catchStopSignals();
+  return run(options);
 }
