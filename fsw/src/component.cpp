@@ -9,8 +9,7 @@
 
 namespace acs {
 
-std::optional<StateRejectReason> IdealVehicle::accept(const StateIn& state,
-                                                      Estimate& estimate) const {
+std::optional<StateRejectReason> IdealVehicle::accept(const StateIn& state, Estimate& estimate) {
   if (!(std::isfinite(state.t_s) && state.q_NB.coeffs().allFinite() &&
         state.omega_BN_B.allFinite())) {
     return StateRejectReason::NonFinite;
@@ -29,7 +28,7 @@ std::optional<StateRejectReason> IdealVehicle::accept(const StateIn& state,
   return std::nullopt;
 }
 
-TorqueOut IdealVehicle::actuate(const Vec3& torque_B) const {
+TorqueOut IdealVehicle::actuate(const Vec3& torque_B) {
   TorqueOut out;
   out.torque_B = torque_B;
   return out;
@@ -68,7 +67,7 @@ typename Component<Vehicle>::Out Component<Vehicle>::step(const Sample* sample,
   Out out;
   applyCommands(commands, command_count, out.responses, out.response_count);
   Input input = Input::Missing;
-  if (configured_) {
+  if (configured()) {
     input = accept(sample);
     if (newTarget != nullptr) {
       acceptTarget(*newTarget);
@@ -79,12 +78,12 @@ typename Component<Vehicle>::Out Component<Vehicle>::step(const Sample* sample,
     }
   }
   finishStep(previous_faults);
-  telemetry_.torque_B = vehicle_.torqueOf(command_);
+  telemetry().torque_B = vehicle_.torqueOf(command_);
 
   report(has_sample && input != Input::Ignored, out);
   out.command = command_;
-  out.command.run = telemetry_.run;
-  out.command.step = telemetry_.step;
+  out.command.run = telemetry().run;
+  out.command.step = telemetry().step;
   return out;
 }
 
@@ -96,23 +95,23 @@ Input Component<Vehicle>::accept(const Sample* sample) {
   if (ignored(sample->step)) {
     return Input::Ignored;
   }
-  Estimate next = estimate_;
+  Estimate next = estimate();
   const std::optional<StateRejectReason> reason = vehicle_.accept(*sample, next);
   return judged(reason, next, sample->step);
 }
 
 template <class Vehicle>
 void Component<Vehicle>::actuate(Input input) {
-  if (mode_ == Mode::Safe) {
-    command_ = has_estimate_ && vehicle_.dampsInSafe(input)
-                   ? vehicle_.actuate(controller_.rateDamping(estimate_.omega_BN_B))
+  if (mode() == Mode::Safe) {
+    command_ = hasEstimate() && vehicle_.dampsInSafe(input)
+                   ? vehicle_.actuate(controller().rateDamping(estimate().omega_BN_B))
                    : vehicle_.off();
   } else if (input != Input::Valid) {
     command_ = vehicle_.hold(command_);
   } else {
     command_ = vehicle_.actuate(law());
   }
-  vehicle_.countFirings(command_, telemetry_);
+  vehicle_.countFirings(command_, telemetry());
 }
 
 template class Component<IdealVehicle>;

@@ -101,6 +101,7 @@ std::uint32_t ComponentCore::beginStep(bool has_sample, std::uint32_t run, std::
 void ComponentCore::applyCommands(const CommandIn* commands, std::size_t count,
                                   Responses& responses, std::size_t& response_count) {
   for (std::size_t i = 0; i < std::min(count, ComponentLimits::kCommandsPerStep); ++i) {
+    // NOLINTNEXTLINE(cppcoreguidelines-pro-bounds-pointer-arithmetic): the caller's count commands
     apply(commands[i], responses, response_count);
   }
 }

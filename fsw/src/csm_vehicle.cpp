@@ -117,7 +117,7 @@ Vec3 CsmVehicle::torqueOf(const JetCommand& command) const {
   return jetImpulse(command.on_ticks, selector_.jetTorques_B()).impulse_B / rcs::kPeriod_s;
 }
 
-void CsmVehicle::countFirings(const JetCommand&, Telemetry& telemetry) const {
+void CsmVehicle::countFirings(const JetCommand& /*command*/, Telemetry& telemetry) const {
   telemetry.jets_on = selection_.jets_on;
   const std::uint32_t room = std::numeric_limits<std::uint32_t>::max() - telemetry.jet_firings;
   telemetry.jet_firings += selection_.jet_starts < room ? selection_.jet_starts : room;

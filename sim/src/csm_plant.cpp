@@ -8,7 +8,7 @@ CsmPlant::CsmPlant(const Mat3& J_B, const RigidBodyState& initial, const Euler32
                    const rcs::JetTable& jets)
     : body_(J_B, initial), imu_(platform_321), rcs_(jets) {}
 
-void CsmPlant::actuate(const JetCommand& command, double) {
+void CsmPlant::actuate(const JetCommand& command, double /*h_s*/) {
   const JetPeriod period = rcs_.apply(command, body_);
   refused_ = refused_ || period.bad_jet != kNoBadJet;
   propellant_kg_ += period.propellant_kg;

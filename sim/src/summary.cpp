@@ -33,7 +33,8 @@ std::string metricsCsv(const Metrics& m) {
 
 namespace {
 bool anyCsm(const std::vector<SummaryRow>& rows) {
-  return std::any_of(rows.begin(), rows.end(), [](const SummaryRow& r) { return r.csm.has_value(); });
+  return std::any_of(rows.begin(), rows.end(),
+                     [](const SummaryRow& r) { return r.csm.has_value(); });
 }
 
 std::string csmCsv(const std::optional<CsmMetrics>& m) {

@@ -93,22 +93,22 @@ class IdealVehicle {
   using Command = TorqueOut;
 
   //! Nothing of its own to configure: every configuration the component accepts is valid.
-  static bool validConfig(const ComponentConfig&) { return true; }
-  void configure(const ComponentConfig&) {}
+  static bool validConfig(const ComponentConfig& /*config*/) { return true; }
+  void configure(const ComponentConfig& /*config*/) {}
   void reset() {}
 
   //! Checks a state (finite, unit quaternion within tolerance, rate bounded) and, if valid,
   //! makes it the estimate, renormalized; otherwise says why.
-  std::optional<StateRejectReason> accept(const StateIn& state, Estimate& estimate) const;
+  static std::optional<StateRejectReason> accept(const StateIn& state, Estimate& estimate);
 
-  Command actuate(const Vec3& torque_B) const;
-  Command off() const { return actuate(Vec3::Zero()); }
+  static Command actuate(const Vec3& torque_B);
+  static Command off() { return actuate(Vec3::Zero()); }
   //! A bad or missing state holds the last torque until SAFE takes over.
-  Command hold(const Command& last) const { return last; }
+  static Command hold(const Command& last) { return last; }
   //! SAFE damps the last valid rate, whatever this step brought (off before any).
-  bool dampsInSafe(Input) const { return true; }
-  Vec3 torqueOf(const Command& command) const { return command.torque_B; }
-  void countFirings(const Command&, Telemetry&) const {}
+  static bool dampsInSafe(Input /*input*/) { return true; }
+  static Vec3 torqueOf(const Command& command) { return command.torque_B; }
+  static void countFirings(const Command& /*command*/, Telemetry& /*telemetry*/) {}
 };
 
 //! What the component does the same for every vehicle, compiled once: validation of the
@@ -156,30 +156,36 @@ class ComponentCore {
   //! The step's report: answered or not, and the telemetry.
   void report(bool answered, StepReport& out) const;
 
-  ComponentConfig config_{};  //!< as configured; a new run starts from it
-  bool configured_ = false;
-  AttitudeController controller_{};  //!< the law in force (ground may change its gains)
-  Mode mode_ = Mode::Standby;
-  bool has_estimate_ = false;  //!< a valid sample was accepted since reset
-  Estimate estimate_{};        //!< from the last valid sample
-  Telemetry telemetry_{};
+  bool configured() const { return configured_; }
+  bool hasEstimate() const { return has_estimate_; }      //!< a valid sample since reset
+  const Estimate& estimate() const { return estimate_; }  //!< from the last valid sample
+  const AttitudeController& controller() const { return controller_; }  //!< the law in force
+  Telemetry& telemetry() { return telemetry_; }  //!< this step's, filled as it goes
 
  private:
   void apply(const CommandIn& command, Responses& responses, std::size_t& response_count);
   void applyAction(const CommandAction& action);
   void setMode(Mode mode, ModeCause cause);
 
+  // Largest alignment first, so that the object carries no padding to speak of.
+  Quat q_hold_ = Quat::Identity();  //!< STANDBY: the attitude held
+  Estimate estimate_{};             //!< from the last valid sample
+  ComponentConfig config_{};        //!< as configured; a new run starts from it
   ReferenceGenerator reference_{};
+  std::uint64_t safe_since_step_ = 0;
   CommandDispatcher dispatcher_{};
+  Telemetry telemetry_{};
+  AttitudeController controller_{};  //!< the law in force (ground may change its gains)
   EventLog events_{};
+  std::uint32_t bad_in_row_ = 0;
+  std::uint32_t good_in_row_ = 0;
+  bool configured_ = false;
+  Mode mode_ = Mode::Standby;
+  bool has_estimate_ = false;     //!< a valid sample was accepted since reset
   Mode nominal_ = Mode::Standby;  //!< the mode out of SAFE: TRACK with a target, else STANDBY
   bool safe_commanded_ = false;   //!< ground's SAFE holds until ground leaves it
   bool has_target_ = false;
-  bool attitude_valid_ = false;     //!< the latest sample was valid
-  Quat q_hold_ = Quat::Identity();  //!< STANDBY: the attitude held
-  std::uint32_t bad_in_row_ = 0;
-  std::uint32_t good_in_row_ = 0;
-  std::uint64_t safe_since_step_ = 0;
+  bool attitude_valid_ = false;  //!< the latest sample was valid
   bool imu_lost_raised_ = false;
 };
 

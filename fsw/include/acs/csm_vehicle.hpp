@@ -43,9 +43,9 @@ class CsmVehicle {
   //! No firing (remainders dropped).
   JetCommand off();
   //! A bad or missing sample: no firing (holding a pulse train has no meaning).
-  JetCommand hold(const JetCommand&) { return off(); }
+  JetCommand hold(const JetCommand& /*last*/) { return off(); }
   //! SAFE damps through the jets only on a valid attitude; with none (IMU lost) all are off.
-  bool dampsInSafe(Input input) const { return input == Input::Valid; }
+  static bool dampsInSafe(Input input) { return input == Input::Valid; }
   //! The period average Σ τ_j (r_j × F_j) / h of a command [N·m].
   Vec3 torqueOf(const JetCommand& command) const;
   //! jets_on of this period and jet_firings += the jets that started in it, for the command

@@ -58,7 +58,7 @@ class LockstepExecutive {
     const TargetIn* target = target_pending_ ? &target_ : nullptr;
     target_pending_ = false;
     const std::size_t count = std::min(queued_, ComponentLimits::kCommandsPerStep);
-    const Out out = component_.step(sample, target, queue_.data(), count);
+    Out out = component_.step(sample, target, queue_.data(), count);
     // The rest move to the front, in order, for the next step.
     std::copy(queue_.begin() + count, queue_.begin() + queued_, queue_.begin());
     queued_ -= count;
