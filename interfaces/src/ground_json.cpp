@@ -146,9 +146,13 @@ const std::vector<Field>& fieldsOf(TopicId id) {
     case TopicId::CommandResponse:
       return response;
     case TopicId::Event:
+      return event;
+    case TopicId::Imu:  // the csm vehicle's lockstep pair is not a ground topic (groundTopics)
+    case TopicId::Jets:
       break;
   }
-  return event;
+  static const std::vector<Field> none;
+  return none;
 }
 
 // A double crosses JSON as a number, or null when it is not finite (JSON has no NaN).

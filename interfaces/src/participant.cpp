@@ -38,8 +38,10 @@ struct TopicQos {
 TopicQos qosOf(TopicId topic) {
   switch (topic) {
     case TopicId::State:
+    case TopicId::Imu:  // the csm vehicle's sample and command: as acs/state and acs/torque
       return {true, false, 16};
     case TopicId::Torque:
+    case TopicId::Jets:
       // Transient-local: a torque written before the FSW's writer has discovered the plant's
       // reader (discovery is asymmetric, and slow on a lossy link) is still delivered.
       return {true, true, 16};
@@ -70,6 +72,10 @@ dds::TypeSupport typeOf(TopicId topic) {
       return dds::TypeSupport(new AcsCommandResponsePubSubType());
     case TopicId::Event:
       return dds::TypeSupport(new EventPubSubType());
+    case TopicId::Imu:
+      return dds::TypeSupport(new ImuCountsPubSubType());
+    case TopicId::Jets:
+      return dds::TypeSupport(new JetOnTimesPubSubType());
     case TopicId::Telemetry:
       break;
   }
@@ -143,6 +149,10 @@ const char* topicName(TopicId topic) {
       return "acs/command_response";
     case TopicId::Event:
       return "acs/event";
+    case TopicId::Imu:
+      return "acs/imu";
+    case TopicId::Jets:
+      return "acs/jets";
     case TopicId::Telemetry:
       break;
   }

@@ -58,6 +58,46 @@ TorqueOut fromWire(const wire::TorqueCommand& w) {
   return t;
 }
 
+wire::ImuCounts toWire(const ImuSample& s) {
+  wire::ImuCounts w;
+  w.run(s.run);
+  w.step(s.step);
+  w.t_s(s.t_s);
+  w.oga_cnt(s.oga_cnt);
+  w.iga_cnt(s.iga_cnt);
+  w.mga_cnt(s.mga_cnt);
+  w.valid(s.valid);
+  return w;
+}
+
+ImuSample fromWire(const wire::ImuCounts& w) {
+  ImuSample s;
+  s.run = w.run();
+  s.step = w.step();
+  s.t_s = w.t_s();
+  s.oga_cnt = w.oga_cnt();
+  s.iga_cnt = w.iga_cnt();
+  s.mga_cnt = w.mga_cnt();
+  s.valid = w.valid();
+  return s;
+}
+
+wire::JetOnTimes toWire(const JetCommand& j) {
+  wire::JetOnTimes w;
+  w.run(j.run);
+  w.step(j.step);
+  w.on_ticks(j.on_ticks);
+  return w;
+}
+
+JetCommand fromWire(const wire::JetOnTimes& w) {
+  JetCommand j;
+  j.run = w.run();
+  j.step = w.step();
+  j.on_ticks = w.on_ticks();
+  return j;
+}
+
 wire::AttitudeTarget toWire(const TargetIn& t) {
   wire::AttitudeTarget w;
   w.seq(t.seq);

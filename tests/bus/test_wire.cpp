@@ -8,6 +8,7 @@
 // not interfaces/src/wire.cpp, says which field maps to which. Two tripwires keep the lists
 // whole: the fsw members listed must lay out to sizeof of the struct, and the wire scalars
 // listed must serialize to the generated type's CDR size.
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -76,6 +77,13 @@ struct Fields {
     scalar(name + ".z", q.z());
   }
 
+  template <typename T, std::size_t N>
+  void scalar(const std::string& name, const std::array<T, N>& a) {
+    for (std::size_t i = 0; i < N; ++i) {
+      scalar(name + "[" + std::to_string(i) + "]", a[i]);
+    }
+  }
+
   //! One member of the fsw struct: its scalars and its place in the struct's layout.
   template <typename T>
   void member(const std::string& name, const T& value) {
@@ -119,6 +127,44 @@ Fields fields(const wire::TorqueCommand& w) {
   f.scalar("run", w.run());
   f.scalar("step", w.step());
   f.scalar("torque_B", w.torque_B());
+  return f;
+}
+
+Fields fields(const acs::ImuSample& s) {
+  Fields f;
+  f.member("run", s.run);
+  f.member("step", s.step);
+  f.member("t_s", s.t_s);
+  f.member("oga_cnt", s.oga_cnt);
+  f.member("iga_cnt", s.iga_cnt);
+  f.member("mga_cnt", s.mga_cnt);
+  f.member("valid", s.valid);
+  return f;
+}
+Fields fields(const wire::ImuCounts& w) {
+  Fields f;
+  f.scalar("run", w.run());
+  f.scalar("step", w.step());
+  f.scalar("t_s", w.t_s());
+  f.scalar("oga_cnt", w.oga_cnt());
+  f.scalar("iga_cnt", w.iga_cnt());
+  f.scalar("mga_cnt", w.mga_cnt());
+  f.scalar("valid", w.valid());
+  return f;
+}
+
+Fields fields(const acs::JetCommand& j) {
+  Fields f;
+  f.member("run", j.run);
+  f.member("step", j.step);
+  f.member("on_ticks", j.on_ticks);
+  return f;
+}
+Fields fields(const wire::JetOnTimes& w) {
+  Fields f;
+  f.scalar("run", w.run());
+  f.scalar("step", w.step());
+  f.scalar("on_ticks", w.on_ticks());
   return f;
 }
 
@@ -223,6 +269,30 @@ acs::TorqueOut distinctTorque() {
   return t;
 }
 
+//! Counts of both signs and the CDU's extremes, and valid set (a dropped flag reads false).
+acs::ImuSample distinctImu() {
+  acs::ImuSample s;
+  s.run = value32(11);
+  s.step = 0x0F1E2D3C4B5A6978ULL;
+  s.t_s = value(34);
+  s.oga_cnt = -16384;
+  s.iga_cnt = 16383;
+  s.mga_cnt = -4097;
+  s.valid = true;
+  return s;
+}
+
+//! On-times wider than a byte, each its own, so that a narrowed or shuffled jet is caught.
+acs::JetCommand distinctJets() {
+  acs::JetCommand j;
+  j.run = value32(12);
+  j.step = 0x8877665544332211ULL;
+  for (std::size_t i = 0; i < j.on_ticks.size(); ++i) {
+    j.on_ticks[i] = static_cast<std::uint16_t>(0x9E37U * (i + 1));  // odd factor: distinct
+  }
+  return j;
+}
+
 acs::TargetIn distinctTarget() {
   acs::TargetIn t;
   t.seq = value32(3);
@@ -302,6 +372,10 @@ TEST_GROUP(WireMapping){};
 TEST(WireMapping, State) { checkMapping(distinctState(), 1 + 1 + 1 + 4 + 3); }
 
 TEST(WireMapping, Torque) { checkMapping(distinctTorque(), 1 + 1 + 3); }
+
+TEST(WireMapping, Imu) { checkMapping(distinctImu(), 1 + 1 + 1 + 1 + 1 + 1 + 1); }
+
+TEST(WireMapping, Jets) { checkMapping(distinctJets(), 1 + 1 + acs::rcs::kJets); }
 
 TEST(WireMapping, Target) { checkMapping(distinctTarget(), 1 + 4 + 3 + 3); }
 

@@ -20,11 +20,11 @@
 
 namespace acs::bus {
 
-enum class TopicId { State, Torque, Target, Telemetry, Command, CommandResponse, Event };
-constexpr int kTopicCount = 7;
+enum class TopicId { State, Torque, Target, Telemetry, Command, CommandResponse, Event, Imu, Jets };
+constexpr int kTopicCount = 9;
 
 //! "acs/state", "acs/torque", "acs/target", "acs/telemetry", "acs/command",
-//! "acs/command_response", "acs/event"
+//! "acs/command_response", "acs/event", "acs/imu", "acs/jets"
 const char* topicName(TopicId topic);
 
 struct BusOptions {

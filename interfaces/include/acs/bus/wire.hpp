@@ -16,6 +16,8 @@ using ::acs::AttitudeState;
 using ::acs::AttitudeTarget;
 using ::acs::Command;
 using ::acs::Event;
+using ::acs::ImuCounts;
+using ::acs::JetOnTimes;
 using ::acs::Quaternion;
 using ::acs::TorqueCommand;
 using ::acs::Vector3;
@@ -26,6 +28,12 @@ StateIn fromWire(const wire::AttitudeState& w);
 
 wire::TorqueCommand toWire(const TorqueOut& t);
 TorqueOut fromWire(const wire::TorqueCommand& w);
+
+wire::ImuCounts toWire(const ImuSample& s);
+ImuSample fromWire(const wire::ImuCounts& w);
+
+wire::JetOnTimes toWire(const JetCommand& j);
+JetCommand fromWire(const wire::JetOnTimes& w);
 
 wire::AttitudeTarget toWire(const TargetIn& t);
 TargetIn fromWire(const wire::AttitudeTarget& w);
