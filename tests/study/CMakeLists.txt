@@ -17,7 +17,7 @@ foreach(mode same kill)
 endforeach()
 
 # One test per folder layout, so that CTest can run them side by side.
-foreach(mode trials configs sweep dispersion errors)
+foreach(mode trials configs sweep dispersion csm errors)
   add_test(NAME study_plots_${mode}
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_plots.sh ${mode} ${PROJECT_SOURCE_DIR}/tools
             $<TARGET_FILE_DIR:acs-trials>)

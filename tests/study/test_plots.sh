@@ -2,7 +2,7 @@
 # tools/plot and tools/report on small results folders: every expected PNG, non-empty and of
 # the expected pixel size; a report that lists every run and links every figure; one-line
 # errors (exit 2) for a missing folder or file.
-#   test_plots.sh trials|configs|sweep|dispersion|errors TOOLS_DIR BIN_DIR
+#   test_plots.sh trials|configs|sweep|dispersion|csm|errors TOOLS_DIR BIN_DIR
 set -euo pipefail
 mode=$1
 tools=$2
@@ -112,6 +112,48 @@ case $mode in
     "$tools/plot" "$out/results/sample$sample" >"$out/written"
     [ "$(wc -l <"$out/written")" -eq 2 ] || fail "a --sample folder gave: $(cat "$out/written")"
     check_png "$out/results/sample$sample/sample${sample}_error.png" 1400 800
+    ;;
+  csm)
+    # A CSM study as tools/study --vehicle csm lays it out, two trials of 30 s per alignment:
+    # one figure per alignment and law (a 400-pixel column per trial), the propellant chart.
+    for align in "platform-N" "platform-realigned"; do
+      platform=()
+      [ "$align" = platform-N ] || platform=(--platform-euler-deg -40,10,26)
+      "$bin/acs-trials" --vehicle csm "${platform[@]}" --trials 4,5 --duration 30 \
+        --out "$out/c/$align" >/dev/null
+    done
+    "$tools/plot" "$out/c" >"$out/written"
+    [ "$(wc -l <"$out/written")" -eq 5 ] || fail "expected 5 PNGs: $(cat "$out/written")"
+    for align in "platform-N" "platform-realigned"; do
+      for kind in euler manifold; do check_png "$out/c/csm_${align}_$kind.png" 800 1300; done
+    done
+    check_png "$out/c/csm_propellant.png" 1200 500
+    "$tools/report" "$out/c" >/dev/null
+    md=$out/c/report.md
+    # Each run's row carries its numbers as summary.csv and rate_estimator.csv hold them.
+    for align in "platform-N" "platform-realigned"; do
+      while IFS=, read -r run error rest; do
+        IFS=, read -ra f <<<"$run,$error,$rest"
+        row=$(printf '| %s | %s | .* | %.3f | %d | %.2f | ' "$run" "$error" "${f[19]}" "${f[20]}" "${f[21]}")
+        rms=$(awk -F, -v r="$run" -v e="$error" '$1==r && $2==e { printf "%.3g", $3 }' \
+          "$out/c/$align/rate_estimator.csv")
+        sed -n "/^## $align\$/,/^## /p" "$md" | grep -q "^$row.* | $rms | " ||
+          fail "$align: no row '$row ... $rms' in report.md"
+      done < <(tail -n +2 "$out/c/$align/summary.csv")
+    done
+    for png in "$out"/c/*.png; do
+      grep -q "]($(basename "$png"))" "$md" || fail "report does not show $png"
+    done
+    # A diverged csm run is refused, not drawn.
+    awk -F, -v OFS=, 'NR == 3 { $26 = "nan" } { print }' "$out/c/platform-N/euler/trial4.csv" \
+      >"$out/bad" && mv "$out/bad" "$out/c/platform-N/euler/trial4.csv"
+    set +e
+    "$tools/plot" "$out/c" >/dev/null 2>"$out/err"
+    rc=$?
+    set -e
+    [ "$rc" -eq 2 ] && [ "$(wc -l <"$out/err")" -eq 1 ] || fail "a nan MGA count gave exit $rc: $(cat "$out/err")"
+    grep -q "trial4.csv line 3, column mga_cnt: 'nan' is not a finite number" "$out/err" ||
+      fail "the nan is not named: $(cat "$out/err")"
     ;;
   errors)
     check_bad() {
