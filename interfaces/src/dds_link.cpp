@@ -25,35 +25,32 @@ constexpr Seconds kOtherPlantShow{1.0};
 constexpr double kEndOfServiceAckS = 1.0;
 }  // namespace
 
-DdsLink::DdsLink(Participant& participant, const LinkTimeouts& timeouts)
+template <class Vehicle>
+DdsLinkOf<Vehicle>::DdsLinkOf(Participant& participant, const LinkTimeouts& timeouts)
     : participant_(participant), timeouts_(timeouts) {
   if (participant.ok()) {
-    state_ = participant.writer(TopicId::State);
+    state_ = participant.writer(Topics::kSample);
     target_ = participant.writer(TopicId::Target);
-    torque_ = participant.reader(TopicId::Torque);
+    torque_ = participant.reader(Topics::kCommand);
   }
   if (state_ == nullptr || target_ == nullptr || torque_ == nullptr) {
     error_ = participant.error();
   }
 }
 
-void DdsLink::endService() {
+template <class Vehicle>
+void DdsLinkOf<Vehicle>::endService() {
   if (!answered_ || !error_.empty()) {
     return;  // a plant that gave up or failed leaves without it: its run is aborted
   }
-  StateIn end;
-  end.run = run_;
-  end.step = kEndOfService;
-  end.t_s = std::nan("");
-  end.q_NB = Quat(end.t_s, end.t_s, end.t_s, end.t_s);
-  end.omega_BN_B = Vec3::Constant(end.t_s);
-  wire::AttitudeState sample = toWire(end);
+  typename Topics::SampleWire sample = toWire(Topics::endOfService(run_));
   if (state_->write(&sample)) {
     state_->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(kEndOfServiceAckS));
   }
 }
 
-bool DdsLink::connect() {
+template <class Vehicle>
+bool DdsLinkOf<Vehicle>::connect() {
   if (!error_.empty()) {
     return false;
   }
@@ -66,12 +63,12 @@ bool DdsLink::connect() {
   if (!found) {
     error_ = "no FSW found on DDS domain " + domain + " within " +
              std::to_string(timeouts_.discovery.count()) + " s (is acs-fsw running with --domain " +
-             domain + "?)";
+             domain + " and --vehicle " + Topics::kName + "?)";
     return false;
   }
   const Roster& roster = participant_.roster();
   roster.awaitEndpoints(kDiscoverySettle);
-  const std::vector<PeerId> fsws = roster.writersOf(topicName(TopicId::Torque));
+  const std::vector<PeerId> fsws = roster.writersOf(topicName(Topics::kCommand));
   if (fsws.size() > 1) {
     error_ = std::to_string(fsws.size()) + " FSWs on DDS domain " + domain + ": " +
              roster.describe(fsws) + " (a run has exactly one FSW and one plant: stop all but one)";
@@ -80,7 +77,8 @@ bool DdsLink::connect() {
   return true;
 }
 
-bool DdsLink::command(const TargetIn& target) {
+template <class Vehicle>
+bool DdsLinkOf<Vehicle>::command(const TargetIn& target) {
   wire::AttitudeTarget sample = toWire(target);
   // The FSW may still be finishing endpoint discovery (slow on a lossy link): allow as long
   // as discovery itself.
@@ -95,15 +93,17 @@ bool DdsLink::command(const TargetIn& target) {
   return true;
 }
 
-bool DdsLink::send(const CommandIn& command) {
+template <class Vehicle>
+bool DdsLinkOf<Vehicle>::send(const CommandIn& command) {
   error_ = "command " + std::to_string(command.seq) +
            ": ground commands do not cross the bus in this build";
   return false;
 }
 
-bool DdsLink::publish(const StateIn& state) {
+template <class Vehicle>
+bool DdsLinkOf<Vehicle>::publish(const Sample& state) {
   run_ = state.run;
-  wire::AttitudeState sample = toWire(state);
+  typename Topics::SampleWire sample = toWire(state);
   if (!state_->write(&sample)) {
     error_ = "cannot publish state " + std::to_string(state.step);
     return false;
@@ -113,7 +113,8 @@ bool DdsLink::publish(const StateIn& state) {
 
 // The FSW answering is the one whose torque came first; a torque from another while it
 // still answers means two FSWs serve this plant.
-bool DdsLink::acceptFsw(const PeerId& from) {
+template <class Vehicle>
+bool DdsLinkOf<Vehicle>::acceptFsw(const PeerId& from) {
   const auto now = Clock::now();
   if (fsw_ && *fsw_ != from && now - fsw_heard_ < kFswQuiet) {
     error_ = "two FSWs answer on DDS domain " + std::to_string(participant_.domain()) + ": " +
@@ -126,14 +127,16 @@ bool DdsLink::acceptFsw(const PeerId& from) {
   return true;
 }
 
-std::optional<TorqueOut> DdsLink::awaitTorque(std::uint32_t run, std::uint64_t step,
-                                              Seconds timeout) {
+template <class Vehicle>
+std::optional<typename Vehicle::Command> DdsLinkOf<Vehicle>::awaitTorque(std::uint32_t run,
+                                                                         std::uint64_t step,
+                                                                         Seconds timeout) {
   const auto deadline = Clock::now() + timeout;
   for (;;) {
     const Seconds left = deadline - Clock::now();
     PeerId from;
-    const std::optional<wire::TorqueCommand> sample =
-        takeNext<wire::TorqueCommand>(torque_, std::max(left, Seconds::zero()), &from);
+    const std::optional<typename Topics::CommandWire> sample =
+        takeNext<typename Topics::CommandWire>(torque_, std::max(left, Seconds::zero()), &from);
     if (!sample || !acceptFsw(from)) {
       return std::nullopt;
     }
@@ -151,20 +154,22 @@ std::optional<TorqueOut> DdsLink::awaitTorque(std::uint32_t run, std::uint64_t s
 }
 
 // ", 'acs-plant (pid 7 on host)'": the plant served instead, once discovered.
-std::string DdsLink::otherPlants() const {
+template <class Vehicle>
+std::string DdsLinkOf<Vehicle>::otherPlants() const {
   const std::vector<PeerId> plants =
-      participant_.roster().awaitWritersOf(topicName(TopicId::State), 1, kOtherPlantShow);
+      participant_.roster().awaitWritersOf(topicName(Topics::kSample), 1, kOtherPlantShow);
   return plants.empty() ? "" : ", " + participant_.roster().describe(plants);
 }
 
-bool DdsLink::exchange(const StateIn& state, TorqueOut& torque) {
+template <class Vehicle>
+bool DdsLinkOf<Vehicle>::exchange(const Sample& state, Command& torque) {
   const auto start = Clock::now();
   if (!publish(state)) {
     return false;
   }
   // The first torque may wait as long as discovery: the FSW's writer may not know us yet.
   const Seconds timeout = answered_ ? timeouts_.torque : timeouts_.discovery;
-  const std::optional<TorqueOut> answer = awaitTorque(state.run, state.step, timeout);
+  const std::optional<Command> answer = awaitTorque(state.run, state.step, timeout);
   if (!answer && error_.empty()) {
     error_ = "no torque for run " + std::to_string(state.run) + " step " +
              std::to_string(state.step) + " within " + std::to_string(timeout.count()) +
@@ -180,7 +185,8 @@ bool DdsLink::exchange(const StateIn& state, TorqueOut& torque) {
   return true;
 }
 
-bool RealTimeLink::command(const TargetIn& target) {
+template <class Vehicle>
+bool RealTimeLinkOf<Vehicle>::command(const TargetIn& target) {
   if (!link_.command(target)) {
     return false;
   }
@@ -188,18 +194,21 @@ bool RealTimeLink::command(const TargetIn& target) {
   return true;
 }
 
-void RealTimeLink::clearFigures() {
+template <class Vehicle>
+void RealTimeLinkOf<Vehicle>::clearFigures() {
   late_ = 0;
   latencies_us_.clear();
   jitters_us_.clear();
 }
 
-void RealTimeLink::start() {
-  held_ = TorqueOut{};
+template <class Vehicle>
+void RealTimeLinkOf<Vehicle>::start() {
+  held_ = Command{};
   start_ = Clock::now();
 }
 
-bool RealTimeLink::exchange(const StateIn& state, TorqueOut& torque) {
+template <class Vehicle>
+bool RealTimeLinkOf<Vehicle>::exchange(const Sample& state, Command& torque) {
   const auto deadline = start_ + std::chrono::duration_cast<Clock::duration>(
                                      period_ * static_cast<double>(state.step));
   std::this_thread::sleep_until(deadline);
@@ -221,5 +230,10 @@ bool RealTimeLink::exchange(const StateIn& state, TorqueOut& torque) {
   torque = held_;
   return true;
 }
+
+template class DdsLinkOf<IdealVehicle>;
+template class DdsLinkOf<CsmVehicle>;
+template class RealTimeLinkOf<IdealVehicle>;
+template class RealTimeLinkOf<CsmVehicle>;
 
 }  // namespace acs::bus

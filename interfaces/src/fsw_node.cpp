@@ -44,12 +44,13 @@ std::string summaryOf(const FswNodeReport& r) {
   return line;
 }
 
-FswNode::FswNode(Participant& participant, AttitudeControlComponent& component)
+template <class Vehicle>
+FswNodeOf<Vehicle>::FswNodeOf(Participant& participant, Dap& component)
     : executive_(component), roster_(participant.roster()), domain_(participant.domain()) {
   if (participant.ok()) {
-    state_ = participant.reader(TopicId::State);
+    state_ = participant.reader(Topics::kSample);
     target_ = participant.reader(TopicId::Target);
-    torque_ = participant.writer(TopicId::Torque);
+    torque_ = participant.writer(Topics::kCommand);
     telemetry_ = participant.writer(TopicId::Telemetry);
   }
   if (state_ == nullptr || target_ == nullptr || torque_ == nullptr || telemetry_ == nullptr) {
@@ -57,7 +58,8 @@ FswNode::FswNode(Participant& participant, AttitudeControlComponent& component)
   }
 }
 
-void FswNode::drainTargets(Seconds wait_for_first) {
+template <class Vehicle>
+void FswNodeOf<Vehicle>::drainTargets(Seconds wait_for_first) {
   // Before its first step a freshly started FSW gives ground's target in force (a
   // transient-local sample, discovered separately from the states) time to arrive; once.
   Seconds wait = awaited_target_ ? Seconds::zero() : wait_for_first;
@@ -72,7 +74,8 @@ void FswNode::drainTargets(Seconds wait_for_first) {
 
 // The plant in service plays ground: a target from anyone else (a second ground) is refused
 // while it is served, and kept for when its sender is served.
-void FswNode::onTarget(const PeerId& from, const TargetIn& target) {
+template <class Vehicle>
+void FswNodeOf<Vehicle>::onTarget(const PeerId& from, const TargetIn& target) {
   targets_[from] = target;
   if (plant_ && from != *plant_) {
     nameRefused(from);
@@ -87,7 +90,9 @@ void FswNode::onTarget(const PeerId& from, const TargetIn& target) {
 // The state to step, if this sample is one. The first plant heard while none is served is
 // served until it ends its service, goes away or falls silent. Another plant's state is held:
 // refused when the plant in service is heard again, served if that one turns out gone.
-std::optional<StateIn> FswNode::admit(const PeerId& from, const StateIn& state) {
+template <class Vehicle>
+std::optional<typename Vehicle::Sample> FswNodeOf<Vehicle>::admit(const PeerId& from,
+                                                                  const Sample& state) {
   if (!plant_) {
     startService(from);
   }
@@ -119,16 +124,18 @@ std::optional<StateIn> FswNode::admit(const PeerId& from, const StateIn& state) 
 }
 
 // The state held, once the plant in service is over, if its plant is still there.
-std::optional<StateIn> FswNode::takeWaiting() {
+template <class Vehicle>
+std::optional<typename Vehicle::Sample> FswNodeOf<Vehicle>::takeWaiting() {
   if (!waiting_) {
     return std::nullopt;
   }
   const auto [plant, state] = *waiting_;
   waiting_.reset();
-  return roster_.writes(plant, topicName(TopicId::State)) ? admit(plant, state) : std::nullopt;
+  return roster_.writes(plant, topicName(Topics::kSample)) ? admit(plant, state) : std::nullopt;
 }
 
-void FswNode::startService(const PeerId& plant) {
+template <class Vehicle>
+void FswNodeOf<Vehicle>::startService(const PeerId& plant) {
   plant_ = plant;
   refused_.clear();
   for (auto it = targets_.begin(); it != targets_.end();) {  // forget senders gone
@@ -142,35 +149,35 @@ void FswNode::startService(const PeerId& plant) {
 }
 
 // Counted, flagged, not stepped, and answered with a refusal that the plant reports.
-void FswNode::refuse(const PeerId& from, const StateIn& state) {
+template <class Vehicle>
+void FswNodeOf<Vehicle>::refuse(const PeerId& from, const Sample& state) {
   nameRefused(from);
   ++report_.states_refused;
   ++refusals_.states;
   refusals_.faults |= fault::kStateIgnored;
-  TorqueOut refusal;
-  refusal.run = state.run;
-  refusal.step = kRunRefused;
-  refusal.torque_B = Vec3::Constant(std::nan(""));
-  wire::TorqueCommand sample = toWire(refusal);
+  typename Topics::CommandWire sample = toWire(Topics::refusal(state.run));
   torque_->write(&sample);
 }
 
-void FswNode::nameRefused(const PeerId& from) {
+template <class Vehicle>
+void FswNodeOf<Vehicle>::nameRefused(const PeerId& from) {
   if (refused_.insert(from).second) {
     log("refusing the states and targets of " + roster_.describe(from) + ": serving " +
         roster_.describe(*plant_) + " (a run has one FSW and one plant)");
   }
 }
 
-void FswNode::log(const std::string& line) const {
+template <class Vehicle>
+void FswNodeOf<Vehicle>::log(const std::string& line) const {
   if (options_.log != nullptr) {
     *options_.log << "acs-fsw: " << line << std::endl;
   }
 }
 
-void FswNode::publish(const AttitudeControlComponent::Out& out, std::uint32_t extra_faults) {
+template <class Vehicle>
+void FswNodeOf<Vehicle>::publish(const typename Dap::Out& out, std::uint32_t extra_faults) {
   if (out.answered) {
-    wire::TorqueCommand torque = toWire(out.command);
+    typename Topics::CommandWire torque = toWire(out.command);
     torque_->write(&torque);
   }
   Telemetry t = out.telemetry;
@@ -188,7 +195,8 @@ void FswNode::publish(const AttitudeControlComponent::Out& out, std::uint32_t ex
   }
 }
 
-void FswNode::endRun(bool completed) {
+template <class Vehicle>
+void FswNodeOf<Vehicle>::endRun(bool completed) {
   ++(completed ? report_.runs_completed : report_.runs_aborted);
   if (!completed) {
     report_.last_aborted = AbortedRun{run_, step_};
@@ -198,7 +206,8 @@ void FswNode::endRun(bool completed) {
 
 // The plant in service is gone (or silent) without ending its service: a run in progress
 // is aborted.
-void FswNode::onPlantLost(const char* how) {
+template <class Vehicle>
+void FswNodeOf<Vehicle>::onPlantLost(const char* how) {
   if (in_run_) {
     log("the plant " + std::string(how) + " after run " + std::to_string(run_) + " step " +
         std::to_string(step_));
@@ -211,12 +220,14 @@ void FswNode::onPlantLost(const char* how) {
   plant_.reset();
 }
 
-bool FswNode::done() const {
+template <class Vehicle>
+bool FswNodeOf<Vehicle>::done() const {
   return *stop_ != 0 || (options_.runs > 0 &&
                          (report_.runs_completed >= options_.runs || report_.runs_aborted > 0));
 }
 
-void FswNode::serveState(const StateIn& state, bool slipped) {
+template <class Vehicle>
+void FswNodeOf<Vehicle>::serveState(const Sample& state, bool slipped) {
   if (!in_run_ || state.run != run_) {
     if (in_run_) {
       endRun(!options_.last_step.has_value());  // replaced by the plant's next run
@@ -238,29 +249,30 @@ void FswNode::serveState(const StateIn& state, bool slipped) {
 
 // One loop for both executives (lockstep and real time), kept whole so that its timing reads
 // in one place.
-FswNodeReport FswNode::serve(const FswNodeOptions& options,
-                             const volatile std::sig_atomic_t* stop) {
+template <class Vehicle>
+FswNodeReport FswNodeOf<Vehicle>::serve(const FswNodeOptions& options,
+                                        const volatile std::sig_atomic_t* stop) {
   options_ = options;
   stop_ = stop;
   const Seconds period(1.0 / options.rate_hz);
   auto next = Clock::now();
   PeerId from;
   while (!done()) {
-    std::optional<StateIn> state;
+    std::optional<Sample> state;
     bool slipped = false;
     if (options.mode == RunMode::RealTime) {
       next += std::chrono::duration_cast<Clock::duration>(period);
       std::this_thread::sleep_until(next);
-      while (const auto s = takeNext<wire::AttitudeState>(state_, Seconds::zero(), &from)) {
+      while (const auto s = takeNext<typename Topics::SampleWire>(state_, Seconds::zero(), &from)) {
         if (const auto admitted = admit(from, fromWire(*s))) {
           state = admitted;  // the newest state wins
         }
       }
       slipped = Clock::now() > next + period || (in_run_ && !state);
-    } else if (const auto s = takeNext<wire::AttitudeState>(state_, kPoll, &from)) {
+    } else if (const auto s = takeNext<typename Topics::SampleWire>(state_, kPoll, &from)) {
       state = admit(from, fromWire(*s));
     }
-    if (!state && plant_ && !roster_.writes(*plant_, topicName(TopicId::State))) {
+    if (!state && plant_ && !roster_.writes(*plant_, topicName(Topics::kSample))) {
       onPlantLost("went away");
       state = takeWaiting();
     } else if (!state && waiting_ && Clock::now() - heard_ >= kSilentPlant) {
@@ -277,5 +289,8 @@ FswNodeReport FswNode::serve(const FswNodeOptions& options,
   }
   return report_;
 }
+
+template class FswNodeOf<IdealVehicle>;
+template class FswNodeOf<CsmVehicle>;
 
 }  // namespace acs::bus

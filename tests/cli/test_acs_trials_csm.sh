@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # acs-trials --vehicle csm: the CSM study's output layout (the extended trial CSV, the summary's
 # csm columns, rate_estimator.csv), the same bytes twice, the csm's defaults, and a clear
-# one-line answer (exit 2) to a flag that does not fit the vehicle; acs-fsw and acs-plant refuse
-# the csm (not yet over the bus). Usage: SCRIPT ACS_TRIALS ACS_FSW ACS_PLANT
+# one-line answer (exit 2) to a flag that does not fit the vehicle, also from acs-fsw and
+# acs-plant. Usage: SCRIPT ACS_TRIALS ACS_FSW ACS_PLANT
 set -euo pipefail
 trials_bin=$1
 fsw_bin=$2
@@ -73,7 +73,6 @@ check_bad "--platform-euler-deg needs --vehicle csm" --platform-euler-deg 1,2,3
 check_bad "three finite numbers" --vehicle csm --platform-euler-deg 1,2
 check_bad "whole number of control periods" --vehicle csm --duration 0.25
 for bin in "$fsw_bin" "$plant_bin"; do
-  check_bad "--vehicle csm is not yet over the bus" --vehicle csm
   check_bad "'bogus' is not one of ideal|csm" --vehicle bogus
 done
 echo "acs-trials --vehicle csm CLI: all checks passed"

@@ -4,8 +4,8 @@ add_executable(sil_probe sil_probe.cpp)
 target_link_libraries(sil_probe PRIVATE acs::bus acs_test_support acs_warnings)
 
 set(SIL_ENV "ACS_BIN=${CMAKE_RUNTIME_OUTPUT_DIRECTORY}")
-# The tests take the domains BASE .. BASE+7. Build trees whose suites may run at the same
-# time on one machine need bases at least 8 apart (the presets asan and coverage have their
+# The tests take the domains BASE .. BASE+8. Build trees whose suites may run at the same
+# time on one machine need bases at least 9 apart (the presets asan and coverage have their
 # own); a domain id is at most 232 with Fast DDS's default port mapping.
 set(ACS_TEST_DOMAIN_BASE 21 CACHE STRING "First DDS domain of the SIL tests (0-225)")
 if(NOT ACS_TEST_DOMAIN_BASE MATCHES "^[0-9]+$" OR ACS_TEST_DOMAIN_BASE GREATER 225)
@@ -39,6 +39,7 @@ function(acs_add_sil_cases prefix script)
 endfunction()
 
 acs_add_sil_test(sil_equivalence sil_equivalence.sh)
+acs_add_sil_test(sil_csm sil_csm.sh)
 acs_add_sil_test(sil_failures sil_failures.sh)
 acs_add_sil_test(sil_bad_input sil_bad_input.sh)
 acs_add_sil_test(sil_realtime sil_realtime.sh)

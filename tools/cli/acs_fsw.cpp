@@ -20,7 +20,8 @@ struct Options {
 std::optional<int> parse(int argc, char** argv, Options& o) {
   CLI::App app{
       "The FSW process: answers each acs/state with the acs/torque of the same (run, "
-      "step) (or, with --mode realtime, steps at a fixed rate on the newest state), "
+      "step) (--vehicle csm: each acs/imu with the acs/jets; the same --vehicle as "
+      "acs-plant's) (or, with --mode realtime, steps at a fixed rate on the newest state), "
       "publishes acs/telemetry every step. A new run number resets the component. "
       "--rate paces --mode realtime; --duration, only when given, is every run's length "
       "(with --runs, a plant lost before a run's last step is a failure, exit 4)."};
@@ -39,14 +40,13 @@ std::optional<int> parse(int argc, char** argv, Options& o) {
   if (const auto rc = tools::parseCommandLine(app, argc, argv)) {
     return rc;
   }
-  for (const std::string& e :
-       {tools::busVehicleError(o.controller), tools::applyVehicle(app, o.controller, nullptr)}) {
-    if (!e.empty()) {
-      return tools::usageError(app, e);
-    }
+  if (const std::string e = tools::applyVehicle(app, o.controller, nullptr); !e.empty()) {
+    return tools::usageError(app, e);
   }
   o.config = o.controller.component(o.controller.errorKinds().front());
-  if (AttitudeControlComponent().configure(o.config) != Status::Ok) {
+  const bool csm = o.controller.vehicle == tools::VehicleChoice::Csm;
+  if ((csm ? CsmDapComponent().configure(o.config)
+           : AttitudeControlComponent().configure(o.config)) != Status::Ok) {
     return tools::usageError(app, "the controller configuration was rejected");
   }
   if (duration->count() > 0) {
@@ -67,6 +67,20 @@ int report(const Options& o, const bus::FswNodeReport& r) {
                                                 : tools::exit_code::kOk;
 }
 
+// The vehicle's component behind its node, served until the runs are done or a stop signal.
+template <class Vehicle>
+int serve(const Options& options) {
+  Component<Vehicle> component;
+  component.configure(options.config);
+  bus::Participant participant(tools::busOptions(options.bus, "acs-fsw"));
+  bus::FswNodeOf<Vehicle> node(participant, component);
+  if (!participant.ok() || !node.ok()) {
+    std::cerr << "acs-fsw: " << (participant.ok() ? node.error() : participant.error()) << '\n';
+    return tools::exit_code::kFailure;
+  }
+  return report(options, node.serve(options.serve, tools::stopFlag()));
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -75,13 +89,6 @@ int main(int argc, char** argv) {
     return *rc;
   }
   tools::catchStopSignals();
-  AttitudeControlComponent component;
-  component.configure(options.config);
-  bus::Participant participant(tools::busOptions(options.bus, "acs-fsw"));
-  bus::FswNode node(participant, component);
-  if (!participant.ok() || !node.ok()) {
-    std::cerr << "acs-fsw: " << (participant.ok() ? node.error() : participant.error()) << '\n';
-    return tools::exit_code::kFailure;
-  }
-  return report(options, node.serve(options.serve, tools::stopFlag()));
+  return options.controller.vehicle == tools::VehicleChoice::Csm ? serve<CsmVehicle>(options)
+                                                                 : serve<IdealVehicle>(options);
 }

@@ -4,8 +4,10 @@
 #include <cstdio>
 #include <iostream>
 #include <random>
+#include <type_traits>
 
 #include "acs/bus/dds_link.hpp"
+#include "acs/sim/csm_plant.hpp"
 #include "acs/sim/ideal_plant.hpp"
 #include "bus_options.hpp"
 #include "trial_runs.hpp"
@@ -30,8 +32,9 @@ struct Options {
 std::optional<int> parse(int argc, char** argv, Options& o) {
   CLI::App app{
       "The SIL plant: integrates the rigid body, publishes acs/state and the target, "
-      "and takes acs/torque from acs-fsw over DDS. Controller flags only label the "
-      "summary; the FSW process decides."};
+      "and takes acs/torque from acs-fsw over DDS (--vehicle csm: acs/imu and acs/jets, "
+      "the same --vehicle as acs-fsw's). Controller flags only label the summary; the FSW "
+      "process decides."};
   app.name("acs-plant");
   tools::addVehicleFlags(app, o.controller);
   tools::addControllerFlags(app, o.controller, false);
@@ -58,16 +61,16 @@ std::optional<int> parse(int argc, char** argv, Options& o) {
     return rc;
   }
   o.trials_given = trials->count() > 0;
-  for (const std::string& e :
-       {tools::busVehicleError(o.controller), tools::applyVehicle(app, o.controller, &o.trials)}) {
-    if (!e.empty()) {
-      return tools::usageError(app, e);
-    }
+  if (const std::string e = tools::applyVehicle(app, o.controller, &o.trials); !e.empty()) {
+    return tools::usageError(app, e);
   }
   o.timeouts.discovery = bus::Seconds(discovery_s.value_or(timeout_s.value_or(10.0)));
   o.timeouts.torque = bus::Seconds(timeout_s.value_or(2.0));
   if (o.free_flight && o.bus.mode != bus::RunMode::RealTime) {
     return tools::usageError(app, "--free-flight needs --mode realtime");
+  }
+  if (o.free_flight && o.controller.vehicle == tools::VehicleChoice::Csm) {
+    return tools::usageError(app, "--free-flight flies the ideal vehicle only, not --vehicle csm");
   }
   if (const std::string e = o.trials.timingError(); !e.empty()) {
     return tools::usageError(app, e);
@@ -76,8 +79,9 @@ std::optional<int> parse(int argc, char** argv, Options& o) {
 }
 
 // One line per run as it ends: round trips (lockstep) or lateness and jitter (real time).
-void printRun(const sim::RunSpec& spec, const sim::TrialResult& r, bus::DdsLink& link,
-              const bus::RealTimeLink* realtime, double elapsed_s) {
+template <class Vehicle>
+void printRun(const sim::RunSpec& spec, const sim::TrialResult& r, bus::DdsLinkOf<Vehicle>& link,
+              const bus::RealTimeLinkOf<Vehicle>* realtime, double elapsed_s) {
   const auto steps = static_cast<unsigned long long>(r.outcome.steps);
   if (realtime != nullptr) {
     const tools::Spread latency = tools::spreadOf(realtime->latenciesUs());
@@ -97,13 +101,16 @@ void printRun(const sim::RunSpec& spec, const sim::TrialResult& r, bus::DdsLink&
   std::fflush(stdout);  // one line per run as it ends, also into a pipe or file
 }
 
-// The selected trials, --repeat times, with run numbers unique across plant restarts.
-tools::TrialListResult runTrials(const Options& o, bus::DdsLink& link) {
+// The selected trials, --repeat times, with run numbers unique across plant restarts, the
+// vehicle's plant behind the vehicle's link.
+template <class Vehicle, class Plant>
+tools::TrialListResult runTrials(const Options& o, bus::DdsLinkOf<Vehicle>& link) {
   tools::TrialList list{{},
                         o.trials.timing(),
                         o.controller.component({}).controller,
                         std::random_device{}() & 0x7fffffffU,
-                        o.out};
+                        o.out,
+                        o.controller.platform_321};
   list.controller.error = o.controller.errorKinds().front();
   for (unsigned i = 0; i < o.repeat; ++i) {
     const std::vector<sim::RunSpec> selected = o.trials.runs(o.trials_given);
@@ -114,19 +121,19 @@ tools::TrialListResult runTrials(const Options& o, bus::DdsLink& link) {
       return {{}, tools::exit_code::kFailure, e};
     }
   }
-  bus::RealTimeLink realtime(link, o.trials.rate_hz);
+  bus::RealTimeLinkOf<Vehicle> realtime(link, o.trials.rate_hz);
   auto start = Clock::now();
   const auto done = [&](const sim::RunSpec& spec, const sim::TrialResult& r) {
     const bool rt = o.bus.mode == bus::RunMode::RealTime;
-    printRun(spec, r, link, rt ? &realtime : nullptr,
-             std::chrono::duration<double>(Clock::now() - start).count());
+    printRun<Vehicle>(spec, r, link, rt ? &realtime : nullptr,
+                      std::chrono::duration<double>(Clock::now() - start).count());
     link.clearRoundTrips();
     realtime.clearFigures();
     start = Clock::now();
   };
   tools::TrialListResult r = o.bus.mode == bus::RunMode::RealTime
-                                 ? tools::runTrialList<sim::IdealPlant>(realtime, list, done)
-                                 : tools::runTrialList<sim::IdealPlant>(link, list, done);
+                                 ? tools::runTrialList<Plant>(realtime, list, done)
+                                 : tools::runTrialList<Plant>(link, list, done);
   if (r.error.empty()) {
     link.endService();  // every run completed: the FSW counts the last one completed too
   }
@@ -171,6 +178,25 @@ int flyFree(const Options& o, bus::DdsLink& link) {
   return outcome.diverged ? tools::exit_code::kDiverged : tools::exit_code::kOk;
 }
 
+// Finds the FSW of the vehicle, then flies the trials (or, ideal only, free).
+template <class Vehicle, class Plant>
+int fly(const Options& options) {
+  bus::Participant participant(tools::busOptions(options.bus, "acs-plant"));
+  bus::DdsLinkOf<Vehicle> link(participant, options.timeouts);
+  if (!link.connect()) {
+    std::cerr << "acs-plant: " << link.error() << '\n';
+    return tools::exit_code::kNoPeer;
+  }
+  std::printf("acs-plant: domain %u, FSW found in %.3f s (discovery)\n", options.bus.domain,
+              link.discoverySeconds());
+  if constexpr (std::is_same_v<Vehicle, IdealVehicle>) {
+    if (options.free_flight) {
+      return flyFree(options, link);
+    }
+  }
+  return tools::reportTrialList("acs-plant", runTrials<Vehicle, Plant>(options, link));
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -179,14 +205,7 @@ int main(int argc, char** argv) {
     return *rc;
   }
   tools::catchStopSignals();
-  bus::Participant participant(tools::busOptions(options.bus, "acs-plant"));
-  bus::DdsLink link(participant, options.timeouts);
-  if (!link.connect()) {
-    std::cerr << "acs-plant: " << link.error() << '\n';
-    return tools::exit_code::kNoPeer;
-  }
-  std::printf("acs-plant: domain %u, FSW found in %.3f s (discovery)\n", options.bus.domain,
-              link.discoverySeconds());
-  return options.free_flight ? flyFree(options, link)
-                             : tools::reportTrialList("acs-plant", runTrials(options, link));
+  return options.controller.vehicle == tools::VehicleChoice::Csm
+             ? fly<CsmVehicle, sim::CsmPlant>(options)
+             : fly<IdealVehicle, sim::IdealPlant>(options);
 }

@@ -288,12 +288,6 @@ std::string applyVehicle(const CLI::App& app, ControllerFlags& c, TrialFlags* tr
   return trials->timingError();
 }
 
-std::string busVehicleError(const ControllerFlags& f) {
-  return f.vehicle == VehicleChoice::Csm
-             ? "--vehicle csm is not yet over the bus; fly it direct with acs-trials --vehicle csm"
-             : "";
-}
-
 std::vector<sim::RunSpec> TrialFlags::runs(bool trialsGiven) const {
   std::vector<sim::RunSpec> runs;
   if (trialsGiven || targets_deg.empty()) {

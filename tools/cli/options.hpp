@@ -53,9 +53,6 @@ struct TrialFlags;
 //! not fit the vehicle (one line), or empty.
 std::string applyVehicle(const CLI::App& app, ControllerFlags& controller, TrialFlags* trials);
 
-//! Why a tool on the bus cannot fly this vehicle yet, or empty.
-std::string busVehicleError(const ControllerFlags& flags);
-
 struct TrialFlags {
   std::string trials = "all";
   std::vector<std::string> targets_deg;  //!< each "R,P,Y"

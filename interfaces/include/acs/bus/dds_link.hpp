@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "acs/bus/participant.hpp"
+#include "acs/bus/vehicle_topics.hpp"
 #include "acs/messages.hpp"
 
 namespace acs::bus {
@@ -18,9 +19,15 @@ struct LinkTimeouts {
   Seconds torque{2.0};      //!< per torque
 };
 
-class DdsLink {
+//! The link of one vehicle: its sample and command topics (VehicleTopics); "state" and
+//! "torque" below are the vehicle's sample and command.
+template <class Vehicle>
+class DdsLinkOf {
  public:
-  DdsLink(Participant& participant, const LinkTimeouts& timeouts);
+  using Sample = typename Vehicle::Sample;
+  using Command = typename Vehicle::Command;
+
+  DdsLinkOf(Participant& participant, const LinkTimeouts& timeouts);
 
   //! Waits until the FSW's readers and writer are matched; false (and error()) on timeout
   //! or when more than one FSW is on the domain.
@@ -36,14 +43,14 @@ class DdsLink {
   //! A ground command for the next step.
   bool send(const CommandIn& command);
   //! Lockstep: publishes the state and waits for its torque.
-  bool exchange(const StateIn& state, TorqueOut& torque);
+  bool exchange(const Sample& state, Command& torque);
 
   //! Real-time primitives: publish a state; take the torque of (run, step) if it arrives
   //! before the deadline (older torques are dropped). Nothing on a timeout, and also, with
   //! error() set, when a second FSW answers or the FSW refuses the run (it serves another
   //! plant).
-  bool publish(const StateIn& state);
-  std::optional<TorqueOut> awaitTorque(std::uint32_t run, std::uint64_t step, Seconds timeout);
+  bool publish(const Sample& state);
+  std::optional<Command> awaitTorque(std::uint32_t run, std::uint64_t step, Seconds timeout);
 
   const std::string& error() const { return error_; }
   //! Round trips [µs] of the exchanges since the last clear.
@@ -51,6 +58,8 @@ class DdsLink {
   void clearRoundTrips() { round_trips_us_.clear(); }
 
  private:
+  using Topics = VehicleTopics<Vehicle>;
+
   Participant& participant_;
   LinkTimeouts timeouts_;
   eprosima::fastdds::dds::DataWriter* state_ = nullptr;
@@ -70,15 +79,19 @@ class DdsLink {
 
 //! Real time: state k goes out at its wall-clock deadline t0 + k·h; the torque of step k is
 //! used if it arrives within half a period, else the newest torque held (a late torque).
-class RealTimeLink {
+template <class Vehicle>
+class RealTimeLinkOf {
  public:
-  RealTimeLink(DdsLink& link, double rate_hz) : link_(link), period_(1.0 / rate_hz) {}
+  using Sample = typename Vehicle::Sample;
+  using Command = typename Vehicle::Command;
+
+  RealTimeLinkOf(DdsLinkOf<Vehicle>& link, double rate_hz) : link_(link), period_(1.0 / rate_hz) {}
 
   bool command(const TargetIn& target);
   bool send(const CommandIn& command) { return link_.send(command); }
   //! Starts the clock without a target (free flight: ground commands the FSW itself).
   void start();
-  bool exchange(const StateIn& state, TorqueOut& torque);
+  bool exchange(const Sample& state, Command& torque);
 
   const std::string& error() const { return link_.error(); }
   //! Forgets the late count, latencies and jitters (a new run's figures).
@@ -89,13 +102,20 @@ class RealTimeLink {
   const std::vector<double>& jittersUs() const { return jitters_us_; }  //!< publish − deadline
 
  private:
-  DdsLink& link_;
+  DdsLinkOf<Vehicle>& link_;
   Seconds period_;
   std::chrono::steady_clock::time_point start_{};
-  TorqueOut held_{};
+  Command held_{};
   std::uint64_t late_ = 0;
   std::vector<double> latencies_us_;
   std::vector<double> jitters_us_;
 };
+
+extern template class DdsLinkOf<IdealVehicle>;
+extern template class DdsLinkOf<CsmVehicle>;
+extern template class RealTimeLinkOf<IdealVehicle>;
+extern template class RealTimeLinkOf<CsmVehicle>;
+using DdsLink = DdsLinkOf<IdealVehicle>;
+using RealTimeLink = RealTimeLinkOf<IdealVehicle>;
 
 }  // namespace acs::bus

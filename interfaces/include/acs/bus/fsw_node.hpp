@@ -15,6 +15,7 @@
 #include <utility>
 
 #include "acs/bus/participant.hpp"
+#include "acs/bus/vehicle_topics.hpp"
 #include "acs/component.hpp"
 #include "acs/executive.hpp"
 
@@ -51,9 +52,14 @@ struct FswNodeReport {
 //! slips, 1 state and 1 target of another plant refused": the FSW's summary line.
 std::string summaryOf(const FswNodeReport& report);
 
-class FswNode {
+//! The FSW node of one vehicle: its component, its sample and command topics (VehicleTopics).
+template <class Vehicle>
+class FswNodeOf {
  public:
-  FswNode(Participant& participant, AttitudeControlComponent& component);
+  using Dap = Component<Vehicle>;
+  using Sample = typename Vehicle::Sample;
+
+  FswNodeOf(Participant& participant, Dap& component);
 
   bool ok() const { return error_.empty(); }
   const std::string& error() const { return error_; }
@@ -62,15 +68,17 @@ class FswNode {
   FswNodeReport serve(const FswNodeOptions& options, const volatile std::sig_atomic_t* stop);
 
  private:
+  using Topics = VehicleTopics<Vehicle>;
+
   void drainTargets(Seconds wait_for_first);
   void onTarget(const PeerId& from, const TargetIn& target);
-  std::optional<StateIn> admit(const PeerId& from, const StateIn& state);
-  std::optional<StateIn> takeWaiting();
+  std::optional<Sample> admit(const PeerId& from, const Sample& state);
+  std::optional<Sample> takeWaiting();
   void startService(const PeerId& plant);
-  void refuse(const PeerId& from, const StateIn& state);
+  void refuse(const PeerId& from, const Sample& state);
   void nameRefused(const PeerId& from);
-  void serveState(const StateIn& state, bool slipped);
-  void publish(const AttitudeControlComponent::Out& out, std::uint32_t extra_faults);
+  void serveState(const Sample& state, bool slipped);
+  void publish(const typename Dap::Out& out, std::uint32_t extra_faults);
   void onPlantLost(const char* how);
   void endRun(bool completed);
   bool done() const;
@@ -83,7 +91,7 @@ class FswNode {
     std::uint32_t faults = 0;  //!< fault bits not yet published
   };
 
-  LockstepExecutive<AttitudeControlComponent> executive_;
+  LockstepExecutive<Dap> executive_;
   const Roster& roster_;
   std::uint32_t domain_;
   eprosima::fastdds::dds::DataReader* state_ = nullptr;
@@ -97,14 +105,19 @@ class FswNode {
   std::uint32_t run_ = 0;
   std::uint64_t step_ = 0;  //!< the last state answered
   std::optional<Mode> mode_;
-  std::optional<PeerId> plant_;                        //!< the plant in service
-  std::chrono::steady_clock::time_point heard_;        //!< its last state
-  std::optional<std::pair<PeerId, StateIn>> waiting_;  //!< another plant's state, held
-  std::map<PeerId, TargetIn> targets_;                 //!< the newest target of each sender
-  std::set<PeerId> refused_;                           //!< named in the log already
+  std::optional<PeerId> plant_;                       //!< the plant in service
+  std::chrono::steady_clock::time_point heard_;       //!< its last state
+  std::optional<std::pair<PeerId, Sample>> waiting_;  //!< another plant's state, held
+  std::map<PeerId, TargetIn> targets_;                //!< the newest target of each sender
+  std::set<PeerId> refused_;                          //!< named in the log already
   Refusals refusals_{};
   const volatile std::sig_atomic_t* stop_ = nullptr;
   FswNodeReport report_{};
 };
+
+extern template class FswNodeOf<IdealVehicle>;
+extern template class FswNodeOf<CsmVehicle>;
+using FswNode = FswNodeOf<IdealVehicle>;
+using CsmFswNode = FswNodeOf<CsmVehicle>;
 
 }  // namespace acs::bus

@@ -1,0 +1,39 @@
+#!/usr/bin/env bash
+# The csm vehicle over the bus: lockstep SIL (acs-fsw and acs-plant --vehicle csm, acs/imu and
+# acs/jets) writes trial CSVs and summary.csv byte-identical to the direct acs-trials
+# --vehicle csm, for both laws and both platform alignments (trials 4 and 5: with P = N the
+# platform is lost on both for the Euler law, so invalid samples and SAFE cross the bus too).
+# rate_estimator.csv is the direct run's alone (it needs the FSW's telemetry in process).
+# A bad --vehicle is refused in one line (exit 2); an FSW and a plant of different vehicles
+# never meet: the plant says so within its discovery wait, no hang.
+source "$(dirname "$0")/common.sh"
+compare() {
+  local name=$1
+  shift
+  "$bin/acs-trials" --vehicle csm --trials 4,5 "$@" --out "$tmp/$name-direct" >/dev/null
+  rm "$tmp/$name-direct/rate_estimator.csv"
+  tools/sil --domain "$domain" --vehicle csm --trials 4,5 "$@" --out "$tmp/$name-sil" \
+    >"$tmp/$name-sil.log" || fail "tools/sil --vehicle csm $* failed: $(cat "$tmp/$name-sil.log")"
+  diff -r "$tmp/$name-direct" "$tmp/$name-sil" >/dev/null || fail "$name: csm SIL differs from direct"
+  [ "$(find "$tmp/$name-sil" -name '*.csv' | wc -l)" -eq 5 ] || fail "$name: not 4 trials and a summary"
+  echo "$name: $(find "$tmp/$name-sil" -name '*.csv' | wc -l) files byte-identical"
+}
+compare platform-N
+compare realigned --platform-euler-deg -40,10,26
+
+for b in acs-fsw acs-plant; do
+  bin_one=$bin/$b
+  set +e
+  "$bin_one" --vehicle bogus --domain "$domain" >/dev/null 2>"$tmp/err"
+  rc=$?
+  set -e
+  [ "$rc" -eq 2 ] || fail "$b --vehicle bogus exited $rc, not 2"
+  [ "$(wc -l <"$tmp/err")" -eq 1 ] || fail "$b --vehicle bogus said more than one line: $(cat "$tmp/err")"
+  grep -q "'bogus' is not one of ideal|csm" "$tmp/err" || fail "$b: $(cat "$tmp/err")"
+done
+
+# FSW csm, plant ideal: the plant finds no FSW reading acs/state and names the vehicle.
+start fsw "$bin/acs-fsw" --vehicle csm --domain "$domain"
+start plant "$bin/acs-plant" --domain "$domain" --trials 1 --duration 1 --discovery-timeout-s 2
+expect_exit plant 20 3 "no FSW found on DDS domain $domain .*--vehicle ideal"
+echo "csm over the bus: all checks passed"
