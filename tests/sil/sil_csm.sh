@@ -21,15 +21,14 @@ compare() {
 compare platform-N
 compare realigned --platform-euler-deg -40,10,26
 
-for b in acs-fsw acs-plant; do
-  bin_one=$bin/$b
+for cmd in "$bin/acs-fsw" "$bin/acs-plant" tools/sil tools/study; do
   set +e
-  "$bin_one" --vehicle bogus --domain "$domain" >/dev/null 2>"$tmp/err"
+  "$cmd" --vehicle bogus >/dev/null 2>"$tmp/err"
   rc=$?
   set -e
-  [ "$rc" -eq 2 ] || fail "$b --vehicle bogus exited $rc, not 2"
-  [ "$(wc -l <"$tmp/err")" -eq 1 ] || fail "$b --vehicle bogus said more than one line: $(cat "$tmp/err")"
-  grep -q "'bogus' is not one of ideal|csm" "$tmp/err" || fail "$b: $(cat "$tmp/err")"
+  [ "$rc" -eq 2 ] || fail "$cmd --vehicle bogus exited $rc, not 2"
+  [ "$(wc -l <"$tmp/err")" -eq 1 ] || fail "$cmd --vehicle bogus said more than one line: $(cat "$tmp/err")"
+  grep -q "'bogus' is not one of ideal|csm" "$tmp/err" || fail "$cmd: $(cat "$tmp/err")"
 done
 
 # FSW csm, plant ideal: the plant finds no FSW reading acs/state and names the vehicle.
