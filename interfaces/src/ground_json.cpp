@@ -446,6 +446,8 @@ void Annotator::annotate(TopicId topic, json& m) {
       }
       break;
     case TopicId::Torque:
+    case TopicId::Imu:  // not ground topics (groundTopics)
+    case TopicId::Jets:
       break;
   }
 }
