@@ -31,8 +31,9 @@ DdsLink::DdsLink(Participant& participant, const LinkTimeouts& timeouts)
     state_ = participant.writer(TopicId::State);
     target_ = participant.writer(TopicId::Target);
     torque_ = participant.reader(TopicId::Torque);
+    command_ = participant.writer(TopicId::Command);
   }
-  if (state_ == nullptr || target_ == nullptr || torque_ == nullptr) {
+  if (state_ == nullptr || target_ == nullptr || torque_ == nullptr || command_ == nullptr) {
     error_ = participant.error();
   }
 }
@@ -60,7 +61,7 @@ bool DdsLink::connect() {
   const auto start = Clock::now();
   const auto left = [&] { return timeouts_.discovery - (Clock::now() - start); };
   const bool found = waitForMatch(state_, left()) && waitForMatch(target_, left()) &&
-                     waitForMatch(torque_, left());
+                     waitForMatch(torque_, left()) && waitForMatch(command_, left());
   discovery_s_ = Seconds(Clock::now() - start).count();
   const std::string domain = std::to_string(participant_.domain());
   if (!found) {
@@ -96,9 +97,19 @@ bool DdsLink::command(const TargetIn& target) {
 }
 
 bool DdsLink::send(const CommandIn& command) {
-  error_ = "command " + std::to_string(command.seq) +
-           ": ground commands do not cross the bus in this build";
-  return false;
+  wire::Command sample = toWire(command);
+  // Acknowledged means in the FSW's reader: it takes every command that has arrived before it
+  // serves a state, so the command is applied at the same step as in the direct run.
+  const double s = timeouts_.torque.count();
+  if (!command_->write(&sample) ||
+      command_->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(s)) !=
+          ReturnCode_t::RETCODE_OK) {
+    error_ = "the FSW on DDS domain " + std::to_string(participant_.domain()) +
+             " did not acknowledge command " + std::to_string(command.seq) + " (opcode " +
+             std::to_string(command.opcode) + ") within " + std::to_string(s) + " s";
+    return false;
+  }
+  return true;
 }
 
 bool DdsLink::publish(const StateIn& state) {

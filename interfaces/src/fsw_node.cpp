@@ -5,6 +5,7 @@
 #include <thread>
 
 #include "acs/bus/wire.hpp"
+#include "acs/dictionary.hpp"
 
 namespace acs::bus {
 
@@ -21,6 +22,21 @@ std::uint32_t saturatingSum(std::uint32_t a, std::uint32_t b) {
   return a > std::numeric_limits<std::uint32_t>::max() - b
              ? std::numeric_limits<std::uint32_t>::max()
              : a + b;
+}
+
+// "command 4 SET_GAINS: BAD_ARGUMENT (argument 0) at run 7 step 25": the FSW's log of an
+// answer, names from the dictionary (the raw number when it has none).
+std::string answerLine(const CommandResponse& r) {
+  const char* opcode =
+      r.opcode < dictionary::kCommands.size() ? dictionary::kCommands[r.opcode].name : nullptr;
+  const char* status = dictionary::nameOf("command_statuses", static_cast<std::uint32_t>(r.status));
+  std::string line = "command " + std::to_string(r.seq) + " " +
+                     (opcode != nullptr ? opcode : "opcode " + std::to_string(r.opcode)) + ": " +
+                     (status != nullptr ? status : "status " + std::to_string(int(r.status)));
+  if (r.argument != kNoArgument) {
+    line += " (argument " + std::to_string(r.argument) + ")";
+  }
+  return line + " at run " + std::to_string(r.run) + " step " + std::to_string(r.step);
 }
 
 std::string plural(std::uint64_t n, const char* noun) {
@@ -41,18 +57,28 @@ std::string summaryOf(const FswNodeReport& r) {
     line += ", " + plural(r.states_refused, "state") + " and " +
             plural(r.targets_refused, "target") + " of another plant refused";
   }
+  if (r.commands_lost > 0) {
+    line += ", " + plural(r.commands_lost, "command") + " refused with the queue full";
+  }
   return line;
 }
 
 FswNode::FswNode(Participant& participant, AttitudeControlComponent& component)
-    : executive_(component), roster_(participant.roster()), domain_(participant.domain()) {
+    : component_(component),
+      executive_(component),
+      roster_(participant.roster()),
+      domain_(participant.domain()) {
   if (participant.ok()) {
     state_ = participant.reader(TopicId::State);
     target_ = participant.reader(TopicId::Target);
     torque_ = participant.writer(TopicId::Torque);
     telemetry_ = participant.writer(TopicId::Telemetry);
+    command_ = participant.reader(TopicId::Command);
+    response_ = participant.writer(TopicId::CommandResponse);
+    event_ = participant.writer(TopicId::Event);
   }
-  if (state_ == nullptr || target_ == nullptr || torque_ == nullptr || telemetry_ == nullptr) {
+  if (state_ == nullptr || target_ == nullptr || torque_ == nullptr || telemetry_ == nullptr ||
+      command_ == nullptr || response_ == nullptr || event_ == nullptr) {
     error_ = participant.error();
   }
 }
@@ -180,11 +206,56 @@ void FswNode::publish(const AttitudeControlComponent::Out& out, std::uint32_t ex
   refusals_.faults = 0;
   wire::AcsTelemetry sample = toWire(t);
   telemetry_->write(&sample);
+  publishOperations(out);
   if (mode_ != t.mode) {
     static const char* const kNames[] = {"STANDBY", "TRACK", "SAFE"};
     log("run " + std::to_string(t.run) + " step " + std::to_string(t.step) + ": mode " +
         kNames[static_cast<int>(t.mode)]);
     mode_ = t.mode;
+  }
+}
+
+// Every command that has arrived goes to the executive's queue, in arrival order, to be applied
+// at the next step boundary. The plant's link waits for the command's acknowledgment before it
+// publishes the next state, so in lockstep a command is here before the state it precedes.
+void FswNode::takeCommands() {
+  while (const std::optional<wire::Command> c =
+             takeNext<wire::Command>(command_, Seconds::zero())) {
+    const CommandIn command = fromWire(*c);
+    if (!executive_.onCommand(command)) {
+      answerLost(command);
+    }
+  }
+}
+
+// The queue is full (four steps' worth waiting): the command is answered REFUSED now, at the
+// last step answered, rather than dropped.
+void FswNode::answerLost(const CommandIn& command) {
+  ++report_.commands_lost;
+  CommandResponse r;
+  r.run = run_;
+  r.step = step_;
+  r.seq = command.seq;
+  r.opcode = command.opcode;
+  r.status = CommandStatus::Refused;
+  wire::AcsCommandResponse sample = toWire(r);
+  response_->write(&sample);
+  log(answerLine(r) + ": the command queue is full");
+}
+
+// Each response of the step once, then the events the step raised (with a loss notice if the
+// component's ring overflowed since the last drain).
+void FswNode::publishOperations(const StepReport& out) {
+  for (std::size_t i = 0; i < out.response_count; ++i) {
+    wire::AcsCommandResponse sample = toWire(out.responses[i]);
+    response_->write(&sample);
+    log(answerLine(out.responses[i]));
+  }
+  EventBatch events;
+  const DrainResult drained = component_.drainEvents(events);
+  for (std::size_t i = 0; i < drained.count; ++i) {
+    wire::Event sample = toWire(events[i]);
+    event_->write(&sample);
   }
 }
 
@@ -268,6 +339,7 @@ FswNodeReport FswNode::serve(const FswNodeOptions& options,
       state = takeWaiting();
     }
     drainTargets(state ? kFirstTargetWait : Seconds::zero());
+    takeCommands();  // a step boundary: before the state is served, or the period stepped
     if (state) {
       serveState(*state, slipped);
     } else if (in_run_ && options.mode == RunMode::RealTime) {

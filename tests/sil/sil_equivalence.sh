@@ -13,3 +13,28 @@ compare() {
 compare default
 compare fl-off-full --fl off --design-inertia full
 compare slew --reference slew --trials 3,6
+
+# A scripted run (sim/README.md, "Command scripts") is the same over the bus: every command
+# reaches the FSW before the state it precedes. A gain of -1 must be answered BAD_ARGUMENT by
+# the FSW (its log names each answer) and change nothing.
+cat >"$tmp/script.txt" <<'TXT'
+0     SET_GAINS 5e3 1e4
+0.5   SET_GAINS -1 1
+1.02  SLEW_TO   10deg -5deg 30deg 5deg/s 0.5deg/s2
+12    SET_MODE  STANDBY
+TXT
+compare commands --trials 1,3 --commands "$tmp/script.txt"
+"$bin/acs-trials" --trials 1,3 --out "$tmp/no-commands" >/dev/null
+! diff -rq "$tmp/no-commands" "$tmp/commands-direct" >/dev/null ||
+  fail "the script changed nothing: the comparison above proves nothing"
+start fsw "$bin/acs-fsw" --domain "$domain" --error manifold --runs 1 --duration 20
+start plant "$bin/acs-plant" --domain "$domain" --error manifold --trials 1 \
+  --commands "$tmp/script.txt"
+wait_for "$plant_pid" 60
+[ "$rc" = 0 ] || fail "acs-plant --commands: exit $rc: $(cat "$tmp/plant.err")"
+expect_exit fsw 10 0 "runs completed"
+grep -q "command 2 SET_GAINS: BAD_ARGUMENT (argument 0) at run [0-9]* step 25$" "$tmp/fsw.err" ||
+  fail "the FSW did not answer command 2 BAD_ARGUMENT at step 25 (0.5 s at 50 Hz): $(cat "$tmp/fsw.err")"
+[ "$(grep -c "^acs-fsw: command [0-9]* [A-Z_]*: OK" "$tmp/fsw.err")" = 3 ] ||
+  fail "the FSW did not answer the other three commands OK: $(cat "$tmp/fsw.err")"
+echo "commands: the FSW answered the script (3 OK, the bad gain BAD_ARGUMENT at step 25)"

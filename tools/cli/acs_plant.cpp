@@ -72,6 +72,9 @@ std::optional<int> parse(int argc, char** argv, Options& o) {
   if (const std::string e = o.trials.timingError(); !e.empty()) {
     return tools::usageError(app, e);
   }
+  if (const std::string e = o.trials.loadScript(); !e.empty()) {
+    return tools::usageError(app, e);
+  }
   return std::nullopt;
 }
 
@@ -164,9 +167,9 @@ int flyFree(const Options& o, bus::DdsLink& link) {
   sim::IdealPlant plant;
   const sim::Timing endless{o.trials.rate_hz, 1e12 / o.trials.rate_hz};
   const auto start = Clock::now();
-  const sim::LoopOutcome outcome =
-      sim::runClosedLoop(free, plant, std::random_device{}() & 0x7fffffffU, TargetIn{}, endless,
-                         [](const StateIn&, const TorqueOut&) {});
+  const sim::LoopOutcome outcome = sim::runClosedLoop(
+      free, plant, std::random_device{}() & 0x7fffffffU, TargetIn{}, endless,
+      [](const StateIn&, const TorqueOut&) {}, o.trials.script);
   if (!outcome.diverged) {
     link.endService();  // a stop signal is a free flight's end: its run completed
   }

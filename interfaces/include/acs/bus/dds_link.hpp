@@ -33,7 +33,10 @@ class DdsLink {
   //! completed; a plant that leaves without it aborts the run in progress) and waits up to
   //! 1 s for it to have it. Nothing after a failed exchange.
   void endService();
-  //! A ground command for the next step.
+  //! A ground command for the next step: publishes it on acs/command and waits (up to the
+  //! torque timeout) until the FSW has acknowledged it, so that the FSW takes it before it
+  //! serves the next state (ICD.md, "Commands, responses and events"). False (and error())
+  //! when it does not acknowledge in time.
   bool send(const CommandIn& command);
   //! Lockstep: publishes the state and waits for its torque.
   bool exchange(const StateIn& state, TorqueOut& torque);
@@ -56,6 +59,7 @@ class DdsLink {
   eprosima::fastdds::dds::DataWriter* state_ = nullptr;
   eprosima::fastdds::dds::DataWriter* target_ = nullptr;
   eprosima::fastdds::dds::DataReader* torque_ = nullptr;
+  eprosima::fastdds::dds::DataWriter* command_ = nullptr;
   bool acceptFsw(const PeerId& from);
   std::string otherPlants() const;
 

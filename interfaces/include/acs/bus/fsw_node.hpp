@@ -45,6 +45,7 @@ struct FswNodeReport {
   std::uint64_t cycle_slips = 0;      //!< real time: overruns and periods without a state
   std::uint64_t states_refused = 0;   //!< states of a plant not in service, not answered
   std::uint64_t targets_refused = 0;  //!< targets of another participant than the plant served
+  std::uint64_t commands_lost = 0;    //!< ground commands refused: the executive's queue full
 };
 
 //! "2 runs completed, 1 aborted (the last: run 7 after step 812), 2103 steps, 0 cycle
@@ -75,6 +76,10 @@ class FswNode {
   void endRun(bool completed);
   bool done() const;
   void log(const std::string& line) const;
+  // Ground operations (ICD.md, "Commands, responses and events").
+  void takeCommands();
+  void answerLost(const CommandIn& command);
+  void publishOperations(const StepReport& out);
 
   //! Refusals counted into the telemetry of the run in progress (reset with its counters).
   struct Refusals {
@@ -83,6 +88,7 @@ class FswNode {
     std::uint32_t faults = 0;  //!< fault bits not yet published
   };
 
+  AttitudeControlComponent& component_;  //!< for its events, drained after each step
   LockstepExecutive<AttitudeControlComponent> executive_;
   const Roster& roster_;
   std::uint32_t domain_;
@@ -90,6 +96,9 @@ class FswNode {
   eprosima::fastdds::dds::DataReader* target_ = nullptr;
   eprosima::fastdds::dds::DataWriter* torque_ = nullptr;
   eprosima::fastdds::dds::DataWriter* telemetry_ = nullptr;
+  eprosima::fastdds::dds::DataReader* command_ = nullptr;
+  eprosima::fastdds::dds::DataWriter* response_ = nullptr;
+  eprosima::fastdds::dds::DataWriter* event_ = nullptr;
   std::string error_;
   FswNodeOptions options_{};
   bool awaited_target_ = false;  //!< the first step's wait for the target in force is over
