@@ -3,10 +3,13 @@
 # processes. The browser tests share one DDS domain, ACS_TEST_DOMAIN_BASE + 9 (the SIL tests
 # take BASE … BASE + 8), so they run one at a time (RESOURCE_LOCK).
 acs_add_cpputest(ground_units SOURCES test_ground.cpp LIBS acs::ground)
+# The flight code's dictionary, as acs-dictionary writes it into the page folder.
 target_compile_definitions(ground_units PRIVATE
-  ACS_STANDIN_DICTIONARY="${PROJECT_SOURCE_DIR}/tools/console-page/dictionary-standin.json")
+  ACS_DICTIONARY_JSON="${CMAKE_BINARY_DIR}/console-page/dictionary.json")
+add_dependencies(ground_units acs-console-page)
 
-# A stand-in for the FSW's command handling and events (the file says its rule).
+# A stand-in for the FSW's command handling and events (the file says its rule), for
+# commands.test.mjs: it reports the bits it received and leaves a command unanswered (LOST).
 add_executable(ground_probe ground_probe.cpp)
 target_link_libraries(ground_probe PRIVATE acs_options acs::bus acs_warnings)
 
@@ -25,7 +28,8 @@ add_custom_command(
   COMMENT "npm ci: the console tests' packages"
   VERBATIM)
 add_custom_target(ground_test_packages ALL DEPENDS ${node_dir}/node_modules/.package-lock.json)
-foreach(file lib.mjs console.test.mjs commands.test.mjs e2e_slew.test.mjs bench.mjs)
+foreach(file lib.mjs console.test.mjs commands.test.mjs e2e_slew.test.mjs restart.test.mjs
+    bench.mjs)
   configure_file(${file} ${node_dir}/${file} COPYONLY)
 endforeach()
 
@@ -35,13 +39,14 @@ set(ground_env
   "ACS_NODE=${NODE}"
   "ACS_GROUND_DOMAIN=${ground_domain}"
   "ACS_GROUND_ARTIFACTS=${CMAKE_CURRENT_BINARY_DIR}/artifacts")
-# acs_add_ground_test(NAME FILE [--e2e]): one browser test file as a CTest test.
+# acs_add_ground_test(NAME FILE): one browser test file as a CTest test.
 function(acs_add_ground_test name file)
   add_test(NAME ${name}
-    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_node_test.sh ${ARGN} ${node_dir}/${file})
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_node_test.sh ${node_dir}/${file})
   set_tests_properties(${name} PROPERTIES ENVIRONMENT "${ground_env}" TIMEOUT 600
     SKIP_RETURN_CODE 77 RESOURCE_LOCK acs_ground_domain)
 endfunction()
 acs_add_ground_test(ground_console console.test.mjs)
 acs_add_ground_test(ground_commands commands.test.mjs)
-acs_add_ground_test(ground_e2e_slew e2e_slew.test.mjs --e2e)
+acs_add_ground_test(ground_e2e_slew e2e_slew.test.mjs)
+acs_add_ground_test(ground_fsw_restart restart.test.mjs)

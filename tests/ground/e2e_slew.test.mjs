@@ -1,10 +1,8 @@
 // The operator's slew, end to end, on the real FSW and a free-flying real-time plant: from
 // the command panel, SLEW_TO (30, 20, -40) deg is answered OK, the error angle falls below
 // 0.1 deg, the mode lamp and the event log change, and an out-of-range gain is answered
-// BAD_ARGUMENT with its reason. Runs only with ACS_GROUND_E2E=1 (run_node_test.sh skips it
-// otherwise): it needs the FSW's command handling (acs-fsw answering acs/command on
-// acs/command_response and raising acs/event) and `acs-plant --mode realtime` without
-// --duration (open-ended, starting at rest).
+// BAD_ARGUMENT with its reason. The FSW runs in lockstep (it answers each state as it comes,
+// so every torque is within the plant's half-period), as tools/console starts it.
 import assert from 'node:assert/strict';
 import path from 'node:path';
 import { after, before, test } from 'node:test';
@@ -25,9 +23,9 @@ let bridge;
 let browser;
 
 before(async () => {
-  fsw = start('acs-fsw', [`${bin}/acs-fsw`, '--domain', domain, '--error', 'manifold',
-    '--mode', 'realtime']);
-  plant = start('acs-plant', [`${bin}/acs-plant`, '--domain', domain, '--mode', 'realtime']);
+  fsw = start('acs-fsw', [`${bin}/acs-fsw`, '--domain', domain, '--error', 'manifold']);
+  plant = start('acs-plant', [`${bin}/acs-plant`, '--domain', domain, '--mode', 'realtime',
+    '--free-flight']);
   bridge = await startBridge(['--domain', domain]);
   await waitForStates(bridge);
   browser = await launchBrowser();

@@ -1,6 +1,6 @@
 // ground_probe: a stand-in for the FSW's side of commands and events, for the console's
-// tests while the FSW does not answer commands yet. It is not the FSW: its rule is only what
-// the tests need and says nothing of what the FSW accepts.
+// tests of the bridge itself (the bits it sends, a command never answered). It is not the
+// FSW: its rule is only what the tests need and says nothing of what the FSW accepts.
 //
 //   ground_probe --domain D [--respond] [--events N]
 //   --respond   answers every acs/command on acs/command_response, at step 100 + seq % 1000:
