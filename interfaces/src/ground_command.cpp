@@ -50,9 +50,9 @@ std::optional<double> finiteNumber(const json& v) {
   return std::nullopt;
 }
 
-// An optional range bound of an argument; "" or why it is not one.
+// An optional range bound of an argument (null: none); "" or why it is not one.
 std::string parseBound(const json& a, const char* key, std::optional<double>& bound) {
-  if (!a.contains(key)) {
+  if (!a.contains(key) || a[key].is_null()) {
     return {};
   }
   bound = finiteNumber(a[key]);
@@ -83,9 +83,14 @@ std::string parseArgument(const json& a, ArgumentSpec& spec) {
     }
     spec.unit = a["unit"].get<std::string>();
   }
-  for (const std::string& e : {parseBound(a, "min", spec.min), parseBound(a, "max", spec.max),
-                               parseFlag(a, "min_exclusive", spec.min_exclusive),
-                               parseFlag(a, "max_exclusive", spec.max_exclusive)}) {
+  const json range = a.contains("range") ? a["range"] : json::object();
+  if (!range.is_object()) {
+    return "argument " + spec.name + ": \"range\" must be an object";
+  }
+  for (const std::string& e :
+       {parseBound(range, "min", spec.min), parseBound(range, "max", spec.max),
+        parseFlag(range, "min_exclusive", spec.min_exclusive),
+        parseFlag(range, "max_exclusive", spec.max_exclusive)}) {
     if (!e.empty()) {
       return "argument " + spec.name + ": " + e;
     }
@@ -109,9 +114,9 @@ std::string parseCommand(const json& c, CommandSpec& spec) {
     return spec.name + ": \"opcode\" must be an integer 0-65535";
   }
   spec.opcode = *opcode;
-  const json args = c.contains("args") ? c["args"] : json::array();
+  const json args = c.contains("arguments") ? c["arguments"] : json::array();
   if (!args.is_array() || args.size() > static_cast<std::size_t>(kCommandArgs)) {
-    return spec.name + ": \"args\" must be a list of at most " + std::to_string(kCommandArgs);
+    return spec.name + ": \"arguments\" must be a list of at most " + std::to_string(kCommandArgs);
   }
   for (const json& a : args) {
     ArgumentSpec arg;

@@ -1,8 +1,8 @@
 // libFuzzer target of the console's JSON command decoder (interfaces/src/ground_command.cpp),
 // built from that unit alone, without Fast DDS. The first byte picks what the rest is: even,
-// a POST /command body against the stand-in-like dictionary below; odd, a dictionary, then
-// a fixed body against it. Either gives a command or a one-line error, never a crash; a
-// decoded command has only finite arguments; every answer text dumps as JSON.
+// a POST /command body against the small dictionary below (acs-dictionary's shape); odd, a
+// dictionary, then a fixed body against it. Either gives a command or a one-line error, never a
+// crash; a decoded command has only finite arguments; every answer text dumps as JSON.
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
@@ -17,13 +17,15 @@ namespace {
 
 constexpr const char* kDictionary = R"({"commands": [
   {"name": "NOOP", "opcode": 0},
-  {"name": "SET_MODE", "opcode": 1, "args": [{"name": "mode", "min": 0, "max": 2}]},
-  {"name": "SLEW_TO", "opcode": 2, "args": [{"name": "roll", "unit": "rad"},
+  {"name": "SET_MODE", "opcode": 1, "arguments": [{"name": "mode",
+    "range": {"min": 0, "max": 2}, "enumeration": "modes"}]},
+  {"name": "SLEW_TO", "opcode": 2, "arguments": [{"name": "roll", "unit": "rad"},
     {"name": "pitch", "unit": "rad"}, {"name": "yaw", "unit": "rad"},
-    {"name": "rate", "unit": "rad/s", "min": 0, "min_exclusive": true},
+    {"name": "rate", "unit": "rad/s", "range": {"min": 0, "max": null, "min_exclusive": true}},
     {"name": "accel", "unit": "rad/s^2"}]},
-  {"name": "SET_GAINS", "opcode": 3, "args": [{"name": "k_q", "min": 0, "min_exclusive": true,
-    "max": 1e12}, {"name": "k_w", "min": 0, "min_exclusive": true, "max": 1e12}]}],
+  {"name": "SET_GAINS", "opcode": 3, "arguments": [{"name": "k_q", "range": {"min": 0,
+    "min_exclusive": true, "max": 1e12}}, {"name": "k_w", "range": {"min": 0,
+    "min_exclusive": true, "max": 1e12}}]}],
   "events": [{"id": 7, "name": "MODE_CHANGE"}]})";
 constexpr const char* kBody = R"({"opcode": "SLEW_TO", "args": [0.1, 0.2, 0.3]})";
 
@@ -57,7 +59,7 @@ void decodeAndAnswer(std::string_view body, const bus::Dictionary& d, std::uint8
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  static const bus::Dictionary standin = [] {
+  static const bus::Dictionary dictionary = [] {
     std::string error;
     auto d = bus::Dictionary::parse(kDictionary, &error);
     check(d.has_value());
@@ -68,7 +70,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   }
   const std::string_view rest(reinterpret_cast<const char*>(data + 1), size - 1);
   if ((data[0] & 1U) == 0) {
-    decodeAndAnswer(rest, standin, data[0] >> 1);
+    decodeAndAnswer(rest, dictionary, data[0] >> 1);
     return 0;
   }
   std::string error;

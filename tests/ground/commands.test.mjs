@@ -66,7 +66,7 @@ test('each command gets its one answer: OK, BAD_ARGUMENT with its reason, UNKNOW
   const bad = await postCommand(bridge, { opcode: 'SET_GAINS', args: { k_q: -1, k_w: 5e4 } });
   assert.equal(bad.json.status, 'BAD_ARGUMENT');
   assert.equal(bad.json.argument, 'k_q');
-  assert.match(bad.json.reason, /rejected k_q \(index 0, value -1\).*allows \(0, 1e\+12\]/);
+  assert.match(bad.json.reason, /rejected k_q \(index 0, value -1 N·m\/rad or 1\/s²\).*allows \(0, 1e\+12\]/);
   assert.equal(bad.json.seq, ok.json.seq + 1, 'the next sequence number');
 
   const unknown = await postCommand(bridge, { opcode: 77, args: [1, 2] });

@@ -54,8 +54,8 @@ Wire cdrTrip(Wire w) {
   return back;
 }
 
-bus::Dictionary standin() {
-  std::ifstream in(ACS_STANDIN_DICTIONARY);
+bus::Dictionary flightDictionary() {
+  std::ifstream in(ACS_DICTIONARY_JSON);
   std::stringstream s;
   s << in.rdbuf();
   std::string error;
@@ -141,13 +141,13 @@ TEST(GroundWire, EventCrossesBitForBit) {
 
 // ---- Command decoder ------------------------------------------------------------------------
 
-TEST_GROUP(GroundDecoder) { bus::Dictionary d = standin(); };
+TEST_GROUP(GroundDecoder) { bus::Dictionary d = flightDictionary(); };
 
 TEST(GroundDecoder, NamedArgumentsInDegreesAreConvertedOnce) {
   const auto r = bus::decodeCommand(
       R"({"opcode":"SLEW_TO","args":{"roll":{"value":30,"unit":"deg"},"pitch":0.25,)"
       R"("yaw":{"value":-40,"unit":"deg"},"rate":{"value":0.5,"unit":"deg/s"},)"
-      R"("accel":{"value":0.05,"unit":"rad/s^2"}}})",
+      R"("accel":{"value":0.05,"unit":"rad/s²"}}})",
       d);
   CHECK_TEXT(r.command.has_value(), r.error.c_str());
   // pi as acos(-1), computed here: the conversion must be x * pi / 180, nothing else.
@@ -198,7 +198,7 @@ TEST(GroundDecoder, EveryBadBodyGetsItsOwnReason) {
       {R"({"opcode":"SET_GAINS","args":{"k_q":"1","k_w":2}})",
        "argument k_q must be a finite number"},
       {R"({"opcode":"SET_GAINS","args":{"k_q":{"value":1,"unit":"deg"},"k_w":2}})",
-       "unit \"deg\" is not \"no unit\""},
+       "unit \"deg\" is not \"N·m/rad or 1/s²\""},
       {R"({"opcode":"SLEW_TO","args":{"roll":{"value":1,"unit":"furlong"}}})",
        "unit \"furlong\" is not rad or deg"},
       {R"({"opcode":"SLEW_TO","args":{"roll":{"value":1}}})",
@@ -230,8 +230,8 @@ TEST(GroundDecoder, OversizedBodiesAreRefusedBeforeParsing) {
 
 TEST_GROUP(GroundDictionary){};
 
-TEST(GroundDictionary, TheStandinHasTheOpcodesOfTheFlightCode) {
-  const bus::Dictionary d = standin();
+TEST(GroundDictionary, AcsDictionaryHasTheOpcodesOfTheFlightCode) {
+  const bus::Dictionary d = flightDictionary();
   const std::pair<const char*, Opcode> opcodes[] = {{"NOOP", Opcode::Noop},
                                                     {"SET_MODE", Opcode::SetMode},
                                                     {"SLEW_TO", Opcode::SlewTo},
@@ -256,11 +256,13 @@ TEST(GroundDictionary, RejectsWhatCannotBeADictionary) {
       {R"({"commands":[{"name":"noop","opcode":0}]})", "upper-case"},
       {R"({"commands":[{"name":"A","opcode":70000}]})", "\"opcode\" must be an integer 0-65535"},
       {R"({"commands":[{"name":"A","opcode":1},{"name":"B","opcode":1}]})", "given twice"},
-      {R"({"commands":[{"name":"A","opcode":1,"args":[{"name":"x"},{"name":"x"}]}]})",
+      {R"({"commands":[{"name":"A","opcode":1,"arguments":[{"name":"x"},{"name":"x"}]}]})",
        "argument x given twice"},
-      {R"({"commands":[{"name":"A","opcode":1,"args":[{"name":"x","min":2,"max":1}]}]})",
+      {R"({"commands":[{"name":"A","opcode":1,"arguments":[{"name":"x","range":{"min":2,"max":1}}]}]})",
        "min is above max"},
-      {R"({"commands":[{"name":"A","opcode":1,"args":[1,2,3,4,5,6,7]}]})", "at most 6"},
+      {R"({"commands":[{"name":"A","opcode":1,"arguments":[{"name":"x","range":[0,1]}]}]})",
+       "\"range\" must be an object"},
+      {R"({"commands":[{"name":"A","opcode":1,"arguments":[1,2,3,4,5,6,7]}]})", "at most 6"},
       {R"({"commands":[{"name":"A","opcode":1}],"events":[{"id":-1,"name":"x"}]})",
        "an event needs"},
   };
@@ -273,7 +275,7 @@ TEST(GroundDictionary, RejectsWhatCannotBeADictionary) {
 
 // ---- Responses ------------------------------------------------------------------------------
 
-TEST_GROUP(GroundResponse) { bus::Dictionary d = standin(); };
+TEST_GROUP(GroundResponse) { bus::Dictionary d = flightDictionary(); };
 
 TEST(GroundResponse, BadArgumentIsNamedWithItsValueAndRange) {
   CommandIn sent;
@@ -285,7 +287,8 @@ TEST(GroundResponse, BadArgumentIsNamedWithItsValueAndRange) {
   STRCMP_EQUAL("BAD_ARGUMENT", j["status"].get<std::string>().c_str());
   STRCMP_EQUAL("SET_GAINS", j["name"].get<std::string>().c_str());
   STRCMP_EQUAL("k_q", j["argument"].get<std::string>().c_str());
-  CHECK_CONTAINS(j["reason"].get<std::string>(), "rejected k_q (index 0, value -1)");
+  CHECK_CONTAINS(j["reason"].get<std::string>(),
+                 "rejected k_q (index 0, value -1 N·m/rad or 1/s²)");
   CHECK_CONTAINS(j["reason"].get<std::string>(), "allows (0, 1e+12]");
 }
 
@@ -304,7 +307,7 @@ TEST(GroundResponse, OkHasNoReasonAndUnknownStatusesAreNamed) {
 
 // ---- JSON forms -----------------------------------------------------------------------------
 
-TEST_GROUP(GroundJson) { bus::Dictionary d = standin(); };
+TEST_GROUP(GroundJson) { bus::Dictionary d = flightDictionary(); };
 
 TEST(GroundJson, EveryFieldOfEveryTypeIsInItsSchemaAndNoOther) {
   const json forms[] = {bus::toJson(StateIn{}),    bus::toJson(TorqueOut{}),
@@ -441,7 +444,7 @@ TEST(GroundMcap, ACutFileEndsWhereItWasCutAndJunkIsRefused) {
 
 // ---- Feed -----------------------------------------------------------------------------------
 
-TEST_GROUP(GroundFeed) { bus::Dictionary d = standin(); };
+TEST_GROUP(GroundFeed) { bus::Dictionary d = flightDictionary(); };
 
 TEST(GroundFeed, HistoryKeepsTheWindowAndEveryEvent) {
   bus::FeedOptions o;

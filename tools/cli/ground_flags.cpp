@@ -66,8 +66,8 @@ void addGroundFlags(CLI::App& app, GroundFlags& f) {
       ->capture_default_str();
   app.add_option("--page-dir", f.page_dir, "The page's folder (default: the build's)");
   app.add_option("--dictionary", f.dictionary,
-                 "Command dictionary JSON (acs-dictionary's output; default: the page's "
-                 "stand-in dictionary-standin.json)");
+                 "Command dictionary JSON (acs-dictionary's output; default: the page "
+                 "folder's dictionary.json, written by the build)");
   app.add_option("--record", f.record, "Record every topic to this MCAP file");
   app.add_option("--replay", f.replay, "Serve this MCAP recording instead of the bus")
       ->check(CLI::ExistingFile);
@@ -113,7 +113,7 @@ std::string finishGroundFlags(GroundFlags& f) {
   o.bus = busOptions(f.bus, "acs-ground");
   o.server.page_dir = f.page_dir.empty() ? std::string(ACS_CONSOLE_PAGE_DIR) : f.page_dir;
   o.dictionary =
-      f.dictionary.empty() ? o.server.page_dir / "dictionary-standin.json" : fs::path(f.dictionary);
+      f.dictionary.empty() ? o.server.page_dir / "dictionary.json" : fs::path(f.dictionary);
   if (!f.record.empty()) {
     o.record = f.record;
   }

@@ -359,11 +359,12 @@ function argInput(arg) {
   const isAngle = (arg.unit || '').startsWith('rad');
   const shownUnit = isAngle ? `deg${arg.unit.slice(3)}` : arg.unit;
   let input;
-  if (arg.choices) {
+  // acs-dictionary names an argument's enumeration; its values are listed once, by name.
+  const choices = arg.enumeration
+    && (dictionary.enumerations || []).find((e) => e.name === arg.enumeration);
+  if (choices) {
     input = document.createElement('select');
-    Object.entries(arg.choices).forEach(([name, value]) => {
-      input.add(new Option(name, String(value)));
-    });
+    choices.values.forEach((v) => { input.add(new Option(v.name, String(v.value))); });
   } else {
     input = document.createElement('input');
     input.type = 'number';
@@ -379,14 +380,13 @@ function argInput(arg) {
 
 function showArgs() {
   const spec = dictionary.commands.find((c) => c.name === $('cmd-name').value);
-  $('cmd-args').replaceChildren(...((spec && spec.args) || []).map(argInput));
+  $('cmd-args').replaceChildren(...((spec && spec.arguments) || []).map(argInput));
 }
 
 async function loadDictionary() {
   const res = await fetch('/dictionary');
   dictionary = await res.json();
   $('cmd-name').replaceChildren(...dictionary.commands.map((c) => new Option(c.name, c.name)));
-  $('dictionary-note').textContent = dictionary.standin ? 'Dictionary: stand-in (acs-dictionary not yet used)' : '';
   showArgs();
 }
 

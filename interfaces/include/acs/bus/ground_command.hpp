@@ -45,8 +45,10 @@ struct EventSpec {
 
 class Dictionary {
  public:
-  //! Parses and validates the dictionary's JSON text: nullopt and *error (one line) when it
-  //! is not one. Keys other than those read here are kept for the page and otherwise ignored.
+  //! Parses and validates the dictionary's JSON text, acs-dictionary's shape (commands with
+  //! "arguments", each with "name", "unit" and "range" {"min", "max" (null: none),
+  //! "min_exclusive"}): nullopt and *error (one line) when it is not one. Keys other than
+  //! those read here are kept for the page and otherwise ignored.
   static std::optional<Dictionary> parse(std::string_view text, std::string* error);
 
   const CommandSpec* byName(std::string_view name) const;
