@@ -38,3 +38,12 @@ grep -q "command 2 SET_GAINS: BAD_ARGUMENT (argument 0) at run [0-9]* step 25$" 
 [ "$(grep -c "^acs-fsw: command [0-9]* [A-Z_]*: OK" "$tmp/fsw.err")" = 3 ] ||
   fail "the FSW did not answer the other three commands OK: $(cat "$tmp/fsw.err")"
 echo "commands: the FSW answered the script (3 OK, the bad gain BAD_ARGUMENT at step 25)"
+
+# A bad script line is refused by acs-plant exactly as by acs-trials, before any bus traffic.
+printf '0 NOOP\n1 SLEW_TO 1 2\n' >"$tmp/bad.txt"
+expect "$ACS_EXIT_USAGE" "bad.txt:2: " "$bin/acs-trials" --commands "$tmp/bad.txt"
+cp "$out/stderr" "$tmp/trials.err"
+expect "$ACS_EXIT_USAGE" "bad.txt:2: " "$bin/acs-plant" --domain "$domain" --commands "$tmp/bad.txt"
+[ "$(sed 's/^acs-[a-z]*: //' "$tmp/trials.err")" = "$(sed 's/^acs-[a-z]*: //' "$out/stderr")" ] ||
+  fail "acs-plant and acs-trials refuse the script differently: $(cat "$tmp/trials.err" "$out/stderr")"
+echo "bad script: refused by acs-plant as by acs-trials ($(cat "$out/stderr"))"
