@@ -1,5 +1,6 @@
 #include "acs/bus/participant.hpp"
 
+#include <algorithm>
 #include <thread>
 
 #include <unistd.h>
@@ -230,9 +231,11 @@ dds::DataReader* Participant::reader(TopicId id) {
   // Ask for a transient-local history (the target in force) as soon as a writer matches.
   qos.reliable_reader_qos().times.initialAcknackDelay = Duration_t(0, 0);
   // Samples are taken as they arrive, into an Inbox (in the baseline, polled for), which
-  // holds 16 of every topic: the FSW keeps the newest target of each sender, so two senders'
-  // targets must both reach it although the topic keeps one.
-  auto inbox = baseline_ ? nullptr : std::make_unique<Inbox>(typeOf(id), kInboxDepth);
+  // holds at least 16 of every topic (the FSW keeps the newest target of each sender, so two
+  // senders' targets must both reach it although the topic keeps one), and as many as the
+  // topic keeps: a burst of 32 commands must all reach the FSW's queue between two steps.
+  const std::size_t depth = std::max<std::size_t>(kInboxDepth, qosOf(id).depth);
+  auto inbox = baseline_ ? nullptr : std::make_unique<Inbox>(typeOf(id), depth);
   dds::DataReader* r = subscriber_->create_datareader(
       t, qos, inbox.get(), inbox ? dds::StatusMask::data_available() : dds::StatusMask::none());
   if (r == nullptr) {
