@@ -109,7 +109,8 @@ test('without WebGL the page draws the attitude in 2D and shows the same numbers
 
 test('events written before the bridge started are in the event log', async () => {
   const rows = await page.$$eval('#events tr', (trs) => trs.map((tr) => [...tr.cells].map((c) => c.textContent)));
-  const probeEvents = rows.filter((r) => r[2] === 'event 7');
+  // The probe's (run 1, id 7, named by the flight dictionary); the FSW raises its own too.
+  const probeEvents = rows.filter((r) => /^1\/[0-9]+$/.test(r[0]) && r[2] === 'GIMBAL_ALARM_ON');
   assert.equal(probeEvents.length, 3, JSON.stringify(rows));
   // Newest first: k = 3, 2, 1 with values k, 2k, 3k, 4k.
   probeEvents.forEach((r, i) => {
@@ -180,7 +181,10 @@ test('SIGTERM ends the bridge with a summary; the recording reads back with @mca
     assert.ok(states[i].data.step > states[i - 1].data.step || states[i].data.run !== states[i - 1].data.run);
     assert.ok(states[i].logTime >= states[i - 1].logTime);
   }
-  assert.equal(mcap.messages.filter((m) => m.topic === 'acs/event').length, 3);
+  // The probe's three (run 1) and the FSW's own (its run is the plant's, never 1 here).
+  const events = mcap.messages.filter((m) => m.topic === 'acs/event');
+  assert.equal(events.filter((m) => m.data.run === 1).length, 3);
+  assert.ok(events.every((m) => m.data.run === 1 || m.data.run === states[0].data.run));
   const minutes = Number(states[states.length - 1].logTime - states[0].logTime) / 60e9;
   console.log(`recording: ${mcap.size} bytes, ${mcap.messages.length} messages over ${minutes.toFixed(2)} min: ${(mcap.size / minutes / 1e6).toFixed(2)} MB/min`);
 });
@@ -223,7 +227,8 @@ test('a recording replays into the page, which shows it as a replay', async () =
       assert.ok(Math.abs((await numberOf(p, `att-${k}`)) - e[k]) <= 0.0006, `replayed ${k}`);
       assert.ok(Math.abs((await numberOf(p, `cmd-${k}`)) - c[k]) <= 0.0006, `commanded ${k}`);
     }
-    assert.equal((await p.$$('#events tr')).length, 3);
+    const recorded = (await readMcap(recording)).messages.filter((m) => m.topic === 'acs/event');
+    assert.equal((await p.$$('#events tr')).length, recorded.length);
     const refused = await postCommand(replay, { opcode: 'NOOP' });
     assert.equal(refused.status, 503);
     assert.match(refused.json.error, /replay has no bus/);
