@@ -66,9 +66,17 @@ test('a slew commanded from the panel is flown, seen in the lamps and the event 
 
   const answer = await send(page, 'SLEW_TO', { ...target, ...slew });
   assert.equal(answer.status, 'OK', answer.text);
-  for (const k of ['roll', 'pitch', 'yaw']) {
-    assert.ok(Math.abs((await numberOf(page, `cmd-${k}`)) - target[k]) <= 0.0006, `commanded ${k}`);
-  }
+  // The commanded attitude comes with the response on the stream (its next 50 ms batch), after
+  // the POST's answer.
+  const commanded = async () => {
+    for (const k of ['roll', 'pitch', 'yaw']) {
+      if (!(Math.abs((await numberOf(page, `cmd-${k}`)) - target[k]) <= 0.0006)) {
+        return false;
+      }
+    }
+    return true;
+  };
+  await waitUntil(commanded, 5000, 'the commanded attitude shown');
   // The error angle is to the slew's moving reference: small all along a well-tracked
   // slew, so the attitude must also have reached the target.
   const arrived = async () => {
