@@ -32,8 +32,9 @@ DdsLinkOf<Vehicle>::DdsLinkOf(Participant& participant, const LinkTimeouts& time
     state_ = participant.writer(Topics::kSample);
     target_ = participant.writer(TopicId::Target);
     torque_ = participant.reader(Topics::kCommand);
+    command_ = participant.writer(TopicId::Command);
   }
-  if (state_ == nullptr || target_ == nullptr || torque_ == nullptr) {
+  if (state_ == nullptr || target_ == nullptr || torque_ == nullptr || command_ == nullptr) {
     error_ = participant.error();
   }
 }
@@ -57,7 +58,7 @@ bool DdsLinkOf<Vehicle>::connect() {
   const auto start = Clock::now();
   const auto left = [&] { return timeouts_.discovery - (Clock::now() - start); };
   const bool found = waitForMatch(state_, left()) && waitForMatch(target_, left()) &&
-                     waitForMatch(torque_, left());
+                     waitForMatch(torque_, left()) && waitForMatch(command_, left());
   discovery_s_ = Seconds(Clock::now() - start).count();
   const std::string domain = std::to_string(participant_.domain());
   if (!found) {
@@ -95,9 +96,19 @@ bool DdsLinkOf<Vehicle>::command(const TargetIn& target) {
 
 template <class Vehicle>
 bool DdsLinkOf<Vehicle>::send(const CommandIn& command) {
-  error_ = "command " + std::to_string(command.seq) +
-           ": ground commands do not cross the bus in this build";
-  return false;
+  wire::Command sample = toWire(command);
+  // Acknowledged means in the FSW's reader: it takes every command that has arrived before it
+  // serves a state, so the command is applied at the same step as in the direct run.
+  const double s = timeouts_.torque.count();
+  if (!command_->write(&sample) ||
+      command_->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(s)) !=
+          ReturnCode_t::RETCODE_OK) {
+    error_ = "the FSW on DDS domain " + std::to_string(participant_.domain()) +
+             " did not acknowledge command " + std::to_string(command.seq) + " (opcode " +
+             std::to_string(command.opcode) + ") within " + std::to_string(s) + " s";
+    return false;
+  }
+  return true;
 }
 
 template <class Vehicle>

@@ -1,10 +1,8 @@
 // The operator's slew, end to end, on the real FSW and a free-flying real-time plant: from
 // the command panel, SLEW_TO (30, 20, -40) deg is answered OK, the error angle falls below
 // 0.1 deg, the mode lamp and the event log change, and an out-of-range gain is answered
-// BAD_ARGUMENT with its reason. Runs only with ACS_GROUND_E2E=1 (run_node_test.sh skips it
-// otherwise): it needs the FSW's command handling (acs-fsw answering acs/command on
-// acs/command_response and raising acs/event) and `acs-plant --mode realtime` without
-// --duration (open-ended, starting at rest).
+// BAD_ARGUMENT with its reason. The FSW runs in lockstep (it answers each state as it comes,
+// so every torque is within the plant's half-period), as tools/console starts it.
 import assert from 'node:assert/strict';
 import path from 'node:path';
 import { after, before, test } from 'node:test';
@@ -25,9 +23,9 @@ let bridge;
 let browser;
 
 before(async () => {
-  fsw = start('acs-fsw', [`${bin}/acs-fsw`, '--domain', domain, '--error', 'manifold',
-    '--mode', 'realtime']);
-  plant = start('acs-plant', [`${bin}/acs-plant`, '--domain', domain, '--mode', 'realtime']);
+  fsw = start('acs-fsw', [`${bin}/acs-fsw`, '--domain', domain, '--error', 'manifold']);
+  plant = start('acs-plant', [`${bin}/acs-plant`, '--domain', domain, '--mode', 'realtime',
+    '--free-flight']);
   bridge = await startBridge(['--domain', domain]);
   await waitForStates(bridge);
   browser = await launchBrowser();
@@ -68,9 +66,17 @@ test('a slew commanded from the panel is flown, seen in the lamps and the event 
 
   const answer = await send(page, 'SLEW_TO', { ...target, ...slew });
   assert.equal(answer.status, 'OK', answer.text);
-  for (const k of ['roll', 'pitch', 'yaw']) {
-    assert.ok(Math.abs((await numberOf(page, `cmd-${k}`)) - target[k]) <= 0.0006, `commanded ${k}`);
-  }
+  // The commanded attitude comes with the response on the stream (its next 50 ms batch), after
+  // the POST's answer.
+  const commanded = async () => {
+    for (const k of ['roll', 'pitch', 'yaw']) {
+      if (!(Math.abs((await numberOf(page, `cmd-${k}`)) - target[k]) <= 0.0006)) {
+        return false;
+      }
+    }
+    return true;
+  };
+  await waitUntil(commanded, 5000, 'the commanded attitude shown');
   // The error angle is to the slew's moving reference: small all along a well-tracked
   // slew, so the attitude must also have reached the target.
   const arrived = async () => {
