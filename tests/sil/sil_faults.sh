@@ -44,11 +44,13 @@ plant_restart() {
 random_delay() { awk -v r="$RANDOM" 'BEGIN { printf "%.2f", 0.5 + r / 32767 * 2.5 }'; }
 
 # kill_one VICTIM: lockstep; one side is killed -9 at a random time mid-run and the other must
-# report and exit non-zero within 5 s (the FSW knows the run length and serves one run).
+# report and exit non-zero within 5 s (the FSW knows the run length and serves one run). The
+# run is an hour long (180 000 steps, about 15 s at the bus's round trip), so that the kill at
+# most 3 s in always comes mid-run.
 kill_one() {
   local victim=$1 survivor report
-  start fsw "$bin/acs-fsw" --domain "$domain" --error manifold --runs 1 --duration 600
-  start plant "$bin/acs-plant" --domain "$domain" --error manifold --trials 6 --duration 600
+  start fsw "$bin/acs-fsw" --domain "$domain" --error manifold --runs 1 --duration 3600
+  start plant "$bin/acs-plant" --domain "$domain" --error manifold --trials 6 --duration 3600
   run_started fsw
   sleep "$(random_delay)"
   if [ "$victim" = fsw ]; then

@@ -158,31 +158,46 @@ int secondPlant(std::uint32_t domain) {
   if (!b.command(target_b)) {
     return fail("plant B's second target: " + b.error());
   }
-  // B's state comes while A's run goes on: A's next state is answered, B's refused.
-  if (!b.publish(restState(22, 0)) || !a.exchange(restState(11, 1), torque)) {
-    return fail("plant A's second step: " + a.error() + b.error());
+  // B's state comes while A's run goes on. The FSW holds it until A is heard again, then
+  // refuses it. B's samples and A's are on different writers, so which arrives first is not
+  // fixed: A steps on (at most 50 steps) until B is told and A's telemetry has counted B's
+  // state and both its targets; the counters then must be exactly those.
+  if (!b.publish(restState(22, 0))) {
+    return fail("plant B's state: " + b.error());
   }
-  if (b.awaitTorque(22, 0, bus::Seconds(2.0))) {
-    return fail("plant B was answered while plant A's run was in progress");
+  std::optional<Telemetry> t;
+  std::uint32_t faults = 0;  // of all of A's steps since the first
+  bool refused = false;
+  const auto counted = [&] { return t && t->rejected_states >= 1 && t->rejected_targets >= 2; };
+  for (std::uint64_t step = 1; step <= 50 && !(refused && counted()); ++step) {
+    if (!a.exchange(restState(11, step), torque)) {
+      return fail("plant A's step " + std::to_string(step) + ": " + a.error());
+    }
+    if (b.awaitTorque(22, 0, bus::Seconds(0.02))) {
+      return fail("plant B was answered while plant A's run was in progress");
+    }
+    refused = refused || b.error().find("refused run 22") != std::string::npos;
+    t = telemetryOf(telemetry, step);
+    if (!t || t->run != 11) {
+      return fail("no telemetry of plant A's step " + std::to_string(step));
+    }
+    faults |= t->faults;
   }
-  if (b.error().find("refused run 22") == std::string::npos) {
+  if (!refused) {
     return fail("plant B was not told it was refused: " + b.error());
   }
   std::printf("sil_probe: plant B: %s\n", b.error().c_str());
-  const auto t = telemetryOf(telemetry, 1);
-  if (!t || t->run != 11) {
-    return fail("no telemetry of plant A's step 1");
-  }
   std::printf(
-      "sil_probe: plant A step 1: error_angle=%.9f rejected_states=%u "
-      "rejected_targets=%u faults=0x%x\n",
-      t->error_angle, t->rejected_states, t->rejected_targets, t->faults);
+      "sil_probe: plant A step %llu: error_angle=%.9f rejected_states=%u "
+      "rejected_targets=%u faults since step 1=0x%x\n",
+      static_cast<unsigned long long>(t->step), t->error_angle, t->rejected_states,
+      t->rejected_targets, faults);
   // A's states and targets are valid: the rejections are B's state and two targets.
   if (std::fabs(t->error_angle - 1.0) > 1e-9) {
     return fail("plant B's target replaced plant A's");
   }
-  if (t->rejected_states != 1 || t->rejected_targets != 2 ||
-      (t->faults & fault::kStateIgnored) == 0 || (t->faults & fault::kTargetRejected) == 0) {
+  if (t->rejected_states != 1 || t->rejected_targets != 2 || (faults & fault::kStateIgnored) == 0 ||
+      (faults & fault::kTargetRejected) == 0) {
     return fail("plant B's state and target are not counted in plant A's telemetry");
   }
   return 0;
