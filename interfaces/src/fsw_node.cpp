@@ -321,6 +321,21 @@ void FswNodeOf<Vehicle>::serveState(const Sample& state, bool slipped) {
   }
 }
 
+// No state this period: if the plant in service is gone (its writer left) or silent, its run
+// ends, and a state held from another plant, if any, is served next.
+template <class Vehicle>
+std::optional<typename FswNodeOf<Vehicle>::Sample> FswNodeOf<Vehicle>::afterLoss() {
+  if (plant_ && !roster_.writes(*plant_, topicName(Topics::kSample))) {
+    onPlantLost("went away");
+    return takeWaiting();
+  }
+  if (waiting_ && Clock::now() - heard_ >= kSilentPlant) {
+    onPlantLost("went silent");  // killed, its lease not yet out
+    return takeWaiting();
+  }
+  return std::nullopt;
+}
+
 // One loop for both executives (lockstep and real time), kept whole so that its timing reads
 // in one place.
 template <class Vehicle>
@@ -346,12 +361,8 @@ FswNodeReport FswNodeOf<Vehicle>::serve(const FswNodeOptions& options,
     } else if (const auto s = takeNext<typename Topics::SampleWire>(state_, kPoll, &from)) {
       state = admit(from, fromWire(*s));
     }
-    if (!state && plant_ && !roster_.writes(*plant_, topicName(Topics::kSample))) {
-      onPlantLost("went away");
-      state = takeWaiting();
-    } else if (!state && waiting_ && Clock::now() - heard_ >= kSilentPlant) {
-      onPlantLost("went silent");  // killed, its lease not yet out
-      state = takeWaiting();
+    if (!state) {
+      state = afterLoss();
     }
     drainTargets(state ? kFirstTargetWait : Seconds::zero());
     takeCommands();  // a step boundary: before the state is served, or the period stepped

@@ -64,15 +64,16 @@ two_fsws() {
 
 two_plants() {
   start fsw "$bin/acs-fsw" --domain "$domain" --error manifold
-  # 100 s trials (5001 steps, about a second each here): the first plant's run is still in
-  # progress when the other's first state comes.
-  "$bin/acs-trials" --error manifold --trials 2,3,4 --duration 100 --out "$tmp/direct" >/dev/null
+  # 300 s trials (15 001 steps, 1-2 s each at the bus's round trip, more under a sanitizer):
+  # the first plant's run is still in progress when the other's first state comes, even when
+  # one of them starts a second late on a loaded machine.
+  "$bin/acs-trials" --error manifold --trials 2,3,4 --duration 300 --out "$tmp/direct" >/dev/null
   sleep 1
-  start p1 "$bin/acs-plant" --domain "$domain" --error manifold --trials 3,4 --duration 100 --out "$tmp/p1"
-  start p2 "$bin/acs-plant" --domain "$domain" --error manifold --trials 2 --duration 100 --out "$tmp/p2"
-  wait_for "$p1_pid" 30
+  start p1 "$bin/acs-plant" --domain "$domain" --error manifold --trials 3,4 --duration 300 --out "$tmp/p1"
+  start p2 "$bin/acs-plant" --domain "$domain" --error manifold --trials 2 --duration 300 --out "$tmp/p2"
+  wait_for "$p1_pid" 90
   local rc1=$rc
-  wait_for "$p2_pid" 30
+  wait_for "$p2_pid" 90
   local rc2=$rc
   local winner loser
   if [ "$rc1" = 0 ] && [ "$rc2" != 0 ] && [ "$rc2" != timeout ]; then
@@ -91,7 +92,7 @@ two_plants() {
   names "$tmp/$loser.err" "${!winner_pid}"
   grep -q "refusing the states and targets of 'acs-plant (pid ${!loser_pid} on " "$tmp/fsw.err" ||
     fail "the FSW does not name the plant it refused: $(cat "$tmp/fsw.err")"
-  "$bin/acs-plant" --domain "$domain" --error manifold --trials 2 --duration 100 --out "$tmp/next" >/dev/null ||
+  "$bin/acs-plant" --domain "$domain" --error manifold --trials 2 --duration 300 --out "$tmp/next" >/dev/null ||
     fail "the next plant failed"
   cmp -s "$tmp/next/trial2.csv" "$tmp/direct/manifold/trial2.csv" || fail "the next plant differs from direct"
   kill -TERM "$fsw_pid"

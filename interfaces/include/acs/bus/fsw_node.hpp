@@ -75,6 +75,7 @@ class FswNodeOf {
   void onTarget(const PeerId& from, const TargetIn& target);
   std::optional<Sample> admit(const PeerId& from, const Sample& state);
   std::optional<Sample> takeWaiting();
+  std::optional<Sample> afterLoss();
   void startService(const PeerId& plant);
   void refuse(const PeerId& from, const Sample& state);
   void nameRefused(const PeerId& from);
