@@ -42,6 +42,17 @@ target_compile_options(acs_fsw PRIVATE
   -fno-math-errno)
 set_target_properties(acs_fsw PROPERTIES CXX_EXTENSIONS OFF POSITION_INDEPENDENT_CODE OFF)
 
+# ---- The dictionary's words, for the ground --------------------------------------------
+# Names, meanings and units of the operations dictionary, expanded from the same declaration
+# as the flight's tables (include/acs/dictionary_table.hpp) but in a header of their own, for
+# host tools only: acs-dictionary, the FSW node's log, the command scripts. The flight library
+# carries none of these strings (the test acs_fsw_no_dictionary_text checks its archive).
+add_library(acs_dictionary_text INTERFACE)
+add_library(acs::dictionary_text ALIAS acs_dictionary_text)
+target_include_directories(acs_dictionary_text INTERFACE
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/dictionary_text/include>)
+target_link_libraries(acs_dictionary_text INTERFACE acs_fsw)
+
 # ---- Install and CMake package ---------------------------------------------------------
 # cmake --install <build> [--prefix P] installs the library, its headers and the package
 # acs_fsw, so a user's build (host or target, one prefix per architecture) does

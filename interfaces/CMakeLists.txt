@@ -29,7 +29,7 @@ add_library(acs_bus STATIC
   src/wire.cpp)
 add_library(acs::bus ALIAS acs_bus)
 target_include_directories(acs_bus PUBLIC include)
-target_link_libraries(acs_bus PUBLIC acs_idl acs::fsw PRIVATE acs_warnings)
+target_link_libraries(acs_bus PUBLIC acs_idl acs::fsw PRIVATE acs::dictionary_text acs_warnings)
 
 # The ground console's bridge (acs-ground): JSON forms, MCAP, the stream, the HTTP and
 # WebSocket server. A library apart from acs_bus, so that the flight and plant tools need

@@ -15,4 +15,4 @@ add_library(acs_sim STATIC
   src/trial_csv.cpp)
 add_library(acs::sim ALIAS acs_sim)
 target_include_directories(acs_sim PUBLIC include)
-target_link_libraries(acs_sim PUBLIC acs::fsw PRIVATE acs_warnings)
+target_link_libraries(acs_sim PUBLIC acs::fsw PRIVATE acs::dictionary_text acs_warnings)

@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-#include "acs/dictionary.hpp"
+#include "acs/dictionary_flight.hpp"
 #include "acs/so3.hpp"
 
 namespace acs {
@@ -14,13 +14,13 @@ bool allZero(const CommandIn& command) {
 }
 
 //! The first argument outside the dictionary's range, or a nonzero unused one; -1 for none.
-int firstBadArgument(const dictionary::CommandInfo& info, const CommandIn& command) {
-  if (info.all_zero != nullptr && allZero(command)) {
+int firstBadArgument(const dictionary::CommandSpec& spec, const CommandIn& command) {
+  if (spec.all_zero_valid && allZero(command)) {
     return -1;
   }
   for (std::size_t i = 0; i < command.args.size(); ++i) {
     const double x = command.args[i];
-    const bool ok = i < info.arg_count ? dictionary::contains(info.args[i].range, x) : x == 0.0;
+    const bool ok = i < spec.arg_count ? dictionary::contains(*spec.ranges[i], x) : x == 0.0;
     if (!ok) {
       return static_cast<int>(i);
     }
@@ -70,7 +70,7 @@ bool clearCounters(const CommandContext& ctx, CommandAction& a) {
 
 //! BAD_ARGUMENT, REFUSED or OK, with the action, for a known opcode.
 void decide(const CommandIn& c, const CommandContext& ctx, CommandResult& result) {
-  const int bad = firstBadArgument(dictionary::kCommands[c.opcode], c);
+  const int bad = firstBadArgument(dictionary::kCommandSpecs[c.opcode], c);
   if (bad >= 0) {
     result.response.status = CommandStatus::BadArgument;
     result.response.argument = static_cast<std::uint8_t>(bad);

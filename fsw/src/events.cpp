@@ -2,7 +2,7 @@
 
 #include <limits>
 
-#include "acs/dictionary.hpp"
+#include "acs/dictionary_flight.hpp"
 
 namespace acs {
 
@@ -42,7 +42,7 @@ bool EventLog::raise(EventId id, const EventValues& values) {
   e.run = run_;
   e.step = step_;
   e.id = static_cast<std::uint16_t>(id);
-  e.severity = dictionary::eventInfo(id).severity;
+  e.severity = dictionary::severityOf(id);
   e.values = values;
   ++count_;
   return true;
@@ -88,7 +88,7 @@ DrainResult EventLog::drain(EventBatch& out) {
     notice.run = run_;
     notice.step = step_;
     notice.id = static_cast<std::uint16_t>(EventId::EventsLost);
-    notice.severity = dictionary::eventInfo(EventId::EventsLost).severity;
+    notice.severity = dictionary::severityOf(EventId::EventsLost);
     notice.values = {static_cast<double>(overwritten_), static_cast<double>(dropped_), 0.0, 0.0};
   }
   head_ = 0;

@@ -3,6 +3,8 @@
 #
 #   acs_fsw_symbols_target   nm -u over every object of acs_fsw: no heap, exceptions, stdio
 #                            (the list of tests/support/forbidden_symbols.cmake)
+#   acs_fsw_no_dictionary_text  no name, meaning or unit of the dictionary in libacs_fsw.a
+#   acs_fsw_no_dictionary_text_canary  that check finds every one in the ground's tables
 #   acs_nm_check_canary      the same check must catch every sin of a deliberately bad object
 #   acs_nm_check_canary_defined  the defined-symbol check must catch forbidden functions and
 #                            RTTI data an object defines
@@ -41,6 +43,20 @@ target_compile_options(acs_fsw PRIVATE -fstack-usage -fcallgraph-info=su)
 # sizeof() of the component as the target compiler lays it out (read with nm -S).
 add_library(acs_sizeof_probe OBJECT sizeof_probe.cpp)
 target_link_libraries(acs_sizeof_probe PRIVATE acs::fsw)
+
+# ---- No ground text in the flight image ---------------------------------------------------
+# No string of the dictionary's declaration (names, meanings, units) in libacs_fsw.a; the
+# canary, an object holding the ground's tables, must show every one of them.
+find_program(ACS_PYTHON3 python3 REQUIRED)
+set(ACS_DICTIONARY_DECLARATION ${ACS_REPO_ROOT}/fsw/include/acs/dictionary_table.hpp)
+add_test(NAME acs_fsw_no_dictionary_text
+  COMMAND ${ACS_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/check_no_dictionary_text.py
+          ${ACS_DICTIONARY_DECLARATION} $<TARGET_FILE:acs_fsw>)
+add_library(acs_dictionary_text_canary OBJECT dictionary_text_canary.cpp)
+target_link_libraries(acs_dictionary_text_canary PRIVATE acs::dictionary_text)
+add_test(NAME acs_fsw_no_dictionary_text_canary
+  COMMAND ${ACS_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/check_no_dictionary_text.py --canary
+          ${ACS_DICTIONARY_DECLARATION} $<TARGET_OBJECTS:acs_dictionary_text_canary>)
 
 # ---- Heap-free proof by symbols --------------------------------------------------------
 if(NOT CMAKE_NM)

@@ -11,7 +11,7 @@ acs_add_cpputest(unit_commands SOURCES test_commands.cpp LIBS acs::fsw)
 acs_add_cpputest(unit_events SOURCES test_events.cpp LIBS acs::fsw)
 find_package(nlohmann_json 3 REQUIRED)
 acs_add_cpputest(unit_dictionary SOURCES test_dictionary.cpp
-                 LIBS acs::fsw nlohmann_json::nlohmann_json)
+                 LIBS acs::dictionary_text nlohmann_json::nlohmann_json)
 target_compile_definitions(unit_dictionary PRIVATE
                            ACS_DICTIONARY_TOOL="$<TARGET_FILE:acs-dictionary>")
 add_dependencies(unit_dictionary acs-dictionary)
@@ -39,6 +39,20 @@ acs_add_symbol_check(fsw_symbols_canary symbols_canary)
 set_tests_properties(fsw_symbols_canary PROPERTIES PASS_REGULAR_EXPRESSION
   "forbidden symbols referenced:.*: _ZdaPv.*: _Znam.*: __cxa_throw_bad_array_new_length.*: abort.*: free.*: malloc.*: printf")
 
+# No name, meaning or unit of the dictionary in the flight library's archive (the target build
+# checks its own), and the check's canary: an object holding the ground's tables must fail it.
+find_program(ACS_PYTHON3 python3 REQUIRED)
+set(ACS_DICTIONARY_DECLARATION ${PROJECT_SOURCE_DIR}/fsw/include/acs/dictionary_table.hpp)
+set(ACS_NO_DICTIONARY_TEXT ${PROJECT_SOURCE_DIR}/tests/target/check_no_dictionary_text.py)
+add_test(NAME fsw_no_dictionary_text
+         COMMAND ${ACS_PYTHON3} ${ACS_NO_DICTIONARY_TEXT} ${ACS_DICTIONARY_DECLARATION}
+                 $<TARGET_FILE:acs_fsw>)
+add_library(dictionary_text_canary OBJECT ${PROJECT_SOURCE_DIR}/tests/target/dictionary_text_canary.cpp)
+target_link_libraries(dictionary_text_canary PRIVATE acs::dictionary_text acs_warnings)
+add_test(NAME fsw_no_dictionary_text_canary
+         COMMAND ${ACS_PYTHON3} ${ACS_NO_DICTIONARY_TEXT} --canary ${ACS_DICTIONARY_DECLARATION}
+                 $<TARGET_OBJECTS:dictionary_text_canary>)
+
 # The Eigen assertion hook of fsw/include/acs/eigen.hpp traps (no other suite reaches it).
 acs_add_cpputest(unit_eigen_assert SOURCES test_eigen_assert.cpp LIBS acs::fsw)
 if(ACS_COVERAGE)
@@ -46,4 +60,5 @@ if(ACS_COVERAGE)
 endif()
 
 # The allocation count and the symbol checks are fast host tests too.
-set_tests_properties(unit_allocations fsw_symbols fsw_symbols_canary PROPERTIES LABELS fast)
+set_tests_properties(unit_allocations fsw_symbols fsw_symbols_canary fsw_no_dictionary_text
+                     fsw_no_dictionary_text_canary PROPERTIES LABELS fast)

@@ -51,7 +51,7 @@ struct CommandResult {
 };
 
 //! Answers each command once: DUPLICATE, UNKNOWN_OPCODE, BAD_ARGUMENT, REFUSED, then OK, the
-//! first that applies. The argument ranges are the dictionary's (acs/dictionary.hpp).
+//! first that applies. The argument ranges are the dictionary's (acs/dictionary_flight.hpp).
 class CommandDispatcher {
  public:
   CommandResult dispatch(const CommandIn& command, const CommandContext& context);

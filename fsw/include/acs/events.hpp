@@ -1,6 +1,7 @@
 // The component's event log (fsw/README.md, "Events"): fixed-size records in a ring inside
 // the object, a bounded number per step, streaks of rejections throttled, drained oldest first.
-// The dictionary (acs/dictionary.hpp) gives each id its severity and the meaning of its values.
+// The dictionary gives each id its severity (acs/dictionary_flight.hpp) and, for the ground,
+// the meaning of its values (acs/dictionary.hpp).
 #pragma once
 
 #include <array>
