@@ -42,7 +42,7 @@ struct ControlOutput {
 
 class AttitudeController {
  public:
-  //! Takes a configuration that validateControllerConfig accepted.
+  //! Takes a configuration that validControllerConfig accepted.
   void configure(const ControllerConfig& config);
 
   ControlOutput update(const Quat& q_NB, const Vec3& omega_BN_B, const Reference& ref) const;
@@ -61,7 +61,8 @@ class AttitudeController {
   Mat3 K_w_ = Mat3::Zero();
 };
 
-//! Bound on k_q and k_w: keeps every torque finite for states and targets that pass §7.
+//! Bound on k_q and k_w: keeps every torque finite for the states and targets the component
+//! accepts (fsw/README.md, "Validation and modes").
 constexpr double kMaxGain = 1e12;
 
 //! True when every field is in range: 0 < k <= kMaxGain, finite limits > 0 when used.
