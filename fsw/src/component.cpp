@@ -65,7 +65,9 @@ typename Component<Vehicle>::Out Component<Vehicle>::step(const Sample* sample,
   const std::uint32_t previous_faults =
       beginStep(has_sample, has_sample ? sample->run : 0U, has_sample ? sample->step : 0U);
   Out out;
-  applyCommands(commands, command_count, out.responses, out.response_count);
+  if (applyCommands(commands, command_count, out.responses, out.response_count)) {
+    vehicle_.clearCounters(telemetry());
+  }
   Input input = Input::Missing;
   if (configured()) {
     input = accept(sample);
@@ -97,7 +99,11 @@ Input Component<Vehicle>::accept(const Sample* sample) {
   }
   Estimate next = estimate();
   const std::optional<StateRejectReason> reason = vehicle_.accept(*sample, next);
-  return judged(reason, next, sample->step);
+  const Input input = judged(reason, next, sample->step);
+  if (reason) {
+    vehicle_.rejected(*reason, estimate(), events());  // the estimate is the last valid one
+  }
+  return input;
 }
 
 template <class Vehicle>
@@ -111,7 +117,7 @@ void Component<Vehicle>::actuate(Input input) {
   } else {
     command_ = vehicle_.actuate(law());
   }
-  vehicle_.countFirings(command_, telemetry());
+  vehicle_.countFirings(telemetry());
 }
 
 template class Component<IdealVehicle>;

@@ -62,14 +62,15 @@ Status ComponentCore::checkLaw(const ComponentConfig& config) {
 }
 
 void ComponentCore::take(const ComponentConfig& config) {
-  config_ = config;
+  law_config_.controller = config.controller;
+  law_config_.reference = config.reference;
   configured_ = true;
 }
 
 void ComponentCore::resetCore() {
-  controller_.configure(config_.controller);
+  controller_.configure(law_config_.controller);
   reference_ = ReferenceGenerator{};
-  reference_.configure(config_.reference);
+  reference_.configure(law_config_.reference);
   dispatcher_.reset();
   events_.reset();
   mode_ = Mode::Standby;
@@ -83,7 +84,6 @@ void ComponentCore::resetCore() {
   bad_in_row_ = 0;
   good_in_row_ = 0;
   safe_since_step_ = 0;
-  imu_lost_raised_ = false;
   telemetry_ = Telemetry{};
 }
 
@@ -98,12 +98,14 @@ std::uint32_t ComponentCore::beginStep(bool has_sample, std::uint32_t run, std::
   return previous_faults;
 }
 
-void ComponentCore::applyCommands(const CommandIn* commands, std::size_t count,
+bool ComponentCore::applyCommands(const CommandIn* commands, std::size_t count,
                                   Responses& responses, std::size_t& response_count) {
+  bool cleared = false;
   for (std::size_t i = 0; i < std::min(count, ComponentLimits::kCommandsPerStep); ++i) {
     // NOLINTNEXTLINE(cppcoreguidelines-pro-bounds-pointer-arithmetic): the caller's count commands
-    apply(commands[i], responses, response_count);
+    cleared = apply(commands[i], responses, response_count) || cleared;
   }
+  return cleared;
 }
 
 Input ComponentCore::missing() {
@@ -131,11 +133,6 @@ Input ComponentCore::judged(const std::optional<StateRejectReason>& reason, Esti
     telemetry_.faults |= fault::kStateRejected;
     events_.rejected(Streak::State, number(static_cast<std::uint8_t>(*reason)),
                      static_cast<double>(step));
-    if (*reason == StateRejectReason::ImuInvalid && !imu_lost_raised_) {
-      events_.raise(EventId::ImuLost,
-                    {estimate_.gimbal_rad, static_cast<double>(estimate_.step), 0.0, 0.0});
-      imu_lost_raised_ = true;
-    }
     attitude_valid_ = false;
     return Input::Invalid;
   }
@@ -164,14 +161,14 @@ void ComponentCore::acceptTarget(const TargetIn& target) {
   r.q_ND = Quat(target.q_ND.coeffs() / norm);
   r.omega_DN_D = target.omega_DN_D;
   r.omega_dot_DN_D = target.omega_dot_DN_D;
-  reference_.configure(config_.reference);
+  reference_.configure(law_config_.reference);
   // A slew starts from where the body is now; before any sample, from the target itself.
   reference_.command(r, has_estimate_ ? estimate_.q_NB : r.q_ND, estimate_.t_s);
   has_target_ = true;
   nominal_ = Mode::Track;
 }
 
-void ComponentCore::apply(const CommandIn& command, Responses& responses,
+bool ComponentCore::apply(const CommandIn& command, Responses& responses,
                           std::size_t& response_count) {
   CommandContext context;
   context.run = telemetry_.run;
@@ -187,6 +184,7 @@ void ComponentCore::apply(const CommandIn& command, Responses& responses,
   saturatingIncrement(ok ? telemetry_.commands_accepted : telemetry_.commands_rejected);
   raiseCommandEvent(events_, result.response);
   responses[response_count++] = result.response;
+  return result.action.kind == CommandAction::Kind::ClearCounters;
 }
 
 void ComponentCore::applyAction(const CommandAction& a) {
@@ -203,7 +201,7 @@ void ComponentCore::applyAction(const CommandAction& a) {
       setMode(a.mode, ModeCause::Command);
       break;
     case CommandAction::Kind::SlewTo: {
-      ReferenceConfig slew = config_.reference;
+      ReferenceConfig slew = law_config_.reference;
       slew.kind = ReferenceKind::Slew;
       slew.slew_rate_max = a.slew_rate;
       slew.slew_accel_max = a.slew_accel;
@@ -225,7 +223,6 @@ void ComponentCore::applyAction(const CommandAction& a) {
       telemetry_.stale_steps = 0;
       telemetry_.commands_accepted = 0;
       telemetry_.commands_rejected = 0;
-      telemetry_.jet_firings = 0;
       break;
   }
 }

@@ -40,6 +40,7 @@ bool CsmVehicle::validConfig(const ComponentConfig& c) {
 }
 
 void CsmVehicle::configure(const ComponentConfig& c) {
+  config_ = c.csm;
   q_NP_ = c.csm.q_NP.normalized();
   observer_.configure(observerConfig(c));
   selector_.configure(c.csm.jets, rcs::nominalJets());
@@ -52,6 +53,7 @@ void CsmVehicle::reset() {
   seen_sample_ = false;
   answering_ = false;
   fired_ = JetImpulse{};
+  imu_lost_raised_ = false;
   off();  // no remainders, no jet firing
 }
 
@@ -117,7 +119,15 @@ Vec3 CsmVehicle::torqueOf(const JetCommand& command) const {
   return jetImpulse(command.on_ticks, selector_.jetTorques_B()).impulse_B / rcs::kPeriod_s;
 }
 
-void CsmVehicle::countFirings(const JetCommand& /*command*/, Telemetry& telemetry) const {
+void CsmVehicle::rejected(StateRejectReason reason, const Estimate& last_valid, EventLog& events) {
+  if (reason == StateRejectReason::ImuInvalid && !imu_lost_raised_) {
+    events.raise(EventId::ImuLost,
+                 {last_valid.gimbal_rad, static_cast<double>(last_valid.step), 0.0, 0.0});
+    imu_lost_raised_ = true;
+  }
+}
+
+void CsmVehicle::countFirings(Telemetry& telemetry) const {
   telemetry.jets_on = selection_.jets_on;
   const std::uint32_t room = std::numeric_limits<std::uint32_t>::max() - telemetry.jet_firings;
   telemetry.jet_firings += selection_.jet_starts < room ? selection_.jet_starts : room;

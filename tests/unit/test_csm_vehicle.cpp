@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <vector>
 
 #include "acs/csm_gains.hpp"
 #include "acs/csm_vehicle.hpp"
@@ -251,15 +252,17 @@ TEST(CsmVehicle, JetsOnAndStartsAreCounted) {
   CsmVehicle v = configured();
   acs::Telemetry t;
   for (int k = 0; k < 10; ++k) {
-    const JetCommand c = v.actuate(kYawDemand);
-    v.countFirings(c, t);
+    v.actuate(kYawDemand);
+    v.countFirings(t);
     UNSIGNED_LONGS_EQUAL(4, t.jets_on);
     UNSIGNED_LONGS_EQUAL(4, t.jet_firings);
   }
-  v.countFirings(v.off(), t);
+  v.off();
+  v.countFirings(t);
   UNSIGNED_LONGS_EQUAL(0, t.jets_on);
   UNSIGNED_LONGS_EQUAL(4, t.jet_firings);
-  v.countFirings(v.actuate(kYawDemand), t);
+  v.actuate(kYawDemand);
+  v.countFirings(t);
   UNSIGNED_LONGS_EQUAL(8, t.jet_firings);
 }
 
@@ -388,4 +391,78 @@ TEST(CsmDap, ResetForgetsTheEstimate) {
   const auto out = dap.step(&s, nullptr);
   CHECK(out.telemetry.omega_est_B == Vec3::Zero());
   UNSIGNED_LONGS_EQUAL(0, out.telemetry.jet_firings);
+}
+
+namespace {
+//! The IMU_LOST records of the events raised since the last drain.
+std::vector<acs::EventRecord> imuLostEvents(CsmDapComponent& dap) {
+  acs::EventBatch events;
+  const acs::DrainResult drained = dap.drainEvents(events);
+  std::vector<acs::EventRecord> lost;
+  for (std::size_t i = 0; i < drained.count; ++i) {
+    if (events[i].id == static_cast<std::uint16_t>(acs::EventId::ImuLost)) {
+      lost.push_back(events[i]);
+    }
+  }
+  return lost;
+}
+
+acs::CommandIn clearCounters(std::uint32_t seq) {
+  acs::CommandIn c;
+  c.seq = seq;
+  c.opcode = static_cast<std::uint16_t>(acs::Opcode::ClearCounters);
+  return c;
+}
+}  // namespace
+
+// The vehicle raises IMU_LOST, once a run, with the MGA and step of the last valid sample;
+// a new run (reset) may raise it again.
+TEST(CsmDap, ImuLostCarriesTheLastValidSampleOnceARun) {
+  CsmDapComponent dap;
+  CHECK(dap.configure(csmConfig()) == Status::Ok);
+  constexpr std::int32_t kMga = 1000;
+  for (int run = 0; run < 2; ++run) {
+    const ImuSample good = sample(4, 0, 0, kMga);
+    dap.step(&good, nullptr);
+    for (std::uint64_t k = 5; k < 8; ++k) {
+      const ImuSample lost = sample(k, 0, 0, 0, false);
+      dap.step(&lost, nullptr);
+    }
+    const std::vector<acs::EventRecord> events = imuLostEvents(dap);
+    UNSIGNED_LONGS_EQUAL(1, events.size());
+    DOUBLES_EQUAL(kMga * kCount, events[0].values[0], 1e-15);
+    DOUBLES_EQUAL(4.0, events[0].values[1], 0.0);
+    UNSIGNED_LONGS_EQUAL(5, events[0].step);  // the first sample that said so
+    dap.reset();
+  }
+}
+
+// CLEAR_COUNTERS zeroes the vehicle's jet_firings too; a period without a sample fires none,
+// so the count stays zero after it.
+TEST(CsmDap, ClearCountersZeroesTheJetFirings) {
+  CsmDapComponent dap;
+  ComponentConfig c = csmConfig();
+  c.reference.kind = acs::ReferenceKind::Step;
+  CHECK(dap.configure(c) == Status::Ok);
+  const acs::TargetIn target = targetAt(acs::Exp(Vec3(0.0, 0.0, 0.5)));
+  const ImuSample s = sample(0, 0, 0, 0);
+  CHECK(dap.step(&s, &target).telemetry.jet_firings > 0);
+  const acs::CommandIn clear = clearCounters(1);
+  const auto out = dap.step(nullptr, nullptr, &clear, 1);
+  ENUMS_EQUAL_INT(acs::CommandStatus::Ok, out.responses[0].status);
+  UNSIGNED_LONGS_EQUAL(0, out.telemetry.jet_firings);
+}
+
+// The component keeps the law's part of a configuration, the vehicle its own: the csm gives
+// its platform back, the ideal vehicle keeps nothing of the CSM.
+TEST(CsmDap, EachVehicleKeepsItsOwnConfiguration) {
+  const ComponentConfig c = csmConfig(platform());
+  CsmDapComponent dap;
+  CHECK(dap.configure(c) == Status::Ok);
+  CHECK(dap.config().csm.q_NP.coeffs() == platform().coeffs());
+  CHECK(dap.config().controller.k_q == c.controller.k_q);
+  acs::AttitudeControlComponent ideal;
+  CHECK(ideal.configure(c) == Status::Ok);
+  CHECK(ideal.config().csm.q_NP.coeffs() == Quat::Identity().coeffs());
+  CHECK(ideal.config().reference.kind == c.reference.kind);
 }

@@ -22,8 +22,8 @@
 
 namespace acs {
 
-//! What the csm vehicle needs beyond the law (fsw/README.md, "The CSM vehicle"); the ideal
-//! vehicle ignores it.
+//! What the csm vehicle needs beyond the law (fsw/README.md, "The CSM vehicle"), kept by that
+//! vehicle; the ideal vehicle ignores it.
 struct CsmConfig {
   Quat q_NP = Quat::Identity();  //!< platform to inertial: the IMU's alignment (REFSMMAT)
   //! The rate observer's gains; its design inertia is the controller's and its period the
@@ -32,6 +32,14 @@ struct CsmConfig {
   JetSelectionConfig jets{};
 };
 
+//! The law's part of a configuration: what the core keeps, whatever the vehicle.
+struct LawConfig {
+  ControllerConfig controller{};
+  ReferenceConfig reference{};
+};
+
+//! What configure() takes: the law's part, kept by the core, and the vehicle's, kept by the
+//! vehicle.
 struct ComponentConfig {
   ControllerConfig controller{};
   ReferenceConfig reference{};
@@ -95,6 +103,7 @@ class IdealVehicle {
   //! Nothing of its own to configure: every configuration the component accepts is valid.
   static bool validConfig(const ComponentConfig& /*config*/) { return true; }
   void configure(const ComponentConfig& /*config*/) {}
+  static void fillConfig(ComponentConfig& /*config*/) {}
   void reset() {}
 
   //! Checks a state (finite, unit quaternion within tolerance, rate bounded) and, if valid,
@@ -108,7 +117,11 @@ class IdealVehicle {
   //! SAFE damps the last valid rate, whatever this step brought (off before any).
   static bool dampsInSafe(Input /*input*/) { return true; }
   static Vec3 torqueOf(const Command& command) { return command.torque_B; }
-  static void countFirings(const Command& /*command*/, Telemetry& /*telemetry*/) {}
+  //! No events, counters or telemetry of its own.
+  static void rejected(StateRejectReason /*reason*/, const Estimate& /*last_valid*/,
+                       EventLog& /*events*/) {}
+  static void clearCounters(Telemetry& /*telemetry*/) {}
+  static void countFirings(Telemetry& /*telemetry*/) {}
 };
 
 //! What the component does the same for every vehicle, compiled once: validation of the
@@ -120,14 +133,13 @@ class ComponentCore {
   DrainResult drainEvents(EventBatch& out) { return events_.drain(out); }
 
   Mode mode() const { return mode_; }
-  const ComponentConfig& config() const { return config_; }
 
  protected:
   using Responses = std::array<CommandResponse, ComponentLimits::kCommandsPerStep>;
 
   //! Ok when the controller and the reference parts are valid, or which one is not.
   static Status checkLaw(const ComponentConfig& config);
-  //! Takes a configuration the checks accepted (the vehicle's part is the vehicle's).
+  //! Takes the law's part of a configuration the checks accepted.
   void take(const ComponentConfig& config);
   //! All but the vehicle back to the just-configured state.
   void resetCore();
@@ -135,15 +147,15 @@ class ComponentCore {
   //! Opens a step (stamped with the sample's run and step when one came); returns the
   //! previous step's fault bits.
   std::uint32_t beginStep(bool has_sample, std::uint32_t run, std::uint64_t step);
-  //! Applies up to kCommandsPerStep ground commands, each answered once.
-  void applyCommands(const CommandIn* commands, std::size_t count, Responses& responses,
+  //! Applies up to kCommandsPerStep ground commands, each answered once; true when one was an
+  //! accepted CLEAR_COUNTERS (the vehicle then clears its own).
+  bool applyCommands(const CommandIn* commands, std::size_t count, Responses& responses,
                      std::size_t& response_count);
   //! No sample this period: counted as stale.
   Input missing();
   //! True (counted, an event) when a sample's step is not newer than the last accepted one.
   bool ignored(std::uint64_t step);
-  //! The vehicle's verdict on the sample of `step`: a rejection counted (IMU_LOST once, with
-  //! the last valid sample's MGA and step), or its estimate taken.
+  //! The vehicle's verdict on the sample of `step`: a rejection counted, or its estimate taken.
   Input judged(const std::optional<StateRejectReason>& reason, Estimate& next, std::uint64_t step);
   void acceptTarget(const TargetIn& target);
   void updateMode(Input input);
@@ -160,17 +172,20 @@ class ComponentCore {
   bool hasEstimate() const { return has_estimate_; }      //!< a valid sample since reset
   const Estimate& estimate() const { return estimate_; }  //!< from the last valid sample
   const AttitudeController& controller() const { return controller_; }  //!< the law in force
+  const LawConfig& lawConfig() const { return law_config_; }            //!< as configured
   Telemetry& telemetry() { return telemetry_; }  //!< this step's, filled as it goes
+  EventLog& events() { return events_; }
 
  private:
-  void apply(const CommandIn& command, Responses& responses, std::size_t& response_count);
+  //! True for an accepted CLEAR_COUNTERS.
+  bool apply(const CommandIn& command, Responses& responses, std::size_t& response_count);
   void applyAction(const CommandAction& action);
   void setMode(Mode mode, ModeCause cause);
 
   // Largest alignment first, so that the object carries no padding to speak of.
   Quat q_hold_ = Quat::Identity();  //!< STANDBY: the attitude held
   Estimate estimate_{};             //!< from the last valid sample
-  ComponentConfig config_{};        //!< as configured; a new run starts from it
+  LawConfig law_config_{};          //!< as configured; a new run starts from it
   ReferenceGenerator reference_{};
   std::uint64_t safe_since_step_ = 0;
   CommandDispatcher dispatcher_{};
@@ -186,7 +201,6 @@ class ComponentCore {
   bool safe_commanded_ = false;   //!< ground's SAFE holds until ground leaves it
   bool has_target_ = false;
   bool attitude_valid_ = false;  //!< the latest sample was valid
-  bool imu_lost_raised_ = false;
 };
 
 template <class Vehicle>
@@ -207,6 +221,17 @@ class Component : public ComponentCore {
 
   //! Back to the just-configured state (a new run).
   void reset();
+
+  //! The configuration in force as configured: the law's part and the vehicle's. A template
+  //! so that the library's explicit instantiation leaves it to the host tools that call it.
+  template <class V = Vehicle>
+  ComponentConfig config() const {
+    ComponentConfig c;
+    c.controller = lawConfig().controller;
+    c.reference = lawConfig().reference;
+    vehicle_.fillConfig(c);
+    return c;
+  }
 
   const Vehicle& vehicle() const { return vehicle_; }  //!< its sensor and actuator state
 

@@ -28,8 +28,10 @@ class CsmVehicle {
 
   //! Takes a configuration validConfig accepted (q_NP renormalized), then resets.
   void configure(const ComponentConfig& config);
+  //! Its part of the configuration, as configured.
+  void fillConfig(ComponentConfig& config) const { config.csm = config_; }
 
-  //! A new run: no estimate, no remainders, no jet firing.
+  //! A new run: no estimate, no remainders, no jet firing, IMU_LOST not raised.
   void reset();
 
   //! Advances the observer to the sample's step with the jets of the command that answered
@@ -48,9 +50,14 @@ class CsmVehicle {
   static bool dampsInSafe(Input input) { return input == Input::Valid; }
   //! The period average Σ τ_j (r_j × F_j) / h of a command [N·m].
   Vec3 torqueOf(const JetCommand& command) const;
+  //! IMU_LOST the first time in a run that a sample says the platform is lost, with the MGA
+  //! and step of the last valid sample.
+  void rejected(StateRejectReason reason, const Estimate& last_valid, EventLog& events);
+  //! CLEAR_COUNTERS: jet_firings back to zero.
+  static void clearCounters(Telemetry& telemetry) { telemetry.jet_firings = 0; }
   //! jets_on of this period and jet_firings += the jets that started in it, for the command
-  //! last made (the component gives it).
-  void countFirings(const JetCommand& command, Telemetry& telemetry) const;
+  //! last made.
+  void countFirings(Telemetry& telemetry) const;
 
   const RateObserver& observer() const { return observer_; }
 
@@ -61,6 +68,7 @@ class CsmVehicle {
   //! sends no command, so what fired before it stays the observer's input).
   void fired(const JetSelection& selection);
 
+  CsmConfig config_{};  //!< as configured
   Quat q_NP_ = Quat::Identity();
   RateObserver observer_{};
   JetSelector selector_{};
@@ -69,6 +77,7 @@ class CsmVehicle {
   bool seen_sample_ = false;         //!< a sample since reset: observer_step_ is meaningful
   bool answering_ = false;           //!< a sample seen, its command not made yet
   JetImpulse fired_{};               //!< the jets of the command answering observer_step_
+  bool imu_lost_raised_ = false;
 };
 
 extern template class Component<CsmVehicle>;
