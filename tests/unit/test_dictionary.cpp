@@ -7,13 +7,18 @@
 #include <cstdio>
 #include <cstring>
 #include <limits>
+#include <regex>
 #include <set>
 #include <string>
+#include <type_traits>
+#include <utility>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
 #include "acs/commands.hpp"
+#include "acs/csm_gains.hpp"
+#include "acs/csm_vehicle.hpp"
 #include "acs/dictionary.hpp"
 #include "acs/events.hpp"
 
@@ -311,6 +316,36 @@ void checkExport(const json& j) {
                        j.at("limits").at("seq_window").get<std::size_t>());
 }
 
+// ---- What a command's meaning says, against what it does ---------------------------------
+
+template <typename T>
+double numberOf(const T& value) {
+  if constexpr (std::is_enum_v<T>) {
+    return static_cast<double>(static_cast<std::underlying_type_t<T>>(value));
+  } else if constexpr (std::is_arithmetic_v<T>) {
+    return static_cast<double>(value);
+  } else {
+    return std::numeric_limits<double>::quiet_NaN();  // a vector: not a counter
+  }
+}
+
+//! Every integer channel's value in a telemetry sample, by the declaration's channel names.
+std::vector<std::pair<std::string, double>> integerChannels(const acs::Telemetry& t) {
+  std::vector<std::pair<std::string, double>> out;
+#define ACS_TEST_CHANNEL(field, type, unit, enumeration, meaning) \
+  out.emplace_back(#field, numberOf(t.field));
+  ACS_DICTIONARY_CHANNELS(ACS_TEST_CHANNEL)
+#undef ACS_TEST_CHANNEL
+  return out;
+}
+
+acs::CommandIn commandOf(std::uint32_t seq, std::uint16_t opcode) {
+  acs::CommandIn c;
+  c.seq = seq;
+  c.opcode = opcode;
+  return c;
+}
+
 }  // namespace
 
 TEST(Dictionary, TheExportParsesAndListsEveryOpcodeAndEvent) {
@@ -334,4 +369,55 @@ TEST(Dictionary, TheExporterRejectsAnUnknownFlag) {
   const ToolRun run = runTool("--bogus");
   LONGS_EQUAL(2, run.status);
   CHECK(run.out.empty());
+}
+
+// Every counter CLEAR_COUNTERS zeroes, and only those, is named in its meaning: a DAP whose
+// counters are all above one (jets fired, two samples and two targets rejected, two stale
+// periods, two commands accepted) or one (a command rejected) is cleared in a period without a
+// sample, which counts one stale period and fires no jet.
+TEST(Dictionary, ClearCountersNamesEveryCounterItZeroes) {
+  acs::CsmDapComponent dap;
+  acs::ComponentConfig c;
+  c.controller = acs::csm::controllerConfig(acs::ErrorKind::Manifold);
+  c.reference = acs::csm::referenceConfig();
+  c.reference.kind = acs::ReferenceKind::Step;
+  CHECK(dap.configure(c) == acs::Status::Ok);
+  acs::ImuSample s;
+  s.valid = true;
+  acs::TargetIn target;
+  target.q_ND = acs::Quat(Eigen::AngleAxisd(0.5, acs::Vec3::UnitZ()));
+  CHECK(dap.step(&s, &target).telemetry.jet_firings > 0);
+  s.valid = false;
+  acs::TargetIn bad_target = target;
+  bad_target.q_ND.coeffs() *= 0.1;
+  for (std::uint64_t k = 1; k <= 2; ++k) {
+    s.step = k;
+    dap.step(&s, &bad_target);
+  }
+  dap.step(nullptr, nullptr);
+  const std::array<acs::CommandIn, 3> commands{commandOf(1, 0), commandOf(2, 0),
+                                               commandOf(3, static_cast<std::uint16_t>(99))};
+  const auto before = dap.step(nullptr, nullptr, commands.data(), commands.size()).telemetry;
+  const acs::CommandIn clear = commandOf(4, static_cast<std::uint16_t>(acs::Opcode::ClearCounters));
+  const auto after = dap.step(nullptr, nullptr, &clear, 1).telemetry;
+
+  const std::string meaning =
+      dict::kCommands[static_cast<std::size_t>(acs::Opcode::ClearCounters)].meaning;
+  const auto was = integerChannels(before);
+  const auto is = integerChannels(after);
+  int cleared = 0;
+  for (std::size_t i = 0; i < was.size(); ++i) {
+    if (std::isnan(was[i].second)) {
+      continue;
+    }
+    const bool zeroed = was[i].second > 0.0 && is[i].second < was[i].second;
+    const bool named = std::regex_search(meaning, std::regex("\\b" + was[i].first + "\\b"));
+    cleared += zeroed ? 1 : 0;
+    if (zeroed != named) {
+      FAIL((was[i].first + (zeroed ? " is zeroed but not named" : " is named but not zeroed") +
+            " in CLEAR_COUNTERS's meaning")
+               .c_str());
+    }
+  }
+  LONGS_EQUAL(6, cleared);  // the five counters of every vehicle and the csm's jet_firings
 }

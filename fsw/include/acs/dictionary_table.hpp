@@ -112,8 +112,8 @@
      A("y", "N·m", kTorqueLimit, nullptr, "limit about body y"),                                \
      A("z", "N·m", kTorqueLimit, nullptr, "limit about body z")))                               \
   C(ClearCounters, "CLEAR_COUNTERS",                                                            \
-    "zeroes rejected_states, rejected_targets, stale_steps, commands_accepted and "             \
-    "commands_rejected; this command then counts as accepted",                                  \
+    "zeroes rejected_states, rejected_targets, stale_steps, jet_firings, commands_accepted "    \
+    "and commands_rejected; this command then counts as accepted",                              \
     "not configured",                                                                           \
     nullptr,                                                                                    \
     ())
