@@ -11,7 +11,7 @@ from . import callgraph, disasm, exit_codes, pil, sizes
 from .toolchain import DEFAULT_BUILD, Toolchain, UsageError, configure_and_build, die
 
 # The flight library's budgets on the target (tools/README.md, "target-report").
-TEXT_BUDGET = 32 * 1024  # [B] .text of acs_fsw, every object
+TEXT_BUDGET = 26 * 1024  # [B] .text of acs_fsw, every object
 DATA_BUDGET = 0  # [B] .data + .bss of acs_fsw: every flight object is the caller's
 STACK_BUDGET = 1024  # [B] one step() call tree, the C library's frames included
 
