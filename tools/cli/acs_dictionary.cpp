@@ -1,5 +1,6 @@
 // acs-dictionary: the operations dictionary of the flight code (commands, telemetry channels,
-// events and the enumerations they name) as JSON, in the order of its tables.
+// events and the enumerations they name) as JSON, in the order of its tables: the ground's
+// expansion of the declaration (acs/dictionary.hpp, library acs_dictionary_text).
 #include <cmath>
 #include <iostream>
 #include <string>

@@ -207,6 +207,7 @@
 //! A row counted (0 ACS_DICTIONARY_VALUES(ACS_DICTIONARY_ONE) is the number of values), or
 //! dropped: the sizes of the expanded tables, spelled out (GCC places a constexpr std::array
 //! whose size is deduced in writable .data).
+// NOLINTNEXTLINE(bugprone-macro-parentheses): a term of the sum "0 +1 +1 ...", by design
 #define ACS_DICTIONARY_ONE(...) +1
 #define ACS_DICTIONARY_SKIP(...)
 
