@@ -16,6 +16,10 @@ target_compile_definitions(unit_dictionary PRIVATE
                            ACS_DICTIONARY_TOOL="$<TARGET_FILE:acs-dictionary>")
 add_dependencies(unit_dictionary acs-dictionary)
 
+# The mode transition table of fsw/README.md, read from the README and run on the component.
+acs_add_cpputest(unit_modes SOURCES test_modes.cpp LIBS acs::dictionary_text)
+target_compile_definitions(unit_modes PRIVATE ACS_FSW_README="${PROJECT_SOURCE_DIR}/fsw/README.md")
+
 # Replaces the global operator new/delete, which libCppUTest already defines (leak detector):
 # a plain executable that returns non-zero on failure.
 add_executable(unit_allocations test_allocations.cpp)
