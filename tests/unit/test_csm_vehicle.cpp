@@ -110,6 +110,14 @@ acs::TargetIn targetAt(const Quat& q_ND) {
 
 const Vec3 kYawDemand(0.0, 0.0, 1e5);  // [N·m] beyond the authority: saturates
 
+//! The csm configuration on step references: a target is commanded whole, so the law fires at
+//! once.
+void configureOnSteps(CsmDapComponent& dap) {
+  ComponentConfig c = csmConfig();
+  c.reference.kind = acs::ReferenceKind::Step;
+  CHECK(dap.configure(c) == Status::Ok);
+}
+
 }  // namespace
 
 TEST_GROUP(CsmVehicle){};
@@ -286,9 +294,7 @@ TEST_GROUP(CsmDap){};
 // in a row enter SAFE, where with the IMU lost every jet stays off; the IMU loss is one event.
 TEST(CsmDap, InvalidSamplesAreCountedAnsweredWithNoFiringAndLeadToSafeWithJetsOff) {
   CsmDapComponent dap;
-  ComponentConfig c = csmConfig();
-  c.reference.kind = acs::ReferenceKind::Step;  // a 30° step: the law fires at once
-  CHECK(dap.configure(c) == Status::Ok);
+  configureOnSteps(dap);
   const acs::TargetIn target = targetAt(acs::Exp(Vec3(0.0, 0.0, 30.0 * kPi / 180.0)));
   const ImuSample first = sample(0, 0, 0, 0);
   auto out = dap.step(&first, &target);
@@ -325,9 +331,7 @@ TEST(CsmDap, InvalidSamplesAreCountedAnsweredWithNoFiringAndLeadToSafeWithJetsOf
 // the first invalid sample in SAFE turns every jet off.
 TEST(CsmDap, SafeWithAValidAttitudeDampsTheEstimatedRateThroughTheJets) {
   CsmDapComponent dap;
-  ComponentConfig c = csmConfig();
-  c.reference.kind = acs::ReferenceKind::Step;
-  CHECK(dap.configure(c) == Status::Ok);
+  configureOnSteps(dap);
   const acs::TargetIn target = targetAt(acs::Exp(Vec3(0.0, 0.0, 30.0 * kPi / 180.0)));
   std::uint64_t k = 0;
   for (; k < 5; ++k) {  // saturated yaw pulses; the counts follow the turn roughly
@@ -376,9 +380,7 @@ TEST(CsmDap, GimbalFlagsFollowTheMiddleGimbalAngle) {
 
 TEST(CsmDap, ResetForgetsTheEstimate) {
   CsmDapComponent dap;
-  ComponentConfig c = csmConfig();
-  c.reference.kind = acs::ReferenceKind::Step;
-  CHECK(dap.configure(c) == Status::Ok);
+  configureOnSteps(dap);
   const acs::TargetIn target = targetAt(acs::Exp(Vec3(0.0, 0.0, 0.5)));
   for (std::uint64_t k = 0; k < 4; ++k) {
     const ImuSample s = sample(k, 0, 0, 0);
@@ -441,9 +443,7 @@ TEST(CsmDap, ImuLostCarriesTheLastValidSampleOnceARun) {
 // so the count stays zero after it.
 TEST(CsmDap, ClearCountersZeroesTheJetFirings) {
   CsmDapComponent dap;
-  ComponentConfig c = csmConfig();
-  c.reference.kind = acs::ReferenceKind::Step;
-  CHECK(dap.configure(c) == Status::Ok);
+  configureOnSteps(dap);
   const acs::TargetIn target = targetAt(acs::Exp(Vec3(0.0, 0.0, 0.5)));
   const ImuSample s = sample(0, 0, 0, 0);
   CHECK(dap.step(&s, &target).telemetry.jet_firings > 0);
