@@ -48,9 +48,14 @@ set_tests_properties(fsw_symbols_canary PROPERTIES PASS_REGULAR_EXPRESSION
 find_program(ACS_PYTHON3 python3 REQUIRED)
 set(ACS_DICTIONARY_DECLARATION ${PROJECT_SOURCE_DIR}/fsw/include/acs/dictionary_table.hpp)
 set(ACS_NO_DICTIONARY_TEXT ${PROJECT_SOURCE_DIR}/tests/target/check_no_dictionary_text.py)
-add_test(NAME fsw_no_dictionary_text
-         COMMAND ${ACS_PYTHON3} ${ACS_NO_DICTIONARY_TEXT} ${ACS_DICTIONARY_DECLARATION}
-                 $<TARGET_FILE:acs_fsw>)
+# Not under the sanitizers: their metadata spells the code's own identifiers (a field "roll",
+# a file "commands.cpp"), words the dictionary shares.
+if(NOT ACS_SANITIZE)
+  add_test(NAME fsw_no_dictionary_text
+           COMMAND ${ACS_PYTHON3} ${ACS_NO_DICTIONARY_TEXT} ${ACS_DICTIONARY_DECLARATION}
+                   $<TARGET_FILE:acs_fsw>)
+  set_tests_properties(fsw_no_dictionary_text PROPERTIES LABELS fast)
+endif()
 add_library(dictionary_text_canary OBJECT ${PROJECT_SOURCE_DIR}/tests/target/dictionary_text_canary.cpp)
 target_link_libraries(dictionary_text_canary PRIVATE acs::dictionary_text acs_warnings)
 add_test(NAME fsw_no_dictionary_text_canary
@@ -64,5 +69,5 @@ if(ACS_COVERAGE)
 endif()
 
 # The allocation count and the symbol checks are fast host tests too.
-set_tests_properties(unit_allocations fsw_symbols fsw_symbols_canary fsw_no_dictionary_text
-                     fsw_no_dictionary_text_canary PROPERTIES LABELS fast)
+set_tests_properties(unit_allocations fsw_symbols fsw_symbols_canary fsw_no_dictionary_text_canary
+                     PROPERTIES LABELS fast)
