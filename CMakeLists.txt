@@ -54,6 +54,21 @@ elseif(NOT CMAKE_CROSSCOMPILING)
   # CppUTest's CMake package is broken on Debian 12; its pkg-config file works.
   pkg_check_modules(CPPUTEST REQUIRED IMPORTED_TARGET cpputest)
 
+  # Optional parts, each built when its prerequisite is on the machine: the console (acs-ground,
+  # its page, the browser tests) needs npm, the sweep (acs-sweep, the study tests) MPI. Each
+  # tool installs its own (tools/lib/common.sh); ACS_REQUIRE_ALL=ON, as tools/test sets it,
+  # makes a missing one a configure error, so that no test leaves the suite unseen.
+  option(ACS_REQUIRE_ALL "Fail the configure when an optional part's prerequisite is missing" OFF)
+  # acs_optional_part(FOUND PART PREREQUISITE): reports PART left out when FOUND is false.
+  function(acs_optional_part found part prerequisite)
+    if(NOT ${found})
+      if(ACS_REQUIRE_ALL)
+        message(FATAL_ERROR "${part} needs ${prerequisite}, which is missing (ACS_REQUIRE_ALL)")
+      endif()
+      message(STATUS "acs: ${part} left out: ${prerequisite} not found")
+    endif()
+  endfunction()
+
   enable_testing()
   add_subdirectory(sim)
   add_subdirectory(interfaces)

@@ -18,10 +18,14 @@ target_link_libraries(acs-bench PRIVATE acs_options acs_warnings)
 # The sweep's ranks talk MPI (OpenMPI from Debian); only its sweep_world module includes mpi.h.
 find_package(Threads REQUIRED)
 set(MPI_CXX_SKIP_MPICXX ON)  # the C API only: MPI's C++ bindings are deprecated
-find_package(MPI REQUIRED COMPONENTS CXX)
-add_executable(acs-sweep acs_sweep.cpp sweep_options.cpp sweep_output.cpp sweep_run.cpp
-                         sweep_sample.cpp sweep_workers.cpp sweep_world.cpp)
-target_link_libraries(acs-sweep PRIVATE acs_options acs_warnings Threads::Threads MPI::MPI_CXX)
+find_package(MPI COMPONENTS CXX)
+acs_optional_part(MPI_CXX_FOUND "acs-sweep and the study tests"
+                  "MPI (openmpi-bin, libopenmpi-dev: tools/robustness installs them)")
+if(MPI_CXX_FOUND)
+  add_executable(acs-sweep acs_sweep.cpp sweep_options.cpp sweep_output.cpp sweep_run.cpp
+                           sweep_sample.cpp sweep_workers.cpp sweep_world.cpp)
+  target_link_libraries(acs-sweep PRIVATE acs_options acs_warnings Threads::Threads MPI::MPI_CXX)
+endif()
 
 add_executable(acs-fsw acs_fsw.cpp)
 target_link_libraries(acs-fsw PRIVATE acs_options acs::bus acs_warnings)
@@ -40,9 +44,14 @@ target_link_libraries(acs-dictionary PRIVATE acs_options acs::dictionary_text nl
 
 # The ground console's bridge; it serves the page assembled in the build tree
 # (tools/console-page: its files and its npm packages' files).
-add_executable(acs-ground acs_ground.cpp ground_flags.cpp)
-target_link_libraries(acs-ground PRIVATE acs_options acs::ground acs_warnings)
-target_compile_definitions(acs-ground PRIVATE
-  ACS_CONSOLE_PAGE_DIR="${CMAKE_BINARY_DIR}/console-page")
-include(${PROJECT_SOURCE_DIR}/tools/console-page/page.cmake)
-add_dependencies(acs-ground acs-console-page)
+find_program(NPM npm)
+acs_optional_part(NPM "acs-ground, the console page and its tests"
+                  "npm (nodejs: tools/console installs it)")
+if(NPM)
+  add_executable(acs-ground acs_ground.cpp ground_flags.cpp)
+  target_link_libraries(acs-ground PRIVATE acs_options acs::ground acs_warnings)
+  target_compile_definitions(acs-ground PRIVATE
+    ACS_CONSOLE_PAGE_DIR="${CMAKE_BINARY_DIR}/console-page")
+  include(${PROJECT_SOURCE_DIR}/tools/console-page/page.cmake)
+  add_dependencies(acs-ground acs-console-page)
+endif()

@@ -13,11 +13,6 @@ set(ACS_PAGE_VENDOR
   ${ACS_PAGE_NPM}/node_modules/uplot/dist/uPlot.esm.js
   ${ACS_PAGE_NPM}/node_modules/uplot/dist/uPlot.min.css)
 
-find_program(NPM npm)
-if(NOT NPM)
-  message(FATAL_ERROR "npm is needed for the console page's packages (tools/lib/common.sh "
-                      "lists it; tools/test installs it)")
-endif()
 add_custom_command(
   OUTPUT ${ACS_PAGE_NPM}/node_modules/.package-lock.json ${ACS_PAGE_VENDOR}
   COMMAND ${CMAKE_COMMAND} -E make_directory ${ACS_PAGE_NPM}

@@ -1,17 +1,20 @@
 # Shared by the tools/ scripts: package installation and the host build.
 # shellcheck shell=bash
 
-# The Debian packages the host build and its tests need.
+# The Debian packages the host build needs: the flight library, the plant, the bus, the tools
+# and their tests (Boost.Beast and nlohmann-json for the ground bridge's code).
 ACS_HOST_PACKAGES=(cmake g++ make pkg-config libeigen3-dev libcpputest-dev libcli11-dev
-  libfastrtps-dev libfastcdr-dev fastddsgen
-  openmpi-bin libopenmpi-dev
+  libfastrtps-dev libfastcdr-dev fastddsgen libboost-dev nlohmann-json3-dev
   binutils python3)
 
-# The ground console (acs-ground, tools/console): Boost.Beast, nlohmann-json, and for the page
-# and its tests Node with npm and Chromium. NodeSource's nodejs carries npm; Debian's does not.
-ACS_GROUND_PACKAGES=(libboost-dev nlohmann-json3-dev nodejs chromium)
-command -v npm >/dev/null 2>&1 || ACS_GROUND_PACKAGES+=(npm)
-ACS_HOST_PACKAGES+=("${ACS_GROUND_PACKAGES[@]}")
+# Optional parts of the host build (CMakeLists.txt, ACS_REQUIRE_ALL), each installed by the
+# tool that uses it: the console page's npm packages (tools/console; NodeSource's nodejs
+# carries npm, Debian's does not), the sweep's MPI ranks (tools/robustness), and the browser
+# the console's tests drive (tools/test).
+ACS_CONSOLE_PACKAGES=(nodejs)
+command -v npm >/dev/null 2>&1 || ACS_CONSOLE_PACKAGES+=(npm)
+ACS_MPI_PACKAGES=(openmpi-bin libopenmpi-dev)
+ACS_BROWSER_PACKAGES=(chromium)
 
 # Plots (tools/plot, tools/report) and the cross build.
 ACS_STUDY_PACKAGES=(python3-matplotlib)
@@ -44,9 +47,10 @@ acs_ensure_packages() {
   "${sudo[@]}" env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq "${options[@]}" "${missing[@]}" >/dev/null
 }
 
-# Configures and builds the default preset into build/.
+# acs_build_host [CMAKE_ARGS...]: configures (with the arguments) and builds the default
+# preset into build/; the optional parts whose prerequisites are installed are built too.
 acs_build_host() {
-  cmake --preset default >/dev/null
+  cmake --preset default "$@" >/dev/null
   cmake --build --preset default
 }
 
