@@ -7,6 +7,8 @@ add_test(NAME study_acs_sweep
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_acs_sweep.sh $<TARGET_FILE:acs-sweep>)
 add_test(NAME study_sweep_samples
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_sweep_samples.sh $<TARGET_FILE:acs-sweep>)
+add_test(NAME study_sweep_golden
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_sweep_golden.sh $<TARGET_FILE:acs-sweep>)
 add_test(NAME study_sweep_stream
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_sweep_stream.sh $<TARGET_FILE:acs-sweep>)
 # Real mpirun, oversubscribed; skipped (77) where OpenMPI is not installed.

@@ -286,3 +286,18 @@ TEST(Dispersions, PlainSweepsListNoDrawnColumns) {
   inertia.inertia.axis_rad = 1e-3;
   CHECK(inertia.beyondTargets());
 }
+
+// Golden values, on purpose: they pin the derivation of the per-sample streams, which must
+// never change (every published sweep row depends on it). Computed apart from this code, by
+// SplitMix64's definition: mix64(mix64(mix64(seed) + i) + f), then its first draw.
+TEST(Dispersions, SampleStreamDerivationIsFixed) {
+  UNSIGNED_LONGLONGS_EQUAL(0x9cb29f3a556de73dULL,
+                           sim::sampleStream(1, 9078, sim::DrawFamily::Inertia).next());
+  UNSIGNED_LONGLONGS_EQUAL(0x0692be0ce9cfb5d8ULL,
+                           sim::sampleStream(1, 9078, sim::DrawFamily::InitialAttitude).next());
+  UNSIGNED_LONGLONGS_EQUAL(0xd0bb866aae328182ULL,
+                           sim::sampleStream(0, 0, sim::DrawFamily::RateMagnitude).next());
+  UNSIGNED_LONGLONGS_EQUAL(
+      0x30fa8f831a1be798ULL,
+      sim::sampleStream(0xFFFFFFFFFFFFFFFFULL, 12345, sim::DrawFamily::Inertia).next());
+}
