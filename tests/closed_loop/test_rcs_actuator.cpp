@@ -8,7 +8,9 @@
 #include <initializer_list>
 #include <utility>
 
+#include "acs/sim/csm_plant.hpp"
 #include "acs/sim/rcs_actuator.hpp"
+#include "acs/sim/trial.hpp"
 #include "acs/so3.hpp"
 #include "truth.hpp"
 
@@ -280,4 +282,39 @@ TEST(RcsActuator, UsesTheJetTableItIsGiven) {
     reference.advance(2.0 * jetTorque(a3), 0.02);
   }
   CHECK_AT_MOST((body.state().omega_BN_B - reference.state().omega_BN_B).norm(), 1e-17);
+}
+
+// The plant's 16 jets against fsw/README.md's geometry, written out here from its numbers
+// alone: quads A 97.25°, B 7.25°, C 277.25°, D 187.25° about +x from +y, radius 2.05 m, jet 1
+// +x, 2 −x, 3 +e_t, 4 −e_t, each tilted 10° toward −e_r. A jet moved, flipped or mirrored in
+// the plant fails here, not only through its closed-loop effects.
+TEST(RcsActuator, PlantJetsAreTheDocumentedGeometry) {
+  const double quad_deg[4] = {97.25, 7.25, 277.25, 187.25};
+  const double radius_m = 2.05;
+  const double tilt = 10.0 * kPi / 180.0;
+  const sim::CsmPlant plant = sim::trialPlant<sim::CsmPlant>(Euler321{0.0, 0.0, 0.0});
+  const RcsActuator actuator;
+  for (int q = 0; q < 4; ++q) {
+    const double phi = quad_deg[q] * kPi / 180.0;
+    const Vec3 e_r(0.0, std::cos(phi), std::sin(phi));
+    const Vec3 e_t(0.0, -std::sin(phi), std::cos(phi));
+    const Vec3 along[4] = {Vec3::UnitX(), -Vec3::UnitX(), e_t, -e_t};
+    for (int n = 0; n < 4; ++n) {
+      const int j = 4 * q + n;
+      const Vec3 r_B = radius_m * e_r;
+      const Vec3 d_B = std::cos(tilt) * along[n] - std::sin(tilt) * e_r;
+      const rcs::Jet& jet = actuator.jets()[static_cast<std::size_t>(j)];
+      CHECK_CLOSE(r_B, jet.r_B, 1e-12);
+      CHECK_CLOSE(d_B, jet.d_B, 1e-12);
+      // The plant's torque of the jet on for a whole period is r × F, F = 444.8 N along d.
+      const Vec3 torque_B = r_B.cross(444.8 * d_B);
+      CHECK_CLOSE(torque_B, plant.torqueOf(command({{j, 160}})), 1e-9);
+    }
+  }
+  // The README's figures: a roll jet 898.0 N·m about ±x; an axial jet of A 890.8 N·m about y
+  // with 113.3 N·m about z.
+  CHECK_CLOSE(Vec3(898.0, 0.0, 0.0), plant.torqueOf(command({{rcs::jetIndex(kA, 3), 160}})), 0.05);
+  CHECK_CLOSE(Vec3(-898.0, 0.0, 0.0), plant.torqueOf(command({{rcs::jetIndex(kC, 4), 160}})), 0.05);
+  CHECK_CLOSE(Vec3(0.0, 890.8, 113.3), plant.torqueOf(command({{rcs::jetIndex(kA, 1), 160}})),
+              0.05);
 }
