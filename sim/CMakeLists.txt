@@ -8,6 +8,7 @@ add_library(acs_sim STATIC
   src/imu.cpp
   src/metrics.cpp
   src/plant.cpp
+  src/responses.cpp
   src/rcs_actuator.cpp
   src/sampling.cpp
   src/scenario.cpp

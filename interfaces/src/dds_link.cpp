@@ -1,6 +1,7 @@
 #include "acs/bus/dds_link.hpp"
 
 #include <algorithm>
+#include <charconv>
 #include <chrono>
 #include <cmath>
 #include <thread>
@@ -23,6 +24,13 @@ constexpr Seconds kDiscoverySettle{0.5};
 constexpr Seconds kOtherPlantShow{1.0};
 //! For the FSW to acknowledge the end of service [s].
 constexpr double kEndOfServiceAckS = 1.0;
+
+//! Seconds as a person writes them: "3", "0.25", not std::to_string's "3.000000".
+std::string secondsText(double s) {
+  char text[32];
+  const std::to_chars_result r = std::to_chars(text, text + sizeof text, s);
+  return std::string(text, r.ptr);
+}
 }  // namespace
 
 template <class Vehicle>
@@ -63,7 +71,7 @@ bool DdsLinkOf<Vehicle>::connect() {
   const std::string domain = std::to_string(participant_.domain());
   if (!found) {
     error_ = "no FSW found on DDS domain " + domain + " within " +
-             std::to_string(timeouts_.discovery.count()) + " s (is acs-fsw running with --domain " +
+             secondsText(timeouts_.discovery.count()) + " s (is acs-fsw running with --domain " +
              domain + " and --vehicle " + Topics::kName + "?)";
     return false;
   }
@@ -88,7 +96,7 @@ bool DdsLinkOf<Vehicle>::command(const TargetIn& target) {
   if (!target_->write(&sample) ||
       target_->wait_for_acknowledgments(ack_timeout) != ReturnCode_t::RETCODE_OK) {
     error_ = "the FSW did not acknowledge target " + std::to_string(target.seq) + " within " +
-             std::to_string(s) + " s";
+             secondsText(s) + " s";
     return false;
   }
   return true;
@@ -105,7 +113,7 @@ bool DdsLinkOf<Vehicle>::send(const CommandIn& command) {
           ReturnCode_t::RETCODE_OK) {
     error_ = "the FSW on DDS domain " + std::to_string(participant_.domain()) +
              " did not acknowledge command " + std::to_string(command.seq) + " (opcode " +
-             std::to_string(command.opcode) + ") within " + std::to_string(s) + " s";
+             std::to_string(command.opcode) + ") within " + secondsText(s) + " s";
     return false;
   }
   return true;
@@ -183,7 +191,7 @@ bool DdsLinkOf<Vehicle>::exchange(const Sample& state, Command& torque) {
   const std::optional<Command> answer = awaitTorque(state.run, state.step, timeout);
   if (!answer && error_.empty()) {
     error_ = "no torque for run " + std::to_string(state.run) + " step " +
-             std::to_string(state.step) + " within " + std::to_string(timeout.count()) +
+             std::to_string(state.step) + " within " + secondsText(timeout.count()) +
              " s: the FSW on domain " + std::to_string(participant_.domain()) +
              " stopped answering";
   }

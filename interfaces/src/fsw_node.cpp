@@ -241,12 +241,7 @@ void FswNodeOf<Vehicle>::takeCommands() {
 template <class Vehicle>
 void FswNodeOf<Vehicle>::answerLost(const CommandIn& command) {
   ++report_.commands_lost;
-  CommandResponse r;
-  r.run = run_;
-  r.step = step_;
-  r.seq = command.seq;
-  r.opcode = command.opcode;
-  r.status = CommandStatus::Refused;
+  const CommandResponse r = queueFullAnswer(command, run_, step_);
   wire::AcsCommandResponse sample = toWire(r);
   response_->write(&sample);
   log(answerLine(r) + ": the command queue is full");

@@ -9,6 +9,7 @@
 #include <string_view>
 
 #include "acs/dictionary.hpp"
+#include "acs/sim/trial_csv.hpp"
 #include "acs/units.hpp"
 
 namespace acs::sim {
@@ -135,7 +136,7 @@ std::string argumentCount(const dict::CommandInfo& c, std::size_t given) {
 //! Reads lines one by one into commands, stopping at the first error.
 class Parser {
  public:
-  explicit Parser(double rate_hz) : rate_hz_(rate_hz) {}
+  explicit Parser(const Timing& timing) : timing_(timing) {}
 
   //! "" or what is wrong with the line.
   std::string line(const std::string& text, int number, std::vector<ScriptedCommand>& out) {
@@ -184,30 +185,34 @@ class Parser {
     if (!previous_.empty() && c.t_s < previous_t_s_) {
       return "time " + token + " s is before the previous command's " + previous_ + " s";
     }
-    const double periods = c.t_s * rate_hz_;
+    const double periods = c.t_s * timing_.rate_hz;
     if (periods > kMaxPeriods) {
       return "time " + token + " s is beyond the last step a run can have";
     }
     c.step = static_cast<std::uint64_t>(std::ceil(periods - kStepTolerance));
+    if (c.step > timing_.lastStep()) {
+      return "time " + token + " s is past the run's end (" + exact(timing_.duration_s) + " s at " +
+             exact(timing_.rate_hz) + " Hz): the command would never be sent";
+    }
     previous_ = token;
     previous_t_s_ = c.t_s;
     return "";
   }
 
-  double rate_hz_;
+  Timing timing_;
   std::string previous_;  //!< the previous command's time as written
   double previous_t_s_ = 0.0;
 };
 
 }  // namespace
 
-CommandScript parseCommandScript(std::istream& in, const std::string& name, double rate_hz) {
+CommandScript parseCommandScript(std::istream& in, const std::string& name, const Timing& timing) {
   CommandScript script;
-  if (!(std::isfinite(rate_hz) && rate_hz > 0.0)) {
+  if (!(std::isfinite(timing.rate_hz) && timing.rate_hz > 0.0)) {
     script.error = name + ": the control rate must be a finite number of Hz above 0";
     return script;
   }
-  Parser parser(rate_hz);
+  Parser parser(timing);
   int number = 0;
   for (std::string text; std::getline(in, text);) {
     const std::string e = parser.line(text, ++number, script.commands);
@@ -225,7 +230,7 @@ CommandScript parseCommandScript(std::istream& in, const std::string& name, doub
   return script;
 }
 
-CommandScript readCommandScript(const std::filesystem::path& path, double rate_hz) {
+CommandScript readCommandScript(const std::filesystem::path& path, const Timing& timing) {
   CommandScript script;
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec)) {
@@ -239,7 +244,7 @@ CommandScript readCommandScript(const std::filesystem::path& path, double rate_h
                    (errno != 0 ? std::strerror(errno) : "cannot open it");
     return script;
   }
-  return parseCommandScript(in, path.string(), rate_hz);
+  return parseCommandScript(in, path.string(), timing);
 }
 
 }  // namespace acs::sim

@@ -1,5 +1,8 @@
 #include "acs/sim/csm_plant.hpp"
 
+#include <string>
+
+#include "acs/sim/ideal_plant.hpp"
 #include "acs/sim/trial_csv.hpp"
 
 namespace acs::sim {
@@ -10,7 +13,11 @@ CsmPlant::CsmPlant(const Mat3& J_B, const RigidBodyState& initial, const Euler32
 
 void CsmPlant::actuate(const JetCommand& command, double /*h_s*/) {
   const JetPeriod period = rcs_.apply(command, body_);
-  refused_ = refused_ || period.bad_jet != kNoBadJet;
+  if (!refused_ && period.bad_jet != kNoBadJet) {
+    refused_ = true;
+    refused_jet_ = period.bad_jet;
+    refused_ticks_ = command.on_ticks[static_cast<std::size_t>(period.bad_jet)];
+  }
   propellant_kg_ += period.propellant_kg;
   firings_ += period.starts;
 }
@@ -19,6 +26,18 @@ bool CsmPlant::diverged() const {
   const RigidBodyState& s = body_.state();
   return refused_ ||
          !(s.q_NB.coeffs().allFinite() && s.omega_BN_B.norm() <= ComponentLimits::kMaxRate);
+}
+
+std::string CsmPlant::divergence() const {
+  if (!refused_) {
+    return runawayCause();
+  }
+  const int quad = refused_jet_ / rcs::kJetsPerQuad;
+  const std::string jet =
+      std::string(1, rcs::kQuadNames[quad]) + std::to_string(refused_jet_ % rcs::kJetsPerQuad + 1);
+  return "the plant refused the FSW's jet command: jet " + jet + " on for " +
+         std::to_string(refused_ticks_) + " ticks, not 0 or " + std::to_string(rcs::kMinOnTicks) +
+         " to " + std::to_string(rcs::kTicksPerPeriod) + " (a flight-software defect)";
 }
 
 const char* CsmPlant::csvHeader() {

@@ -37,6 +37,30 @@ grep -q '^trial6 ' "$out/table.txt" || fail "the table was not printed"
 [ "$(find "$out/c" -mindepth 1 -maxdepth 1 -type d | wc -l)" -eq 8 ] || fail "--config all did not make 8 folders"
 [ -f "$out/c/manifold-fl-off-full/manifold/trial1.csv" ] || fail "missing manifold-fl-off-full run"
 
+# A script's answers: printed, and in responses.csv beside the summary. 33 NOOPs at t = 0 fill
+# the queue of four steps of 8 (commands 1-8 at step 0, 9-16 at step 1, …) and the 33rd is
+# REFUSED at once; a bad argument at 0.5 s is answered BAD_ARGUMENT at its step, 0.5 × 50.
+{ for i in $(seq 33); do echo "0 NOOP"; done; echo "0.5 SET_MODE 7"; } >"$out/answers.txt"
+"$bin" --trials 1 --error manifold --duration 1 --commands "$out/answers.txt" --out "$out/answers" \
+  >"$out/answers.out" || fail "a script the FSW partly refuses stopped the run"
+want=$(echo "run,step,seq,opcode,status,argument"
+  for i in $(seq 32); do echo "trial1,$(((i - 1) / 8)),$i,NOOP,OK,"; done
+  echo "trial1,0,33,NOOP,REFUSED,"
+  echo "trial1,25,34,SET_MODE,BAD_ARGUMENT,mode")
+[ "$(sort "$out/answers/responses.csv")" = "$(sort <<<"$want")" ] ||
+  fail "responses.csv is not the FSW's answers: $(cat "$out/answers/responses.csv")"
+grep -qx "trial1 step 0: command 33 NOOP REFUSED (the command queue is full)" "$out/answers.out" ||
+  fail "the queue-full refusal was not printed: $(cat "$out/answers.out")"
+grep -qx "trial1 step 25: command 34 SET_MODE BAD_ARGUMENT (argument mode)" "$out/answers.out" ||
+  fail "the bad argument's answer was not printed"
+[ "$(grep -c '^trial1 step' "$out/answers.out")" -eq 34 ] || fail "not every answer was printed"
+# Without a script there is no responses.csv.
+[ ! -e "$out/t/responses.csv" ] || fail "a run without --commands wrote responses.csv"
+echo "0 NOOP" >"$out/noop.txt"
+echo "1e6 SET_MODE SAFE" >>"$out/noop.txt"
+check_bad "--commands: $out/noop.txt:2: time 1e6 s is past the run's end (20 s at 50 Hz)" \
+  --commands "$out/noop.txt"
+
 # Bad input: exit 2 and one line naming the flag and what is allowed.
 check_bad "one of euler|manifold|both" --error foo
 check_bad "not a decimal number in (0, 1e12]" --kq -1

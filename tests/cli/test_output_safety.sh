@@ -60,12 +60,12 @@ no_partials "$out/long"
 echo "acs-trials SIGINT: $(cat "$out/long.err")"
 
 # A diverging loop stops at the step it ran away, exits 5, and writes nothing for the run.
-expect "$ACS_EXIT_DIVERGED" "run trial4 diverged at step" \
+expect "$ACS_EXIT_DIVERGED" "run trial4 at step [0-9]*: the plant diverged" \
   "$bin/acs-trials" --kq 1e9 --trials 4 --error euler --out "$out/div"
 [ ! -e "$out/div/euler/trial4.csv" ] && [ ! -e "$out/div/summary.csv" ] ||
   fail "a diverged run left a trial CSV or a summary"
-expect "$ACS_EXIT_DIVERGED" "diverged at step" "$bin/acs-trials" --rate 0.5 --duration 86400 --trials 3
-expect "$ACS_EXIT_DIVERGED" "diverged at step" "$bin/acs-trials" --rate 1e-4 --duration 20000 --trials 3
+expect "$ACS_EXIT_DIVERGED" "at step [0-9]*: the plant diverged" "$bin/acs-trials" --rate 0.5 --duration 86400 --trials 3
+expect "$ACS_EXIT_DIVERGED" "at step [0-9]*: the plant diverged" "$bin/acs-trials" --rate 1e-4 --duration 20000 --trials 3
 no_partials "$out/div"
 # The gains, rate and duration used are in the summary.
 "$bin/acs-trials" --kq 60000 --kw 120000 --rate 25 --duration 4 --trials 2 --error manifold \
@@ -88,7 +88,31 @@ expect "$ACS_EXIT_FAILURE" "cannot create /etc/passwd/euler: Not a directory" \
 mkdir -p "$out/folder/summary.csv"
 expect "$ACS_EXIT_FAILURE" "cannot write $out/folder/summary.csv: it is a folder" \
   "$bin/acs-trials" --out "$out/folder" --trials 1 --duration 1
+# A killed run's temporary file is removed by the next run into its folder; a live one's stays.
+"$bin/acs-sweep" --samples 100000 --duration 1 --jobs 1 --out "$out/killed" >/dev/null 2>&1 &
+killed=$!
+until [ -n "$(find "$out/killed" -name '.sweep.csv.partial-*' 2>/dev/null)" ]; do sleep 0.1; done
+kill -KILL "$killed"
+wait "$killed" || true
+touch "$out/killed/.sweep.csv.partial-$$"
+"$bin/acs-sweep" --samples 2 --duration 1 --out "$out/killed" >/dev/null
+[ ! -e "$out/killed/.sweep.csv.partial-$killed" ] || fail "a killed sweep's partial file was left"
+[ -e "$out/killed/.sweep.csv.partial-$$" ] || fail "a live process's partial file was removed"
+rm "$out/killed/.sweep.csv.partial-$$"
 # Bad values are refused before any work, with the value as typed and the range as written.
+for tool_flag in "acs-trials --out" "acs-trials --commands" "acs-plant --out" "acs-sweep --out" \
+  "acs-sweep --dispersions"; do
+  read -r tool flag <<<"$tool_flag"
+  expect "$ACS_EXIT_USAGE" "$flag: an empty path names no file" "$bin/$tool" "$flag" ''
+done
+expect "$ACS_EXIT_USAGE" "'360' is not a decimal number in (0, 1\]" \
+  "$bin/acs-trials" --slew-accel-deg-s2 360
+expect "$ACS_EXIT_USAGE" "'10.5' is not a decimal number in (0, 10\]" \
+  "$bin/acs-sweep" --slew-rate-deg-s 10.5
+expect "$ACS_EXIT_USAGE" "'1e308,0,0': roll is outside \[-180, 180\] deg (SLEW_TO's range)" \
+  "$bin/acs-trials" --vehicle csm --platform-euler-deg 1e308,0,0
+expect "$ACS_EXIT_USAGE" "pitch is outside \[-90, 90\] deg" \
+  "$bin/acs-plant" --vehicle csm --platform-euler-deg 0,90.5,0
 expect "$ACS_EXIT_USAGE" "'0x10' is not a decimal number in (0, 1e12\]" "$bin/acs-trials" --kq 0x10
 expect "$ACS_EXIT_USAGE" "'nan' is not a decimal number in \[0.001, 3600\]" \
   "$bin/acs-plant" --timeout-s nan --domain 0
@@ -98,6 +122,8 @@ expect "$ACS_EXIT_USAGE" "--duration 1e-300 at --rate 1e-300 is less than one co
 expect "$ACS_EXIT_USAGE" "--quiet takes no value" "$bin/acs-fsw" --quiet=2
 expect "$ACS_EXIT_USAGE" "'0x10' is not a whole number in \[0, 1000000000\]" "$bin/acs-fsw" --runs 0x10
 expect "$ACS_EXIT_USAGE" "unknown flag '--verbose'" "$root/tools/sil" --verbose
+# An unknown flag is named as such, also where a flag is required.
+expect "$ACS_EXIT_USAGE" "not expected: --bogus" "$bin/acs-bus-bench" --bogus
 expect "$ACS_EXIT_USAGE" "unknown argument '--bogus'" "$root/tools/lint" --bogus
 expect "$ACS_EXIT_USAGE" "unknown argument '--bogus'" "$root/tools/coverage" --bogus
 echo "bad values: refused before any work"

@@ -19,9 +19,13 @@ namespace {
 
 constexpr double kDeg = 3.14159265358979323846 / 180.0;
 
-CommandScript parse(const std::string& text, double rate_hz = 50.0) {
+//! A run long enough for every time the tests write.
+constexpr double kLongRun_s = 1e6;
+
+CommandScript parse(const std::string& text, double rate_hz = 50.0,
+                    double duration_s = kLongRun_s) {
   std::istringstream in(text);
-  return parseCommandScript(in, "cmds.txt", rate_hz);
+  return parseCommandScript(in, "cmds.txt", acs::sim::Timing{rate_hz, duration_s});
 }
 
 //! The script is refused with this message, which names the file and line.
@@ -164,6 +168,20 @@ TEST(CommandScript, BadTimes) {
   checkError("1e300 NOOP\n", "cmds.txt:1: time 1e300 s is beyond the last step a run can have");
 }
 
+TEST(CommandScript, TimesPastTheRunAreRefused) {
+  // 20 s at 50 Hz: steps 0 … 1000; 20 s is the last step, 20.01 s would be step 1001.
+  CHECK(parse("0 NOOP\n20 NOOP\n", 50.0, 20.0).error.empty());
+  LONGS_EQUAL(1000, parse("20 NOOP\n", 50.0, 20.0).commands.at(0).step);
+  const CommandScript late = parse("0 NOOP\n# late\n20.01 NOOP\n", 50.0, 20.0);
+  STRCMP_EQUAL(
+      "cmds.txt:3: time 20.01 s is past the run's end (20 s at 50 Hz): the command would never "
+      "be sent",
+      late.error.c_str());
+  CHECK(late.commands.empty());
+  STRCMP_CONTAINS("cmds.txt:1: time 1e6 s is past the run's end",
+                  parse("1e6 SET_MODE SAFE\n", 50.0, 20.0).error.c_str());
+}
+
 TEST(CommandScript, BadControlRates) {
   for (double rate : {0.0, -10.0, std::nan(""), HUGE_VAL}) {
     checkError("0 NOOP\n", "cmds.txt: the control rate must be a finite number of Hz above 0",
@@ -177,20 +195,22 @@ TEST(CommandScript, FilesAreReadOrTheReasonIsGiven) {
     std::ofstream f(path);
     f << "0 NOOP\n2 SET_MODE SAFE\n";
   }
-  const CommandScript s = readCommandScript(path, 10.0);
+  const CommandScript s = readCommandScript(path, acs::sim::Timing{10.0, kLongRun_s});
   std::remove(path.c_str());
   STRCMP_EQUAL("", s.error.c_str());
   UNSIGNED_LONGS_EQUAL(2, s.commands.size());
   UNSIGNED_LONGS_EQUAL(20, s.commands[1].step);
-  STRCMP_EQUAL("cannot read no/such/file.txt: No such file or directory",
-               readCommandScript("no/such/file.txt", 10.0).error.c_str());
-  STRCMP_EQUAL("cannot read .: it is a folder", readCommandScript(".", 10.0).error.c_str());
+  STRCMP_EQUAL(
+      "cannot read no/such/file.txt: No such file or directory",
+      readCommandScript("no/such/file.txt", acs::sim::Timing{10.0, kLongRun_s}).error.c_str());
+  STRCMP_EQUAL("cannot read .: it is a folder",
+               readCommandScript(".", acs::sim::Timing{10.0, kLongRun_s}).error.c_str());
   // Errors in a file name it.
   {
     std::ofstream f(path);
     f << "0 NOOP\nx NOOP\n";
   }
-  const CommandScript bad = readCommandScript(path, 10.0);
+  const CommandScript bad = readCommandScript(path, acs::sim::Timing{10.0, kLongRun_s});
   std::remove(path.c_str());
   STRCMP_EQUAL("command_script_test.txt:2: the time must be a number of seconds >= 0, not 'x'",
                bad.error.c_str());

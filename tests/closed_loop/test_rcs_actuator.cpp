@@ -318,3 +318,21 @@ TEST(RcsActuator, PlantJetsAreTheDocumentedGeometry) {
   CHECK_CLOSE(Vec3(0.0, 890.8, 113.3), plant.torqueOf(command({{rcs::jetIndex(kA, 1), 160}})),
               0.05);
 }
+
+// A refused command stops the run with its own cause (the jet and its on-time), not as a
+// runaway state; a runaway is told as such.
+TEST(RcsActuator, ThePlantNamesARefusedCommand) {
+  sim::CsmPlant plant = sim::trialPlant<sim::CsmPlant>(Euler321{0.0, 0.0, 0.0});
+  CHECK_FALSE(plant.diverged());
+  plant.actuate(command({{rcs::jetIndex(kB, 2), 5}}), kH);
+  CHECK(plant.diverged());
+  STRCMP_EQUAL(
+      "the plant refused the FSW's jet command: jet B2 on for 5 ticks, not 0 or 23 to 160 (a "
+      "flight-software defect)",
+      plant.divergence().c_str());
+  RigidBodyState spinning;
+  spinning.omega_BN_B = Vec3(11.0, 0.0, 0.0);  // beyond the 10 rad/s the FSW accepts
+  const sim::CsmPlant runaway(inertiaFull(), spinning, Euler321{0.0, 0.0, 0.0});
+  CHECK(runaway.diverged());
+  STRCMP_CONTAINS("the plant diverged", runaway.divergence().c_str());
+}

@@ -6,7 +6,7 @@ source "$(dirname "$0")/common.sh"
 # No FSW: the plant gives up within its discovery timeout, naming the domain.
 t0=$(now)
 start lonely "$bin/acs-plant" --domain "$domain" --timeout-s 2 --trials 1
-expect_exit lonely 10 failure "domain $domain"
+expect_exit lonely 10 failure "no FSW found on DDS domain $domain within 2 s "
 echo "no FSW: exit $rc after $(elapsed "$t0") s: $(cat "$tmp/lonely.err")"
 
 # FSW killed -9 mid-run: the plant reports the step it stalled at and exits within 5 s.

@@ -12,7 +12,7 @@ add_test(NAME study_sweep_golden
 add_test(NAME study_sweep_stream
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_sweep_stream.sh $<TARGET_FILE:acs-sweep>)
 # Real mpirun, oversubscribed; skipped (77) where OpenMPI is not installed.
-foreach(mode same kill)
+foreach(mode same kill differ)
   add_test(NAME study_sweep_mpi_${mode}
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_sweep_mpi.sh ${mode} $<TARGET_FILE:acs-sweep>)
   set_tests_properties(study_sweep_mpi_${mode} PROPERTIES SKIP_RETURN_CODE 77)

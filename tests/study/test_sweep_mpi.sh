@@ -3,8 +3,10 @@
 #   same  — sweep.csv byte-identical for --jobs 1 and 2 and for mpirun -np 1, 2 and 3 (also
 #           with threads in each rank, and with more ranks than chunks); one summary, by rank 0;
 #   kill  — a rank killed mid-run ends the job non-zero, with no sweep.csv and no partial file;
-#           mpirun names the rank, rank 0 the samples it was waiting for.
-#   test_sweep_mpi.sh same|kill ACS_SWEEP
+#           mpirun names the rank, rank 0 the samples it was waiting for;
+#   differ — ranks given other flags, or a --dispersions file of the same name with other
+#           contents, end the job with exit 2 and no sweep.csv; rank 0 names the rank.
+#   test_sweep_mpi.sh same|kill|differ ACS_SWEEP
 set -euo pipefail
 mode=$1
 bin=$2
@@ -105,6 +107,41 @@ case $mode in
       grep -q '^acs-sweep: stopped by signal 15 at samples [0-9]*-[0-9]* of rank [01]; no sweep.csv written$' \
         "$out/stderr" || fail "rank 0's stop message is malformed: $(grep '^acs-sweep: stopped' "$out/stderr")"
     fi
+    ;;
+  differ)
+    flags=(--samples 20 --duration 1 --jobs 1)
+    # differ_by WHAT ARGS...: the job of ARGS (an mpirun command line) exits 2 with no sweep.csv,
+    # and rank 0 names rank 1 in one line.
+    differ_by() {
+      local what=$1
+      shift
+      set +e
+      "$@" >/dev/null 2>"$out/err"
+      rc=$?
+      set -e
+      [ "$rc" -eq 2 ] || fail "ranks with $what exited $rc: $(cat "$out/err")"
+      [ ! -e "$out/a/sweep.csv" ] || fail "ranks with $what wrote a sweep.csv"
+      [ "$(grep -c '^acs-sweep: rank 1 was given other arguments' "$out/err")" -eq 1 ] ||
+        fail "rank 0 did not name rank 1 for $what: $(cat "$out/err")"
+    }
+    differ_by "another --seed" "${mpi[@]}" -np 1 "$bin" "${flags[@]}" --out "$out/a" \
+      : -np 1 "$bin" "${flags[@]}" --out "$out/a" --seed 2
+    differ_by "a flag more" "${mpi[@]}" -np 2 sh -c \
+      'if [ "$OMPI_COMM_WORLD_RANK" = 1 ]; then set -- "$@" --initial-rate-deg-s 1; fi; exec "$@"' \
+      "$bin" "$bin" "${flags[@]}" --out "$out/a"
+    # The same file name beside each rank, with other contents (as on two nodes).
+    mkdir -p "$out/n0" "$out/n1"
+    echo "inertia-moment-scatter = 0.1" >"$out/n0/set.toml"
+    echo "inertia-moment-scatter = 0.2" >"$out/n1/set.toml"
+    differ_by "other dispersion files" "${mpi[@]}" -np 1 -wdir "$out/n0" "$bin" "${flags[@]}" \
+      --dispersions set.toml --out "$out/a" : -np 1 -wdir "$out/n1" "$bin" "${flags[@]}" \
+      --dispersions set.toml --out "$out/a"
+    # The same contents beside each rank: the job runs, as one process would.
+    cp "$out/n0/set.toml" "$out/n1/set.toml"
+    "${mpi[@]}" -np 1 -wdir "$out/n0" "$bin" "${flags[@]}" --dispersions set.toml --out "$out/b" \
+      : -np 1 -wdir "$out/n1" "$bin" "${flags[@]}" --dispersions set.toml --out "$out/b" >/dev/null
+    (cd "$out/n0" && "$bin" "${flags[@]}" --dispersions set.toml --out "$out/one") >/dev/null
+    cmp "$out/one/sweep.csv" "$out/b/sweep.csv" || fail "equal files beside the ranks changed the sweep"
     ;;
   *)
     fail "unknown mode $mode"

@@ -85,6 +85,8 @@ bad_file "inertia-moment-scatter: 'abc' is not a decimal number in \[0, 0.3\]" "
 bad_file "inertia-product-scatter: '1.5' is not a decimal number in \[0, 1\]" "inertia-product-scatter = 1.5"
 bad_file "'inertia_axis_deg' is not a dispersion key; the keys are inertia-moment-scatter," "inertia_axis_deg = 1"
 bad_file "'samples' is not a dispersion key" "samples = 5"
+bad_file "line 2: 'inertia-moment-scatter: 0.05' is not key = value; the keys are" \
+  "$(printf '# a colon for the equals sign\ninertia-moment-scatter: 0.05')"
 bad_file "initial-attitude: 'sideways' is not one of fixed|uniform" "initial-attitude = sideways"
 bad_file "initial-rate-distribution: 'cube' is not one of shell|ball" "initial-rate-distribution = cube"
 bad_file "initial-euler-deg: At least 3 required" "initial-euler-deg = [10, 20]"

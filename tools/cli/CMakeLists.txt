@@ -1,6 +1,6 @@
 # The host tools users run. One options module defines the shared flags.
 find_package(CLI11 CONFIG QUIET)
-add_library(acs_options STATIC options.cpp output.cpp stop.cpp trial_runs.cpp)
+add_library(acs_options STATIC options.cpp output.cpp spread.cpp stop.cpp trial_runs.cpp)
 # The bus's --mode vocabulary is a header of interfaces/ (no Fast DDS in it).
 target_include_directories(acs_options PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
                                               ${PROJECT_SOURCE_DIR}/interfaces/include)

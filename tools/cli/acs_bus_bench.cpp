@@ -23,6 +23,7 @@
 #include "bus_options.hpp"
 #include "exit_codes.hpp"
 #include "options.hpp"
+#include "spread.hpp"
 #include "stop.hpp"
 
 using namespace acs;

@@ -10,6 +10,7 @@
 #include "acs/sim/csm_plant.hpp"
 #include "acs/sim/ideal_plant.hpp"
 #include "bus_options.hpp"
+#include "spread.hpp"
 #include "trial_runs.hpp"
 
 namespace fs = std::filesystem;
@@ -40,7 +41,8 @@ std::optional<int> parse(int argc, char** argv, Options& o) {
   tools::addControllerFlags(app, o.controller, false);
   CLI::Option* trials = tools::addTrialFlags(app, o.trials);
   tools::addBusFlags(app, o.bus);
-  app.add_option("--out", o.out, "Write DIR/<run>.csv and DIR/summary.csv");
+  app.add_option("--out", o.out, "Write DIR/<run>.csv and DIR/summary.csv")
+      ->check(tools::nonEmptyPath());
   std::optional<double> timeout_s;
   std::optional<double> discovery_s;
   app.add_option("--timeout-s", timeout_s,

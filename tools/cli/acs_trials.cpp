@@ -6,6 +6,7 @@
 #include "acs/csm_vehicle.hpp"
 #include "acs/sim/csm_study.hpp"
 #include "acs/sim/direct_link.hpp"
+#include "acs/sim/responses.hpp"
 #include "acs/sim/summary.hpp"
 #include "options.hpp"
 #include "trial_runs.hpp"
@@ -37,7 +38,8 @@ std::optional<int> parse(int argc, char** argv, Options& o) {
                  "'all' runs the eight study configurations {euler, manifold} x {fl on, off} x "
                  "{simplified, full}, one sub-folder each")
       ->check(CLI::IsMember({"all"}));
-  app.add_option("--out", o.out, "Write DIR/<error>/<run>.csv and DIR/summary.csv");
+  app.add_option("--out", o.out, "Write DIR/<error>/<run>.csv and DIR/summary.csv")
+      ->check(tools::nonEmptyPath());
   if (const auto rc = tools::parseCommandLine(app, argc, argv)) {
     return rc;
   }
@@ -75,22 +77,24 @@ std::vector<ComponentConfig> configurations(const Options& o) {
   return configs;
 }
 
-// What the runs wrote besides the trial CSVs: summary.csv, and for the csm rate_estimator.csv.
+// What the runs wrote besides the trial CSVs: summary.csv, for the csm rate_estimator.csv, and
+// with --commands responses.csv.
 struct Written {
   tools::TrialListResult list;
   std::vector<sim::RateErrorRow> rates;
+  std::vector<sim::ResponseRow> responses;
 };
 
-// The files of a set of runs into DIR; the error line, or empty.
+// The files of a set of runs into DIR (responses.csv only in a configuration's own folder);
+// the error line, or empty.
 std::string writeFiles(const Options& o, const fs::path& dir, const Written& w) {
   std::string e = tools::writeSummary(dir / "summary.csv", w.list.rows);
+  if (e.empty() && !o.trials.commands_file.empty() && (dir != o.out || !o.all_configs)) {
+    e = tools::writeResponses(dir / "responses.csv", w.responses);
+  }
   if (e.empty() && o.controller.vehicle == tools::VehicleChoice::Csm) {
-    tools::OutputFile out(dir / "rate_estimator.csv");
-    if (out.ok()) {
-      sim::writeRateErrorCsv(out.stream(), w.rates);
-      out.commit();
-    }
-    e = out.error();
+    e = tools::writeFile(dir / "rate_estimator.csv",
+                         [&](std::ostream& out) { sim::writeRateErrorCsv(out, w.rates); });
   }
   return e;
 }
@@ -108,7 +112,7 @@ template <class Component, class Plant>
 Written runConfiguration(const Options& o, const ComponentConfig& c) {
   Component component;
   if (component.configure(c) != Status::Ok) {
-    return {{{}, tools::exit_code::kUsage, "the controller configuration was rejected"}, {}};
+    return {{{}, tools::exit_code::kUsage, "the controller configuration was rejected"}, {}, {}};
   }
   const fs::path dir = o.all_configs ? o.out / sim::configurationName(c.controller) : o.out;
   tools::TrialList list{o.trials.runs(o.trials_given), o.trials.timing(), c.controller, 1, {},
@@ -116,10 +120,14 @@ Written runConfiguration(const Options& o, const ComponentConfig& c) {
   if (!o.out.empty()) {
     list.csv_dir = dir / sim::name(c.controller.error);
     if (std::string e = tools::makeOutputDir(list.csv_dir); !e.empty()) {
-      return {{{}, tools::exit_code::kFailure, e}, {}};
+      return {{{}, tools::exit_code::kFailure, e}, {}, {}};
     }
   }
-  sim::DirectLink link(component);
+  std::vector<sim::ResponseRow> answers;  // of the run in progress
+  const auto answered = [&answers](const CommandResponse& r, bool queue_full) {
+    answers.push_back({{}, r, queue_full});
+  };
+  sim::DirectLink<Component, decltype(answered)> link(component, answered);
   sim::RateErrorAccumulator rate;
   Written w;
   w.list = tools::runTrialList<Plant>(
@@ -127,6 +135,7 @@ Written runConfiguration(const Options& o, const ComponentConfig& c) {
       [&](const sim::RunSpec& spec, const sim::TrialResult&) {
         w.rates.push_back({spec.name, c.controller.error, rate.result()});
         rate.reset();
+        tools::reportResponses(spec.name, answers, w.responses);
       },
       [&](const StateIn& truth) { rate.add(link.telemetry(), truth.omega_BN_B); });
   if (o.all_configs) {
@@ -147,6 +156,7 @@ tools::TrialListResult run(const Options& o) {
     Written w = runConfiguration(o, c);
     all.list.rows.insert(all.list.rows.end(), w.list.rows.begin(), w.list.rows.end());
     all.rates.insert(all.rates.end(), w.rates.begin(), w.rates.end());
+    all.responses.insert(all.responses.end(), w.responses.begin(), w.responses.end());
     if (!w.list.error.empty()) {
       return {all.list.rows, w.list.exit_code, w.list.error};
     }

@@ -1,6 +1,7 @@
 #include "options.hpp"
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -10,7 +11,9 @@
 #include <sstream>
 
 #include "acs/csm_gains.hpp"
+#include "acs/dictionary.hpp"
 #include "acs/rcs.hpp"
+#include "exit_codes.hpp"
 
 namespace acs::tools {
 
@@ -31,6 +34,22 @@ std::optional<Euler321> parseEulerDeg(const std::string& text) {
     return std::nullopt;
   }
   return Euler321{*v[0] * kRadPerDeg, *v[1] * kRadPerDeg, *v[2] * kRadPerDeg};
+}
+
+// Why an attitude is outside what SLEW_TO accepts (the dictionary's roll, pitch and yaw), or "".
+std::string eulerRangeError(const std::string& text) {
+  const Euler321 e = *parseEulerDeg(text);
+  const double angles[3] = {e.roll, e.pitch, e.yaw};
+  const char* const names[3] = {"roll", "pitch", "yaw"};
+  const dictionary::Range ranges[3] = {dictionary::kAngle, dictionary::kPitch, dictionary::kAngle};
+  for (int i = 0; i < 3; ++i) {
+    const dictionary::Range& r = ranges[i];
+    if (!dictionary::contains(r, angles[i])) {
+      return "'" + text + "': " + names[i] + " is outside [" + human(r.min * kDegPerRad) + ", " +
+             human(r.max * kDegPerRad) + "] deg (SLEW_TO's range)";
+    }
+  }
+  return {};
 }
 
 // "all", or a comma list of distinct trial numbers 1..6.
@@ -59,42 +78,39 @@ std::optional<std::vector<int>> parseTrialList(const std::string& text) {
   return list;
 }
 
-// A flag taking one of a few names, each standing for a value.
+// A flag taking one of a few names, each standing for a value: CLI11 maps the name to the
+// value, after a check that accepts the names only (not the values' numbers) and says so.
 template <class T>
 void addChoice(CLI::App& app, const std::string& flag, T& target,
                const std::vector<std::pair<std::string, T>>& table, const std::string& help) {
-  std::string names;
+  std::vector<std::string> names;
   std::string fallback;
   for (const auto& [name, value] : table) {
-    names += (names.empty() ? "" : "|") + name;
-    if (value == target) {
-      fallback = name;
-    }
+    names.push_back(name);
+    fallback = value == target ? name : fallback;
   }
-  app.add_option_function<std::string>(
-         flag,
-         [&target, table](const std::string& v) {
-           for (const auto& [name, value] : table) {
-             if (name == v) {
-               target = value;
-             }
-           }
-         },
-         help)
-      ->check(CLI::Validator(
-          [table, names](std::string& v) {
-            for (const auto& entry : table) {
-              if (entry.first == v) {
-                return std::string();
-              }
-            }
-            return "'" + v + "' is not one of " + names;
-          },
-          names))
+  // CLI11 puts each transform before those already there: the names are checked first.
+  app.add_option(flag, target, help)
+      ->transform(CLI::CheckedTransformer(table))
+      ->transform(oneOf(names))
       ->default_str(fallback);
 }
 
 }  // namespace
+
+CLI::Validator oneOf(const std::vector<std::string>& words) {
+  std::string names;
+  for (const std::string& w : words) {
+    names += (names.empty() ? "" : "|") + w;
+  }
+  return CLI::Validator(
+      [words, names](std::string& v) {
+        return std::find(words.begin(), words.end(), v) != words.end()
+                   ? std::string()
+                   : "'" + v + "' is not one of " + names;
+      },
+      names);
+}
 
 std::optional<double> decimalNumber(const std::string& text) {
   static const std::regex kDecimal(R"([+-]?([0-9]+\.?[0-9]*|\.[0-9]+)([eE][+-]?[0-9]+)?)");
@@ -107,21 +123,16 @@ std::optional<double> decimalNumber(const std::string& text) {
 
 std::string human(double value) {
   // The round-tripping fixed form when it is short or no longer than the scientific one.
-  const auto shortest = [value](const char* format) {
-    char text[400];
-    for (int digits = 0; digits <= 17; ++digits) {
-      std::snprintf(text, sizeof text, format, digits, value);
-      if (std::strtod(text, nullptr) == value) {
-        break;
-      }
-    }
-    return std::string(text);
+  const auto shortest = [value](std::chars_format format) {
+    char text[32];
+    const std::to_chars_result r = std::to_chars(text, text + sizeof text, value, format);
+    return std::string(text, r.ptr);
   };
-  std::string scientific = shortest("%.*e");
+  std::string scientific = shortest(std::chars_format::scientific);  // "1e+12": "1e12"
   const std::size_t e = scientific.find('e');
-  const int exponent = std::atoi(scientific.c_str() + e + 1);
-  scientific = scientific.substr(0, e) + "e" + std::to_string(exponent);
-  const std::string fixed = std::fabs(value) < 1e21 ? shortest("%.*f") : scientific;
+  scientific = scientific.substr(0, e + 1) + std::to_string(std::stoi(scientific.substr(e + 1)));
+  const std::string fixed =
+      std::fabs(value) < 1e21 ? shortest(std::chars_format::fixed) : scientific;
   return fixed.size() <= std::max<std::size_t>(scientific.size(), 6) ? fixed : scientific;
 }
 
@@ -151,6 +162,15 @@ CLI::Validator wholeNumberIn(unsigned long long low, unsigned long long high) {
         return std::string();
       },
       "WHOLE");
+}
+
+CLI::Validator nonEmptyPath() {
+  return CLI::Validator(
+      [](std::string& v) {
+        return v.empty() ? std::string("an empty path names no file (leave the flag out instead)")
+                         : std::string();
+      },
+      "PATH");
 }
 
 CLI::Option* addFlag(CLI::App& app, const std::string& name, bool& target,
@@ -224,11 +244,14 @@ void addControllerFlags(CLI::App& app, ControllerFlags& f, bool allowBoth) {
   addChoice<ReferenceKind>(app, "--reference", f.reference,
                            {{"step", ReferenceKind::Step}, {"slew", ReferenceKind::Slew}},
                            "Reference: step, or rest-to-rest eigenaxis slew");
+  // The bounds SLEW_TO takes from ground, so a configured slew is one a command could ask for.
   app.add_option("--slew-rate-deg-s", f.slew_rate_deg_s, "Slew rate limit [deg/s]")
-      ->check(numberIn(0.0, 360.0))
+      ->check(
+          numberIn(dictionary::kSlewRate.min * kDegPerRad, dictionary::kSlewRate.max * kDegPerRad))
       ->capture_default_str();
   app.add_option("--slew-accel-deg-s2", f.slew_accel_deg_s2, "Slew acceleration limit [deg/s²]")
-      ->check(numberIn(0.0, 360.0))
+      ->check(numberIn(dictionary::kSlewAccel.min * kDegPerRad,
+                       dictionary::kSlewAccel.max * kDegPerRad))
       ->capture_default_str();
 }
 
@@ -242,7 +265,7 @@ void addVehicleFlags(CLI::App& app, ControllerFlags& f) {
          "csm: the IMU platform's alignment q_NP, 3-2-1 R,P,Y [deg] (default 0,0,0: P = N)")
       ->check(CLI::Validator(
           [](std::string& v) {
-            return parseEulerDeg(v) ? std::string()
+            return parseEulerDeg(v) ? eulerRangeError(v)
                                     : "'" + v + "' is not three finite numbers R,P,Y";
           },
           "R,P,Y"));
@@ -311,7 +334,7 @@ std::string TrialFlags::loadScript() {
   if (commands_file.empty()) {
     return {};
   }
-  sim::CommandScript s = sim::readCommandScript(commands_file, rate_hz);
+  sim::CommandScript s = sim::readCommandScript(commands_file, timing());
   script = std::move(s.commands);
   return s.error.empty() ? std::string() : "--commands: " + s.error;
 }
@@ -352,7 +375,8 @@ CLI::Option* addTrialFlags(CLI::App& app, TrialFlags& f) {
       ->allow_extra_args(false);
   app.add_option("--commands", f.commands_file,
                  "Ground commands to play in every run: a script of 'time opcode args' lines "
-                 "(sim/README.md, \"Command scripts\")");
+                 "(sim/README.md, \"Command scripts\")")
+      ->check(nonEmptyPath());
   addTimingFlags(app, f);
   return trials;
 }
@@ -407,38 +431,44 @@ void addBusFlags(CLI::App& app, BusFlags& f) {
       "realtime: wall-clock deadlines at --rate");
 }
 
-Spread spreadOf(std::vector<double> v) {
-  Spread s;
-  if (v.empty()) {
-    return s;
-  }
-  std::sort(v.begin(), v.end());
-  const auto at = [&](double f) {
-    return v[static_cast<std::size_t>(f * static_cast<double>(v.size() - 1))];
-  };
-  s.median = at(0.5);
-  s.p99 = at(0.99);
-  s.max = v.back();
-  return s;
-}
-
 int usageError(const CLI::App& app, const std::string& message) {
   std::cerr << app.get_name() << ": " << message << " (see --help)\n";
-  return 2;
+  return exit_code::kUsage;
 }
 
+namespace {
+// "--flag=VALUE" for a flag that takes no value: CLI11 would refuse it in words of its own.
+std::string valueOnFlag(const CLI::App& app, int argc, char** argv) {
+  for (const CLI::Option* o :
+       app.get_options([](const CLI::Option* o) { return o->get_expected_max() == 0; })) {
+    for (const std::string& name : o->get_lnames()) {
+      for (int i = 1; i < argc; ++i) {
+        if (std::string(argv[i]).rfind("--" + name + "=", 0) == 0) {
+          return "--" + name + " takes no value";
+        }
+      }
+    }
+  }
+  return {};
+}
+}  // namespace
+
 std::optional<int> parseCommandLine(CLI::App& app, int argc, char** argv) {
+  if (const std::string e = valueOnFlag(app, argc, argv); !e.empty()) {
+    return usageError(app, e);
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp&) {
     std::cout << app.help();
-    return 0;
+    return exit_code::kOk;
+  } catch (const CLI::RequiredError& e) {
+    // CLI11 checks what is required before what is unknown: an unknown flag is the cause.
+    const std::vector<std::string> extras = app.remaining();
+    return usageError(app,
+                      extras.empty() ? std::string(e.what()) : CLI::ExtrasError(extras).what());
   } catch (const CLI::ParseError& e) {
-    const std::string what = e.what();
-    const std::size_t override = what.find(" was given a disallowed flag override");
-    return usageError(app, override == std::string::npos
-                               ? what
-                               : "--" + what.substr(0, override) + " takes no value");
+    return usageError(app, e.what());
   }
   return std::nullopt;
 }

@@ -31,8 +31,8 @@ struct ControllerFlags {
   std::optional<double> k_w;
   std::vector<double> torque_limit;  //!< [N·m] empty, or three limits
   ReferenceKind reference = ReferenceKind::Step;
-  double slew_rate_deg_s = 20.0;
-  double slew_accel_deg_s2 = 4.0;
+  double slew_rate_deg_s = 10.0;   //!< SLEW_TO's fastest
+  double slew_accel_deg_s2 = 1.0;  //!< SLEW_TO's largest
 
   std::vector<ErrorKind> errorKinds() const;
   //! The component configuration for one error kind (gains default by shape; for the csm,
@@ -92,6 +92,9 @@ void addBusFlags(CLI::App& app, BusFlags& flags);
 //! Accepts a dotted IPv4 address ("127.0.0.1").
 CLI::Validator ipv4Address();
 
+//! Accepts one of a few words; the message lists them ("one of a|b|c").
+CLI::Validator oneOf(const std::vector<std::string>& words);
+
 //! A finite decimal number as a person types it ("-0.5", "1e12"); no hex, no nan or inf.
 std::optional<double> decimalNumber(const std::string& text);
 
@@ -105,16 +108,11 @@ CLI::Validator numberIn(double low, double high, bool low_closed = false);
 //! Accepts whole decimal numbers (digits only, no sign, no hex) in [low, high].
 CLI::Validator wholeNumberIn(unsigned long long low, unsigned long long high);
 
+//! Refuses an empty path: --out '' names no folder, and is not the flag left out.
+CLI::Validator nonEmptyPath();
+
 //! A flag that takes no value (--quiet=2 is an error, not a count).
 CLI::Option* addFlag(CLI::App& app, const std::string& name, bool& target, const std::string& help);
-
-//! Median, 99th percentile and maximum of a sample (zeros when empty).
-struct Spread {
-  double median = 0.0;
-  double p99 = 0.0;
-  double max = 0.0;
-};
-Spread spreadOf(std::vector<double> values);
 
 //! Parses; returns an exit code when the tool must stop (0 after --help, 2 on a bad flag,
 //! with one line on stderr saying what was wrong and what is allowed).

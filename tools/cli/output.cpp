@@ -1,8 +1,10 @@
 #include "output.hpp"
 
 #include <fcntl.h>
+#include <signal.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
 #include <system_error>
@@ -40,16 +42,44 @@ FdStreamBuf::int_type FdStreamBuf::overflow(int_type c) {
 
 int FdStreamBuf::sync() { return drain() ? 0 : -1; }
 
+namespace {
+
+// How PATH's temporary names start (the writing process's id follows).
+std::string partialPrefix(const fs::path& path) {
+  return "." + path.filename().string() + ".partial-";
+}
+
+// Removes the temporary siblings of PATH that processes no longer alive left (a SIGKILL
+// skips every clean-up): a folder written into again does not gather them.
+void removeOrphans(const fs::path& path) {
+  const std::string prefix = partialPrefix(path);
+  std::error_code ec;
+  for (const fs::directory_entry& e : fs::directory_iterator(
+           path.parent_path().empty() ? fs::path(".") : path.parent_path(), ec)) {
+    const std::string name = e.path().filename().string();
+    const std::string pid = name.substr(std::min(name.size(), prefix.size()));
+    if (name.rfind(prefix, 0) != 0 || pid.empty() || pid.size() > 9 ||
+        pid.find_first_not_of("0123456789") != std::string::npos) {
+      continue;
+    }
+    if (::kill(static_cast<pid_t>(std::stol(pid)), 0) != 0 && errno == ESRCH) {
+      fs::remove(e.path(), ec);
+    }
+  }
+}
+
+}  // namespace
+
 OutputFile::OutputFile(fs::path path)
     : path_(std::move(path)),
-      temp_(path_.parent_path() /
-            ("." + path_.filename().string() + ".partial-" + std::to_string(getpid()))),
+      temp_(path_.parent_path() / (partialPrefix(path_) + std::to_string(getpid()))),
       out_(&buffer_) {
   std::error_code ec;
   if (fs::is_directory(path_, ec)) {
     error_ = "cannot write " + path_.string() + ": it is a folder";
     return;
   }
+  removeOrphans(path_);
   fd_ = ::open(temp_.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
   if (fd_ < 0) {
     fail(errno);

@@ -1,6 +1,7 @@
 // Output that is never presented half-written: every file a tool writes goes to a temporary
 // name beside its final one and is renamed into place only when complete; a run that fails or
-// is interrupted leaves nothing under the final name. Errors name the path and the reason.
+// is interrupted leaves nothing under the final name, and the temporary file of a process that
+// was killed is removed by the next write of that name. Errors name the path and the reason.
 #pragma once
 
 #include <array>
@@ -61,6 +62,16 @@ class OutputFile {
   std::string error_;
   bool committed_ = false;
 };
+
+//! Writes PATH whole through an OutputFile, the content from write(stream); "" or why not.
+template <class Write>
+std::string writeFile(const std::filesystem::path& path, Write write) {
+  OutputFile file(path);
+  if (file.ok()) {
+    write(file.stream());
+  }
+  return file.commit() ? std::string() : file.error();
+}
 
 //! Creates DIR and its parents; returns "" or "cannot create DIR: reason".
 std::string makeOutputDir(const std::filesystem::path& dir);

@@ -26,8 +26,6 @@ namespace {
 constexpr const char* kDispersionGroup =
     "Dispersions (the plant's truth; the keys of a --dispersions file)";
 
-// A bound as a person writes it: 0.3, not 0.29999999999999999.
-
 // Decimal digits within 64 bits: CLI11 alone would wrap "-1" or 2⁶⁴ around.
 CLI::Validator unsignedNumber(const std::string& range) {
   return CLI::Validator(
@@ -41,21 +39,6 @@ CLI::Validator unsignedNumber(const std::string& range) {
         return std::string();
       },
       "UINT64");
-}
-
-// One of a few words.
-CLI::Validator oneOf(const std::vector<std::string>& words) {
-  std::string names;
-  for (const std::string& w : words) {
-    names += (names.empty() ? "" : "|") + w;
-  }
-  return CLI::Validator(
-      [words, names](std::string& v) {
-        return std::find(words.begin(), words.end(), v) != words.end()
-                   ? std::string()
-                   : "'" + v + "' is not one of " + names;
-      },
-      names);
 }
 
 // A word as a POSIX shell reads it back.
@@ -105,6 +88,19 @@ std::string checkKeys(std::istream& in, const std::vector<CLI::Option*>& options
   for (const CLI::Option* o : options) {
     allowed += (allowed.empty() ? "" : ", ") + o->get_name().substr(2);
   }
+  // CLI11 takes a line without '=' as a flag's name, and its dots as sections: tell it here.
+  int number = 0;
+  for (std::string line; std::getline(in, line);) {
+    ++number;
+    const std::size_t start = line.find_first_not_of(" \t\r");
+    if (start != std::string::npos && std::strchr("#;[", line[start]) == nullptr &&
+        line.find('=') == std::string::npos) {
+      return "line " + std::to_string(number) + ": '" + line.substr(start) +
+             "' is not key = value; the keys are " + allowed;
+    }
+  }
+  in.clear();
+  in.seekg(0);
   for (const CLI::ConfigItem& item : CLI::ConfigBase().from_config(in)) {
     if (!item.parents.empty()) {
       return "section [" + item.parents.front() + "]: sections are not used; the keys are " +
@@ -291,6 +287,7 @@ void addSweepFlags(CLI::App& app, SweepFlags& f, SweepRequest& request) {
   f.file = app.add_option("--dispersions", f.dispersion_file,
                           "Read the dispersion set from FILE (TOML or INI: key = value, the keys "
                           "being the dispersion flags without --) instead of flags")
+               ->check(tools::nonEmptyPath())
                ->type_name("FILE");
   for (CLI::Option* o : dispersions) {
     f.file->excludes(o);
@@ -303,7 +300,8 @@ void addSweepFlags(CLI::App& app, SweepFlags& f, SweepRequest& request) {
       ->check(tools::wholeNumberIn(1, 1024))
       ->capture_default_str();
   app.add_option("--out", request.out,
-                 "Write DIR/sweep.csv (one row per sample and error kind) and DIR/command.txt");
+                 "Write DIR/sweep.csv (one row per sample and error kind) and DIR/command.txt")
+      ->check(tools::nonEmptyPath());
 }
 
 // The command that gives the same sweep.csv: what was given, the file's keys as flags, and
@@ -362,6 +360,10 @@ std::string checkSweep(const CLI::App& app, SweepFlags& f, SweepRequest& request
 }
 
 }  // namespace
+
+std::string SweepRequest::planText() const {
+  return sample ? command + " --sample " + std::to_string(*sample + 1) : command;
+}
 
 std::optional<int> parseSweep(int argc, char** argv, bool root, SweepRequest& request) {
   const Silence silence(!root);

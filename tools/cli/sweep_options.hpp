@@ -48,6 +48,9 @@ struct SweepRequest {
   std::string out;                      //!< empty: nothing written
   std::optional<std::uint64_t> sample;  //!< --sample alone, as an index from 0
   std::string command;  //!< the command that gives this sweep.csv, each dispersion a flag
+
+  //! What every rank must run alike: the command, and --sample.
+  std::string planText() const;
 };
 
 //! Parses and checks the command line, and makes --out's folder when `root` (rank 0, which

@@ -79,16 +79,6 @@ Transfer fetchOwn(std::uint64_t c, const Partition& part, LocalRunner& runner,
   return Transfer{poll(), {}};
 }
 
-// Writes DIR/NAME through a temporary file; "" or why it could not.
-template <class Write>
-std::string writeFile(const fs::path& path, Write write) {
-  OutputFile file(path);
-  if (file.ok()) {
-    write(file.stream());
-  }
-  return file.commit() ? std::string() : file.error();
-}
-
 // Where rank 0 puts the records: sweep.csv, through a temporary file, and the summary.
 class RecordSink {
  public:

@@ -82,6 +82,21 @@ std::optional<int> SweepWorld::agree(std::optional<int> code) const {
   return worst < 0 ? std::nullopt : std::optional<int>(worst);
 }
 
+std::optional<int> SweepWorld::differingRank(const std::string& plan) const {
+  if (!distributed_) {
+    return std::nullopt;
+  }
+  // A plan is a command line of some hundred bytes: its length fits an int.
+  int length = static_cast<int>(plan.size());
+  MPI_Bcast(&length, 1, MPI_INT, 0, MPI_COMM_WORLD);
+  std::string root_plan = root() ? plan : std::string(static_cast<std::size_t>(length), '\0');
+  MPI_Bcast(root_plan.data(), length, MPI_CHAR, 0, MPI_COMM_WORLD);
+  const int mine = root_plan == plan ? ranks_ : rank_;
+  int lowest = ranks_;
+  MPI_Allreduce(&mine, &lowest, 1, MPI_INT, MPI_MIN, MPI_COMM_WORLD);
+  return lowest < ranks_ ? std::optional<int>(lowest) : std::nullopt;
+}
+
 Transfer SweepWorld::send(const std::vector<SampleRecord>& records, const Poll& poll) const {
   MPI_Request request = MPI_REQUEST_NULL;
   if (const int rc = MPI_Isend(records.data(), byteCount(records.size()), MPI_BYTE, 0, kRecordsTag,

@@ -45,6 +45,10 @@ class SweepWorld {
   //! Every rank's verdict: the largest exit code any rank reached, or none if none did.
   std::optional<int> agree(std::optional<int> code) const;
 
+  //! Rank 0's plan sent to every rank and compared there with its own: the lowest rank whose
+  //! plan differs from rank 0's, or none (then every rank runs rank 0's plan).
+  std::optional<int> differingRank(const std::string& plan) const;
+
   //! Sends records to rank 0; a rank's sends arrive in the order made.
   Transfer send(const std::vector<SampleRecord>& records, const Poll& poll) const;
 

@@ -8,16 +8,27 @@ namespace acs::tools {
 
 std::string writeSummary(const std::filesystem::path& file,
                          const std::vector<sim::SummaryRow>& rows) {
-  OutputFile out(file);
-  if (out.ok()) {
-    sim::writeSummaryCsv(out.stream(), rows);
-    out.commit();
+  return writeFile(file, [&](std::ostream& out) { sim::writeSummaryCsv(out, rows); });
+}
+
+std::string writeResponses(const std::filesystem::path& file,
+                           const std::vector<sim::ResponseRow>& rows) {
+  return writeFile(file, [&](std::ostream& out) { sim::writeResponsesCsv(out, rows); });
+}
+
+void reportResponses(const std::string& run_name, std::vector<sim::ResponseRow>& run,
+                     std::vector<sim::ResponseRow>& all) {
+  for (sim::ResponseRow& row : run) {
+    row.run = run_name;
+    std::cout << sim::responseLine(row) << '\n';
+    all.push_back(std::move(row));
   }
-  return out.error();
+  run.clear();
 }
 
 TrialListResult stoppedAt(const sim::RunSpec& spec, const sim::LoopOutcome& outcome,
-                          const std::string& link_error, bool wrote_csv) {
+                          const std::string& link_error, const std::string& divergence,
+                          bool wrote_csv) {
   TrialListResult r;
   const std::string at = " at step " + std::to_string(outcome.steps);
   const std::string unwritten = wrote_csv ? "; " + spec.name + ".csv not written" : "";
@@ -26,9 +37,7 @@ TrialListResult stoppedAt(const sim::RunSpec& spec, const sim::LoopOutcome& outc
     r.error = "run " + spec.name + " interrupted by " + signalName(stopSignal()) + at + unwritten;
   } else if (outcome.diverged) {
     r.exit_code = exit_code::kDiverged;
-    r.error = "run " + spec.name + " diverged" + at +
-              ": the plant's state is non-finite or spins faster than " +
-              human(ComponentLimits::kMaxRate) + " rad/s (what the FSW accepts)" + unwritten;
+    r.error = "run " + spec.name + at + ": " + divergence + unwritten;
   } else {
     r.exit_code = exit_code::kStalled;
     r.error = "run " + spec.name + " stalled" + at + ": " + link_error + unwritten;

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "acs/sim/responses.hpp"
 #include "acs/sim/summary.hpp"
 #include "acs/sim/trial.hpp"
 #include "exit_codes.hpp"
@@ -37,13 +38,24 @@ struct TrialListResult {
 std::string writeSummary(const std::filesystem::path& file,
                          const std::vector<sim::SummaryRow>& rows);
 
+//! The responses as responses.csv, written whole or not at all; "" or the error line.
+std::string writeResponses(const std::filesystem::path& file,
+                           const std::vector<sim::ResponseRow>& rows);
+
+//! A completed run's responses: each named with the run and printed on stdout, one line each,
+//! then moved from `run` to the end of `all`.
+void reportResponses(const std::string& run_name, std::vector<sim::ResponseRow>& run,
+                     std::vector<sim::ResponseRow>& all);
+
 //! The report of a trial list: the summary table on stdout, or `tool: error (N runs
 //! completed; no summary written)` on stderr; its exit code.
 int reportTrialList(const char* tool, const TrialListResult& result);
 
-//! Why one trial did not complete, and its exit code.
+//! Why one trial did not complete (`divergence`: the plant's words when it stopped the run),
+//! and its exit code.
 TrialListResult stoppedAt(const sim::RunSpec& spec, const sim::LoopOutcome& outcome,
-                          const std::string& link_error, bool wrote_csv);
+                          const std::string& link_error, const std::string& divergence,
+                          bool wrote_csv);
 
 //! Runs the list with a plant vehicle of type Plant (sim::IdealPlant or sim::CsmPlant, built
 //! afresh for each trial); probe(truth) sees every row (sim::runTrial); after each completed
@@ -65,7 +77,9 @@ TrialListResult runTrialList(Link& link, const TrialList& list, Done&& done, Pro
     const sim::TrialResult r = sim::runTrial(stoppable, plant, run++, spec, list.timing,
                                              csv ? &csv->stream() : nullptr, probe);
     if (!r.outcome.completed) {
-      TrialListResult stopped = stoppedAt(spec, r.outcome, link.error(), csv.has_value());
+      TrialListResult stopped =
+          stoppedAt(spec, r.outcome, link.error(),
+                    r.outcome.diverged ? plant.divergence() : std::string(), csv.has_value());
       stopped.rows = result.rows;
       return stopped;
     }

@@ -14,6 +14,19 @@
 
 namespace acs {
 
+//! The answer to a command the full queue did not take: REFUSED at the last step answered
+//! (run, step), so that every driver answers it the same way instead of dropping it.
+inline CommandResponse queueFullAnswer(const CommandIn& command, std::uint32_t run,
+                                       std::uint64_t step) {
+  CommandResponse r;
+  r.run = run;
+  r.step = step;
+  r.seq = command.seq;
+  r.opcode = command.opcode;
+  r.status = CommandStatus::Refused;
+  return r;
+}
+
 template <class Component>
 class LockstepExecutive {
  public:

@@ -7,8 +7,9 @@
 //   60          SET_MODE STANDBY
 //
 // Opcode and mode names are the dictionary's (acs/dictionary.hpp). A command at time t is
-// applied at the first control step k with k·h >= t. Arguments are parsed, not range-checked:
-// the flight software's answer to a bad one is part of what a script may test.
+// applied at the first control step k with k·h >= t; a time past the run's last step is
+// refused. Arguments are parsed, not range-checked: the flight software's answer to a bad one
+// is part of what a script may test (each answer is kept, sim/README.md, "Responses").
 #pragma once
 
 #include <cstdint>
@@ -18,6 +19,7 @@
 #include <vector>
 
 #include "acs/messages.hpp"
+#include "acs/sim/timing.hpp"
 
 namespace acs::sim {
 
@@ -34,10 +36,10 @@ struct CommandScript {
   std::string error;  //!< "NAME:LINE: reason", or "" when it parsed
 };
 
-//! Parses a script from `in`, called `name` in errors, for a control rate [Hz].
-CommandScript parseCommandScript(std::istream& in, const std::string& name, double rate_hz);
+//! Parses a script from `in`, called `name` in errors, for a run of `timing`.
+CommandScript parseCommandScript(std::istream& in, const std::string& name, const Timing& timing);
 
 //! Reads and parses the file at `path`.
-CommandScript readCommandScript(const std::filesystem::path& path, double rate_hz);
+CommandScript readCommandScript(const std::filesystem::path& path, const Timing& timing);
 
 }  // namespace acs::sim

@@ -34,8 +34,11 @@ class CsmPlant {
   }
   //! Fires one DAP period; h must be the DAP period (the scenario's timing checks it).
   void actuate(const JetCommand& command, double h);
-  //! Non-finite, or spinning faster than the FSW accepts (ComponentLimits::kMaxRate).
+  //! A command refused, or non-finite, or spinning faster than the FSW accepts
+  //! (ComponentLimits::kMaxRate): the run stops.
   bool diverged() const;
+  //! Why diverged() is true, in words.
+  std::string divergence() const;
 
   const RigidBodyPlant& body() const { return body_; }
   //! The period-average torque Σ τ_j (r_j × F_j) / h of a command [N·m].
@@ -52,7 +55,9 @@ class CsmPlant {
   RcsActuator rcs_;
   double propellant_kg_ = 0.0;
   std::uint64_t firings_ = 0;
-  bool refused_ = false;  //!< a command was refused (a flight-software defect): diverged
+  bool refused_ = false;             //!< a command was refused (a flight-software defect): diverged
+  int refused_jet_ = kNoBadJet;      //!< the first bad jet of the refused command
+  std::uint16_t refused_ticks_ = 0;  //!< its on-time
 };
 
 }  // namespace acs::sim

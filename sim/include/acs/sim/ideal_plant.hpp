@@ -7,8 +7,15 @@
 #include "acs/component.hpp"
 #include "acs/messages.hpp"
 #include "acs/sim/plant.hpp"
+#include "acs/sim/trial_csv.hpp"
 
 namespace acs::sim {
+
+//! Why a body's run stops when it ran away: what diverged() of every vehicle tells first.
+inline std::string runawayCause() {
+  return "the plant diverged: its state is non-finite or spins faster than " +
+         exact(ComponentLimits::kMaxRate) + " rad/s (what the FSW accepts)";
+}
 
 class IdealPlant {
  public:
@@ -35,6 +42,8 @@ class IdealPlant {
     const RigidBodyState& s = body_.state();
     return !(s.q_NB.coeffs().allFinite() && s.omega_BN_B.norm() <= ComponentLimits::kMaxRate);
   }
+  //! Why diverged() is true, in words.
+  static std::string divergence() { return runawayCause(); }
 
   const RigidBodyPlant& body() const { return body_; }
   Vec3 torqueOf(const TorqueOut& command) const { return command.torque_B; }

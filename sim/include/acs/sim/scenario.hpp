@@ -8,6 +8,7 @@
 
 #include "acs/component.hpp"
 #include "acs/sim/command_script.hpp"
+#include "acs/sim/timing.hpp"
 #include "acs/so3.hpp"
 
 namespace acs::sim {
@@ -28,14 +29,5 @@ RunSpec userTarget(int index, const Euler321& target);
 
 //! The ground command for a run: a step to its target, zero desired rates.
 TargetIn targetCommand(const RunSpec& run, std::uint32_t seq);
-
-struct Timing {
-  double rate_hz = 50.0;
-  double duration_s = 20.0;
-  double h() const { return 1.0 / rate_hz; }  //!< [s] control period
-  //! Steps k = 0 … N with N = duration · rate rounded to the nearest integer.
-  std::uint64_t lastStep() const;
-  double time(std::uint64_t k) const { return static_cast<double>(k) * h(); }
-};
 
 }  // namespace acs::sim
