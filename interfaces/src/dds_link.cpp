@@ -4,6 +4,7 @@
 #include <charconv>
 #include <chrono>
 #include <cmath>
+#include <iterator>
 #include <thread>
 
 #include "acs/bus/wire.hpp"
@@ -28,7 +29,7 @@ constexpr double kEndOfServiceAckS = 1.0;
 //! Seconds as a person writes them: "3", "0.25", not std::to_string's "3.000000".
 std::string secondsText(double s) {
   char text[32];
-  const std::to_chars_result r = std::to_chars(text, text + sizeof text, s);
+  const std::to_chars_result r = std::to_chars(std::begin(text), std::end(text), s);
   return std::string(text, r.ptr);
 }
 }  // namespace

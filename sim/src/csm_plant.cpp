@@ -1,6 +1,7 @@
 #include "acs/sim/csm_plant.hpp"
 
 #include <string>
+#include <string_view>
 
 #include "acs/sim/ideal_plant.hpp"
 #include "acs/sim/trial_csv.hpp"
@@ -34,7 +35,8 @@ std::string CsmPlant::divergence() const {
   }
   const int quad = refused_jet_ / rcs::kJetsPerQuad;
   const std::string jet =
-      std::string(1, rcs::kQuadNames[quad]) + std::to_string(refused_jet_ % rcs::kJetsPerQuad + 1);
+      std::string(1, std::string_view(rcs::kQuadNames).at(static_cast<std::size_t>(quad))) +
+      std::to_string(refused_jet_ % rcs::kJetsPerQuad + 1);
   return "the plant refused the FSW's jet command: jet " + jet + " on for " +
          std::to_string(refused_ticks_) + " ticks, not 0 or " + std::to_string(rcs::kMinOnTicks) +
          " to " + std::to_string(rcs::kTicksPerPeriod) + " (a flight-software defect)";

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <iostream>
+#include <iterator>
 #include <regex>
 #include <set>
 #include <sstream>
@@ -125,7 +126,7 @@ std::string human(double value) {
   // The round-tripping fixed form when it is short or no longer than the scientific one.
   const auto shortest = [value](std::chars_format format) {
     char text[32];
-    const std::to_chars_result r = std::to_chars(text, text + sizeof text, value, format);
+    const std::to_chars_result r = std::to_chars(std::begin(text), std::end(text), value, format);
     return std::string(text, r.ptr);
   };
   std::string scientific = shortest(std::chars_format::scientific);  // "1e+12": "1e12"

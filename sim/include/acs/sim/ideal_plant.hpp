@@ -46,10 +46,12 @@ class IdealPlant {
   static std::string divergence() { return runawayCause(); }
 
   const RigidBodyPlant& body() const { return body_; }
-  Vec3 torqueOf(const TorqueOut& command) const { return command.torque_B; }
+  static Vec3 torqueOf(const TorqueOut& command) { return command.torque_B; }
   //! The trial CSV has no columns beyond the 23 of every vehicle.
   static const char* csvHeader() { return ""; }
-  std::string csvColumns(const StateIn&, const TorqueOut&) const { return {}; }
+  static std::string csvColumns(const StateIn& /*sample*/, const TorqueOut& /*command*/) {
+    return {};
+  }
 
  private:
   RigidBodyPlant body_;
