@@ -6,6 +6,7 @@
 #include <cmath>
 #include <iterator>
 #include <thread>
+#include <utility>
 
 #include "acs/bus/wire.hpp"
 
@@ -42,8 +43,10 @@ DdsLinkOf<Vehicle>::DdsLinkOf(Participant& participant, const LinkTimeouts& time
     target_ = participant.writer(TopicId::Target);
     torque_ = participant.reader(Topics::kCommand);
     command_ = participant.writer(TopicId::Command);
+    response_ = participant.reader(TopicId::CommandResponse);
   }
-  if (state_ == nullptr || target_ == nullptr || torque_ == nullptr || command_ == nullptr) {
+  if (state_ == nullptr || target_ == nullptr || torque_ == nullptr || command_ == nullptr ||
+      response_ == nullptr) {
     error_ = participant.error();
   }
 }
@@ -67,7 +70,8 @@ bool DdsLinkOf<Vehicle>::connect() {
   const auto start = Clock::now();
   const auto left = [&] { return timeouts_.discovery - (Clock::now() - start); };
   const bool found = waitForMatch(state_, left()) && waitForMatch(target_, left()) &&
-                     waitForMatch(torque_, left()) && waitForMatch(command_, left());
+                     waitForMatch(torque_, left()) && waitForMatch(command_, left()) &&
+                     waitForMatch(response_, left());
   discovery_s_ = Seconds(Clock::now() - start).count();
   const std::string domain = std::to_string(participant_.domain());
   if (!found) {
@@ -104,6 +108,26 @@ bool DdsLinkOf<Vehicle>::command(const TargetIn& target) {
 }
 
 template <class Vehicle>
+void DdsLinkOf<Vehicle>::takeArrivedResponses(Seconds timeout) {
+  const auto deadline = Clock::now() + timeout;
+  while (responses_.size() < sent_) {
+    const Seconds left = deadline - Clock::now();
+    const auto r = takeNext<wire::AcsCommandResponse>(response_, std::max(left, Seconds::zero()));
+    if (!r) {
+      return;
+    }
+    responses_.push_back(fromWire(*r));
+  }
+}
+
+template <class Vehicle>
+std::vector<CommandResponse> DdsLinkOf<Vehicle>::takeResponses() {
+  takeArrivedResponses(timeouts_.torque);
+  sent_ = 0;
+  return std::exchange(responses_, {});
+}
+
+template <class Vehicle>
 bool DdsLinkOf<Vehicle>::send(const CommandIn& command) {
   wire::Command sample = toWire(command);
   // Acknowledged means in the FSW's reader: it takes every command that has arrived before it
@@ -117,11 +141,13 @@ bool DdsLinkOf<Vehicle>::send(const CommandIn& command) {
              std::to_string(command.opcode) + ") within " + secondsText(s) + " s";
     return false;
   }
+  ++sent_;
   return true;
 }
 
 template <class Vehicle>
 bool DdsLinkOf<Vehicle>::publish(const Sample& state) {
+  takeArrivedResponses(Seconds::zero());  // before the reader's depth of them can overflow
   run_ = state.run;
   typename Topics::SampleWire sample = toWire(state);
   if (!state_->write(&sample)) {

@@ -1,6 +1,7 @@
 #include "acs/sim/responses.hpp"
 
 #include "acs/dictionary.hpp"
+#include "acs/sim/summary.hpp"
 
 namespace acs::sim {
 
@@ -28,18 +29,18 @@ std::string argumentName(const CommandResponse& r) {
 }  // namespace
 
 void writeResponsesCsv(std::ostream& out, const std::vector<ResponseRow>& rows) {
-  out << "run,step,seq,opcode,status,argument\n";
+  out << "run,error,step,seq,opcode,status,argument\n";
   for (const ResponseRow& row : rows) {
     const CommandResponse& r = row.response;
-    out << row.run << ',' << r.step << ',' << r.seq << ',' << opcodeName(r.opcode) << ','
-        << statusName(r.status) << ',' << argumentName(r) << '\n';
+    out << row.run << ',' << name(row.error) << ',' << r.step << ',' << r.seq << ','
+        << opcodeName(r.opcode) << ',' << statusName(r.status) << ',' << argumentName(r) << '\n';
   }
 }
 
 std::string responseLine(const ResponseRow& row) {
   const CommandResponse& r = row.response;
-  std::string line = row.run + " step " + std::to_string(r.step) + ": command " +
-                     std::to_string(r.seq) + " " + opcodeName(r.opcode) + " " +
+  std::string line = row.run + " " + name(row.error) + " step " + std::to_string(r.step) +
+                     ": command " + std::to_string(r.seq) + " " + opcodeName(r.opcode) + " " +
                      statusName(r.status);
   if (const std::string argument = argumentName(r); !argument.empty()) {
     line += " (argument " + argument + ")";

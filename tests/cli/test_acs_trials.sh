@@ -43,17 +43,17 @@ grep -q '^trial6 ' "$out/table.txt" || fail "the table was not printed"
 { for i in $(seq 33); do echo "0 NOOP"; done; echo "0.5 SET_MODE 7"; } >"$out/answers.txt"
 "$bin" --trials 1 --error manifold --duration 1 --commands "$out/answers.txt" --out "$out/answers" \
   >"$out/answers.out" || fail "a script the FSW partly refuses stopped the run"
-want=$(echo "run,step,seq,opcode,status,argument"
-  for i in $(seq 32); do echo "trial1,$(((i - 1) / 8)),$i,NOOP,OK,"; done
-  echo "trial1,0,33,NOOP,REFUSED,"
-  echo "trial1,25,34,SET_MODE,BAD_ARGUMENT,mode")
+want=$(echo "run,error,step,seq,opcode,status,argument"
+  for i in $(seq 32); do echo "trial1,manifold,$(((i - 1) / 8)),$i,NOOP,OK,"; done
+  echo "trial1,manifold,0,33,NOOP,REFUSED,"
+  echo "trial1,manifold,25,34,SET_MODE,BAD_ARGUMENT,mode")
 [ "$(sort "$out/answers/responses.csv")" = "$(sort <<<"$want")" ] ||
   fail "responses.csv is not the FSW's answers: $(cat "$out/answers/responses.csv")"
-grep -qx "trial1 step 0: command 33 NOOP REFUSED (the command queue is full)" "$out/answers.out" ||
+grep -qx "trial1 manifold step 0: command 33 NOOP REFUSED (the command queue is full)" "$out/answers.out" ||
   fail "the queue-full refusal was not printed: $(cat "$out/answers.out")"
-grep -qx "trial1 step 25: command 34 SET_MODE BAD_ARGUMENT (argument mode)" "$out/answers.out" ||
+grep -qx "trial1 manifold step 25: command 34 SET_MODE BAD_ARGUMENT (argument mode)" "$out/answers.out" ||
   fail "the bad argument's answer was not printed"
-[ "$(grep -c '^trial1 step' "$out/answers.out")" -eq 34 ] || fail "not every answer was printed"
+[ "$(grep -c '^trial1 manifold step' "$out/answers.out")" -eq 34 ] || fail "not every answer was printed"
 # Without a script there is no responses.csv.
 [ ! -e "$out/t/responses.csv" ] || fail "a run without --commands wrote responses.csv"
 echo "0 NOOP" >"$out/noop.txt"

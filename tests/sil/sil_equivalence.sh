@@ -24,6 +24,12 @@ cat >"$tmp/script.txt" <<'TXT'
 12    SET_MODE  STANDBY
 TXT
 compare commands --trials 1,3 --commands "$tmp/script.txt"
+# 33 NOOPs at t = 0: the queue takes four steps of 8, the 33rd is answered REFUSED, both ways
+# (responses.csv is compared too).
+for i in $(seq 33); do echo "0 NOOP"; done >"$tmp/noops.txt"
+compare queue --trials 1 --duration 1 --commands "$tmp/noops.txt"
+grep -qx "trial1,euler,0,33,NOOP,REFUSED," "$tmp/queue-sil/responses.csv" ||
+  fail "the 33rd NOOP was not answered REFUSED over the bus: $(cat "$tmp/queue-sil/responses.csv")"
 "$bin/acs-trials" --trials 1,3 --out "$tmp/no-commands" >/dev/null
 ! diff -rq "$tmp/no-commands" "$tmp/commands-direct" >/dev/null ||
   fail "the script changed nothing: the comparison above proves nothing"

@@ -128,10 +128,12 @@ tools::TrialListResult runTrials(const Options& o, bus::DdsLinkOf<Vehicle>& link
   }
   bus::RealTimeLinkOf<Vehicle> realtime(link, o.trials.rate_hz);
   auto start = Clock::now();
+  std::vector<sim::ResponseRow> responses;
   const auto done = [&](const sim::RunSpec& spec, const sim::TrialResult& r) {
     const bool rt = o.bus.mode == bus::RunMode::RealTime;
     printRun<Vehicle>(spec, r, link, rt ? &realtime : nullptr,
                       std::chrono::duration<double>(Clock::now() - start).count());
+    tools::reportResponses(spec.name, list.controller.error, link.takeResponses(), responses);
     link.clearRoundTrips();
     realtime.clearFigures();
     start = Clock::now();
@@ -144,6 +146,9 @@ tools::TrialListResult runTrials(const Options& o, bus::DdsLinkOf<Vehicle>& link
   }
   if (r.error.empty() && !o.out.empty()) {
     r.error = tools::writeSummary(o.out / "summary.csv", r.rows);
+    if (r.error.empty() && !o.trials.commands_file.empty()) {
+      r.error = tools::writeResponses(o.out / "responses.csv", responses);
+    }
     r.exit_code = r.error.empty() ? tools::exit_code::kOk : tools::exit_code::kFailure;
   }
   return r;

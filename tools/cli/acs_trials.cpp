@@ -124,8 +124,8 @@ Written runConfiguration(const Options& o, const ComponentConfig& c) {
     }
   }
   std::vector<sim::ResponseRow> answers;  // of the run in progress
-  const auto answered = [&answers](const CommandResponse& r, bool queue_full) {
-    answers.push_back({{}, r, queue_full});
+  const auto answered = [&answers, &c](const CommandResponse& r, bool queue_full) {
+    answers.push_back({{}, c.controller.error, r, queue_full});
   };
   sim::DirectLink<Component, decltype(answered)> link(component, answered);
   sim::RateErrorAccumulator rate;

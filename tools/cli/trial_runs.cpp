@@ -26,6 +26,15 @@ void reportResponses(const std::string& run_name, std::vector<sim::ResponseRow>&
   run.clear();
 }
 
+void reportResponses(const std::string& run_name, ErrorKind error,
+                     const std::vector<CommandResponse>& run, std::vector<sim::ResponseRow>& all) {
+  std::vector<sim::ResponseRow> rows;
+  for (const CommandResponse& r : run) {
+    rows.push_back({{}, error, r, false});
+  }
+  reportResponses(run_name, rows, all);
+}
+
 TrialListResult stoppedAt(const sim::RunSpec& spec, const sim::LoopOutcome& outcome,
                           const std::string& link_error, const std::string& divergence,
                           bool wrote_csv) {

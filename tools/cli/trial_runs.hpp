@@ -46,6 +46,9 @@ std::string writeResponses(const std::filesystem::path& file,
 //! then moved from `run` to the end of `all`.
 void reportResponses(const std::string& run_name, std::vector<sim::ResponseRow>& run,
                      std::vector<sim::ResponseRow>& all);
+//! The same for the answers a bus link took, of a run of error kind `error`.
+void reportResponses(const std::string& run_name, ErrorKind error,
+                     const std::vector<CommandResponse>& run, std::vector<sim::ResponseRow>& all);
 
 //! The report of a trial list: the summary table on stdout, or `tool: error (N runs
 //! completed; no summary written)` on stderr; its exit code.

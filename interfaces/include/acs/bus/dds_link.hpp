@@ -45,6 +45,9 @@ class DdsLinkOf {
   //! serves the next state (ICD.md, "Commands, responses and events"). False (and error())
   //! when it does not acknowledge in time.
   bool send(const CommandIn& command);
+  //! The FSW's answers to the commands sent since the last call, in arrival order: one comes
+  //! for each, so it waits (up to the torque timeout) until all have come.
+  std::vector<CommandResponse> takeResponses();
   //! Lockstep: publishes the state and waits for its torque.
   bool exchange(const Sample& state, Command& torque);
 
@@ -69,6 +72,11 @@ class DdsLinkOf {
   eprosima::fastdds::dds::DataWriter* target_ = nullptr;
   eprosima::fastdds::dds::DataReader* torque_ = nullptr;
   eprosima::fastdds::dds::DataWriter* command_ = nullptr;
+  eprosima::fastdds::dds::DataReader* response_ = nullptr;
+  std::size_t sent_ = 0;                    //!< commands sent since the last takeResponses()
+  std::vector<CommandResponse> responses_;  //!< their answers taken so far
+  //! Takes the answers that have arrived, waiting up to `timeout` for one per command sent.
+  void takeArrivedResponses(Seconds timeout);
   bool acceptFsw(const PeerId& from);
   std::string otherPlants() const;
 
