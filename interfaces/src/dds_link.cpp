@@ -1,9 +1,12 @@
 #include "acs/bus/dds_link.hpp"
 
 #include <algorithm>
+#include <charconv>
 #include <chrono>
 #include <cmath>
+#include <iterator>
 #include <thread>
+#include <utility>
 
 #include "acs/bus/wire.hpp"
 
@@ -23,6 +26,13 @@ constexpr Seconds kDiscoverySettle{0.5};
 constexpr Seconds kOtherPlantShow{1.0};
 //! For the FSW to acknowledge the end of service [s].
 constexpr double kEndOfServiceAckS = 1.0;
+
+//! Seconds as a person writes them: "3", "0.25", not std::to_string's "3.000000".
+std::string secondsText(double s) {
+  char text[32];
+  const std::to_chars_result r = std::to_chars(std::begin(text), std::end(text), s);
+  return std::string(text, r.ptr);
+}
 }  // namespace
 
 template <class Vehicle>
@@ -33,8 +43,10 @@ DdsLinkOf<Vehicle>::DdsLinkOf(Participant& participant, const LinkTimeouts& time
     target_ = participant.writer(TopicId::Target);
     torque_ = participant.reader(Topics::kCommand);
     command_ = participant.writer(TopicId::Command);
+    response_ = participant.reader(TopicId::CommandResponse);
   }
-  if (state_ == nullptr || target_ == nullptr || torque_ == nullptr || command_ == nullptr) {
+  if (state_ == nullptr || target_ == nullptr || torque_ == nullptr || command_ == nullptr ||
+      response_ == nullptr) {
     error_ = participant.error();
   }
 }
@@ -58,12 +70,13 @@ bool DdsLinkOf<Vehicle>::connect() {
   const auto start = Clock::now();
   const auto left = [&] { return timeouts_.discovery - (Clock::now() - start); };
   const bool found = waitForMatch(state_, left()) && waitForMatch(target_, left()) &&
-                     waitForMatch(torque_, left()) && waitForMatch(command_, left());
+                     waitForMatch(torque_, left()) && waitForMatch(command_, left()) &&
+                     waitForMatch(response_, left());
   discovery_s_ = Seconds(Clock::now() - start).count();
   const std::string domain = std::to_string(participant_.domain());
   if (!found) {
     error_ = "no FSW found on DDS domain " + domain + " within " +
-             std::to_string(timeouts_.discovery.count()) + " s (is acs-fsw running with --domain " +
+             secondsText(timeouts_.discovery.count()) + " s (is acs-fsw running with --domain " +
              domain + " and --vehicle " + Topics::kName + "?)";
     return false;
   }
@@ -88,10 +101,30 @@ bool DdsLinkOf<Vehicle>::command(const TargetIn& target) {
   if (!target_->write(&sample) ||
       target_->wait_for_acknowledgments(ack_timeout) != ReturnCode_t::RETCODE_OK) {
     error_ = "the FSW did not acknowledge target " + std::to_string(target.seq) + " within " +
-             std::to_string(s) + " s";
+             secondsText(s) + " s";
     return false;
   }
   return true;
+}
+
+template <class Vehicle>
+void DdsLinkOf<Vehicle>::takeArrivedResponses(Seconds timeout) {
+  const auto deadline = Clock::now() + timeout;
+  while (responses_.size() < sent_) {
+    const Seconds left = deadline - Clock::now();
+    const auto r = takeNext<wire::AcsCommandResponse>(response_, std::max(left, Seconds::zero()));
+    if (!r) {
+      return;
+    }
+    responses_.push_back(fromWire(*r));
+  }
+}
+
+template <class Vehicle>
+std::vector<CommandResponse> DdsLinkOf<Vehicle>::takeResponses() {
+  takeArrivedResponses(timeouts_.torque);
+  sent_ = 0;
+  return std::exchange(responses_, {});
 }
 
 template <class Vehicle>
@@ -105,14 +138,16 @@ bool DdsLinkOf<Vehicle>::send(const CommandIn& command) {
           ReturnCode_t::RETCODE_OK) {
     error_ = "the FSW on DDS domain " + std::to_string(participant_.domain()) +
              " did not acknowledge command " + std::to_string(command.seq) + " (opcode " +
-             std::to_string(command.opcode) + ") within " + std::to_string(s) + " s";
+             std::to_string(command.opcode) + ") within " + secondsText(s) + " s";
     return false;
   }
+  ++sent_;
   return true;
 }
 
 template <class Vehicle>
 bool DdsLinkOf<Vehicle>::publish(const Sample& state) {
+  takeArrivedResponses(Seconds::zero());  // before the reader's depth of them can overflow
   run_ = state.run;
   typename Topics::SampleWire sample = toWire(state);
   if (!state_->write(&sample)) {
@@ -183,7 +218,7 @@ bool DdsLinkOf<Vehicle>::exchange(const Sample& state, Command& torque) {
   const std::optional<Command> answer = awaitTorque(state.run, state.step, timeout);
   if (!answer && error_.empty()) {
     error_ = "no torque for run " + std::to_string(state.run) + " step " +
-             std::to_string(state.step) + " within " + std::to_string(timeout.count()) +
+             std::to_string(state.step) + " within " + secondsText(timeout.count()) +
              " s: the FSW on domain " + std::to_string(participant_.domain()) +
              " stopped answering";
   }

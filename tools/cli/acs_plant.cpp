@@ -10,6 +10,7 @@
 #include "acs/sim/csm_plant.hpp"
 #include "acs/sim/ideal_plant.hpp"
 #include "bus_options.hpp"
+#include "spread.hpp"
 #include "trial_runs.hpp"
 
 namespace fs = std::filesystem;
@@ -40,7 +41,8 @@ std::optional<int> parse(int argc, char** argv, Options& o) {
   tools::addControllerFlags(app, o.controller, false);
   CLI::Option* trials = tools::addTrialFlags(app, o.trials);
   tools::addBusFlags(app, o.bus);
-  app.add_option("--out", o.out, "Write DIR/<run>.csv and DIR/summary.csv");
+  app.add_option("--out", o.out, "Write DIR/<run>.csv and DIR/summary.csv")
+      ->check(tools::nonEmptyPath());
   std::optional<double> timeout_s;
   std::optional<double> discovery_s;
   app.add_option("--timeout-s", timeout_s,
@@ -126,10 +128,12 @@ tools::TrialListResult runTrials(const Options& o, bus::DdsLinkOf<Vehicle>& link
   }
   bus::RealTimeLinkOf<Vehicle> realtime(link, o.trials.rate_hz);
   auto start = Clock::now();
+  std::vector<sim::ResponseRow> responses;
   const auto done = [&](const sim::RunSpec& spec, const sim::TrialResult& r) {
     const bool rt = o.bus.mode == bus::RunMode::RealTime;
     printRun<Vehicle>(spec, r, link, rt ? &realtime : nullptr,
                       std::chrono::duration<double>(Clock::now() - start).count());
+    tools::reportResponses(spec.name, list.controller.error, link.takeResponses(), responses);
     link.clearRoundTrips();
     realtime.clearFigures();
     start = Clock::now();
@@ -142,6 +146,9 @@ tools::TrialListResult runTrials(const Options& o, bus::DdsLinkOf<Vehicle>& link
   }
   if (r.error.empty() && !o.out.empty()) {
     r.error = tools::writeSummary(o.out / "summary.csv", r.rows);
+    if (r.error.empty() && !o.trials.commands_file.empty()) {
+      r.error = tools::writeResponses(o.out / "responses.csv", responses);
+    }
     r.exit_code = r.error.empty() ? tools::exit_code::kOk : tools::exit_code::kFailure;
   }
   return r;
