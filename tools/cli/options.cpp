@@ -12,7 +12,7 @@
 #include <sstream>
 
 #include "acs/csm_gains.hpp"
-#include "acs/dictionary.hpp"
+#include "acs/dictionary_flight.hpp"
 #include "acs/rcs.hpp"
 #include "exit_codes.hpp"
 
