@@ -31,6 +31,13 @@ std::string metricsCsv(const Metrics& m) {
          exact(m.peak_torque_Nm) + ',' + exact(m.effort);
 }
 
+std::string csmMetricsHeader() { return "propellant_kg,firings,max_mga_deg,imu_lost_s"; }
+
+std::string csmMetricsCsv(const CsmMetrics& m) {
+  return exact(m.propellant_kg) + ',' + std::to_string(m.firings) + ',' + exact(m.max_mga_deg) +
+         ',' + (m.imu_lost_s ? exact(*m.imu_lost_s) : "");
+}
+
 namespace {
 bool anyCsm(const std::vector<SummaryRow>& rows) {
   return std::any_of(rows.begin(), rows.end(),
@@ -38,11 +45,7 @@ bool anyCsm(const std::vector<SummaryRow>& rows) {
 }
 
 std::string csmCsv(const std::optional<CsmMetrics>& m) {
-  if (!m) {
-    return ",,,,";
-  }
-  return ',' + exact(m->propellant_kg) + ',' + std::to_string(m->firings) + ',' +
-         exact(m->max_mga_deg) + ',' + (m->imu_lost_s ? exact(*m->imu_lost_s) : "");
+  return m ? ',' + csmMetricsCsv(*m) : ",,,,";
 }
 
 std::string csmCell(const std::optional<CsmMetrics>& m) {
@@ -62,8 +65,8 @@ std::string csmCell(const std::optional<CsmMetrics>& m) {
 void writeSummaryCsv(std::ostream& out, const std::vector<SummaryRow>& rows) {
   const bool csm = anyCsm(rows);
   out << "run,error,fl,design_inertia,gains,target_roll_deg,target_pitch_deg,target_yaw_deg,"
-      << metricsHeader() << ",k_q,k_w,rate_hz,duration_s"
-      << (csm ? ",propellant_kg,firings,max_mga_deg,imu_lost_s" : "") << '\n';
+      << metricsHeader() << ",k_q,k_w,rate_hz,duration_s" << (csm ? ',' + csmMetricsHeader() : "")
+      << '\n';
   for (const SummaryRow& r : rows) {
     const ControllerConfig& c = r.controller;
     out << r.run << ',' << name(c.error) << ',' << onOff(c.feedback_linearization) << ','

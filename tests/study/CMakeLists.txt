@@ -18,6 +18,14 @@ foreach(mode same kill differ)
   set_tests_properties(study_sweep_mpi_${mode} PROPERTIES SKIP_RETURN_CODE 77)
 endforeach()
 
+# The csm vehicle's sweep; its mpi mode skipped (77) where OpenMPI is not installed.
+foreach(mode samples mpi)
+  add_test(NAME study_sweep_csm_${mode}
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_sweep_csm.sh ${mode} $<TARGET_FILE:acs-sweep>
+            $<TARGET_FILE:acs-trials>)
+  set_tests_properties(study_sweep_csm_${mode} PROPERTIES SKIP_RETURN_CODE 77)
+endforeach()
+
 # One test per folder layout, so that CTest can run them side by side.
 foreach(mode trials configs sweep dispersion csm errors)
   add_test(NAME study_plots_${mode}

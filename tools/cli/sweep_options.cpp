@@ -12,6 +12,7 @@
 #include <iostream>
 #include <thread>
 
+#include "acs/csm_vehicle.hpp"
 #include "acs/sim/trial_csv.hpp"
 #include "acs/so3.hpp"
 #include "options.hpp"
@@ -262,11 +263,14 @@ struct SweepFlags {
   CLI::Option* grid = nullptr;
   CLI::Option* sampleOption = nullptr;
   CLI::Option* file = nullptr;
+  CLI::Option* duration = nullptr;
+  std::vector<CLI::Option*> dispersions;
 };
 
 void addSweepFlags(CLI::App& app, SweepFlags& f, SweepRequest& request) {
+  addVehicleFlags(app, f.controller);
   addControllerFlags(app, f.controller, true);
-  addTimingFlags(app, f.trial);  // the targets come from the sampler
+  f.duration = addTimingFlags(app, f.trial);  // the targets come from the sampler
   CLI::Option* samples =
       app.add_option("--samples", f.sample_count, "Random targets, uniform on SO(3)")
           ->check(tools::wholeNumberIn(1, 100000000))
@@ -283,13 +287,13 @@ void addSweepFlags(CLI::App& app, SweepFlags& f, SweepRequest& request) {
       ->check(tools::numberIn(0.1, 90.0, true))
       ->needs(f.grid)
       ->capture_default_str();
-  const std::vector<CLI::Option*> dispersions = addDispersionFlags(app, f.dispersion);
+  f.dispersions = addDispersionFlags(app, f.dispersion);
   f.file = app.add_option("--dispersions", f.dispersion_file,
                           "Read the dispersion set from FILE (TOML or INI: key = value, the keys "
                           "being the dispersion flags without --) instead of flags")
                ->check(tools::nonEmptyPath())
                ->type_name("FILE");
-  for (CLI::Option* o : dispersions) {
+  for (CLI::Option* o : f.dispersions) {
     f.file->excludes(o);
   }
   f.sampleOption = app.add_option("--sample", f.sample,
@@ -316,8 +320,41 @@ std::vector<std::string> commandWords(const CLI::App& app, const SweepFlags& f) 
   return words;
 }
 
+// What --vehicle csm cannot take: its window is per sample, and it flies the real vehicle
+// from rest at the identity, undispersed; "" when nothing of that was given.
+std::string csmRefusal(const SweepFlags& f) {
+  if (f.duration->count() > 0) {
+    return "--duration does not apply to --vehicle csm: each sample's window is its slew "
+           "(angle / rate + rate / acceleration) plus " +
+           human(kCsmSettleS) + " s";
+  }
+  std::vector<CLI::Option*> undispersed = f.dispersions;
+  undispersed.push_back(f.file);
+  for (const CLI::Option* o : undispersed) {
+    if (o->count() > 0) {
+      return o->get_name() +
+             " does not apply to --vehicle csm: its sweep flies the csm's own inertia from rest "
+             "at the identity";
+    }
+  }
+  return {};
+}
+
+// The component configuration a vehicle's component accepts.
+bool accepted(const ComponentConfig& c, bool csm) {
+  return csm ? CsmDapComponent().configure(c) == Status::Ok
+             : AttitudeControlComponent().configure(c) == Status::Ok;
+}
+
 // The checks CLI11 cannot make, the dispersion file, and the command; "" when all is well.
 std::string checkSweep(const CLI::App& app, SweepFlags& f, SweepRequest& request) {
+  const bool csm = f.controller.vehicle == VehicleChoice::Csm;
+  if (std::string e = csm ? csmRefusal(f) : std::string(); !e.empty()) {
+    return e;
+  }
+  if (std::string e = applyVehicle(app, f.controller, &f.trial); !e.empty()) {
+    return e;
+  }
   if (std::string e = f.trial.timingError(); !e.empty()) {
     return e;
   }
@@ -341,11 +378,13 @@ std::string checkSweep(const CLI::App& app, SweepFlags& f, SweepRequest& request
   SweepPlan& plan = request.plan;
   for (ErrorKind kind : f.controller.errorKinds()) {
     plan.configs.push_back(f.controller.component(kind));
-    if (AttitudeControlComponent().configure(plan.configs.back()) != Status::Ok) {
+    if (!accepted(plan.configs.back(), csm)) {
       return "the controller configuration was rejected";
     }
   }
   plan.timing = f.trial.timing();
+  plan.csm = csm;
+  plan.platform_321 = f.controller.platform_321;
   plan.design.grid_divisions = f.grid->count() > 0 ? static_cast<int>(std::lround(divisions)) : 0;
   plan.design.random_count = f.sample_count;
   plan.design.dispersions = f.dispersion.dispersions();
@@ -371,7 +410,8 @@ std::optional<int> parseSweep(int argc, char** argv, bool root, SweepRequest& re
       "Sweeps the closed loop of acs-trials over many step targets on SO(3): uniform "
       "random (--samples, --seed) or a grid of rotation angle x pitch (--grid); both "
       "error kinds by default; the plant's inertia, initial attitude and rate dispersed as "
-      "asked; every core, and every rank under mpirun or srun."};
+      "asked; every core, and every rank under mpirun or srun. --vehicle csm flies each "
+      "target as the csm slew of acs-trials --vehicle csm, in a window of its own."};
   app.name("acs-sweep");
   SweepFlags flags;
   request.jobs = defaultJobs();

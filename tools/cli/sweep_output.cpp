@@ -32,10 +32,16 @@ bool converged(const sim::Metrics& m) {
   return m.settle_s.has_value() && m.final_error_deg < kConvergedErrorDeg;
 }
 
-SweepCsv::SweepCsv(std::ostream& out, const std::vector<ComponentConfig>& configs, bool drawn)
-    : out_(out), configs_(configs), drawn_(drawn) {
+SweepCsv::SweepCsv(std::ostream& out, const SweepPlan& plan)
+    : out_(out),
+      configs_(plan.configs),
+      csm_(plan.csm),
+      drawn_(plan.design.dispersions.beyondTargets()) {
   out_ << "sample,error,qdw,qdx,qdy,qdz,target_roll_deg,target_pitch_deg,target_yaw_deg,"
        << sim::metricsHeader() << ",converged";
+  if (csm_) {
+    out_ << ",duration_s," << sim::csmMetricsHeader();
+  }
   if (drawn_) {
     out_ << ",q0w,q0x,q0y,q0z,w0x,w0y,w0z,Jxx,Jyy,Jzz,Jxy,Jxz,Jyz,inertia_redraws";
   }
@@ -52,6 +58,9 @@ void SweepCsv::rows(const SampleRecord& r) {
          << sim::exact(q.z()) << ',' << sim::exact(e.roll * kDegPerRad) << ','
          << sim::exact(e.pitch * kDegPerRad) << ',' << sim::exact(e.yaw * kDegPerRad) << ','
          << sim::metricsCsv(m) << ',' << (converged(m) ? 1 : 0);
+    if (csm_) {
+      out_ << ',' << sim::exact(r.duration_s) << ',' << sim::csmMetricsCsv(r.csm[k]);
+    }
     if (drawn_) {
       writeAll(out_, r.q_NB_0);
       writeAll(out_, r.omega_BN_B_0);

@@ -18,17 +18,19 @@ namespace acs::tools {
 //! Settled, and the final error below 0.1°.
 bool converged(const sim::Metrics& m);
 
-//! sweep.csv: the header at construction, then a record's rows (one per error kind). With
-//! `drawn`, each row ends with the sample's drawn plant: q0w…q0z, w0x…w0z [rad/s],
-//! Jxx, Jyy, Jzz, Jxy, Jxz, Jyz [kg·m²] and inertia_redraws.
+//! sweep.csv: the header at construction, then a record's rows (one per error kind). For the
+//! csm, each row ends with duration_s and the csm's own columns (propellant_kg, firings,
+//! max_mga_deg, imu_lost_s); when the plan draws more than targets, with the sample's drawn
+//! plant: q0w…q0z, w0x…w0z [rad/s], Jxx, Jyy, Jzz, Jxy, Jxz, Jyz [kg·m²] and inertia_redraws.
 class SweepCsv {
  public:
-  SweepCsv(std::ostream& out, const std::vector<ComponentConfig>& configs, bool drawn);
+  SweepCsv(std::ostream& out, const SweepPlan& plan);
   void rows(const SampleRecord& record);
 
  private:
   std::ostream& out_;
   const std::vector<ComponentConfig>& configs_;
+  bool csm_;
   bool drawn_;
 };
 

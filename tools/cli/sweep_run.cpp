@@ -61,8 +61,13 @@ std::string describe(const SampleRecord& r, const SweepPlan& plan) {
     return sample + ": no physical inertia tensor in " + std::to_string(sim::kMaxInertiaDraws) +
            " draws";
   }
-  return sample + " (" + sim::name(plan.configs[r.failed_kind].controller.error) +
-         "): the component did not answer the state of step " + std::to_string(r.failed_step);
+  const std::string kind =
+      sample + " (" + sim::name(plan.configs[r.failed_kind].controller.error) + "): ";
+  if (r.failure == SampleFailure::Diverged) {
+    return kind + "the csm plant refused a jet command at step " + std::to_string(r.failed_step) +
+           " (--sample " + std::to_string(r.index + 1) + " names the jet)";
+  }
+  return kind + "the component did not answer the state of step " + std::to_string(r.failed_step);
 }
 
 // The records of chunk c, one of this rank's, from its workers.
@@ -86,8 +91,7 @@ class RecordSink {
       : request_(request), summary_(request.plan.configs.size()) {
     if (!request.out.empty()) {
       file_.emplace(fs::path(request.out) / "sweep.csv");
-      csv_.emplace(file_->stream(), request.plan.configs,
-                   request.plan.design.dispersions.beyondTargets());
+      csv_.emplace(file_->stream(), request.plan);
     }
   }
 
@@ -217,10 +221,8 @@ std::string commitSample(const SweepRequest& request, const SampleRecord& r,
   std::string e =
       writeFile(dir / "summary.csv", [&](std::ostream& out) { sim::writeSummaryCsv(out, rows); });
   if (e.empty()) {
-    e = writeFile(dir / "sweep.csv", [&](std::ostream& out) {
-      const SweepPlan& plan = request.plan;
-      SweepCsv(out, plan.configs, plan.design.dispersions.beyondTargets()).rows(r);
-    });
+    e = writeFile(dir / "sweep.csv",
+                  [&](std::ostream& out) { SweepCsv(out, request.plan).rows(r); });
   }
   return e;
 }
@@ -243,7 +245,8 @@ SweepOutcome runOne(const SweepRequest& request) {
   for (std::size_t k = 0; k < plan.configs.size(); ++k) {
     outcome.sample_rows.push_back(
         sim::SummaryRow{run, plan.configs[k].controller, toEuler321(targetOf(r)), r.metrics[k],
-                        plan.timing, std::nullopt});  // the sweep flies the ideal vehicle
+                        windowOf(plan, targetOf(r)),
+                        plan.csm ? std::optional<sim::CsmMetrics>(r.csm[k]) : std::nullopt});
   }
   if (request.out.empty()) {
     return outcome;
@@ -291,13 +294,19 @@ int reportSweep(const SweepRequest& request, const SweepOutcome& outcome, SweepW
   const std::string jobs =
       (world.distributed() ? std::to_string(world.ranks()) + " ranks x " : std::string()) +
       std::to_string(request.jobs) + " jobs";
-  std::printf(
-      "%llu trials (%llu targets x %zu error kinds, %g s at %g Hz) in %.2f s with %s: "
-      "%.0f trials/s\n",
-      static_cast<unsigned long long>(trials),
-      static_cast<unsigned long long>(outcome.summary.samples()), plan.configs.size(),
-      plan.timing.duration_s, plan.timing.rate_hz, outcome.elapsed_s, jobs.c_str(),
-      static_cast<double>(trials) / outcome.elapsed_s);
+  char window[96];
+  if (plan.csm) {
+    std::snprintf(window, sizeof window, "csm, each its slew + %g s at %g Hz", kCsmSettleS,
+                  plan.timing.rate_hz);
+  } else {
+    std::snprintf(window, sizeof window, "%g s at %g Hz", plan.timing.duration_s,
+                  plan.timing.rate_hz);
+  }
+  std::printf("%llu trials (%llu targets x %zu error kinds, %s) in %.2f s with %s: %.0f trials/s\n",
+              static_cast<unsigned long long>(trials),
+              static_cast<unsigned long long>(outcome.summary.samples()), plan.configs.size(),
+              window, outcome.elapsed_s, jobs.c_str(),
+              static_cast<double>(trials) / outcome.elapsed_s);
   return world.finish(exit_code::kOk);
 }
 

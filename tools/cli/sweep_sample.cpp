@@ -1,26 +1,80 @@
 #include "sweep_sample.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <iterator>
 #include <string>
 
+#include "acs/csm_vehicle.hpp"
 #include "acs/sim/direct_link.hpp"
 #include "acs/sim/trial.hpp"
 #include "acs/so3.hpp"
 
 namespace acs::tools {
 
+//! One error kind's component and link, and how it flies a sample's trial.
 struct SampleRunner::KindLoop {
-  explicit KindLoop(const ComponentConfig& config) { component.configure(config); }
-  AttitudeControlComponent component;
-  sim::DirectLink<AttitudeControlComponent> link{component};
+  virtual ~KindLoop() = default;
+  virtual sim::TrialResult fly(std::uint32_t run, const sim::RunSpec& spec,
+                               const sim::Timing& timing, std::ostream* csv,
+                               const sim::SampleDraw& draw) = 0;
 };
+
+namespace {
+
+template <class Component>
+struct ComponentLoop : SampleRunner::KindLoop {
+  explicit ComponentLoop(const ComponentConfig& config) { component.configure(config); }
+  Component component;
+  sim::DirectLink<Component> link{component};
+};
+
+// The ideal vehicle from the sample's drawn state and inertia.
+struct IdealLoop final : ComponentLoop<AttitudeControlComponent> {
+  using ComponentLoop::ComponentLoop;
+  sim::TrialResult fly(std::uint32_t run, const sim::RunSpec& spec, const sim::Timing& timing,
+                       std::ostream* csv, const sim::SampleDraw& draw) override {
+    return sim::runTrial(link, run, spec, timing, csv, draw.initial, draw.inertia.J_B);
+  }
+};
+
+// The csm vehicle as acs-trials flies it: the study's plant at the platform alignment.
+struct CsmLoop final : ComponentLoop<CsmDapComponent> {
+  CsmLoop(const ComponentConfig& config, const Euler321& platform_321)
+      : ComponentLoop(config), platform_321_(platform_321) {}
+  sim::TrialResult fly(std::uint32_t run, const sim::RunSpec& spec, const sim::Timing& timing,
+                       std::ostream* csv, const sim::SampleDraw&) override {
+    sim::CsmPlant plant = sim::trialPlant<sim::CsmPlant>(platform_321_);
+    return sim::runTrial(link, plant, run, spec, timing, csv);
+  }
+
+ private:
+  Euler321 platform_321_;
+};
+
+}  // namespace
 
 Quat targetOf(const SampleRecord& r) { return Quat(r.q_ND[0], r.q_ND[1], r.q_ND[2], r.q_ND[3]); }
 
+sim::Timing windowOf(const SweepPlan& plan, const Quat& q_ND) {
+  if (!plan.csm) {
+    return plan.timing;
+  }
+  const ReferenceConfig& slew = plan.configs.front().reference;
+  const double angle = angleBetween(Quat::Identity(), q_ND);
+  const double seconds =
+      angle / slew.slew_rate_max + slew.slew_rate_max / slew.slew_accel_max + kCsmSettleS;
+  const double periods = std::ceil(seconds * plan.timing.rate_hz);
+  return sim::Timing{plan.timing.rate_hz, periods / plan.timing.rate_hz};
+}
+
 SampleRunner::SampleRunner(const SweepPlan& plan) : plan_(plan) {
   for (const ComponentConfig& c : plan.configs) {
-    loops_.push_back(std::make_unique<KindLoop>(c));
+    if (plan.csm) {
+      loops_.push_back(std::make_unique<CsmLoop>(c, plan.platform_321));
+    } else {
+      loops_.push_back(std::make_unique<IdealLoop>(c));
+    }
   }
 }
 
@@ -61,13 +115,15 @@ SampleRecord SampleRunner::run(std::uint64_t index,
   }
   const sim::RunSpec spec{
       "sample" + std::to_string(index + 1), toEuler321(draw.q_ND), draw.q_ND, {}};
+  const sim::Timing window = windowOf(plan_, draw.q_ND);
+  r.duration_s = window.duration_s;
   for (std::size_t k = 0; k < loops_.size(); ++k) {
     const sim::TrialResult t =
-        sim::runTrial(loops_[k]->link, static_cast<std::uint32_t>(index + 1), spec, plan_.timing,
-                      csv[k], draw.initial, draw.inertia.J_B);
+        loops_[k]->fly(static_cast<std::uint32_t>(index + 1), spec, window, csv[k], draw);
     r.metrics[k] = t.metrics;
+    r.csm[k] = t.csm.value_or(sim::CsmMetrics{});
     if (!t.outcome.completed) {
-      r.failure = SampleFailure::Stalled;
+      r.failure = t.outcome.diverged ? SampleFailure::Diverged : SampleFailure::Stalled;
       r.failed_kind = static_cast<std::uint8_t>(k);
       r.failed_step = t.outcome.steps;
       return r;

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "acs/component.hpp"
+#include "acs/sim/csm_plant.hpp"
 #include "acs/sim/dispersions.hpp"
 #include "acs/sim/metrics.hpp"
 #include "acs/sim/scenario.hpp"
@@ -19,9 +20,19 @@ namespace acs::tools {
 //! What every worker, on every rank, needs to run any sample.
 struct SweepPlan {
   std::vector<ComponentConfig> configs;  //!< one per error kind, in sweep.csv's row order
-  sim::Timing timing;
+  sim::Timing timing;  //!< for the csm, the rate only: each sample has its own window
   sim::SweepDesign design;
+  bool csm = false;  //!< the csm vehicle (jets, IMU, DAP) at its platform alignment, from rest
+  Euler321 platform_321{0.0, 0.0, 0.0};  //!< [rad] csm: the IMU's alignment q_NP
 };
+
+//! [s] The csm window's margin past its slew, for the DAP to settle.
+constexpr double kCsmSettleS = 60.0;
+
+//! A sample's window: the plan's for the ideal vehicle; for the csm, the slew to q_ND from the
+//! identity (angle / rate + rate / acceleration, which bounds the trapezoid and the triangle)
+//! plus kCsmSettleS, rounded up to the control period.
+sim::Timing windowOf(const SweepPlan& plan, const Quat& q_ND);
 
 constexpr std::size_t kMaxKinds = 2;
 
@@ -29,6 +40,7 @@ enum class SampleFailure : std::uint8_t {
   None,
   NoPhysicalInertia,  //!< every inertia draw was unphysical
   Stalled,            //!< the component did not answer a state
+  Diverged,           //!< the csm plant refused a jet command
 };
 
 //! One sample's draws and outcomes. Plain data (trivially copyable), so it travels between
@@ -37,19 +49,22 @@ struct SampleRecord {
   std::uint64_t index = 0;  //!< from 0; sweep.csv's `sample` is index + 1
   SampleFailure failure = SampleFailure::None;
   std::uint8_t failed_kind = 0;   //!< position in SweepPlan::configs, when Stalled
-  std::uint64_t failed_step = 0;  //!< the step the component did not answer, when Stalled
+  std::uint64_t failed_step = 0;  //!< the step the trial stopped at, when Stalled or Diverged
   std::uint32_t inertia_redraws = 0;
   double q_ND[4] = {};
   double q_NB_0[4] = {};
   double omega_BN_B_0[3] = {};  //!< [rad/s]
   double J_B[6] = {};           //!< [kg·m²]
+  double duration_s = 0.0;      //!< [s] the window of its trials
   sim::Metrics metrics[kMaxKinds] = {};
+  sim::CsmMetrics csm[kMaxKinds] = {};  //!< the csm vehicle's own figures; zero for the ideal
 };
 static_assert(std::is_trivially_copyable_v<SampleRecord>, "records are sent as bytes");
 
 Quat targetOf(const SampleRecord& r);
 
-//! Runs samples: one component and direct link per error kind, reused (a fresh run number
+//! Runs samples: one component (the ideal vehicle's or the csm's) and direct link per error
+//! kind, reused (a fresh run number
 //! resets the component, so no trial sees another's history). One per thread.
 class SampleRunner {
  public:
@@ -61,8 +76,9 @@ class SampleRunner {
   //! Sample `index`; with `csv`, each kind's trial CSV goes to csv[kind] as well.
   SampleRecord run(std::uint64_t index, const std::array<std::ostream*, kMaxKinds>& csv = {});
 
+  struct KindLoop;  //!< one error kind's component, link and vehicle
+
  private:
-  struct KindLoop;
   const SweepPlan& plan_;
   std::vector<std::unique_ptr<KindLoop>> loops_;
 };

@@ -25,6 +25,11 @@ std::string configurationName(const ControllerConfig& c);
 std::string metricsHeader();
 std::string metricsCsv(const Metrics& m);
 
+//! The CSM's own columns: header, and one run's values (an empty cell when the IMU kept the
+//! platform).
+std::string csmMetricsHeader();
+std::string csmMetricsCsv(const CsmMetrics& m);
+
 struct SummaryRow {
   std::string run;
   ControllerConfig controller;

@@ -1,0 +1,103 @@
+#!/usr/bin/env bash
+# acs-sweep --vehicle csm, on short windows (2 deg/s slews at 0.2 deg/s²):
+#   samples — sweep.csv's csm columns; each window its slew plus the settling time; --jobs 1
+#             and 2 byte-identical; --sample i equal to row i and its trials as long as the
+#             window; a row equal to acs-trials --vehicle csm on the same target, window and
+#             platform; the flags that do not apply to the csm refused in one line;
+#   mpi     — mpirun -np 1, 2 and 3 byte-identical to --jobs 1 (real OpenMPI, oversubscribed).
+#   test_sweep_csm.sh samples|mpi ACS_SWEEP ACS_TRIALS
+set -euo pipefail
+mode=$1
+bin=$2
+trials=$3
+source "$(dirname "$0")/../cli/bad_input.sh"
+rate=2
+accel=0.2
+flags=(--vehicle csm --samples 6 --seed 3 --slew-rate-deg-s "$rate" --slew-accel-deg-s2 "$accel")
+
+"$bin" "${flags[@]}" --jobs 1 --out "$out/j1" >"$out/j1.txt"
+csv=$out/j1/sweep.csv
+
+if [ "$mode" = mpi ]; then
+  command -v mpirun >/dev/null || acs_require_or_skip mpirun
+  if [ "$(id -u)" -eq 0 ]; then
+    export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
+  fi
+  for np in 1 2 3; do
+    env "ASAN_OPTIONS=${ASAN_OPTIONS:+$ASAN_OPTIONS:}detect_leaks=0" \
+      mpirun --oversubscribe --mca btl self,vader -np "$np" \
+      "$bin" "${flags[@]}" --jobs 1 --out "$out/np$np" >/dev/null
+    cmp "$csv" "$out/np$np/sweep.csv" || fail "mpirun -np $np differs from --jobs 1"
+  done
+  echo "acs-sweep --vehicle csm under mpirun: all checks passed"
+  exit 0
+fi
+
+[ "$(head -1 "$csv")" = "sample,error,qdw,qdx,qdy,qdz,target_roll_deg,target_pitch_deg,target_yaw_deg,initial_angle_deg,final_error_deg,settle_s,path_ratio,max_deviation_deg,peak_torque_Nm,effort,converged,duration_s,propellant_kg,firings,max_mga_deg,imu_lost_s" ] ||
+  fail "bad csm sweep.csv header: $(head -1 "$csv")"
+[ "$(wc -l <"$csv")" -eq 13 ] || fail "not 6 samples x 2 laws in $csv"
+awk -F, 'NR>1 && NF!=22 { exit 1 }' "$csv" || fail "a csm row without 22 columns"
+# The window: angle / rate + rate / acceleration + 60 s, rounded up to the 0.1 s DAP period.
+awk -F, -v r="$rate" -v a="$accel" \
+  'NR>1 { w = $10 / r + r / a + 60; want = int(w * 10); if (want < w * 10 - 1e-9) want += 1
+          if ($18 - want / 10 > 1e-9 || want / 10 - $18 > 1e-9) { print "row " NR ": " $18 " not " want / 10; exit 1 } }' \
+  "$csv" || fail "a window is not the slew plus 60 s"
+# Every settled trial settled inside its window, and the jets fired.
+awk -F, 'NR>1 && ($12 != "" && $12 > $18 || $20 < 1 || $19 <= 0) { exit 1 }' "$csv" ||
+  fail "a row settled past its window, or flew without firing"
+grep -q "csm, each its slew + 60 s at 10 Hz" "$out/j1.txt" || fail "the summary does not state the window"
+
+"$bin" "${flags[@]}" --jobs 2 --out "$out/j2" >/dev/null
+cmp "$csv" "$out/j2/sweep.csv" || fail "--jobs 1 and 2 differ"
+
+for i in 1 4 6; do
+  "$bin" "${flags[@]}" --sample "$i" --out "$out/s$i" >/dev/null
+  [ "$(grep "^$i," "$csv")" = "$(tail -n +2 "$out/s$i/sweep.csv")" ] ||
+    fail "--sample $i does not reproduce its rows of the sweep"
+  steps=$(awk -F, -v i="$i" '$1 == i { printf "%d", $18 * 10 + 0.5; exit }' "$csv")
+  for kind in euler manifold; do
+    [ "$(wc -l <"$out/s$i/$kind/sample$i.csv")" -eq $((steps + 2)) ] ||
+      fail "sample$i.csv ($kind) does not span its window of $steps periods"
+  done
+done
+
+# The same target, window and platform through acs-trials: the same final error, propellant
+# and firings (the target travels as printed Euler angles, so to rounding).
+agree() {
+  local dir=$1 row target duration
+  shift
+  "$bin" "${flags[@]}" "$@" --out "$out/$dir" >/dev/null
+  row=$(grep '^2,euler,' "$out/$dir/sweep.csv")
+  target=$(cut -d, -f7-9 <<<"$row")
+  duration=$(cut -d, -f18 <<<"$row")
+  "$trials" --vehicle csm --slew-rate-deg-s "$rate" --slew-accel-deg-s2 "$accel" "$@" \
+    --target-euler-deg "$target" --duration "$duration" --out "$out/$dir-trials" >/dev/null
+  for kind in euler manifold; do
+    awk -F, -v kind="$kind" '
+      function off(a, b, tol) { return a - b > tol || b - a > tol }
+      FNR == 1 { next }
+      NR == FNR && $1 == 2 && $2 == kind { e = $11; p = $19; f = $20; seen = 1 }
+      NR != FNR && $2 == kind { if (!seen || off($10, e, 1e-9) || off($20, p, 1e-9 * p) || $21 != f) exit 1; ok = 1 }
+      END { exit !ok }' "$out/$dir/sweep.csv" "$out/$dir-trials/summary.csv" ||
+      fail "sample 2 ($kind, $*) differs from acs-trials --vehicle csm on its target"
+  done
+}
+agree nominal
+agree realigned --platform-euler-deg -40,10,26
+cmp -s "$out/nominal/sweep.csv" "$out/realigned/sweep.csv" && fail "--platform-euler-deg changed nothing"
+
+# What the csm sweep does not take, and what it bounds as acs-trials does.
+check_bad "^acs-sweep: --duration does not apply to --vehicle csm: each sample's window is its slew" \
+  --vehicle csm --duration 10
+check_bad "^acs-sweep: --inertia-moment-scatter does not apply to --vehicle csm" \
+  --vehicle csm --inertia-moment-scatter 0.1
+check_bad "^acs-sweep: --initial-rate-deg-s does not apply to --vehicle csm" --vehicle csm --initial-rate-deg-s 1
+printf 'inertia-axis-deg = 1\n' >"$out/set.toml"
+check_bad "^acs-sweep: --dispersions does not apply to --vehicle csm" --vehicle csm --dispersions "$out/set.toml"
+check_bad "^acs-sweep: --gains does not apply to --vehicle csm" --vehicle csm --gains scalar
+check_bad "^acs-sweep: --vehicle csm runs at 10 Hz" --vehicle csm --rate 50
+check_bad "^acs-sweep: --slew-rate-deg-s 5 is above 2, the fastest csm slew" --vehicle csm --slew-rate-deg-s 5
+check_bad "^acs-sweep: --platform-euler-deg needs --vehicle csm" --platform-euler-deg 0,10,0
+check_bad "platform-euler-deg: .*0,95,0" --vehicle csm --platform-euler-deg 0,95,0
+check_bad "vehicle: 'lm' is not one of ideal|csm" --vehicle lm
+echo "acs-sweep --vehicle csm: all checks passed"
