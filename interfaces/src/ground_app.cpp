@@ -81,7 +81,7 @@ GroundOutcome runGround(const GroundOptions& o, const volatile std::sig_atomic_t
   if (o.record) {
     recorder = std::make_unique<McapWriter>(*o.record, "acs-ground");
     if (!recorder->ok()) {
-      return {GroundEnd::Failed, recorder->error()};
+      return {recorder->existed() ? GroundEnd::BadInput : GroundEnd::Failed, recorder->error()};
     }
   }
   Feed feed(*dictionary, o.feed, recorder.get());

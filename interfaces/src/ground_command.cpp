@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <set>
 
 #include "acs/units.hpp"
 
@@ -149,20 +150,6 @@ std::string parseEvents(const json& events, std::vector<EventSpec>& out) {
   return {};
 }
 
-std::optional<json> parseJson(std::string_view text, std::string* error) {
-  try {
-    return json::parse(text.begin(), text.end());
-  } catch (const json::exception& e) {
-    // A syntax error or a number beyond the doubles: "[json.exception.parse_error.101] parse
-    // error at line 1, …", "[json.exception.out_of_range.406] number overflow …". Keep the
-    // text after the bracket.
-    const std::string what = e.what();
-    const std::size_t at = what.find("] ");
-    *error = "not JSON: " + (at == std::string::npos ? what : what.substr(at + 2));
-    return std::nullopt;
-  }
-}
-
 // One named argument's value in the dictionary's unit; "" or why not.
 std::string argumentValue(const ArgumentSpec& spec, const json& v, double& out) {
   const std::string deg = degreeForm(spec.unit);
@@ -267,6 +254,52 @@ DecodedCommand failed(std::string error) { return DecodedCommand{std::nullopt, s
 
 }  // namespace
 
+std::optional<json> readJson(std::string_view text, std::string* error) {
+  // Each open object's keys, innermost last: a key given twice would have one value silently
+  // win. Past the depth limit nothing more is built, so nothing recurses that deep.
+  std::vector<std::set<std::string>> keys;
+  std::size_t open = 0;  // arrays and objects open
+  std::string problem;
+  const json::parser_callback_t check = [&](int, json::parse_event_t event, json& parsed) {
+    using Event = json::parse_event_t;
+    if (!problem.empty()) {
+      return false;
+    }
+    if (event == Event::object_start || event == Event::array_start) {
+      if (++open > kMaxJsonDepth) {
+        problem = "nested deeper than " + std::to_string(kMaxJsonDepth) + " levels";
+      }
+      if (event == Event::object_start) {
+        keys.emplace_back();
+      }
+    } else if (event == Event::object_end || event == Event::array_end) {
+      --open;
+      if (event == Event::object_end) {
+        keys.pop_back();
+      }
+    } else if (event == Event::key && !keys.back().insert(parsed.get<std::string>()).second) {
+      problem = "key " + parsed.dump(-1, ' ', false, json::error_handler_t::replace) +
+                " given twice in one object";
+    }
+    return problem.empty();
+  };
+  try {
+    json j = json::parse(text.begin(), text.end(), check);
+    if (problem.empty()) {
+      return j;
+    }
+    *error = "not accepted JSON: " + problem;
+  } catch (const json::exception& e) {
+    // A syntax error or a number beyond the doubles: "[json.exception.parse_error.101] parse
+    // error at line 1, …", "[json.exception.out_of_range.406] number overflow …". Keep the
+    // text after the bracket.
+    const std::string what = e.what();
+    const std::size_t at = what.find("] ");
+    *error = "not JSON: " + (at == std::string::npos ? what : what.substr(at + 2));
+  }
+  return std::nullopt;
+}
+
 std::string ArgumentSpec::rangeText() const {
   if (!min && !max) {
     return "any finite number";
@@ -284,7 +317,7 @@ std::optional<Dictionary> Dictionary::parse(std::string_view text, std::string* 
     return fail("larger than " + std::to_string(kMaxDictionary) + " bytes");
   }
   std::string parseError;
-  const std::optional<json> root = parseJson(text, &parseError);
+  const std::optional<json> root = readJson(text, &parseError);
   if (!root) {
     return fail(parseError);
   }
@@ -353,7 +386,7 @@ DecodedCommand decodeCommand(std::string_view body, const Dictionary& dictionary
     return failed("a command body is at most " + std::to_string(kMaxCommandBody) + " bytes");
   }
   std::string error;
-  const std::optional<json> root = parseJson(body, &error);
+  const std::optional<json> root = readJson(body, &error);
   if (!root) {
     return failed(error);
   }

@@ -1,6 +1,7 @@
 #include "acs/bus/ground_mcap.hpp"
 
-#include <array>
+#include <unistd.h>
+
 #include <cerrno>
 #include <cstring>
 #include <system_error>
@@ -25,18 +26,6 @@ enum Op : std::uint8_t {
   kDataEnd = 0x0F,
 };
 constexpr std::uint64_t kMaxRecord = 1ULL << 30;  // a larger record is refused, not allocated
-
-std::array<std::uint32_t, 256> crcTable() {
-  std::array<std::uint32_t, 256> t{};
-  for (std::uint32_t i = 0; i < 256; ++i) {
-    std::uint32_t c = i;
-    for (int k = 0; k < 8; ++k) {
-      c = (c & 1U) != 0 ? 0xEDB88320U ^ (c >> 1) : c >> 1;
-    }
-    t[i] = c;
-  }
-  return t;
-}
 
 // Little-endian fields, as MCAP stores them.
 template <class T>
@@ -83,41 +72,53 @@ struct Cursor {
 
 }  // namespace
 
-std::uint32_t crc32(std::string_view bytes, std::uint32_t crc) {
-  static const std::array<std::uint32_t, 256> table = crcTable();
-  std::uint32_t c = crc ^ 0xFFFFFFFFU;
-  for (const char b : bytes) {
-    c = table[(c ^ static_cast<unsigned char>(b)) & 0xFFU] ^ (c >> 8);
-  }
-  return c ^ 0xFFFFFFFFU;
-}
-
 // ---- Writer ---------------------------------------------------------------------------------
 
 McapWriter::McapWriter(fs::path path, const std::string& library)
     : path_(std::move(path)), partial_(path_.string() + ".partial") {
   std::error_code ec;
-  if (fs::is_directory(path_, ec)) {
-    error_ = "cannot write " + path_.string() + ": it is a folder";
+  if (fs::exists(fs::symlink_status(path_, ec))) {
+    existed_ = true;
+    error_ = path_.string() + (fs::is_directory(path_, ec) ? " is a folder" : " exists") +
+             ": a recording never replaces a file; name a new one";
     return;
   }
-  errno = 0;
-  out_.open(partial_, std::ios::binary | std::ios::trunc);
+  // "x" is O_EXCL: two bridges never write one file, and a crashed one's stays as it was.
+  out_ = std::fopen(partial_.c_str(), "wbx");
+  if (out_ == nullptr) {
+    existed_ = errno == EEXIST;
+    error_ = existed_ ? partial_.string() +
+                            " exists: another bridge records to it, or one that crashed left it "
+                            "(it stays readable); move it away or name a new file"
+                      : "cannot write " + partial_.string() + ": " + std::strerror(errno);
+    return;
+  }
   put(kMagic);
   std::string header;
   putString(header, "");  // profile: none (JSON messages with JSON Schemas need none)
   putString(header, library);
   record(kHeader, header);
-  check();
 }
 
 McapWriter::~McapWriter() { close(); }
 
+void McapWriter::fail(const std::string& what, int error_number) {
+  if (error_.empty()) {
+    error_ = what + " " + partial_.string() + ": " +
+             (error_number != 0 ? std::strerror(error_number) : "write failed");
+  }
+}
+
 void McapWriter::put(std::string_view bytes) {
-  out_.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+  if (out_ == nullptr || !ok()) {
+    return;
+  }
+  errno = 0;
+  if (std::fwrite(bytes.data(), 1, bytes.size(), out_) != bytes.size()) {
+    fail("cannot write", errno);
+  }
   offset_ += bytes.size();
-  std::uint32_t& crc = in_summary_ ? summary_crc_ : data_crc_;
-  crc = crc32(bytes, crc);
+  (in_summary_ ? summary_crc_ : data_crc_).process_bytes(bytes.data(), bytes.size());
 }
 
 void McapWriter::record(std::uint8_t opcode, const std::string& content) {
@@ -127,29 +128,20 @@ void McapWriter::record(std::uint8_t opcode, const std::string& content) {
   put(content);
 }
 
-void McapWriter::check() {
-  if (error_.empty() && !out_) {
-    error_ = "cannot write " + partial_.string() + ": " +
-             (errno != 0 ? std::strerror(errno) : "write failed");
-  }
-}
-
 std::uint16_t McapWriter::addSchema(const std::string& name, const std::string& schema) {
-  const auto id = static_cast<std::uint16_t>(schemas_.size() + 1);  // 0 means "no schema"
-  schemas_.push_back(Schema{id, name, schema});
+  const auto id = static_cast<std::uint16_t>(schema_records_.size() + 1);  // 0: "no schema"
   std::string c;
   putLe<std::uint16_t>(c, id);
   putString(c, name);
   putString(c, "jsonschema");
   putString(c, schema);
   record(kSchema, c);
-  check();
+  schema_records_.push_back(std::move(c));
   return id;
 }
 
 std::uint16_t McapWriter::addChannel(std::uint16_t schema, const std::string& topic) {
   const auto id = static_cast<std::uint16_t>(channels_.size());
-  channels_.push_back(Channel{id, schema, topic});
   std::string c;
   putLe<std::uint16_t>(c, id);
   putLe<std::uint16_t>(c, schema);
@@ -157,7 +149,7 @@ std::uint16_t McapWriter::addChannel(std::uint16_t schema, const std::string& to
   putString(c, "json");
   putLe<std::uint32_t>(c, 0);  // metadata: an empty map
   record(kChannel, c);
-  check();
+  channels_.push_back(Channel{id, std::move(c)});
   return id;
 }
 
@@ -178,21 +170,23 @@ void McapWriter::write(std::uint16_t channel, std::uint64_t log_time_ns,
   first_ns_ = message_count_ == 0 ? log_time_ns : std::min(first_ns_, log_time_ns);
   last_ns_ = std::max(last_ns_, log_time_ns);
   ++message_count_;
-  check();
 }
 
 void McapWriter::flush() {
-  out_.flush();
-  check();
+  errno = 0;
+  if (out_ != nullptr && ok() && std::fflush(out_) != 0) {
+    fail("cannot write", errno);
+  }
 }
 
 bool McapWriter::close() {
-  if (closed_) {
+  if (closed_ || out_ == nullptr) {
+    closed_ = true;
     return ok();
   }
   closed_ = true;
   std::string end;
-  putLe<std::uint32_t>(end, data_crc_);
+  putLe<std::uint32_t>(end, data_crc_.checksum());
   record(kDataEnd, end);
   in_summary_ = true;
   const std::uint64_t summary_start = offset_;
@@ -210,30 +204,19 @@ bool McapWriter::close() {
     groups.push_back(Group{opcode, start, offset_ - start});
   };
   group(kSchema, [&] {
-    for (const Schema& s : schemas_) {
-      std::string c;
-      putLe<std::uint16_t>(c, s.id);
-      putString(c, s.name);
-      putString(c, "jsonschema");
-      putString(c, s.data);
-      record(kSchema, c);
+    for (const std::string& s : schema_records_) {
+      record(kSchema, s);
     }
   });
   group(kChannel, [&] {
     for (const Channel& ch : channels_) {
-      std::string c;
-      putLe<std::uint16_t>(c, ch.id);
-      putLe<std::uint16_t>(c, ch.schema);
-      putString(c, ch.topic);
-      putString(c, "json");
-      putLe<std::uint32_t>(c, 0);
-      record(kChannel, c);
+      record(kChannel, ch.record);
     }
   });
   group(kStatistics, [&] {
     std::string c;
     putLe<std::uint64_t>(c, message_count_);
-    putLe<std::uint16_t>(c, static_cast<std::uint16_t>(schemas_.size()));
+    putLe<std::uint16_t>(c, static_cast<std::uint16_t>(schema_records_.size()));
     putLe<std::uint32_t>(c, static_cast<std::uint32_t>(channels_.size()));
     putLe<std::uint32_t>(c, 0);  // attachments
     putLe<std::uint32_t>(c, 0);  // metadata
@@ -262,17 +245,21 @@ bool McapWriter::close() {
   putLe<std::uint64_t>(footer, summary_offset_start);
   put(footer);
   std::string crc;
-  putLe<std::uint32_t>(crc, summary_crc_);
+  putLe<std::uint32_t>(crc, summary_crc_.checksum());
   put(crc);
   put(kMagic);
-  out_.close();
-  check();
-  std::error_code ec;
+  errno = 0;
+  if (std::fclose(out_) != 0) {
+    fail("cannot write", errno);
+  }
+  out_ = nullptr;
+  // A link, not a rename: a PATH made meanwhile is kept, and the recording stays in .partial.
+  if (ok() && ::link(partial_.c_str(), path_.c_str()) != 0) {
+    error_ = "cannot move " + partial_.string() + " to " + path_.string() + ": " +
+             std::strerror(errno) + "; the recording stays in " + partial_.string();
+  }
   if (ok()) {
-    fs::rename(partial_, path_, ec);
-    if (ec) {
-      error_ = "cannot write " + path_.string() + ": " + ec.message();
-    }
+    ::unlink(partial_.c_str());
   }
   return ok();
 }
@@ -293,6 +280,7 @@ McapReader::McapReader(const fs::path& path) : path_(path.string()) {
     fail("not an MCAP file (no MCAP magic at its start)");
     return;
   }
+  crc_.process_bytes(magic.data(), magic.size());
   offset_ = magic.size();
   std::uint8_t opcode = 0;
   std::string content;
@@ -329,6 +317,10 @@ bool McapReader::readRecord(std::uint8_t& opcode, std::string& content) {
   if (!in_.read(content.data(), static_cast<std::streamsize>(length))) {
     return fail("truncated record");
   }
+  crc_before_ = crc_;
+  crc_.process_bytes(prefix, sizeof prefix);
+  crc_.process_bytes(content.data(), content.size());
+  record_start_ = offset_;
   offset_ += sizeof prefix + length;
   return true;
 }
@@ -336,6 +328,14 @@ bool McapReader::readRecord(std::uint8_t& opcode, std::string& content) {
 bool McapReader::handle(std::uint8_t opcode, const std::string& content, bool in_chunk) {
   Cursor c{content};
   switch (opcode) {
+    case kSchema: {
+      const auto id = c.le<std::uint16_t>();
+      if (!c.ok) {
+        return fail("malformed schema record");
+      }
+      schemas_[id] = content;
+      return true;
+    }
     case kChannel: {
       const auto id = c.le<std::uint16_t>();
       c.le<std::uint16_t>();  // schema: the topic says which type it is
@@ -344,6 +344,7 @@ bool McapReader::handle(std::uint8_t opcode, const std::string& content, bool in
         return fail("malformed channel record");
       }
       channels_[id] = ch;
+      channel_records_[id] = content;
       return true;
     }
     case kMessage: {
@@ -353,6 +354,7 @@ bool McapReader::handle(std::uint8_t opcode, const std::string& content, bool in
       m.log_time_ns = c.le<std::uint64_t>();
       m.publish_time_ns = c.le<std::uint64_t>();
       m.data = std::string(c.rest());
+      m.record_at = record_start_;
       const auto it = channels_.find(channel);
       if (!c.ok || it == channels_.end()) {
         return fail(c.ok ? "message on channel " + std::to_string(channel) + " before its channel"
@@ -361,16 +363,18 @@ bool McapReader::handle(std::uint8_t opcode, const std::string& content, bool in
       m.topic = it->second.topic;
       m.encoding = it->second.encoding;
       pending_.push_back(std::move(m));
+      ++counts_[channel];
+      ++messages_;
       return true;
     }
     case kChunk:
       return in_chunk ? fail("a chunk inside a chunk") : handleChunk(content);
     case kDataEnd:
+      return in_chunk ? fail("a data end inside a chunk") : dataEnd(content);
     case kFooter:
-      done_ = true;
-      return true;
+      return fail("a footer before the data end record");
     default:
-      return true;  // schemas, indexes, attachments, metadata: not needed to replay
+      return true;  // indexes, attachments, metadata: not needed to replay
   }
 }
 
@@ -379,7 +383,7 @@ bool McapReader::handleChunk(const std::string& content) {
   c.le<std::uint64_t>();  // message start time
   c.le<std::uint64_t>();  // message end time
   c.le<std::uint64_t>();  // uncompressed size
-  c.le<std::uint32_t>();  // uncompressed CRC
+  const auto crc = c.le<std::uint32_t>();
   const std::string compression = c.string();
   const std::string_view records = c.take(c.le<std::uint64_t>());
   if (!c.ok) {
@@ -387,6 +391,12 @@ bool McapReader::handleChunk(const std::string& content) {
   }
   if (!compression.empty()) {
     return fail("a " + compression + " chunk: this reader takes uncompressed files only");
+  }
+  boost::crc_32_type computed;
+  computed.process_bytes(records.data(), records.size());
+  if (crc != 0 && computed.checksum() != crc) {  // 0: the writer gave none
+    return fail("the chunk record at byte " + std::to_string(record_start_) +
+                " does not match its CRC: its records were changed after it was written");
   }
   Cursor r{records};
   while (r.ok && r.at < records.size()) {
@@ -399,6 +409,133 @@ bool McapReader::handleChunk(const std::string& content) {
       return false;
     }
   }
+  return true;
+}
+
+// The data section's CRC covers every byte before the data end record.
+bool McapReader::dataEnd(const std::string& content) {
+  Cursor c{content};
+  const auto crc = c.le<std::uint32_t>();
+  if (!c.ok) {
+    return fail("malformed data end record");
+  }
+  if (crc != 0 && crc_before_.checksum() != crc) {
+    return fail("the data end record at byte " + std::to_string(record_start_) +
+                " gives a CRC the data section does not have: a record before it was changed "
+                "after it was written");
+  }
+  summary_start_ = offset_;
+  crc_.reset();
+  // The summary and the footer, read to their end: they say what the data section holds.
+  std::uint8_t opcode = 0;
+  std::string record;
+  while (readRecord(opcode, record)) {
+    if (opcode == kFooter) {
+      return footer(record);
+    }
+    if (!summaryRecord(opcode, record)) {
+      return false;
+    }
+  }
+  return fail("the file ends after its data end without a footer");
+}
+
+bool McapReader::summaryRecord(std::uint8_t opcode, const std::string& content) {
+  const std::string where = " at byte " + std::to_string(record_start_);
+  Cursor c{content};
+  switch (opcode) {
+    case kSchema:
+    case kChannel: {
+      const auto id = c.le<std::uint16_t>();
+      const auto& data = opcode == kSchema ? schemas_ : channel_records_;
+      const auto it = data.find(id);
+      if (!c.ok || it == data.end() || it->second != content) {
+        return fail(std::string("the summary's ") + (opcode == kSchema ? "schema" : "channel") +
+                    where + " is not the data section's");
+      }
+      return true;
+    }
+    case kStatistics: {
+      const auto messages = c.le<std::uint64_t>();
+      c.le<std::uint16_t>();  // schemas
+      const auto channels = c.le<std::uint32_t>();
+      c.take(4 + 4 + 4 + 8 + 8);  // attachments, metadata, chunks, message start and end times
+      Cursor counts{c.take(c.le<std::uint32_t>())};
+      std::map<std::uint16_t, std::uint64_t> stated;
+      while (counts.ok && counts.at < counts.bytes.size()) {
+        const auto id = counts.le<std::uint16_t>();
+        const auto n = counts.le<std::uint64_t>();
+        if (n != 0) {
+          stated[id] = n;
+        }
+      }
+      if (!c.ok || !counts.ok) {
+        return fail("malformed statistics record");
+      }
+      if (messages != messages_ || channels != channels_.size() || stated != counts_) {
+        return fail("the statistics record" + where + " says " + std::to_string(messages) +
+                    " messages on " + std::to_string(channels) + " channels; the data section " +
+                    "holds " + std::to_string(messages_) + " on " +
+                    std::to_string(channels_.size()) + " (or other counts per channel)");
+      }
+      return true;
+    }
+    case kSummaryOffset: {
+      c.le<std::uint8_t>();
+      const auto start = c.le<std::uint64_t>();
+      const auto length = c.le<std::uint64_t>();
+      if (!c.ok || start < summary_start_ || length > record_start_ - start) {
+        return fail("the summary offset" + where + " points outside the summary");
+      }
+      summary_offset_start_ = summary_offset_start_ == 0 ? record_start_ : summary_offset_start_;
+      return true;
+    }
+    case kMessage:
+    case kChunk:
+    case kDataEnd:
+      return fail("a data record" + where + " after the data end");
+    default:
+      return true;  // indexes, attachments, metadata
+  }
+}
+
+// The footer names where the summary and its offsets begin; the summary CRC runs from the
+// summary's start through those two fields; the closing magic ends the file.
+bool McapReader::footer(const std::string& content) {
+  Cursor c{content};
+  const auto summary_start = c.le<std::uint64_t>();
+  const auto summary_offset_start = c.le<std::uint64_t>();
+  const auto crc = c.le<std::uint32_t>();
+  if (!c.ok || content.size() != 20) {
+    return fail("malformed footer record");
+  }
+  const bool has_summary = record_start_ > summary_start_;
+  if (summary_start != (has_summary ? summary_start_ : 0) ||
+      summary_offset_start != summary_offset_start_) {
+    return fail("the footer at byte " + std::to_string(record_start_) +
+                " says the summary starts at " + std::to_string(summary_start) +
+                " and its offsets at " + std::to_string(summary_offset_start) + "; they are at " +
+                std::to_string(has_summary ? summary_start_ : 0) + " and " +
+                std::to_string(summary_offset_start_));
+  }
+  boost::crc_32_type computed = crc_before_;
+  std::string prefix(1, static_cast<char>(kFooter));
+  putLe<std::uint64_t>(prefix, content.size());
+  computed.process_bytes(prefix.data(), prefix.size());
+  computed.process_bytes(content.data(), 16);
+  if (crc != 0 && computed.checksum() != crc) {
+    return fail("the footer at byte " + std::to_string(record_start_) +
+                " gives a summary CRC the summary does not have: it was changed after it was "
+                "written");
+  }
+  std::string magic(kMagic.size(), '\0');
+  if (size_ - offset_ != kMagic.size() ||
+      !in_.read(magic.data(), static_cast<std::streamsize>(magic.size())) || magic != kMagic) {
+    return fail("the footer is not followed by the closing MCAP magic and the end of the file");
+  }
+  offset_ = size_;
+  done_ = true;
+  complete_ = true;
   return true;
 }
 

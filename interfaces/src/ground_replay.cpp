@@ -2,6 +2,7 @@
 
 #include <chrono>
 
+#include "acs/bus/ground_command.hpp"
 #include "acs/bus/ground_mcap.hpp"
 
 namespace acs::bus {
@@ -10,32 +11,45 @@ namespace {
 
 using nlohmann::json;
 
-// A message worth playing: on one of our topics, a JSON object.
-std::optional<std::pair<TopicId, json>> playable(const McapMessage& m) {
+// A message of ours (on one of our topics, in JSON) as its topic and JSON object; nullopt
+// for another one, or, with *error naming its record, for one whose data is no such object.
+std::optional<std::pair<TopicId, json>> ours(const McapMessage& m, std::string* error) {
   const std::optional<TopicId> topic = topicByName(m.topic);
   if (!topic || m.encoding != "json") {
     return std::nullopt;
   }
-  json j = json::parse(m.data, nullptr, false);
-  if (j.is_discarded() || !j.is_object()) {
+  std::string why;
+  std::optional<json> j = readJson(m.data, &why);
+  if (j && !j->is_object()) {
+    j.reset();
+    why = "not a JSON object";
+  }
+  if (!j) {
+    *error = "message " + std::to_string(m.sequence) + " on " + m.topic + " (the record at byte " +
+             std::to_string(m.record_at) + "): " + why;
     return std::nullopt;
   }
-  return std::make_pair(*topic, std::move(j));
+  return std::make_pair(*topic, std::move(*j));
 }
 
 }  // namespace
 
 std::string Replay::check(const std::filesystem::path& path, std::uint64_t* messages) {
   McapReader reader(path);
-  std::uint64_t ours = 0;
+  std::uint64_t n = 0;
   while (const auto m = reader.next()) {
-    ours += playable(*m) ? 1 : 0;
+    std::string error;
+    if (ours(*m, &error)) {
+      ++n;
+    } else if (!error.empty()) {
+      return path.string() + ": " + error;
+    }
   }
-  *messages = ours;
+  *messages = n;
   if (!reader.ok()) {
     return reader.error();
   }
-  if (ours == 0) {
+  if (n == 0) {
     return path.string() + ": no JSON messages on the acs/ topics to replay";
   }
   return {};
@@ -60,7 +74,8 @@ void Replay::play() {
     if (!m) {
       break;
     }
-    auto message = playable(*m);
+    std::string unplayable;  // none: check() has read every message already
+    auto message = ours(*m, &unplayable);
     if (!message) {
       continue;
     }

@@ -8,6 +8,10 @@ target_compile_definitions(ground_units PRIVATE
   ACS_DICTIONARY_JSON="${CMAKE_BINARY_DIR}/console-page/dictionary.json")
 add_dependencies(ground_units acs-console-page)
 
+# The bridge's and the console's refusals at start (exit 2), with no bus and no page.
+add_test(NAME ground_flags
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_flags.sh ${CMAKE_RUNTIME_OUTPUT_DIRECTORY})
+
 # A stand-in for the FSW's command handling and events (the file says its rule), for
 # commands.test.mjs: it reports the bits it received and leaves a command unanswered (LOST).
 add_executable(ground_probe ground_probe.cpp)

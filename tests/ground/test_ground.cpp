@@ -16,6 +16,7 @@
 #include "acs/bus/ground_feed.hpp"
 #include "acs/bus/ground_json.hpp"
 #include "acs/bus/ground_mcap.hpp"
+#include "acs/bus/ground_replay.hpp"
 #include "acs/bus/wire.hpp"
 #include "acsPubSubTypes.h"
 
@@ -72,17 +73,74 @@ bool contains(const std::string& text, const std::string& part) {
 #define CHECK_CONTAINS(text, part) \
   CHECK_TEXT(contains(text, part), ("\"" + std::string(text) + "\" lacks \"" + part + "\"").c_str())
 
-// The tables built on first use (topics, schemas, the CRC table), built before any test so
-// that CppUTest's leak check does not count them against the first test that uses them.
+// The tables built on first use (topics, schemas), built before any test so that
+// CppUTest's leak check does not count them against the first test that uses them.
 const bool kTablesBuilt = [] {
   for (const bus::GroundTopic& t : bus::groundTopics()) {
     (void)bus::jsonSchema(t.id);
   }
-  return bus::crc32("") == 0;
+  return true;
 }();
 
 fs::path scratch(const std::string& name) {
   return fs::temp_directory_path() / ("acs_ground_test_" + std::to_string(::getpid()) + name);
+}
+
+std::string readBytes(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+void writeBytes(const fs::path& path, const std::string& bytes) {
+  std::ofstream(path, std::ios::binary | std::ios::trunc) << bytes;
+}
+
+// MCAP's little-endian fields, written here from the spec (https://mcap.dev/spec), not
+// with the code under test.
+template <class T>
+std::string le(T v) {
+  std::string out;
+  for (std::size_t i = 0; i < sizeof(T); ++i) {
+    out.push_back(static_cast<char>((static_cast<std::uint64_t>(v) >> (8 * i)) & 0xFFU));
+  }
+  return out;
+}
+std::uint64_t le64At(const std::string& bytes, std::size_t at) {
+  std::uint64_t v = 0;
+  for (std::size_t i = 0; i < 8; ++i) {
+    v |= static_cast<std::uint64_t>(static_cast<unsigned char>(bytes[at + i])) << (8 * i);
+  }
+  return v;
+}
+std::string mcapString(const std::string& s) {
+  return le<std::uint32_t>(static_cast<std::uint32_t>(s.size())) + s;
+}
+std::string mcapRecord(std::uint8_t opcode, const std::string& content) {
+  return std::string(1, static_cast<char>(opcode)) + le<std::uint64_t>(content.size()) + content;
+}
+const std::string kMagic("\x89MCAP0\r\n", 8);
+// The end of a file: the footer is 1 + 8 + 20 bytes, then the 8 of the magic.
+constexpr std::size_t kFooterFromEnd = 8 + 29;
+
+//! A recording by our writer of the messages {"k":1}, {"k":2} ... on one channel acs/a.
+void writeSample(const fs::path& path, int messages) {
+  bus::McapWriter w(path, "test");
+  CHECK_TEXT(w.ok(), w.error().c_str());
+  const auto c = w.addChannel(w.addSchema("T", R"({"type":"object"})"), "acs/a");
+  for (int i = 1; i <= messages; ++i) {
+    w.write(c, static_cast<std::uint64_t>(i), 0, "{\"k\":" + std::to_string(i) + "}");
+  }
+  CHECK(w.close());
+}
+
+//! Reads every message; returns how many.
+int readAll(bus::McapReader& r) {
+  int n = 0;
+  while (r.next()) {
+    ++n;
+  }
+  return n;
 }
 
 }  // namespace
@@ -211,12 +269,36 @@ TEST(GroundDecoder, EveryBadBodyGetsItsOwnReason) {
        "must be an object naming roll, pitch, yaw, rate, accel"},
       // JSON has no infinity; a literal beyond the doubles is refused, not sent as inf.
       {R"({"opcode":"SET_GAINS","args":{"k_q":1e999,"k_w":1}})", "not JSON: number overflow"},
+      // One value of a key given twice would silently win: neither is taken.
+      {R"({"opcode":"SET_MODE","opcode":"NOOP"})", "key \"opcode\" given twice in one object"},
+      {R"({"opcode":"SET_GAINS","args":{"k_q":1,"k_w":2,"k_q":3}})", "key \"k_q\" given twice"},
   };
   for (const auto& c : cases) {
     const auto r = bus::decodeCommand(c.body, d);
     CHECK_TEXT(!r.command.has_value(), c.body);
     CHECK_CONTAINS(r.error, c.reason);
   }
+}
+
+TEST(GroundDecoder, JsonIsReadWithoutDuplicateKeysAndNoDeeperThanTheLimit) {
+  const auto nested = [](std::size_t levels) {
+    return std::string(levels, '[') + "1" + std::string(levels, ']');
+  };
+  std::string error;
+  CHECK(bus::readJson(nested(bus::kMaxJsonDepth), &error).has_value());
+  CHECK(!bus::readJson(nested(bus::kMaxJsonDepth + 1), &error).has_value());
+  STRCMP_EQUAL("not accepted JSON: nested deeper than 64 levels", error.c_str());
+  error.clear();
+  CHECK(!bus::readJson(std::string(100000, '{'), &error).has_value());  // and no stack overflow
+  CHECK(!error.empty());
+  CHECK(!bus::readJson(nested(100000), &error).has_value());
+  CHECK_CONTAINS(error, "nested deeper than 64 levels");
+  // The same key in two objects is no duplicate.
+  const auto ok = bus::readJson(R"({"a":{"x":1},"b":[{"x":2},{"x":3}],"x":4})", &error);
+  CHECK(ok.has_value());
+  LONGS_EQUAL(3, (*ok)["b"][1]["x"].get<int>());
+  CHECK(!bus::readJson(R"([{"x":1,"y":{"x":2},"x":3}])", &error).has_value());
+  CHECK_CONTAINS(error, "key \"x\" given twice");
 }
 
 TEST(GroundDecoder, OversizedBodiesAreRefusedBeforeParsing) {
@@ -368,12 +450,6 @@ TEST(GroundJson, AnAcceptedSlewGivesTheCommandedAttitude) {
 
 TEST_GROUP(GroundMcap){};
 
-TEST(GroundMcap, Crc32IsTheIeeeOne) {
-  // The CRC-32 check value of "123456789" (IEEE 802.3 / zlib).
-  UNSIGNED_LONGS_EQUAL(0xCBF43926U, bus::crc32("123456789"));
-  UNSIGNED_LONGS_EQUAL(0xCBF43926U, bus::crc32("6789", bus::crc32("12345")));
-}
-
 TEST(GroundMcap, WhatIsWrittenIsReadBack) {
   const fs::path path = scratch("roundtrip.mcap");
   {
@@ -402,10 +478,203 @@ TEST(GroundMcap, WhatIsWrittenIsReadBack) {
     UNSIGNED_LONGLONGS_EQUAL(times[i], m->log_time_ns);
     UNSIGNED_LONGS_EQUAL(sequences[i], m->sequence);
     STRCMP_EQUAL(("{\"k\":" + std::to_string(i + 1) + "}").c_str(), m->data.c_str());
+    CHECK(!r.complete());
   }
   CHECK(!r.next().has_value());
-  CHECK(r.ok());
+  CHECK_TEXT(r.ok(), r.error().c_str());
+  // The summary and footer were there, and agree with the data: three messages, two channels.
+  CHECK(r.complete());
   fs::remove(path);
+}
+
+TEST(GroundMcap, ARecordingNeverReplacesAFile) {
+  const fs::path path = scratch("kept.mcap");
+  const fs::path partial = path.string() + ".partial";
+  writeBytes(path, "a recording of yesterday");
+  {
+    bus::McapWriter w(path, "test");
+    CHECK(!w.ok());
+    CHECK(w.existed());
+    CHECK_CONTAINS(w.error(), path.string() + " exists");
+    CHECK(!w.close());
+  }
+  STRCMP_EQUAL("a recording of yesterday", readBytes(path).c_str());
+  CHECK(!fs::exists(partial));
+  fs::remove(path);
+  writeBytes(partial, "a crashed bridge's");
+  {
+    bus::McapWriter w(path, "test");
+    CHECK(w.existed());
+    CHECK_CONTAINS(w.error(), partial.string() + " exists");
+  }
+  STRCMP_EQUAL("a crashed bridge's", readBytes(partial).c_str());
+  CHECK(!fs::exists(path));
+  fs::remove(partial);
+  // Two bridges on one file: the second is refused while the first records. A file made
+  // meanwhile under the final name is kept, and the recording stays whole in .partial.
+  {
+    bus::McapWriter first(path, "test");
+    CHECK_TEXT(first.ok(), first.error().c_str());
+    bus::McapWriter second(path, "test");
+    CHECK(second.existed());
+    CHECK_CONTAINS(second.error(), partial.string() + " exists");
+    writeBytes(path, "made meanwhile");
+    CHECK(!first.close());
+    CHECK_CONTAINS(first.error(), "the recording stays in " + partial.string());
+    CHECK(!first.existed());
+  }
+  STRCMP_EQUAL("made meanwhile", readBytes(path).c_str());
+  bus::McapReader r(partial);
+  LONGS_EQUAL(0, readAll(r));
+  CHECK_TEXT(r.complete(), r.error().c_str());
+  fs::remove(path);
+  fs::remove(partial);
+}
+
+TEST(GroundMcap, AChangedByteIsFoundByItsCrcAndTheRecordNamed) {
+  const fs::path path = scratch("crc.mcap");
+  writeSample(path, 3);
+  const std::string good = readBytes(path);
+  const std::uint64_t summaryStart = le64At(good, good.size() - kFooterFromEnd + 9);
+  const std::uint64_t dataEnd = summaryStart - (1 + 8 + 4);
+  // A payload changed with its length kept: still JSON, only the data section's CRC sees it.
+  std::string bad = good;
+  bad[bad.find("{\"k\":2}") + 5] = '7';
+  writeBytes(path, bad);
+  {
+    bus::McapReader r(path);
+    LONGS_EQUAL(3, readAll(r));
+    CHECK(!r.ok());
+    CHECK_CONTAINS(r.error(), "the data end record at byte " + std::to_string(dataEnd));
+    CHECK(!r.complete());
+  }
+  // The footer's summary CRC changed.
+  bad = good;
+  bad[bad.size() - 8 - 1] = static_cast<char>(bad[bad.size() - 8 - 1] ^ 0x01);
+  writeBytes(path, bad);
+  {
+    bus::McapReader r(path);
+    LONGS_EQUAL(3, readAll(r));
+    CHECK_CONTAINS(r.error(), "the footer at byte " + std::to_string(good.size() - kFooterFromEnd) +
+                                  " gives a summary CRC");
+  }
+  fs::remove(path);
+}
+
+TEST(GroundMcap, TheSummaryAndTheFooterAreReadAndChecked) {
+  const fs::path path = scratch("summary.mcap");
+  writeSample(path, 3);
+  const std::string good = readBytes(path);
+  const std::uint64_t summaryStart = le64At(good, good.size() - kFooterFromEnd + 9);
+  const std::uint64_t offsetsStart = le64At(good, good.size() - kFooterFromEnd + 17);
+  // Cut before the data end, as a crash leaves it: every message, no error, not complete.
+  writeBytes(path, good.substr(0, summaryStart - 13));
+  {
+    bus::McapReader r(path);
+    LONGS_EQUAL(3, readAll(r));
+    CHECK_TEXT(r.ok(), r.error().c_str());
+    CHECK(!r.complete());
+  }
+  // Cut after the data end: a summary was promised and is missing.
+  writeBytes(path, good.substr(0, summaryStart));
+  {
+    bus::McapReader r(path);
+    readAll(r);
+    CHECK_CONTAINS(r.error(), "ends after its data end without a footer");
+  }
+  // The statistics, found through the summary offsets (opcode 0x0E: group opcode, start,
+  // length), made to claim a fourth message.
+  std::size_t statistics = 0;
+  for (std::size_t at = offsetsStart; at + 26 <= good.size() - kFooterFromEnd; at += 26) {
+    if (good[at + 9] == 0x0B) {
+      statistics = le64At(good, at + 10);
+    }
+  }
+  CHECK(statistics > summaryStart);
+  std::string bad = good;
+  bad[statistics + 9] = 4;
+  writeBytes(path, bad);
+  {
+    bus::McapReader r(path);
+    readAll(r);
+    CHECK_CONTAINS(r.error(), "the statistics record at byte " + std::to_string(statistics) +
+                                  " says 4 messages on 1 channels; the data section holds 3");
+  }
+  // Bytes after the closing magic.
+  writeBytes(path, good + "x");
+  {
+    bus::McapReader r(path);
+    readAll(r);
+    CHECK_CONTAINS(r.error(), "not followed by the closing MCAP magic and the end of the file");
+  }
+  fs::remove(path);
+}
+
+TEST(GroundMcap, AChunkIsCheckedAgainstItsCrc) {
+  const std::string records =
+      mcapRecord(0x04, le<std::uint16_t>(1) + le<std::uint16_t>(0) + mcapString("acs/a") +
+                           mcapString("json") + le<std::uint32_t>(0)) +
+      mcapRecord(0x05, le<std::uint16_t>(1) + le<std::uint32_t>(0) + le<std::uint64_t>(5) +
+                           le<std::uint64_t>(0) + "{}");
+  boost::crc_32_type crc;
+  crc.process_bytes(records.data(), records.size());
+  const auto file = [&](std::uint32_t chunkCrc) {
+    const std::string chunk = le<std::uint64_t>(5) + le<std::uint64_t>(5) +
+                              le<std::uint64_t>(records.size()) + le<std::uint32_t>(chunkCrc) +
+                              mcapString("") + le<std::uint64_t>(records.size()) + records;
+    return kMagic + mcapRecord(0x01, mcapString("") + mcapString("x")) + mcapRecord(0x06, chunk) +
+           mcapRecord(0x0F, le<std::uint32_t>(0)) +
+           mcapRecord(0x02, le<std::uint64_t>(0) + le<std::uint64_t>(0) + le<std::uint32_t>(0)) +
+           kMagic;
+  };
+  const fs::path path = scratch("chunk.mcap");
+  writeBytes(path, file(crc.checksum()));
+  {
+    bus::McapReader r(path);
+    LONGS_EQUAL(1, readAll(r));
+    CHECK_TEXT(r.complete(), r.error().c_str());
+  }
+  writeBytes(path, file(crc.checksum() ^ 1U));
+  {
+    bus::McapReader r(path);
+    LONGS_EQUAL(0, readAll(r));
+    // The magic (8) and the header record (9 + 4 + 5) come first.
+    CHECK_CONTAINS(r.error(), "the chunk record at byte 26 does not match its CRC");
+  }
+  fs::remove(path);
+}
+
+TEST(GroundMcap, AReplayRefusesAMessageItCannotServeAndNamesItsRecord) {
+  const fs::path path = scratch("deep.mcap");
+  const std::string deep =
+      R"({"step":)" + std::string(100000, '[') + std::string(100000, ']') + "}";
+  const struct {
+    std::string data;
+    const char* why;
+  } cases[] = {{deep, "nested deeper than 64 levels"},
+               {R"({"step":1,"step":2})", "key \"step\" given twice"},
+               {"[1,2]", "not a JSON object"},
+               {R"({"step":)", "not JSON"}};
+  for (const auto& c : cases) {
+    {
+      bus::McapWriter w(path, "test");
+      const auto ch = w.addChannel(w.addSchema("acs::AttitudeState", "{}"), "acs/state");
+      w.write(ch, 1, 0, R"({"step":0})");
+      w.write(ch, 2, 0, c.data);
+      CHECK(w.close());
+    }
+    // The second message record follows the first's data; its own data comes after a 9-byte
+    // prefix and 2 + 4 + 8 + 8 bytes of fields.
+    const std::string bytes = readBytes(path);
+    const std::size_t record = bytes.find(R"({"step":0})") + 10;
+    CHECK(bytes.compare(record + 31, c.data.size(), c.data) == 0);
+    std::uint64_t messages = 0;
+    const std::string error = bus::Replay::check(path, &messages);
+    CHECK_CONTAINS(error, path.string() + ": message 1 on acs/state (the record at byte " +
+                              std::to_string(record) + "): ");
+    CHECK_CONTAINS(error, c.why);
+    fs::remove(path);
+  }
 }
 
 TEST(GroundMcap, ACutFileEndsWhereItWasCutAndJunkIsRefused) {

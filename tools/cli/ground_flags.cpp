@@ -68,7 +68,13 @@ void addGroundFlags(CLI::App& app, GroundFlags& f) {
   app.add_option("--dictionary", f.dictionary,
                  "Command dictionary JSON (acs-dictionary's output; default: the page "
                  "folder's dictionary.json, written by the build)");
-  app.add_option("--record", f.record, "Record every topic to this MCAP file");
+  app.add_option("--record", f.record,
+                 "Record every topic to this MCAP file, which must not exist (nor FILE.partial)")
+      ->check(CLI::Validator(
+          [](std::string& v) {
+            return v.empty() ? "an empty name: give the MCAP file to write" : std::string();
+          },
+          "FILE"));
   app.add_option("--replay", f.replay, "Serve this MCAP recording instead of the bus")
       ->check(CLI::ExistingFile);
   app.add_option("--replay-speed", f.options.replay_speed, "Replay pace, times the recorded")

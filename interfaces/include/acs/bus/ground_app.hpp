@@ -27,7 +27,8 @@ struct GroundOptions {
 //! How the bridge ended; the main maps it to its exit code.
 enum class GroundEnd {
   Stopped,   //!< by the stop flag, after serving
-  BadInput,  //!< the dictionary, the page folder or the replay file, before anything started
+  BadInput,  //!< the dictionary, the page folder, the replay file or a recording already
+             //!< there, before anything started
   Failed,    //!< a recording, the listener or the participant could not be made or finished
 };
 

@@ -19,6 +19,13 @@ namespace acs::bus {
 //! The largest POST /command body [bytes] and dictionary file [bytes] the bridge reads.
 constexpr std::size_t kMaxCommandBody = 4096;
 constexpr std::size_t kMaxDictionary = 1U << 20;
+//! The deepest nesting of arrays and objects any JSON the bridge reads may have.
+constexpr std::size_t kMaxJsonDepth = 64;
+
+//! Parses JSON from a client or a file: nullopt and *error (one line: "not JSON: …" or "not
+//! accepted JSON: …") for a syntax error, a number beyond the doubles, a key given twice in
+//! one object, or nesting deeper than kMaxJsonDepth.
+std::optional<nlohmann::json> readJson(std::string_view text, std::string* error);
 
 struct ArgumentSpec {
   std::string name;
