@@ -43,6 +43,7 @@ target_include_directories(acs_ground_command PUBLIC include)
 target_link_libraries(acs_ground_command PUBLIC acs::fsw nlohmann_json::nlohmann_json
                                          PRIVATE acs_warnings)
 add_library(acs_ground STATIC
+  src/ground_access.cpp
   src/ground_app.cpp
   src/ground_bus.cpp
   src/ground_feed.cpp

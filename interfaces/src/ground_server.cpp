@@ -16,6 +16,8 @@
 #include <boost/beast/http.hpp>
 #include <boost/beast/websocket.hpp>
 
+#include "acs/bus/ground_access.hpp"
+
 namespace acs::bus {
 
 namespace beast = boost::beast;
@@ -119,19 +121,15 @@ std::optional<std::string> readFile(const std::filesystem::path& p) {
   return in ? std::optional<std::string>(s.str()) : std::nullopt;
 }
 
-bool sameSecret(std::string_view a, std::string_view b) {
-  unsigned diff = a.size() == b.size() ? 0U : 1U;
-  for (std::size_t i = 0; i < a.size() && i < b.size(); ++i) {
-    diff |= static_cast<unsigned>(a[i] ^ b[i]);
-  }
-  return diff == 0;
+// A header's value (empty if absent), as the standard's string_view.
+std::string_view fieldOf(const Request& req, http::field f) {
+  const beast::string_view v = req[f];
+  return {v.data(), v.size()};
 }
 
 double millisSince(SteadyClock::time_point t0) {
   return std::chrono::duration<double, std::milli>(SteadyClock::now() - t0).count();
 }
-
-bool isLoopback(const std::string& address) { return address.rfind("127.", 0) == 0; }
 
 }  // namespace
 
@@ -175,12 +173,9 @@ class Server::Impl {
     std::unique_ptr<net::steady_timer> timer;
     SteadyClock::time_point sent;
   };
-  void allowNames();
   void accept();
   void tick();
   void shutdown();
-  bool hostAllowed(const Request& req) const;
-  bool originAllowed(const Request& req) const;
   std::optional<Response> refusal(const Request& req, bool needs_origin);
   std::optional<std::pair<http::status, std::string>> commandRefusal(const Request& req) const;
   void command(const std::shared_ptr<HttpSession>& session, const Request& req);
@@ -196,8 +191,7 @@ class Server::Impl {
   const volatile std::sig_atomic_t* stop_ = nullptr;
   std::vector<std::weak_ptr<PageSession>> pages_;
   std::vector<std::weak_ptr<HttpSession>> connections_;
-  std::vector<std::string> hosts_;
-  std::vector<std::string> origins_;
+  std::optional<Access> access_;  //!< once the port is known
   std::map<std::uint32_t, Pending> pending_;
   std::uint32_t next_seq_;
   SteadyClock::time_point last_flush_ = SteadyClock::now();
@@ -418,31 +412,8 @@ std::string Server::Impl::listen() {
            ec.message();
   }
   options_.port = acceptor_.local_endpoint().port();
-  allowNames();
+  access_.emplace(options_.listen, options_.port, options_.origins, options_.token);
   return {};
-}
-
-// The names the page may be reached by: its address (and localhost on loopback), plus the
-// origins given. A browser omits port 80.
-void Server::Impl::allowNames() {
-  const std::string suffix = ":" + std::to_string(options_.port);
-  std::vector<std::string> names{options_.listen};
-  if (isLoopback(options_.listen)) {
-    names.emplace_back("localhost");
-  }
-  for (const std::string& n : names) {
-    hosts_.push_back(n + suffix);
-    if (options_.port == 80) {
-      hosts_.push_back(n);
-    }
-  }
-  for (const std::string& h : hosts_) {
-    origins_.push_back("http://" + h);
-  }
-  for (const std::string& o : options_.origins) {
-    origins_.push_back(o);
-    hosts_.push_back(o.substr(o.find("://") + 3));
-  }
 }
 
 void Server::Impl::run(const volatile std::sig_atomic_t* stop) {
@@ -517,25 +488,18 @@ void Server::Impl::shutdown() {
   io_.stop();
 }
 
-bool Server::Impl::hostAllowed(const Request& req) const {
-  const std::string host(req[http::field::host]);
-  return std::find(hosts_.begin(), hosts_.end(), host) != hosts_.end();
-}
-
-bool Server::Impl::originAllowed(const Request& req) const {
-  const std::string origin(req[http::field::origin]);
-  return std::find(origins_.begin(), origins_.end(), origin) != origins_.end();
-}
-
 // 403 for a foreign Host (DNS rebinding) or, where it matters, a foreign Origin.
 std::optional<Response> Server::Impl::refusal(const Request& req, bool needs_origin) {
   std::string why;
-  if (!hostAllowed(req)) {
-    why = "Host \"" + std::string(req[http::field::host]) +
-          "\" is not this bridge's address (DNS rebinding guard); open " + origins_.front() + "/";
-  } else if (needs_origin && !originAllowed(req)) {
-    why = "Origin \"" + std::string(req[http::field::origin]) +
-          "\" is not this bridge's page: commands and the stream are for " + origins_.front() +
+  const std::string_view host = fieldOf(req, http::field::host);
+  const std::string_view origin = fieldOf(req, http::field::origin);
+  if (!access_->hostAllowed(host)) {
+    why = "Host \"" + std::string(host) +
+          "\" is not this bridge's address (DNS rebinding guard); open " + access_->pageOrigin() +
+          "/";
+  } else if (needs_origin && !access_->originAllowed(origin)) {
+    why = "Origin \"" + std::string(origin) +
+          "\" is not this bridge's page: commands and the stream are for " + access_->pageOrigin() +
           " only";
   }
   if (why.empty()) {
@@ -652,13 +616,9 @@ std::string Server::Impl::status() const {
 std::optional<std::pair<http::status, std::string>> Server::Impl::commandRefusal(
     const Request& req) const {
   using Refusal = std::pair<http::status, std::string>;
-  if (!options_.token.empty()) {
-    const std::string auth(req[http::field::authorization]);
-    const std::string bearer = "Bearer ";
-    if (auth.rfind(bearer, 0) != 0 || !sameSecret(auth.substr(bearer.size()), options_.token)) {
-      return Refusal{http::status::unauthorized,
-                     "this bridge takes commands only with its token (Authorization: Bearer …)"};
-    }
+  if (!access_->authorized(fieldOf(req, http::field::authorization))) {
+    return Refusal{http::status::unauthorized,
+                   "this bridge takes commands only with its token (Authorization: Bearer …)"};
   }
   if (link_ == nullptr) {
     return Refusal{http::status::service_unavailable, "a replay has no bus: commands are refused"};

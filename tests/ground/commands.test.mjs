@@ -123,15 +123,20 @@ test('the command panel sends a slew in degrees and shows its answer, event and 
 });
 
 test('a foreign Origin is refused for the WebSocket and for commands; a foreign Host for everything', async () => {
-  const refusedWs = await rawExchange(bridge.port, upgradeRequest(bridge, 'http://evil.example'));
-  assert.match(refusedWs, /^HTTP\/1\.1 403/);
-  assert.match(refusedWs, /is not this bridge's page/);
+  // Foreign ones, and the page's own with something after it (a check of prefixes takes those).
+  const foreign = ['http://evil.example', `http://127.0.0.1:${bridge.port + 1}`, 'null',
+    `${bridge.origin}.evil.example`, `${bridge.origin}/x`, `${bridge.origin}@evil`];
+  for (const origin of foreign) {
+    const refusedWs = await rawExchange(bridge.port, upgradeRequest(bridge, origin));
+    assert.match(refusedWs, /^HTTP\/1\.1 403/, origin);
+    assert.match(refusedWs, /is not this bridge's page/, origin);
+  }
   const noOriginWs = await rawExchange(bridge.port, upgradeRequest(bridge, null));
   assert.match(noOriginWs, /^HTTP\/1\.1 403/);
   const acceptedWs = await rawExchange(bridge.port, upgradeRequest(bridge, bridge.origin), { read: false });
   assert.match(acceptedWs, /^HTTP\/1\.1 101/);
 
-  for (const origin of ['http://evil.example', `http://127.0.0.1:${bridge.port + 1}`, 'null']) {
+  for (const origin of foreign) {
     const r = await postCommand(bridge, { opcode: 'NOOP' }, { Origin: origin });
     assert.equal(r.status, 403, origin);
   }
@@ -141,9 +146,12 @@ test('a foreign Origin is refused for the WebSocket and for commands; a foreign 
   assert.equal(noOrigin.status, 403);
   // DNS rebinding: a page of evil.example resolved to 127.0.0.1 sends its own Host.
   for (const target of ['/', '/status', '/dictionary']) {
-    const r = await request(`${bridge.origin}${target}`, { headers: { Host: `evil.example:${bridge.port}` } });
-    assert.equal(r.status, 403, target);
-    assert.match(r.json.error, /DNS rebinding guard/);
+    for (const host of [`evil.example:${bridge.port}`, `127.0.0.1:${bridge.port}.evil.example`,
+      `127.0.0.1:${bridge.port}@evil`]) {
+      const r = await request(`${bridge.origin}${target}`, { headers: { Host: host } });
+      assert.equal(r.status, 403, `${target} ${host}`);
+      assert.match(r.json.error, /DNS rebinding guard/);
+    }
   }
   const local = await request(`${bridge.origin}/status`, { headers: { Host: `localhost:${bridge.port}` } });
   assert.equal(local.status, 200);

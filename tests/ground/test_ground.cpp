@@ -12,6 +12,7 @@
 #include <sstream>
 #include <string>
 
+#include "acs/bus/ground_access.hpp"
 #include "acs/bus/ground_command.hpp"
 #include "acs/bus/ground_feed.hpp"
 #include "acs/bus/ground_json.hpp"
@@ -709,6 +710,73 @@ TEST(GroundMcap, ACutFileEndsWhereItWasCutAndJunkIsRefused) {
   CHECK(!junk.ok());
   CHECK_CONTAINS(junk.error(), "not an MCAP file");
   fs::remove(path);
+}
+
+// ---- Access: Host, Origin, token ------------------------------------------------------------
+
+TEST_GROUP(GroundAccess){};
+
+// Each is one of the allowed values with something put before, inside or after it: a check
+// that compares prefixes, suffixes or parts would take some of them.
+TEST(GroundAccess, HostIsTheListenAddressWithItsPortExactly) {
+  const bus::Access a("127.0.0.1", 8080, {"http://ground.example:9000"}, "");
+  for (const char* host : {"127.0.0.1:8080", "localhost:8080", "ground.example:9000"}) {
+    CHECK_TEXT(a.hostAllowed(host), host);
+  }
+  for (const char* host :
+       {"", "127.0.0.1", "127.0.0.1:808", "127.0.0.1:80800", "127.0.0.1:8080.evil.example",
+        "127.0.0.1:8080/x", "127.0.0.1:8080@evil", "evil.127.0.0.1:8080", " 127.0.0.1:8080",
+        "127.0.0.1:8080 ", "127.0.0.2:8080", "LOCALHOST:8080", "localhost", "ground.example",
+        "ground.example:9000.evil.example", "ground.example:90001", "evil.example:8080"}) {
+    CHECK_TEXT(!a.hostAllowed(host), host);
+  }
+}
+
+TEST(GroundAccess, OriginIsThePagesOriginExactly) {
+  const bus::Access a("127.0.0.1", 8080, {"http://ground.example:9000"}, "");
+  for (const char* origin :
+       {"http://127.0.0.1:8080", "http://localhost:8080", "http://ground.example:9000"}) {
+    CHECK_TEXT(a.originAllowed(origin), origin);
+  }
+  for (const char* origin :
+       {"", "null", "127.0.0.1:8080", "http://127.0.0.1", "http://127.0.0.1:8081",
+        "https://127.0.0.1:8080", "http://127.0.0.1:8080.evil.example", "http://127.0.0.1:8080/x",
+        "http://127.0.0.1:8080@evil", "http://127.0.0.1:8080@evil.example",
+        "http://127.0.0.1:80800", "http://127.0.0.1:8080 ", "xhttp://127.0.0.1:8080",
+        "http://localhost:8080.evil.example", "http://ground.example:9000.evil.example",
+        "http://ground.example:9000/x", "http://evil.example"}) {
+    CHECK_TEXT(!a.originAllowed(origin), origin);
+  }
+  STRCMP_EQUAL("http://127.0.0.1:8080", a.pageOrigin().c_str());
+}
+
+TEST(GroundAccess, PortEightyMayBeLeftOutAndOffLoopbackNoLocalhost) {
+  const bus::Access a("198.18.7.2", 80, {}, "0123456789abcdef");
+  for (const char* host : {"198.18.7.2:80", "198.18.7.2"}) {
+    CHECK_TEXT(a.hostAllowed(host), host);
+  }
+  CHECK(a.originAllowed("http://198.18.7.2"));
+  CHECK(!a.hostAllowed("localhost:80"));
+  CHECK(!a.hostAllowed("localhost"));
+  CHECK(!a.originAllowed("http://localhost"));
+  CHECK(!a.originAllowed("http://198.18.7.2.evil.example"));
+  // Off loopback the stream needs the token too; on loopback only commands do.
+  CHECK(a.streamNeedsToken());
+  CHECK(!bus::Access("127.0.0.1", 80, {}, "0123456789abcdef").streamNeedsToken());
+  CHECK(!bus::Access("198.18.7.2", 80, {}, "").streamNeedsToken());
+}
+
+TEST(GroundAccess, TheTokenIsTheWholeBearerValue) {
+  const bus::Access a("127.0.0.1", 8080, {}, "0123456789abcdef");
+  CHECK(a.tokenRequired());
+  CHECK(a.authorized("Bearer 0123456789abcdef"));
+  for (const char* auth :
+       {"", "Bearer ", "Bearer 0123456789abcde", "Bearer 0123456789abcdefx",
+        "bearer 0123456789abcdef", "Basic 0123456789abcdef", "Bearer  0123456789abcdef",
+        "0123456789abcdef", "Bearer 1123456789abcdef"}) {
+    CHECK_TEXT(!a.authorized(auth), auth);
+  }
+  CHECK(bus::Access("127.0.0.1", 8080, {}, "").authorized(""));
 }
 
 // ---- Feed -----------------------------------------------------------------------------------

@@ -2,6 +2,7 @@
 
 #include <fstream>
 
+#include "acs/bus/ground_access.hpp"
 #include "bus_options.hpp"
 
 namespace acs::tools {
@@ -106,7 +107,7 @@ std::string finishGroundFlags(GroundFlags& f) {
   if (!f.replay.empty() && !f.record.empty()) {
     return "--record and --replay exclude each other (a replay has no bus to record)";
   }
-  if (o.server.listen.rfind("127.", 0) != 0 && f.token_file.empty()) {
+  if (!bus::isLoopback(o.server.listen) && f.token_file.empty()) {
     return "--listen " + o.server.listen +
            " is not a loopback address: give --token-file FILE, whose token every command "
            "must then carry";

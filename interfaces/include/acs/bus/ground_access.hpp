@@ -1,0 +1,43 @@
+// Who may use the bridge (interfaces/ICD.md, "Ground console: HTTP"): the names its page
+// reaches it by (Host, the DNS rebinding guard), the origins the page is served from
+// (Origin), and the token. Every rule is an exact comparison of whole values.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace acs::bus {
+
+class Access {
+ public:
+  //! The listen address and port, further origins of the page (http://HOST[:PORT]) and the
+  //! token ("" for none).
+  Access(const std::string& listen, std::uint16_t port, const std::vector<std::string>& origins,
+         std::string token);
+
+  //! The Host header is the listen address with its port (also localhost:PORT on loopback;
+  //! without the port for port 80) or the host of a further origin.
+  bool hostAllowed(std::string_view host) const;
+  //! The Origin header is http:// and an allowed host, or a further origin.
+  bool originAllowed(std::string_view origin) const;
+  //! Authorization is "Bearer TOKEN", compared in constant time; true when no token is set.
+  bool authorized(std::string_view authorization) const;
+  bool tokenRequired() const { return !token_.empty(); }
+  //! Off loopback the stream, too, is for token holders only.
+  bool streamNeedsToken() const { return tokenRequired() && !loopback_; }
+  //! The page's own origin, for messages ("http://127.0.0.1:8080").
+  const std::string& pageOrigin() const { return origins_.front(); }
+
+ private:
+  std::vector<std::string> hosts_;
+  std::vector<std::string> origins_;
+  std::string token_;
+  bool loopback_;
+};
+
+//! 127.0.0.0/8, given in dotted form.
+bool isLoopback(const std::string& address);
+
+}  // namespace acs::bus

@@ -1,0 +1,58 @@
+#include "acs/bus/ground_access.hpp"
+
+#include <algorithm>
+
+namespace acs::bus {
+
+namespace {
+
+bool sameSecret(std::string_view a, std::string_view b) {
+  unsigned diff = a.size() == b.size() ? 0U : 1U;
+  for (std::size_t i = 0; i < a.size() && i < b.size(); ++i) {
+    diff |= static_cast<unsigned>(a[i] ^ b[i]);
+  }
+  return diff == 0;
+}
+
+bool among(const std::vector<std::string>& names, std::string_view name) {
+  return std::find(names.begin(), names.end(), name) != names.end();
+}
+
+}  // namespace
+
+bool isLoopback(const std::string& address) { return address.rfind("127.", 0) == 0; }
+
+Access::Access(const std::string& listen, std::uint16_t port,
+               const std::vector<std::string>& origins, std::string token)
+    : token_(std::move(token)), loopback_(isLoopback(listen)) {
+  const std::string suffix = ":" + std::to_string(port);
+  std::vector<std::string> names{listen};
+  if (loopback_) {
+    names.emplace_back("localhost");
+  }
+  for (const std::string& n : names) {
+    hosts_.push_back(n + suffix);
+    if (port == 80) {  // a browser omits port 80
+      hosts_.push_back(n);
+    }
+  }
+  for (const std::string& h : hosts_) {
+    origins_.push_back("http://" + h);
+  }
+  for (const std::string& o : origins) {
+    origins_.push_back(o);
+    hosts_.push_back(o.substr(o.find("://") + 3));
+  }
+}
+
+bool Access::hostAllowed(std::string_view host) const { return among(hosts_, host); }
+
+bool Access::originAllowed(std::string_view origin) const { return among(origins_, origin); }
+
+bool Access::authorized(std::string_view authorization) const {
+  constexpr std::string_view bearer = "Bearer ";
+  return token_.empty() || (authorization.substr(0, bearer.size()) == bearer &&
+                            sameSecret(authorization.substr(bearer.size()), token_));
+}
+
+}  // namespace acs::bus
