@@ -25,6 +25,14 @@ bool isLoopback(const std::string& address) { return address.rfind("127.", 0) ==
 Access::Access(const std::string& listen, std::uint16_t port,
                const std::vector<std::string>& origins, std::string token)
     : token_(std::move(token)), loopback_(isLoopback(listen)) {
+  if (!token_.empty()) {
+    static const char* const kHex = "0123456789abcdef";
+    token_protocol_ = "acs-token.";
+    for (const unsigned char c : token_) {
+      token_protocol_ += kHex[c >> 4];
+      token_protocol_ += kHex[c & 0xFU];
+    }
+  }
   const std::string suffix = ":" + std::to_string(port);
   std::vector<std::string> names{listen};
   if (loopback_) {
@@ -53,6 +61,24 @@ bool Access::authorized(std::string_view authorization) const {
   constexpr std::string_view bearer = "Bearer ";
   return token_.empty() || (authorization.substr(0, bearer.size()) == bearer &&
                             sameSecret(authorization.substr(bearer.size()), token_));
+}
+
+std::string Access::streamProtocol(std::string_view offered) const {
+  while (!token_protocol_.empty() && !offered.empty()) {
+    const std::size_t comma = offered.find(',');
+    std::string_view offer = offered.substr(0, comma);
+    offer.remove_prefix(std::min(offer.find_first_not_of(" \t"), offer.size()));
+    offer = offer.substr(0, offer.find_last_not_of(" \t") + 1);
+    if (sameSecret(offer, token_protocol_)) {
+      return token_protocol_;
+    }
+    offered = comma == std::string_view::npos ? std::string_view() : offered.substr(comma + 1);
+  }
+  return {};
+}
+
+bool Access::streamAuthorized(std::string_view offered) const {
+  return !streamNeedsToken() || !streamProtocol(offered).empty();
 }
 
 }  // namespace acs::bus

@@ -38,9 +38,10 @@ std::string summaryOf(const Feed& feed, const ServerReport& r, const McapWriter*
   }
   s << "stopped; " << total << " messages (" << (topics.empty() ? "none" : topics) << "); "
     << r.commands_sent << " commands sent, " << r.commands_answered << " answered, "
-    << r.commands_lost << " lost, " << r.commands_unsent << " not sent; " << r.pages
-    << " pages served, " << r.dropped << " dropped for lagging; " << r.refused << " refused, "
-    << r.bad_requests << " bad requests";
+    << r.commands_late << " answered late, " << r.commands_unknown << " outcome unknown, "
+    << r.commands_unsent << " not sent; " << r.pages << " pages served, " << r.dropped
+    << " dropped for lagging; " << r.refused << " refused, " << r.bad_requests << " bad requests, "
+    << r.unavailable << " unavailable (503)";
   if (recorder != nullptr) {
     s << "; recorded " << recorder->path().string() << " (" << recorder->messages() << " messages, "
       << recorder->bytes() << " bytes)";

@@ -4,11 +4,13 @@
 
 #include <algorithm>
 #include <array>
+#include <cctype>
 #include <chrono>
 #include <deque>
 #include <fstream>
 #include <map>
 #include <optional>
+#include <set>
 #include <sstream>
 
 #include <boost/asio.hpp>
@@ -35,9 +37,13 @@ namespace {
 constexpr std::size_t kMaxHeader = 8192;
 constexpr std::size_t kMaxPageMessage = 1024;  // the page sends nothing; anything is dropped
 constexpr int kSendBuffer = 64 * 1024;         // [bytes] per page, in the kernel
-constexpr auto kIdle = std::chrono::seconds(30);
+constexpr auto kWriteTimeout = std::chrono::seconds(30);
+// A connection has this long to bring a whole request (from its opening, or from the answer
+// before): an idle or slow one gives its place up soon.
+constexpr auto kRequestTimeout = std::chrono::seconds(5);
 constexpr auto kLinger = std::chrono::seconds(2);
 constexpr auto kFlushPeriod = std::chrono::seconds(1);
+constexpr std::size_t kMaxUnanswered = 4096;  // commands of unknown outcome whose answer is awaited
 // The page loads only its own files and talks only to its own origin; nobody may frame it.
 constexpr const char* kPolicy =
     "default-src 'self'; style-src 'self' 'unsafe-inline'; img-src 'self' data: blob:; "
@@ -127,6 +133,28 @@ std::string_view fieldOf(const Request& req, http::field f) {
   return {v.data(), v.size()};
 }
 
+// The media type of a Content-Type, before its parameters, is application/json (any case).
+bool isJson(std::string_view content_type) {
+  std::string type(content_type.substr(0, content_type.find(';')));
+  type.erase(type.find_last_not_of(" \t") + 1);
+  std::transform(type.begin(), type.end(), type.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return type == "application/json";
+}
+
+// A header the bridge judges by, given twice: which one a check reads is a guess.
+std::optional<Response> twiceGiven(const Request& req) {
+  for (const http::field f : {http::field::host, http::field::origin, http::field::authorization,
+                              http::field::content_type}) {
+    if (req.count(f) > 1) {
+      return respond(req.version(), false, http::status::bad_request,
+                     errorBody("the header " + std::string(http::to_string(f)) +
+                               " is given twice: give it once"));
+    }
+  }
+  return std::nullopt;
+}
+
 double millisSince(SteadyClock::time_point t0) {
   return std::chrono::duration<double, std::milli>(SteadyClock::now() - t0).count();
 }
@@ -144,10 +172,12 @@ class Server::Impl {
   void run(const volatile std::sig_atomic_t* stop);
   void route(const std::shared_ptr<HttpSession>& session, Request&& req);
   void onResponse(const CommandResponse& r);
-  bool admitPage();
+  std::optional<std::string> pageRefusal(const std::string& client) const;
   void join(const std::shared_ptr<PageSession>& page);
   void countDropped() { ++report_.dropped; }
-  void countBad() { ++report_.bad_requests; }
+  //! Counts a request turned away by its kind: not allowed (401, 403), no room or no bus
+  //! (503), or not a request the bridge serves (any other).
+  void countRefusal(http::status status);
   std::size_t backlog() const { return options_.client_backlog; }
   std::uint16_t port() const { return options_.port; }
   void setLink(CommandLink* link) { link_ = link; }
@@ -174,6 +204,8 @@ class Server::Impl {
     SteadyClock::time_point sent;
   };
   void accept();
+  void admit(tcp::socket socket);
+  bool evictWaiting(const std::string* client);
   void tick();
   void shutdown();
   std::optional<Response> refusal(const Request& req, bool needs_origin);
@@ -193,6 +225,7 @@ class Server::Impl {
   std::vector<std::weak_ptr<HttpSession>> connections_;
   std::optional<Access> access_;  //!< once the port is known
   std::map<std::uint32_t, Pending> pending_;
+  std::set<std::uint32_t> unanswered_;  //!< answered OUTCOME_UNKNOWN, no answer since
   std::uint32_t next_seq_;
   SteadyClock::time_point last_flush_ = SteadyClock::now();
   bool replay_end_sent_ = false;
@@ -203,14 +236,19 @@ class Server::Impl {
 
 class PageSession : public std::enable_shared_from_this<PageSession> {
  public:
-  PageSession(tcp::socket&& socket, Server::Impl& server)
-      : ws_(std::move(socket)), server_(server) {}
+  PageSession(tcp::socket&& socket, Server::Impl& server, std::string client)
+      : ws_(std::move(socket)), server_(server), client_(std::move(client)) {}
 
-  void accept(Request&& req) {
+  //! protocol: the subprotocol to answer with (the token's, when the stream needs it).
+  void accept(Request&& req, std::string protocol) {
     request_ = std::move(req);  // kept until the handshake is done
     ws_.set_option(websocket::stream_base::timeout::suggested(beast::role_type::server));
-    ws_.set_option(websocket::stream_base::decorator(
-        [](websocket::response_type& res) { res.set(http::field::server, "acs-ground"); }));
+    ws_.set_option(websocket::stream_base::decorator([protocol](websocket::response_type& res) {
+      res.set(http::field::server, "acs-ground");
+      if (!protocol.empty()) {
+        res.set(http::field::sec_websocket_protocol, protocol);
+      }
+    }));
     ws_.read_message_max(kMaxPageMessage);
     // A small kernel buffer: a page that stops reading is seen lagging in seconds, not after
     // megabytes, and costs little meanwhile.
@@ -248,6 +286,7 @@ class PageSession : public std::enable_shared_from_this<PageSession> {
     beast::get_lowest_layer(ws_).socket().close(ec);
   }
   bool closed() const { return closed_; }
+  const std::string& client() const { return client_; }
 
  private:
   void read() {
@@ -279,6 +318,7 @@ class PageSession : public std::enable_shared_from_this<PageSession> {
 
   websocket::stream<beast::tcp_stream> ws_;
   Server::Impl& server_;
+  std::string client_;  //!< the remote address
   Request request_;
   beast::flat_buffer in_;
   std::deque<std::pair<Batch, bool>> queue_;  //!< texts to send, each live or not
@@ -291,14 +331,16 @@ class PageSession : public std::enable_shared_from_this<PageSession> {
 
 class HttpSession : public std::enable_shared_from_this<HttpSession> {
  public:
-  HttpSession(tcp::socket&& socket, Server::Impl& server)
-      : stream_(std::move(socket)), server_(server) {}
+  HttpSession(tcp::socket&& socket, Server::Impl& server, std::string client)
+      : stream_(std::move(socket)), server_(server), client_(std::move(client)) {}
 
   void read() {
     parser_.emplace();
     parser_->header_limit(kMaxHeader);
     parser_->body_limit(kMaxCommandBody);
-    stream_.expires_after(kIdle);
+    waiting_ = true;
+    waiting_since_ = SteadyClock::now();
+    stream_.expires_after(kRequestTimeout);
     http::async_read(
         stream_, buffer_, *parser_,
         [self = shared_from_this()](beast::error_code ec, std::size_t) { self->onRead(ec); });
@@ -306,7 +348,7 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
 
   void reply(Response&& res) {
     auto shared = std::make_shared<Response>(std::move(res));
-    stream_.expires_after(kIdle);
+    stream_.expires_after(kWriteTimeout);
     http::async_write(stream_, *shared,
                       [self = shared_from_this(), shared](beast::error_code ec, std::size_t) {
                         if (ec || !shared->keep_alive()) {
@@ -317,14 +359,29 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
                       });
   }
 
-  void upgrade(Request&& req) {
+  void upgrade(Request&& req, std::string protocol) {
     stream_.expires_never();  // the WebSocket keeps its own timeouts
-    std::make_shared<PageSession>(stream_.release_socket(), server_)->accept(std::move(req));
+    closed_ = true;           // the connection is the page's now
+    std::make_shared<PageSession>(stream_.release_socket(), server_, client_)
+        ->accept(std::move(req), std::move(protocol));
+  }
+
+  //! Waiting for a request (none begun, or one not yet whole), and since when.
+  bool waiting() const { return waiting_ && !closed_; }
+  SteadyClock::time_point waitingSince() const { return waiting_since_; }
+  bool closed() const { return closed_; }
+  const std::string& client() const { return client_; }
+  //! Gives the place up to a newer connection: closed at once, nothing answered.
+  void evict() {
+    closed_ = true;
+    beast::error_code ec;
+    stream_.socket().close(ec);
   }
 
   //! Ends the connection: what the client still sends is read and dropped for a moment, so
   //! that the close does not reset the connection before the client has read the answer.
   void close() {
+    closed_ = true;
     beast::error_code ec;
     stream_.socket().shutdown(tcp::socket::shutdown_send, ec);
     stream_.expires_after(kLinger);
@@ -344,15 +401,16 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
   }
 
   void onRead(beast::error_code ec) {
+    waiting_ = false;
     if (ec == http::error::body_limit) {
-      server_.countBad();
+      server_.countRefusal(http::status::payload_too_large);
       reply(respond(
           11, false, http::status::payload_too_large,
           errorBody("a request body is at most " + std::to_string(kMaxCommandBody) + " bytes")));
       return;
     }
     if (ec == http::error::header_limit) {
-      server_.countBad();
+      server_.countRefusal(http::status::request_header_fields_too_large);
       reply(respond(
           11, false, http::status::request_header_fields_too_large,
           errorBody("request headers are at most " + std::to_string(kMaxHeader) + " bytes")));
@@ -360,7 +418,7 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
     }
     if (ec && ec.category() == http::make_error_code(http::error::end_of_stream).category() &&
         ec != http::error::end_of_stream && ec != http::error::partial_message) {
-      server_.countBad();
+      server_.countRefusal(http::status::bad_request);
       reply(respond(11, false, http::status::bad_request,
                     errorBody("malformed HTTP request: " + ec.message())));
       return;
@@ -374,6 +432,10 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
 
   beast::tcp_stream stream_;
   Server::Impl& server_;
+  std::string client_;  //!< the remote address
+  bool waiting_ = false;
+  bool closed_ = false;
+  SteadyClock::time_point waiting_since_;
   beast::flat_buffer buffer_;
   std::optional<http::request_parser<http::string_body>> parser_;
   std::array<char, 4096> discard_{};
@@ -429,17 +491,64 @@ void Server::Impl::accept() {
       return;
     }
     if (!ec) {
-      connections_.erase(std::remove_if(connections_.begin(), connections_.end(),
-                                        [](const auto& w) { return w.expired(); }),
-                         connections_.end());
-      if (connections_.size() < options_.max_connections) {
-        auto session = std::make_shared<HttpSession>(std::move(socket), *this);
-        connections_.push_back(session);
-        session->read();
-      }  // else: the socket closes as it goes out of scope
+      admit(std::move(socket));
     }
     accept();
   });
+}
+
+// Every connection gets a place: at a client's cap, or the bridge's, the oldest connection
+// waiting for a request (of that client, or of the client with the most) gives its place up.
+// Only when all are busy answering is the new one closed; a page or a command being answered
+// is never pushed out.
+void Server::Impl::admit(tcp::socket socket) {
+  beast::error_code ec;
+  const std::string client = socket.remote_endpoint(ec).address().to_string();
+  if (ec) {
+    return;
+  }
+  connections_.erase(std::remove_if(connections_.begin(), connections_.end(),
+                                    [](const auto& w) {
+                                      const auto c = w.lock();
+                                      return !c || c->closed();
+                                    }),
+                     connections_.end());
+  std::map<std::string, std::size_t> per_client;
+  for (const auto& w : connections_) {
+    ++per_client[w.lock()->client()];
+  }
+  bool room = true;
+  if (per_client[client] >= options_.max_connections_per_client) {
+    room = evictWaiting(&client);
+  } else if (connections_.size() >= options_.max_connections) {
+    const auto most =
+        std::max_element(per_client.begin(), per_client.end(),
+                         [](const auto& a, const auto& b) { return a.second < b.second; });
+    room = evictWaiting(&most->first) || evictWaiting(nullptr);
+  }
+  if (!room) {
+    ++report_.unavailable;
+    return;  // the socket closes as it goes out of scope
+  }
+  auto session = std::make_shared<HttpSession>(std::move(socket), *this, client);
+  connections_.push_back(session);
+  session->read();
+}
+
+bool Server::Impl::evictWaiting(const std::string* client) {
+  std::shared_ptr<HttpSession> oldest;
+  for (const auto& w : connections_) {
+    const auto c = w.lock();
+    if (c && c->waiting() && (client == nullptr || c->client() == *client) &&
+        (!oldest || c->waitingSince() < oldest->waitingSince())) {
+      oldest = c;
+    }
+  }
+  if (oldest) {
+    oldest->evict();
+    ++report_.evicted;
+  }
+  return oldest != nullptr;
 }
 
 void Server::Impl::tick() {
@@ -505,31 +614,54 @@ std::optional<Response> Server::Impl::refusal(const Request& req, bool needs_ori
   if (why.empty()) {
     return std::nullopt;
   }
-  ++report_.refused;
+  countRefusal(http::status::forbidden);
   return respond(req.version(), false, http::status::forbidden, errorBody(why));
+}
+
+void Server::Impl::countRefusal(http::status status) {
+  if (status == http::status::unauthorized || status == http::status::forbidden) {
+    ++report_.refused;
+  } else if (status == http::status::service_unavailable) {
+    ++report_.unavailable;
+  } else {
+    ++report_.bad_requests;
+  }
 }
 
 void Server::Impl::route(const std::shared_ptr<HttpSession>& session, Request&& req) {
   try {
     const bool upgrade = websocket::is_upgrade(req);
     const bool post = req.method() == http::verb::post;
+    if (auto twice = twiceGiven(req)) {
+      countRefusal(http::status::bad_request);
+      session->reply(std::move(*twice));
+      return;
+    }
     if (auto refused = refusal(req, upgrade || post)) {
       session->reply(std::move(*refused));
       return;
     }
     const std::string target(req.target().substr(0, req.target().find('?')));
     if (upgrade && target == "/ws") {
-      if (!admitPage()) {
-        session->reply(respond(
-            req, http::status::service_unavailable,
-            errorBody("too many pages open (at most " + std::to_string(options_.max_pages) + ")")));
+      const std::string_view offered = fieldOf(req, http::field::sec_websocket_protocol);
+      if (!access_->streamAuthorized(offered)) {
+        countRefusal(http::status::unauthorized);
+        session->reply(respond(req.version(), false, http::status::unauthorized,
+                               errorBody("off loopback the stream, too, needs this bridge's "
+                                         "token (the page sends it as the WebSocket subprotocol "
+                                         "acs-token.HEX)")));
         return;
       }
-      session->upgrade(std::move(req));
+      if (const auto full = pageRefusal(session->client())) {
+        countRefusal(http::status::service_unavailable);
+        session->reply(respond(req, http::status::service_unavailable, errorBody(*full)));
+        return;
+      }
+      session->upgrade(std::move(req), access_->streamProtocol(offered));
     } else if (post && target == "/command") {
       command(session, req);
     } else if (req.method() != http::verb::get) {
-      ++report_.bad_requests;
+      countRefusal(http::status::method_not_allowed);
       session->reply(respond(req, http::status::method_not_allowed,
                              errorBody("only GET, and POST /command, are served")));
     } else if (target == "/dictionary") {
@@ -541,7 +673,7 @@ void Server::Impl::route(const std::shared_ptr<HttpSession>& session, Request&& 
     }
   } catch (const std::exception& e) {
     // A last guard: whatever went wrong with this request, the bridge keeps serving.
-    ++report_.bad_requests;
+    countRefusal(http::status::internal_server_error);
     session->reply(respond(11, false, http::status::internal_server_error, errorBody(e.what())));
   }
 }
@@ -558,13 +690,24 @@ Response Server::Impl::staticFile(const Request& req) const {
   return respond(req, http::status::ok, *body, type);
 }
 
-bool Server::Impl::admitPage() {
+// None when the client may open one more page, else why not.
+std::optional<std::string> Server::Impl::pageRefusal(const std::string& client) const {
   std::size_t open = 0;
+  std::size_t own = 0;
   for (const auto& w : pages_) {
     const auto p = w.lock();
-    open += p && !p->closed() ? 1 : 0;
+    if (p && !p->closed()) {
+      ++open;
+      own += p->client() == client ? 1 : 0;
+    }
   }
-  return open < options_.max_pages;
+  if (own >= options_.max_pages_per_client) {
+    return client + " has " + std::to_string(own) + " pages open, the most one address may";
+  }
+  if (open >= options_.max_pages) {
+    return "too many pages open (at most " + std::to_string(options_.max_pages) + ")";
+  }
+  return std::nullopt;
 }
 
 void Server::Impl::join(const std::shared_ptr<PageSession>& page) {
@@ -606,9 +749,12 @@ std::string Server::Impl::status() const {
                    {"pages_dropped", report_.dropped},
                    {"refused", report_.refused},
                    {"bad_requests", report_.bad_requests},
+                   {"unavailable", report_.unavailable},
+                   {"evicted", report_.evicted},
                    {"commands_sent", report_.commands_sent},
                    {"commands_answered", report_.commands_answered},
-                   {"commands_lost", report_.commands_lost},
+                   {"commands_late", report_.commands_late},
+                   {"commands_unknown", report_.commands_unknown},
                    {"commands_unsent", report_.commands_unsent},
                    {"commands_pending", pending_.size()}});
 }
@@ -623,8 +769,9 @@ std::optional<std::pair<http::status, std::string>> Server::Impl::commandRefusal
   if (link_ == nullptr) {
     return Refusal{http::status::service_unavailable, "a replay has no bus: commands are refused"};
   }
-  if (req[http::field::content_type].substr(0, 16) != "application/json") {
-    return Refusal{http::status::unsupported_media_type, "a command is sent as application/json"};
+  if (!isJson(fieldOf(req, http::field::content_type))) {
+    return Refusal{http::status::unsupported_media_type,
+                   "a command is sent as application/json (parameters such as charset allowed)"};
   }
   if (pending_.size() >= options_.max_pending_commands) {
     return Refusal{http::status::service_unavailable,
@@ -641,7 +788,7 @@ void Server::Impl::command(const std::shared_ptr<HttpSession>& session, const Re
     refused = {http::status::bad_request, decoded.error};
   }
   if (refused) {
-    ++(refused->first == http::status::unauthorized ? report_.refused : report_.bad_requests);
+    countRefusal(refused->first);
     session->reply(respond(req, refused->first, errorBody(refused->second)));
     return;
   }
@@ -659,7 +806,8 @@ void Server::Impl::command(const std::shared_ptr<HttpSession>& session, const Re
   awaitResponse(session, req, c);
 }
 
-// The answer comes with the response (onResponse) or, after the timeout, as LOST.
+// The answer comes with the response (onResponse) or, after the timeout, as OUTCOME_UNKNOWN:
+// the FSW may have applied the command and its answer be on its way.
 void Server::Impl::awaitResponse(const std::shared_ptr<HttpSession>& session, const Request& req,
                                  const CommandIn& c) {
   auto timer = std::make_unique<net::steady_timer>(io_);
@@ -669,10 +817,17 @@ void Server::Impl::awaitResponse(const std::shared_ptr<HttpSession>& session, co
     if (ec || pending_.count(seq) == 0) {
       return;
     }
-    ++report_.commands_lost;
+    ++report_.commands_unknown;
+    if (unanswered_.size() >= kMaxUnanswered) {
+      unanswered_.erase(unanswered_.begin());  // still unknown, no longer awaited
+    }
+    unanswered_.insert(seq);
     std::ostringstream why;
-    why << "no response within " << options_.command_timeout_s << " s; not re-sent";
-    answer(seq, http::status::gateway_timeout, {{"status", "LOST"}, {"reason", why.str()}});
+    why << "no answer within " << options_.command_timeout_s
+        << " s: the FSW may have applied it or not; not re-sent; an answer that comes later "
+           "is streamed to the pages and counted late";
+    answer(seq, http::status::gateway_timeout,
+           {{"status", "OUTCOME_UNKNOWN"}, {"reason", why.str()}});
   });
   pending_.emplace(c.seq, Pending{session, req.version(), req.keep_alive(), c, std::move(timer),
                                   SteadyClock::now()});
@@ -693,7 +848,12 @@ void Server::Impl::answer(std::uint32_t seq, http::status status, const json& ex
 void Server::Impl::onResponse(const CommandResponse& r) {
   const auto it = pending_.find(r.seq);
   if (it == pending_.end()) {
-    return;  // not ours, or answered LOST already: the stream shows it to the pages
+    // Not ours, or late: the stream shows it to the pages either way.
+    if (unanswered_.erase(r.seq) > 0) {
+      --report_.commands_unknown;
+      ++report_.commands_late;
+    }
+    return;
   }
   ++report_.commands_answered;
   it->second.timer->cancel();

@@ -8,9 +8,13 @@ target_compile_definitions(ground_units PRIVATE
   ACS_DICTIONARY_JSON="${CMAKE_BINARY_DIR}/console-page/dictionary.json")
 add_dependencies(ground_units acs-console-page)
 
-# The bridge's and the console's refusals at start (exit 2), with no bus and no page.
+# The bridge's and the console's refusals at start (exit 2); the console's SIL joins the
+# browser tests' domain for a moment.
+math(EXPR ground_domain "${ACS_TEST_DOMAIN_BASE} + 9")
 add_test(NAME ground_flags
-  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_flags.sh ${CMAKE_RUNTIME_OUTPUT_DIRECTORY})
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_flags.sh ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}
+          ${ground_domain})
+set_tests_properties(ground_flags PROPERTIES RESOURCE_LOCK acs_ground_domain)
 
 # A stand-in for the FSW's command handling and events (the file says its rule), for
 # commands.test.mjs: it reports the bits it received and leaves a command unanswered (LOST).
@@ -37,7 +41,6 @@ foreach(file lib.mjs console.test.mjs commands.test.mjs e2e_slew.test.mjs restar
   configure_file(${file} ${node_dir}/${file} COPYONLY)
 endforeach()
 
-math(EXPR ground_domain "${ACS_TEST_DOMAIN_BASE} + 9")
 set(ground_env
   "ACS_BIN=${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
   "ACS_NODE=${NODE}"

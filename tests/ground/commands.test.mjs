@@ -11,7 +11,7 @@ import { after, before, test } from 'node:test';
 
 import {
   artifacts, bin, domain, launchBrowser, openConsole, postCommand, rawExchange, request, sleep,
-  start, startBridge, stopAll, textOf, upgradeRequest, waitUntil,
+  start, startBridge, statusOf, stopAll, textOf, upgradeRequest, waitUntil,
 } from './lib.mjs';
 
 const work = path.join(artifacts, 'commands');
@@ -56,7 +56,7 @@ function bitsOf(x) {
   return view.getBigUint64(0).toString(16).padStart(16, '0');
 }
 
-test('each command gets its one answer: OK, BAD_ARGUMENT with its reason, UNKNOWN_OPCODE, LOST', async () => {
+test('each command gets its one answer: OK, BAD_ARGUMENT with its reason, UNKNOWN_OPCODE, OUTCOME_UNKNOWN', async () => {
   const ok = await postCommand(bridge, { opcode: 'SET_GAINS', args: { k_q: 2e4, k_w: 5e4 } });
   assert.equal(ok.status, 200);
   assert.equal(ok.json.status, 'OK');
@@ -73,15 +73,25 @@ test('each command gets its one answer: OK, BAD_ARGUMENT with its reason, UNKNOW
   assert.equal(unknown.json.status, 'UNKNOWN_OPCODE');
   assert.match(unknown.json.reason, /does not know opcode 77/);
 
+  // Not answered in time: the FSW may have applied it, so its outcome is unknown, not lost.
+  const before = await statusOf(bridge);
   const t0 = Date.now();
-  const lost = await postCommand(bridge, { opcode: 65535, args: [] });
+  const silent = await postCommand(bridge, { opcode: 65535, args: [] });
   const waited = Date.now() - t0;
-  assert.equal(lost.status, 504);
-  assert.equal(lost.json.status, 'LOST');
-  assert.match(lost.json.reason, /no response within 1 s; not re-sent/);
-  assert.ok(waited >= 1000 && waited < 3000, `answered LOST after ${waited} ms`);
-  await sleep(1500);
-  const sent = probe.out.split('\n').filter((l) => l.startsWith(`command ${lost.json.seq} `));
+  assert.equal(silent.status, 504);
+  assert.equal(silent.json.status, 'OUTCOME_UNKNOWN');
+  assert.match(silent.json.reason, /no answer within 1 s: the FSW may have applied it or not; not re-sent/);
+  assert.ok(waited >= 1000 && waited < 3000, `answered OUTCOME_UNKNOWN after ${waited} ms`);
+  // The probe answers this one 2 s after it came: after its OUTCOME_UNKNOWN, counted late.
+  const late = await postCommand(bridge, { opcode: 65534, args: [] });
+  assert.equal(late.json.status, 'OUTCOME_UNKNOWN');
+  const after = await waitUntil(async () => {
+    const s = await statusOf(bridge);
+    return s.commands_late === before.commands_late + 1 && s;
+  }, 5000, 'the late answer counted');
+  assert.equal(after.commands_unknown, before.commands_unknown + 1, 'the silent one still unknown');
+  assert.equal(after.commands_answered, before.commands_answered, 'neither answered in time');
+  const sent = probe.out.split('\n').filter((l) => l.startsWith(`command ${silent.json.seq} `));
   assert.equal(sent.length, 1, 'sent once, never again');
 });
 
@@ -165,17 +175,55 @@ test('bad and oversized JSON get a clear error, and the bridge keeps serving', a
     ['{"opcode":"NOOP","extra":1}', 400, /unknown field "extra"/],
     ['{"opcode":"SLEW_TO","args":{"roll":1e999}}', 400, /^not JSON: number overflow/],
     ['{"opcode":"FLY"}', 400, /"FLY" is not in the dictionary/],
+    // A key given twice: which value a reader takes is a guess, so neither is taken.
+    ['{"opcode":"SET_MODE","opcode":"NOOP"}', 400, /key "opcode" given twice in one object/],
   ];
   for (const [body, status, error] of cases) {
     const r = await postCommand(bridge, body);
     assert.equal(r.status, status, String(body).slice(0, 60));
     assert.match(r.json.error, error);
   }
-  const plain = await postCommand(bridge, '{"opcode":"NOOP"}', { 'Content-Type': 'text/plain' });
-  assert.equal(plain.status, 415);
+  // The media type exactly, parameters aside.
+  for (const type of ['text/plain', 'application/jsonp', 'application/json-seq', 'application/jsonx; charset=utf-8']) {
+    const r = await postCommand(bridge, '{"opcode":"NOOP"}', { 'Content-Type': type });
+    assert.equal(r.status, 415, type);
+  }
+  const charset = await postCommand(bridge, '{"opcode":"NOOP"}', { 'Content-Type': 'Application/JSON; charset=utf-8' });
+  assert.equal(charset.json.status, 'OK');
   const put = await request(`${bridge.origin}/command`, { method: 'PUT', headers: { Origin: bridge.origin } });
   assert.equal(put.status, 405);
   assert.equal((await postCommand(bridge, { opcode: 'NOOP' })).json.status, 'OK');
+});
+
+test('a header the bridge judges by, given twice, is a bad request', async () => {
+  const host = `Host: 127.0.0.1:${bridge.port}\r\n`;
+  const cases = [
+    `GET /status HTTP/1.1\r\n${host}Host: evil.example\r\n\r\n`,
+    `GET /status HTTP/1.1\r\nHost: evil.example\r\n${host}\r\n`,
+    `POST /command HTTP/1.1\r\n${host}Origin: ${bridge.origin}\r\nOrigin: http://evil.example\r\n`
+      + 'Content-Type: application/json\r\nContent-Length: 17\r\n\r\n{"opcode":"NOOP"}',
+  ];
+  for (const bytes of cases) {
+    const answer = await rawExchange(bridge.port, bytes);
+    assert.match(answer, /^HTTP\/1\.1 400/, bytes);
+    assert.match(answer, /is given twice: give it once/, bytes);
+  }
+});
+
+test('a full command queue is 503, counted as unavailable and not as a bad request', async () => {
+  const before = await statusOf(bridge);
+  // Sixteen commands the probe never answers fill the queue for the 1 s of the timeout.
+  const silent = Array.from({ length: 16 }, () => postCommand(bridge, { opcode: 65535, args: [] }));
+  await waitUntil(async () => (await statusOf(bridge)).commands_pending === 16, 5000, '16 pending');
+  const full = await postCommand(bridge, { opcode: 'NOOP' });
+  assert.equal(full.status, 503);
+  assert.match(full.json.error, /16 commands await their answers; retry later/);
+  const during = await statusOf(bridge);
+  assert.equal(during.bad_requests, before.bad_requests);
+  assert.equal(during.unavailable, before.unavailable + 1);
+  for (const r of await Promise.all(silent)) {
+    assert.equal(r.json.status, 'OUTCOME_UNKNOWN');
+  }
 });
 
 test('junk on the socket cannot crash the bridge', async () => {
@@ -256,6 +304,19 @@ test('bad flags and a non-loopback listener without a token are refused at start
     assert.equal(lines.length, 1, p.err);
     assert.match(lines[0], message);
   }
+});
+
+test('SIGTERM ends the bridge with its summary of the commands', async () => {
+  const last = await statusOf(bridge);
+  const { code } = await bridge.stop('SIGTERM');
+  assert.equal(code, 0, bridge.err);
+  const summary = bridge.out.trim().split('\n').pop();
+  const m = summary.match(/([0-9]+) commands sent, ([0-9]+) answered, ([0-9]+) answered late, ([0-9]+) outcome unknown, ([0-9]+) not sent;.* ([0-9]+) bad requests, ([0-9]+) unavailable \(503\)/);
+  assert.ok(m, summary);
+  assert.deepEqual(m.slice(1).map(Number), [last.commands_sent, last.commands_answered,
+    last.commands_late, last.commands_unknown, last.commands_unsent, last.bad_requests,
+    last.unavailable]);
+  assert.ok(last.commands_late >= 1 && last.commands_unknown >= 17, JSON.stringify(last));
 });
 
 const netnsReason = process.getuid && process.getuid() !== 0 ? 'needs root (network namespaces)' : false;

@@ -4,15 +4,18 @@
 //
 //   ground_probe --domain D [--respond] [--events N]
 //   --respond   answers every acs/command on acs/command_response, at step 100 + seq % 1000:
-//               a seq already answered: DUPLICATE; opcode 65535: no answer (the LOST path);
-//               opcode above 5: UNKNOWN_OPCODE; SET_GAINS (3) with an argument <= 0:
+//               a seq already answered: DUPLICATE; opcode 65535: no answer (an outcome
+//               that stays unknown); opcode 65534: OK, 2 s late (a late answer);
+//               any other opcode above 5: UNKNOWN_OPCODE; SET_GAINS (3) with an argument <= 0:
 //               BAD_ARGUMENT naming it; anything else: OK, and an event {id 100 + opcode,
 //               ACTIVITY_HI, args 0-3}. Prints "command SEQ OPCODE BITS0 ... BITS5" per
 //               command, each argument's IEEE-754 bits in hex.
 //   --events N  publishes N events {id 7, WARNING_LO, values k, 2k, 3k, 4k}, k = 1 … N, first.
 // Prints "ready" once its endpoints exist; runs until SIGINT or SIGTERM.
 #include <cstdio>
+#include <chrono>
 #include <cstring>
+#include <deque>
 #include <set>
 #include <string>
 #include <thread>
@@ -27,13 +30,15 @@ using namespace acs;
 namespace {
 
 constexpr std::uint16_t kSilent = 65535;
+constexpr std::uint16_t kLate = 65534;
+constexpr auto kLateBy = std::chrono::seconds(2);
 constexpr auto kLastOpcode = static_cast<std::uint16_t>(Opcode::ClearCounters);
 
 CommandResponse answer(const CommandIn& c, std::set<std::uint32_t>& answered) {
   CommandResponse r{1, 100 + c.seq % 1000, c.seq, c.opcode, CommandStatus::Ok, kNoArgument};
   if (!answered.insert(c.seq).second) {
     r.status = CommandStatus::Duplicate;
-  } else if (c.opcode > kLastOpcode) {
+  } else if (c.opcode > kLastOpcode && c.opcode != kLate) {
     r.status = CommandStatus::UnknownOpcode;
   } else if (c.opcode == static_cast<std::uint16_t>(Opcode::SetGains)) {
     for (std::uint8_t i = 0; i < 2 && r.status == CommandStatus::Ok; ++i) {
@@ -85,12 +90,22 @@ void writeEvent(eprosima::fastdds::dds::DataWriter* writer, const EventRecord& e
   writer->write(&w);
 }
 
-// Answers each command (and raises its event) until a stop signal.
+// Answers each command (and raises its event) until a stop signal; a late one when due.
 void serve(eprosima::fastdds::dds::DataReader* commands,
            eprosima::fastdds::dds::DataWriter* responses,
            eprosima::fastdds::dds::DataWriter* events) {
+  using Clock = std::chrono::steady_clock;
   std::set<std::uint32_t> answered;
+  std::deque<std::pair<Clock::time_point, CommandResponse>> late;
+  const auto respond = [&](const CommandResponse& r) {
+    bus::wire::AcsCommandResponse wr = bus::toWire(r);
+    responses->write(&wr);
+  };
   while (tools::stopSignal() == 0) {
+    while (!late.empty() && late.front().first <= Clock::now()) {
+      respond(late.front().second);
+      late.pop_front();
+    }
     const auto w = bus::takeNext<bus::wire::Command>(commands, bus::Seconds(0.1));
     if (!w) {
       continue;
@@ -101,8 +116,11 @@ void serve(eprosima::fastdds::dds::DataReader* commands,
       continue;
     }
     const CommandResponse r = answer(c, answered);
-    bus::wire::AcsCommandResponse wr = bus::toWire(r);
-    responses->write(&wr);
+    if (c.opcode == kLate) {
+      late.emplace_back(Clock::now() + kLateBy, r);
+      continue;
+    }
+    respond(r);
     if (r.status == CommandStatus::Ok) {
       writeEvent(events, {r.run,
                           r.step,

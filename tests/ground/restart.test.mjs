@@ -1,4 +1,4 @@
-// A command sent while the FSW restarts is reported lost and never applied later: acs/command
+// A command sent while the FSW restarts has an unknown outcome and is never applied later: acs/command
 // is volatile (interfaces/ICD.md, "Commands, responses and events"), so the restarted FSW does
 // not get it, and the bridge does not re-send it. The real acs-fsw (kill -9, then started
 // again) and a free-flying real-time plant; the FSW's own count, commands_accepted in its
@@ -38,13 +38,13 @@ after(async () => {
 const answered = () => waitUntil(async () => (await postCommand(bridge, { opcode: 'NOOP' })).status === 200,
   20000, 'the FSW answering a NOOP');
 
-test('a command sent while the FSW is down is answered LOST and not applied by the restarted FSW', async () => {
+test('a command sent while the FSW is down is answered OUTCOME_UNKNOWN and not applied by the restarted FSW', async () => {
   const first = await answered();
   assert.ok(first);
   await fsw.stop('SIGKILL');
   const lost = await postCommand(bridge, { opcode: 'NOOP' });
   assert.equal(lost.status, 504, JSON.stringify(lost.json));
-  assert.equal(lost.json.status, 'LOST');
+  assert.equal(lost.json.status, 'OUTCOME_UNKNOWN');
   fsw = startFsw();
   const again = await answered();
   assert.ok(again);

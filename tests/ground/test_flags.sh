@@ -2,9 +2,10 @@
 # acs-ground's and tools/console's refusals at start, each exit 2 with one line saying what is
 # wrong: a recording that would replace a file, a recording it cannot replay, bad flags, and
 # a console whose plant refuses its flags. None of them joins a bus or serves a page.
-#   test_flags.sh BIN_DIR
+#   test_flags.sh BIN_DIR DOMAIN
 set -euo pipefail
 dir=$1
+domain=$2
 root=$(cd "$(dirname "$0")/../.." && pwd)
 source "$root/tests/cli/bad_input.sh"
 # Bounded: a case that started serving instead would be killed, and fail on its exit code.
@@ -49,5 +50,21 @@ check_bad "deep.mcap: message 0 on acs/state (the record at byte 67): not accept
 # message record's 9 + 22 + 10 bytes) gives the original's CRC.
 check_bad "changed.mcap: the data end record at byte 108 gives a CRC the data section does not have" \
   --replay "$out/changed.mcap"
+
+# Addresses only in plain dotted decimal: the bridge compares its own with Host and Origin.
+for address in 127.000.000.001 0x7f.0.0.1 127.0.0.01 127.0.0 127.0.0.256 ' 127.0.0.1' localhost; do
+  check_bad "--listen: '$address' is not an IPv4 address A.B.C.D (each 0-255, decimal, no leading zeros)" \
+    --listen "$address"
+done
+
+# tools/console: what it takes, and a SIL that fails at start ends it (no page left serving
+# nothing), with the failing process's own line.
+console() { ACS_BIN=$dir timeout 20 "$root/tools/console" --domain "$domain" --port 0 "$@"; }
+expect "$ACS_EXIT_USAGE" "unexpected argument 'stray': only flags are taken, --flag value or --flag=value" \
+  console stray
+expect_among "$ACS_EXIT_USAGE" "acs-plant: --rate: 'abc' is not a decimal number" console --rate abc
+grep -q "tools/console: acs-plant stopped (exit 2)" "$out/stderr" || fail "no 'acs-plant stopped'"
+expect_among "$ACS_EXIT_USAGE" "acs-plant: --rate: 'abc'" console --rate abc --vehicle csm
+expect_among "$ACS_EXIT_USAGE" "acs-[a-z]* stopped (exit 2)" console --vehicle bogus
 
 echo "acs-ground and tools/console refuse at start what they cannot do: ok"

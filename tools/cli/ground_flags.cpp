@@ -97,7 +97,8 @@ void addGroundFlags(CLI::App& app, GroundFlags& f) {
       ->check(numberIn(1.0, 3600.0, true))
       ->capture_default_str();
   app.add_option("--command-timeout-s", s.command_timeout_s,
-                 "Wait for a command's response, then answer LOST")
+                 "Wait for a command's response, then answer OUTCOME_UNKNOWN (a later answer is "
+                 "counted late)")
       ->check(numberIn(0.1, 60.0, true))
       ->capture_default_str();
 }

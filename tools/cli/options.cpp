@@ -1,6 +1,7 @@
 #include "options.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -367,15 +368,23 @@ CLI::Option* addTimingFlags(CLI::App& app, TrialFlags& f) {
   return duration;
 }
 
+// CLI11's check reads each part as strtol does (010 octal, 0x7f hex); the bridge compares
+// its address with Host and Origin as written, so only the plain decimal form is taken.
 CLI::Validator ipv4Address() {
   return CLI::Validator(
       [](std::string& v) {
-        unsigned a = 0, b = 0, c = 0, d = 0;
-        char end = 0;
-        return std::sscanf(v.c_str(), "%u.%u.%u.%u%c", &a, &b, &c, &d, &end) == 4 && a < 256 &&
-                       b < 256 && c < 256 && d < 256
-                   ? std::string()
-                   : "'" + v + "' is not an IPv4 address";
+        std::string checked = v;
+        bool plain = CLI::ValidIPV4(checked).empty();
+        for (std::size_t i = 0; i < v.size() && plain; ++i) {
+          const bool leadingZero =
+              v[i] == '0' && (i == 0 || v[i - 1] == '.') && i + 1 < v.size() && v[i + 1] != '.';
+          plain =
+              (std::isdigit(static_cast<unsigned char>(v[i])) != 0 || v[i] == '.') && !leadingZero;
+        }
+        return plain ? std::string()
+                     : "'" + v +
+                           "' is not an IPv4 address A.B.C.D (each 0-255, decimal, no leading "
+                           "zeros)";
       },
       "IPV4");
 }

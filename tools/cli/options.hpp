@@ -89,7 +89,7 @@ void addParticipantFlags(CLI::App& app, BusFlags& flags);
 //! The participant's flags and --mode.
 void addBusFlags(CLI::App& app, BusFlags& flags);
 
-//! Accepts a dotted IPv4 address ("127.0.0.1").
+//! Accepts an IPv4 address in plain dotted decimal ("127.0.0.1"; not "127.000.000.001").
 CLI::Validator ipv4Address();
 
 //! A finite decimal number as a person types it ("-0.5", "1e12"); no hex, no nan or inf.

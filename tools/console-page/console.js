@@ -223,6 +223,12 @@ function onResponse(m) {
   }
   prependRow($('responses'), [String(m.data.seq), p.name || `opcode ${m.data.opcode}`,
     p.status || String(m.data.status), p.reason || ''], p.status);
+  // The answer to the command shown with an unknown outcome, come late.
+  const result = $('cmd-result');
+  if (result.dataset.status === 'OUTCOME_UNKNOWN' && result.dataset.seq === String(m.data.seq)) {
+    result.dataset.status = p.status || 'ERROR';
+    result.textContent = `${p.name || m.data.opcode} seq ${m.data.seq}: ${p.status}, answered late${p.reason ? ` (${p.reason})` : ''}`;
+  }
 }
 
 function onMessage(m) {
@@ -411,6 +417,7 @@ async function sendCommand(event) {
     const body = await res.json();
     const status = body.status || 'ERROR';
     result.dataset.status = status;
+    result.dataset.seq = String(body.seq);
     result.textContent = body.error
       ? `${$('cmd-name').value}: ${body.error}`
       : `${body.name || body.opcode} seq ${body.seq}: ${status}${body.reason ? ` (${body.reason})` : ''}`;

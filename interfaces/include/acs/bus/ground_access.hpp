@@ -27,6 +27,12 @@ class Access {
   bool tokenRequired() const { return !token_.empty(); }
   //! Off loopback the stream, too, is for token holders only.
   bool streamNeedsToken() const { return tokenRequired() && !loopback_; }
+  //! A browser cannot set headers on a WebSocket: the page offers the token as the
+  //! subprotocol acs-token.HEX (HEX: the token's bytes in lower-case hex) among the
+  //! comma-separated offers of Sec-WebSocket-Protocol. True when it is there or not needed.
+  bool streamAuthorized(std::string_view offered) const;
+  //! The offer to answer with: the token's when offered rightly, else "".
+  std::string streamProtocol(std::string_view offered) const;
   //! The page's own origin, for messages ("http://127.0.0.1:8080").
   const std::string& pageOrigin() const { return origins_.front(); }
 
@@ -34,6 +40,7 @@ class Access {
   std::vector<std::string> hosts_;
   std::vector<std::string> origins_;
   std::string token_;
+  std::string token_protocol_;  //!< acs-token.HEX, or "" without a token
   bool loopback_;
 };
 

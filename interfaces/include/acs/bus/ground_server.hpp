@@ -33,25 +33,30 @@ struct ServerOptions {
   std::filesystem::path page_dir;
   std::string token;                 //!< empty: commands need none
   std::vector<std::string> origins;  //!< further origins of the page, e.g. http://ground:8080
-  double command_timeout_s = 2.0;    //!< then the answer is LOST
+  double command_timeout_s = 2.0;    //!< then the answer is OUTCOME_UNKNOWN
   double batch_period_s = 0.05;
   std::size_t client_backlog = 100;  //!< live batches a page may lag before it is dropped
   std::size_t max_pages = 32;
-  std::size_t max_connections = 128;
+  std::size_t max_pages_per_client = 8;  //!< pages of one remote address
+  std::size_t max_connections = 256;     //!< HTTP connections (pages apart)
+  std::size_t max_connections_per_client = 32;
   std::size_t max_pending_commands = 16;
   std::string source;  //!< what the page shows as its source ("bus domain 201", a file)
   const std::atomic<bool>* replay_ended = nullptr;  //!< set: a replay, and when it is over
 };
 
 struct ServerReport {
-  std::uint64_t pages = 0;    //!< WebSocket sessions opened
-  std::uint64_t dropped = 0;  //!< pages dropped for lagging
-  std::uint64_t refused = 0;  //!< requests refused (403, 401)
-  std::uint64_t bad_requests = 0;
+  std::uint64_t pages = 0;         //!< WebSocket sessions opened
+  std::uint64_t dropped = 0;       //!< pages dropped for lagging
+  std::uint64_t refused = 0;       //!< requests refused (403, 401)
+  std::uint64_t bad_requests = 0;  //!< requests not served as asked (400, 405, 413, 415, 431)
+  std::uint64_t unavailable = 0;   //!< turned away for want of room, or of a bus (503)
+  std::uint64_t evicted = 0;       //!< connections waiting for a request, closed for a newer
   std::uint64_t commands_sent = 0;
-  std::uint64_t commands_answered = 0;
-  std::uint64_t commands_lost = 0;    //!< sent, never answered in time
-  std::uint64_t commands_unsent = 0;  //!< no FSW read acs/command
+  std::uint64_t commands_answered = 0;  //!< within the timeout
+  std::uint64_t commands_late = 0;      //!< answered after their OUTCOME_UNKNOWN
+  std::uint64_t commands_unknown = 0;   //!< OUTCOME_UNKNOWN, and no answer since
+  std::uint64_t commands_unsent = 0;    //!< no FSW read acs/command
 };
 
 class Server {
