@@ -743,6 +743,7 @@ std::string Server::Impl::status() const {
   return text(json{{"source", options_.source},
                    {"replay", options_.replay_ended != nullptr},
                    {"token_required", !options_.token.empty()},
+                   {"stream_token_required", access_->streamNeedsToken()},
                    {"messages", counts},
                    {"pages_open", open},
                    {"pages_served", report_.pages},

@@ -37,7 +37,7 @@ add_custom_command(
   VERBATIM)
 add_custom_target(ground_test_packages ALL DEPENDS ${node_dir}/node_modules/.package-lock.json)
 foreach(file lib.mjs console.test.mjs commands.test.mjs e2e_slew.test.mjs restart.test.mjs
-    bench.mjs)
+    limits.test.mjs bench.mjs)
   configure_file(${file} ${node_dir}/${file} COPYONLY)
 endforeach()
 
@@ -57,3 +57,4 @@ acs_add_ground_test(ground_console console.test.mjs)
 acs_add_ground_test(ground_commands commands.test.mjs)
 acs_add_ground_test(ground_e2e_slew e2e_slew.test.mjs)
 acs_add_ground_test(ground_fsw_restart restart.test.mjs)
+acs_add_ground_test(ground_limits limits.test.mjs)

@@ -354,6 +354,24 @@ test('a listener on a veth address in a network namespace serves, and takes comm
     }, 15000, 'the namespace\'s probe answering');
     assert.equal(answer.json.status, 'OK');
     assert.equal((await postCommand(remote, { opcode: 'NOOP' }, { Origin: 'http://127.0.0.1:8088', Authorization: `Bearer ${token}` })).status, 403);
+    // Off loopback the stream too is for token holders: offered as the subprotocol
+    // acs-token.HEX (a browser sets no headers on a WebSocket).
+    const hex = Buffer.from(token).toString('hex');
+    const upgrade = (protocol, read = true) => rawExchange(8088, upgradeRequest(remote,
+      remote.origin, { host: '198.18.7.2:8088', protocol }), { host: '198.18.7.2', read });
+    assert.match(await upgrade(undefined), /^HTTP\/1\.1 401[^]*needs this bridge's token/);
+    assert.match(await upgrade(`acs-token.${hex}00`), /^HTTP\/1\.1 401/);
+    const accepted = await upgrade(`acs-token.${hex}`, false);
+    assert.match(accepted, /^HTTP\/1\.1 101/);
+    assert.match(accepted, new RegExp(`Sec-WebSocket-Protocol: acs-token\\.${hex}\r\n`, 'i'));
+    // The page asks for the token before it opens the stream, then goes live.
+    const page = await openConsole(browser, `${remote.origin}/`);
+    await waitUntil(async () => /needs the token/.test(await textOf(page, 'conn')), 10000, 'asked for the token');
+    await page.fill('#token', token);
+    await page.dispatchEvent('#token', 'change');
+    await waitUntil(async () => (await textOf(page, 'conn')) === 'live', 10000, 'live with the token');
+    assert.deepEqual(page.errors, []);
+    await page.close();
   } finally {
     await stopAll(inside);
     inside = [];

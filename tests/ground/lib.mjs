@@ -114,9 +114,10 @@ export async function waitUntil(fn, ms, what) {
 
 // ---- HTTP with the headers as given (fetch would set Origin and Host itself) ---------------
 
-export function request(url, { method = 'GET', headers = {}, body } = {}) {
+//! from: the local address to connect from (another 127.x stands for another host).
+export function request(url, { method = 'GET', headers = {}, body, from } = {}) {
   return new Promise((resolve, reject) => {
-    const req = http.request(url, { method, headers, agent: false }, (res) => {
+    const req = http.request(url, { method, headers, agent: false, localAddress: from }, (res) => {
       let text = '';
       res.setEncoding('utf8');
       res.on('data', (d) => { text += d; });
@@ -145,9 +146,9 @@ export function postCommand(bridge, command, headers = {}) {
 }
 
 //! Sends raw bytes on a fresh connection; resolves with what came back before the close.
-export function rawExchange(port, bytes, { host = '127.0.0.1', ms = 3000, read = true } = {}) {
+export function rawExchange(port, bytes, { host = '127.0.0.1', ms = 3000, read = true, from } = {}) {
   return new Promise((resolve) => {
-    const socket = net.connect(port, host);
+    const socket = net.connect({ port, host, localAddress: from });
     let text = '';
     const done = () => { socket.destroy(); resolve(text); };
     const timer = setTimeout(done, ms);
@@ -158,10 +159,11 @@ export function rawExchange(port, bytes, { host = '127.0.0.1', ms = 3000, read =
   });
 }
 
-//! The first lines of a WebSocket upgrade request to /ws with the given Origin.
-export function upgradeRequest(bridge, origin) {
-  return `GET /ws HTTP/1.1\r\nHost: 127.0.0.1:${bridge.port}\r\nUpgrade: websocket\r\n`
+//! A WebSocket upgrade request to /ws with the given Origin (and Host, and subprotocol).
+export function upgradeRequest(bridge, origin, { host = `127.0.0.1:${bridge.port}`, protocol } = {}) {
+  return `GET /ws HTTP/1.1\r\nHost: ${host}\r\nUpgrade: websocket\r\n`
     + 'Connection: Upgrade\r\nSec-WebSocket-Key: dGhlIHNhbXBsZSBub25jZQ==\r\n'
+    + `${protocol ? `Sec-WebSocket-Protocol: ${protocol}\r\n` : ''}`
     + `Sec-WebSocket-Version: 13\r\n${origin ? `Origin: ${origin}\r\n` : ''}\r\n`;
 }
 

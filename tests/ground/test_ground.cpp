@@ -4,7 +4,9 @@
 // Expected values come from closed forms or the ICD, never from the code under test.
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -764,6 +766,35 @@ TEST(GroundAccess, PortEightyMayBeLeftOutAndOffLoopbackNoLocalhost) {
   CHECK(a.streamNeedsToken());
   CHECK(!bus::Access("127.0.0.1", 80, {}, "0123456789abcdef").streamNeedsToken());
   CHECK(!bus::Access("198.18.7.2", 80, {}, "").streamNeedsToken());
+}
+
+TEST(GroundAccess, OffLoopbackTheStreamTakesTheTokenAsItsSubprotocol) {
+  const std::string token = "0123456789abcdef";
+  std::string hex;
+  for (const char c : token) {
+    char two[3];
+    std::snprintf(two, sizeof two, "%02x", static_cast<unsigned>(static_cast<unsigned char>(c)));
+    hex += two;
+  }
+  const std::string offer = "acs-token." + hex;
+  const bus::Access a("198.18.7.2", 8088, {}, token);
+  for (const std::string& ok : {offer, "chat, " + offer, " " + offer + " ", offer + ",x"}) {
+    CHECK_TEXT(a.streamAuthorized(ok), ok.c_str());
+    STRCMP_EQUAL(offer.c_str(), a.streamProtocol(ok).c_str());
+  }
+  std::string upper = offer;
+  std::transform(upper.begin(), upper.end(), upper.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::toupper(c)); });
+  for (const std::string& bad : {std::string(), "acs-token." + token, offer + "00",
+                                 offer.substr(0, offer.size() - 1), upper, "x" + offer}) {
+    CHECK_TEXT(!a.streamAuthorized(bad), bad.c_str());
+    STRCMP_EQUAL("", a.streamProtocol(bad).c_str());
+  }
+  // On loopback the stream needs nothing, and nothing is answered unless the token is offered.
+  const bus::Access local("127.0.0.1", 8088, {}, token);
+  CHECK(local.streamAuthorized(""));
+  STRCMP_EQUAL("", local.streamProtocol("").c_str());
+  STRCMP_EQUAL(offer.c_str(), local.streamProtocol(offer).c_str());
 }
 
 TEST(GroundAccess, TheTokenIsTheWholeBearerValue) {

@@ -335,9 +335,22 @@ function onHello(h) {
   setConn(h.replay ? 'replay' : 'live', h.replay ? (h.replay_ended ? 'replay ended' : 'replay') : 'live');
 }
 
+// Off loopback the stream needs the token too; a browser sets no headers on a WebSocket, so
+// the page offers it as the subprotocol acs-token.HEX (interfaces/ICD.md, "Ground console: HTTP").
+let streamNeedsToken = false;
+let waitingForToken = false;
+const hexOf = (text) => [...new TextEncoder().encode(text)]
+  .map((b) => b.toString(16).padStart(2, '0')).join('');
+
 function connect() {
+  waitingForToken = streamNeedsToken && !$('token').value;
+  if (waitingForToken) {
+    setConn('disconnected', 'the stream needs the token: enter it');
+    return;
+  }
   setConn('connecting', 'connecting');
-  const ws = new WebSocket(`ws://${location.host}/ws`);
+  const ws = new WebSocket(`ws://${location.host}/ws`,
+    streamNeedsToken ? [`acs-token.${hexOf($('token').value)}`] : []);
   ws.onmessage = (event) => {
     const m = JSON.parse(event.data);
     if (m.type === 'hello') {
@@ -439,7 +452,11 @@ FAULTS.forEach((name, bit) => {
 $('cmd-name').addEventListener('change', showArgs);
 $('cmd-form').addEventListener('submit', sendCommand);
 loadDictionary().catch((e) => { $('dictionary-note').textContent = `no dictionary: ${e.message}`; });
-connect();
+$('token').addEventListener('change', () => { if (waitingForToken) { connect(); } });
+fetch('/status').then((res) => res.json()).then((s) => {
+  streamNeedsToken = s.stream_token_required === true;
+  $('token-row').hidden = !s.token_required;
+}).catch(() => { /* the stream's retries say it */ }).finally(connect);
 
 // Redraws at a bounded rate, whatever the data rate: the attitude at 20 Hz, the plots and
 // the latency figure at 5 Hz (each plot redraw walks every point).
