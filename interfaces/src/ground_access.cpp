@@ -26,7 +26,7 @@ Access::Access(const std::string& listen, std::uint16_t port,
                const std::vector<std::string>& origins, std::string token)
     : token_(std::move(token)), loopback_(isLoopback(listen)) {
   if (!token_.empty()) {
-    static const char* const kHex = "0123456789abcdef";
+    constexpr std::string_view kHex = "0123456789abcdef";
     token_protocol_ = "acs-token.";
     for (const unsigned char c : token_) {
       token_protocol_ += kHex[c >> 4];

@@ -1,5 +1,6 @@
 #include "acs/bus/ground_mcap.hpp"
 
+#include <fcntl.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -26,6 +27,7 @@ enum Op : std::uint8_t {
   kDataEnd = 0x0F,
 };
 constexpr std::uint64_t kMaxRecord = 1ULL << 30;  // a larger record is refused, not allocated
+constexpr std::size_t kBuffer = std::size_t{64} * 1024;  // [bytes] gathered before a write
 
 // Little-endian fields, as MCAP stores them.
 template <class T>
@@ -83,9 +85,9 @@ McapWriter::McapWriter(fs::path path, const std::string& library)
              ": a recording never replaces a file; name a new one";
     return;
   }
-  // "x" is O_EXCL: two bridges never write one file, and a crashed one's stays as it was.
-  out_ = std::fopen(partial_.c_str(), "wbx");
-  if (out_ == nullptr) {
+  // O_EXCL: two bridges never write one file, and a crashed one's stays as it was.
+  fd_ = ::open(partial_.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
+  if (fd_ < 0) {
     existed_ = errno == EEXIST;
     error_ = existed_ ? partial_.string() +
                             " exists: another bridge records to it, or one that crashed left it "
@@ -110,15 +112,28 @@ void McapWriter::fail(const std::string& what, int error_number) {
 }
 
 void McapWriter::put(std::string_view bytes) {
-  if (out_ == nullptr || !ok()) {
+  if (fd_ < 0 || !ok()) {
     return;
   }
-  errno = 0;
-  if (std::fwrite(bytes.data(), 1, bytes.size(), out_) != bytes.size()) {
-    fail("cannot write", errno);
-  }
+  buffer_.append(bytes);
   offset_ += bytes.size();
   (in_summary_ ? summary_crc_ : data_crc_).process_bytes(bytes.data(), bytes.size());
+  if (buffer_.size() >= kBuffer) {
+    drain();
+  }
+}
+
+void McapWriter::drain() {
+  std::size_t done = 0;
+  while (done < buffer_.size() && ok()) {
+    const std::string_view rest = std::string_view(buffer_).substr(done);
+    const ssize_t n = ::write(fd_, rest.data(), rest.size());
+    if (n < 0 && errno != EINTR) {
+      fail("cannot write", errno);
+    }
+    done += n > 0 ? static_cast<std::size_t>(n) : 0;
+  }
+  buffer_.clear();
 }
 
 void McapWriter::record(std::uint8_t opcode, const std::string& content) {
@@ -173,14 +188,13 @@ void McapWriter::write(std::uint16_t channel, std::uint64_t log_time_ns,
 }
 
 void McapWriter::flush() {
-  errno = 0;
-  if (out_ != nullptr && ok() && std::fflush(out_) != 0) {
-    fail("cannot write", errno);
+  if (fd_ >= 0) {
+    drain();
   }
 }
 
 bool McapWriter::close() {
-  if (closed_ || out_ == nullptr) {
+  if (closed_ || fd_ < 0) {
     closed_ = true;
     return ok();
   }
@@ -248,11 +262,11 @@ bool McapWriter::close() {
   putLe<std::uint32_t>(crc, summary_crc_.checksum());
   put(crc);
   put(kMagic);
-  errno = 0;
-  if (std::fclose(out_) != 0) {
+  drain();
+  if (::close(fd_) != 0) {
     fail("cannot write", errno);
   }
-  out_ = nullptr;
+  fd_ = -1;
   // A link, not a rename: a PATH made meanwhile is kept, and the recording stays in .partial.
   if (ok() && ::link(partial_.c_str(), path_.c_str()) != 0) {
     error_ = "cannot move " + partial_.string() + " to " + path_.string() + ": " +
@@ -455,31 +469,8 @@ bool McapReader::summaryRecord(std::uint8_t opcode, const std::string& content) 
       }
       return true;
     }
-    case kStatistics: {
-      const auto messages = c.le<std::uint64_t>();
-      c.le<std::uint16_t>();  // schemas
-      const auto channels = c.le<std::uint32_t>();
-      c.take(4 + 4 + 4 + 8 + 8);  // attachments, metadata, chunks, message start and end times
-      Cursor counts{c.take(c.le<std::uint32_t>())};
-      std::map<std::uint16_t, std::uint64_t> stated;
-      while (counts.ok && counts.at < counts.bytes.size()) {
-        const auto id = counts.le<std::uint16_t>();
-        const auto n = counts.le<std::uint64_t>();
-        if (n != 0) {
-          stated[id] = n;
-        }
-      }
-      if (!c.ok || !counts.ok) {
-        return fail("malformed statistics record");
-      }
-      if (messages != messages_ || channels != channels_.size() || stated != counts_) {
-        return fail("the statistics record" + where + " says " + std::to_string(messages) +
-                    " messages on " + std::to_string(channels) + " channels; the data section " +
-                    "holds " + std::to_string(messages_) + " on " +
-                    std::to_string(channels_.size()) + " (or other counts per channel)");
-      }
-      return true;
-    }
+    case kStatistics:
+      return statistics(content);
     case kSummaryOffset: {
       c.le<std::uint8_t>();
       const auto start = c.le<std::uint64_t>();
@@ -497,6 +488,35 @@ bool McapReader::summaryRecord(std::uint8_t opcode, const std::string& content) 
     default:
       return true;  // indexes, attachments, metadata
   }
+}
+
+// The statistics' counts against what the data section held.
+bool McapReader::statistics(const std::string& content) {
+  const std::string where = " at byte " + std::to_string(record_start_);
+  Cursor c{content};
+  const auto messages = c.le<std::uint64_t>();
+  c.le<std::uint16_t>();  // schemas
+  const auto channels = c.le<std::uint32_t>();
+  c.take(4 + 4 + 4 + 8 + 8);  // attachments, metadata, chunks, message start and end times
+  Cursor counts{c.take(c.le<std::uint32_t>())};
+  std::map<std::uint16_t, std::uint64_t> stated;
+  while (counts.ok && counts.at < counts.bytes.size()) {
+    const auto id = counts.le<std::uint16_t>();
+    const auto n = counts.le<std::uint64_t>();
+    if (n != 0) {
+      stated[id] = n;
+    }
+  }
+  if (!c.ok || !counts.ok) {
+    return fail("malformed statistics record");
+  }
+  if (messages != messages_ || channels != channels_.size() || stated != counts_) {
+    return fail("the statistics record" + where + " says " + std::to_string(messages) +
+                " messages on " + std::to_string(channels) + " channels; the data section " +
+                "holds " + std::to_string(messages_) + " on " + std::to_string(channels_.size()) +
+                " (or other counts per channel)");
+  }
+  return true;
 }
 
 // The footer names where the summary and its offsets begin; the summary CRC runs from the

@@ -240,7 +240,7 @@ class PageSession : public std::enable_shared_from_this<PageSession> {
       : ws_(std::move(socket)), server_(server), client_(std::move(client)) {}
 
   //! protocol: the subprotocol to answer with (the token's, when the stream needs it).
-  void accept(Request&& req, std::string protocol) {
+  void accept(Request&& req, const std::string& protocol) {
     request_ = std::move(req);  // kept until the handshake is done
     ws_.set_option(websocket::stream_base::timeout::suggested(beast::role_type::server));
     ws_.set_option(websocket::stream_base::decorator([protocol](websocket::response_type& res) {
@@ -359,11 +359,11 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
                       });
   }
 
-  void upgrade(Request&& req, std::string protocol) {
+  void upgrade(Request&& req, const std::string& protocol) {
     stream_.expires_never();  // the WebSocket keeps its own timeouts
     closed_ = true;           // the connection is the page's now
     std::make_shared<PageSession>(stream_.release_socket(), server_, client_)
-        ->accept(std::move(req), std::move(protocol));
+        ->accept(std::move(req), protocol);
   }
 
   //! Waiting for a request (none begun, or one not yet whole), and since when.

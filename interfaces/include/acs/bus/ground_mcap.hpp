@@ -6,7 +6,6 @@
 #pragma once
 
 #include <cstdint>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -58,11 +57,13 @@ class McapWriter {
   };
   void put(std::string_view bytes);
   void record(std::uint8_t opcode, const std::string& content);
+  void drain();
   void fail(const std::string& what, int error_number);
 
   std::filesystem::path path_;
   std::filesystem::path partial_;
-  std::FILE* out_ = nullptr;
+  int fd_ = -1;
+  std::string buffer_;  //!< written out past kBuffer bytes, and on flush() and close()
   std::string error_;
   bool existed_ = false;
   bool closed_ = false;
@@ -113,6 +114,7 @@ class McapReader {
   bool handleChunk(const std::string& content);
   bool dataEnd(const std::string& content);
   bool summaryRecord(std::uint8_t opcode, const std::string& content);
+  bool statistics(const std::string& content);
   bool footer(const std::string& content);
   bool fail(const std::string& what);
 
