@@ -4,7 +4,7 @@
 // again) and a free-flying real-time plant; the FSW's own count, commands_accepted in its
 // telemetry (recorded to MCAP by the bridge), is the witness.
 import assert from 'node:assert/strict';
-import { mkdirSync } from 'node:fs';
+import { mkdirSync, rmSync } from 'node:fs';
 import path from 'node:path';
 import { after, before, test } from 'node:test';
 
@@ -22,6 +22,8 @@ let bridge;
 const startFsw = () => start('acs-fsw', [`${bin}/acs-fsw`, '--domain', domain, '--error', 'manifold']);
 
 before(async () => {
+  // A recording never replaces a file: the last run's goes first.
+  rmSync(work, { recursive: true, force: true });
   mkdirSync(work, { recursive: true });
   fsw = startFsw();
   plant = start('acs-plant', [`${bin}/acs-plant`, '--domain', domain, '--mode', 'realtime',
