@@ -4,17 +4,21 @@
 
 #include <algorithm>
 #include <array>
+#include <cctype>
 #include <chrono>
 #include <deque>
 #include <fstream>
 #include <map>
 #include <optional>
+#include <set>
 #include <sstream>
 
 #include <boost/asio.hpp>
 #include <boost/beast/core.hpp>
 #include <boost/beast/http.hpp>
 #include <boost/beast/websocket.hpp>
+
+#include "acs/bus/ground_access.hpp"
 
 namespace acs::bus {
 
@@ -33,9 +37,13 @@ namespace {
 constexpr std::size_t kMaxHeader = 8192;
 constexpr std::size_t kMaxPageMessage = 1024;  // the page sends nothing; anything is dropped
 constexpr int kSendBuffer = 64 * 1024;         // [bytes] per page, in the kernel
-constexpr auto kIdle = std::chrono::seconds(30);
+constexpr auto kWriteTimeout = std::chrono::seconds(30);
+// A connection has this long to bring a whole request (from its opening, or from the answer
+// before): an idle or slow one gives its place up soon.
+constexpr auto kRequestTimeout = std::chrono::seconds(5);
 constexpr auto kLinger = std::chrono::seconds(2);
 constexpr auto kFlushPeriod = std::chrono::seconds(1);
+constexpr std::size_t kMaxUnanswered = 4096;  // commands of unknown outcome whose answer is awaited
 // The page loads only its own files and talks only to its own origin; nobody may frame it.
 constexpr const char* kPolicy =
     "default-src 'self'; style-src 'self' 'unsafe-inline'; img-src 'self' data: blob:; "
@@ -119,19 +127,37 @@ std::optional<std::string> readFile(const std::filesystem::path& p) {
   return in ? std::optional<std::string>(s.str()) : std::nullopt;
 }
 
-bool sameSecret(std::string_view a, std::string_view b) {
-  unsigned diff = a.size() == b.size() ? 0U : 1U;
-  for (std::size_t i = 0; i < a.size() && i < b.size(); ++i) {
-    diff |= static_cast<unsigned>(a[i] ^ b[i]);
+// A header's value (empty if absent), as the standard's string_view.
+std::string_view fieldOf(const Request& req, http::field f) {
+  const beast::string_view v = req[f];
+  return {v.data(), v.size()};
+}
+
+// The media type of a Content-Type, before its parameters, is application/json (any case).
+bool isJson(std::string_view content_type) {
+  std::string type(content_type.substr(0, content_type.find(';')));
+  type.erase(type.find_last_not_of(" \t") + 1);
+  std::transform(type.begin(), type.end(), type.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return type == "application/json";
+}
+
+// A header the bridge judges by, given twice: which one a check reads is a guess.
+std::optional<Response> twiceGiven(const Request& req) {
+  for (const http::field f : {http::field::host, http::field::origin, http::field::authorization,
+                              http::field::content_type}) {
+    if (req.count(f) > 1) {
+      return respond(req.version(), false, http::status::bad_request,
+                     errorBody("the header " + std::string(http::to_string(f)) +
+                               " is given twice: give it once"));
+    }
   }
-  return diff == 0;
+  return std::nullopt;
 }
 
 double millisSince(SteadyClock::time_point t0) {
   return std::chrono::duration<double, std::milli>(SteadyClock::now() - t0).count();
 }
-
-bool isLoopback(const std::string& address) { return address.rfind("127.", 0) == 0; }
 
 }  // namespace
 
@@ -146,10 +172,12 @@ class Server::Impl {
   void run(const volatile std::sig_atomic_t* stop);
   void route(const std::shared_ptr<HttpSession>& session, Request&& req);
   void onResponse(const CommandResponse& r);
-  bool admitPage();
+  std::optional<std::string> pageRefusal(const std::string& client) const;
   void join(const std::shared_ptr<PageSession>& page);
   void countDropped() { ++report_.dropped; }
-  void countBad() { ++report_.bad_requests; }
+  //! Counts a request turned away by its kind: not allowed (401, 403), no room or no bus
+  //! (503), or not a request the bridge serves (any other).
+  void countRefusal(http::status status);
   std::size_t backlog() const { return options_.client_backlog; }
   std::uint16_t port() const { return options_.port; }
   void setLink(CommandLink* link) { link_ = link; }
@@ -175,12 +203,11 @@ class Server::Impl {
     std::unique_ptr<net::steady_timer> timer;
     SteadyClock::time_point sent;
   };
-  void allowNames();
   void accept();
+  void admit(tcp::socket socket);
+  bool evictWaiting(const std::string* client);
   void tick();
   void shutdown();
-  bool hostAllowed(const Request& req) const;
-  bool originAllowed(const Request& req) const;
   std::optional<Response> refusal(const Request& req, bool needs_origin);
   std::optional<std::pair<http::status, std::string>> commandRefusal(const Request& req) const;
   void command(const std::shared_ptr<HttpSession>& session, const Request& req);
@@ -196,9 +223,9 @@ class Server::Impl {
   const volatile std::sig_atomic_t* stop_ = nullptr;
   std::vector<std::weak_ptr<PageSession>> pages_;
   std::vector<std::weak_ptr<HttpSession>> connections_;
-  std::vector<std::string> hosts_;
-  std::vector<std::string> origins_;
+  std::optional<Access> access_;  //!< once the port is known
   std::map<std::uint32_t, Pending> pending_;
+  std::set<std::uint32_t> unanswered_;  //!< answered OUTCOME_UNKNOWN, no answer since
   std::uint32_t next_seq_;
   SteadyClock::time_point last_flush_ = SteadyClock::now();
   bool replay_end_sent_ = false;
@@ -209,14 +236,19 @@ class Server::Impl {
 
 class PageSession : public std::enable_shared_from_this<PageSession> {
  public:
-  PageSession(tcp::socket&& socket, Server::Impl& server)
-      : ws_(std::move(socket)), server_(server) {}
+  PageSession(tcp::socket&& socket, Server::Impl& server, std::string client)
+      : ws_(std::move(socket)), server_(server), client_(std::move(client)) {}
 
-  void accept(Request&& req) {
+  //! protocol: the subprotocol to answer with (the token's, when the stream needs it).
+  void accept(Request&& req, const std::string& protocol) {
     request_ = std::move(req);  // kept until the handshake is done
     ws_.set_option(websocket::stream_base::timeout::suggested(beast::role_type::server));
-    ws_.set_option(websocket::stream_base::decorator(
-        [](websocket::response_type& res) { res.set(http::field::server, "acs-ground"); }));
+    ws_.set_option(websocket::stream_base::decorator([protocol](websocket::response_type& res) {
+      res.set(http::field::server, "acs-ground");
+      if (!protocol.empty()) {
+        res.set(http::field::sec_websocket_protocol, protocol);
+      }
+    }));
     ws_.read_message_max(kMaxPageMessage);
     // A small kernel buffer: a page that stops reading is seen lagging in seconds, not after
     // megabytes, and costs little meanwhile.
@@ -254,6 +286,7 @@ class PageSession : public std::enable_shared_from_this<PageSession> {
     beast::get_lowest_layer(ws_).socket().close(ec);
   }
   bool closed() const { return closed_; }
+  const std::string& client() const { return client_; }
 
  private:
   void read() {
@@ -285,6 +318,7 @@ class PageSession : public std::enable_shared_from_this<PageSession> {
 
   websocket::stream<beast::tcp_stream> ws_;
   Server::Impl& server_;
+  std::string client_;  //!< the remote address
   Request request_;
   beast::flat_buffer in_;
   std::deque<std::pair<Batch, bool>> queue_;  //!< texts to send, each live or not
@@ -297,14 +331,16 @@ class PageSession : public std::enable_shared_from_this<PageSession> {
 
 class HttpSession : public std::enable_shared_from_this<HttpSession> {
  public:
-  HttpSession(tcp::socket&& socket, Server::Impl& server)
-      : stream_(std::move(socket)), server_(server) {}
+  HttpSession(tcp::socket&& socket, Server::Impl& server, std::string client)
+      : stream_(std::move(socket)), server_(server), client_(std::move(client)) {}
 
   void read() {
     parser_.emplace();
     parser_->header_limit(kMaxHeader);
     parser_->body_limit(kMaxCommandBody);
-    stream_.expires_after(kIdle);
+    waiting_ = true;
+    waiting_since_ = SteadyClock::now();
+    stream_.expires_after(kRequestTimeout);
     http::async_read(
         stream_, buffer_, *parser_,
         [self = shared_from_this()](beast::error_code ec, std::size_t) { self->onRead(ec); });
@@ -312,7 +348,7 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
 
   void reply(Response&& res) {
     auto shared = std::make_shared<Response>(std::move(res));
-    stream_.expires_after(kIdle);
+    stream_.expires_after(kWriteTimeout);
     http::async_write(stream_, *shared,
                       [self = shared_from_this(), shared](beast::error_code ec, std::size_t) {
                         if (ec || !shared->keep_alive()) {
@@ -323,14 +359,29 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
                       });
   }
 
-  void upgrade(Request&& req) {
+  void upgrade(Request&& req, const std::string& protocol) {
     stream_.expires_never();  // the WebSocket keeps its own timeouts
-    std::make_shared<PageSession>(stream_.release_socket(), server_)->accept(std::move(req));
+    closed_ = true;           // the connection is the page's now
+    std::make_shared<PageSession>(stream_.release_socket(), server_, client_)
+        ->accept(std::move(req), protocol);
+  }
+
+  //! Waiting for a request (none begun, or one not yet whole), and since when.
+  bool waiting() const { return waiting_ && !closed_; }
+  SteadyClock::time_point waitingSince() const { return waiting_since_; }
+  bool closed() const { return closed_; }
+  const std::string& client() const { return client_; }
+  //! Gives the place up to a newer connection: closed at once, nothing answered.
+  void evict() {
+    closed_ = true;
+    beast::error_code ec;
+    stream_.socket().close(ec);
   }
 
   //! Ends the connection: what the client still sends is read and dropped for a moment, so
   //! that the close does not reset the connection before the client has read the answer.
   void close() {
+    closed_ = true;
     beast::error_code ec;
     stream_.socket().shutdown(tcp::socket::shutdown_send, ec);
     stream_.expires_after(kLinger);
@@ -350,15 +401,16 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
   }
 
   void onRead(beast::error_code ec) {
+    waiting_ = false;
     if (ec == http::error::body_limit) {
-      server_.countBad();
+      server_.countRefusal(http::status::payload_too_large);
       reply(respond(
           11, false, http::status::payload_too_large,
           errorBody("a request body is at most " + std::to_string(kMaxCommandBody) + " bytes")));
       return;
     }
     if (ec == http::error::header_limit) {
-      server_.countBad();
+      server_.countRefusal(http::status::request_header_fields_too_large);
       reply(respond(
           11, false, http::status::request_header_fields_too_large,
           errorBody("request headers are at most " + std::to_string(kMaxHeader) + " bytes")));
@@ -366,7 +418,7 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
     }
     if (ec && ec.category() == http::make_error_code(http::error::end_of_stream).category() &&
         ec != http::error::end_of_stream && ec != http::error::partial_message) {
-      server_.countBad();
+      server_.countRefusal(http::status::bad_request);
       reply(respond(11, false, http::status::bad_request,
                     errorBody("malformed HTTP request: " + ec.message())));
       return;
@@ -380,6 +432,10 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
 
   beast::tcp_stream stream_;
   Server::Impl& server_;
+  std::string client_;  //!< the remote address
+  bool waiting_ = false;
+  bool closed_ = false;
+  SteadyClock::time_point waiting_since_;
   beast::flat_buffer buffer_;
   std::optional<http::request_parser<http::string_body>> parser_;
   std::array<char, 4096> discard_{};
@@ -418,31 +474,8 @@ std::string Server::Impl::listen() {
            ec.message();
   }
   options_.port = acceptor_.local_endpoint().port();
-  allowNames();
+  access_.emplace(options_.listen, options_.port, options_.origins, options_.token);
   return {};
-}
-
-// The names the page may be reached by: its address (and localhost on loopback), plus the
-// origins given. A browser omits port 80.
-void Server::Impl::allowNames() {
-  const std::string suffix = ":" + std::to_string(options_.port);
-  std::vector<std::string> names{options_.listen};
-  if (isLoopback(options_.listen)) {
-    names.emplace_back("localhost");
-  }
-  for (const std::string& n : names) {
-    hosts_.push_back(n + suffix);
-    if (options_.port == 80) {
-      hosts_.push_back(n);
-    }
-  }
-  for (const std::string& h : hosts_) {
-    origins_.push_back("http://" + h);
-  }
-  for (const std::string& o : options_.origins) {
-    origins_.push_back(o);
-    hosts_.push_back(o.substr(o.find("://") + 3));
-  }
 }
 
 void Server::Impl::run(const volatile std::sig_atomic_t* stop) {
@@ -458,17 +491,64 @@ void Server::Impl::accept() {
       return;
     }
     if (!ec) {
-      connections_.erase(std::remove_if(connections_.begin(), connections_.end(),
-                                        [](const auto& w) { return w.expired(); }),
-                         connections_.end());
-      if (connections_.size() < options_.max_connections) {
-        auto session = std::make_shared<HttpSession>(std::move(socket), *this);
-        connections_.push_back(session);
-        session->read();
-      }  // else: the socket closes as it goes out of scope
+      admit(std::move(socket));
     }
     accept();
   });
+}
+
+// Every connection gets a place: at a client's cap, or the bridge's, the oldest connection
+// waiting for a request (of that client, or of the client with the most) gives its place up.
+// Only when all are busy answering is the new one closed; a page or a command being answered
+// is never pushed out.
+void Server::Impl::admit(tcp::socket socket) {
+  beast::error_code ec;
+  const std::string client = socket.remote_endpoint(ec).address().to_string();
+  if (ec) {
+    return;
+  }
+  connections_.erase(std::remove_if(connections_.begin(), connections_.end(),
+                                    [](const auto& w) {
+                                      const auto c = w.lock();
+                                      return !c || c->closed();
+                                    }),
+                     connections_.end());
+  std::map<std::string, std::size_t> per_client;
+  for (const auto& w : connections_) {
+    ++per_client[w.lock()->client()];
+  }
+  bool room = true;
+  if (per_client[client] >= options_.max_connections_per_client) {
+    room = evictWaiting(&client);
+  } else if (connections_.size() >= options_.max_connections) {
+    const auto most =
+        std::max_element(per_client.begin(), per_client.end(),
+                         [](const auto& a, const auto& b) { return a.second < b.second; });
+    room = evictWaiting(&most->first) || evictWaiting(nullptr);
+  }
+  if (!room) {
+    ++report_.unavailable;
+    return;  // the socket closes as it goes out of scope
+  }
+  auto session = std::make_shared<HttpSession>(std::move(socket), *this, client);
+  connections_.push_back(session);
+  session->read();
+}
+
+bool Server::Impl::evictWaiting(const std::string* client) {
+  std::shared_ptr<HttpSession> oldest;
+  for (const auto& w : connections_) {
+    const auto c = w.lock();
+    if (c && c->waiting() && (client == nullptr || c->client() == *client) &&
+        (!oldest || c->waitingSince() < oldest->waitingSince())) {
+      oldest = c;
+    }
+  }
+  if (oldest) {
+    oldest->evict();
+    ++report_.evicted;
+  }
+  return oldest != nullptr;
 }
 
 void Server::Impl::tick() {
@@ -517,55 +597,71 @@ void Server::Impl::shutdown() {
   io_.stop();
 }
 
-bool Server::Impl::hostAllowed(const Request& req) const {
-  const std::string host(req[http::field::host]);
-  return std::find(hosts_.begin(), hosts_.end(), host) != hosts_.end();
-}
-
-bool Server::Impl::originAllowed(const Request& req) const {
-  const std::string origin(req[http::field::origin]);
-  return std::find(origins_.begin(), origins_.end(), origin) != origins_.end();
-}
-
 // 403 for a foreign Host (DNS rebinding) or, where it matters, a foreign Origin.
 std::optional<Response> Server::Impl::refusal(const Request& req, bool needs_origin) {
   std::string why;
-  if (!hostAllowed(req)) {
-    why = "Host \"" + std::string(req[http::field::host]) +
-          "\" is not this bridge's address (DNS rebinding guard); open " + origins_.front() + "/";
-  } else if (needs_origin && !originAllowed(req)) {
-    why = "Origin \"" + std::string(req[http::field::origin]) +
-          "\" is not this bridge's page: commands and the stream are for " + origins_.front() +
+  const std::string_view host = fieldOf(req, http::field::host);
+  const std::string_view origin = fieldOf(req, http::field::origin);
+  if (!access_->hostAllowed(host)) {
+    why = "Host \"" + std::string(host) +
+          "\" is not this bridge's address (DNS rebinding guard); open " + access_->pageOrigin() +
+          "/";
+  } else if (needs_origin && !access_->originAllowed(origin)) {
+    why = "Origin \"" + std::string(origin) +
+          "\" is not this bridge's page: commands and the stream are for " + access_->pageOrigin() +
           " only";
   }
   if (why.empty()) {
     return std::nullopt;
   }
-  ++report_.refused;
+  countRefusal(http::status::forbidden);
   return respond(req.version(), false, http::status::forbidden, errorBody(why));
+}
+
+void Server::Impl::countRefusal(http::status status) {
+  if (status == http::status::unauthorized || status == http::status::forbidden) {
+    ++report_.refused;
+  } else if (status == http::status::service_unavailable) {
+    ++report_.unavailable;
+  } else {
+    ++report_.bad_requests;
+  }
 }
 
 void Server::Impl::route(const std::shared_ptr<HttpSession>& session, Request&& req) {
   try {
     const bool upgrade = websocket::is_upgrade(req);
     const bool post = req.method() == http::verb::post;
+    if (auto twice = twiceGiven(req)) {
+      countRefusal(http::status::bad_request);
+      session->reply(std::move(*twice));
+      return;
+    }
     if (auto refused = refusal(req, upgrade || post)) {
       session->reply(std::move(*refused));
       return;
     }
     const std::string target(req.target().substr(0, req.target().find('?')));
     if (upgrade && target == "/ws") {
-      if (!admitPage()) {
-        session->reply(respond(
-            req, http::status::service_unavailable,
-            errorBody("too many pages open (at most " + std::to_string(options_.max_pages) + ")")));
+      const std::string_view offered = fieldOf(req, http::field::sec_websocket_protocol);
+      if (!access_->streamAuthorized(offered)) {
+        countRefusal(http::status::unauthorized);
+        session->reply(respond(req.version(), false, http::status::unauthorized,
+                               errorBody("off loopback the stream, too, needs this bridge's "
+                                         "token (the page sends it as the WebSocket subprotocol "
+                                         "acs-token.HEX)")));
         return;
       }
-      session->upgrade(std::move(req));
+      if (const auto full = pageRefusal(session->client())) {
+        countRefusal(http::status::service_unavailable);
+        session->reply(respond(req, http::status::service_unavailable, errorBody(*full)));
+        return;
+      }
+      session->upgrade(std::move(req), access_->streamProtocol(offered));
     } else if (post && target == "/command") {
       command(session, req);
     } else if (req.method() != http::verb::get) {
-      ++report_.bad_requests;
+      countRefusal(http::status::method_not_allowed);
       session->reply(respond(req, http::status::method_not_allowed,
                              errorBody("only GET, and POST /command, are served")));
     } else if (target == "/dictionary") {
@@ -577,7 +673,7 @@ void Server::Impl::route(const std::shared_ptr<HttpSession>& session, Request&& 
     }
   } catch (const std::exception& e) {
     // A last guard: whatever went wrong with this request, the bridge keeps serving.
-    ++report_.bad_requests;
+    countRefusal(http::status::internal_server_error);
     session->reply(respond(11, false, http::status::internal_server_error, errorBody(e.what())));
   }
 }
@@ -594,13 +690,24 @@ Response Server::Impl::staticFile(const Request& req) const {
   return respond(req, http::status::ok, *body, type);
 }
 
-bool Server::Impl::admitPage() {
+// None when the client may open one more page, else why not.
+std::optional<std::string> Server::Impl::pageRefusal(const std::string& client) const {
   std::size_t open = 0;
+  std::size_t own = 0;
   for (const auto& w : pages_) {
     const auto p = w.lock();
-    open += p && !p->closed() ? 1 : 0;
+    if (p && !p->closed()) {
+      ++open;
+      own += p->client() == client ? 1 : 0;
+    }
   }
-  return open < options_.max_pages;
+  if (own >= options_.max_pages_per_client) {
+    return client + " has " + std::to_string(own) + " pages open, the most one address may";
+  }
+  if (open >= options_.max_pages) {
+    return "too many pages open (at most " + std::to_string(options_.max_pages) + ")";
+  }
+  return std::nullopt;
 }
 
 void Server::Impl::join(const std::shared_ptr<PageSession>& page) {
@@ -636,15 +743,19 @@ std::string Server::Impl::status() const {
   return text(json{{"source", options_.source},
                    {"replay", options_.replay_ended != nullptr},
                    {"token_required", !options_.token.empty()},
+                   {"stream_token_required", access_->streamNeedsToken()},
                    {"messages", counts},
                    {"pages_open", open},
                    {"pages_served", report_.pages},
                    {"pages_dropped", report_.dropped},
                    {"refused", report_.refused},
                    {"bad_requests", report_.bad_requests},
+                   {"unavailable", report_.unavailable},
+                   {"evicted", report_.evicted},
                    {"commands_sent", report_.commands_sent},
                    {"commands_answered", report_.commands_answered},
-                   {"commands_lost", report_.commands_lost},
+                   {"commands_late", report_.commands_late},
+                   {"commands_unknown", report_.commands_unknown},
                    {"commands_unsent", report_.commands_unsent},
                    {"commands_pending", pending_.size()}});
 }
@@ -652,19 +763,16 @@ std::string Server::Impl::status() const {
 std::optional<std::pair<http::status, std::string>> Server::Impl::commandRefusal(
     const Request& req) const {
   using Refusal = std::pair<http::status, std::string>;
-  if (!options_.token.empty()) {
-    const std::string auth(req[http::field::authorization]);
-    const std::string bearer = "Bearer ";
-    if (auth.rfind(bearer, 0) != 0 || !sameSecret(auth.substr(bearer.size()), options_.token)) {
-      return Refusal{http::status::unauthorized,
-                     "this bridge takes commands only with its token (Authorization: Bearer …)"};
-    }
+  if (!access_->authorized(fieldOf(req, http::field::authorization))) {
+    return Refusal{http::status::unauthorized,
+                   "this bridge takes commands only with its token (Authorization: Bearer …)"};
   }
   if (link_ == nullptr) {
     return Refusal{http::status::service_unavailable, "a replay has no bus: commands are refused"};
   }
-  if (req[http::field::content_type].substr(0, 16) != "application/json") {
-    return Refusal{http::status::unsupported_media_type, "a command is sent as application/json"};
+  if (!isJson(fieldOf(req, http::field::content_type))) {
+    return Refusal{http::status::unsupported_media_type,
+                   "a command is sent as application/json (parameters such as charset allowed)"};
   }
   if (pending_.size() >= options_.max_pending_commands) {
     return Refusal{http::status::service_unavailable,
@@ -681,7 +789,7 @@ void Server::Impl::command(const std::shared_ptr<HttpSession>& session, const Re
     refused = {http::status::bad_request, decoded.error};
   }
   if (refused) {
-    ++(refused->first == http::status::unauthorized ? report_.refused : report_.bad_requests);
+    countRefusal(refused->first);
     session->reply(respond(req, refused->first, errorBody(refused->second)));
     return;
   }
@@ -699,7 +807,8 @@ void Server::Impl::command(const std::shared_ptr<HttpSession>& session, const Re
   awaitResponse(session, req, c);
 }
 
-// The answer comes with the response (onResponse) or, after the timeout, as LOST.
+// The answer comes with the response (onResponse) or, after the timeout, as OUTCOME_UNKNOWN:
+// the FSW may have applied the command and its answer be on its way.
 void Server::Impl::awaitResponse(const std::shared_ptr<HttpSession>& session, const Request& req,
                                  const CommandIn& c) {
   auto timer = std::make_unique<net::steady_timer>(io_);
@@ -709,10 +818,17 @@ void Server::Impl::awaitResponse(const std::shared_ptr<HttpSession>& session, co
     if (ec || pending_.count(seq) == 0) {
       return;
     }
-    ++report_.commands_lost;
+    ++report_.commands_unknown;
+    if (unanswered_.size() >= kMaxUnanswered) {
+      unanswered_.erase(unanswered_.begin());  // still unknown, no longer awaited
+    }
+    unanswered_.insert(seq);
     std::ostringstream why;
-    why << "no response within " << options_.command_timeout_s << " s; not re-sent";
-    answer(seq, http::status::gateway_timeout, {{"status", "LOST"}, {"reason", why.str()}});
+    why << "no answer within " << options_.command_timeout_s
+        << " s: the FSW may have applied it or not; not re-sent; an answer that comes later "
+           "is streamed to the pages and counted late";
+    answer(seq, http::status::gateway_timeout,
+           {{"status", "OUTCOME_UNKNOWN"}, {"reason", why.str()}});
   });
   pending_.emplace(c.seq, Pending{session, req.version(), req.keep_alive(), c, std::move(timer),
                                   SteadyClock::now()});
@@ -733,7 +849,12 @@ void Server::Impl::answer(std::uint32_t seq, http::status status, const json& ex
 void Server::Impl::onResponse(const CommandResponse& r) {
   const auto it = pending_.find(r.seq);
   if (it == pending_.end()) {
-    return;  // not ours, or answered LOST already: the stream shows it to the pages
+    // Not ours, or late: the stream shows it to the pages either way.
+    if (unanswered_.erase(r.seq) > 0) {
+      --report_.commands_unknown;
+      ++report_.commands_late;
+    }
+    return;
   }
   ++report_.commands_answered;
   it->second.timer->cancel();

@@ -11,7 +11,7 @@ import { after, before, test } from 'node:test';
 
 import {
   artifacts, bin, domain, launchBrowser, openConsole, postCommand, rawExchange, request, sleep,
-  start, startBridge, stopAll, textOf, upgradeRequest, waitUntil,
+  start, startBridge, statusOf, stopAll, textOf, upgradeRequest, waitUntil,
 } from './lib.mjs';
 
 const work = path.join(artifacts, 'commands');
@@ -56,7 +56,7 @@ function bitsOf(x) {
   return view.getBigUint64(0).toString(16).padStart(16, '0');
 }
 
-test('each command gets its one answer: OK, BAD_ARGUMENT with its reason, UNKNOWN_OPCODE, LOST', async () => {
+test('each command gets its one answer: OK, BAD_ARGUMENT with its reason, UNKNOWN_OPCODE, OUTCOME_UNKNOWN', async () => {
   const ok = await postCommand(bridge, { opcode: 'SET_GAINS', args: { k_q: 2e4, k_w: 5e4 } });
   assert.equal(ok.status, 200);
   assert.equal(ok.json.status, 'OK');
@@ -73,15 +73,25 @@ test('each command gets its one answer: OK, BAD_ARGUMENT with its reason, UNKNOW
   assert.equal(unknown.json.status, 'UNKNOWN_OPCODE');
   assert.match(unknown.json.reason, /does not know opcode 77/);
 
+  // Not answered in time: the FSW may have applied it, so its outcome is unknown, not lost.
+  const before = await statusOf(bridge);
   const t0 = Date.now();
-  const lost = await postCommand(bridge, { opcode: 65535, args: [] });
+  const silent = await postCommand(bridge, { opcode: 65535, args: [] });
   const waited = Date.now() - t0;
-  assert.equal(lost.status, 504);
-  assert.equal(lost.json.status, 'LOST');
-  assert.match(lost.json.reason, /no response within 1 s; not re-sent/);
-  assert.ok(waited >= 1000 && waited < 3000, `answered LOST after ${waited} ms`);
-  await sleep(1500);
-  const sent = probe.out.split('\n').filter((l) => l.startsWith(`command ${lost.json.seq} `));
+  assert.equal(silent.status, 504);
+  assert.equal(silent.json.status, 'OUTCOME_UNKNOWN');
+  assert.match(silent.json.reason, /no answer within 1 s: the FSW may have applied it or not; not re-sent/);
+  assert.ok(waited >= 1000 && waited < 3000, `answered OUTCOME_UNKNOWN after ${waited} ms`);
+  // The probe answers this one 2 s after it came: after its OUTCOME_UNKNOWN, counted late.
+  const late = await postCommand(bridge, { opcode: 65534, args: [] });
+  assert.equal(late.json.status, 'OUTCOME_UNKNOWN');
+  const after = await waitUntil(async () => {
+    const s = await statusOf(bridge);
+    return s.commands_late === before.commands_late + 1 && s;
+  }, 5000, 'the late answer counted');
+  assert.equal(after.commands_unknown, before.commands_unknown + 1, 'the silent one still unknown');
+  assert.equal(after.commands_answered, before.commands_answered, 'neither answered in time');
+  const sent = probe.out.split('\n').filter((l) => l.startsWith(`command ${silent.json.seq} `));
   assert.equal(sent.length, 1, 'sent once, never again');
 });
 
@@ -123,15 +133,20 @@ test('the command panel sends a slew in degrees and shows its answer, event and 
 });
 
 test('a foreign Origin is refused for the WebSocket and for commands; a foreign Host for everything', async () => {
-  const refusedWs = await rawExchange(bridge.port, upgradeRequest(bridge, 'http://evil.example'));
-  assert.match(refusedWs, /^HTTP\/1\.1 403/);
-  assert.match(refusedWs, /is not this bridge's page/);
+  // Foreign ones, and the page's own with something after it (a check of prefixes takes those).
+  const foreign = ['http://evil.example', `http://127.0.0.1:${bridge.port + 1}`, 'null',
+    `${bridge.origin}.evil.example`, `${bridge.origin}/x`, `${bridge.origin}@evil`];
+  for (const origin of foreign) {
+    const refusedWs = await rawExchange(bridge.port, upgradeRequest(bridge, origin));
+    assert.match(refusedWs, /^HTTP\/1\.1 403/, origin);
+    assert.match(refusedWs, /is not this bridge's page/, origin);
+  }
   const noOriginWs = await rawExchange(bridge.port, upgradeRequest(bridge, null));
   assert.match(noOriginWs, /^HTTP\/1\.1 403/);
   const acceptedWs = await rawExchange(bridge.port, upgradeRequest(bridge, bridge.origin), { read: false });
   assert.match(acceptedWs, /^HTTP\/1\.1 101/);
 
-  for (const origin of ['http://evil.example', `http://127.0.0.1:${bridge.port + 1}`, 'null']) {
+  for (const origin of foreign) {
     const r = await postCommand(bridge, { opcode: 'NOOP' }, { Origin: origin });
     assert.equal(r.status, 403, origin);
   }
@@ -141,9 +156,12 @@ test('a foreign Origin is refused for the WebSocket and for commands; a foreign 
   assert.equal(noOrigin.status, 403);
   // DNS rebinding: a page of evil.example resolved to 127.0.0.1 sends its own Host.
   for (const target of ['/', '/status', '/dictionary']) {
-    const r = await request(`${bridge.origin}${target}`, { headers: { Host: `evil.example:${bridge.port}` } });
-    assert.equal(r.status, 403, target);
-    assert.match(r.json.error, /DNS rebinding guard/);
+    for (const host of [`evil.example:${bridge.port}`, `127.0.0.1:${bridge.port}.evil.example`,
+      `127.0.0.1:${bridge.port}@evil`]) {
+      const r = await request(`${bridge.origin}${target}`, { headers: { Host: host } });
+      assert.equal(r.status, 403, `${target} ${host}`);
+      assert.match(r.json.error, /DNS rebinding guard/);
+    }
   }
   const local = await request(`${bridge.origin}/status`, { headers: { Host: `localhost:${bridge.port}` } });
   assert.equal(local.status, 200);
@@ -157,17 +175,55 @@ test('bad and oversized JSON get a clear error, and the bridge keeps serving', a
     ['{"opcode":"NOOP","extra":1}', 400, /unknown field "extra"/],
     ['{"opcode":"SLEW_TO","args":{"roll":1e999}}', 400, /^not JSON: number overflow/],
     ['{"opcode":"FLY"}', 400, /"FLY" is not in the dictionary/],
+    // A key given twice: which value a reader takes is a guess, so neither is taken.
+    ['{"opcode":"SET_MODE","opcode":"NOOP"}', 400, /key "opcode" given twice in one object/],
   ];
   for (const [body, status, error] of cases) {
     const r = await postCommand(bridge, body);
     assert.equal(r.status, status, String(body).slice(0, 60));
     assert.match(r.json.error, error);
   }
-  const plain = await postCommand(bridge, '{"opcode":"NOOP"}', { 'Content-Type': 'text/plain' });
-  assert.equal(plain.status, 415);
+  // The media type exactly, parameters aside.
+  for (const type of ['text/plain', 'application/jsonp', 'application/json-seq', 'application/jsonx; charset=utf-8']) {
+    const r = await postCommand(bridge, '{"opcode":"NOOP"}', { 'Content-Type': type });
+    assert.equal(r.status, 415, type);
+  }
+  const charset = await postCommand(bridge, '{"opcode":"NOOP"}', { 'Content-Type': 'Application/JSON; charset=utf-8' });
+  assert.equal(charset.json.status, 'OK');
   const put = await request(`${bridge.origin}/command`, { method: 'PUT', headers: { Origin: bridge.origin } });
   assert.equal(put.status, 405);
   assert.equal((await postCommand(bridge, { opcode: 'NOOP' })).json.status, 'OK');
+});
+
+test('a header the bridge judges by, given twice, is a bad request', async () => {
+  const host = `Host: 127.0.0.1:${bridge.port}\r\n`;
+  const cases = [
+    `GET /status HTTP/1.1\r\n${host}Host: evil.example\r\n\r\n`,
+    `GET /status HTTP/1.1\r\nHost: evil.example\r\n${host}\r\n`,
+    `POST /command HTTP/1.1\r\n${host}Origin: ${bridge.origin}\r\nOrigin: http://evil.example\r\n`
+      + 'Content-Type: application/json\r\nContent-Length: 17\r\n\r\n{"opcode":"NOOP"}',
+  ];
+  for (const bytes of cases) {
+    const answer = await rawExchange(bridge.port, bytes);
+    assert.match(answer, /^HTTP\/1\.1 400/, bytes);
+    assert.match(answer, /is given twice: give it once/, bytes);
+  }
+});
+
+test('a full command queue is 503, counted as unavailable and not as a bad request', async () => {
+  const before = await statusOf(bridge);
+  // Sixteen commands the probe never answers fill the queue for the 1 s of the timeout.
+  const silent = Array.from({ length: 16 }, () => postCommand(bridge, { opcode: 65535, args: [] }));
+  await waitUntil(async () => (await statusOf(bridge)).commands_pending === 16, 5000, '16 pending');
+  const full = await postCommand(bridge, { opcode: 'NOOP' });
+  assert.equal(full.status, 503);
+  assert.match(full.json.error, /16 commands await their answers; retry later/);
+  const during = await statusOf(bridge);
+  assert.equal(during.bad_requests, before.bad_requests);
+  assert.equal(during.unavailable, before.unavailable + 1);
+  for (const r of await Promise.all(silent)) {
+    assert.equal(r.json.status, 'OUTCOME_UNKNOWN');
+  }
 });
 
 test('junk on the socket cannot crash the bridge', async () => {
@@ -250,6 +306,19 @@ test('bad flags and a non-loopback listener without a token are refused at start
   }
 });
 
+test('SIGTERM ends the bridge with its summary of the commands', async () => {
+  const last = await statusOf(bridge);
+  const { code } = await bridge.stop('SIGTERM');
+  assert.equal(code, 0, bridge.err);
+  const summary = bridge.out.trim().split('\n').pop();
+  const m = summary.match(/([0-9]+) commands sent, ([0-9]+) answered, ([0-9]+) answered late, ([0-9]+) outcome unknown, ([0-9]+) not sent;.* ([0-9]+) bad requests, ([0-9]+) unavailable \(503\)/);
+  assert.ok(m, summary);
+  assert.deepEqual(m.slice(1).map(Number), [last.commands_sent, last.commands_answered,
+    last.commands_late, last.commands_unknown, last.commands_unsent, last.bad_requests,
+    last.unavailable]);
+  assert.ok(last.commands_late >= 1 && last.commands_unknown >= 17, JSON.stringify(last));
+});
+
 const netnsReason = process.getuid && process.getuid() !== 0 ? 'needs root (network namespaces)' : false;
 test('a listener on a veth address in a network namespace serves, and takes commands only with its token', { skip: netnsReason }, async () => {
   const ns = `acsg-${process.pid}`;
@@ -285,6 +354,24 @@ test('a listener on a veth address in a network namespace serves, and takes comm
     }, 15000, 'the namespace\'s probe answering');
     assert.equal(answer.json.status, 'OK');
     assert.equal((await postCommand(remote, { opcode: 'NOOP' }, { Origin: 'http://127.0.0.1:8088', Authorization: `Bearer ${token}` })).status, 403);
+    // Off loopback the stream too is for token holders: offered as the subprotocol
+    // acs-token.HEX (a browser sets no headers on a WebSocket).
+    const hex = Buffer.from(token).toString('hex');
+    const upgrade = (protocol, read = true) => rawExchange(8088, upgradeRequest(remote,
+      remote.origin, { host: '198.18.7.2:8088', protocol }), { host: '198.18.7.2', read });
+    assert.match(await upgrade(undefined), /^HTTP\/1\.1 401[^]*needs this bridge's token/);
+    assert.match(await upgrade(`acs-token.${hex}00`), /^HTTP\/1\.1 401/);
+    const accepted = await upgrade(`acs-token.${hex}`, false);
+    assert.match(accepted, /^HTTP\/1\.1 101/);
+    assert.match(accepted, new RegExp(`Sec-WebSocket-Protocol: acs-token\\.${hex}\r\n`, 'i'));
+    // The page asks for the token before it opens the stream, then goes live.
+    const page = await openConsole(browser, `${remote.origin}/`);
+    await waitUntil(async () => /needs the token/.test(await textOf(page, 'conn')), 10000, 'asked for the token');
+    await page.fill('#token', token);
+    await page.dispatchEvent('#token', 'change');
+    await waitUntil(async () => (await textOf(page, 'conn')) === 'live', 10000, 'live with the token');
+    assert.deepEqual(page.errors, []);
+    await page.close();
   } finally {
     await stopAll(inside);
     inside = [];

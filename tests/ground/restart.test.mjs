@@ -1,10 +1,10 @@
-// A command sent while the FSW restarts is reported lost and never applied later: acs/command
+// A command sent while the FSW restarts has an unknown outcome and is never applied later: acs/command
 // is volatile (interfaces/ICD.md, "Commands, responses and events"), so the restarted FSW does
 // not get it, and the bridge does not re-send it. The real acs-fsw (kill -9, then started
 // again) and a free-flying real-time plant; the FSW's own count, commands_accepted in its
 // telemetry (recorded to MCAP by the bridge), is the witness.
 import assert from 'node:assert/strict';
-import { mkdirSync } from 'node:fs';
+import { mkdirSync, rmSync } from 'node:fs';
 import path from 'node:path';
 import { after, before, test } from 'node:test';
 
@@ -22,6 +22,8 @@ let bridge;
 const startFsw = () => start('acs-fsw', [`${bin}/acs-fsw`, '--domain', domain, '--error', 'manifold']);
 
 before(async () => {
+  // A recording never replaces a file: the last run's goes first.
+  rmSync(work, { recursive: true, force: true });
   mkdirSync(work, { recursive: true });
   fsw = startFsw();
   plant = start('acs-plant', [`${bin}/acs-plant`, '--domain', domain, '--mode', 'realtime',
@@ -38,13 +40,13 @@ after(async () => {
 const answered = () => waitUntil(async () => (await postCommand(bridge, { opcode: 'NOOP' })).status === 200,
   20000, 'the FSW answering a NOOP');
 
-test('a command sent while the FSW is down is answered LOST and not applied by the restarted FSW', async () => {
+test('a command sent while the FSW is down is answered OUTCOME_UNKNOWN and not applied by the restarted FSW', async () => {
   const first = await answered();
   assert.ok(first);
   await fsw.stop('SIGKILL');
   const lost = await postCommand(bridge, { opcode: 'NOOP' });
   assert.equal(lost.status, 504, JSON.stringify(lost.json));
-  assert.equal(lost.json.status, 'LOST');
+  assert.equal(lost.json.status, 'OUTCOME_UNKNOWN');
   fsw = startFsw();
   const again = await answered();
   assert.ok(again);

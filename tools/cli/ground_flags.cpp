@@ -2,6 +2,7 @@
 
 #include <fstream>
 
+#include "acs/bus/ground_access.hpp"
 #include "bus_options.hpp"
 
 namespace acs::tools {
@@ -68,7 +69,13 @@ void addGroundFlags(CLI::App& app, GroundFlags& f) {
   app.add_option("--dictionary", f.dictionary,
                  "Command dictionary JSON (acs-dictionary's output; default: the page "
                  "folder's dictionary.json, written by the build)");
-  app.add_option("--record", f.record, "Record every topic to this MCAP file");
+  app.add_option("--record", f.record,
+                 "Record every topic to this MCAP file, which must not exist (nor FILE.partial)")
+      ->check(CLI::Validator(
+          [](std::string& v) {
+            return v.empty() ? "an empty name: give the MCAP file to write" : std::string();
+          },
+          "FILE"));
   app.add_option("--replay", f.replay, "Serve this MCAP recording instead of the bus")
       ->check(CLI::ExistingFile);
   app.add_option("--replay-speed", f.options.replay_speed, "Replay pace, times the recorded")
@@ -90,7 +97,8 @@ void addGroundFlags(CLI::App& app, GroundFlags& f) {
       ->check(numberIn(1.0, 3600.0, true))
       ->capture_default_str();
   app.add_option("--command-timeout-s", s.command_timeout_s,
-                 "Wait for a command's response, then answer LOST")
+                 "Wait for a command's response, then answer OUTCOME_UNKNOWN (a later answer is "
+                 "counted late)")
       ->check(numberIn(0.1, 60.0, true))
       ->capture_default_str();
 }
@@ -100,7 +108,7 @@ std::string finishGroundFlags(GroundFlags& f) {
   if (!f.replay.empty() && !f.record.empty()) {
     return "--record and --replay exclude each other (a replay has no bus to record)";
   }
-  if (o.server.listen.rfind("127.", 0) != 0 && f.token_file.empty()) {
+  if (!bus::isLoopback(o.server.listen) && f.token_file.empty()) {
     return "--listen " + o.server.listen +
            " is not a loopback address: give --token-file FILE, whose token every command "
            "must then carry";
