@@ -26,6 +26,7 @@ add_library(acs_bus STATIC
   src/inbox.cpp
   src/participant.cpp
   src/roster.cpp
+  src/run_config.cpp
   src/wire.cpp)
 add_library(acs::bus ALIAS acs_bus)
 target_include_directories(acs_bus PUBLIC include)

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <thread>
 
 #include "acs/bus/wire.hpp"
@@ -19,10 +20,20 @@ constexpr Seconds kFswQuiet{1.0};
 //! (a second FSW among them); a participant with no writer at all makes the plant wait it out.
 //! A second FSW not even discovered yet (here up to 0.5 s later) is caught at its first answer.
 constexpr Seconds kDiscoverySettle{0.5};
-//! For the plant the FSW serves instead to show, so that a refusal can name it.
-constexpr Seconds kOtherPlantShow{1.0};
 //! For the FSW to acknowledge the end of service [s].
 constexpr double kEndOfServiceAckS = 1.0;
+//! While waiting for a torque, how often the FSW's word on the run is looked at.
+constexpr Seconds kStatusSlice{0.02};
+//! A torque wait that ended this much past its deadline was a stopped process (SIGSTOP): the
+//! FSW may have given the run up meanwhile, and says so once it has rediscovered the plant.
+constexpr Seconds kPaused{0.5};
+constexpr Seconds kAfterPause{3.0};  //!< how long the plant then listens for that word
+
+std::string hex(std::uint64_t digest) {
+  char text[17];
+  std::snprintf(text, sizeof text, "%016llx", static_cast<unsigned long long>(digest));
+  return text;
+}
 }  // namespace
 
 template <class Vehicle>
@@ -33,8 +44,11 @@ DdsLinkOf<Vehicle>::DdsLinkOf(Participant& participant, const LinkTimeouts& time
     target_ = participant.writer(TopicId::Target);
     torque_ = participant.reader(Topics::kCommand);
     command_ = participant.writer(TopicId::Command);
+    config_ = participant.writer(TopicId::RunConfig);
+    status_ = participant.reader(TopicId::RunStatus);
   }
-  if (state_ == nullptr || target_ == nullptr || torque_ == nullptr || command_ == nullptr) {
+  if (state_ == nullptr || target_ == nullptr || torque_ == nullptr || command_ == nullptr ||
+      config_ == nullptr || status_ == nullptr) {
     error_ = participant.error();
   }
 }
@@ -58,7 +72,8 @@ bool DdsLinkOf<Vehicle>::connect() {
   const auto start = Clock::now();
   const auto left = [&] { return timeouts_.discovery - (Clock::now() - start); };
   const bool found = waitForMatch(state_, left()) && waitForMatch(target_, left()) &&
-                     waitForMatch(torque_, left()) && waitForMatch(command_, left());
+                     waitForMatch(torque_, left()) && waitForMatch(command_, left()) &&
+                     waitForMatch(config_, left()) && waitForMatch(status_, left());
   discovery_s_ = Seconds(Clock::now() - start).count();
   const std::string domain = std::to_string(participant_.domain());
   if (!found) {
@@ -75,6 +90,96 @@ bool DdsLinkOf<Vehicle>::connect() {
              roster.describe(fsws) + " (a run has exactly one FSW and one plant: stop all but one)";
     return false;
   }
+  return true;
+}
+
+template <class Vehicle>
+bool DdsLinkOf<Vehicle>::declare(const RunConfig& config) {
+  return publishConfig(config) && awaitAnswer(timeouts_.discovery);
+}
+
+template <class Vehicle>
+bool DdsLinkOf<Vehicle>::publishConfig(const RunConfig& config) {
+  declared_ =
+      Declared{config.run, config.fsw_defaults ? 0 : digestOf(config), config.fsw_defaults, false};
+  wire::RunConfig sample = toWire(config);
+  const double s = timeouts_.discovery.count();
+  if (!config_->write(&sample) || config_->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(
+                                      s)) != ReturnCode_t::RETCODE_OK) {
+    error_ = "the FSW on DDS domain " + std::to_string(participant_.domain()) +
+             " did not acknowledge the configuration of run " + std::to_string(config.run) +
+             " within " + std::to_string(s) + " s";
+    return false;
+  }
+  return true;
+}
+
+template <class Vehicle>
+bool DdsLinkOf<Vehicle>::awaitAnswer(Seconds timeout) {
+  const auto deadline = Clock::now() + timeout;
+  while (error_.empty() && !declared_->answered) {
+    const Seconds left = deadline - Clock::now();
+    if (left <= Seconds::zero()) {
+      error_ = "the FSW on DDS domain " + std::to_string(participant_.domain()) +
+               " did not answer the configuration of run " + std::to_string(declared_->run) +
+               " within " + std::to_string(timeout.count()) + " s";
+      break;
+    }
+    takeStatus(left);
+  }
+  return error_.empty();
+}
+
+// Every word of an FSW on acs/run_status that has come (waiting up to `wait` for the first):
+// false, with error() set, when one ends the declared run.
+template <class Vehicle>
+bool DdsLinkOf<Vehicle>::takeStatus(Seconds wait) {
+  PeerId from;
+  while (const std::optional<wire::RunStatus> s = takeNext<wire::RunStatus>(status_, wait, &from)) {
+    wait = Seconds::zero();
+    if (!onStatus(from, fromWire(*s))) {
+      return false;
+    }
+  }
+  return error_.empty();
+}
+
+template <class Vehicle>
+bool DdsLinkOf<Vehicle>::onStatus(const PeerId& from, const RunStatus& status) {
+  if (!declared_ || status.run != declared_->run) {
+    return true;  // another plant's run
+  }
+  const std::string fsw = participant_.roster().describe(from);
+  const std::string domain = std::to_string(participant_.domain());
+  const std::string run = std::to_string(status.run);
+  if (status.verdict == RunVerdict::SecondFsw) {
+    refused_ = !declared_->answered;
+    error_ = "2 FSWs on DDS domain " + domain + ": " + fsw + " refused run " + run + ": " +
+             status.reason;
+    return false;
+  }
+  if (!acceptFsw(from)) {
+    return false;
+  }
+  if (status.verdict == RunVerdict::Abandoned) {
+    error_ = "the FSW " + fsw + " on DDS domain " + domain + " abandoned run " + run + ": " +
+             status.reason;
+    return false;
+  }
+  if (status.verdict != RunVerdict::Accepted) {
+    refused_ = !declared_->answered;
+    error_ = "the FSW " + fsw + " on DDS domain " + domain + " refused run " + run + ": " +
+             status.reason;
+    return false;
+  }
+  if (!declared_->fsw_defaults && status.config_digest != declared_->digest) {
+    error_ = "the FSW " + fsw + " on DDS domain " + domain + " accepted run " + run +
+             " with configuration " + hex(status.config_digest) + ", not the one declared, " +
+             hex(declared_->digest);
+    return false;
+  }
+  declared_->digest = status.config_digest;
+  declared_->answered = true;
   return true;
 }
 
@@ -113,6 +218,10 @@ bool DdsLinkOf<Vehicle>::send(const CommandIn& command) {
 
 template <class Vehicle>
 bool DdsLinkOf<Vehicle>::publish(const Sample& state) {
+  if (!declared_ || !declared_->answered || state.run != declared_->run) {
+    error_ = "state of run " + std::to_string(state.run) + ": no configuration of it accepted";
+    return false;
+  }
   run_ = state.run;
   typename Topics::SampleWire sample = toWire(state);
   if (!state_->write(&sample)) {
@@ -144,32 +253,36 @@ std::optional<typename Vehicle::Command> DdsLinkOf<Vehicle>::awaitTorque(std::ui
                                                                          Seconds timeout) {
   const auto deadline = Clock::now() + timeout;
   for (;;) {
-    const Seconds left = deadline - Clock::now();
+    const Seconds left = std::max(Seconds(deadline - Clock::now()), Seconds::zero());
     PeerId from;
     const std::optional<typename Topics::CommandWire> sample =
-        takeNext<typename Topics::CommandWire>(torque_, std::max(left, Seconds::zero()), &from);
-    if (!sample || !acceptFsw(from)) {
+        takeNext<typename Topics::CommandWire>(torque_, std::min(left, kStatusSlice), &from);
+    if (!takeStatus(Seconds::zero())) {
       return std::nullopt;
     }
-    if (sample->run() == run && sample->step() == kRunRefused) {
-      error_ = "the FSW on DDS domain " + std::to_string(participant_.domain()) + " refused run " +
-               std::to_string(run) + ": it serves another plant" + otherPlants() +
-               " (a run has exactly one FSW and one plant)";
+    if (!sample && left <= kStatusSlice) {
+      if (Clock::now() - deadline > kPaused) {
+        takeStatus(kAfterPause);  // this process was stopped: the FSW may have given up the run
+      }
+      return std::nullopt;
+    }
+    if (!sample) {
+      continue;
+    }
+    if (!acceptFsw(from)) {
       return std::nullopt;
     }
     if (sample->run() == run && sample->step() == step) {
+      if (sample->config_digest() != declared_->digest) {
+        error_ = "the FSW " + participant_.roster().describe(from) + " answered run " +
+                 std::to_string(run) + " step " + std::to_string(step) + " flying configuration " +
+                 hex(sample->config_digest()) + ", not the declared " + hex(declared_->digest);
+        return std::nullopt;
+      }
       answered_ = true;
       return fromWire(*sample);
     }
   }
-}
-
-// ", 'acs-plant (pid 7 on host)'": the plant served instead, once discovered.
-template <class Vehicle>
-std::string DdsLinkOf<Vehicle>::otherPlants() const {
-  const std::vector<PeerId> plants =
-      participant_.roster().awaitWritersOf(topicName(Topics::kSample), 1, kOtherPlantShow);
-  return plants.empty() ? "" : ", " + participant_.roster().describe(plants);
 }
 
 template <class Vehicle>

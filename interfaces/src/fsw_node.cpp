@@ -1,6 +1,8 @@
 #include "acs/bus/fsw_node.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <thread>
 
@@ -12,8 +14,13 @@ namespace acs::bus {
 using Clock = std::chrono::steady_clock;
 
 namespace {
-constexpr Seconds kPoll{0.1};             //!< how often a waiting node looks at its stop flag
-constexpr Seconds kFirstTargetWait{0.2};  //!< for the target in force, before a first step
+//! How often a waiting node looks at its stop flag and at the run configurations: a plant's
+//! handshake waits at most this long for its answer.
+constexpr Seconds kPoll{0.01};
+//! For the target (or the run configuration) in force, before a first step.
+constexpr Seconds kFirstTargetWait{0.2};
+constexpr std::size_t kAbandonedKept = 64;  //!< runs given up, remembered (the newest)
+constexpr double kIdleRateHz = 50.0;  //!< real time, no run declared: how often the loop wakes
 //! The plant in service silent this long while another's state is held: it is taken for gone
 //! (killed, its lease not yet out) and the other is served.
 constexpr Seconds kSilentPlant{1.0};
@@ -60,6 +67,9 @@ std::string summaryOf(const FswNodeReport& r) {
   if (r.commands_lost > 0) {
     line += ", " + plural(r.commands_lost, "command") + " refused with the queue full";
   }
+  if (r.runs_refused > 0) {
+    line += ", " + plural(r.runs_refused, "run") + " refused";
+  }
   return line;
 }
 
@@ -77,9 +87,12 @@ FswNodeOf<Vehicle>::FswNodeOf(Participant& participant, Dap& component)
     command_ = participant.reader(TopicId::Command);
     response_ = participant.writer(TopicId::CommandResponse);
     event_ = participant.writer(TopicId::Event);
+    config_ = participant.reader(TopicId::RunConfig);
+    status_ = participant.writer(TopicId::RunStatus);
   }
   if (state_ == nullptr || target_ == nullptr || torque_ == nullptr || telemetry_ == nullptr ||
-      command_ == nullptr || response_ == nullptr || event_ == nullptr) {
+      command_ == nullptr || response_ == nullptr || event_ == nullptr || config_ == nullptr ||
+      status_ == nullptr) {
     error_ = participant.error();
   }
 }
@@ -124,16 +137,17 @@ std::optional<typename Vehicle::Sample> FswNodeOf<Vehicle>::admit(const PeerId& 
   }
   if (from != *plant_) {
     if (waiting_ && waiting_->first != from) {
-      refuse(waiting_->first, waiting_->second);
+      refuse(waiting_->first, waiting_->second.run);
     }
     waiting_ = std::make_pair(from, state);
     return std::nullopt;
   }
   heard_ = Clock::now();
   if (waiting_) {
-    refuse(waiting_->first, waiting_->second);  // the plant in service is alive
+    refuse(waiting_->first, waiting_->second.run);  // the plant in service is alive
     waiting_.reset();
   }
+  refuseHeldConfigs();
   if (!in_run_ || state.run != run_) {
     refusals_ = Refusals{};  // a new run: from here on counted in its telemetry
   }
@@ -144,9 +158,158 @@ std::optional<typename Vehicle::Sample> FswNodeOf<Vehicle>::admit(const PeerId& 
     log("the plant ended its service after run " + std::to_string(run_) + " step " +
         std::to_string(step_));
     plant_.reset();
-    return takeWaiting();
+    adopted_.reset();
+    return serveHeldConfig() ? std::nullopt : takeWaiting();
   }
-  return state;
+  if (abandoned(from, state.run)) {
+    answer(state.run, 0, RunVerdict::Abandoned,
+           "run " + std::to_string(state.run) + " was abandoned: its plant was silent past its " +
+               "lease (2 s); a run given up is never served again");
+    plant_.reset();
+    return std::nullopt;
+  }
+  return declared(from, state.run) ? std::optional<Sample>(state) : std::nullopt;
+}
+
+// Whether the run has a configuration in force, waiting once for one in the reader (a
+// restarted FSW gets the transient-local declaration apart from the states).
+template <class Vehicle>
+bool FswNodeOf<Vehicle>::declared(const PeerId& from, std::uint32_t run) {
+  const auto in_force = [&] { return adopted_ && adopted_->plant == from && adopted_->run == run; };
+  if (!in_force()) {
+    drainConfigs(kFirstTargetWait);
+  }
+  if (!in_force() && undeclared_logged_ != run) {
+    undeclared_logged_ = run;
+    log("run " + std::to_string(run) + ": states without a declared run configuration, not " +
+        "answered");
+  }
+  return in_force();
+}
+
+template <class Vehicle>
+bool FswNodeOf<Vehicle>::abandoned(const PeerId& from, std::uint32_t run) const {
+  return std::find(abandoned_.begin(), abandoned_.end(), std::make_pair(from, run)) !=
+         abandoned_.end();
+}
+
+template <class Vehicle>
+void FswNodeOf<Vehicle>::drainConfigs(Seconds wait) {
+  PeerId from;
+  while (const std::optional<wire::RunConfig> c = takeNext<wire::RunConfig>(config_, wait, &from)) {
+    onConfig(from, *c);
+    wait = Seconds::zero();
+  }
+}
+
+// A plant's declaration of a run: adopted when its plant is served (or none is, and no other
+// FSW is on the domain), held while another plant is served, refused when its run was given up.
+template <class Vehicle>
+void FswNodeOf<Vehicle>::onConfig(const PeerId& from, const wire::RunConfig& config) {
+  const std::uint32_t run = config.run();
+  if (abandoned(from, run)) {
+    ++report_.runs_refused;
+    answer(run, 0, RunVerdict::Abandoned,
+           "run " + std::to_string(run) + " was abandoned: its plant was silent past its lease " +
+               "(2 s); a run given up is never served again");
+    return;
+  }
+  const std::vector<PeerId> fsws = roster_.writersOf(topicName(Topics::kCommand));
+  if (!fsws.empty()) {
+    ++report_.runs_refused;
+    answer(run, 0, RunVerdict::SecondFsw,
+           "another FSW is on DDS domain " + std::to_string(domain_) + ", " +
+               roster_.describe(fsws) +
+               " (a run has exactly one FSW and one plant: stop all but one)");
+    return;
+  }
+  if (!plant_) {
+    startService(from);
+  }
+  if (from != *plant_) {
+    held_configs_[from] = config;  // refused when the plant in service is heard again
+    return;
+  }
+  heard_ = Clock::now();
+  refuseHeldConfigs();
+  adopt(from, config);
+}
+
+// The configuration becomes the component's for the run, or is refused with the reason.
+template <class Vehicle>
+void FswNodeOf<Vehicle>::adopt(const PeerId& from, const wire::RunConfig& config) {
+  const std::uint32_t run = config.run();
+  std::string reason = refusalOf(config, Topics::kKind);
+  RunConfig flown = reason.empty() ? fromWire(config) : RunConfig{};
+  if (reason.empty() && flown.fsw_defaults) {
+    flown.component = options_.defaults;
+    flown.fsw_defaults = false;  // the digest says what is flown
+  }
+  const std::uint64_t digest = digestOf(flown);
+  if (reason.empty() && adopted_ && adopted_->plant == from && adopted_->run == run) {
+    if (digest == adopted_->digest) {
+      answer(run, digest, RunVerdict::Accepted, "");  // declared again (a transient-local copy)
+      return;
+    }
+    reason = "run " + std::to_string(run) + " is already declared with another configuration";
+  }
+  static const char* const kInvalid[] = {
+      "", "the controller settings are invalid (gains in (0, 1e12], torque limits finite and > 0)",
+      "the reference settings are invalid (slew rate and acceleration finite and > 0)",
+      "the vehicle settings are invalid (q_NP a unit quaternion)"};
+  if (reason.empty()) {
+    reason = kInvalid[static_cast<int>(component_.configure(flown.component))];
+  }
+  if (!reason.empty()) {
+    ++report_.runs_refused;
+    log("refused run " + std::to_string(run) + ": " + reason);
+    answer(run, 0, RunVerdict::Refused, reason);
+    return;
+  }
+  if (in_run_) {
+    endRun(false);  // its plant began another run before this one's last step
+  }
+  adopted_ = Adopted{from, run, digest, flown.last_step, flown.rate_hz};
+  char hex[17];
+  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(digest));
+  log("run " + std::to_string(run) + ": configuration " + hex + " adopted" +
+      (config.fsw_defaults() ? " (the FSW's own settings)" : ""));
+  answer(run, digest, RunVerdict::Accepted, "");
+}
+
+// The plant in service is alive: the runs other plants declared meanwhile are refused.
+template <class Vehicle>
+void FswNodeOf<Vehicle>::refuseHeldConfigs() {
+  for (const auto& [from, config] : held_configs_) {
+    nameRefused(from);
+    ++report_.runs_refused;
+    answer(config.run(), 0, RunVerdict::Busy,
+           "it serves another plant, " + roster_.describe(*plant_) +
+               " (a run has exactly one FSW and one plant)");
+  }
+  held_configs_.clear();
+}
+
+// Once the plant in service is over: the first held declaration whose plant is still there
+// is served. True when one was.
+template <class Vehicle>
+bool FswNodeOf<Vehicle>::serveHeldConfig() {
+  while (!held_configs_.empty()) {
+    const auto [from, config] = *held_configs_.begin();
+    held_configs_.erase(held_configs_.begin());
+    if (roster_.writes(from, topicName(TopicId::RunConfig))) {
+      onConfig(from, config);
+      return true;
+    }
+  }
+  return false;
+}
+
+template <class Vehicle>
+void FswNodeOf<Vehicle>::answer(std::uint32_t run, std::uint64_t digest, RunVerdict verdict,
+                                const std::string& reason) {
+  wire::RunStatus sample = toWire(RunStatus{run, digest, verdict, reason});
+  status_->write(&sample);
 }
 
 // The state held, once the plant in service is over, if its plant is still there.
@@ -176,19 +339,20 @@ void FswNodeOf<Vehicle>::startService(const PeerId& plant) {
 
 // Counted, flagged, not stepped, and answered with a refusal that the plant reports.
 template <class Vehicle>
-void FswNodeOf<Vehicle>::refuse(const PeerId& from, const Sample& state) {
+void FswNodeOf<Vehicle>::refuse(const PeerId& from, std::uint32_t run) {
   nameRefused(from);
   ++report_.states_refused;
   ++refusals_.states;
   refusals_.faults |= fault::kStateIgnored;
-  typename Topics::CommandWire sample = toWire(Topics::refusal(state.run));
-  torque_->write(&sample);
+  answer(run, 0, RunVerdict::Busy,
+         "it serves another plant, " + roster_.describe(*plant_) +
+             " (a run has exactly one FSW and one plant)");
 }
 
 template <class Vehicle>
 void FswNodeOf<Vehicle>::nameRefused(const PeerId& from) {
   if (refused_.insert(from).second) {
-    log("refusing the states and targets of " + roster_.describe(from) + ": serving " +
+    log("refusing the runs, states and targets of " + roster_.describe(from) + ": serving " +
         roster_.describe(*plant_) + " (a run has one FSW and one plant)");
   }
 }
@@ -203,7 +367,7 @@ void FswNodeOf<Vehicle>::log(const std::string& line) const {
 template <class Vehicle>
 void FswNodeOf<Vehicle>::publish(const typename Dap::Out& out, std::uint32_t extra_faults) {
   if (out.answered) {
-    typename Topics::CommandWire torque = toWire(out.command);
+    typename Topics::CommandWire torque = toWire(out.command, adopted_ ? adopted_->digest : 0);
     torque_->write(&torque);
   }
   Telemetry t = out.telemetry;
@@ -269,11 +433,21 @@ void FswNodeOf<Vehicle>::publishOperations(const StepReport& out) {
   }
 }
 
+// A run aborted is given up for good: its plant is told, now and whenever it is heard again.
 template <class Vehicle>
 void FswNodeOf<Vehicle>::endRun(bool completed) {
   ++(completed ? report_.runs_completed : report_.runs_aborted);
   if (!completed) {
     report_.last_aborted = AbortedRun{run_, step_};
+    if (plant_) {
+      abandoned_.emplace_back(*plant_, run_);
+      if (abandoned_.size() > kAbandonedKept) {
+        abandoned_.pop_front();
+      }
+      answer(run_, 0, RunVerdict::Abandoned,
+             "the FSW gave run " + std::to_string(run_) + " up after step " +
+                 std::to_string(step_) + ": its plant was silent past its lease (2 s)");
+    }
   }
   in_run_ = false;
 }
@@ -292,6 +466,7 @@ void FswNodeOf<Vehicle>::onPlantLost(const char* how) {
     endRun(false);
   }
   plant_.reset();
+  adopted_.reset();
 }
 
 template <class Vehicle>
@@ -303,9 +478,6 @@ bool FswNodeOf<Vehicle>::done() const {
 template <class Vehicle>
 void FswNodeOf<Vehicle>::serveState(const Sample& state, bool slipped) {
   if (!in_run_ || state.run != run_) {
-    if (in_run_) {
-      endRun(!options_.last_step.has_value());  // replaced by the plant's next run
-    }
     if (done()) {
       return;
     }
@@ -316,7 +488,7 @@ void FswNodeOf<Vehicle>::serveState(const Sample& state, bool slipped) {
   publish(executive_.onSample(state), slipped ? fault::kCycleSlip : 0);
   step_ = state.step;
   ++report_.steps;
-  if (options_.last_step && state.step >= *options_.last_step) {
+  if (state.step >= adopted_->last_step) {
     endRun(true);
   }
 }
@@ -327,11 +499,11 @@ template <class Vehicle>
 std::optional<typename FswNodeOf<Vehicle>::Sample> FswNodeOf<Vehicle>::afterLoss() {
   if (plant_ && !roster_.writes(*plant_, topicName(Topics::kSample))) {
     onPlantLost("went away");
-    return takeWaiting();
+    return serveHeldConfig() ? std::nullopt : takeWaiting();
   }
-  if (waiting_ && Clock::now() - heard_ >= kSilentPlant) {
+  if ((waiting_ || !held_configs_.empty()) && Clock::now() - heard_ >= kSilentPlant) {
     onPlantLost("went silent");  // killed, its lease not yet out
-    return takeWaiting();
+    return serveHeldConfig() ? std::nullopt : takeWaiting();
   }
   return std::nullopt;
 }
@@ -343,13 +515,14 @@ FswNodeReport FswNodeOf<Vehicle>::serve(const FswNodeOptions& options,
                                         const volatile std::sig_atomic_t* stop) {
   options_ = options;
   stop_ = stop;
-  const Seconds period(1.0 / options.rate_hz);
   auto next = Clock::now();
   PeerId from;
   while (!done()) {
+    drainConfigs(Seconds::zero());
     std::optional<Sample> state;
     bool slipped = false;
     if (options.mode == RunMode::RealTime) {
+      const Seconds period(1.0 / (adopted_ ? adopted_->rate_hz : kIdleRateHz));
       next += std::chrono::duration_cast<Clock::duration>(period);
       std::this_thread::sleep_until(next);
       while (const auto s = takeNext<typename Topics::SampleWire>(state_, Seconds::zero(), &from)) {

@@ -149,6 +149,8 @@ const std::vector<Field>& fieldsOf(TopicId id) {
       return event;
     case TopicId::Imu:  // the csm vehicle's lockstep pair is not a ground topic (groundTopics)
     case TopicId::Jets:
+    case TopicId::RunConfig:  // nor the plant's run handshake
+    case TopicId::RunStatus:
       break;
   }
   static const std::vector<Field> none;
@@ -448,6 +450,8 @@ void Annotator::annotate(TopicId topic, json& m) {
     case TopicId::Torque:
     case TopicId::Imu:  // not ground topics (groundTopics)
     case TopicId::Jets:
+    case TopicId::RunConfig:
+    case TopicId::RunStatus:
       break;
   }
 }

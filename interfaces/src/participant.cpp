@@ -53,6 +53,10 @@ TopicQos qosOf(TopicId topic) {
       return {true, false, 32};
     case TopicId::Event:
       return {true, true, 64};  // a late ground gets the recent events
+    case TopicId::RunConfig:
+      return {true, true, 1};  // a late or restarted FSW gets the run configuration in force
+    case TopicId::RunStatus:
+      return {true, true, 16};  // a plant matched again after a pause gets the word on its run
     case TopicId::Telemetry:
       break;
   }
@@ -77,6 +81,10 @@ dds::TypeSupport typeOf(TopicId topic) {
       return dds::TypeSupport(new ImuCountsPubSubType());
     case TopicId::Jets:
       return dds::TypeSupport(new JetOnTimesPubSubType());
+    case TopicId::RunConfig:
+      return dds::TypeSupport(new RunConfigPubSubType());
+    case TopicId::RunStatus:
+      return dds::TypeSupport(new RunStatusPubSubType());
     case TopicId::Telemetry:
       break;
   }
@@ -154,6 +162,10 @@ const char* topicName(TopicId topic) {
       return "acs/imu";
     case TopicId::Jets:
       return "acs/jets";
+    case TopicId::RunConfig:
+      return "acs/run_config";
+    case TopicId::RunStatus:
+      return "acs/run_status";
     case TopicId::Telemetry:
       break;
   }

@@ -42,11 +42,12 @@ StateIn fromWire(const wire::AttitudeState& w) {
   return s;
 }
 
-wire::TorqueCommand toWire(const TorqueOut& t) {
+wire::TorqueCommand toWire(const TorqueOut& t, std::uint64_t config_digest) {
   wire::TorqueCommand w;
   w.run(t.run);
   w.step(t.step);
   w.torque_B(toWire(t.torque_B));
+  w.config_digest(config_digest);
   return w;
 }
 
@@ -82,11 +83,12 @@ ImuSample fromWire(const wire::ImuCounts& w) {
   return s;
 }
 
-wire::JetOnTimes toWire(const JetCommand& j) {
+wire::JetOnTimes toWire(const JetCommand& j, std::uint64_t config_digest) {
   wire::JetOnTimes w;
   w.run(j.run);
   w.step(j.step);
   w.on_ticks(j.on_ticks);
+  w.config_digest(config_digest);
   return w;
 }
 

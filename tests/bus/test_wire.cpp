@@ -127,6 +127,7 @@ Fields fields(const wire::TorqueCommand& w) {
   f.scalar("run", w.run());
   f.scalar("step", w.step());
   f.scalar("torque_B", w.torque_B());
+  f.scalar("config_digest", w.config_digest());
   return f;
 }
 
@@ -165,6 +166,7 @@ Fields fields(const wire::JetOnTimes& w) {
   f.scalar("run", w.run());
   f.scalar("step", w.step());
   f.scalar("on_ticks", w.on_ticks());
+  f.scalar("config_digest", w.config_digest());
   return f;
 }
 
@@ -344,6 +346,22 @@ void checkDistinct(const Fields& f) {
   }
 }
 
+//! The FSW's answers carry the digest of the configuration flown, a wire field beside the
+//! fsw struct's: a value no other field has.
+constexpr std::uint64_t kDigest = 0x0123456789abcdefULL;
+
+//! The wire sample of an fsw struct, and what it must hold: the struct's fields, and for an
+//! answer (torque, jets) the digest after them.
+template <typename Fsw>
+auto stampedWire(const Fsw& fsw, Fields& expected) {
+  if constexpr (std::is_same_v<Fsw, acs::TorqueOut> || std::is_same_v<Fsw, acs::JetCommand>) {
+    expected.scalar("config_digest", kDigest);
+    return acs::bus::toWire(fsw, kDigest);
+  } else {
+    return acs::bus::toWire(fsw);
+  }
+}
+
 //! The whole contract for one message: FSW is a struct with every field distinct, SCALARS
 //! the number of its scalars (counted by hand from the struct).
 template <typename Fsw>
@@ -356,9 +374,11 @@ void checkMapping(const Fsw& fsw, std::size_t scalars) {
 
   // toWire puts each value in its own wire field; the wire sample so made has every field
   // distinct, and fromWire takes each back to its own fsw field.
-  const auto w = acs::bus::toWire(fsw);
+  Fields expected = original;
+  const auto w = stampedWire(fsw, expected);
+  checkDistinct(expected);
   const Fields on_wire = fields(w);
-  checkSame(original, on_wire, "fsw -> wire, field by field");
+  checkSame(expected, on_wire, "fsw -> wire, field by field");
   // Tripwire: a field of the IDL type missing from the wire list.
   CHECK_EQUAL_TEXT(std::remove_const_t<decltype(w)>::getCdrSerializedSize(w), on_wire.cdr_bytes,
                    "an IDL field is missing from fields()");

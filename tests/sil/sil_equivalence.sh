@@ -27,7 +27,7 @@ compare commands --trials 1,3 --commands "$tmp/script.txt"
 "$bin/acs-trials" --trials 1,3 --out "$tmp/no-commands" >/dev/null
 ! diff -rq "$tmp/no-commands" "$tmp/commands-direct" >/dev/null ||
   fail "the script changed nothing: the comparison above proves nothing"
-start fsw "$bin/acs-fsw" --domain "$domain" --error manifold --runs 1 --duration 20
+start fsw "$bin/acs-fsw" --domain "$domain" --runs 1
 start plant "$bin/acs-plant" --domain "$domain" --error manifold --trials 1 \
   --commands "$tmp/script.txt"
 wait_for "$plant_pid" 60

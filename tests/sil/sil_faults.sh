@@ -49,7 +49,7 @@ random_delay() { awk -v r="$RANDOM" 'BEGIN { printf "%.2f", 0.5 + r / 32767 * 2.
 # most 3 s in always comes mid-run.
 kill_one() {
   local victim=$1 survivor report
-  start fsw "$bin/acs-fsw" --domain "$domain" --error manifold --runs 1 --duration 3600
+  start fsw "$bin/acs-fsw" --domain "$domain" --runs 1
   start plant "$bin/acs-plant" --domain "$domain" --error manifold --trials 6 --duration 3600
   run_started fsw
   sleep "$(random_delay)"

@@ -49,10 +49,20 @@ int watch(bus::Participant& p, const std::string& mode, double timeout_s) {
   return fail("no telemetry in mode " + mode + " within " + std::to_string(timeout_s) + " s");
 }
 
+// A run of the FSW's own settings (its flags) that no step ends.
+bus::RunConfig probeRun(std::uint32_t run) {
+  bus::RunConfig c;
+  c.run = run;
+  c.fsw_defaults = true;
+  c.last_step = 1000000;
+  return c;
+}
+
 int badInput(bus::Participant& p) {
   bus::DdsLink link(p, bus::LinkTimeouts{});
   auto* telemetry = p.reader(bus::TopicId::Telemetry);
-  if (!link.connect() || !bus::waitForMatch(telemetry, bus::Seconds(10.0))) {
+  if (!link.connect() || !bus::waitForMatch(telemetry, bus::Seconds(10.0)) ||
+      !link.declare(probeRun(test::kTestRun))) {
     return fail(link.error());
   }
   const TargetIn target = test::targetAt(test::axisAngle(1.0, Vec3::UnitX()));
@@ -130,9 +140,10 @@ StateIn restState(std::uint32_t run, std::uint64_t step) {
   return s;
 }
 
-// Plants A (1 rad roll target) and B (its own participant, 0.5 rad pitch targets) both send
-// a target while the FSW serves no plant; A's run begins; B sends a second target and a
-// state, and A its next state. B must get no torque but a refusal; A's next step must still
+// Plants A (1 rad roll target) and B (its own participant, 0.5 rad pitch targets): A's run is
+// declared and served; both send a target; A's run begins; B declares its run and sends a
+// second target and a state all the same (as a plant that ignores the handshake would), and A
+// its next state. B must get no torque but a refusal of its run; A's next step must still
 // track A's target (error angle 1 rad: B's would give 0.5) and its telemetry count B's state
 // and both targets.
 int secondPlant(std::uint32_t domain) {
@@ -151,19 +162,23 @@ int secondPlant(std::uint32_t domain) {
   target_b.seq = 1;
   target_b.q_ND = Quat(std::cos(0.25), 0.0, std::sin(0.25), 0.0);
   TorqueOut torque;
-  if (!a.command(target_a) || !b.command(target_b) || !a.exchange(restState(11, 0), torque)) {
+  if (!a.declare(probeRun(11)) || !a.command(target_a) || !b.command(target_b) ||
+      !a.exchange(restState(11, 0), torque)) {
     return fail("plant A's first step: " + a.error() + b.error());
   }
   target_b.seq = 2;
-  if (!b.command(target_b)) {
-    return fail("plant B's second target: " + b.error());
+  if (!b.command(target_b) || !b.publishConfig(probeRun(22))) {
+    return fail("plant B's second target and its run: " + b.error());
   }
   // B's state comes while A's run goes on. The FSW holds it until A is heard again, then
   // refuses it. B's samples and A's are on different writers, so which arrives first is not
   // fixed: A steps on (at most 50 steps) until B is told and A's telemetry has counted B's
   // state and both its targets; the counters then must be exactly those.
-  if (!b.publish(restState(22, 0))) {
-    return fail("plant B's state: " + b.error());
+  bus::wire::AttitudeState b_state = bus::toWire(restState(22, 0));
+  auto* b_writer = pb.writer(bus::TopicId::State);
+  if (b_writer == nullptr || !bus::waitForMatch(b_writer, bus::Seconds(10.0)) ||
+      !b_writer->write(&b_state)) {
+    return fail("plant B's state not written");
   }
   std::optional<Telemetry> t;
   std::uint32_t faults = 0;  // of all of A's steps since the first

@@ -13,20 +13,19 @@ namespace {
 struct Options {
   tools::ControllerFlags controller;
   tools::BusFlags bus;
-  ComponentConfig config;
   bus::FswNodeOptions serve;
 };
 
 std::optional<int> parse(int argc, char** argv, Options& o) {
   CLI::App app{
-      "The FSW process: answers each acs/state with the acs/torque of the same (run, "
-      "step) (--vehicle csm: each acs/imu with the acs/jets; the same --vehicle as "
-      "acs-plant's) (or, with --mode realtime, steps at a fixed rate on the newest state), "
-      "publishes acs/telemetry every step. A new run number resets the component. "
-      "--rate paces --mode realtime; --duration, only when given, is every run's length "
-      "(with --runs, a plant lost before a run's last step is a failure, exit 4)."};
+      "The FSW process: flies each run with the configuration its plant declares on "
+      "acs/run_config, answers each acs/state with the acs/torque of the same (run, step) "
+      "(--vehicle csm: each acs/imu with the acs/jets; the same --vehicle as acs-plant's) "
+      "(or, with --mode realtime, steps at the run's rate on the newest state), publishes "
+      "acs/telemetry every step. The controller and vehicle flags are the defaults a free "
+      "flight flies (acs-plant --free-flight); with --runs, a plant lost before a run's last "
+      "step is a failure, exit 4."};
   app.name("acs-fsw");
-  tools::TrialFlags timing;
   bool quiet = false;
   tools::addVehicleFlags(app, o.controller);
   tools::addControllerFlags(app, o.controller, false);
@@ -35,7 +34,6 @@ std::optional<int> parse(int argc, char** argv, Options& o) {
                  "Exit after this many completed runs (0: until SIGINT/SIGTERM)")
       ->check(tools::wholeNumberIn(0, 1000000000))
       ->capture_default_str();
-  CLI::Option* duration = tools::addTimingFlags(app, timing);
   tools::addFlag(app, "--quiet", quiet, "No log of run starts and mode changes on stderr");
   if (const auto rc = tools::parseCommandLine(app, argc, argv)) {
     return rc;
@@ -43,20 +41,13 @@ std::optional<int> parse(int argc, char** argv, Options& o) {
   if (const std::string e = tools::applyVehicle(app, o.controller, nullptr); !e.empty()) {
     return tools::usageError(app, e);
   }
-  o.config = o.controller.component(o.controller.errorKinds().front());
+  o.serve.defaults = o.controller.component(o.controller.errorKinds().front());
   const bool csm = o.controller.vehicle == tools::VehicleChoice::Csm;
-  if ((csm ? CsmDapComponent().configure(o.config)
-           : AttitudeControlComponent().configure(o.config)) != Status::Ok) {
+  if ((csm ? CsmDapComponent().configure(o.serve.defaults)
+           : AttitudeControlComponent().configure(o.serve.defaults)) != Status::Ok) {
     return tools::usageError(app, "the controller configuration was rejected");
   }
-  if (duration->count() > 0) {
-    if (const std::string e = timing.timingError(); !e.empty()) {
-      return tools::usageError(app, e);
-    }
-    o.serve.last_step = timing.timing().lastStep();
-  }
   o.serve.mode = o.bus.mode;
-  o.serve.rate_hz = timing.rate_hz;
   o.serve.log = quiet ? nullptr : &std::cerr;
   return std::nullopt;
 }
@@ -71,7 +62,7 @@ int report(const Options& o, const bus::FswNodeReport& r) {
 template <class Vehicle>
 int serve(const Options& options) {
   Component<Vehicle> component;
-  component.configure(options.config);
+  component.configure(options.serve.defaults);
   bus::Participant participant(tools::busOptions(options.bus, "acs-fsw"));
   bus::FswNodeOf<Vehicle> node(participant, component);
   if (!participant.ok() || !node.ok()) {

@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <iostream>
 #include <random>
+#include <sstream>
 #include <type_traits>
 
 #include "acs/bus/dds_link.hpp"
@@ -27,14 +28,15 @@ struct Options {
   bus::LinkTimeouts timeouts;
   unsigned repeat = 1;
   bool free_flight = false;
+  double late_budget = 0.2;  //!< real time: the fraction of a run's periods that may be late
 };
 
 std::optional<int> parse(int argc, char** argv, Options& o) {
   CLI::App app{
       "The SIL plant: integrates the rigid body, publishes acs/state and the target, "
       "and takes acs/torque from acs-fsw over DDS (--vehicle csm: acs/imu and acs/jets, "
-      "the same --vehicle as acs-fsw's). Controller flags only label the summary; the FSW "
-      "process decides."};
+      "the same --vehicle as acs-fsw's). It declares each run's configuration (vehicle, "
+      "controller and trial flags) to the FSW, which flies it or refuses the run (exit 3)."};
   app.name("acs-plant");
   tools::addVehicleFlags(app, o.controller);
   tools::addControllerFlags(app, o.controller, false);
@@ -57,6 +59,12 @@ std::optional<int> parse(int argc, char** argv, Options& o) {
       "With --mode realtime: fly from rest at the identity until SIGINT/SIGTERM, no trial "
       "and no target from here (ground commands the FSW)");
   free->excludes(trials)->excludes("--target-euler-deg")->excludes("--repeat")->excludes("--out");
+  CLI::Option* budget =
+      app.add_option("--late-budget", o.late_budget,
+                     "With --mode realtime: the fraction of a run's periods whose torque may be "
+                     "late; a run over it is degraded (exit 6)")
+          ->check(tools::numberIn(0.0, 1.0, true))
+          ->capture_default_str();
   if (const auto rc = tools::parseCommandLine(app, argc, argv)) {
     return rc;
   }
@@ -68,6 +76,9 @@ std::optional<int> parse(int argc, char** argv, Options& o) {
   o.timeouts.torque = bus::Seconds(timeout_s.value_or(2.0));
   if (o.free_flight && o.bus.mode != bus::RunMode::RealTime) {
     return tools::usageError(app, "--free-flight needs --mode realtime");
+  }
+  if (budget->count() > 0 && o.bus.mode != bus::RunMode::RealTime) {
+    return tools::usageError(app, "--late-budget needs --mode realtime");
   }
   if (o.free_flight && o.controller.vehicle == tools::VehicleChoice::Csm) {
     return tools::usageError(app, "--free-flight flies the ideal vehicle only, not --vehicle csm");
@@ -104,8 +115,91 @@ void printRun(const sim::RunSpec& spec, const sim::TrialResult& r, bus::DdsLinkO
   std::fflush(stdout);  // one line per run as it ends, also into a pipe or file
 }
 
+// The configuration this plant declares for its runs (ICD.md, "Run configuration"); with
+// fsw_defaults (free flight) the FSW's own controller settings.
+bus::RunConfig runConfig(const Options& o, const sim::Timing& timing, bool fsw_defaults) {
+  bus::RunConfig c;
+  c.vehicle = o.controller.vehicle == tools::VehicleChoice::Csm ? bus::VehicleKind::Csm
+                                                                : bus::VehicleKind::Ideal;
+  c.fsw_defaults = fsw_defaults;
+  c.component = o.controller.component(o.controller.errorKinds().front());
+  c.rate_hz = timing.rate_hz;
+  c.last_step = timing.lastStep();
+  c.script_commands = static_cast<std::uint32_t>(o.trials.script.size());
+  bus::Fnv1a64 script;
+  for (const sim::ScriptedCommand& command : o.trials.script) {
+    bus::addToScriptDigest(script, command.step, command.command);
+  }
+  c.script_digest = script.value();
+  return c;
+}
+
+// Declares each run's configuration before its target. runTrialList numbers its runs
+// first_run, first_run + 1, … (trial_runs.hpp), and so does this; the link refuses a state of
+// any other run.
+template <class Link>
+class DeclaringLink {
+ public:
+  DeclaringLink(Link& link, const bus::RunConfig& first) : link_(link), next_(first) {}
+  bool command(const TargetIn& target) {
+    const bool ok = link_.declare(next_) && link_.command(target);
+    ++next_.run;
+    return ok;
+  }
+  bool send(const CommandIn& command) { return link_.send(command); }
+  template <class Sample, class Command>
+  bool exchange(const Sample& sample, Command& command) {
+    return link_.exchange(sample, command);
+  }
+  const std::string& error() const { return link_.error(); }
+
+ private:
+  Link& link_;
+  bus::RunConfig next_;
+};
+
+// Real time: each run's late torques against the budget.
+struct Lateness {
+  std::vector<std::uint64_t> late;  //!< per completed run
+  std::vector<std::uint64_t> periods;
+  double budget = 0.0;
+  bool over(std::size_t i) const {
+    return static_cast<double>(late[i]) > budget * static_cast<double>(periods[i]);
+  }
+  std::size_t degraded() const {
+    std::size_t n = 0;
+    for (std::size_t i = 0; i < late.size(); ++i) {
+      n += over(i) ? 1 : 0;
+    }
+    return n;
+  }
+};
+
+// summary.csv of a real-time list: the rows of acs-trials' with late_torques, periods and
+// degraded (1: over the budget) appended.
+std::string writeRealtimeSummary(const fs::path& file, const std::vector<sim::SummaryRow>& rows,
+                                 const Lateness& lateness) {
+  std::ostringstream text;
+  sim::writeSummaryCsv(text, rows);
+  std::istringstream lines(text.str());
+  tools::OutputFile out(file);
+  std::string line;
+  for (std::size_t i = 0; out.ok() && std::getline(lines, line); ++i) {
+    out.stream() << line
+                 << (i == 0 ? ",late_torques,periods,degraded"
+                            : "," + std::to_string(lateness.late[i - 1]) + "," +
+                                  std::to_string(lateness.periods[i - 1]) + "," +
+                                  (lateness.over(i - 1) ? "1" : "0"))
+                 << '\n';
+  }
+  if (out.ok()) {
+    out.commit();
+  }
+  return out.error();
+}
+
 // The selected trials, --repeat times, with run numbers unique across plant restarts, the
-// vehicle's plant behind the vehicle's link.
+// vehicle's plant behind the vehicle's link, each run declared to the FSW.
 template <class Vehicle, class Plant>
 tools::TrialListResult runTrials(const Options& o, bus::DdsLinkOf<Vehicle>& link) {
   tools::TrialList list{{},
@@ -124,25 +218,39 @@ tools::TrialListResult runTrials(const Options& o, bus::DdsLinkOf<Vehicle>& link
       return {{}, tools::exit_code::kFailure, e};
     }
   }
+  bus::RunConfig first = runConfig(o, list.timing, false);
+  first.run = list.first_run;
   bus::RealTimeLinkOf<Vehicle> realtime(link, o.trials.rate_hz);
+  const bool rt = o.bus.mode == bus::RunMode::RealTime;
+  Lateness lateness{{}, {}, o.late_budget};
   auto start = Clock::now();
   const auto done = [&](const sim::RunSpec& spec, const sim::TrialResult& r) {
-    const bool rt = o.bus.mode == bus::RunMode::RealTime;
     printRun<Vehicle>(spec, r, link, rt ? &realtime : nullptr,
                       std::chrono::duration<double>(Clock::now() - start).count());
+    lateness.late.push_back(realtime.lateTorques());
+    lateness.periods.push_back(r.outcome.steps);
     link.clearRoundTrips();
     realtime.clearFigures();
     start = Clock::now();
   };
-  tools::TrialListResult r = o.bus.mode == bus::RunMode::RealTime
-                                 ? tools::runTrialList<Plant>(realtime, list, done)
-                                 : tools::runTrialList<Plant>(link, list, done);
+  DeclaringLink<bus::RealTimeLinkOf<Vehicle>> declaring_rt(realtime, first);
+  DeclaringLink<bus::DdsLinkOf<Vehicle>> declaring(link, first);
+  tools::TrialListResult r = rt ? tools::runTrialList<Plant>(declaring_rt, list, done)
+                                : tools::runTrialList<Plant>(declaring, list, done);
+  if (!r.error.empty() && link.refused()) {
+    r.exit_code = tools::exit_code::kNoPeer;  // no FSW would fly the run: none to be had
+    r.error = "run " + list.runs[r.rows.size()].name + " not flown: " + link.error();
+  }
   if (r.error.empty()) {
     link.endService();  // every run completed: the FSW counts the last one completed too
   }
   if (r.error.empty() && !o.out.empty()) {
-    r.error = tools::writeSummary(o.out / "summary.csv", r.rows);
+    r.error = rt ? writeRealtimeSummary(o.out / "summary.csv", r.rows, lateness)
+                 : tools::writeSummary(o.out / "summary.csv", r.rows);
     r.exit_code = r.error.empty() ? tools::exit_code::kOk : tools::exit_code::kFailure;
+  }
+  if (r.error.empty() && rt && lateness.degraded() > 0) {
+    r.exit_code = tools::exit_code::kDegraded;
   }
   return r;
 }
@@ -163,10 +271,16 @@ int flyFree(const Options& o, bus::DdsLink& link) {
   FreeFlightLink free{stoppable};
   sim::IdealPlant plant;
   const sim::Timing endless{o.trials.rate_hz, 1e12 / o.trials.rate_hz};
+  bus::RunConfig config = runConfig(o, endless, true);
+  config.run = std::random_device{}() & 0x7fffffffU;
+  if (!link.declare(config)) {
+    std::cerr << "acs-plant: free flight not flown: " << link.error() << '\n';
+    return link.refused() ? tools::exit_code::kNoPeer : tools::exit_code::kStalled;
+  }
   const auto start = Clock::now();
   const sim::LoopOutcome outcome = sim::runClosedLoop(
-      free, plant, std::random_device{}() & 0x7fffffffU, TargetIn{}, endless,
-      [](const StateIn&, const TorqueOut&) {}, o.trials.script);
+      free, plant, config.run, TargetIn{}, endless, [](const StateIn&, const TorqueOut&) {},
+      o.trials.script);
   if (!outcome.diverged) {
     link.endService();  // a stop signal is a free flight's end: its run completed
   }
@@ -197,7 +311,15 @@ int fly(const Options& options) {
       return flyFree(options, link);
     }
   }
-  return tools::reportTrialList("acs-plant", runTrials<Vehicle, Plant>(options, link));
+  const tools::TrialListResult r = runTrials<Vehicle, Plant>(options, link);
+  const int rc = tools::reportTrialList("acs-plant", r);
+  if (r.exit_code == tools::exit_code::kDegraded) {
+    std::printf(
+        "acs-plant: degraded: a run's late torques went over --late-budget %s of its periods "
+        "(summary.csv: late_torques, periods, degraded)\n",
+        tools::human(options.late_budget).c_str());
+  }
+  return rc != tools::exit_code::kOk ? rc : r.exit_code;
 }
 
 }  // namespace

@@ -1,7 +1,9 @@
-// The plant's side of the bus: the Link of sim's closed loop over DDS. exchange() publishes
-// acs/state and waits, with a timeout, for the acs/torque of the same (run, step). It fails,
-// naming them, when two FSWs answer or when the FSW serves another plant (ICD.md, "One FSW,
-// one plant").
+// The plant's side of the bus: the Link of sim's closed loop over DDS. declare() gives the FSW
+// a run's configuration and waits for its word (ICD.md, "Run configuration"); exchange()
+// publishes acs/state and waits, with a timeout, for the acs/torque of the same (run, step)
+// and the declared configuration's digest. It fails, naming them, when two FSWs answer, when
+// the FSW refuses the run (it serves another plant, or cannot fly it) or gave it up (ICD.md,
+// "One FSW, one plant").
 #pragma once
 
 #include <optional>
@@ -9,6 +11,7 @@
 #include <vector>
 
 #include "acs/bus/participant.hpp"
+#include "acs/bus/run_config.hpp"
 #include "acs/bus/vehicle_topics.hpp"
 #include "acs/messages.hpp"
 
@@ -34,6 +37,15 @@ class DdsLinkOf {
   bool connect();
   double discoverySeconds() const { return discovery_s_; }
 
+  //! Declares a run's configuration and waits (as long as discovery) for the FSW's word:
+  //! true when it flies it (with fsw_defaults: its own, whose digest the link then checks);
+  //! false with error(), and refused() when the FSW refused the run.
+  bool declare(const RunConfig& config);
+  //! The FSW refused the run declared (its configuration, another plant served, a second FSW).
+  bool refused() const { return refused_; }
+  //! The digest of the configuration the FSW flies for the declared run (0 before).
+  std::uint64_t digest() const { return declared_ ? declared_->digest : 0; }
+
   //! Publishes the target and waits until the FSW has it.
   bool command(const TargetIn& target);
   //! Every run this plant started has completed: tells the FSW (which counts its last run as
@@ -48,12 +60,15 @@ class DdsLinkOf {
   //! Lockstep: publishes the state and waits for its torque.
   bool exchange(const Sample& state, Command& torque);
 
-  //! Real-time primitives: publish a state; take the torque of (run, step) if it arrives
-  //! before the deadline (older torques are dropped). Nothing on a timeout, and also, with
-  //! error() set, when a second FSW answers or the FSW refuses the run (it serves another
-  //! plant).
+  //! Real-time primitives: publish a state of the declared run; take the torque of (run, step)
+  //! if it arrives before the deadline (older torques are dropped). Nothing on a timeout, and
+  //! also, with error() set, when a second FSW answers, the torque carries another
+  //! configuration's digest, or the FSW refuses or gave up the run.
   bool publish(const Sample& state);
   std::optional<Command> awaitTorque(std::uint32_t run, std::uint64_t step, Seconds timeout);
+  //! declare() in two halves, for a test peer that plays two plants in one thread.
+  bool publishConfig(const RunConfig& config);
+  bool awaitAnswer(Seconds timeout);
 
   const std::string& error() const { return error_; }
   //! Round trips [µs] of the exchanges since the last clear.
@@ -69,9 +84,20 @@ class DdsLinkOf {
   eprosima::fastdds::dds::DataWriter* target_ = nullptr;
   eprosima::fastdds::dds::DataReader* torque_ = nullptr;
   eprosima::fastdds::dds::DataWriter* command_ = nullptr;
+  eprosima::fastdds::dds::DataWriter* config_ = nullptr;
+  eprosima::fastdds::dds::DataReader* status_ = nullptr;
   bool acceptFsw(const PeerId& from);
-  std::string otherPlants() const;
+  bool takeStatus(Seconds wait);
+  bool onStatus(const PeerId& from, const RunStatus& status);
 
+  struct Declared {
+    std::uint32_t run = 0;
+    std::uint64_t digest = 0;
+    bool fsw_defaults = false;
+    bool answered = false;  //!< the FSW's word on it has come
+  };
+  std::optional<Declared> declared_;
+  bool refused_ = false;
   std::string error_;
   double discovery_s_ = 0.0;
   bool answered_ = false;                              //!< a torque has arrived since connect()
@@ -91,6 +117,7 @@ class RealTimeLinkOf {
 
   RealTimeLinkOf(DdsLinkOf<Vehicle>& link, double rate_hz) : link_(link), period_(1.0 / rate_hz) {}
 
+  bool declare(const RunConfig& config) { return link_.declare(config); }
   bool command(const TargetIn& target);
   bool send(const CommandIn& command) { return link_.send(command); }
   //! Starts the clock without a target (free flight: ground commands the FSW itself).

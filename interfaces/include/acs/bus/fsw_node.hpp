@@ -1,12 +1,14 @@
-// The FSW's side of the bus: the component behind an executive. Lockstep: each state sample
-// is answered by one step() and one torque of the same (run, step). Real time: its own
-// fixed-rate executive on absolute deadlines, stepping on the newest state. One plant at a
-// time is served; another plant's states and targets are refused (ICD.md, "One FSW, one
-// plant").
+// The FSW's side of the bus: the component behind an executive. Each run flies the
+// configuration its plant declared on acs/run_config (ICD.md, "Run configuration"). Lockstep:
+// each state sample is answered by one step() and one torque of the same (run, step), stamped
+// with the configuration's digest. Real time: its own fixed-rate executive on absolute
+// deadlines, stepping on the newest state. One plant at a time is served; another plant's
+// runs, states and targets are refused (ICD.md, "One FSW, one plant").
 #pragma once
 
 #include <csignal>
 #include <cstdint>
+#include <deque>
 #include <map>
 #include <optional>
 #include <ostream>
@@ -15,6 +17,7 @@
 #include <utility>
 
 #include "acs/bus/participant.hpp"
+#include "acs/bus/run_config.hpp"
 #include "acs/bus/vehicle_topics.hpp"
 #include "acs/component.hpp"
 #include "acs/executive.hpp"
@@ -22,12 +25,10 @@
 namespace acs::bus {
 
 struct FswNodeOptions {
-  RunMode mode = RunMode::Lockstep;  //!< real time: own executive at rate_hz, newest state
-  double rate_hz = 50.0;
+  RunMode mode = RunMode::Lockstep;  //!< real time: own executive at the run's rate, newest state
   std::uint32_t runs = 0;  //!< exit after this many completed runs; 0 = serve until stopped
-  //! The last step of every run, if known: answering it completes the run, and a plant lost
-  //! before it aborts the run. Unknown: a run completes when the plant goes or a new run begins.
-  std::optional<std::uint64_t> last_step;
+  //! What a run declared with fsw_defaults (free flight) flies: the FSW's own flags.
+  ComponentConfig defaults{};
   std::ostream* log = nullptr;  //!< run starts, mode changes, a lost plant
 };
 
@@ -38,8 +39,7 @@ struct AbortedRun {
 
 struct FswNodeReport {
   std::uint32_t runs_completed = 0;
-  //! The plant went away before the run's last step (with --duration), or without ending its
-  //! service (without): it gave up, was killed or was lost.
+  //! The plant went away before the run's last step: it gave up, was killed or was lost.
   std::uint32_t runs_aborted = 0;
   std::optional<AbortedRun> last_aborted;
   std::uint64_t steps = 0;
@@ -47,10 +47,13 @@ struct FswNodeReport {
   std::uint64_t states_refused = 0;   //!< states of a plant not in service, not answered
   std::uint64_t targets_refused = 0;  //!< targets of another participant than the plant served
   std::uint64_t commands_lost = 0;    //!< ground commands refused: the executive's queue full
+  //! Run configurations refused: invalid, another plant served, a second FSW, or abandoned.
+  std::uint32_t runs_refused = 0;
 };
 
 //! "2 runs completed, 1 aborted (the last: run 7 after step 812), 2103 steps, 0 cycle
-//! slips, 1 state and 1 target of another plant refused": the FSW's summary line.
+//! slips, 1 state and 1 target of another plant refused, 1 run refused": the FSW's summary
+//! line.
 std::string summaryOf(const FswNodeReport& report);
 
 //! The FSW node of one vehicle: its component, its sample and command topics (VehicleTopics).
@@ -73,11 +76,21 @@ class FswNodeOf {
 
   void drainTargets(Seconds wait_for_first);
   void onTarget(const PeerId& from, const TargetIn& target);
+  // The run handshake (ICD.md, "Run configuration").
+  void drainConfigs(Seconds wait);
+  void onConfig(const PeerId& from, const wire::RunConfig& config);
+  void adopt(const PeerId& from, const wire::RunConfig& config);
+  void refuseHeldConfigs();
+  bool serveHeldConfig();
+  bool declared(const PeerId& from, std::uint32_t run);
+  bool abandoned(const PeerId& from, std::uint32_t run) const;
+  void answer(std::uint32_t run, std::uint64_t digest, RunVerdict verdict,
+              const std::string& reason);
   std::optional<Sample> admit(const PeerId& from, const Sample& state);
   std::optional<Sample> takeWaiting();
   std::optional<Sample> afterLoss();
   void startService(const PeerId& plant);
-  void refuse(const PeerId& from, const Sample& state);
+  void refuse(const PeerId& from, std::uint32_t run);
   void nameRefused(const PeerId& from);
   void serveState(const Sample& state, bool slipped);
   void publish(const typename Dap::Out& out, std::uint32_t extra_faults);
@@ -108,6 +121,8 @@ class FswNodeOf {
   eprosima::fastdds::dds::DataReader* command_ = nullptr;
   eprosima::fastdds::dds::DataWriter* response_ = nullptr;
   eprosima::fastdds::dds::DataWriter* event_ = nullptr;
+  eprosima::fastdds::dds::DataReader* config_ = nullptr;
+  eprosima::fastdds::dds::DataWriter* status_ = nullptr;
   std::string error_;
   FswNodeOptions options_{};
   bool awaited_target_ = false;  //!< the first step's wait for the target in force is over
@@ -120,6 +135,19 @@ class FswNodeOf {
   std::optional<std::pair<PeerId, Sample>> waiting_;  //!< another plant's state, held
   std::map<PeerId, TargetIn> targets_;                //!< the newest target of each sender
   std::set<PeerId> refused_;                          //!< named in the log already
+  //! The configuration in force: of the plant in service's declared run.
+  struct Adopted {
+    PeerId plant;
+    std::uint32_t run = 0;
+    std::uint64_t digest = 0;
+    std::uint64_t last_step = 0;
+    double rate_hz = 50.0;
+  };
+  std::optional<Adopted> adopted_;
+  std::map<PeerId, wire::RunConfig> held_configs_;  //!< other plants' newest, held
+  //! Runs given up (their plant went silent): never served again.
+  std::deque<std::pair<PeerId, std::uint32_t>> abandoned_;
+  std::optional<std::uint32_t> undeclared_logged_;  //!< the run whose undeclared states were logged
   Refusals refusals_{};
   const volatile std::sig_atomic_t* stop_ = nullptr;
   FswNodeReport report_{};

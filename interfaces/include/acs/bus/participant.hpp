@@ -20,11 +20,24 @@
 
 namespace acs::bus {
 
-enum class TopicId { State, Torque, Target, Telemetry, Command, CommandResponse, Event, Imu, Jets };
-constexpr int kTopicCount = 9;
+enum class TopicId {
+  State,
+  Torque,
+  Target,
+  Telemetry,
+  Command,
+  CommandResponse,
+  Event,
+  Imu,
+  Jets,
+  RunConfig,
+  RunStatus
+};
+constexpr int kTopicCount = 11;
 
 //! "acs/state", "acs/torque", "acs/target", "acs/telemetry", "acs/command",
-//! "acs/command_response", "acs/event", "acs/imu", "acs/jets"
+//! "acs/command_response", "acs/event", "acs/imu", "acs/jets", "acs/run_config",
+//! "acs/run_status"
 const char* topicName(TopicId topic);
 
 struct BusOptions {
@@ -74,13 +87,11 @@ class Participant {
   eprosima::fastdds::dds::Topic* topics_[kTopicCount] = {};
 };
 
-//! A step number no control step has (2^64 − 1), for the two service samples (their other
-//! fields NaN; ICD.md, "One FSW, one plant"). On acs/state, kEndOfService: the run it names
-//! ended normally and no state follows. On acs/torque, kRunRefused: the FSW serves another
-//! plant and will not answer the run it names.
+//! A step number no control step has (2^64 − 1), for the plant's end of service on acs/state
+//! (its other fields NaN; ICD.md, "One FSW, one plant"): the run it names ended normally and
+//! no state follows.
 constexpr std::uint64_t kNoStep = std::numeric_limits<std::uint64_t>::max();
 constexpr std::uint64_t kEndOfService = kNoStep;
-constexpr std::uint64_t kRunRefused = kNoStep;
 
 //! Waits until the writer (reader) is matched with at least one remote endpoint.
 bool waitForMatch(eprosima::fastdds::dds::DataWriter* writer, Seconds timeout);

@@ -1,5 +1,5 @@
-// Which topics and wire types carry each vehicle's sample and command, and the two service
-// samples in its types (ICD.md, "Topics" and "One FSW, one plant"): the one thing FswNodeOf
+// Which topics and wire types carry each vehicle's sample and command, and the end of service
+// in its types (ICD.md, "Topics" and "One FSW, one plant"): the one thing FswNodeOf
 // and DdsLinkOf need to know about the vehicle they serve.
 #pragma once
 
@@ -7,6 +7,7 @@
 #include <cstdint>
 
 #include "acs/bus/participant.hpp"
+#include "acs/bus/run_config.hpp"
 #include "acs/bus/wire.hpp"
 #include "acs/component.hpp"
 #include "acs/csm_vehicle.hpp"
@@ -24,6 +25,7 @@ struct VehicleTopics<IdealVehicle> {
   static constexpr TopicId kSample = TopicId::State;
   static constexpr TopicId kCommand = TopicId::Torque;
   static constexpr const char* kName = "ideal";  //!< as --vehicle spells it
+  static constexpr VehicleKind kKind = VehicleKind::Ideal;
 
   //! The plant's end of service after RUN: no step, every other field NaN.
   static StateIn endOfService(std::uint32_t run) {
@@ -35,18 +37,10 @@ struct VehicleTopics<IdealVehicle> {
     end.omega_BN_B = Vec3::Constant(end.t_s);
     return end;
   }
-  //! The FSW's refusal of RUN: no step, a NaN torque.
-  static TorqueOut refusal(std::uint32_t run) {
-    TorqueOut refusal;
-    refusal.run = run;
-    refusal.step = kRunRefused;
-    refusal.torque_B = Vec3::Constant(std::nan(""));
-    return refusal;
-  }
 };
 
-//! The csm vehicle: acs/imu in, acs/jets out. Its service samples carry no number that could
-//! be flown: an invalid IMU sample, no jet on.
+//! The csm vehicle: acs/imu in, acs/jets out. Its end of service carries no number that could
+//! be flown: an invalid IMU sample.
 template <>
 struct VehicleTopics<CsmVehicle> {
   using SampleWire = wire::ImuCounts;
@@ -54,6 +48,7 @@ struct VehicleTopics<CsmVehicle> {
   static constexpr TopicId kSample = TopicId::Imu;
   static constexpr TopicId kCommand = TopicId::Jets;
   static constexpr const char* kName = "csm";
+  static constexpr VehicleKind kKind = VehicleKind::Csm;
 
   static ImuSample endOfService(std::uint32_t run) {
     ImuSample end;
@@ -62,12 +57,6 @@ struct VehicleTopics<CsmVehicle> {
     end.t_s = std::nan("");
     end.valid = false;
     return end;
-  }
-  static JetCommand refusal(std::uint32_t run) {
-    JetCommand refusal;
-    refusal.run = run;
-    refusal.step = kRunRefused;
-    return refusal;
   }
 };
 

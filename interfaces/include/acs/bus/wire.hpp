@@ -19,6 +19,8 @@ using ::acs::Event;
 using ::acs::ImuCounts;
 using ::acs::JetOnTimes;
 using ::acs::Quaternion;
+using ::acs::RunConfig;
+using ::acs::RunStatus;
 using ::acs::TorqueCommand;
 using ::acs::Vector3;
 }  // namespace wire
@@ -26,13 +28,15 @@ using ::acs::Vector3;
 wire::AttitudeState toWire(const StateIn& s);
 StateIn fromWire(const wire::AttitudeState& w);
 
-wire::TorqueCommand toWire(const TorqueOut& t);
+//! The FSW's answer stamped with the digest of the run configuration it flies (ICD.md, "Run
+//! configuration"); fromWire leaves the digest to the plant's check.
+wire::TorqueCommand toWire(const TorqueOut& t, std::uint64_t config_digest);
 TorqueOut fromWire(const wire::TorqueCommand& w);
 
 wire::ImuCounts toWire(const ImuSample& s);
 ImuSample fromWire(const wire::ImuCounts& w);
 
-wire::JetOnTimes toWire(const JetCommand& j);
+wire::JetOnTimes toWire(const JetCommand& j, std::uint64_t config_digest);
 JetCommand fromWire(const wire::JetOnTimes& w);
 
 wire::AttitudeTarget toWire(const TargetIn& t);
