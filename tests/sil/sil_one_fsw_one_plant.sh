@@ -1,11 +1,13 @@
 #!/usr/bin/env bash
 # A run has exactly one FSW and one plant (interfaces/ICD.md, "One FSW, one plant"). One case
 # per call; each prints one outcome line.
-#   two-fsws       two FSWs (euler, manifold) on the domain: the plant refuses to run, naming
-#                  the domain and both; a second FSW started mid-run stops the plant likewise
+#   two-fsws       two FSWs (euler, manifold) on the domain: the plant's run is refused (exit
+#                  3), naming the domain and both; a second FSW started mid-run stops the
+#                  plant likewise (a failure)
 #   two-plants     two plants started together on one FSW: one is served (byte-identical to
-#                  the direct run), the other is refused with a message naming the first;
-#                  the FSW logs and counts the refusal, then serves a next plant correctly
+#                  the direct run), the other's run is refused by the FSW (exit 3) with a
+#                  message naming the first; the FSW logs and counts the refusal, then serves
+#                  a next plant correctly
 #   second-plant   a second plant's target and state while a run is in progress: refused,
 #                  the first plant's target kept, both counted in its telemetry (sil_probe)
 #   abandoned      without --duration: a run completed, a run abandoned by its plant (the FSW
@@ -39,10 +41,9 @@ two_fsws() {
   start fsw2 "$bin/acs-fsw" --domain "$domain" --error manifold
   sleep 1
   start plant "$bin/acs-plant" --domain "$domain" --error manifold --trials 3,4 --out "$tmp/out"
-  expect_failure plant 15
+  wait_for "$plant_pid" 15
+  [ "$rc" = "$ACS_EXIT_NO_PEER" ] || fail "plant: exit $rc with two FSWs, not $ACS_EXIT_NO_PEER: $(cat "$tmp/plant.err")"
   names "$tmp/plant.err" "$fsw1_pid" "$fsw2_pid"
-  # Refused at start (exit 3), or, when the second FSW is discovered late (up to 0.5 s here),
-  # stopped at its first answer (exit 4); never a summary.
   [ ! -e "$tmp/out/summary.csv" ] || fail "a summary was written with two FSWs"
   local at_start
   at_start="exit $rc: $(cat "$tmp/plant.err")"
@@ -76,28 +77,29 @@ two_plants() {
   wait_for "$p2_pid" 90
   local rc2=$rc
   local winner loser
-  if [ "$rc1" = 0 ] && [ "$rc2" != 0 ] && [ "$rc2" != timeout ]; then
+  if [ "$rc1" = 0 ] && [ "$rc2" = "$ACS_EXIT_NO_PEER" ]; then
     winner=p1 loser=p2
-  elif [ "$rc2" = 0 ] && [ "$rc1" != 0 ] && [ "$rc1" != timeout ]; then
+  elif [ "$rc2" = 0 ] && [ "$rc1" = "$ACS_EXIT_NO_PEER" ]; then
     winner=p2 loser=p1
   else
-    fail "expected exactly one plant served, the other refused: exits $rc1 and $rc2"
+    fail "expected exactly one plant served, the other refused (exit $ACS_EXIT_NO_PEER): exits $rc1 and $rc2: $(cat "$tmp/p1.err" "$tmp/p2.err")"
   fi
   local csv
   for csv in "$tmp/$winner"/trial*.csv; do
     cmp -s "$csv" "$tmp/direct/manifold/$(basename "$csv")" || fail "the plant served differs from direct: $csv"
   done
   local winner_pid=${winner}_pid loser_pid=${loser}_pid
-  grep -q "refused run" "$tmp/$loser.err" || fail "the refused plant does not say so: $(cat "$tmp/$loser.err")"
+  grep -q "refused run [0-9]*: it serves another plant" "$tmp/$loser.err" ||
+    fail "the refused plant was not told so by the FSW: $(cat "$tmp/$loser.err")"
   names "$tmp/$loser.err" "${!winner_pid}"
-  grep -q "refusing the states and targets of 'acs-plant (pid ${!loser_pid} on " "$tmp/fsw.err" ||
+  grep -q "refusing the runs, states and targets of 'acs-plant (pid ${!loser_pid} on " "$tmp/fsw.err" ||
     fail "the FSW does not name the plant it refused: $(cat "$tmp/fsw.err")"
   "$bin/acs-plant" --domain "$domain" --error manifold --trials 2 --duration 300 --out "$tmp/next" >/dev/null ||
     fail "the next plant failed"
   cmp -s "$tmp/next/trial2.csv" "$tmp/direct/manifold/trial2.csv" || fail "the next plant differs from direct"
   kill -TERM "$fsw_pid"
   wait_for "$fsw_pid" 5
-  grep -q "1 state and 1 target of another plant refused" "$tmp/fsw.err" ||
+  grep -q ", 1 run refused" "$tmp/fsw.err" ||
     fail "the FSW's summary does not count the refusal: $(tail -1 "$tmp/fsw.err")"
   echo "two-plants: $winner served (byte-identical), $loser exit $([ $winner = p1 ] && echo "$rc2" || echo "$rc1"): $(cat "$tmp/$loser.err"); next plant byte-identical; FSW: $(tail -1 "$tmp/fsw.err")"
 }

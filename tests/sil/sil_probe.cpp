@@ -2,6 +2,7 @@
 // plant that sends bad states and a bad target, and checks the FSW's answers.
 // `second-plant`: plays two plants, the second one's target and state arriving while the
 // first one's run is in progress, and checks that the FSW refuses and counts them.
+// `refused-config`: declares runs the FSW cannot fly and checks the refusals' reasons.
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -145,7 +146,7 @@ StateIn restState(std::uint32_t run, std::uint64_t step) {
 // second target and a state all the same (as a plant that ignores the handshake would), and A
 // its next state. B must get no torque but a refusal of its run; A's next step must still
 // track A's target (error angle 1 rad: B's would give 0.5) and its telemetry count B's state
-// and both targets.
+// and the target B sent during the run.
 int secondPlant(std::uint32_t domain) {
   bus::Participant pa(probeOptions(domain, "sil-probe plant A"));
   bus::Participant pb(probeOptions(domain, "sil-probe plant B"));
@@ -183,7 +184,7 @@ int secondPlant(std::uint32_t domain) {
   std::optional<Telemetry> t;
   std::uint32_t faults = 0;  // of all of A's steps since the first
   bool refused = false;
-  const auto counted = [&] { return t && t->rejected_states >= 1 && t->rejected_targets >= 2; };
+  const auto counted = [&] { return t && t->rejected_states >= 1 && t->rejected_targets >= 1; };
   for (std::uint64_t step = 1; step <= 50 && !(refused && counted()); ++step) {
     if (!a.exchange(restState(11, step), torque)) {
       return fail("plant A's step " + std::to_string(step) + ": " + a.error());
@@ -207,14 +208,47 @@ int secondPlant(std::uint32_t domain) {
       "rejected_targets=%u faults since step 1=0x%x\n",
       static_cast<unsigned long long>(t->step), t->error_angle, t->rejected_states,
       t->rejected_targets, faults);
-  // A's states and targets are valid: the rejections are B's state and two targets.
+  // A's states and targets are valid: the rejections are B's state and its second target (its
+  // first came before A's run began: counted in the FSW's summary, not in the run's).
   if (std::fabs(t->error_angle - 1.0) > 1e-9) {
     return fail("plant B's target replaced plant A's");
   }
-  if (t->rejected_states != 1 || t->rejected_targets != 2 || (faults & fault::kStateIgnored) == 0 ||
+  if (t->rejected_states != 1 || t->rejected_targets != 1 || (faults & fault::kStateIgnored) == 0 ||
       (faults & fault::kTargetRejected) == 0) {
     return fail("plant B's state and target are not counted in plant A's telemetry");
   }
+  return 0;
+}
+
+// A run declared with a gain the law cannot take (k_q = -1) is refused with the reason, and
+// a run declared for the other vehicle likewise; neither is flown.
+int refusedConfig(bus::Participant& p) {
+  bus::DdsLink link(p, bus::LinkTimeouts{});
+  if (!link.connect()) {
+    return fail(link.error());
+  }
+  bus::RunConfig bad = probeRun(31);
+  bad.fsw_defaults = false;
+  bad.component.controller.k_q = -1.0;
+  if (link.declare(bad) || !link.refused() ||
+      link.error().find("refused run 31: the controller settings are invalid") ==
+          std::string::npos) {
+    return fail("a gain of -1 was not refused with its reason: " + link.error());
+  }
+  std::printf("sil_probe: %s\n", link.error().c_str());
+  bus::DdsLink other(p, bus::LinkTimeouts{});
+  if (!other.connect()) {
+    return fail(other.error());
+  }
+  bus::RunConfig csm = probeRun(32);
+  csm.vehicle = bus::VehicleKind::Csm;
+  csm.rate_hz = 10.0;
+  if (other.declare(csm) || !other.refused() ||
+      other.error().find("the run is for the csm vehicle; this FSW flies the ideal") ==
+          std::string::npos) {
+    return fail("a csm run was not refused by the ideal FSW: " + other.error());
+  }
+  std::printf("sil_probe: %s\n", other.error().c_str());
   return 0;
 }
 
@@ -224,7 +258,7 @@ int main(int argc, char** argv) {
   if (argc < 3) {
     std::fprintf(stderr,
                  "usage: sil_probe DOMAIN watch MODE TIMEOUT_S | sil_probe DOMAIN bad-input | "
-                 "sil_probe DOMAIN second-plant\n");
+                 "sil_probe DOMAIN second-plant | sil_probe DOMAIN refused-config\n");
     return 2;
   }
   const auto domain = static_cast<std::uint32_t>(std::atoi(argv[1]));
@@ -241,6 +275,9 @@ int main(int argc, char** argv) {
   }
   if (command == "bad-input") {
     return badInput(p);
+  }
+  if (command == "refused-config") {
+    return refusedConfig(p);
   }
   std::fprintf(stderr, "sil_probe: unknown command\n");
   return 2;
