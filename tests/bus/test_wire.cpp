@@ -17,6 +17,7 @@
 #include <type_traits>
 #include <vector>
 
+#include "acs/bus/run_config.hpp"
 #include "acs/bus/wire.hpp"
 
 #include <CppUTest/TestHarness.h>
@@ -410,4 +411,52 @@ TEST(WireMapping, DistinctValuesIncludeTheHardCases) {
   CHECK(std::isnan(value(6)));
   CHECK(std::fabs(value(5)) > 1e200);
   CHECK(std::fabs(value(7)) < 1e-200 && std::fpclassify(value(7)) == FP_NORMAL);
+}
+
+TEST_GROUP(RunConfigDigest){};
+
+//! The study's default run (manifold, FL on, simplified inertia, scalar gains 5e4 / 1e5, step
+//! reference, 50 Hz, steps 0 … 1000, no script): its digest as computed apart, with Python's
+//! struct.pack('<…') of the canonical encoding of ICD.md ("Run configuration: the digest", 125
+//! bytes) and FNV-1a 64 written out there.
+acs::bus::RunConfig studyRun() {
+  acs::bus::RunConfig c;
+  c.run = 7;
+  c.rate_hz = 50.0;
+  c.last_step = 1000;
+  c.script_digest = acs::bus::Fnv1a64().value();  // the empty script
+  return c;
+}
+
+TEST(RunConfigDigest, IsTheCanonicalEncodingsFnv1a64) {
+  UNSIGNED_LONGLONGS_EQUAL(0x7160728bc5744e7cULL, acs::bus::digestOf(studyRun()));
+}
+
+TEST(RunConfigDigest, NamesTheConfigurationNotTheRun) {
+  const acs::bus::RunConfig c = studyRun();
+  acs::bus::RunConfig other_run = c;
+  other_run.run = 8;
+  UNSIGNED_LONGLONGS_EQUAL(acs::bus::digestOf(c), acs::bus::digestOf(other_run));
+  acs::bus::RunConfig euler = c;
+  euler.component.controller.error = acs::ErrorKind::Euler;
+  CHECK(acs::bus::digestOf(euler) != acs::bus::digestOf(c));
+  acs::bus::RunConfig realigned = c;
+  realigned.component.csm.q_NP = acs::Quat(std::cos(0.1), 0.0, 0.0, std::sin(0.1));
+  CHECK(acs::bus::digestOf(realigned) != acs::bus::digestOf(c));
+}
+
+TEST(RunConfigDigest, CrossesTheWireUnchanged) {
+  acs::bus::RunConfig c = studyRun();
+  c.vehicle = acs::bus::VehicleKind::Csm;
+  c.rate_hz = 10.0;
+  c.component.controller.torque_limited = true;
+  c.component.controller.torque_limit_B = Vec3(1.0, 2.0, 3.0);
+  c.component.reference.kind = acs::ReferenceKind::Slew;
+  c.component.reference.profile = acs::SlewProfile::Trapezoid;
+  const acs::bus::RunConfig back = acs::bus::fromWire(acs::bus::toWire(c));
+  UNSIGNED_LONGLONGS_EQUAL(acs::bus::digestOf(c), acs::bus::digestOf(back));
+  UNSIGNED_LONGS_EQUAL(c.run, back.run);
+  STRCMP_EQUAL("", acs::bus::refusalOf(acs::bus::toWire(c), acs::bus::VehicleKind::Csm).c_str());
+  STRCMP_EQUAL("the run is for the csm vehicle; this FSW flies the ideal",
+               acs::bus::refusalOf(acs::bus::toWire(c), acs::bus::VehicleKind::Ideal).c_str());
 }
