@@ -16,10 +16,6 @@ namespace {
 //! A torque from another FSW than the one answering is a second FSW, unless the first has
 //! been quiet this long (then it is a restarted FSW).
 constexpr Seconds kFswQuiet{1.0};
-//! Once the FSW is matched, for the writers of every other participant discovered to show
-//! (a second FSW among them); a participant with no writer at all makes the plant wait it out.
-//! A second FSW not even discovered yet (here up to 0.5 s later) is caught at its first answer.
-constexpr Seconds kDiscoverySettle{0.5};
 //! For the FSW to acknowledge the end of service [s].
 constexpr double kEndOfServiceAckS = 1.0;
 //! While waiting for a torque, how often the FSW's word on the run is looked at.
@@ -82,15 +78,7 @@ bool DdsLinkOf<Vehicle>::connect() {
              domain + " and --vehicle " + Topics::kName + "?)";
     return false;
   }
-  const Roster& roster = participant_.roster();
-  roster.awaitEndpoints(kDiscoverySettle);
-  const std::vector<PeerId> fsws = roster.writersOf(topicName(Topics::kCommand));
-  if (fsws.size() > 1) {
-    error_ = std::to_string(fsws.size()) + " FSWs on DDS domain " + domain + ": " +
-             roster.describe(fsws) + " (a run has exactly one FSW and one plant: stop all but one)";
-    return false;
-  }
-  return true;
+  return true;  // a second FSW refuses the run itself (FswNodeOf::onConfig), or answers too
 }
 
 template <class Vehicle>

@@ -17,28 +17,6 @@ std::vector<PeerId> Roster::writersOf(const std::string& topic) const {
   return writersOfLocked(topic);
 }
 
-std::vector<PeerId> Roster::awaitWritersOf(const std::string& topic, std::size_t count,
-                                           std::chrono::duration<double> timeout) const {
-  std::unique_lock<std::mutex> lock(mutex_);
-  std::vector<PeerId> peers;
-  changed_.wait_for(lock, timeout, [&] {
-    peers = writersOfLocked(topic);
-    return peers.size() >= count;
-  });
-  return peers;
-}
-
-void Roster::awaitEndpoints(std::chrono::duration<double> timeout) const {
-  std::unique_lock<std::mutex> lock(mutex_);
-  changed_.wait_for(lock, timeout, [&] {
-    return std::all_of(names_.begin(), names_.end(), [&](const auto& participant) {
-      return std::any_of(writers_.begin(), writers_.end(), [&](const auto& writer) {
-        return writer.first.guidPrefix == participant.first;
-      });
-    });
-  });
-}
-
 std::vector<PeerId> Roster::writersOfLocked(const std::string& topic) const {
   std::vector<PeerId> peers;
   for (const auto& [guid, writer_topic] : writers_) {
@@ -80,7 +58,6 @@ std::string Roster::describe(const std::vector<PeerId>& peers) const {
 void Roster::on_participant_discovery(eprosima::fastdds::dds::DomainParticipant* /*participant*/,
                                       rtps::ParticipantDiscoveryInfo&& info) {
   const std::lock_guard<std::mutex> lock(mutex_);
-  changed_.notify_all();
   const PeerId& peer = info.info.m_guid.guidPrefix;
   if (info.status == rtps::ParticipantDiscoveryInfo::DISCOVERED_PARTICIPANT ||
       info.status == rtps::ParticipantDiscoveryInfo::CHANGED_QOS_PARTICIPANT) {
@@ -97,7 +74,6 @@ void Roster::on_participant_discovery(eprosima::fastdds::dds::DomainParticipant*
 void Roster::on_publisher_discovery(eprosima::fastdds::dds::DomainParticipant* /*participant*/,
                                     rtps::WriterDiscoveryInfo&& info) {
   const std::lock_guard<std::mutex> lock(mutex_);
-  changed_.notify_all();
   if (info.status == rtps::WriterDiscoveryInfo::REMOVED_WRITER) {
     writers_.erase(info.info.guid());
   } else if (names_.count(info.info.guid().guidPrefix) > 0) {  // not of a participant gone

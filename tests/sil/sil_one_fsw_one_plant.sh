@@ -44,6 +44,8 @@ two_fsws() {
   wait_for "$plant_pid" 15
   [ "$rc" = "$ACS_EXIT_NO_PEER" ] || fail "plant: exit $rc with two FSWs, not $ACS_EXIT_NO_PEER: $(cat "$tmp/plant.err")"
   names "$tmp/plant.err" "$fsw1_pid" "$fsw2_pid"
+  grep -q "refused run [0-9]*: another FSW is on DDS domain $domain" "$tmp/plant.err" ||
+    fail "the plant was not told by an FSW: $(cat "$tmp/plant.err")"
   [ ! -e "$tmp/out/summary.csv" ] || fail "a summary was written with two FSWs"
   local at_start
   at_start="exit $rc: $(cat "$tmp/plant.err")"

@@ -32,8 +32,7 @@ class DdsLinkOf {
 
   DdsLinkOf(Participant& participant, const LinkTimeouts& timeouts);
 
-  //! Waits until the FSW's readers and writer are matched; false (and error()) on timeout
-  //! or when more than one FSW is on the domain.
+  //! Waits until the FSW's readers and writers are matched; false (and error()) on timeout.
   bool connect();
   double discoverySeconds() const { return discovery_s_; }
 

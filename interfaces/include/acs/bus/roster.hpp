@@ -3,8 +3,6 @@
 // names the plant it refuses (ICD.md, "One FSW, one plant").
 #pragma once
 
-#include <chrono>
-#include <condition_variable>
 #include <map>
 #include <mutex>
 #include <string>
@@ -25,12 +23,6 @@ class Roster : public eprosima::fastdds::dds::DomainParticipantListener {
 
   //! The remote participants with a writer on the topic.
   std::vector<PeerId> writersOf(const std::string& topic) const;
-  //! The same, once there are at least `count` of them or the timeout has passed.
-  std::vector<PeerId> awaitWritersOf(const std::string& topic, std::size_t count,
-                                     std::chrono::duration<double> timeout) const;
-  //! Waits until every participant discovered has shown a writer (its endpoints are known),
-  //! at most the timeout.
-  void awaitEndpoints(std::chrono::duration<double> timeout) const;
   bool writes(const PeerId& peer, const std::string& topic) const;
   //! "'acs-fsw (pid 42 on host)'", or its GUID prefix while its name is not known.
   std::string describe(const PeerId& peer) const;
@@ -46,7 +38,6 @@ class Roster : public eprosima::fastdds::dds::DomainParticipantListener {
   std::vector<PeerId> writersOfLocked(const std::string& topic) const;
 
   mutable std::mutex mutex_;
-  mutable std::condition_variable changed_;
   PeerId self_{};
   std::map<PeerId, std::string> names_;
   std::map<eprosima::fastrtps::rtps::GUID_t, std::string> writers_;  //!< writer → its topic
