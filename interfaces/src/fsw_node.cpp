@@ -264,6 +264,10 @@ void FswNodeOf<Vehicle>::adopt(const PeerId& from, const wire::RunConfig& config
     ++report_.runs_refused;
     log("refused run " + std::to_string(run) + ": " + reason);
     answer(run, 0, RunVerdict::Refused, reason);
+    if (!in_run_) {
+      plant_.reset();  // a plant whose run is refused holds no other plant off
+      adopted_.reset();
+    }
     return;
   }
   if (in_run_) {

@@ -110,6 +110,10 @@ second_plant() {
   start fsw "$bin/acs-fsw" --domain "$domain" --error manifold
   "$bin/sil_probe" "$domain" second-plant || fail "second-plant probe"
   kill -0 "$fsw_pid" 2>/dev/null || fail "the FSW died"
+  kill -TERM "$fsw_pid"
+  wait_for "$fsw_pid" 5
+  grep -q "1 state and 2 targets of another plant refused, 1 run refused" "$tmp/fsw.err" ||
+    fail "the FSW's summary does not count plant B's state, two targets and run: $(tail -1 "$tmp/fsw.err")"
 }
 
 abandoned() {

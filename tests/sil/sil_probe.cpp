@@ -208,13 +208,14 @@ int secondPlant(std::uint32_t domain) {
       "rejected_targets=%u faults since step 1=0x%x\n",
       static_cast<unsigned long long>(t->step), t->error_angle, t->rejected_states,
       t->rejected_targets, faults);
-  // A's states and targets are valid: the rejections are B's state and its second target (its
-  // first came before A's run began: counted in the FSW's summary, not in the run's).
+  // A's states and targets are valid: the rejections are B's state and its second target, and
+  // its first when the FSW took it after A's first state (before it, the FSW's summary counts
+  // it but no run's telemetry; the script checks that summary's total of two).
   if (std::fabs(t->error_angle - 1.0) > 1e-9) {
     return fail("plant B's target replaced plant A's");
   }
-  if (t->rejected_states != 1 || t->rejected_targets != 1 || (faults & fault::kStateIgnored) == 0 ||
-      (faults & fault::kTargetRejected) == 0) {
+  if (t->rejected_states != 1 || t->rejected_targets < 1 || t->rejected_targets > 2 ||
+      (faults & fault::kStateIgnored) == 0 || (faults & fault::kTargetRejected) == 0) {
     return fail("plant B's state and target are not counted in plant A's telemetry");
   }
   return 0;
