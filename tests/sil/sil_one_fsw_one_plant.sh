@@ -99,7 +99,7 @@ two_plants() {
   "$bin/acs-plant" --domain "$domain" --error manifold --trials 2 --duration 300 --out "$tmp/next" >/dev/null ||
     fail "the next plant failed"
   cmp -s "$tmp/next/trial2.csv" "$tmp/direct/manifold/trial2.csv" || fail "the next plant differs from direct"
-  kill -TERM "$fsw_pid"
+  kill -TERM "$fsw_pid" || fail "the FSW is gone: $(cat "$tmp/fsw.err")"
   wait_for "$fsw_pid" 5
   grep -q ", 1 run refused" "$tmp/fsw.err" ||
     fail "the FSW's summary does not count the refusal: $(tail -1 "$tmp/fsw.err")"
@@ -110,7 +110,7 @@ second_plant() {
   start fsw "$bin/acs-fsw" --domain "$domain" --error manifold
   "$bin/sil_probe" "$domain" second-plant || fail "second-plant probe"
   kill -0 "$fsw_pid" 2>/dev/null || fail "the FSW died"
-  kill -TERM "$fsw_pid"
+  kill -TERM "$fsw_pid" || fail "the FSW is gone: $(cat "$tmp/fsw.err")"
   wait_for "$fsw_pid" 5
   grep -q "1 state and 2 targets of another plant refused, 1 run refused" "$tmp/fsw.err" ||
     fail "the FSW's summary does not count plant B's state, two targets and run: $(tail -1 "$tmp/fsw.err")"
