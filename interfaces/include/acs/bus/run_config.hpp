@@ -30,12 +30,11 @@ struct RunConfig {
 
 //! The FSW's word on a run (RunStatus.status).
 enum class RunVerdict : std::uint8_t {
-  Accepted = 0,      //!< flown; config_digest is the configuration's
-  Refused = 1,       //!< the configuration is not one this FSW can fly (the reason says why)
-  Busy = 2,          //!< the FSW serves another plant
-  SecondFsw = 3,     //!< another FSW is on the domain
-  Abandoned = 4,     //!< the FSW gave the run up (its plant went silent past its lease)
-  Unconfigured = 5,  //!< a state of a run that was never declared
+  Accepted = 0,   //!< flown; config_digest is the configuration's
+  Refused = 1,    //!< the configuration is not one this FSW can fly (the reason says why)
+  Busy = 2,       //!< the FSW serves another plant
+  SecondFsw = 3,  //!< another FSW is on the domain
+  Abandoned = 4,  //!< the FSW gave the run up (its plant went silent past its lease)
 };
 
 struct RunStatus {
