@@ -143,15 +143,7 @@ std::optional<typename Vehicle::Sample> FswNodeOf<Vehicle>::admit(const PeerId& 
     return std::nullopt;
   }
   heard_ = Clock::now();
-  if (waiting_) {
-    refuse(waiting_->first, waiting_->second.run);  // the plant in service is alive
-    waiting_.reset();
-  }
-  refuseHeldConfigs();
-  if (!in_run_ || state.run != run_) {
-    refusals_ = Refusals{};  // a new run: from here on counted in its telemetry
-  }
-  if (state.step == kEndOfService) {
+  if (state.step == kEndOfService) {  // what waits is served, not refused
     if (in_run_ && state.run == run_) {
       endRun(true);
     }
@@ -160,6 +152,14 @@ std::optional<typename Vehicle::Sample> FswNodeOf<Vehicle>::admit(const PeerId& 
     plant_.reset();
     adopted_.reset();
     return serveHeldConfig() ? std::nullopt : takeWaiting();
+  }
+  if (waiting_) {
+    refuse(waiting_->first, waiting_->second.run);  // the plant in service is alive
+    waiting_.reset();
+  }
+  refuseHeldConfigs();
+  if (!in_run_ || state.run != run_) {
+    refusals_ = Refusals{};  // a new run: from here on counted in its telemetry
   }
   if (abandoned(from, state.run)) {
     answer(state.run, 0, RunVerdict::Abandoned,

@@ -55,4 +55,4 @@ acs_add_sil_cases(fault sil_faults.sh realtime-restart plant-restart kill-fsw ki
 acs_add_sil_test(sil_outputs sil_outputs.sh)
 acs_add_sil_cases(bus sil_one_fsw_one_plant.sh two-fsws two-plants second-plant abandoned
   replaced)
-acs_add_sil_cases(run sil_run_config.sh adopts refused paused-plant late)
+acs_add_sil_cases(run sil_run_config.sh adopts refused paused-plant handover late)

@@ -3,10 +3,12 @@
 // `second-plant`: plays two plants, the second one's target and state arriving while the
 // first one's run is in progress, and checks that the FSW refuses and counts them.
 // `refused-config`: declares runs the FSW cannot fly and checks the refusals' reasons.
+// `handover`: a run declared while another plant ends its service is served, not refused.
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <string>
+#include <thread>
 
 #include "acs/bus/dds_link.hpp"
 #include "acs/bus/wire.hpp"
@@ -253,19 +255,47 @@ int refusedConfig(bus::Participant& p) {
   return 0;
 }
 
+// Plant A's one-step run completes; plant B declares its run while A is still served (held);
+// then A ends its service: B's run must be adopted, not refused.
+int handover(std::uint32_t domain) {
+  bus::Participant pa(probeOptions(domain, "sil-probe plant A"));
+  bus::Participant pb(probeOptions(domain, "sil-probe plant B"));
+  bus::DdsLink a(pa, bus::LinkTimeouts{});
+  bus::DdsLink b(pb, bus::LinkTimeouts{});
+  bus::RunConfig one_step = probeRun(41);
+  one_step.last_step = 0;
+  TorqueOut torque;
+  if (!a.connect() || !b.connect() || !a.declare(one_step) ||
+      !a.exchange(restState(41, 0), torque) || !b.publishConfig(probeRun(42))) {
+    return fail("plant A's run and plant B's declaration: " + a.error() + b.error());
+  }
+  std::this_thread::sleep_for(std::chrono::milliseconds(100));  // the FSW holds B's first
+  a.endService();
+  if (!b.awaitAnswer(bus::Seconds(5.0))) {
+    return fail("plant B's run after plant A's end of service: " + b.error());
+  }
+  std::printf("sil_probe: plant B's run 42 adopted after plant A ended its service\n");
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   if (argc < 3) {
-    std::fprintf(stderr,
-                 "usage: sil_probe DOMAIN watch MODE TIMEOUT_S | sil_probe DOMAIN bad-input | "
-                 "sil_probe DOMAIN second-plant | sil_probe DOMAIN refused-config\n");
+    std::fprintf(
+        stderr,
+        "usage: sil_probe DOMAIN watch MODE TIMEOUT_S | sil_probe DOMAIN bad-input | "
+        "sil_probe DOMAIN second-plant | sil_probe DOMAIN refused-config | sil_probe DOMAIN "
+        "handover\n");
     return 2;
   }
   const auto domain = static_cast<std::uint32_t>(std::atoi(argv[1]));
   const std::string command = argv[2];
   if (command == "second-plant") {
     return secondPlant(domain);
+  }
+  if (command == "handover") {
+    return handover(domain);
   }
   bus::Participant p(probeOptions(domain, "sil-probe"));
   if (!p.ok()) {

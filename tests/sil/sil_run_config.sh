@@ -10,10 +10,12 @@
 #   paused-plant   a plant stopped (SIGSTOP) past its lease mid-run, then continued: the FSW
 #                  gave the run up and never serves it again; the plant is told, exits 4 and
 #                  writes no CSV
+#   handover       a run declared while the plant in service ends its service is adopted, not
+#                  refused (sil_probe)
 #   late           real time with the FSW stopped 1.5 s of a 10 s run: the late torques are in
 #                  summary.csv, the run is over --late-budget 0.05 and the plant exits 6
 source "$(dirname "$0")/common.sh"
-case_name=${2:?a case: adopts, refused, paused-plant or late}
+case_name=${2:?a case: adopts, refused, paused-plant, handover or late}
 
 adopts() {
   "$bin/acs-trials" --vehicle csm --error manifold --trials 1 --out "$tmp/csm-direct" >/dev/null
@@ -66,6 +68,12 @@ paused_plant() {
   echo "paused-plant: exit $rc, no file: $(tail -1 "$tmp/plant.err")"
 }
 
+handover() {
+  start fsw "$bin/acs-fsw" --domain "$domain"
+  "$bin/sil_probe" "$domain" handover || fail "handover probe: $(cat "$tmp/fsw.err")"
+  echo "handover: the next plant's run adopted after the end of service"
+}
+
 late() {
   start fsw "$bin/acs-fsw" --domain "$domain" --error manifold
   start plant "$bin/acs-plant" --domain "$domain" --error manifold --mode realtime --trials 3 \
@@ -95,6 +103,7 @@ case $case_name in
   adopts) adopts ;;
   refused) refused ;;
   paused-plant) paused_plant ;;
+  handover) handover ;;
   late) late ;;
   *) echo "unknown case '$case_name'" >&2; exit 2 ;;
 esac
