@@ -17,6 +17,7 @@
 #include <type_traits>
 #include <vector>
 
+#include "acs/bus/run_config.hpp"
 #include "acs/bus/wire.hpp"
 
 #include <CppUTest/TestHarness.h>
@@ -127,6 +128,7 @@ Fields fields(const wire::TorqueCommand& w) {
   f.scalar("run", w.run());
   f.scalar("step", w.step());
   f.scalar("torque_B", w.torque_B());
+  f.scalar("config_digest", w.config_digest());
   return f;
 }
 
@@ -165,6 +167,7 @@ Fields fields(const wire::JetOnTimes& w) {
   f.scalar("run", w.run());
   f.scalar("step", w.step());
   f.scalar("on_ticks", w.on_ticks());
+  f.scalar("config_digest", w.config_digest());
   return f;
 }
 
@@ -344,6 +347,22 @@ void checkDistinct(const Fields& f) {
   }
 }
 
+//! The FSW's answers carry the digest of the configuration flown, a wire field beside the
+//! fsw struct's: a value no other field has.
+constexpr std::uint64_t kDigest = 0x0123456789abcdefULL;
+
+//! The wire sample of an fsw struct, and what it must hold: the struct's fields, and for an
+//! answer (torque, jets) the digest after them.
+template <typename Fsw>
+auto stampedWire(const Fsw& fsw, Fields& expected) {
+  if constexpr (std::is_same_v<Fsw, acs::TorqueOut> || std::is_same_v<Fsw, acs::JetCommand>) {
+    expected.scalar("config_digest", kDigest);
+    return acs::bus::toWire(fsw, kDigest);
+  } else {
+    return acs::bus::toWire(fsw);
+  }
+}
+
 //! The whole contract for one message: FSW is a struct with every field distinct, SCALARS
 //! the number of its scalars (counted by hand from the struct).
 template <typename Fsw>
@@ -356,9 +375,11 @@ void checkMapping(const Fsw& fsw, std::size_t scalars) {
 
   // toWire puts each value in its own wire field; the wire sample so made has every field
   // distinct, and fromWire takes each back to its own fsw field.
-  const auto w = acs::bus::toWire(fsw);
+  Fields expected = original;
+  const auto w = stampedWire(fsw, expected);
+  checkDistinct(expected);
   const Fields on_wire = fields(w);
-  checkSame(original, on_wire, "fsw -> wire, field by field");
+  checkSame(expected, on_wire, "fsw -> wire, field by field");
   // Tripwire: a field of the IDL type missing from the wire list.
   CHECK_EQUAL_TEXT(std::remove_const_t<decltype(w)>::getCdrSerializedSize(w), on_wire.cdr_bytes,
                    "an IDL field is missing from fields()");
@@ -390,4 +411,52 @@ TEST(WireMapping, DistinctValuesIncludeTheHardCases) {
   CHECK(std::isnan(value(6)));
   CHECK(std::fabs(value(5)) > 1e200);
   CHECK(std::fabs(value(7)) < 1e-200 && std::fpclassify(value(7)) == FP_NORMAL);
+}
+
+TEST_GROUP(RunConfigDigest){};
+
+//! The study's default run (manifold, FL on, simplified inertia, scalar gains 5e4 / 1e5, step
+//! reference, 50 Hz, steps 0 … 1000, no script): its digest as computed apart, with Python's
+//! struct.pack('<…') of the canonical encoding of ICD.md ("Run configuration: the digest", 125
+//! bytes) and FNV-1a 64 written out there.
+acs::bus::RunConfig studyRun() {
+  acs::bus::RunConfig c;
+  c.run = 7;
+  c.rate_hz = 50.0;
+  c.last_step = 1000;
+  c.script_digest = acs::bus::Fnv1a64().value();  // the empty script
+  return c;
+}
+
+TEST(RunConfigDigest, IsTheCanonicalEncodingsFnv1a64) {
+  UNSIGNED_LONGLONGS_EQUAL(0x7160728bc5744e7cULL, acs::bus::digestOf(studyRun()));
+}
+
+TEST(RunConfigDigest, NamesTheConfigurationNotTheRun) {
+  const acs::bus::RunConfig c = studyRun();
+  acs::bus::RunConfig other_run = c;
+  other_run.run = 8;
+  UNSIGNED_LONGLONGS_EQUAL(acs::bus::digestOf(c), acs::bus::digestOf(other_run));
+  acs::bus::RunConfig euler = c;
+  euler.component.controller.error = acs::ErrorKind::Euler;
+  CHECK(acs::bus::digestOf(euler) != acs::bus::digestOf(c));
+  acs::bus::RunConfig realigned = c;
+  realigned.component.csm.q_NP = acs::Quat(std::cos(0.1), 0.0, 0.0, std::sin(0.1));
+  CHECK(acs::bus::digestOf(realigned) != acs::bus::digestOf(c));
+}
+
+TEST(RunConfigDigest, CrossesTheWireUnchanged) {
+  acs::bus::RunConfig c = studyRun();
+  c.vehicle = acs::bus::VehicleKind::Csm;
+  c.rate_hz = 10.0;
+  c.component.controller.torque_limited = true;
+  c.component.controller.torque_limit_B = Vec3(1.0, 2.0, 3.0);
+  c.component.reference.kind = acs::ReferenceKind::Slew;
+  c.component.reference.profile = acs::SlewProfile::Trapezoid;
+  const acs::bus::RunConfig back = acs::bus::fromWire(acs::bus::toWire(c));
+  UNSIGNED_LONGLONGS_EQUAL(acs::bus::digestOf(c), acs::bus::digestOf(back));
+  UNSIGNED_LONGS_EQUAL(c.run, back.run);
+  STRCMP_EQUAL("", acs::bus::refusalOf(acs::bus::toWire(c), acs::bus::VehicleKind::Csm).c_str());
+  STRCMP_EQUAL("the run is for the csm vehicle; this FSW flies the ideal",
+               acs::bus::refusalOf(acs::bus::toWire(c), acs::bus::VehicleKind::Ideal).c_str());
 }

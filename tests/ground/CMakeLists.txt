@@ -1,7 +1,7 @@
 # The ground console: unit tests of its parts, and its tests in a real headless Chromium
 # (playwright-core under node --test) against real acs-ground, acs-fsw and acs-plant
-# processes. The browser tests share one DDS domain, ACS_TEST_DOMAIN_BASE + 9 (the SIL tests
-# take BASE … BASE + 8), so they run one at a time (RESOURCE_LOCK).
+# processes. The browser tests share one DDS domain, the first after the SIL tests' (tests/sil),
+# so they run one at a time (RESOURCE_LOCK).
 acs_add_cpputest(ground_units SOURCES test_ground.cpp LIBS acs::ground)
 # The flight code's dictionary, as acs-dictionary writes it into the page folder.
 target_compile_definitions(ground_units PRIVATE
@@ -10,7 +10,7 @@ add_dependencies(ground_units acs-console-page)
 
 # The bridge's and the console's refusals at start (exit 2); the console's SIL joins the
 # browser tests' domain for a moment.
-math(EXPR ground_domain "${ACS_TEST_DOMAIN_BASE} + 9")
+set(ground_domain ${ACS_TEST_DOMAIN_AFTER_SIL})
 add_test(NAME ground_flags
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_flags.sh ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}
           ${ground_domain})

@@ -33,7 +33,7 @@ grep -qx "trial1,euler,0,33,NOOP,REFUSED," "$tmp/queue-sil/responses.csv" ||
 "$bin/acs-trials" --trials 1,3 --out "$tmp/no-commands" >/dev/null
 ! diff -rq "$tmp/no-commands" "$tmp/commands-direct" >/dev/null ||
   fail "the script changed nothing: the comparison above proves nothing"
-start fsw "$bin/acs-fsw" --domain "$domain" --error manifold --runs 1 --duration 20
+start fsw "$bin/acs-fsw" --domain "$domain" --runs 1
 start plant "$bin/acs-plant" --domain "$domain" --error manifold --trials 1 \
   --commands "$tmp/script.txt"
 wait_for "$plant_pid" 60

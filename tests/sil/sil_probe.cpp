@@ -2,10 +2,13 @@
 // plant that sends bad states and a bad target, and checks the FSW's answers.
 // `second-plant`: plays two plants, the second one's target and state arriving while the
 // first one's run is in progress, and checks that the FSW refuses and counts them.
+// `refused-config`: declares runs the FSW cannot fly and checks the refusals' reasons.
+// `handover`: a run declared while another plant ends its service is served, not refused.
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <string>
+#include <thread>
 
 #include "acs/bus/dds_link.hpp"
 #include "acs/bus/wire.hpp"
@@ -49,10 +52,20 @@ int watch(bus::Participant& p, const std::string& mode, double timeout_s) {
   return fail("no telemetry in mode " + mode + " within " + std::to_string(timeout_s) + " s");
 }
 
+// A run of the FSW's own settings (its flags) that no step ends.
+bus::RunConfig probeRun(std::uint32_t run) {
+  bus::RunConfig c;
+  c.run = run;
+  c.fsw_defaults = true;
+  c.last_step = 1000000;
+  return c;
+}
+
 int badInput(bus::Participant& p) {
   bus::DdsLink link(p, bus::LinkTimeouts{});
   auto* telemetry = p.reader(bus::TopicId::Telemetry);
-  if (!link.connect() || !bus::waitForMatch(telemetry, bus::Seconds(10.0))) {
+  if (!link.connect() || !bus::waitForMatch(telemetry, bus::Seconds(10.0)) ||
+      !link.declare(probeRun(test::kTestRun))) {
     return fail(link.error());
   }
   const TargetIn target = test::targetAt(test::axisAngle(1.0, Vec3::UnitX()));
@@ -130,11 +143,12 @@ StateIn restState(std::uint32_t run, std::uint64_t step) {
   return s;
 }
 
-// Plants A (1 rad roll target) and B (its own participant, 0.5 rad pitch targets) both send
-// a target while the FSW serves no plant; A's run begins; B sends a second target and a
-// state, and A its next state. B must get no torque but a refusal; A's next step must still
+// Plants A (1 rad roll target) and B (its own participant, 0.5 rad pitch targets): A's run is
+// declared and served; both send a target; A's run begins; B declares its run and sends a
+// second target and a state all the same (as a plant that ignores the handshake would), and A
+// its next state. B must get no torque but a refusal of its run; A's next step must still
 // track A's target (error angle 1 rad: B's would give 0.5) and its telemetry count B's state
-// and both targets.
+// and the target B sent during the run.
 int secondPlant(std::uint32_t domain) {
   bus::Participant pa(probeOptions(domain, "sil-probe plant A"));
   bus::Participant pb(probeOptions(domain, "sil-probe plant B"));
@@ -151,24 +165,28 @@ int secondPlant(std::uint32_t domain) {
   target_b.seq = 1;
   target_b.q_ND = Quat(std::cos(0.25), 0.0, std::sin(0.25), 0.0);
   TorqueOut torque;
-  if (!a.command(target_a) || !b.command(target_b) || !a.exchange(restState(11, 0), torque)) {
+  if (!a.declare(probeRun(11)) || !a.command(target_a) || !b.command(target_b) ||
+      !a.exchange(restState(11, 0), torque)) {
     return fail("plant A's first step: " + a.error() + b.error());
   }
   target_b.seq = 2;
-  if (!b.command(target_b)) {
-    return fail("plant B's second target: " + b.error());
+  if (!b.command(target_b) || !b.publishConfig(probeRun(22))) {
+    return fail("plant B's second target and its run: " + b.error());
   }
   // B's state comes while A's run goes on. The FSW holds it until A is heard again, then
   // refuses it. B's samples and A's are on different writers, so which arrives first is not
   // fixed: A steps on (at most 50 steps) until B is told and A's telemetry has counted B's
   // state and both its targets; the counters then must be exactly those.
-  if (!b.publish(restState(22, 0))) {
-    return fail("plant B's state: " + b.error());
+  bus::wire::AttitudeState b_state = bus::toWire(restState(22, 0));
+  auto* b_writer = pb.writer(bus::TopicId::State);
+  if (b_writer == nullptr || !bus::waitForMatch(b_writer, bus::Seconds(10.0)) ||
+      !b_writer->write(&b_state)) {
+    return fail("plant B's state not written");
   }
   std::optional<Telemetry> t;
   std::uint32_t faults = 0;  // of all of A's steps since the first
   bool refused = false;
-  const auto counted = [&] { return t && t->rejected_states >= 1 && t->rejected_targets >= 2; };
+  const auto counted = [&] { return t && t->rejected_states >= 1 && t->rejected_targets >= 1; };
   for (std::uint64_t step = 1; step <= 50 && !(refused && counted()); ++step) {
     if (!a.exchange(restState(11, step), torque)) {
       return fail("plant A's step " + std::to_string(step) + ": " + a.error());
@@ -192,14 +210,71 @@ int secondPlant(std::uint32_t domain) {
       "rejected_targets=%u faults since step 1=0x%x\n",
       static_cast<unsigned long long>(t->step), t->error_angle, t->rejected_states,
       t->rejected_targets, faults);
-  // A's states and targets are valid: the rejections are B's state and two targets.
+  // A's states and targets are valid: the rejections are B's state and its second target, and
+  // its first when the FSW took it after A's first state (before it, the FSW's summary counts
+  // it but no run's telemetry; the script checks that summary's total of two).
   if (std::fabs(t->error_angle - 1.0) > 1e-9) {
     return fail("plant B's target replaced plant A's");
   }
-  if (t->rejected_states != 1 || t->rejected_targets != 2 || (faults & fault::kStateIgnored) == 0 ||
-      (faults & fault::kTargetRejected) == 0) {
+  if (t->rejected_states != 1 || t->rejected_targets < 1 || t->rejected_targets > 2 ||
+      (faults & fault::kStateIgnored) == 0 || (faults & fault::kTargetRejected) == 0) {
     return fail("plant B's state and target are not counted in plant A's telemetry");
   }
+  return 0;
+}
+
+// A run declared with a gain the law cannot take (k_q = -1) is refused with the reason, and
+// a run declared for the other vehicle likewise; neither is flown.
+int refusedConfig(bus::Participant& p) {
+  bus::DdsLink link(p, bus::LinkTimeouts{});
+  if (!link.connect()) {
+    return fail(link.error());
+  }
+  bus::RunConfig bad = probeRun(31);
+  bad.fsw_defaults = false;
+  bad.component.controller.k_q = -1.0;
+  if (link.declare(bad) || !link.refused() ||
+      link.error().find("refused run 31: the controller settings are invalid") ==
+          std::string::npos) {
+    return fail("a gain of -1 was not refused with its reason: " + link.error());
+  }
+  std::printf("sil_probe: %s\n", link.error().c_str());
+  bus::DdsLink other(p, bus::LinkTimeouts{});
+  if (!other.connect()) {
+    return fail(other.error());
+  }
+  bus::RunConfig csm = probeRun(32);
+  csm.vehicle = bus::VehicleKind::Csm;
+  csm.rate_hz = 10.0;
+  if (other.declare(csm) || !other.refused() ||
+      other.error().find("the run is for the csm vehicle; this FSW flies the ideal") ==
+          std::string::npos) {
+    return fail("a csm run was not refused by the ideal FSW: " + other.error());
+  }
+  std::printf("sil_probe: %s\n", other.error().c_str());
+  return 0;
+}
+
+// Plant A's one-step run completes; plant B declares its run while A is still served (held);
+// then A ends its service: B's run must be adopted, not refused.
+int handover(std::uint32_t domain) {
+  bus::Participant pa(probeOptions(domain, "sil-probe plant A"));
+  bus::Participant pb(probeOptions(domain, "sil-probe plant B"));
+  bus::DdsLink a(pa, bus::LinkTimeouts{});
+  bus::DdsLink b(pb, bus::LinkTimeouts{});
+  bus::RunConfig one_step = probeRun(41);
+  one_step.last_step = 0;
+  TorqueOut torque;
+  if (!a.connect() || !b.connect() || !a.declare(one_step) ||
+      !a.exchange(restState(41, 0), torque) || !b.publishConfig(probeRun(42))) {
+    return fail("plant A's run and plant B's declaration: " + a.error() + b.error());
+  }
+  std::this_thread::sleep_for(std::chrono::milliseconds(100));  // the FSW holds B's first
+  a.endService();
+  if (!b.awaitAnswer(bus::Seconds(5.0))) {
+    return fail("plant B's run after plant A's end of service: " + b.error());
+  }
+  std::printf("sil_probe: plant B's run 42 adopted after plant A ended its service\n");
   return 0;
 }
 
@@ -207,15 +282,20 @@ int secondPlant(std::uint32_t domain) {
 
 int main(int argc, char** argv) {
   if (argc < 3) {
-    std::fprintf(stderr,
-                 "usage: sil_probe DOMAIN watch MODE TIMEOUT_S | sil_probe DOMAIN bad-input | "
-                 "sil_probe DOMAIN second-plant\n");
+    std::fprintf(
+        stderr,
+        "usage: sil_probe DOMAIN watch MODE TIMEOUT_S | sil_probe DOMAIN bad-input | "
+        "sil_probe DOMAIN second-plant | sil_probe DOMAIN refused-config | sil_probe DOMAIN "
+        "handover\n");
     return 2;
   }
   const auto domain = static_cast<std::uint32_t>(std::atoi(argv[1]));
   const std::string command = argv[2];
   if (command == "second-plant") {
     return secondPlant(domain);
+  }
+  if (command == "handover") {
+    return handover(domain);
   }
   bus::Participant p(probeOptions(domain, "sil-probe"));
   if (!p.ok()) {
@@ -226,6 +306,9 @@ int main(int argc, char** argv) {
   }
   if (command == "bad-input") {
     return badInput(p);
+  }
+  if (command == "refused-config") {
+    return refusedConfig(p);
   }
   std::fprintf(stderr, "sil_probe: unknown command\n");
   return 2;
