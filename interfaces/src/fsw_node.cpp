@@ -405,11 +405,14 @@ void FswNodeOf<Vehicle>::takeCommands() {
 }
 
 // The queue is full (four steps' worth waiting): the command is answered REFUSED now, at the
-// last step answered, rather than dropped.
+// last step answered, rather than dropped; before the first state of a run declared, at that
+// run's step 0, as the direct link answers it.
 template <class Vehicle>
 void FswNodeOf<Vehicle>::answerLost(const CommandIn& command) {
   ++report_.commands_lost;
-  const CommandResponse r = queueFullAnswer(command, run_, step_);
+  const bool before_run = adopted_ && (!in_run_ || adopted_->run != run_);
+  const CommandResponse r = before_run ? queueFullAnswer(command, adopted_->run, 0)
+                                       : queueFullAnswer(command, run_, step_);
   wire::AcsCommandResponse sample = toWire(r);
   response_->write(&sample);
   log(answerLine(r) + ": the command queue is full");
