@@ -49,6 +49,11 @@ elseif(NOT CMAKE_CROSSCOMPILING)
   # Warnings for every host target of ours (fsw sets its own, so it stays standalone).
   add_library(acs_warnings INTERFACE)
   target_compile_options(acs_warnings INTERFACE -Wall -Wextra -Wpedantic -Werror)
+  if(ACS_SANITIZE AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    # Under -fsanitize=address at -O1, GCC 12's -Wmaybe-uninitialized flags libstdc++'s own
+    # <regex> (a false positive of its flow analysis); the default build keeps it an error.
+    target_compile_options(acs_warnings INTERFACE -Wno-maybe-uninitialized)
+  endif()
 
   find_package(PkgConfig REQUIRED)
   # CppUTest's CMake package is broken on Debian 12; its pkg-config file works.
