@@ -1,5 +1,6 @@
-// acs-bus-bench: the floors under SIL. `--role echo` answers every acs/state with an acs/torque
-// of the same (run, step), `--role ping` times them: a raw Fast DDS ping-pong with the SIL's
+// acs-bus-bench: the floors under SIL. `--role echo` is a minimal FSW (it accepts each declared
+// run and answers every acs/state with an acs/torque of the same run, step and configuration
+// digest), `--role ping` declares a run and times them: a raw Fast DDS ping-pong with the SIL's
 // own message types, topics, QoS and transport, but no component and no plant (`--baseline`:
 // the bus before its latency work, on both sides). `--role udp-echo` and `udp-ping` do the same
 // with bare UDP datagrams on loopback: the operating system's floor.
@@ -19,6 +20,7 @@
 #include <string>
 
 #include "acs/bus/dds_link.hpp"
+#include "acs/bus/run_config.hpp"
 #include "acs/bus/wire.hpp"
 #include "bus_options.hpp"
 #include "exit_codes.hpp"
@@ -34,22 +36,55 @@ namespace {
 // About an RTPS datagram carrying one state sample (headers and the 80-byte payload).
 constexpr std::size_t kUdpBytes = 136;
 
+// The FSW's word on a declared run, by the FSW's rules: accepted with the digest of what it
+// flies (free flight flies the echo's own settings, the defaults), or refused with the reason.
+bus::RunStatus answerTo(const bus::wire::RunConfig& declared) {
+  const std::string reason = bus::refusalOf(declared, bus::VehicleKind::Ideal);
+  if (!reason.empty()) {
+    return {declared.run(), 0, bus::RunVerdict::Refused, reason};
+  }
+  bus::RunConfig flown = bus::fromWire(declared);
+  if (flown.fsw_defaults) {
+    flown.component = ComponentConfig{};
+    flown.fsw_defaults = false;  // the digest says what is flown
+  }
+  return {declared.run(), bus::digestOf(flown), bus::RunVerdict::Accepted, ""};
+}
+
+// A minimal FSW: the endpoints a plant's DdsLink waits for, each declared run accepted, each
+// state of the accepted run answered with a zero torque carrying its (run, step, digest).
 int echo(bus::Participant& p) {
   auto* states = p.reader(bus::TopicId::State);
   auto* torques = p.writer(bus::TopicId::Torque);
-  auto* targets = p.reader(bus::TopicId::Target);  // the endpoints an FSW has, so ping can match
-  if (states == nullptr || torques == nullptr || targets == nullptr) {
+  auto* targets = p.reader(bus::TopicId::Target);
+  auto* commands = p.reader(bus::TopicId::Command);
+  auto* responses = p.writer(bus::TopicId::CommandResponse);
+  auto* configs = p.reader(bus::TopicId::RunConfig);
+  auto* statuses = p.writer(bus::TopicId::RunStatus);
+  if (states == nullptr || torques == nullptr || targets == nullptr || commands == nullptr ||
+      responses == nullptr || configs == nullptr || statuses == nullptr) {
     std::cerr << "acs-bus-bench: " << p.error() << '\n';
     return tools::exit_code::kFailure;
   }
+  std::optional<bus::RunStatus> accepted;
   bool matched = false;
   while (tools::stopSignal() == 0) {
+    while (const auto c = bus::takeNext<bus::wire::RunConfig>(configs, bus::Seconds(0.0))) {
+      const bus::RunStatus status = answerTo(*c);
+      if (status.verdict == bus::RunVerdict::Accepted) {
+        accepted = status;
+      }
+      bus::waitForMatch(statuses, bus::Seconds(2.0));  // the plant's reader may still be unknown
+      bus::wire::RunStatus sample = bus::toWire(status);
+      statuses->write(&sample);
+    }
     const auto s = bus::takeNext<bus::wire::AttitudeState>(states, bus::Seconds(0.1));
-    if (s && s->step() != bus::kEndOfService) {
+    if (s && s->step() != bus::kEndOfService && accepted && s->run() == accepted->run) {
       matched = matched || bus::waitForMatch(torques, bus::Seconds(2.0));
       bus::wire::TorqueCommand t;
       t.run(s->run());
       t.step(s->step());
+      t.config_digest(accepted->config_digest);
       torques->write(&t);
     }
   }
@@ -68,8 +103,15 @@ int ping(bus::Participant& p, std::uint64_t samples, bool baseline) {
     std::cerr << "acs-bus-bench: " << link.error() << '\n';
     return tools::exit_code::kNoPeer;
   }
+  bus::RunConfig config;
+  config.run = 1;
+  config.last_step = samples - 1;
+  if (!link.declare(config)) {
+    std::cerr << "acs-bus-bench: " << link.error() << '\n';
+    return link.refused() ? tools::exit_code::kNoPeer : tools::exit_code::kStalled;
+  }
   StateIn s;
-  s.run = 1;
+  s.run = config.run;
   for (std::uint64_t k = 0; k < samples; ++k) {
     s.step = k;
     TorqueOut torque;
