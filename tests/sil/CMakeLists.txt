@@ -4,12 +4,13 @@ add_executable(sil_probe sil_probe.cpp)
 target_link_libraries(sil_probe PRIVATE acs::bus acs_test_support acs_warnings)
 
 set(SIL_ENV "ACS_BIN=${CMAKE_RUNTIME_OUTPUT_DIRECTORY}")
-# The tests take the domains BASE .. BASE+10, the browser tests BASE+11. Build trees whose
-# suites may run at the same time on one machine need bases at least 12 apart (the presets asan and coverage have their
-# own); a domain id is at most 232 with Fast DDS's default port mapping.
-set(ACS_TEST_DOMAIN_BASE 21 CACHE STRING "First DDS domain of the SIL tests (0-222)")
-if(NOT ACS_TEST_DOMAIN_BASE MATCHES "^[0-9]+$" OR ACS_TEST_DOMAIN_BASE GREATER 222)
-  message(FATAL_ERROR "ACS_TEST_DOMAIN_BASE must be a whole number in 0-222, not "
+# The tests take one domain each from BASE on, the browser tests the next one (the end of
+# this file checks it). Build trees whose suites may run at the same time on one machine need
+# bases that far apart (the presets asan and coverage have their own, 20 apart); a domain id
+# is at most 232 with Fast DDS's default port mapping.
+set(ACS_TEST_DOMAIN_BASE 21 CACHE STRING "First DDS domain of the SIL tests")
+if(NOT ACS_TEST_DOMAIN_BASE MATCHES "^[0-9]+$")
+  message(FATAL_ERROR "ACS_TEST_DOMAIN_BASE must be a whole number, not "
                       "'${ACS_TEST_DOMAIN_BASE}'")
 endif()
 set(acs_next_domain ${ACS_TEST_DOMAIN_BASE})
@@ -58,4 +59,9 @@ acs_add_sil_cases(bus sil_one_fsw_one_plant.sh two-fsws two-plants second-plant 
 acs_add_sil_cases(run sil_run_config.sh adopts refused paused-plant handover late)
 acs_add_sil_test(sil_bus_bench sil_bus_bench.sh)
 # The first domain after the SIL tests', for the browser tests (tests/ground).
+if(acs_next_domain GREATER 232)
+  math(EXPR acs_base_max "232 - (${acs_next_domain} - ${ACS_TEST_DOMAIN_BASE})")
+  message(FATAL_ERROR "ACS_TEST_DOMAIN_BASE ${ACS_TEST_DOMAIN_BASE} puts the browser tests on "
+                      "domain ${acs_next_domain}, above 232: give a base of 0-${acs_base_max}")
+endif()
 set(ACS_TEST_DOMAIN_AFTER_SIL ${acs_next_domain} PARENT_SCOPE)
