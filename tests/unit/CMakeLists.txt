@@ -71,3 +71,11 @@ endif()
 # The allocation count and the symbol checks are fast host tests too.
 set_tests_properties(unit_allocations fsw_symbols fsw_symbols_canary fsw_no_dictionary_text_canary
                      PROPERTIES LABELS fast)
+
+# The docs' generated tables (tools/doc-tables) as the declaration prints them, and the check
+# failing on a copy with one cell edited.
+add_test(NAME doc_tables
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_doc_tables.sh ${PROJECT_SOURCE_DIR}/tools/doc-tables
+                 $<TARGET_FILE:acs-dictionary> ${PROJECT_SOURCE_DIR}/interfaces/ICD.md
+                 ${PROJECT_SOURCE_DIR}/fsw/README.md)
+set_tests_properties(doc_tables PROPERTIES LABELS fast)

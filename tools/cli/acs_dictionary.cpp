@@ -1,8 +1,12 @@
 // acs-dictionary: the operations dictionary of the flight code (commands, telemetry channels,
-// events and the enumerations they name) as JSON, in the order of its tables: the ground's
-// expansion of the declaration (acs/dictionary.hpp, library acs_dictionary_text).
+// events and the enumerations they name) as JSON, in the order of its tables, or one of its
+// tables as Markdown for the docs: the ground's expansion of the declaration
+// (acs/dictionary.hpp, library acs_dictionary_text).
 #include <cmath>
+#include <cstdio>
 #include <iostream>
+#include <map>
+#include <sstream>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -97,18 +101,148 @@ Json list(const Table& table, Convert convert) {
   return out;
 }
 
+Json limits() {
+  return Json{{"seq_window", acs::CommandLimits::kSeqWindow},
+              {"event_ring", acs::EventLimits::kRingSize},
+              {"events_per_step", acs::EventLimits::kPerStep},
+              {"throttle_every", acs::EventLimits::kThrottleEvery},
+              {"command_args", acs::kCommandArgs},
+              {"event_values", acs::kEventValues}};
+}
+
 Json dictionary() {
-  const Json limits{{"seq_window", acs::CommandLimits::kSeqWindow},
-                    {"event_ring", acs::EventLimits::kRingSize},
-                    {"events_per_step", acs::EventLimits::kPerStep},
-                    {"throttle_every", acs::EventLimits::kThrottleEvery},
-                    {"command_args", acs::kCommandArgs},
-                    {"event_values", acs::kEventValues}};
   return Json{
-      {"format_version", kFormatVersion},           {"limits", limits},
+      {"format_version", kFormatVersion},           {"limits", limits()},
       {"commands", list(dict::kCommands, command)}, {"telemetry", list(dict::kChannels, channel)},
       {"events", list(dict::kEvents, event)},       {"enumerations", enumerations()}};
 }
+
+// ---- Markdown: one table of the JSON above per section, for the docs -------------------------
+
+//! A table cell: "|" escaped, "—" for an empty one.
+std::string cell(const std::string& s) {
+  if (s.empty()) {
+    return "—";
+  }
+  std::string out;
+  for (const char c : s) {
+    out += c == '|' ? std::string("\\|") : std::string(1, c);
+  }
+  return out;
+}
+
+std::string number(double x) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", x);
+  return buf;
+}
+
+//! "[min, max]", "(min, max]" or "(min, ∞)".
+std::string interval(const Json& r) {
+  const std::string low = (r["min_exclusive"].get<bool>() ? "(" : "[") + number(r["min"]);
+  return low + ", " + (r["max"].is_null() ? "∞)" : number(r["max"]) + "]");
+}
+
+//! The items of `list`, each written by `item`, joined by "; ".
+template <typename Item>
+std::string joined(const Json& list, Item item) {
+  std::string out;
+  for (const Json& x : list) {
+    out += (out.empty() ? "" : "; ") + item(x);
+  }
+  return out;
+}
+
+std::string withEnumeration(const Json& x, const std::string& text) {
+  return x["enumeration"].is_null() ? text
+                                    : text + " (" + x["enumeration"].get<std::string>() + ")";
+}
+
+std::string row(std::initializer_list<std::string> cells) {
+  std::string out = "|";
+  for (const std::string& c : cells) {
+    out += " " + cell(c) + " |";
+  }
+  return out + "\n";
+}
+
+std::string header(std::initializer_list<std::string> names) {
+  std::string out = row(names);
+  out += "|";
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    out += "---|";
+  }
+  return out + "\n";
+}
+
+std::string code(const Json& name) { return "`" + name.get<std::string>() + "`"; }
+
+std::string commandsTable(const Json& d) {
+  std::string out =
+      header({"opcode", "name", "arguments (unit, range)", "refused when", "meaning"});
+  for (const Json& c : d["commands"]) {
+    std::string args = joined(c["arguments"], [](const Json& a) {
+      if (!a["enumeration"].is_null()) {
+        return withEnumeration(a, a["name"]);
+      }
+      const std::string unit = a["unit"];
+      return a["name"].get<std::string>() + " (" + (unit.empty() ? "" : unit + ", ") +
+             interval(a["range"]) + ")";
+    });
+    if (!c["all_zero"].is_null()) {
+      args += "; all zero: " + c["all_zero"].get<std::string>();
+    }
+    out += row({c["opcode"].dump(), code(c["name"]), args, c["refused_when"], c["meaning"]});
+  }
+  return out;
+}
+
+std::string telemetryTable(const Json& d) {
+  std::string out = header({"channel", "type", "unit", "meaning"});
+  for (const Json& t : d["telemetry"]) {
+    out += row({code(t["name"]), t["type"], t["unit"], withEnumeration(t, t["meaning"])});
+  }
+  return out;
+}
+
+std::string eventsTable(const Json& d) {
+  std::string out = header({"id", "name", "severity", "values", "meaning"});
+  for (const Json& e : d["events"]) {
+    const std::string values = joined(e["values"], [](const Json& v) {
+      const std::string unit = v["unit"];
+      return v["name"].get<std::string>() + (unit.empty() ? "" : " [" + unit + "]");
+    });
+    const std::string severity =
+        e["severity"].get<std::string>() + (e["throttled"].get<bool>() ? " (throttled)" : "");
+    out += row({e["id"].dump(), code(e["name"]), severity, values, e["meaning"]});
+  }
+  return out;
+}
+
+std::string enumerationsTable(const Json& d) {
+  std::string out = header({"enumeration", "value", "name", "meaning"});
+  for (const Json& e : d["enumerations"]) {
+    for (const Json& v : e["values"]) {
+      out += row({e["name"], v["value"].dump(), code(v["name"]), v["meaning"]});
+    }
+  }
+  return out;
+}
+
+std::string limitsTable(const Json& d) {
+  std::string out = header({"limit", "value"});
+  for (const auto& [name, value] : d["limits"].items()) {
+    out += row({"`" + name + "`", value.dump()});
+  }
+  return out;
+}
+
+using TableWriter = std::string (*)(const Json&);
+const std::map<std::string, TableWriter> kTables{{"commands", commandsTable},
+                                                 {"telemetry", telemetryTable},
+                                                 {"events", eventsTable},
+                                                 {"enumerations", enumerationsTable},
+                                                 {"limits", limitsTable}};
 
 }  // namespace
 
@@ -121,18 +255,25 @@ int main(int argc, char** argv) {
   std::string out;
   app.add_option("--out", out, "Write the JSON to FILE instead of standard output")
       ->type_name("FILE");
+  std::string table;
+  app.add_option("--markdown", table,
+                 "Print one table as Markdown instead of the JSON: commands, telemetry, events, "
+                 "enumerations or limits (the docs' generated tables, tools/doc-tables)")
+      ->type_name("TABLE")
+      ->check(CLI::IsMember(kTables));
   if (const auto rc = acs::tools::parseCommandLine(app, argc, argv)) {
     return *rc;
   }
 
-  const std::string json = dictionary().dump(2) + "\n";
+  const std::string text =
+      table.empty() ? dictionary().dump(2) + "\n" : kTables.at(table)(dictionary());
 
   if (out.empty()) {
-    std::cout << json;
+    std::cout << text;
     return std::cout.flush() ? acs::tools::exit_code::kOk : acs::tools::exit_code::kFailure;
   }
   acs::tools::OutputFile file(out);
-  file.stream() << json;
+  file.stream() << text;
   if (!file.commit()) {
     std::cerr << "acs-dictionary: " << file.error() << "\n";
     return acs::tools::exit_code::kFailure;
