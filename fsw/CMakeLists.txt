@@ -17,6 +17,7 @@ add_library(acs_fsw STATIC
   src/commands.cpp
   src/component.cpp
   src/component_core.cpp
+  src/modes.cpp
   src/controller.cpp
   src/csm_gains.cpp
   src/csm_vehicle.cpp

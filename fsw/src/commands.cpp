@@ -30,21 +30,26 @@ int firstBadArgument(const dictionary::CommandSpec& spec, const CommandIn& comma
 
 // Each fills the action of its opcode and says whether the component's state allows it.
 
+//! The mode table's guard of a mode command in the state in force: what it needs, had.
+bool permitted(ModeEvent event, const CommandContext& ctx) {
+  const unsigned has =
+      (ctx.attitude_valid ? kNeedsAttitude : 0U) | (ctx.has_target ? kNeedsTarget : 0U);
+  return (static_cast<unsigned>(modeRule(ctx.state, event).refused) & ~has) == 0;
+}
+
 bool setMode(const CommandIn& c, const CommandContext& ctx, CommandAction& a) {
   a.kind = CommandAction::Kind::SetMode;
-  a.mode = static_cast<Mode>(static_cast<std::uint8_t>(c.args[0]));
-  // SAFE needs nothing; holding or tracking needs an attitude, tracking a target too.
-  return ctx.configured && (a.mode == Mode::Safe ||
-                            (ctx.attitude_valid && (a.mode == Mode::Standby || ctx.has_target)));
+  a.event = static_cast<ModeEvent>(static_cast<std::uint8_t>(c.args[0]));
+  return ctx.configured && permitted(a.event, ctx);
 }
 
 bool slewTo(const CommandIn& c, const CommandContext& ctx, CommandAction& a) {
   a.kind = CommandAction::Kind::SlewTo;
+  a.event = ModeEvent::SlewTo;
   a.q_ND = fromEuler321(Euler321{c.args[0], c.args[1], c.args[2]});
   a.slew_rate = c.args[3];
   a.slew_accel = c.args[4];
-  // A slew starts from the attitude now; in SAFE the operator leaves SAFE first.
-  return ctx.configured && ctx.attitude_valid && ctx.mode != Mode::Safe;
+  return ctx.configured && permitted(a.event, ctx);
 }
 
 bool setGains(const CommandIn& c, const CommandContext& ctx, CommandAction& a) {

@@ -73,9 +73,7 @@ void ComponentCore::resetCore() {
   reference_.configure(law_config_.reference);
   dispatcher_.reset();
   events_.reset();
-  mode_ = Mode::Standby;
-  nominal_ = Mode::Standby;
-  safe_commanded_ = false;
+  state_ = ModeState::Standby;
   has_estimate_ = false;
   has_target_ = false;
   attitude_valid_ = false;
@@ -165,7 +163,6 @@ void ComponentCore::acceptTarget(const TargetIn& target) {
   // A slew starts from where the body is now; before any sample, from the target itself.
   reference_.command(r, has_estimate_ ? estimate_.q_NB : r.q_ND, estimate_.t_s);
   has_target_ = true;
-  nominal_ = Mode::Track;
 }
 
 bool ComponentCore::apply(const CommandIn& command, Responses& responses,
@@ -174,7 +171,7 @@ bool ComponentCore::apply(const CommandIn& command, Responses& responses,
   context.run = telemetry_.run;
   context.step = telemetry_.step;
   context.configured = configured_;
-  context.mode = mode_;
+  context.state = state_;
   context.attitude_valid = attitude_valid_;
   context.has_target = has_target_;
   context.controller = controller_.config();
@@ -192,13 +189,7 @@ void ComponentCore::applyAction(const CommandAction& a) {
     case CommandAction::Kind::None:
       break;
     case CommandAction::Kind::SetMode:
-      safe_commanded_ = a.mode == Mode::Safe;
-      if (a.mode == Mode::Standby) {
-        q_hold_ = estimate_.q_NB;
-        has_target_ = false;
-      }
-      nominal_ = a.mode == Mode::Safe ? nominal_ : a.mode;
-      setMode(a.mode, ModeCause::Command);
+      transition(a.event, ModeCause::Command);
       break;
     case CommandAction::Kind::SlewTo: {
       ReferenceConfig slew = law_config_.reference;
@@ -210,8 +201,7 @@ void ComponentCore::applyAction(const CommandAction& a) {
       r.q_ND = a.q_ND;
       reference_.command(r, estimate_.q_NB, estimate_.t_s);
       has_target_ = true;
-      nominal_ = Mode::Track;
-      setMode(Mode::Track, ModeCause::Command);
+      transition(a.event, ModeCause::Command);
       break;
     }
     case CommandAction::Kind::SetController:
@@ -227,20 +217,27 @@ void ComponentCore::applyAction(const CommandAction& a) {
   }
 }
 
-void ComponentCore::setMode(Mode mode, ModeCause cause) {
-  if (mode == mode_) {
-    return;
+void ComponentCore::transition(ModeEvent event, ModeCause cause) {
+  const ModeRule rule = modeRule(state_, event);
+  if (rule.action == ModeAction::Hold) {
+    q_hold_ = estimate_.q_NB;
+    has_target_ = false;
   }
-  ModeTransition t;
-  t.from = mode_;
-  t.to = mode;
-  t.cause = cause;
-  t.bad_in_row = bad_in_row_;
-  t.has_attitude = has_estimate_;
-  t.steps_in_safe = mode_ == Mode::Safe ? telemetry_.step - safe_since_step_ : 0;
-  raiseModeChange(events_, t);
-  safe_since_step_ = mode == Mode::Safe ? telemetry_.step : safe_since_step_;
-  mode_ = mode;
+  const ModeState to =
+      rule.action == ModeAction::Resume && has_target_ ? ModeState::Track : rule.to;
+  const Mode next = modeOf(to);
+  if (next != mode()) {
+    ModeTransition t;
+    t.from = mode();
+    t.to = next;
+    t.cause = cause;
+    t.bad_in_row = bad_in_row_;
+    t.has_attitude = has_estimate_;
+    t.steps_in_safe = t.from == Mode::Safe ? telemetry_.step - safe_since_step_ : 0;
+    raiseModeChange(events_, t);
+    safe_since_step_ = next == Mode::Safe ? telemetry_.step : safe_since_step_;
+  }
+  state_ = to;
 }
 
 void ComponentCore::updateMode(Input input) {
@@ -251,10 +248,13 @@ void ComponentCore::updateMode(Input input) {
     saturatingIncrement(bad_in_row_);
     good_in_row_ = 0;
   }
-  if (bad_in_row_ >= ComponentLimits::kBadToSafe || safe_commanded_) {
-    setMode(Mode::Safe, safe_commanded_ ? ModeCause::Command : ModeCause::Inputs);
-  } else if (mode_ != Mode::Safe || good_in_row_ >= ComponentLimits::kGoodToTrack) {
-    setMode(nominal_, ModeCause::Inputs);
+  if (bad_in_row_ >= ComponentLimits::kBadToSafe) {
+    transition(ModeEvent::BadInputs, ModeCause::Inputs);
+  } else if (good_in_row_ >= ComponentLimits::kGoodToTrack) {
+    transition(ModeEvent::GoodInputs, ModeCause::Inputs);
+  }
+  if (has_target_) {
+    transition(ModeEvent::Target, ModeCause::Inputs);
   }
 }
 
@@ -275,7 +275,7 @@ void ComponentCore::finishStep(std::uint32_t previous_faults) {
   } else {
     telemetry_.faults |= fault::kNotConfigured;
   }
-  telemetry_.mode = mode_;
+  telemetry_.mode = mode();
 }
 
 void ComponentCore::report(bool answered, StepReport& out) const {

@@ -59,7 +59,7 @@ CommandContext ready() {
   ctx.run = 3;
   ctx.step = 1234;
   ctx.configured = true;
-  ctx.mode = Mode::Track;
+  ctx.state = acs::ModeState::Track;
   ctx.attitude_valid = true;
   ctx.has_target = true;
   ctx.controller = acs::defaultControllerConfig(acs::GainShape::Scalar);
@@ -111,7 +111,7 @@ TEST(Commands, SetModeAcceptsEachModeWhenItsPreconditionsHold) {
     const CommandResult r = once(command(1, Opcode::SetMode, {static_cast<double>(m)}));
     checkStatus(CommandStatus::Ok, kNone, r);
     ENUMS_EQUAL_INT(CommandAction::Kind::SetMode, r.action.kind);
-    ENUMS_EQUAL_INT(m, r.action.mode);
+    ENUMS_EQUAL_INT(static_cast<acs::ModeEvent>(m), r.action.event);  // SET_MODE's row
   }
 }
 
@@ -211,15 +211,17 @@ TEST(Commands, SlewToIsRefusedWithoutAnAttitudeOrInSafe) {
   CommandContext noAttitude = ready();
   noAttitude.attitude_valid = false;
   CommandContext safe = ready();
-  safe.mode = Mode::Safe;
+  safe.state = acs::ModeState::Safe;
+  CommandContext safeCommanded = ready();
+  safeCommanded.state = acs::ModeState::SafeCommanded;
   CommandContext unconfigured = ready();
   unconfigured.configured = false;
-  for (const CommandContext& ctx : {noAttitude, safe, unconfigured}) {
+  for (const CommandContext& ctx : {noAttitude, safe, safeCommanded, unconfigured}) {
     checkStatus(CommandStatus::Refused, kNone, once(command(1, Opcode::SlewTo, kGoodSlew), ctx));
   }
   // STANDBY with no target yet: a slew is how one gets a target.
   CommandContext standby = ready();
-  standby.mode = Mode::Standby;
+  standby.state = acs::ModeState::Standby;
   standby.has_target = false;
   checkStatus(CommandStatus::Ok, kNone, once(command(1, Opcode::SlewTo, kGoodSlew), standby));
 }

@@ -85,7 +85,7 @@ std::vector<std::string> enumerationNames() {
 acs::CommandContext ready() {
   acs::CommandContext ctx;
   ctx.configured = true;
-  ctx.mode = acs::Mode::Track;
+  ctx.state = acs::ModeState::Track;
   ctx.attitude_valid = true;
   ctx.has_target = true;
   return ctx;

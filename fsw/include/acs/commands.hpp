@@ -9,6 +9,7 @@
 
 #include "acs/controller.hpp"
 #include "acs/messages.hpp"
+#include "acs/modes.hpp"
 #include "acs/units.hpp"
 
 namespace acs {
@@ -26,22 +27,22 @@ struct CommandLimits {
 //! What the dispatcher needs to know about the component, as of the step boundary.
 struct CommandContext {
   std::uint32_t run = 0;
-  std::uint64_t step = 0;         //!< the step the command is applied or refused at
-  bool configured = false;        //!< configure() succeeded
-  Mode mode = Mode::Standby;      //!< the mode in force
-  bool attitude_valid = false;    //!< the latest input gave a valid attitude
-  bool has_target = false;        //!< a target is in force
-  ControllerConfig controller{};  //!< the law's configuration in force
+  std::uint64_t step = 0;                //!< the step the command is applied or refused at
+  bool configured = false;               //!< configure() succeeded
+  ModeState state = ModeState::Standby;  //!< the mode logic's state in force
+  bool attitude_valid = false;           //!< the latest input gave a valid attitude
+  bool has_target = false;               //!< a target is in force
+  ControllerConfig controller{};         //!< the law's configuration in force
 };
 
 //! What an accepted command asks of the component, already validated.
 struct CommandAction {
   enum class Kind : std::uint8_t { None, SetMode, SlewTo, SetController, ClearCounters };
   Kind kind = Kind::None;
-  Mode mode = Mode::Standby;      //!< SetMode
-  Quat q_ND = Quat::Identity();   //!< SlewTo: the target attitude, unit
-  double slew_rate = 0.0;         //!< [rad/s] SlewTo: peak rate
-  double slew_accel = 0.0;        //!< [rad/s²] SlewTo: peak acceleration
+  ModeEvent event = ModeEvent::SetStandby;  //!< SetMode, SlewTo: its row of the mode table
+  Quat q_ND = Quat::Identity();             //!< SlewTo: the target attitude, unit
+  double slew_rate = 0.0;                   //!< [rad/s] SlewTo: peak rate
+  double slew_accel = 0.0;                  //!< [rad/s²] SlewTo: peak acceleration
   ControllerConfig controller{};  //!< SetController: the whole new configuration of the law
 };
 

@@ -132,7 +132,7 @@ class ComponentCore {
   //! The events raised since the last drain, oldest first (fsw/README.md, "Events").
   DrainResult drainEvents(EventBatch& out) { return events_.drain(out); }
 
-  Mode mode() const { return mode_; }
+  Mode mode() const { return modeOf(state_); }
 
  protected:
   using Responses = std::array<CommandResponse, ComponentLimits::kCommandsPerStep>;
@@ -180,7 +180,8 @@ class ComponentCore {
   //! True for an accepted CLEAR_COUNTERS.
   bool apply(const CommandIn& command, Responses& responses, std::size_t& response_count);
   void applyAction(const CommandAction& action);
-  void setMode(Mode mode, ModeCause cause);
+  //! The mode table's rule for `event` in the state in force: its action done, its state taken.
+  void transition(ModeEvent event, ModeCause cause);
 
   // Largest alignment first, so that the object carries no padding to speak of.
   Quat q_hold_ = Quat::Identity();  //!< STANDBY: the attitude held
@@ -195,10 +196,8 @@ class ComponentCore {
   std::uint32_t bad_in_row_ = 0;
   std::uint32_t good_in_row_ = 0;
   bool configured_ = false;
-  Mode mode_ = Mode::Standby;
-  bool has_estimate_ = false;     //!< a valid sample was accepted since reset
-  Mode nominal_ = Mode::Standby;  //!< the mode out of SAFE: TRACK with a target, else STANDBY
-  bool safe_commanded_ = false;   //!< ground's SAFE holds until ground leaves it
+  ModeState state_ = ModeState::Standby;
+  bool has_estimate_ = false;  //!< a valid sample was accepted since reset
   bool has_target_ = false;
   bool attitude_valid_ = false;  //!< the latest sample was valid
 };
