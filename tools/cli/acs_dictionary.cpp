@@ -237,12 +237,30 @@ std::string limitsTable(const Json& d) {
   return out;
 }
 
+//! The mode transition table of the flight code (acs/modes.hpp), with the ground's words.
+std::string modesTable(const Json& /*dictionary*/) {
+  std::string out = header({"from", "event", "to", "refused when", "what happens"});
+  for (std::size_t s = 0; s < acs::kModeStates; ++s) {
+    for (std::size_t e = 0; e < acs::kModeEvents; ++e) {
+      const acs::ModeRule r =
+          acs::modeRule(static_cast<acs::ModeState>(s), static_cast<acs::ModeEvent>(e));
+      const bool command = e <= static_cast<std::size_t>(acs::ModeEvent::SlewTo);
+      const auto state = [](std::size_t i) {
+        return "`" + std::string(dict::kModeStateNames[i]) + "`";
+      };
+      out += row({state(s), "`" + std::string(dict::kModeEventNames[e]) + "`",
+                  state(static_cast<std::size_t>(r.to)),
+                  command ? dict::kModeGuardTexts[static_cast<std::size_t>(r.refused)] : "",
+                  dict::kModeActionMeanings[static_cast<std::size_t>(r.action)]});
+    }
+  }
+  return out;
+}
+
 using TableWriter = std::string (*)(const Json&);
-const std::map<std::string, TableWriter> kTables{{"commands", commandsTable},
-                                                 {"telemetry", telemetryTable},
-                                                 {"events", eventsTable},
-                                                 {"enumerations", enumerationsTable},
-                                                 {"limits", limitsTable}};
+const std::map<std::string, TableWriter> kTables{
+    {"commands", commandsTable},         {"telemetry", telemetryTable}, {"events", eventsTable},
+    {"enumerations", enumerationsTable}, {"limits", limitsTable},       {"modes", modesTable}};
 
 }  // namespace
 
@@ -256,9 +274,11 @@ int main(int argc, char** argv) {
   app.add_option("--out", out, "Write the JSON to FILE instead of standard output")
       ->type_name("FILE");
   std::string table;
-  app.add_option("--markdown", table,
-                 "Print one table as Markdown instead of the JSON: commands, telemetry, events, "
-                 "enumerations or limits (the docs' generated tables, tools/doc-tables)")
+  app.add_option(
+         "--markdown", table,
+         "Print one table as Markdown instead of the JSON: commands, telemetry, events, "
+         "enumerations, limits or modes (the mode transition table; the docs' generated tables, "
+         "tools/doc-tables)")
       ->type_name("TABLE")
       ->check(CLI::IsMember(kTables));
   if (const auto rc = acs::tools::parseCommandLine(app, argc, argv)) {

@@ -11,7 +11,9 @@
 #include <cstdint>
 #include <cstring>
 
+#include "acs/component.hpp"
 #include "acs/dictionary_flight.hpp"
+#include "acs/modes.hpp"
 
 namespace acs::dictionary {
 
@@ -120,5 +122,25 @@ inline const char* nameOf(const char* enumeration, std::uint32_t value) {
 }
 
 constexpr const EventInfo& eventInfo(EventId id) { return kEvents[static_cast<std::size_t>(id)]; }
+
+// ---- The mode transition table's words (acs/modes.hpp), by enumerator -------------------------
+
+inline constexpr std::array<const char*, kModeStates> kModeStateNames{"STANDBY", "TRACK", "SAFE",
+                                                                      "SAFE commanded"};
+static_assert(ComponentLimits::kBadToSafe == 5 && ComponentLimits::kGoodToTrack == 3,
+              "the input events' names give the thresholds");
+inline constexpr std::array<const char*, kModeEvents> kModeEventNames{
+    "SET_MODE STANDBY", "SET_MODE TRACK", "SET_MODE SAFE", "SLEW_TO", "target", "5 bad", "3 good"};
+//! What each ModeAction does; "" for none.
+inline constexpr std::array<const char*, 6> kModeActionMeanings{
+    "",
+    "the target dropped, the attitude now held",
+    "a slew from the attitude now becomes the target",
+    "the target in force is followed",
+    "the target kept for the mode out of SAFE",
+    "TRACK instead when a target is in force"};
+//! When a command is refused, by ModeGuard (whose values are bits: indexed by value).
+inline constexpr std::array<const char*, 5> kModeGuardTexts{
+    "never", "no valid attitude now", "", "no valid attitude now, or no target in force", "always"};
 
 }  // namespace acs::dictionary
