@@ -2,6 +2,8 @@
 // the image one byte a rule: the state after (2 bits), the action (3) and the guard (3).
 #include "acs/modes.hpp"
 
+#include <array>
+
 namespace acs {
 
 namespace {

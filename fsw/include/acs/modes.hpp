@@ -4,7 +4,6 @@
 // table and nothing else; acs-dictionary prints it for the README (the words are the ground's).
 #pragma once
 
-#include <array>
 #include <cstddef>
 #include <cstdint>
 
