@@ -2,20 +2,14 @@
 // once: a translation unit of its own, so that no vehicle's Component<Vehicle> inlines a copy.
 #include <algorithm>
 #include <cmath>
-#include <limits>
 
 #include "acs/component.hpp"
+#include "acs/saturating.hpp"
 #include "acs/so3.hpp"
 
 namespace acs {
 
 namespace {
-void saturatingIncrement(std::uint32_t& counter) {
-  if (counter < std::numeric_limits<std::uint32_t>::max()) {
-    ++counter;
-  }
-}
-
 double number(std::uint8_t code) { return static_cast<double>(code); }
 
 //! Gimbal flags of an angle that must stay away from ±90° (3-2-1 pitch, or the IMU's MGA).

@@ -1,18 +1,11 @@
 #include "acs/events.hpp"
 
-#include <limits>
-
 #include "acs/dictionary_flight.hpp"
+#include "acs/saturating.hpp"
 
 namespace acs {
 
 namespace {
-
-void saturatingIncrement(std::uint32_t& counter) {
-  if (counter < std::numeric_limits<std::uint32_t>::max()) {
-    ++counter;
-  }
-}
 
 constexpr EventId kStreakEvent[] = {EventId::StateRejected, EventId::TargetRejected};
 

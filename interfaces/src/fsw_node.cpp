@@ -3,11 +3,11 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <limits>
 #include <thread>
 
 #include "acs/bus/wire.hpp"
 #include "acs/dictionary.hpp"
+#include "acs/saturating.hpp"
 
 namespace acs::bus {
 
@@ -24,12 +24,6 @@ constexpr double kIdleRateHz = 50.0;  //!< real time, no run declared: how often
 //! The plant in service silent this long while another's state is held: it is taken for gone
 //! (killed, its lease not yet out) and the other is served.
 constexpr Seconds kSilentPlant{1.0};
-
-std::uint32_t saturatingSum(std::uint32_t a, std::uint32_t b) {
-  return a > std::numeric_limits<std::uint32_t>::max() - b
-             ? std::numeric_limits<std::uint32_t>::max()
-             : a + b;
-}
 
 // "command 4 SET_GAINS: BAD_ARGUMENT (argument 0) at run 7 step 25": the FSW's log of an
 // answer, names from the dictionary (the raw number when it has none).
