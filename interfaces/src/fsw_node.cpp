@@ -24,6 +24,9 @@ constexpr double kIdleRateHz = 50.0;  //!< real time, no run declared: how often
 //! The plant in service silent this long while another's state is held: it is taken for gone
 //! (killed, its lease not yet out) and the other is served.
 constexpr Seconds kSilentPlant{1.0};
+//! At the end of service, for the last answers to reach their readers: a reliable sample is
+//! delivered only while its writer lives, and the last torque goes out just before the end.
+constexpr double kLastAnswersAckS = 1.0;
 
 // "command 4 SET_GAINS: BAD_ARGUMENT (argument 0) at run 7 step 25": the FSW's log of an
 // answer, names from the dictionary (the raw number when it has none).
@@ -541,6 +544,9 @@ FswNodeReport FswNodeOf<Vehicle>::serve(const FswNodeOptions& options,
       publish(executive_.onMissingSample(), fault::kCycleSlip);
     }
     report_.cycle_slips += slipped ? 1 : 0;
+  }
+  for (eprosima::fastdds::dds::DataWriter* w : {torque_, response_, event_, status_}) {
+    w->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(kLastAnswersAckS));
   }
   return report_;
 }
