@@ -521,15 +521,7 @@ FswNodeReport FswNodeOf<Vehicle>::serve(const FswNodeOptions& options,
     std::optional<Sample> state;
     bool slipped = false;
     if (options.mode == RunMode::RealTime) {
-      const Seconds period(1.0 / (adopted_ ? adopted_->rate_hz : kIdleRateHz));
-      next += std::chrono::duration_cast<Clock::duration>(period);
-      std::this_thread::sleep_until(next);
-      while (const auto s = takeNext<typename Topics::SampleWire>(state_, Seconds::zero(), &from)) {
-        if (const auto admitted = admit(from, fromWire(*s))) {
-          state = admitted;  // the newest state wins
-        }
-      }
-      slipped = Clock::now() > next + period || (in_run_ && !state);
+      state = takePeriod(next, slipped);
     } else if (const auto s = takeNext<typename Topics::SampleWire>(state_, kPoll, &from)) {
       state = admit(from, fromWire(*s));
     }
@@ -549,6 +541,25 @@ FswNodeReport FswNodeOf<Vehicle>::serve(const FswNodeOptions& options,
     w->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(kLastAnswersAckS));
   }
   return report_;
+}
+
+// Real time: sleeps to the end of the period and takes the newest admitted state of it;
+// `slipped` when the period overran or brought no state in a run.
+template <class Vehicle>
+std::optional<typename FswNodeOf<Vehicle>::Sample> FswNodeOf<Vehicle>::takePeriod(
+    std::chrono::steady_clock::time_point& next, bool& slipped) {
+  const Seconds period(1.0 / (adopted_ ? adopted_->rate_hz : kIdleRateHz));
+  next += std::chrono::duration_cast<Clock::duration>(period);
+  std::this_thread::sleep_until(next);
+  std::optional<Sample> state;
+  PeerId from;
+  while (const auto s = takeNext<typename Topics::SampleWire>(state_, Seconds::zero(), &from)) {
+    if (const auto admitted = admit(from, fromWire(*s))) {
+      state = admitted;  // the newest state wins
+    }
+  }
+  slipped = Clock::now() > next + period || (in_run_ && !state);
+  return state;
 }
 
 template class FswNodeOf<IdealVehicle>;

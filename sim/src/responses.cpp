@@ -13,8 +13,8 @@ std::string opcodeName(std::uint16_t opcode) {
 }
 
 std::string statusName(CommandStatus status) {
-  const char* name = dictionary::nameOf("command_statuses", static_cast<std::uint32_t>(status));
-  return name != nullptr ? name : "status " + std::to_string(static_cast<int>(status));
+  const char* named = dictionary::nameOf("command_statuses", static_cast<std::uint32_t>(status));
+  return named != nullptr ? named : "status " + std::to_string(static_cast<int>(status));
 }
 
 // The bad argument's name, or "" (none, or an opcode without that argument).

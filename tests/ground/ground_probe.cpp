@@ -12,8 +12,8 @@
 //               command, each argument's IEEE-754 bits in hex.
 //   --events N  publishes N events {id 7, WARNING_LO, values k, 2k, 3k, 4k}, k = 1 … N, first.
 // Prints "ready" once its endpoints exist; runs until SIGINT or SIGTERM.
-#include <cstdio>
 #include <chrono>
+#include <cstdio>
 #include <cstring>
 #include <deque>
 #include <set>

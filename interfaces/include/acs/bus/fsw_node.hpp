@@ -92,6 +92,7 @@ class FswNodeOf {
   void startService(const PeerId& plant);
   void refuse(const PeerId& from, std::uint32_t run);
   void nameRefused(const PeerId& from);
+  std::optional<Sample> takePeriod(std::chrono::steady_clock::time_point& next, bool& slipped);
   void serveState(const Sample& state, bool slipped);
   void publish(const typename Dap::Out& out, std::uint32_t extra_faults);
   void onPlantLost(const char* how);
@@ -113,7 +114,6 @@ class FswNodeOf {
   Dap& component_;  //!< for its events, drained after each step
   LockstepExecutive<Dap> executive_;
   const Roster& roster_;
-  std::uint32_t domain_;
   eprosima::fastdds::dds::DataReader* state_ = nullptr;
   eprosima::fastdds::dds::DataReader* target_ = nullptr;
   eprosima::fastdds::dds::DataWriter* torque_ = nullptr;
@@ -125,11 +125,7 @@ class FswNodeOf {
   eprosima::fastdds::dds::DataWriter* status_ = nullptr;
   std::string error_;
   FswNodeOptions options_{};
-  bool awaited_target_ = false;  //!< the first step's wait for the target in force is over
-  bool in_run_ = false;
-  std::uint32_t run_ = 0;
-  std::uint64_t step_ = 0;  //!< the last state answered
-  std::optional<Mode> mode_;
+  std::uint64_t step_ = 0;                            //!< the last state answered
   std::optional<PeerId> plant_;                       //!< the plant in service
   std::chrono::steady_clock::time_point heard_;       //!< its last state
   std::optional<std::pair<PeerId, Sample>> waiting_;  //!< another plant's state, held
@@ -147,10 +143,16 @@ class FswNodeOf {
   std::map<PeerId, wire::RunConfig> held_configs_;  //!< other plants' newest, held
   //! Runs given up (their plant went silent): never served again.
   std::deque<std::pair<PeerId, std::uint32_t>> abandoned_;
-  std::optional<std::uint32_t> undeclared_logged_;  //!< the run whose undeclared states were logged
-  Refusals refusals_{};
   const volatile std::sig_atomic_t* stop_ = nullptr;
   FswNodeReport report_{};
+  // The small members last, largest alignment first (no padding between the large ones).
+  std::uint32_t domain_;
+  std::uint32_t run_ = 0;
+  Refusals refusals_{};
+  std::optional<std::uint32_t> undeclared_logged_;  //!< the run whose undeclared states were logged
+  std::optional<Mode> mode_;
+  bool awaited_target_ = false;  //!< the first step's wait for the target in force is over
+  bool in_run_ = false;
 };
 
 extern template class FswNodeOf<IdealVehicle>;

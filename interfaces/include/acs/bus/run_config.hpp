@@ -47,19 +47,13 @@ struct RunStatus {
 //! FNV-1a 64 over bytes fed in order; numbers little-endian in their IDL sizes.
 class Fnv1a64 {
  public:
-  void add(const void* data, std::size_t size) {
-    const auto* p = static_cast<const unsigned char*>(data);
-    for (std::size_t i = 0; i < size; ++i) {
-      hash_ = (hash_ ^ p[i]) * 0x100000001b3ULL;
-    }
-  }
+  void add(unsigned char byte) { hash_ = (hash_ ^ byte) * 0x100000001b3ULL; }
   template <class T>
   void addLittleEndian(T value) {
     std::uint64_t bits = 0;
     std::memcpy(&bits, &value, sizeof value);
     for (std::size_t i = 0; i < sizeof value; ++i) {
-      const auto byte = static_cast<unsigned char>(bits >> (8 * i));
-      add(&byte, 1);
+      add(static_cast<unsigned char>(bits >> (8 * i)));
     }
   }
   std::uint64_t value() const { return hash_; }
