@@ -2,7 +2,7 @@
 # acs-sweep under a real mpirun (OpenMPI), oversubscribed on this small machine:
 #   same  — sweep.csv byte-identical for --jobs 1 and 2 and for mpirun -np 1, 2 and 3 (also
 #           with threads in each rank, and with more ranks than chunks); one summary, by rank 0;
-#   kill  — a rank killed mid-run ends the job non-zero, with no sweep.csv and no partial file;
+#   kill  — a rank killed mid-run ends the job non-zero, with no sweep.csv and no partial file left (at the latest after the next run into the folder);
 #           mpirun names the rank, rank 0 the samples it was waiting for;
 #   differ — ranks given other flags, or a --dispersions file of the same name with other
 #           contents, end the job with exit 2 and no sweep.csv; rank 0 names the rank.
@@ -97,7 +97,14 @@ case $mode in
     job=
     [ "$rc" -ne 0 ] || fail "mpirun exited 0 after a rank was killed"
     [ ! -e "$out/run/sweep.csv" ] || fail "a sweep.csv after a rank was killed"
-    [ -z "$(find "$out/run" -name '.sweep.csv.partial-*')" ] || fail "the partial file was left"
+    # Rank 0 removes its partial file when mpirun ends it with SIGTERM; when mpirun's SIGKILL
+    # comes first, the next run into the folder removes it (its writer is gone).
+    if [ -n "$(find "$out/run" -name '.sweep.csv.partial-*')" ]; then
+      "$bin" --samples 2 --duration 1 --jobs 1 --out "$out/run" >/dev/null 2>"$out/next.err" ||
+        fail "the next run into the folder failed: $(cat "$out/next.err")"
+      [ -z "$(find "$out/run" -name '.sweep.csv.partial-*')" ] ||
+        fail "the partial file of the killed run was left, also after the next run"
+    fi
     grep -q 'process rank 1 .*exited on signal 9' "$out/stderr" ||
       fail "mpirun did not name rank 1: $(cat "$out/stderr")"
     # Rank 0, ended by mpirun, says which samples it was waiting for and from which rank; mpirun

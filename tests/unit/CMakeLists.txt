@@ -55,12 +55,14 @@ if(NOT ACS_SANITIZE)
            COMMAND ${ACS_PYTHON3} ${ACS_NO_DICTIONARY_TEXT} ${ACS_DICTIONARY_DECLARATION}
                    $<TARGET_FILE:acs_fsw>)
   set_tests_properties(fsw_no_dictionary_text PROPERTIES LABELS fast)
+  # Its canary likewise: an optimized sanitizer build merges and drops the canary's short strings.
+  add_library(dictionary_text_canary OBJECT
+              ${PROJECT_SOURCE_DIR}/tests/target/dictionary_text_canary.cpp)
+  target_link_libraries(dictionary_text_canary PRIVATE acs::dictionary_text acs_warnings)
+  add_test(NAME fsw_no_dictionary_text_canary
+           COMMAND ${ACS_PYTHON3} ${ACS_NO_DICTIONARY_TEXT} --canary ${ACS_DICTIONARY_DECLARATION}
+                   $<TARGET_OBJECTS:dictionary_text_canary>)
 endif()
-add_library(dictionary_text_canary OBJECT ${PROJECT_SOURCE_DIR}/tests/target/dictionary_text_canary.cpp)
-target_link_libraries(dictionary_text_canary PRIVATE acs::dictionary_text acs_warnings)
-add_test(NAME fsw_no_dictionary_text_canary
-         COMMAND ${ACS_PYTHON3} ${ACS_NO_DICTIONARY_TEXT} --canary ${ACS_DICTIONARY_DECLARATION}
-                 $<TARGET_OBJECTS:dictionary_text_canary>)
 
 # The Eigen assertion hook of fsw/include/acs/eigen.hpp traps (no other suite reaches it).
 acs_add_cpputest(unit_eigen_assert SOURCES test_eigen_assert.cpp LIBS acs::fsw)

@@ -19,8 +19,10 @@
 namespace {
 
 // Plain counters: this program has one thread.
-std::uint64_t g_allocations = 0;
-std::uint64_t g_frees = 0;
+// Volatile: the compiler knows malloc as a builtin that touches no program memory and would
+// otherwise keep a count read before the call (the sanitizer's hooks count inside it).
+volatile std::uint64_t g_allocations = 0;
+volatile std::uint64_t g_frees = 0;
 
 }  // namespace
 
