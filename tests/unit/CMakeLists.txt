@@ -62,6 +62,7 @@ if(NOT ACS_SANITIZE)
   add_test(NAME fsw_no_dictionary_text_canary
            COMMAND ${ACS_PYTHON3} ${ACS_NO_DICTIONARY_TEXT} --canary ${ACS_DICTIONARY_DECLARATION}
                    $<TARGET_OBJECTS:dictionary_text_canary>)
+  set_tests_properties(fsw_no_dictionary_text_canary PROPERTIES LABELS fast)
 endif()
 
 # The Eigen assertion hook of fsw/include/acs/eigen.hpp traps (no other suite reaches it).
@@ -71,8 +72,7 @@ if(ACS_COVERAGE)
 endif()
 
 # The allocation count and the symbol checks are fast host tests too.
-set_tests_properties(unit_allocations fsw_symbols fsw_symbols_canary fsw_no_dictionary_text_canary
-                     PROPERTIES LABELS fast)
+set_tests_properties(unit_allocations fsw_symbols fsw_symbols_canary PROPERTIES LABELS fast)
 
 # The docs' generated tables (tools/doc-tables) as the declaration prints them, and the check
 # failing on a copy with one cell edited.
