@@ -98,7 +98,17 @@ case $mode in
     [ "$rc" -ne 0 ] || fail "mpirun exited 0 after a rank was killed"
     [ ! -e "$out/run/sweep.csv" ] || fail "a sweep.csv after a rank was killed"
     # Rank 0 removes its partial file when mpirun ends it with SIGTERM; when mpirun's SIGKILL
-    # comes first, the next run into the folder removes it (its writer is gone).
+    # comes first, the next run into the folder removes it (its writer is gone). mpirun may
+    # end before rank 0 has (a sanitizer build's exit takes a while): wait for rank 0 first.
+    left=$(find "$out/run" -name '.sweep.csv.partial-*' | head -1)
+    if [ -n "$left" ]; then
+      writer=${left##*.partial-}
+      for _ in $(seq 100); do
+        kill -0 "$writer" 2>/dev/null || break
+        sleep 0.1
+      done
+      ! kill -0 "$writer" 2>/dev/null || fail "rank 0 (pid $writer) still running 10 s after mpirun"
+    fi
     if [ -n "$(find "$out/run" -name '.sweep.csv.partial-*')" ]; then
       "$bin" --samples 2 --duration 1 --jobs 1 --out "$out/run" >/dev/null 2>"$out/next.err" ||
         fail "the next run into the folder failed: $(cat "$out/next.err")"
