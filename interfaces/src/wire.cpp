@@ -2,7 +2,6 @@
 
 namespace acs::bus {
 
-namespace {
 wire::Vector3 toWire(const Vec3& v) {
   wire::Vector3 w;
   w.x(v.x());
@@ -20,7 +19,6 @@ wire::Quaternion toWire(const Quat& q) {
   return w;
 }
 Quat fromWire(const wire::Quaternion& w) { return Quat(w.w(), w.x(), w.y(), w.z()); }
-}  // namespace
 
 wire::AttitudeState toWire(const StateIn& s) {
   wire::AttitudeState w;

@@ -25,6 +25,12 @@ using ::acs::TorqueCommand;
 using ::acs::Vector3;
 }  // namespace wire
 
+// The building blocks every message maps its vectors and quaternions with.
+wire::Vector3 toWire(const Vec3& v);
+Vec3 fromWire(const wire::Vector3& w);
+wire::Quaternion toWire(const Quat& q);
+Quat fromWire(const wire::Quaternion& w);
+
 wire::AttitudeState toWire(const StateIn& s);
 StateIn fromWire(const wire::AttitudeState& w);
 
