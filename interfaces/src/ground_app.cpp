@@ -28,7 +28,7 @@ std::string summaryOf(const Feed& feed, const ServerReport& r, const McapWriter*
   std::uint64_t total = 0;
   std::string topics;
   const auto counts = feed.counts();
-  for (const GroundTopic& t : groundTopics()) {
+  for (const Topic& t : kGroundTopics) {
     const std::uint64_t n = counts[static_cast<std::size_t>(t.id)];
     total += n;
     if (n > 0) {

@@ -32,7 +32,7 @@ GroundBus::GroundBus(const BusOptions& options, Feed& feed,
     return;
   }
   command_ = participant_->writer(TopicId::Command);
-  for (const GroundTopic& t : groundTopics()) {
+  for (const Topic& t : kGroundTopics) {
     // No reader of acs/command: it would match our own writer and hide whether an FSW reads
     // (Fast DDS 2.9 cannot list the matched readers); the commands we send are recorded as
     // we send them.

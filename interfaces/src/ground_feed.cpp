@@ -9,7 +9,7 @@ using nlohmann::json;
 Feed::Feed(const Dictionary& dictionary, const FeedOptions& options, McapWriter* recorder)
     : options_(options), recorder_(recorder), annotator_(dictionary) {
   if (recorder_ != nullptr) {
-    for (const GroundTopic& t : groundTopics()) {
+    for (const Topic& t : kGroundTopics) {
       const std::uint16_t schema = recorder_->addSchema(t.type, jsonSchema(t.id));
       channels_[static_cast<std::size_t>(t.id)] = recorder_->addChannel(schema, topicName(t.id));
     }
@@ -25,7 +25,7 @@ void Feed::accept(TopicId topic, json message, std::uint64_t receive_ns, std::ui
     recorder_->write(channels_[index], receive_ns, source_ns, message.dump());
   }
   annotator_.annotate(topic, message);
-  if (!groundTopic(topic).streamed) {
+  if (!acs::bus::topic(topic).streamed) {
     return;
   }
   const json m = {{"topic", topicName(topic)},

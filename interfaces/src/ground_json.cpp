@@ -147,7 +147,7 @@ const std::vector<Field>& fieldsOf(TopicId id) {
       return response;
     case TopicId::Event:
       return event;
-    case TopicId::Imu:  // the csm vehicle's lockstep pair is not a ground topic (groundTopics)
+    case TopicId::Imu:  // the csm vehicle's lockstep pair is not a ground topic (kGroundTopics)
     case TopicId::Jets:
     case TopicId::RunConfig:  // nor the plant's run handshake
     case TopicId::RunStatus:
@@ -198,29 +198,6 @@ json fieldSchema(const Field& f) {
 
 }  // namespace
 
-const std::vector<GroundTopic>& groundTopics() {
-  static const std::vector<GroundTopic> topics{
-      {TopicId::State, "acs::AttitudeState", true},
-      {TopicId::Torque, "acs::TorqueCommand", false},
-      {TopicId::Target, "acs::AttitudeTarget", true},
-      {TopicId::Telemetry, "acs::AcsTelemetry", true},
-      {TopicId::Command, "acs::Command", false},
-      {TopicId::CommandResponse, "acs::AcsCommandResponse", true},
-      {TopicId::Event, "acs::Event", true}};
-  return topics;
-}
-
-const GroundTopic& groundTopic(TopicId id) { return groundTopics()[static_cast<std::size_t>(id)]; }
-
-std::optional<TopicId> topicByName(std::string_view name) {
-  for (const GroundTopic& t : groundTopics()) {
-    if (name == topicName(t.id)) {
-      return t.id;
-    }
-  }
-  return std::nullopt;
-}
-
 std::string jsonSchema(TopicId id) {
   json properties = json::object();
   json required = json::array();
@@ -229,7 +206,7 @@ std::string jsonSchema(TopicId id) {
     required.push_back(f.name);
   }
   return json{{"$schema", "https://json-schema.org/draft/2020-12/schema"},
-              {"title", groundTopic(id).type},
+              {"title", topic(id).type},
               {"type", "object"},
               {"properties", properties},
               {"required", required}}
@@ -448,7 +425,7 @@ void Annotator::annotate(TopicId topic, json& m) {
       }
       break;
     case TopicId::Torque:
-    case TopicId::Imu:  // not ground topics (groundTopics)
+    case TopicId::Imu:  // not ground topics (kGroundTopics)
     case TopicId::Jets:
     case TopicId::RunConfig:
     case TopicId::RunStatus:

@@ -15,7 +15,7 @@ using nlohmann::json;
 // for another one, or, with *error naming its record, for one whose data is no such object.
 std::optional<std::pair<TopicId, json>> ours(const McapMessage& m, std::string* error) {
   const std::optional<TopicId> topic = topicByName(m.topic);
-  if (!topic || m.encoding != "json") {
+  if (!topic || !acs::bus::topic(*topic).recorded || m.encoding != "json") {
     return std::nullopt;
   }
   std::string why;

@@ -732,7 +732,7 @@ std::string Server::Impl::hello() const {
 std::string Server::Impl::status() const {
   json counts = json::object();
   const auto c = feed_.counts();
-  for (const GroundTopic& t : groundTopics()) {
+  for (const Topic& t : kGroundTopics) {
     counts[topicName(t.id)] = c[static_cast<std::size_t>(t.id)];
   }
   std::size_t open = 0;

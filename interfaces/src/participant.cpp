@@ -29,66 +29,15 @@ constexpr std::size_t kInboxDepth = 16;
 
 Duration_t heartbeatPeriod() { return {0, 5000000}; }
 
-struct TopicQos {
-  bool reliable;
-  bool transient_local;
-  std::int32_t depth;
-};
-
-// The QoS table of ICD.md.
-TopicQos qosOf(TopicId topic) {
-  switch (topic) {
-    case TopicId::State:
-    case TopicId::Imu:  // the csm vehicle's sample and command: as acs/state and acs/torque
-      return {true, false, 16};
-    case TopicId::Torque:
-    case TopicId::Jets:
-      // Transient-local: a torque written before the FSW's writer has discovered the plant's
-      // reader (discovery is asymmetric, and slow on a lossy link) is still delivered.
-      return {true, true, 16};
-    case TopicId::Target:
-      return {true, true, 1};  // a late or restarted FSW gets the target in force
-    case TopicId::Command:     // volatile: a restarted FSW must never get an old command again
-    case TopicId::CommandResponse:
-      return {true, false, 32};
-    case TopicId::Event:
-      return {true, true, 64};  // a late ground gets the recent events
-    case TopicId::RunConfig:
-      return {true, true, 1};  // a late or restarted FSW gets the run configuration in force
-    case TopicId::RunStatus:
-      return {true, true, 16};  // a plant matched again after a pause gets the word on its run
-    case TopicId::Telemetry:
-      break;
-  }
-  return {false, false, 16};
-}
-
 dds::TypeSupport typeOf(TopicId topic) {
   switch (topic) {
-    case TopicId::State:
-      return dds::TypeSupport(new AttitudeStatePubSubType());
-    case TopicId::Torque:
-      return dds::TypeSupport(new TorqueCommandPubSubType());
-    case TopicId::Target:
-      return dds::TypeSupport(new AttitudeTargetPubSubType());
-    case TopicId::Command:
-      return dds::TypeSupport(new CommandPubSubType());
-    case TopicId::CommandResponse:
-      return dds::TypeSupport(new AcsCommandResponsePubSubType());
-    case TopicId::Event:
-      return dds::TypeSupport(new EventPubSubType());
-    case TopicId::Imu:
-      return dds::TypeSupport(new ImuCountsPubSubType());
-    case TopicId::Jets:
-      return dds::TypeSupport(new JetOnTimesPubSubType());
-    case TopicId::RunConfig:
-      return dds::TypeSupport(new RunConfigPubSubType());
-    case TopicId::RunStatus:
-      return dds::TypeSupport(new RunStatusPubSubType());
-    case TopicId::Telemetry:
-      break;
+#define ACS_TOPIC_TYPE(id, name, type, ...) \
+  case TopicId::id:                         \
+    return dds::TypeSupport(new type##PubSubType());
+    ACS_TOPICS(ACS_TOPIC_TYPE)
+#undef ACS_TOPIC_TYPE
   }
-  return dds::TypeSupport(new AcsTelemetryPubSubType());
+  return {};
 }
 
 template <class Qos>
@@ -144,34 +93,6 @@ dds::DomainParticipantQos participantQos(const BusOptions& o) {
 
 }  // namespace
 
-const char* topicName(TopicId topic) {
-  switch (topic) {
-    case TopicId::State:
-      return "acs/state";
-    case TopicId::Torque:
-      return "acs/torque";
-    case TopicId::Target:
-      return "acs/target";
-    case TopicId::Command:
-      return "acs/command";
-    case TopicId::CommandResponse:
-      return "acs/command_response";
-    case TopicId::Event:
-      return "acs/event";
-    case TopicId::Imu:
-      return "acs/imu";
-    case TopicId::Jets:
-      return "acs/jets";
-    case TopicId::RunConfig:
-      return "acs/run_config";
-    case TopicId::RunStatus:
-      return "acs/run_status";
-    case TopicId::Telemetry:
-      break;
-  }
-  return "acs/telemetry";
-}
-
 Participant::Participant(const BusOptions& options)
     : domain_(options.domain), baseline_(options.baseline) {
   auto* factory = dds::DomainParticipantFactory::get_instance();
@@ -217,7 +138,7 @@ dds::DataWriter* Participant::writer(TopicId id) {
     return nullptr;
   }
   dds::DataWriterQos qos = publisher_->get_default_datawriter_qos();
-  applyCommon(qos, qosOf(id));
+  applyCommon(qos, acs::bus::topic(id).qos);
   // Frequent heartbeats and no response delays: a lost sample is repaired in milliseconds,
   // not the default 3 s (heartbeats only go out while a sample is unacknowledged).
   qos.reliable_writer_qos().times.heartbeatPeriod = heartbeatPeriod();
@@ -248,7 +169,7 @@ dds::DataReader* Participant::reader(TopicId id) {
     return nullptr;
   }
   dds::DataReaderQos qos = subscriber_->get_default_datareader_qos();
-  applyCommon(qos, qosOf(id));
+  applyCommon(qos, acs::bus::topic(id).qos);
   qos.reliable_reader_qos().times.heartbeatResponseDelay = Duration_t(0, 0);
   // Ask for a transient-local history (the target in force) as soon as a writer matches.
   qos.reliable_reader_qos().times.initialAcknackDelay = Duration_t(0, 0);
@@ -256,7 +177,7 @@ dds::DataReader* Participant::reader(TopicId id) {
   // holds at least 16 of every topic (the FSW keeps the newest target of each sender, so two
   // senders' targets must both reach it although the topic keeps one), and as many as the
   // topic keeps: a burst of 32 commands must all reach the FSW's queue between two steps.
-  const std::size_t depth = std::max<std::size_t>(kInboxDepth, qosOf(id).depth);
+  const std::size_t depth = std::max<std::size_t>(kInboxDepth, acs::bus::topic(id).qos.depth);
   auto inbox = baseline_ ? nullptr : std::make_unique<Inbox>(typeOf(id), depth);
   dds::DataReader* r = subscriber_->create_datareader(
       t, qos, inbox.get(), inbox ? dds::StatusMask::data_available() : dds::StatusMask::none());

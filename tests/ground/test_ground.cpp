@@ -76,10 +76,10 @@ bool contains(const std::string& text, const std::string& part) {
 #define CHECK_CONTAINS(text, part) \
   CHECK_TEXT(contains(text, part), ("\"" + std::string(text) + "\" lacks \"" + part + "\"").c_str())
 
-// The tables built on first use (topics, schemas), built before any test so that
+// The tables built on first use (schemas), built before any test so that
 // CppUTest's leak check does not count them against the first test that uses them.
 const bool kTablesBuilt = [] {
-  for (const bus::GroundTopic& t : bus::groundTopics()) {
+  for (const bus::Topic& t : bus::kGroundTopics) {
     (void)bus::jsonSchema(t.id);
   }
   return true;
@@ -399,7 +399,7 @@ TEST(GroundJson, EveryFieldOfEveryTypeIsInItsSchemaAndNoOther) {
                         bus::toJson(TargetIn{}),   bus::toJson(Telemetry{}),
                         bus::toJson(CommandIn{}),  bus::toJson(CommandResponse{}),
                         bus::toJson(EventRecord{})};
-  for (const bus::GroundTopic& t : bus::groundTopics()) {
+  for (const bus::Topic& t : bus::kGroundTopics) {
     const json schema = json::parse(bus::jsonSchema(t.id));
     const json& form = forms[static_cast<std::size_t>(t.id)];
     UNSIGNED_LONGS_EQUAL(form.size(), schema["required"].size());

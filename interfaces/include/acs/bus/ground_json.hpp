@@ -15,7 +15,7 @@
 #include <nlohmann/json.hpp>
 
 #include "acs/bus/ground_command.hpp"
-#include "acs/bus/participant.hpp"
+#include "acs/bus/topics.hpp"
 #include "acs/messages.hpp"
 
 namespace acs::bus {
@@ -27,17 +27,6 @@ nlohmann::json toJson(const Telemetry& t);
 nlohmann::json toJson(const CommandIn& c);
 nlohmann::json toJson(const CommandResponse& r);
 nlohmann::json toJson(const EventRecord& e);
-
-struct GroundTopic {
-  TopicId id;
-  const char* type;  //!< the IDL type, also the MCAP schema's name
-  bool streamed;     //!< sent to the page (every topic is recorded)
-};
-
-//! Every topic of the bus, in TopicId order.
-const std::vector<GroundTopic>& groundTopics();
-const GroundTopic& groundTopic(TopicId id);
-std::optional<TopicId> topicByName(std::string_view name);
 
 //! The JSON Schema of the topic's messages (the MCAP schema, encoding "jsonschema").
 std::string jsonSchema(TopicId id);

@@ -17,28 +17,9 @@
 #include "acs/bus/inbox.hpp"
 #include "acs/bus/roster.hpp"
 #include "acs/bus/run_mode.hpp"
+#include "acs/bus/topics.hpp"
 
 namespace acs::bus {
-
-enum class TopicId {
-  State,
-  Torque,
-  Target,
-  Telemetry,
-  Command,
-  CommandResponse,
-  Event,
-  Imu,
-  Jets,
-  RunConfig,
-  RunStatus
-};
-constexpr int kTopicCount = 11;
-
-//! "acs/state", "acs/torque", "acs/target", "acs/telemetry", "acs/command",
-//! "acs/command_response", "acs/event", "acs/imu", "acs/jets", "acs/run_config",
-//! "acs/run_status"
-const char* topicName(TopicId topic);
 
 struct BusOptions {
   std::uint32_t domain = 0;
