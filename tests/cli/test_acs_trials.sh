@@ -26,6 +26,10 @@ done
 [ "$(awk -F, '$2=="manifold" && $11==""' "$out/r/summary.csv" | wc -l)" -eq 0 ] || fail "a manifold trial did not settle"
 [ "$(awk -F, '$2=="euler" && $1 ~ /trial[3-6]/ && $11!=""' "$out/r/summary.csv" | wc -l)" -eq 0 ] || fail "an Euler trial 3-6 settled"
 grep -q '^trial6 ' "$out/table.txt" || fail "the table was not printed"
+# The help names each choice's words, not the values CLI11 maps them to.
+"$bin" --help | grep -q -- '--design-inertia ENUM:simplified|full=simplified' ||
+  fail "--help does not show --design-inertia's choices as words"
+! "$bin" --help | grep -q -- '->' || fail "--help lists mapped values: $("$bin" --help | grep -- '->')"
 
 # Negative target angles parse; user runs are named target1, target2.
 "$bin" --target-euler-deg -90,45,120 --target-euler-deg 10,-20,30 --duration 1 --out "$out/t" >/dev/null

@@ -81,7 +81,8 @@ std::optional<std::vector<int>> parseTrialList(const std::string& text) {
 }
 
 // A flag taking one of a few names, each standing for a value: CLI11 maps the name to the
-// value, after a check that accepts the names only (not the values' numbers) and says so.
+// value (its list of mapped values left out of the help), after a check that accepts the names
+// only (not the values' numbers) and says so.
 template <class T>
 void addChoice(CLI::App& app, const std::string& flag, T& target,
                const std::vector<std::pair<std::string, T>>& table, const std::string& help) {
@@ -93,7 +94,7 @@ void addChoice(CLI::App& app, const std::string& flag, T& target,
   }
   // CLI11 puts each transform before those already there: the names are checked first.
   app.add_option(flag, target, help)
-      ->transform(CLI::CheckedTransformer(table))
+      ->transform(CLI::CheckedTransformer(table).description(""))
       ->transform(oneOf(names))
       ->default_str(fallback);
 }

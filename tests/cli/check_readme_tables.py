@@ -1,0 +1,104 @@
+#!/usr/bin/python3
+"""The README's result tables against the runs that measure them: every cell of the ideal
+study's table ("Results") and of the CSM study's table ("The real CSM") is formatted here from
+the summary.csv files of acs-trials and compared with the README's text.
+
+Usage: check_readme_tables.py README IDEAL_SUMMARY CSM_SUMMARY_P_EQ_N CSM_SUMMARY_REALIGNED
+Exit codes: 0 every cell matches; 1 a cell differs or a table is missing (each named on stderr).
+"""
+import csv
+import sys
+
+
+def number(text):
+    """A README number: Unicode minus, and 1.2e4 for 1.2e+04."""
+    return text.replace("−", "-")
+
+
+def fmt_g(value, digits):
+    text = f"{value:.{digits}g}"
+    if "e" in text:
+        mantissa, exponent = text.split("e")
+        text = f"{mantissa}e{int(exponent)}"
+    return text
+
+
+def angle_list(row):
+    return ", ".join(f"{round(float(row[c]), 1):g}"
+                     for c in ("target_roll_deg", "target_pitch_deg", "target_yaw_deg"))
+
+
+def ideal_cells(row):
+    settle = f"{float(row['settle_s']):.2f}" if row["settle_s"] else "never"
+    return [row["run"], row["error"], angle_list(row), f"{float(row['initial_angle_deg']):.2f}",
+            fmt_g(float(row["final_error_deg"]), 3), settle,
+            f"{float(row['path_ratio']):.3f}", f"{float(row['max_deviation_deg']):.2f}",
+            fmt_g(float(row["peak_torque_Nm"]), 4)]
+
+
+def csm_cell(row):
+    text = f"{fmt_g(float(row['final_error_deg']), 3)}° / {float(row['propellant_kg']):.1f} kg"
+    return text + (", IMU lost" if row["imu_lost_s"] else "")
+
+
+def table_after(lines, heading):
+    """The rows (lists of cells) of the first table after the heading."""
+    start = next((i for i, line in enumerate(lines) if line.strip() == heading), None)
+    if start is None:
+        return None
+    rows = []
+    for line in lines[start + 1:]:
+        if line.startswith("|"):
+            rows.append([number(c.strip()) for c in line.strip().strip("|").split("|")])
+        elif rows:
+            break
+    return rows[2:]  # past the heading row and the rule
+
+
+def read(path):
+    with open(path, newline="", encoding="utf-8") as f:
+        return list(csv.DictReader(f))
+
+
+def main():
+    if len(sys.argv) != 5:
+        print(__doc__.strip().splitlines()[-2], file=sys.stderr)
+        return 2
+    readme, ideal, csm_n, csm_realigned = sys.argv[1:]
+    lines = open(readme, encoding="utf-8").read().splitlines()
+    wrong = []
+
+    shown = table_after(lines, "## Results (default configuration: FL on, design inertia "
+                               "simplified, scalar gains)")
+    measured = [ideal_cells(r) for r in read(ideal)]
+    if shown is None or len(shown) != len(measured):
+        wrong.append(f"the Results table has {0 if shown is None else len(shown)} rows, "
+                     f"acs-trials {len(measured)}")
+    else:
+        for got, want in zip(shown, measured):
+            if [number(c) for c in want] != got:
+                wrong.append(f"Results, {want[0]} {want[1]}: README {got}, measured {want}")
+
+    shown = table_after(lines, "## The real CSM: jets, gimbal angles, a 10 Hz DAP")
+    runs = {}
+    for alignment, path in (("P = N", csm_n), ("realigned", csm_realigned)):
+        for r in read(path):
+            runs[(r["run"], r["error"], alignment)] = csm_cell(r)
+    columns = [("euler", "P = N"), ("manifold", "P = N"), ("euler", "realigned"),
+               ("manifold", "realigned")]
+    if shown is None or len(shown) != 6:
+        wrong.append("the CSM table lacks its six trials")
+    else:
+        for cells in shown:
+            for (error, alignment), got in zip(columns, cells[1:]):
+                want = number(runs.get((f"trial{cells[0]}", error, alignment), "no such run"))
+                if got != want:
+                    wrong.append(f"CSM table, trial {cells[0]} {error} {alignment}: README "
+                                 f"'{got}', measured '{want}'")
+    for w in wrong:
+        print(f"check_readme_tables: {w}", file=sys.stderr)
+    return 1 if wrong else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
