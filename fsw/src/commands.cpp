@@ -73,6 +73,12 @@ bool clearCounters(const CommandContext& ctx, CommandAction& a) {
   return ctx.configured;
 }
 
+bool setJetEnable(const CommandIn& c, const CommandContext& ctx, CommandAction& a) {
+  a.kind = CommandAction::Kind::SetJetEnable;
+  a.jets_enabled = static_cast<std::uint16_t>(c.args[0]);  // a whole number in [0, 65535]
+  return ctx.configured && ctx.has_jets;
+}
+
 //! BAD_ARGUMENT, REFUSED or OK, with the action, for a known opcode.
 void decide(const CommandIn& c, const CommandContext& ctx, CommandResult& result) {
   const int bad = firstBadArgument(dictionary::kCommandSpecs[c.opcode], c);
@@ -100,6 +106,9 @@ void decide(const CommandIn& c, const CommandContext& ctx, CommandResult& result
       break;
     case Opcode::ClearCounters:
       allowed = clearCounters(ctx, a);
+      break;
+    case Opcode::SetJetEnable:
+      allowed = setJetEnable(c, ctx, a);
       break;
   }
   if (!allowed) {

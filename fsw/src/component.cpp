@@ -65,8 +65,13 @@ typename Component<Vehicle>::Out Component<Vehicle>::step(const Sample* sample,
   const std::uint32_t previous_faults =
       beginStep(has_sample, has_sample ? sample->run : 0U, has_sample ? sample->step : 0U);
   Out out;
-  if (applyCommands(commands, command_count, out.responses, out.response_count)) {
+  const VehicleRequest request =
+      applyCommands(commands, command_count, Vehicle::kHasJets, out.responses, out.response_count);
+  if (request.clear_counters) {
     vehicle_.clearCounters(telemetry());
+  }
+  if (request.set_jets) {
+    vehicle_.enableJets(request.jets_enabled);
   }
   Input input = Input::Missing;
   if (configured()) {

@@ -90,14 +90,15 @@ std::uint32_t ComponentCore::beginStep(bool has_sample, std::uint32_t run, std::
   return previous_faults;
 }
 
-bool ComponentCore::applyCommands(const CommandIn* commands, std::size_t count,
-                                  Responses& responses, std::size_t& response_count) {
-  bool cleared = false;
+VehicleRequest ComponentCore::applyCommands(const CommandIn* commands, std::size_t count,
+                                            bool has_jets, Responses& responses,
+                                            std::size_t& response_count) {
+  VehicleRequest request;
   for (std::size_t i = 0; i < std::min(count, ComponentLimits::kCommandsPerStep); ++i) {
     // NOLINTNEXTLINE(cppcoreguidelines-pro-bounds-pointer-arithmetic): the caller's count commands
-    cleared = apply(commands[i], responses, response_count) || cleared;
+    apply(commands[i], has_jets, responses, response_count, request);
   }
-  return cleared;
+  return request;
 }
 
 Input ComponentCore::missing() {
@@ -159,8 +160,8 @@ void ComponentCore::acceptTarget(const TargetIn& target) {
   has_target_ = true;
 }
 
-bool ComponentCore::apply(const CommandIn& command, Responses& responses,
-                          std::size_t& response_count) {
+void ComponentCore::apply(const CommandIn& command, bool has_jets, Responses& responses,
+                          std::size_t& response_count, VehicleRequest& request) {
   CommandContext context;
   context.run = telemetry_.run;
   context.step = telemetry_.step;
@@ -169,13 +170,19 @@ bool ComponentCore::apply(const CommandIn& command, Responses& responses,
   context.attitude_valid = attitude_valid_;
   context.has_target = has_target_;
   context.controller = controller_.config();
+  context.has_jets = has_jets;
   const CommandResult result = dispatcher_.dispatch(command, context);
   applyAction(result.action);
   const bool ok = result.response.status == CommandStatus::Ok;
   saturatingIncrement(ok ? telemetry_.commands_accepted : telemetry_.commands_rejected);
   raiseCommandEvent(events_, result.response);
   responses[response_count++] = result.response;
-  return result.action.kind == CommandAction::Kind::ClearCounters;
+  request.clear_counters =
+      request.clear_counters || result.action.kind == CommandAction::Kind::ClearCounters;
+  if (result.action.kind == CommandAction::Kind::SetJetEnable) {
+    request.set_jets = true;
+    request.jets_enabled = result.action.jets_enabled;
+  }
 }
 
 void ComponentCore::applyAction(const CommandAction& a) {
@@ -208,6 +215,8 @@ void ComponentCore::applyAction(const CommandAction& a) {
       telemetry_.commands_accepted = 0;
       telemetry_.commands_rejected = 0;
       break;
+    case CommandAction::Kind::SetJetEnable:
+      break;  // the vehicle's: applyCommands hands it on
   }
 }
 

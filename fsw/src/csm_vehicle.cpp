@@ -54,6 +54,7 @@ void CsmVehicle::reset() {
   answering_ = false;
   fired_ = JetImpulse{};
   imu_lost_raised_ = false;
+  selector_.enable(kAllJets);
   off();  // no remainders, no jet firing
 }
 

@@ -1,5 +1,6 @@
 #include "acs/jet_selection.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 
@@ -126,12 +127,7 @@ JetSelectionStatus JetSelector::select(const Vec3& demand_B, JetSelection& out) 
     if (inside_deadband) {
       remainder_[k] = 0.0;
     }
-    const std::int32_t ticks = modulate(k, demand_ticks);
-    const AxisCouples& axis = couples_[static_cast<std::size_t>(k)];
-    const Couple& couple = ticks > 0 ? axis.plus : axis.minus;
-    const auto on = static_cast<std::uint16_t>(std::abs(ticks));
-    out.on_ticks[static_cast<std::size_t>(couple.jet_a)] = on;
-    out.on_ticks[static_cast<std::size_t>(couple.jet_b)] = on;
+    fire(k, modulate(k, demand_ticks), out.on_ticks);
   }
   for (std::size_t j = 0; j < out.on_ticks.size(); ++j) {
     const bool on = out.on_ticks[j] > 0;
@@ -144,6 +140,39 @@ JetSelectionStatus JetSelector::select(const Vec3& demand_B, JetSelection& out) 
   out.effect = jetImpulse(out.on_ticks, torque_B_);
   out.torque_B = out.effect.impulse_B / rcs::kPeriod_s;
   return JetSelectionStatus::Ok;
+}
+
+// A couple with a disabled jet: roll takes the other roll pair's couple of the same sign when
+// both its jets are enabled; otherwise the couple's enabled jet fires alone for twice the
+// ticks (at most a period), half the torque for as long as the same impulse about the axis
+// needs, with the single jet's cross-axis torque and net force left to the law. With both
+// jets disabled the axis does not fire that way.
+void JetSelector::fire(int k, std::int32_t ticks, OnTicks& on_ticks) const {
+  if (ticks == 0) {
+    return;
+  }
+  const auto enabled = [this](int jet) { return ((enabled_ >> jet) & 1U) != 0U; };
+  const auto whole = [&](const Couple& c) { return enabled(c.jet_a) && enabled(c.jet_b); };
+  const AxisCouples& axis = couples_[static_cast<std::size_t>(k)];
+  Couple couple = ticks > 0 ? axis.plus : axis.minus;
+  if (!whole(couple) && k == 0) {
+    const AxisCouples other =
+        config_.roll_quads == RollQuads::AC ? couples::kBdRoll : couples::kAcRoll;
+    const Couple& spare = ticks > 0 ? other.plus : other.minus;
+    couple = whole(spare) ? spare : couple;
+  }
+  const auto on = static_cast<std::uint16_t>(std::abs(ticks));
+  if (whole(couple)) {
+    on_ticks[static_cast<std::size_t>(couple.jet_a)] = on;
+    on_ticks[static_cast<std::size_t>(couple.jet_b)] = on;
+    return;
+  }
+  const auto alone = static_cast<std::uint16_t>(std::min<int>(2 * on, rcs::kTicksPerPeriod));
+  for (const int jet : {couple.jet_a, couple.jet_b}) {
+    if (enabled(jet)) {
+      on_ticks[static_cast<std::size_t>(jet)] = alone;
+    }
+  }
 }
 
 // Minimum-impulse modulation: the demand adds to the remainder; below the minimum on-time

@@ -125,7 +125,9 @@ TEST(CommandScript, AnEmptyScriptHasNoCommands) {
 }
 
 TEST(CommandScript, BadOpcodesAndArgumentCounts) {
-  const std::string known = "NOOP, SET_MODE, SLEW_TO, SET_GAINS, SET_TORQUE_LIMIT, CLEAR_COUNTERS";
+  const std::string known =
+      "NOOP, SET_MODE, SLEW_TO, SET_GAINS, SET_TORQUE_LIMIT, CLEAR_COUNTERS, "
+      "SET_JET_ENABLE";
   checkError("0 NOOP\n1 SLEWTO 1 2 3 4 5\n",
              "cmds.txt:2: unknown opcode 'SLEWTO' (known: " + known + ")");
   checkError("0 noop\n", "cmds.txt:1: unknown opcode 'noop' (known: " + known + ")");

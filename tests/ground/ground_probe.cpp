@@ -32,7 +32,7 @@ namespace {
 constexpr std::uint16_t kSilent = 65535;
 constexpr std::uint16_t kLate = 65534;
 constexpr auto kLateBy = std::chrono::seconds(2);
-constexpr auto kLastOpcode = static_cast<std::uint16_t>(Opcode::ClearCounters);
+constexpr auto kLastOpcode = static_cast<std::uint16_t>(Opcode::SetJetEnable);
 
 CommandResponse answer(const CommandIn& c, std::set<std::uint32_t>& answered) {
   CommandResponse r{1, 100 + c.seq % 1000, c.seq, c.opcode, CommandStatus::Ok, kNoArgument};

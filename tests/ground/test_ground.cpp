@@ -322,7 +322,8 @@ TEST(GroundDictionary, AcsDictionaryHasTheOpcodesOfTheFlightCode) {
                                                     {"SLEW_TO", Opcode::SlewTo},
                                                     {"SET_GAINS", Opcode::SetGains},
                                                     {"SET_TORQUE_LIMIT", Opcode::SetTorqueLimit},
-                                                    {"CLEAR_COUNTERS", Opcode::ClearCounters}};
+                                                    {"CLEAR_COUNTERS", Opcode::ClearCounters},
+                                                    {"SET_JET_ENABLE", Opcode::SetJetEnable}};
   for (const auto& [name, opcode] : opcodes) {
     const bus::CommandSpec* c = d.byName(name);
     CHECK_TEXT(c != nullptr, name);

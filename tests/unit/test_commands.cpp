@@ -303,6 +303,29 @@ TEST(Commands, SetTorqueLimitRejectsNegativeNonFiniteAndPartlyZeroLimits) {
   checkBad(3, command(1, Opcode::SetTorqueLimit, {1.0, 1.0, 1.0, 1.0}));
 }
 
+// SET_JET_ENABLE: the mask whole, bit for bit, on a vehicle with jets; REFUSED without jets or
+// unconfigured; BAD_ARGUMENT outside the 16 bits or not whole.
+TEST(Commands, SetJetEnableTakesAWholeSixteenBitMask) {
+  CommandContext jets = ready();
+  jets.has_jets = true;
+  for (double mask : {0.0, 1.0, 0xA5C3 * 1.0, 65535.0}) {
+    const CommandResult r = once(command(1, Opcode::SetJetEnable, {mask}), jets);
+    checkStatus(CommandStatus::Ok, kNone, r);
+    ENUMS_EQUAL_INT(CommandAction::Kind::SetJetEnable, r.action.kind);
+    UNSIGNED_LONGS_EQUAL(static_cast<unsigned>(mask), r.action.jets_enabled);
+  }
+  checkStatus(CommandStatus::Refused, kNone, once(command(1, Opcode::SetJetEnable, {1.0})));
+  CommandContext unconfigured = jets;
+  unconfigured.configured = false;
+  checkStatus(CommandStatus::Refused, kNone,
+              once(command(1, Opcode::SetJetEnable, {1.0}), unconfigured));
+  for (double bad : {-1.0, 65536.0, 0.5, kNaN}) {
+    checkStatus(CommandStatus::BadArgument, 0, once(command(1, Opcode::SetJetEnable, {bad}), jets));
+  }
+  checkStatus(CommandStatus::BadArgument, 1,
+              once(command(1, Opcode::SetJetEnable, {1.0, 1.0}), jets));
+}
+
 TEST(Commands, ClearCountersTakesNoArguments) {
   const CommandResult r = once(command(1, Opcode::ClearCounters));
   checkStatus(CommandStatus::Ok, kNone, r);
@@ -324,7 +347,7 @@ TEST(Commands, AnUnconfiguredComponentRefusesAllButNoop) {
 }
 
 TEST(Commands, UnknownOpcodesAreAnsweredAsSuch) {
-  for (std::uint16_t op : {std::uint16_t{6}, std::uint16_t{1000}, std::uint16_t{0xFFFF}}) {
+  for (std::uint16_t op : {std::uint16_t{7}, std::uint16_t{1000}, std::uint16_t{0xFFFF}}) {
     const CommandResult r = once(command(9, op, {kNaN, 1.0}));
     checkStatus(CommandStatus::UnknownOpcode, kNone, r);
     UNSIGNED_LONGS_EQUAL(op, r.response.opcode);

@@ -453,6 +453,52 @@ TEST(CsmDap, ClearCountersZeroesTheJetFirings) {
   UNSIGNED_LONGS_EQUAL(0, out.telemetry.jet_firings);
 }
 
+acs::CommandIn setJetEnable(std::uint32_t seq, double mask) {
+  acs::CommandIn c;
+  c.seq = seq;
+  c.opcode = static_cast<std::uint16_t>(acs::Opcode::SetJetEnable);
+  c.args[0] = mask;
+  return c;
+}
+
+// SET_JET_ENABLE on the csm: the selection of the same step fires none of the disabled jets
+// (pitch's A1 off: C2 alone); a new run enables them all again.
+TEST(CsmDap, SetJetEnableKeepsTheDisabledJetsOffFromThisStep) {
+  CsmDapComponent dap;
+  configureOnSteps(dap);
+  const acs::TargetIn target = targetAt(acs::Exp(Vec3(0.0, 0.5, 0.0)));  // a pitch step
+  const ImuSample s0 = sample(0, 0, 0, 0);
+  const std::size_t a1 = rcs::jetIndex(0, 1);
+  const std::size_t c2 = rcs::jetIndex(2, 2);
+  CHECK(dap.step(&s0, &target).command.on_ticks[a1] > 0);
+  const acs::CommandIn off_a1 = setJetEnable(1, 0xFFFF - 1);
+  const ImuSample s1 = sample(1, 0, 0, 0);
+  const auto out = dap.step(&s1, nullptr, &off_a1, 1);
+  ENUMS_EQUAL_INT(acs::CommandStatus::Ok, out.responses[0].status);
+  UNSIGNED_LONGS_EQUAL(0, out.command.on_ticks[a1]);
+  UNSIGNED_LONGS_EQUAL(rcs::kTicksPerPeriod, out.command.on_ticks[c2]);
+  dap.reset();
+  configureOnSteps(dap);
+  CHECK(dap.step(&s0, &target).command.on_ticks[a1] > 0);
+}
+
+// Out of range is BAD_ARGUMENT; the ideal vehicle, which has no jets, refuses it.
+TEST(CsmDap, SetJetEnableRangesAndVehicle) {
+  CsmDapComponent dap;
+  configureOnSteps(dap);
+  std::uint32_t seq = 1;
+  for (double bad : {-1.0, 65536.0, 1.5, kNaN}) {
+    const acs::CommandIn c = setJetEnable(seq++, bad);
+    const auto out = dap.step(nullptr, nullptr, &c, 1);
+    ENUMS_EQUAL_INT(acs::CommandStatus::BadArgument, out.responses[0].status);
+  }
+  acs::AttitudeControlComponent ideal;
+  CHECK(ideal.configure(csmConfig()) == Status::Ok);
+  const acs::CommandIn c = setJetEnable(1, 0.0);
+  ENUMS_EQUAL_INT(acs::CommandStatus::Refused,
+                  ideal.step(nullptr, nullptr, &c, 1).responses[0].status);
+}
+
 // The component keeps the law's part of a configuration, the vehicle its own: the csm gives
 // its platform back, the ideal vehicle keeps nothing of the CSM.
 TEST(CsmDap, EachVehicleKeepsItsOwnConfiguration) {

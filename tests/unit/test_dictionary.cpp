@@ -88,6 +88,7 @@ acs::CommandContext ready() {
   ctx.state = acs::ModeState::Track;
   ctx.attitude_valid = true;
   ctx.has_target = true;
+  ctx.has_jets = true;  // SET_JET_ENABLE's vehicle: its ranges are judged, not refused
   return ctx;
 }
 

@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <initializer_list>
 #include <limits>
 #include <random>
 
@@ -386,6 +387,87 @@ TEST(Selection, RollUsesOnlyTheChosenQuads) {
       LONGS_EQUAL(2, out.jets_on);
       CHECK(out.on_ticks[static_cast<std::size_t>(jet(q0, n))] > 0);
       CHECK(out.on_ticks[static_cast<std::size_t>(jet(q1, n))] > 0);
+    }
+  }
+}
+
+//! Every jet enabled but the ones listed.
+acs::JetMask without(std::initializer_list<int> jets) {
+  acs::JetMask mask = acs::kAllJets;
+  for (const int j : jets) {
+    mask = static_cast<acs::JetMask>(mask & ~(1U << j));
+  }
+  return mask;
+}
+
+// A disabled roll jet: the other roll pair's couple of that sign, the same torque about +x.
+TEST(Selection, ADisabledRollJetRollsOnTheOtherPair) {
+  JetSelector s = configured(RollQuads::AC);
+  s.enable(without({jet('A', 3)}));
+  const JetSelection plus = selectOnce(s, Vec3(900.0, 0.0, 0.0));
+  LONGS_EQUAL(2, plus.jets_on);
+  const std::uint16_t ticks = plus.on_ticks[static_cast<std::size_t>(jet('B', 3))];
+  LONGS_EQUAL(80, ticks);  // round(900 / 1795.97 · 160)
+  LONGS_EQUAL(ticks, plus.on_ticks[static_cast<std::size_t>(jet('D', 3))]);
+  const Vec3 expected = ticks * kTickImpulse / rcs::kPeriod_s * Vec3::UnitX();
+  CHECK((averageTorque(plus.on_ticks) - expected).norm() < 1e-9);
+  CHECK((plus.torque_B - expected).norm() < 1e-9);
+  // The other sign keeps its own pair.
+  const JetSelection minus = selectOnce(s, Vec3(-900.0, 0.0, 0.0));
+  CHECK(minus.on_ticks[static_cast<std::size_t>(jet('A', 4))] > 0);
+  CHECK(minus.on_ticks[static_cast<std::size_t>(jet('C', 4))] > 0);
+}
+
+// A disabled pitch jet: its partner alone for twice the ticks gives the couple's impulse about
+// the A/C axis (one jet: R F cos 10° about it, no cross-axis torque at station 0), up to a
+// whole period; the net force is the jet's own.
+TEST(Selection, ADisabledPitchJetFiresItsPartnerAloneForTwiceTheTicks) {
+  JetSelector s = configured();
+  s.enable(without({jet('A', 1)}));
+  const JetSelection out = selectOnce(s, controlDemand(0.0, 900.0, 0.0));
+  LONGS_EQUAL(1, out.jets_on);
+  const std::uint16_t ticks = out.on_ticks[static_cast<std::size_t>(jet('C', 2))];
+  LONGS_EQUAL(160, ticks);  // 2 × 80
+  const Vec3 expected = ticks * rcs::kTick_s * kJetTorque / rcs::kPeriod_s * kAcAxis;
+  CHECK((averageTorque(out.on_ticks) - expected).norm() < 1e-9);
+  CHECK((out.torque_B - expected).norm() < 1e-9);
+  CHECK((out.torque_B - controlDemand(0.0, 900.0, 0.0)).norm() < kHalfTickTorque);
+  const Vec3 force = ticks * rcs::kTick_s * rcs::nominalJets()[jet('C', 2)].force_B();
+  CHECK((netImpulse(out.on_ticks) - force).norm() < 1e-9);
+  // Saturated: one jet's authority, R F cos 10°.
+  const JetSelection full = selectOnce(s, controlDemand(0.0, 1500.0, 0.0));
+  CHECK((full.torque_B - kJetTorque * kAcAxis).norm() < 1e-9);
+}
+
+// Both jets of a couple disabled: that sign does not fire; the other does; a new mask applies
+// at the next select, and reset() keeps it.
+TEST(Selection, ACoupleWithBothJetsDisabledDoesNotFire) {
+  JetSelector s = configured();
+  s.enable(without({jet('B', 2), jet('D', 1)}));
+  s.reset();
+  CHECK(s.enabled() == without({jet('B', 2), jet('D', 1)}));
+  LONGS_EQUAL(0, selectOnce(s, controlDemand(0.0, 0.0, 900.0)).jets_on);
+  LONGS_EQUAL(2, selectOnce(s, controlDemand(0.0, 0.0, -900.0)).jets_on);
+  s.enable(acs::kAllJets);
+  const JetSelection out = selectOnce(s, controlDemand(0.0, 0.0, 900.0));
+  CHECK(out.on_ticks[static_cast<std::size_t>(jet('B', 2))] > 0);
+  CHECK(out.on_ticks[static_cast<std::size_t>(jet('D', 1))] > 0);
+}
+
+// No disabled jet ever fires, whatever the mask and the demand.
+TEST(Selection, NoDisabledJetFires) {
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> torque(-2500.0, 2500.0);
+  std::uniform_int_distribution<int> mask(0, 0xFFFF);
+  JetSelector s = configured();
+  for (int i = 0; i < 2000; ++i) {
+    const auto enabled = static_cast<acs::JetMask>(mask(rng));
+    s.enable(enabled);
+    const JetSelection out = selectOnce(s, Vec3(torque(rng), torque(rng), torque(rng)));
+    for (std::size_t j = 0; j < out.on_ticks.size(); ++j) {
+      const std::uint16_t t = out.on_ticks[j];
+      CHECK(((enabled >> j) & 1U) != 0U || t == 0);
+      CHECK(t == 0 || (t >= rcs::kMinOnTicks && t <= rcs::kTicksPerPeriod));
     }
   }
 }

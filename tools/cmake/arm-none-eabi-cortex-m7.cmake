@@ -39,6 +39,11 @@ set(ACS_CORTEX_M7_ARCH_FLAGS "-mcpu=cortex-m7 -mfpu=fpv5-d16 -mfloat-abi=hard -m
 # fused multiply-add contraction, so the target rounds exactly as the C++ source says.
 set(_acs_common "${ACS_CORTEX_M7_ARCH_FLAGS} -ffunction-sections -fdata-sections -ffp-contract=off")
 
+# Release at -O2, not CMake's -O3 (which it appends to any _INIT flags, so the cache is
+# seeded instead): the flight library's .text is 3.4 KiB smaller (tools/target-report) and
+# the PIL comparison with the host unchanged. A value given on the command line still wins.
+set(CMAKE_C_FLAGS_RELEASE "-O2 -DNDEBUG" CACHE STRING "Flags of Release builds")
+set(CMAKE_CXX_FLAGS_RELEASE "-O2 -DNDEBUG" CACHE STRING "Flags of Release builds")
 set(CMAKE_C_FLAGS_INIT "${_acs_common}")
 set(CMAKE_CXX_FLAGS_INIT "${_acs_common} -fno-exceptions -fno-rtti -fno-threadsafe-statics")
 set(CMAKE_ASM_FLAGS_INIT "${ACS_CORTEX_M7_ARCH_FLAGS}")

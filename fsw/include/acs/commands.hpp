@@ -33,17 +33,26 @@ struct CommandContext {
   bool attitude_valid = false;           //!< the latest input gave a valid attitude
   bool has_target = false;               //!< a target is in force
   ControllerConfig controller{};         //!< the law's configuration in force
+  bool has_jets = false;                 //!< the vehicle fires jets (csm)
 };
 
 //! What an accepted command asks of the component, already validated.
 struct CommandAction {
-  enum class Kind : std::uint8_t { None, SetMode, SlewTo, SetController, ClearCounters };
+  enum class Kind : std::uint8_t {
+    None,
+    SetMode,
+    SlewTo,
+    SetController,
+    ClearCounters,
+    SetJetEnable
+  };
   Kind kind = Kind::None;
   ModeEvent event = ModeEvent::SetStandby;  //!< SetMode, SlewTo: its row of the mode table
   Quat q_ND = Quat::Identity();             //!< SlewTo: the target attitude, unit
   double slew_rate = 0.0;                   //!< [rad/s] SlewTo: peak rate
   double slew_accel = 0.0;                  //!< [rad/s²] SlewTo: peak acceleration
-  ControllerConfig controller{};  //!< SetController: the whole new configuration of the law
+  ControllerConfig controller{};   //!< SetController: the whole new configuration of the law
+  std::uint16_t jets_enabled = 0;  //!< SetJetEnable: bit j, jet j may fire
 };
 
 struct CommandResult {

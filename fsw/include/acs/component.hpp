@@ -61,6 +61,13 @@ struct ComponentLimits {
   static constexpr std::size_t kCommandsPerStep = 8;  //!< ground commands applied per step
 };
 
+//! What a step's accepted commands ask of the vehicle itself.
+struct VehicleRequest {
+  bool clear_counters = false;  //!< CLEAR_COUNTERS: its own counters too
+  bool set_jets = false;        //!< SET_JET_ENABLE: the jets it may fire are jets_enabled
+  JetMask jets_enabled = kAllJets;
+};
+
 //! What one sample tells the law: the attitude and rate it acts on, and when.
 struct Estimate {
   std::uint64_t step = 0;
@@ -122,6 +129,9 @@ class IdealVehicle {
                        EventLog& /*events*/) {}
   static void clearCounters(Telemetry& /*telemetry*/) {}
   static void countFirings(Telemetry& /*telemetry*/) {}
+  //! No jets: SET_JET_ENABLE is refused.
+  static constexpr bool kHasJets = false;
+  static void enableJets(JetMask /*enabled*/) {}
 };
 
 //! What the component does the same for every vehicle, compiled once: validation of the
@@ -147,10 +157,10 @@ class ComponentCore {
   //! Opens a step (stamped with the sample's run and step when one came); returns the
   //! previous step's fault bits.
   std::uint32_t beginStep(bool has_sample, std::uint32_t run, std::uint64_t step);
-  //! Applies up to kCommandsPerStep ground commands, each answered once; true when one was an
-  //! accepted CLEAR_COUNTERS (the vehicle then clears its own).
-  bool applyCommands(const CommandIn* commands, std::size_t count, Responses& responses,
-                     std::size_t& response_count);
+  //! Applies up to kCommandsPerStep ground commands, each answered once (SET_JET_ENABLE
+  //! refused unless the vehicle has jets); what the accepted ones ask of the vehicle.
+  VehicleRequest applyCommands(const CommandIn* commands, std::size_t count, bool has_jets,
+                               Responses& responses, std::size_t& response_count);
   //! No sample this period: counted as stale.
   Input missing();
   //! True (counted, an event) when a sample's step is not newer than the last accepted one.
@@ -177,8 +187,9 @@ class ComponentCore {
   EventLog& events() { return events_; }
 
  private:
-  //! True for an accepted CLEAR_COUNTERS.
-  bool apply(const CommandIn& command, Responses& responses, std::size_t& response_count);
+  //! One command answered; what it asks of the vehicle added to `request`.
+  void apply(const CommandIn& command, bool has_jets, Responses& responses,
+             std::size_t& response_count, VehicleRequest& request);
   void applyAction(const CommandAction& action);
   //! The mode table's rule for `event` in the state in force: its action done, its state taken.
   void transition(ModeEvent event, ModeCause cause);

@@ -55,6 +55,9 @@ class CsmVehicle {
   void rejected(StateRejectReason reason, const Estimate& last_valid, EventLog& events);
   //! CLEAR_COUNTERS: jet_firings back to zero.
   static void clearCounters(Telemetry& telemetry) { telemetry.jet_firings = 0; }
+  //! SET_JET_ENABLE: the jets the selection may fire from this step on (all, after reset()).
+  static constexpr bool kHasJets = true;
+  void enableJets(JetMask enabled) { selector_.enable(enabled); }
   //! jets_on of this period and jet_firings += the jets that started in it, for the command
   //! last made.
   void countFirings(Telemetry& telemetry) const;

@@ -44,6 +44,7 @@ inline constexpr Range kSlewRate{0.0, CommandLimits::kMaxSlewRate, true, false};
 inline constexpr Range kSlewAccel{0.0, CommandLimits::kMaxSlewAccel, true, false};
 inline constexpr Range kGain{0.0, kMaxGain, true, false};
 inline constexpr Range kTorqueLimit{0.0, kUnbounded, true, false};
+inline constexpr Range kJetMaskRange{0.0, 65535.0, false, true};  //!< one bit per jet
 
 // ---- Commands -------------------------------------------------------------------------------
 
@@ -83,6 +84,7 @@ constexpr bool isOpcode(std::uint16_t raw) {
     case Opcode::SetGains:
     case Opcode::SetTorqueLimit:
     case Opcode::ClearCounters:
+    case Opcode::SetJetEnable:
       return true;
   }
   return false;

@@ -116,7 +116,13 @@
     "and commands_rejected; this command then counts as accepted",                              \
     "not configured",                                                                           \
     nullptr,                                                                                    \
-    ())
+    ())                                                                                         \
+  C(SetJetEnable, "SET_JET_ENABLE",                                                             \
+    "sets the jets the csm jet selection may fire from this step on (the quad switches); a "   \
+    "couple with a disabled jet is replaced as fsw/README.md says; a new run enables all",      \
+    "not configured; not the csm vehicle",                                                      \
+    nullptr,                                                                                    \
+    (A("mask", "", kJetMaskRange, nullptr, "bit j enables jet j: A1 = bit 0 … D4 = bit 15")))
 
 // ---- Telemetry channels, in the order of the Telemetry fields --------------------------------
 #define ACS_DICTIONARY_CHANNELS(T)                                                              \

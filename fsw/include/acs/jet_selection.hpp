@@ -13,6 +13,9 @@ namespace acs {
 
 using OnTicks = std::array<std::uint16_t, rcs::kJets>;  //!< [0.625 ms] A1 … D4
 using JetTorques = std::array<Vec3, rcs::kJets>;        //!< [N·m] r_j × F_j of each jet, in B
+using JetMask = std::uint16_t;                          //!< bit j: jet j (rcs::jetIndex) may fire
+constexpr JetMask kAllJets = 0xFFFFU;
+static_assert(rcs::kJets == 16, "a JetMask holds one bit per jet");
 
 //! Two jets of opposite quads whose forces cancel: fired together, for the same ticks.
 struct Couple {
@@ -111,12 +114,19 @@ class JetSelector {
   //! Drops the remainders and the memory of the last period's firings.
   void reset();
 
+  //! The jets the selection may fire from the next select() on (fsw/README.md, "Jet
+  //! selection"); kept through reset() and configure().
+  void enable(JetMask enabled) { enabled_ = enabled; }
+  JetMask enabled() const { return enabled_; }
+
   const Vec3& authority_B() const { return authority_B_; }      //!< [N·m] pureAxisAuthority
   const JetTorques& jetTorques_B() const { return torque_B_; }  //!< [N·m] of the table taken
 
  private:
   //! On-ticks of control axis k for a demand of d ticks (signed), updating its remainder.
   std::int32_t modulate(int k, double demand_ticks);
+  //! Fires control axis k's couple of the sign of `ticks` with the jets enabled.
+  void fire(int k, std::int32_t ticks, OnTicks& on_ticks) const;
 
   bool configured_ = false;
   JetSelectionConfig config_{};
@@ -127,6 +137,7 @@ class JetSelector {
   Vec3 authority_B_ = Vec3::Zero();
   Vec3 remainder_ = Vec3::Zero();  //!< [ticks] per control axis, |r| < 23
   OnTicks last_ticks_{};
+  JetMask enabled_ = kAllJets;
 };
 
 }  // namespace acs

@@ -74,6 +74,7 @@ enum class Opcode : std::uint16_t {
   SetGains = 3,        //!< args[0]: k_q, args[1]: k_w
   SetTorqueLimit = 4,  //!< args[0..2]: per-axis limit [N·m]; all zero: no limit
   ClearCounters = 5,   //!< no arguments
+  SetJetEnable = 6,    //!< args[0]: the enabled jets, bit j jet j (A1 … D4)
 };
 constexpr int kCommandArgs = 6;
 
