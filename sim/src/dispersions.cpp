@@ -65,6 +65,32 @@ InertiaDraw drawInertia(const Mat3& J_nominal_B, const InertiaScatter& scatter, 
   return d;
 }
 
+namespace {
+std::optional<JetFailure> drawFailure(double probability, SplitMix64 rng, double slew_s) {
+  const double fails = rng.uniform();
+  const double jet = rng.uniform();
+  const double when = rng.uniform();
+  if (!(fails < probability)) {
+    return std::nullopt;
+  }
+  return JetFailure{static_cast<int>(jet * rcs::kJets), when * slew_s};
+}
+}  // namespace
+
+JetFailures drawFailures(const FailureDesign& design, std::uint64_t seed, std::uint64_t index,
+                         double slew_s) {
+  JetFailures f = design.fixed;
+  if (design.off_probability > 0.0) {
+    f.off =
+        drawFailure(design.off_probability, sampleStream(seed, index, DrawFamily::FailOff), slew_s);
+  }
+  if (design.on_probability > 0.0) {
+    f.on =
+        drawFailure(design.on_probability, sampleStream(seed, index, DrawFamily::FailOn), slew_s);
+  }
+  return f;
+}
+
 std::uint64_t SweepDesign::count() const {
   return grid_divisions > 0 ? gridCount(grid_divisions) : random_count;
 }

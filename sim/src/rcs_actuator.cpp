@@ -90,7 +90,18 @@ void RcsActuator::fire(const JetCommand& command, RigidBodyPlant& body) const {
   }
 }
 
-JetPeriod RcsActuator::apply(const JetCommand& command, RigidBodyPlant& body) {
+ForcedJets forcedAt(const JetFailures& failures, double t_s) {
+  const auto active = [t_s](const std::optional<JetFailure>& f) {
+    return f.has_value() && t_s >= f->from_s - kFailureTimeTolerance_s;
+  };
+  ForcedJets forced;
+  forced.off = active(failures.off) ? bit(static_cast<std::size_t>(failures.off->jet)) : 0;
+  forced.on = active(failures.on) ? bit(static_cast<std::size_t>(failures.on->jet)) : 0;
+  return forced;
+}
+
+JetPeriod RcsActuator::apply(const JetCommand& command, RigidBodyPlant& body,
+                             const ForcedJets& forced) {
   const int bad_jet = firstBadJet(command);
   if (bad_jet != kNoBadJet) {
     // A partial firing would not be the couples the DAP meant: fire nothing, let time run.
@@ -100,8 +111,14 @@ JetPeriod RcsActuator::apply(const JetCommand& command, RigidBodyPlant& body) {
     refused.bad_jet = bad_jet;
     return refused;
   }
-  JetPeriod period = account(command);
-  fire(command, body);
+  JetCommand fired = command;
+  for (std::size_t j = 0; j < fired.on_ticks.size(); ++j) {
+    fired.on_ticks[j] = (forced.on & bit(j)) != 0    ? rcs::kTicksPerPeriod
+                        : (forced.off & bit(j)) != 0 ? 0
+                                                     : fired.on_ticks[j];
+  }
+  JetPeriod period = account(fired);
+  fire(fired, body);
   return period;
 }
 

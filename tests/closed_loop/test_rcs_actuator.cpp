@@ -336,3 +336,65 @@ TEST(RcsActuator, ThePlantNamesARefusedCommand) {
   CHECK(runaway.diverged());
   STRCMP_CONTAINS("the plant diverged", runaway.divergence().c_str());
 }
+
+// A failure takes effect from the first period starting at or after its time, and lasts.
+TEST(RcsActuator, AFailureActsFromThePeriodThatStartsAtItsTime) {
+  sim::JetFailures f;
+  f.off = sim::JetFailure{rcs::jetIndex(kA, 1), 30.0};
+  f.on = sim::JetFailure{rcs::jetIndex(kB, 3), 0.2};
+  UNSIGNED_LONGS_EQUAL(0, sim::forcedAt(f, 29.9).off);
+  UNSIGNED_LONGS_EQUAL(1U << 0, sim::forcedAt(f, 300 * kH).off);  // 30.000000000000004
+  UNSIGNED_LONGS_EQUAL(1U << 0, sim::forcedAt(f, 299.99999999999 * kH).off);
+  UNSIGNED_LONGS_EQUAL(0, sim::forcedAt(f, 0.1).on);
+  UNSIGNED_LONGS_EQUAL(1U << rcs::jetIndex(kB, 3), sim::forcedAt(f, 2 * kH).on);
+  UNSIGNED_LONGS_EQUAL(1U << rcs::jetIndex(kB, 3), sim::forcedAt(f, 1000.0).on);
+  UNSIGNED_LONGS_EQUAL(0, sim::forcedAt(sim::JetFailures{}, 1000.0).on);
+}
+
+// Forced jets override the command: a failed-off jet of a couple leaves its partner's torque,
+// a failed-on jet fires the whole period: the body follows the adaptive truth of those two
+// jets' torque, and the propellant and starts are those of the jets that fired.
+TEST(RcsActuator, ForcedJetsOverrideTheCommand) {
+  const Mat3 J = inertiaFull();
+  const int a1 = rcs::jetIndex(kA, 1);
+  const int c2 = rcs::jetIndex(kC, 2);
+  const int b3 = rcs::jetIndex(kB, 3);
+  RigidBodyPlant body(J);
+  RcsActuator rcs;
+  sim::ForcedJets forced;
+  forced.off = static_cast<std::uint16_t>(1U << a1);
+  forced.on = static_cast<std::uint16_t>(1U << b3);
+  const JetPeriod p = rcs.apply(command({{a1, 160}, {c2, 160}}), body, forced);
+  const Vec3 torque = jetTorque(c2) + jetTorque(b3);
+  const test::State7 truth = truthPeriod(toState7(RigidBodyState{}), {{160, torque}});
+  CHECK_AT_MOST((body.state().omega_BN_B - test::rateOf(truth)).norm(), 1e-15);
+  CHECK_AT_MOST(angleBetween(body.state().q_NB, test::attitudeOf(truth)), 1e-14);
+  CHECK_CLOSE(torque, p.torque_avg_B, 1e-9);
+  DOUBLES_EQUAL(2 * kH * 444.8 / (290.0 * 9.80665), p.propellant_kg, 1e-15);
+  LONGS_EQUAL(2, p.starts);
+  UNSIGNED_LONGS_EQUAL((1U << c2) | (1U << b3), p.on_mask);
+  // A bad command is still refused whole, failed-on jet included: nothing fires.
+  RigidBodyPlant coasting(J);
+  const JetPeriod refused = rcs.apply(command({{a1, 5}}), coasting, forced);
+  LONGS_EQUAL(a1, refused.bad_jet);
+  CHECK(coasting.state().omega_BN_B == Vec3::Zero());
+}
+
+// The plant with a failed-on jet from 0.5 s: its propellant is the jet's flow from then on,
+// with no command at all, and its torque turns the body.
+TEST(RcsActuator, ThePlantFiresAFailedOnJetFromItsTime) {
+  sim::JetFailures f;
+  f.on = sim::JetFailure{rcs::jetIndex(kD, 4), 0.5};
+  sim::CsmPlant plant = sim::trialPlant<sim::CsmPlant>(Euler321{0.0, 0.0, 0.0}, f);
+  for (std::uint64_t k = 0; k < 10; ++k) {
+    plant.sense(1, k, static_cast<double>(k) * kH);
+    plant.actuate(JetCommand{}, kH);
+  }
+  DOUBLES_EQUAL(5 * kH * 444.8 / (290.0 * 9.80665), plant.metrics().propellant_kg, 1e-14);
+  UNSIGNED_LONGS_EQUAL(1, plant.metrics().firings);
+  const Vec3 torque = jetTorque(rcs::jetIndex(kD, 4));
+  const test::State7 truth =
+      truthPeriod(toState7(RigidBodyState{}),
+                  {{160, torque}, {160, torque}, {160, torque}, {160, torque}, {160, torque}});
+  CHECK_AT_MOST((plant.body().state().omega_BN_B - test::rateOf(truth)).norm(), 1e-14);
+}

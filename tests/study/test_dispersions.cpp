@@ -273,6 +273,48 @@ TEST(Dispersions, EachQuantityHasItsOwnStream) {
   CHECK(first(1, 0, sim::DrawFamily::Inertia) != first(2, 0, sim::DrawFamily::Inertia));
 }
 
+// A drawn failure is the three uniforms of its own stream read as sim/README.md says; p = 0
+// never fails, p = 1 always; the jets come out uniform (16 cells, a chi-square bound) and the
+// times inside the slew; a fixed failure stands where its kind is not drawn.
+TEST(Dispersions, FailuresAreDrawnFromTheirOwnStreams) {
+  sim::FailureDesign design;
+  design.fixed.off = sim::JetFailure{3, 7.0};
+  design.on_probability = 0.5;
+  constexpr double kSlew = 250.0;
+  std::vector<int> count(16, 0);
+  int failed = 0;
+  for (std::uint64_t i = 0; i < kDraws; ++i) {
+    const sim::JetFailures f = sim::drawFailures(design, 11, i, kSlew);
+    CHECK(f.off.has_value() && f.off->jet == 3 && f.off->from_s == 7.0);
+    SplitMix64 rng = sim::sampleStream(11, i, sim::DrawFamily::FailOn);
+    const double u0 = rng.uniform();
+    const double u1 = rng.uniform();
+    const double u2 = rng.uniform();
+    CHECK(f.on.has_value() == (u0 < 0.5));
+    if (f.on) {
+      LONGS_EQUAL(static_cast<int>(std::floor(16.0 * u1)), f.on->jet);
+      DOUBLES_EQUAL(u2 * kSlew, f.on->from_s, 0.0);
+      CHECK(f.on->from_s >= 0.0 && f.on->from_s < kSlew);
+      ++count[static_cast<std::size_t>(f.on->jet)];
+      ++failed;
+    }
+  }
+  DOUBLES_EQUAL(0.5, static_cast<double>(failed) / kDraws, 0.02);  // 5.7σ
+  double chi2 = 0.0;
+  const double expected = failed / 16.0;
+  for (int c : count) {
+    chi2 += (c - expected) * (c - expected) / expected;
+  }
+  CHECK(chi2 < 45.0);  // 15 degrees of freedom: P(χ² > 45) ≈ 7e-5
+  design.off_probability = 1.0;
+  design.on_probability = 0.0;
+  for (std::uint64_t i = 0; i < 100; ++i) {
+    const sim::JetFailures f = sim::drawFailures(design, 11, i, kSlew);
+    CHECK(f.off.has_value() && !f.on.has_value());
+  }
+  CHECK_FALSE(sim::drawFailures(sim::FailureDesign{}, 11, 0, kSlew).any());
+}
+
 TEST(Dispersions, PlainSweepsListNoDrawnColumns) {
   sim::Dispersions d;
   d.rate_rad_s = 0.1;  // a plain sweep may start spinning at a fixed magnitude

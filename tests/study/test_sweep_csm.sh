@@ -3,7 +3,8 @@
 #   samples — sweep.csv's csm columns; each window its slew plus the settling time; --jobs 1
 #             and 2 byte-identical; --sample i equal to row i and its trials as long as the
 #             window; a row equal to acs-trials --vehicle csm on the same target, window and
-#             platform; the flags that do not apply to the csm refused in one line;
+#             platform, with fixed failed jets too; drawn failures in their columns, with
+#             --jobs and --sample; the flags that do not apply to the csm refused in one line;
 #   mpi     — mpirun -np 1, 2 and 3 byte-identical to --jobs 1 (real OpenMPI, oversubscribed).
 #   test_sweep_csm.sh samples|mpi ACS_SWEEP ACS_TRIALS
 set -euo pipefail
@@ -85,6 +86,29 @@ agree() {
 agree nominal
 agree realigned --platform-euler-deg -40,10,26
 cmp -s "$out/nominal/sweep.csv" "$out/realigned/sweep.csv" && fail "--platform-euler-deg changed nothing"
+# A fixed failed jet is the plant's in the sweep as in acs-trials, and changes the flight.
+agree failed --fail-off A1@20 --fail-on B3@40
+cut -d, -f1-22 "$out/failed/sweep.csv" | tail -n +2 | cmp -s - <(tail -n +2 "$out/nominal/sweep.csv") &&
+  fail "--fail-off and --fail-on changed nothing"
+
+# Drawn failures: their four columns, each empty or a jet A1-D4 failed from a time inside the
+# slew (angle / rate + rate / acceleration); --jobs and --sample as for the targets.
+fflags=("${flags[@]}" --fail-off-prob 0.5 --fail-on-prob 0.5)
+"$bin" "${fflags[@]}" --jobs 1 --out "$out/f1" >/dev/null
+fcsv=$out/f1/sweep.csv
+[ "$(head -1 "$fcsv" | cut -d, -f23-)" = "fail_off_jet,fail_off_s,fail_on_jet,fail_on_s" ] ||
+  fail "bad failure columns: $(head -1 "$fcsv")"
+awk -F, -v r="$rate" -v a="$accel" '
+  function bad(jet, t) { return jet == "" ? t != "" : jet !~ /^[ABCD][1-4]$/ || t < 0 || t > $10 / r + r / a }
+  NR > 1 && (NF != 26 || bad($23, $24) || bad($25, $26)) { exit 1 }' "$fcsv" ||
+  fail "a failure column is not empty or a jet failed inside its slew"
+awk -F, 'NR > 1 && ($23 != "" || $25 != "") { n++ } END { exit !n }' "$fcsv" ||
+  fail "no sample drew a failure at probability 0.5"
+"$bin" "${fflags[@]}" --jobs 2 --out "$out/f2" >/dev/null
+cmp "$fcsv" "$out/f2/sweep.csv" || fail "failures: --jobs 1 and 2 differ"
+"$bin" "${fflags[@]}" --sample 5 --out "$out/fs5" >/dev/null
+[ "$(grep "^5," "$fcsv")" = "$(tail -n +2 "$out/fs5/sweep.csv")" ] ||
+  fail "failures: --sample 5 does not reproduce its rows"
 
 # What the csm sweep does not take, and what it bounds as acs-trials does.
 check_bad "^acs-sweep: --duration does not apply to --vehicle csm: each sample's window is its slew" \
@@ -100,4 +124,9 @@ check_bad "^acs-sweep: --slew-rate-deg-s 5 is above 2, the fastest csm slew" --v
 check_bad "^acs-sweep: --platform-euler-deg needs --vehicle csm" --platform-euler-deg 0,10,0
 check_bad "platform-euler-deg: .*0,95,0" --vehicle csm --platform-euler-deg 0,95,0
 check_bad "vehicle: 'lm' is not one of ideal|csm" --vehicle lm
+check_bad "^acs-sweep: --fail-off-prob needs --vehicle csm" --fail-off-prob 0.5
+check_bad "^acs-sweep: --fail-on needs --vehicle csm" --fail-on A1@3
+check_bad "^acs-sweep: --fail-off excludes --fail-off-prob" --vehicle csm --fail-off A1@3 --fail-off-prob 0.5
+check_bad "fail-on-prob: .*1.5" --vehicle csm --fail-on-prob 1.5
+check_bad "fail-on: 'E1@3' is not JET@T" --vehicle csm --fail-on E1@3
 echo "acs-sweep --vehicle csm: all checks passed"

@@ -209,7 +209,8 @@ tools::TrialListResult runTrials(const Options& o, bus::DdsLinkOf<Vehicle>& link
                         o.controller.component({}).controller,
                         std::random_device{}() & 0x7fffffffU,
                         o.out,
-                        o.controller.platform_321};
+                        o.controller.platform_321,
+                        o.trials.failures};
   list.controller.error = o.controller.errorKinds().front();
   for (unsigned i = 0; i < o.repeat; ++i) {
     const std::vector<sim::RunSpec> selected = o.trials.runs(o.trials_given);

@@ -116,7 +116,7 @@ Written runConfiguration(const Options& o, const ComponentConfig& c) {
   }
   const fs::path dir = o.all_configs ? o.out / sim::configurationName(c.controller) : o.out;
   tools::TrialList list{o.trials.runs(o.trials_given), o.trials.timing(), c.controller, 1, {},
-                        o.controller.platform_321};
+                        o.controller.platform_321,     o.trials.failures};
   if (!o.out.empty()) {
     list.csv_dir = dir / sim::name(c.controller.error);
     if (std::string e = tools::makeOutputDir(list.csv_dir); !e.empty()) {

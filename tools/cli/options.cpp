@@ -11,6 +11,7 @@
 #include <regex>
 #include <set>
 #include <sstream>
+#include <string_view>
 
 #include "acs/csm_gains.hpp"
 #include "acs/dictionary_flight.hpp"
@@ -285,7 +286,17 @@ bool given(const CLI::App& app, const std::string& flag) {
 
 std::string applyVehicle(const CLI::App& app, ControllerFlags& c, TrialFlags* trials) {
   if (c.vehicle == VehicleChoice::Ideal) {
-    return given(app, "--platform-euler-deg") ? "--platform-euler-deg needs --vehicle csm" : "";
+    for (const char* flag : {"--platform-euler-deg", "--fail-off", "--fail-on"}) {
+      if (given(app, flag)) {
+        return std::string(flag) + " needs --vehicle csm";
+      }
+    }
+    return {};
+  }
+  if (trials != nullptr && trials->failures.off && trials->failures.on &&
+      trials->failures.off->jet == trials->failures.on->jet) {
+    return "--fail-off and --fail-on name the same jet " + jetName(trials->failures.on->jet) +
+           ": a jet fails one way";
   }
   if (given(app, "--gains")) {
     return "--gains does not apply to --vehicle csm: it flies the csm gain set (--kq, --kw "
@@ -379,8 +390,61 @@ CLI::Option* addTrialFlags(CLI::App& app, TrialFlags& f) {
                  "Ground commands to play in every run: a script of 'time opcode args' lines "
                  "(sim/README.md, \"Command scripts\")")
       ->check(nonEmptyPath());
+  addFailureFlags(app, f);
   addTimingFlags(app, f);
   return trials;
+}
+
+std::optional<int> parseJet(const std::string& name) {
+  const std::string_view quads(rcs::kQuadNames);
+  if (name.size() != 2 || quads.find(name[0]) == std::string_view::npos || name[1] < '1' ||
+      name[1] > '0' + rcs::kJetsPerQuad) {
+    return std::nullopt;
+  }
+  return rcs::jetIndex(static_cast<int>(quads.find(name[0])), name[1] - '0');
+}
+
+std::string jetName(int jet) {
+  return std::string(1, rcs::kQuadNames[jet / rcs::kJetsPerQuad]) +
+         std::to_string(jet % rcs::kJetsPerQuad + 1);
+}
+
+namespace {
+//! JET@T: a jet name and a time [s], finite and not negative.
+std::optional<sim::JetFailure> parseFailure(const std::string& text) {
+  const std::size_t at = text.find('@');
+  if (at == std::string::npos) {
+    return std::nullopt;
+  }
+  const std::optional<int> jet = parseJet(text.substr(0, at));
+  const std::optional<double> t = decimalNumber(text.substr(at + 1));
+  if (!jet || !t || *t < 0.0) {
+    return std::nullopt;
+  }
+  return sim::JetFailure{*jet, *t};
+}
+
+void addFailureFlag(CLI::App& app, const std::string& flag, std::optional<sim::JetFailure>& target,
+                    const std::string& help) {
+  app.add_option_function<std::string>(
+         flag, [&target](const std::string& v) { target = parseFailure(v); }, help)
+      ->check(CLI::Validator(
+          [](std::string& v) {
+            return parseFailure(v) ? std::string()
+                                   : "'" + v +
+                                         "' is not JET@T: a jet A1 ... D4 (quads A-D, jets "
+                                         "1-4), then a time T >= 0 s, e.g. B3@40";
+          },
+          "JET@T"));
+}
+}  // namespace
+
+void addFailureFlags(CLI::App& app, TrialFlags& f) {
+  addFailureFlag(app, "--fail-off", f.failures.off,
+                 "csm: the plant's jet JET never fires from T s on (JET@T, e.g. A1@30)");
+  addFailureFlag(app, "--fail-on", f.failures.on,
+                 "csm: the plant's jet JET fires every whole period from T s on, whatever the "
+                 "FSW commands (JET@T, e.g. B3@40)");
 }
 
 CLI::Option* addTimingFlags(CLI::App& app, TrialFlags& f) {

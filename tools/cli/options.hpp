@@ -10,6 +10,7 @@
 
 #include "acs/bus/run_mode.hpp"
 #include "acs/component.hpp"
+#include "acs/sim/rcs_actuator.hpp"
 #include "acs/sim/scenario.hpp"
 
 namespace acs::tools {
@@ -60,6 +61,7 @@ struct TrialFlags {
   double rate_hz = 50.0;
   std::string commands_file;                 //!< --commands: ground's script, played every run
   std::vector<sim::ScriptedCommand> script;  //!< read by loadScript()
+  sim::JetFailures failures;                 //!< csm: the plant's failed jets, in every run
 
   //! Reads --commands for the control rate; "" or the one-line error (FILE:LINE: reason).
   std::string loadScript();
@@ -72,6 +74,15 @@ struct TrialFlags {
 
 //! --trials, --target-euler-deg and the timing flags; returns --trials.
 CLI::Option* addTrialFlags(CLI::App& app, TrialFlags& flags);
+
+//! --fail-off JET@T and --fail-on JET@T (csm: a jet failed off or on from T s).
+void addFailureFlags(CLI::App& app, TrialFlags& flags);
+
+//! Jet `name` (A1 … D4) as rcs::jetIndex, or none.
+std::optional<int> parseJet(const std::string& name);
+
+//! The name (A1 … D4) of jet index j.
+std::string jetName(int jet);
 
 //! --duration, --rate; returns --duration.
 CLI::Option* addTimingFlags(CLI::App& app, TrialFlags& flags);

@@ -265,12 +265,24 @@ struct SweepFlags {
   CLI::Option* file = nullptr;
   CLI::Option* duration = nullptr;
   std::vector<CLI::Option*> dispersions;
+  double fail_off_prob = 0.0;
+  double fail_on_prob = 0.0;
 };
 
 void addSweepFlags(CLI::App& app, SweepFlags& f, SweepRequest& request) {
   addVehicleFlags(app, f.controller);
   addControllerFlags(app, f.controller, true);
   f.duration = addTimingFlags(app, f.trial);  // the targets come from the sampler
+  addFailureFlags(app, f.trial);
+  app.add_option("--fail-off-prob", f.fail_off_prob,
+                 "csm: each sample fails one jet off with this probability, the jet and the "
+                 "time (in its slew) drawn from the sample's own stream")
+      ->check(tools::numberIn(0.0, 1.0, true))
+      ->excludes("--fail-off");
+  app.add_option("--fail-on-prob", f.fail_on_prob,
+                 "csm: each sample fails one jet on with this probability, drawn likewise")
+      ->check(tools::numberIn(0.0, 1.0, true))
+      ->excludes("--fail-on");
   CLI::Option* samples =
       app.add_option("--samples", f.sample_count, "Random targets, uniform on SO(3)")
           ->check(tools::wholeNumberIn(1, 100000000))
@@ -355,6 +367,11 @@ std::string checkSweep(const CLI::App& app, SweepFlags& f, SweepRequest& request
   if (std::string e = applyVehicle(app, f.controller, &f.trial); !e.empty()) {
     return e;
   }
+  for (const char* flag : {"--fail-off-prob", "--fail-on-prob"}) {
+    if (!csm && app.count(flag) > 0) {
+      return std::string(flag) + " needs --vehicle csm";
+    }
+  }
   if (std::string e = f.trial.timingError(); !e.empty()) {
     return e;
   }
@@ -385,6 +402,7 @@ std::string checkSweep(const CLI::App& app, SweepFlags& f, SweepRequest& request
   plan.timing = f.trial.timing();
   plan.csm = csm;
   plan.platform_321 = f.controller.platform_321;
+  plan.failures = sim::FailureDesign{f.trial.failures, f.fail_off_prob, f.fail_on_prob};
   plan.design.grid_divisions = f.grid->count() > 0 ? static_cast<int>(std::lround(divisions)) : 0;
   plan.design.random_count = f.sample_count;
   plan.design.dispersions = f.dispersion.dispersions();

@@ -8,6 +8,7 @@
 #include "acs/sim/summary.hpp"
 #include "acs/sim/trial_csv.hpp"
 #include "acs/so3.hpp"
+#include "options.hpp"
 
 namespace acs::tools {
 
@@ -26,6 +27,14 @@ void writeAll(std::ostream& out, const double (&values)[N]) {
   }
 }
 
+void writeFailure(std::ostream& out, std::int32_t jet, double from_s) {
+  if (jet == kNoJet) {
+    out << ",,";
+  } else {
+    out << ',' << jetName(jet) << ',' << sim::exact(from_s);
+  }
+}
+
 }  // namespace
 
 bool converged(const sim::Metrics& m) {
@@ -36,7 +45,8 @@ SweepCsv::SweepCsv(std::ostream& out, const SweepPlan& plan)
     : out_(out),
       configs_(plan.configs),
       csm_(plan.csm),
-      drawn_(plan.design.dispersions.beyondTargets()) {
+      drawn_(plan.design.dispersions.beyondTargets()),
+      failures_(plan.failures.any()) {
   out_ << "sample,error,qdw,qdx,qdy,qdz,target_roll_deg,target_pitch_deg,target_yaw_deg,"
        << sim::metricsHeader() << ",converged";
   if (csm_) {
@@ -44,6 +54,9 @@ SweepCsv::SweepCsv(std::ostream& out, const SweepPlan& plan)
   }
   if (drawn_) {
     out_ << ",q0w,q0x,q0y,q0z,w0x,w0y,w0z,Jxx,Jyy,Jzz,Jxy,Jxz,Jyz,inertia_redraws";
+  }
+  if (failures_) {
+    out_ << ",fail_off_jet,fail_off_s,fail_on_jet,fail_on_s";
   }
   out_ << '\n';
 }
@@ -66,6 +79,10 @@ void SweepCsv::rows(const SampleRecord& r) {
       writeAll(out_, r.omega_BN_B_0);
       writeAll(out_, r.J_B);
       out_ << ',' << r.inertia_redraws;
+    }
+    if (failures_) {
+      writeFailure(out_, r.fail_off_jet, r.fail_off_s);
+      writeFailure(out_, r.fail_on_jet, r.fail_on_s);
     }
     out_ << '\n';
   }

@@ -21,7 +21,9 @@ bool converged(const sim::Metrics& m);
 //! sweep.csv: the header at construction, then a record's rows (one per error kind). For the
 //! csm, each row ends with duration_s and the csm's own columns (propellant_kg, firings,
 //! max_mga_deg, imu_lost_s); when the plan draws more than targets, with the sample's drawn
-//! plant: q0w…q0z, w0x…w0z [rad/s], Jxx, Jyy, Jzz, Jxy, Jxz, Jyz [kg·m²] and inertia_redraws.
+//! plant: q0w…q0z, w0x…w0z [rad/s], Jxx, Jyy, Jzz, Jxy, Jxz, Jyz [kg·m²] and inertia_redraws;
+//! when the plan fails jets, with fail_off_jet, fail_off_s, fail_on_jet, fail_on_s (a jet's
+//! name A1 … D4 and the time [s] from which it failed; both empty for none).
 class SweepCsv {
  public:
   SweepCsv(std::ostream& out, const SweepPlan& plan);
@@ -32,6 +34,7 @@ class SweepCsv {
   const std::vector<ComponentConfig>& configs_;
   bool csm_;
   bool drawn_;
+  bool failures_;
 };
 
 //! The convergence fraction per error kind over all samples, per initial-angle bin and near

@@ -17,7 +17,7 @@ struct SampleRunner::KindLoop {
   virtual ~KindLoop() = default;
   virtual sim::TrialResult fly(std::uint32_t run, const sim::RunSpec& spec,
                                const sim::Timing& timing, std::ostream* csv,
-                               const sim::SampleDraw& draw) = 0;
+                               const sim::SampleDraw& draw, const sim::JetFailures& failures) = 0;
 };
 
 namespace {
@@ -33,7 +33,8 @@ struct ComponentLoop : SampleRunner::KindLoop {
 struct IdealLoop final : ComponentLoop<AttitudeControlComponent> {
   using ComponentLoop::ComponentLoop;
   sim::TrialResult fly(std::uint32_t run, const sim::RunSpec& spec, const sim::Timing& timing,
-                       std::ostream* csv, const sim::SampleDraw& draw) override {
+                       std::ostream* csv, const sim::SampleDraw& draw,
+                       const sim::JetFailures& /*failures*/) override {
     return sim::runTrial(link, run, spec, timing, csv, draw.initial, draw.inertia.J_B);
   }
 };
@@ -43,8 +44,9 @@ struct CsmLoop final : ComponentLoop<CsmDapComponent> {
   CsmLoop(const ComponentConfig& config, const Euler321& platform_321)
       : ComponentLoop(config), platform_321_(platform_321) {}
   sim::TrialResult fly(std::uint32_t run, const sim::RunSpec& spec, const sim::Timing& timing,
-                       std::ostream* csv, const sim::SampleDraw&) override {
-    sim::CsmPlant plant = sim::trialPlant<sim::CsmPlant>(platform_321_);
+                       std::ostream* csv, const sim::SampleDraw& /*draw*/,
+                       const sim::JetFailures& failures) override {
+    sim::CsmPlant plant = sim::trialPlant<sim::CsmPlant>(platform_321_, failures);
     return sim::runTrial(link, plant, run, spec, timing, csv);
   }
 
@@ -101,6 +103,13 @@ void store(const sim::SampleDraw& draw, SampleRecord& r) {
   r.inertia_redraws = draw.inertia.redraws;
 }
 
+void store(const sim::JetFailures& f, SampleRecord& r) {
+  r.fail_off_jet = f.off ? f.off->jet : kNoJet;
+  r.fail_off_s = f.off ? f.off->from_s : 0.0;
+  r.fail_on_jet = f.on ? f.on->jet : kNoJet;
+  r.fail_on_s = f.on ? f.on->from_s : 0.0;
+}
+
 }  // namespace
 
 SampleRecord SampleRunner::run(std::uint64_t index,
@@ -117,9 +126,12 @@ SampleRecord SampleRunner::run(std::uint64_t index,
       "sample" + std::to_string(index + 1), toEuler321(draw.q_ND), draw.q_ND, {}};
   const sim::Timing window = windowOf(plan_, draw.q_ND);
   r.duration_s = window.duration_s;
+  const sim::JetFailures failures =
+      sim::drawFailures(plan_.failures, plan_.design.seed, index, window.duration_s - kCsmSettleS);
+  store(failures, r);
   for (std::size_t k = 0; k < loops_.size(); ++k) {
     const sim::TrialResult t =
-        loops_[k]->fly(static_cast<std::uint32_t>(index + 1), spec, window, csv[k], draw);
+        loops_[k]->fly(static_cast<std::uint32_t>(index + 1), spec, window, csv[k], draw, failures);
     r.metrics[k] = t.metrics;
     r.csm[k] = t.csm.value_or(sim::CsmMetrics{});
     if (!t.outcome.completed) {

@@ -24,6 +24,7 @@ struct SweepPlan {
   sim::SweepDesign design;
   bool csm = false;  //!< the csm vehicle (jets, IMU, DAP) at its platform alignment, from rest
   Euler321 platform_321{0.0, 0.0, 0.0};  //!< [rad] csm: the IMU's alignment q_NP
+  sim::FailureDesign failures;           //!< csm: the plant's failed jets
 };
 
 //! [s] The csm window's margin past its slew, for the DAP to settle.
@@ -33,6 +34,9 @@ constexpr double kCsmSettleS = 60.0;
 //! identity (angle / rate + rate / acceleration, which bounds the trapezoid and the triangle)
 //! plus kCsmSettleS, rounded up to the control period.
 sim::Timing windowOf(const SweepPlan& plan, const Quat& q_ND);
+
+//! sweep.csv's jet of a record: -1 for none.
+constexpr std::int32_t kNoJet = -1;
 
 constexpr std::size_t kMaxKinds = 2;
 
@@ -58,6 +62,10 @@ struct SampleRecord {
   double duration_s = 0.0;      //!< [s] the window of its trials
   sim::Metrics metrics[kMaxKinds] = {};
   sim::CsmMetrics csm[kMaxKinds] = {};  //!< the csm vehicle's own figures; zero for the ideal
+  std::int32_t fail_off_jet = kNoJet;   //!< csm: the failed-off jet (rcs::jetIndex), or none
+  double fail_off_s = 0.0;              //!< [s] from when
+  std::int32_t fail_on_jet = kNoJet;    //!< csm: the failed-on jet, or none
+  double fail_on_s = 0.0;               //!< [s] from when
 };
 static_assert(std::is_trivially_copyable_v<SampleRecord>, "records are sent as bytes");
 

@@ -26,6 +26,7 @@ struct TrialList {
   std::uint32_t first_run = 1;           //!< run numbers first_run, first_run + 1, …
   std::filesystem::path csv_dir;         //!< empty: no trial CSVs
   Euler321 platform_321{0.0, 0.0, 0.0};  //!< [rad] the CSM plant's IMU alignment
+  sim::JetFailures failures;             //!< the CSM plant's failed jets
 };
 
 struct TrialListResult {
@@ -76,7 +77,7 @@ TrialListResult runTrialList(Link& link, const TrialList& list, Done&& done, Pro
       }
     }
     StoppableLink<Link> stoppable(link);
-    Plant plant = sim::trialPlant<Plant>(list.platform_321);
+    Plant plant = sim::trialPlant<Plant>(list.platform_321, list.failures);
     const sim::TrialResult r = sim::runTrial(stoppable, plant, run++, spec, list.timing,
                                              csv ? &csv->stream() : nullptr, probe);
     if (!r.outcome.completed) {

@@ -27,9 +27,11 @@ class CsmPlant {
   using Command = JetCommand;
 
   CsmPlant(const Mat3& J_B, const RigidBodyState& initial, const Euler321& platform_321,
-           const rcs::JetTable& jets = rcs::nominalJets());
+           const rcs::JetTable& jets = rcs::nominalJets(), const JetFailures& failures = {});
 
+  //! The IMU now; the period that follows starts at t_s (for the failed jets).
   ImuSample sense(std::uint32_t run, std::uint64_t step, double t_s) {
+    t_s_ = t_s;
     return imu_.read(body_.state().q_NB, run, step, t_s);
   }
   //! Fires one DAP period; h must be the DAP period (the scenario's timing checks it).
@@ -53,6 +55,8 @@ class CsmPlant {
   RigidBodyPlant body_;
   Imu imu_;
   RcsActuator rcs_;
+  JetFailures failures_;
+  double t_s_ = 0.0;  //!< [s] the start of the period being sensed and actuated
   double propellant_kg_ = 0.0;
   std::uint64_t firings_ = 0;
   bool refused_ = false;             //!< a command was refused (a flight-software defect): diverged

@@ -7,6 +7,7 @@
 
 #include "acs/eigen.hpp"
 #include "acs/sim/plant.hpp"
+#include "acs/sim/rcs_actuator.hpp"
 #include "acs/sim/sampling.hpp"
 
 namespace acs::sim {
@@ -47,7 +48,13 @@ struct Dispersions {
 
 //! One stream per dispersed quantity in each sample, so that drawing one (or redrawing it, or
 //! adding a quantity) never moves another's draws. New quantities take the next numbers.
-enum class DrawFamily : std::uint64_t { Inertia = 1, InitialAttitude = 2, RateMagnitude = 3 };
+enum class DrawFamily : std::uint64_t {
+  Inertia = 1,
+  InitialAttitude = 2,
+  RateMagnitude = 3,
+  FailOff = 4,
+  FailOn = 5
+};
 
 //! Family f's stream for sample i: SplitMix64 seeded with mix64(mix64(mix64(seed) + i) + f).
 SplitMix64 sampleStream(std::uint64_t seed, std::uint64_t index, DrawFamily family);
@@ -78,6 +85,20 @@ struct SampleDraw {
   RigidBodyState initial;
   InertiaDraw inertia;
 };
+
+//! The csm plant's failed jets over a sweep: the same in every sample, or drawn per sample.
+struct FailureDesign {
+  JetFailures fixed;             //!< in every sample (a drawn kind replaces its fixed one)
+  double off_probability = 0.0;  //!< a sample has a failed-off jet with this probability
+  double on_probability = 0.0;   //!< and a failed-on jet with this one, independently
+
+  bool any() const { return fixed.any() || off_probability > 0.0 || on_probability > 0.0; }
+};
+
+//! Sample i's failed jets. A drawn kind takes three uniforms u₀, u₁, u₂ of its own stream
+//! (FailOff, FailOn): it fails when u₀ < p, jet ⌊16 u₁⌋, from u₂ · slew_s [s] on.
+JetFailures drawFailures(const FailureDesign& design, std::uint64_t seed, std::uint64_t index,
+                         double slew_s);
 
 //! A sweep's samples: random targets or a grid, a seed, and the dispersions.
 struct SweepDesign {

@@ -7,6 +7,7 @@
 
 #include <array>
 #include <cstdint>
+#include <optional>
 
 #include "acs/eigen.hpp"
 #include "acs/messages.hpp"
@@ -24,6 +25,33 @@ constexpr int kNoBadJet = -1;
 //! Index (A1 = 0 … D4 = 15) of the first jet whose on-time is neither 0 nor 23 … 160 ticks.
 int firstBadJet(const JetCommand& command);
 
+//! A jet failed from a time on (sim/README.md, "Failed jets"): from the first DAP period that
+//! starts at or after from_s.
+struct JetFailure {
+  int jet = 0;          //!< rcs::jetIndex, A1 = 0 … D4 = 15
+  double from_s = 0.0;  //!< [s] trial time
+};
+
+//! [s] A period starts "at" from_s within this (its start is k·h in floating point).
+constexpr double kFailureTimeTolerance_s = 1e-9;
+
+//! The plant's failed jets: one failed off (never fires) and one failed on (fires the whole
+//! of every period, whatever the command), each optional.
+struct JetFailures {
+  std::optional<JetFailure> off;
+  std::optional<JetFailure> on;
+  bool any() const { return off.has_value() || on.has_value(); }
+};
+
+//! Jets forced in one period, one bit each.
+struct ForcedJets {
+  std::uint16_t off = 0;
+  std::uint16_t on = 0;
+};
+
+//! The jets the failures force in the period that starts at t_s.
+ForcedJets forcedAt(const JetFailures& failures, double t_s);
+
 //! What one period's firing did.
 struct JetPeriod {
   int bad_jet = kNoBadJet;           //!< not kNoBadJet: the command was refused and nothing fired
@@ -39,8 +67,9 @@ class RcsActuator {
   explicit RcsActuator(const rcs::JetTable& jets = rcs::nominalJets());
 
   //! Fires one period's command and advances the body by one DAP period (160 ticks). A
-  //! command with a bad on-time is refused whole: no jet fires and the body coasts.
-  JetPeriod apply(const JetCommand& command, RigidBodyPlant& body);
+  //! command with a bad on-time is refused whole: no jet fires and the body coasts (the
+  //! forced jets too). Otherwise the forced jets override the command.
+  JetPeriod apply(const JetCommand& command, RigidBodyPlant& body, const ForcedJets& forced = {});
 
   //! A new run: no jet is firing.
   void reset() { firing_at_end_ = 0; }

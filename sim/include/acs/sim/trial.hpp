@@ -24,16 +24,16 @@ inline std::optional<CsmMetrics> csmMetricsOf(const IdealPlant&) { return std::n
 inline std::optional<CsmMetrics> csmMetricsOf(const CsmPlant& plant) { return plant.metrics(); }
 
 //! The plant vehicle of a study trial: the full inertia, at rest at the identity; the CSM's
-//! IMU aligned to platform_321 (the ideal vehicle has no platform).
+//! IMU aligned to platform_321 and its failed jets (the ideal vehicle has neither).
 template <class Plant>
-Plant trialPlant(const Euler321& platform_321);
+Plant trialPlant(const Euler321& platform_321, const JetFailures& failures = {});
 template <>
-inline IdealPlant trialPlant<IdealPlant>(const Euler321&) {
+inline IdealPlant trialPlant<IdealPlant>(const Euler321&, const JetFailures&) {
   return IdealPlant(inertiaFull());
 }
 template <>
-inline CsmPlant trialPlant<CsmPlant>(const Euler321& platform_321) {
-  return CsmPlant(inertiaFull(), RigidBodyState{}, platform_321);
+inline CsmPlant trialPlant<CsmPlant>(const Euler321& platform_321, const JetFailures& failures) {
+  return CsmPlant(inertiaFull(), RigidBodyState{}, platform_321, rcs::nominalJets(), failures);
 }
 
 //! A probe that looks at nothing.
