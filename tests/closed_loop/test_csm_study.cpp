@@ -3,13 +3,16 @@
 // targets on sim::CsmPlant, 300 s at 10 Hz, for both platform alignments; the IMU's loss at
 // gimbal lock and what the FSW does then; the rate estimator against its design bound;
 // determinism.
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <sstream>
 #include <string>
 #include <vector>
 
 #include "acs/csm_gains.hpp"
 #include "acs/csm_vehicle.hpp"
+#include "acs/rcs.hpp"
 #include "acs/sim/csm_study.hpp"
 #include "acs/sim/direct_link.hpp"
 #include "acs/sim/trial.hpp"
@@ -180,4 +183,53 @@ TEST(CsmStudy, DirectRunsAreDeterministic) {
     CHECK_TRUE(first.str() == second.str());
     CHECK_TRUE(first.str().find("nan") == std::string::npos);
   }
+}
+
+namespace {
+//! Trial 6 (the largest turn that keeps the IMU with P = N) on the manifold law with jet A1
+//! failed off from 0 s, the ground's script played; each command's on-time of A1 and the
+//! final geodesic error [deg].
+struct FailedOffRun {
+  std::vector<std::uint16_t> a1_ticks;
+  double final_error_deg = 0.0;
+};
+
+FailedOffRun flyWithA1FailedOff(const std::vector<sim::ScriptedCommand>& script) {
+  const sim::RunSpec spec = sim::studyTrials()[5];
+  CsmDapComponent dap;
+  CHECK_TRUE(dap.configure(csmConfig(ErrorKind::Manifold, kPlatformN)) == Status::Ok);
+  sim::DirectLink link(dap);
+  sim::JetFailures failures;
+  failures.off = sim::JetFailure{rcs::jetIndex(0, 1), 0.0};
+  sim::CsmPlant plant = sim::trialPlant<sim::CsmPlant>(kPlatformN, failures);
+  FailedOffRun run;
+  const sim::LoopOutcome outcome = sim::runClosedLoop(
+      link, plant, 1, sim::targetCommand(spec, 1), kTiming,
+      [&](const ImuSample&, const JetCommand& c) {
+        run.a1_ticks.push_back(c.on_ticks[static_cast<std::size_t>(rcs::jetIndex(0, 1))]);
+      },
+      script);
+  CHECK_TRUE(outcome.completed);
+  run.final_error_deg = angleBetween(plant.body().state().q_NB, spec.q_ND) * kDegPerRad;
+  return run;
+}
+}  // namespace
+
+// A jet failed off: the FSW that does not know still ends the slew, through the jet's couple
+// partner and the other axes' couples; told by SET_JET_ENABLE at step 0 it never commands the
+// jet again and ends the slew too.
+TEST(CsmStudy, AFailedOffJetStillLetsTheSlewEndToldOrNot) {
+  const FailedOffRun unaware = flyWithA1FailedOff({});
+  CHECK_TRUE(*std::max_element(unaware.a1_ticks.begin(), unaware.a1_ticks.end()) > 0);
+  CHECK_TRUE(unaware.final_error_deg < 0.1);
+
+  sim::ScriptedCommand disable;
+  disable.command.seq = 1;
+  disable.command.opcode = static_cast<std::uint16_t>(Opcode::SetJetEnable);
+  disable.command.args[0] = 0xFFFF - 1;  // every jet but A1 (bit 0)
+  const FailedOffRun told = flyWithA1FailedOff({disable});
+  for (const std::uint16_t ticks : told.a1_ticks) {
+    UNSIGNED_LONGS_EQUAL(0, ticks);
+  }
+  CHECK_TRUE(told.final_error_deg < 0.1);
 }
