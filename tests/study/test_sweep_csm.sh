@@ -91,6 +91,21 @@ agree failed --fail-off A1@20 --fail-on B3@40
 cut -d, -f1-22 "$out/failed/sweep.csv" | tail -n +2 | cmp -s - <(tail -n +2 "$out/nominal/sweep.csv") &&
   fail "--fail-off and --fail-on changed nothing"
 
+# The dispersed plant: inertia and initial rate drawn, their columns after the csm's; the
+# drawn values are the plant's (a row differs from the nominal sweep's), --sample reproduces.
+dflags=("${flags[@]}" --inertia-moment-scatter 0.05 --inertia-product-scatter 0.2 --initial-rate-deg-s 0.2
+  --initial-rate-distribution ball)
+"$bin" "${dflags[@]}" --jobs 2 --out "$out/d2" >/dev/null
+dcsv=$out/d2/sweep.csv
+[ "$(head -1 "$dcsv" | cut -d, -f18-)" = "duration_s,propellant_kg,firings,max_mga_deg,imu_lost_s,q0w,q0x,q0y,q0z,w0x,w0y,w0z,Jxx,Jyy,Jzz,Jxy,Jxz,Jyz,inertia_redraws" ] ||
+  fail "bad dispersed csm header: $(head -1 "$dcsv")"
+awk -F, 'NR>1 && (NF != 36 || $23 != 1 || $27 == 0 && $28 == 0 && $29 == 0) { exit 1 }' "$dcsv" ||
+  fail "a dispersed csm row without its drawn rate, or not at the identity"
+cut -d, -f1-17 "$dcsv" | cmp -s - <(cut -d, -f1-17 "$csv") && fail "the dispersions changed no flight"
+"$bin" "${dflags[@]}" --sample 3 --out "$out/ds3" >/dev/null
+[ "$(grep "^3," "$dcsv")" = "$(tail -n +2 "$out/ds3/sweep.csv")" ] ||
+  fail "dispersed: --sample 3 does not reproduce its rows"
+
 # Drawn failures: their four columns, each empty or a jet A1-D4 failed from a time inside the
 # slew (angle / rate + rate / acceleration); --jobs and --sample as for the targets.
 fflags=("${flags[@]}" --fail-off-prob 0.5 --fail-on-prob 0.5)
@@ -113,11 +128,13 @@ cmp "$fcsv" "$out/f2/sweep.csv" || fail "failures: --jobs 1 and 2 differ"
 # What the csm sweep does not take, and what it bounds as acs-trials does.
 check_bad "^acs-sweep: --duration does not apply to --vehicle csm: each sample's window is its slew" \
   --vehicle csm --duration 10
-check_bad "^acs-sweep: --inertia-moment-scatter does not apply to --vehicle csm" \
-  --vehicle csm --inertia-moment-scatter 0.1
-check_bad "^acs-sweep: --initial-rate-deg-s does not apply to --vehicle csm" --vehicle csm --initial-rate-deg-s 1
-printf 'inertia-axis-deg = 1\n' >"$out/set.toml"
-check_bad "^acs-sweep: --dispersions does not apply to --vehicle csm" --vehicle csm --dispersions "$out/set.toml"
+check_bad "^acs-sweep: --initial-attitude and --initial-euler-deg do not apply to --vehicle csm" \
+  --vehicle csm --initial-attitude uniform
+check_bad "^acs-sweep: --initial-attitude and --initial-euler-deg do not apply to --vehicle csm" \
+  --vehicle csm --initial-euler-deg 0,10,0
+printf 'initial-attitude = "uniform"\n' >"$out/set.toml"
+check_bad "^acs-sweep: --dispersions: initial-attitude and --dispersions: initial-euler-deg do not apply" \
+  --vehicle csm --dispersions "$out/set.toml"
 check_bad "^acs-sweep: --gains does not apply to --vehicle csm" --vehicle csm --gains scalar
 check_bad "^acs-sweep: --vehicle csm runs at 10 Hz" --vehicle csm --rate 50
 check_bad "^acs-sweep: --slew-rate-deg-s 5 is above 2, the fastest csm slew" --vehicle csm --slew-rate-deg-s 5

@@ -332,22 +332,23 @@ std::vector<std::string> commandWords(const CLI::App& app, const SweepFlags& f) 
   return words;
 }
 
-// What --vehicle csm cannot take: its window is per sample, and it flies the real vehicle
-// from rest at the identity, undispersed; "" when nothing of that was given.
+// What --vehicle csm cannot take: its window is per sample; "" when nothing of that was given.
 std::string csmRefusal(const SweepFlags& f) {
   if (f.duration->count() > 0) {
     return "--duration does not apply to --vehicle csm: each sample's window is its slew "
            "(angle / rate + rate / acceleration) plus " +
            human(kCsmSettleS) + " s";
   }
-  std::vector<CLI::Option*> undispersed = f.dispersions;
-  undispersed.push_back(f.file);
-  for (const CLI::Option* o : undispersed) {
-    if (o->count() > 0) {
-      return o->get_name() +
-             " does not apply to --vehicle csm: its sweep flies the csm's own inertia from rest "
-             "at the identity";
-    }
+  return {};
+}
+
+// The csm's slews start at the identity (its window is the slew from there): no initial
+// attitude other than the identity, from flags or the file; "" when none was set.
+std::string csmAttitudeRefusal(const DispersionFlags& d, const std::string& prefix) {
+  if (d.attitude != "fixed" || d.initial_euler_deg != std::vector<double>{0.0, 0.0, 0.0}) {
+    return prefix + "initial-attitude and " + prefix +
+           "initial-euler-deg do not apply to --vehicle csm: its slews start at the identity "
+           "(the inertia and the initial rate may be dispersed)";
   }
   return {};
 }
@@ -387,6 +388,10 @@ std::string checkSweep(const CLI::App& app, SweepFlags& f, SweepRequest& request
       return "--dispersions " + e;
     }
   } else if (std::string e = f.dispersion.error("--"); !e.empty()) {
+    return e;
+  }
+  const std::string prefix = f.dispersion_file.empty() ? "--" : "--dispersions: ";
+  if (std::string e = csm ? csmAttitudeRefusal(f.dispersion, prefix) : ""; !e.empty()) {
     return e;
   }
   for (const std::string& w : words) {

@@ -39,14 +39,16 @@ struct IdealLoop final : ComponentLoop<AttitudeControlComponent> {
   }
 };
 
-// The csm vehicle as acs-trials flies it: the study's plant at the platform alignment.
+// The csm vehicle as acs-trials flies it (the study's plant at the platform alignment), with
+// the sample's drawn inertia and initial rate (nominal and at rest unless dispersed).
 struct CsmLoop final : ComponentLoop<CsmDapComponent> {
   CsmLoop(const ComponentConfig& config, const Euler321& platform_321)
       : ComponentLoop(config), platform_321_(platform_321) {}
   sim::TrialResult fly(std::uint32_t run, const sim::RunSpec& spec, const sim::Timing& timing,
-                       std::ostream* csv, const sim::SampleDraw& /*draw*/,
+                       std::ostream* csv, const sim::SampleDraw& draw,
                        const sim::JetFailures& failures) override {
-    sim::CsmPlant plant = sim::trialPlant<sim::CsmPlant>(platform_321_, failures);
+    sim::CsmPlant plant(draw.inertia.J_B, draw.initial, platform_321_, rcs::nominalJets(),
+                        failures);
     return sim::runTrial(link, plant, run, spec, timing, csv);
   }
 
