@@ -98,7 +98,7 @@ test('each command gets its one answer: OK, BAD_ARGUMENT with its reason, UNKNOW
 test('the command panel sends a slew in degrees and shows its answer, event and commanded attitude', async () => {
   const page = await openConsole(browser, bridge.url);
   await waitUntil(async () => (await textOf(page, 'conn')) === 'live', 15000, 'live');
-  await waitUntil(async () => (await page.$$('#cmd-name option')).length === 6, 5000, 'the dictionary');
+  await waitUntil(async () => (await page.$$('#cmd-name option')).length === 7, 5000, 'the dictionary');
   await page.selectOption('#cmd-name', 'SLEW_TO');
   const typed = { roll: 30, pitch: 20, yaw: -40, rate: 0.5, accel: 0.05 };
   for (const [name, value] of Object.entries(typed)) {
@@ -270,7 +270,7 @@ test('with --token-file every command carries the token', async () => {
   // The page asks for the token and sends it.
   const page = await openConsole(browser, guarded.url);
   await waitUntil(async () => page.isVisible('#token'), 10000, 'the token field');
-  await waitUntil(async () => (await page.$$('#cmd-name option')).length === 6, 5000, 'the dictionary');
+  await waitUntil(async () => (await page.$$('#cmd-name option')).length === 7, 5000, 'the dictionary');
   await page.click('#cmd-send');
   await waitUntil(async () => /only with its token/.test(await textOf(page, 'cmd-result')), 5000, 'refused');
   await page.fill('#token', token);
