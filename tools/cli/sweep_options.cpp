@@ -265,12 +265,24 @@ struct SweepFlags {
   CLI::Option* file = nullptr;
   CLI::Option* duration = nullptr;
   std::vector<CLI::Option*> dispersions;
+  double fail_off_prob = 0.0;
+  double fail_on_prob = 0.0;
 };
 
 void addSweepFlags(CLI::App& app, SweepFlags& f, SweepRequest& request) {
   addVehicleFlags(app, f.controller);
   addControllerFlags(app, f.controller, true);
   f.duration = addTimingFlags(app, f.trial);  // the targets come from the sampler
+  addFailureFlags(app, f.trial);
+  app.add_option("--fail-off-prob", f.fail_off_prob,
+                 "csm: each sample fails one jet off with this probability, the jet and the "
+                 "time (in its slew) drawn from the sample's own stream")
+      ->check(tools::numberIn(0.0, 1.0, true))
+      ->excludes("--fail-off");
+  app.add_option("--fail-on-prob", f.fail_on_prob,
+                 "csm: each sample fails one jet on with this probability, drawn likewise")
+      ->check(tools::numberIn(0.0, 1.0, true))
+      ->excludes("--fail-on");
   CLI::Option* samples =
       app.add_option("--samples", f.sample_count, "Random targets, uniform on SO(3)")
           ->check(tools::wholeNumberIn(1, 100000000))
@@ -320,22 +332,23 @@ std::vector<std::string> commandWords(const CLI::App& app, const SweepFlags& f) 
   return words;
 }
 
-// What --vehicle csm cannot take: its window is per sample, and it flies the real vehicle
-// from rest at the identity, undispersed; "" when nothing of that was given.
+// What --vehicle csm cannot take: its window is per sample; "" when nothing of that was given.
 std::string csmRefusal(const SweepFlags& f) {
   if (f.duration->count() > 0) {
     return "--duration does not apply to --vehicle csm: each sample's window is its slew "
            "(angle / rate + rate / acceleration) plus " +
            human(kCsmSettleS) + " s";
   }
-  std::vector<CLI::Option*> undispersed = f.dispersions;
-  undispersed.push_back(f.file);
-  for (const CLI::Option* o : undispersed) {
-    if (o->count() > 0) {
-      return o->get_name() +
-             " does not apply to --vehicle csm: its sweep flies the csm's own inertia from rest "
-             "at the identity";
-    }
+  return {};
+}
+
+// The csm's slews start at the identity (its window is the slew from there): no initial
+// attitude other than the identity, from flags or the file; "" when none was set.
+std::string csmAttitudeRefusal(const DispersionFlags& d, const std::string& prefix) {
+  if (d.attitude != "fixed" || d.initial_euler_deg != std::vector<double>{0.0, 0.0, 0.0}) {
+    return prefix + "initial-attitude and " + prefix +
+           "initial-euler-deg do not apply to --vehicle csm: its slews start at the identity "
+           "(the inertia and the initial rate may be dispersed)";
   }
   return {};
 }
@@ -355,6 +368,11 @@ std::string checkSweep(const CLI::App& app, SweepFlags& f, SweepRequest& request
   if (std::string e = applyVehicle(app, f.controller, &f.trial); !e.empty()) {
     return e;
   }
+  for (const char* flag : {"--fail-off-prob", "--fail-on-prob"}) {
+    if (!csm && app.count(flag) > 0) {
+      return std::string(flag) + " needs --vehicle csm";
+    }
+  }
   if (std::string e = f.trial.timingError(); !e.empty()) {
     return e;
   }
@@ -372,6 +390,10 @@ std::string checkSweep(const CLI::App& app, SweepFlags& f, SweepRequest& request
   } else if (std::string e = f.dispersion.error("--"); !e.empty()) {
     return e;
   }
+  const std::string prefix = f.dispersion_file.empty() ? "--" : "--dispersions: ";
+  if (std::string e = csm ? csmAttitudeRefusal(f.dispersion, prefix) : ""; !e.empty()) {
+    return e;
+  }
   for (const std::string& w : words) {
     request.command += (request.command.empty() ? "" : " ") + shellQuoted(w);
   }
@@ -385,6 +407,7 @@ std::string checkSweep(const CLI::App& app, SweepFlags& f, SweepRequest& request
   plan.timing = f.trial.timing();
   plan.csm = csm;
   plan.platform_321 = f.controller.platform_321;
+  plan.failures = sim::FailureDesign{f.trial.failures, f.fail_off_prob, f.fail_on_prob};
   plan.design.grid_divisions = f.grid->count() > 0 ? static_cast<int>(std::lround(divisions)) : 0;
   plan.design.random_count = f.sample_count;
   plan.design.dispersions = f.dispersion.dispersions();
