@@ -40,6 +40,7 @@ if(ACS_COVERAGE)
 endif()
 
 add_subdirectory(fsw)
+add_subdirectory(fsw/link)
 
 if(ACS_FUZZ)
   # The fuzz build is the flight library and its fuzzer only (tests/fuzz), with a smoke test.

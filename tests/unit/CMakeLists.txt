@@ -5,6 +5,9 @@ foreach(suite so3 controller reference component component_commands gimbal imu_a
   acs_add_cpputest(unit_${suite} SOURCES test_${suite}.cpp LIBS acs::fsw)
 endforeach()
 
+# The serial link's frame codec (fsw/link): COBS, CRC-32, sequence checks, the payloads.
+acs_add_cpputest(unit_link SOURCES test_link.cpp LIBS acs::link)
+
 # Operations: command dispatch, the event log; the dictionary against the code, and
 # acs-dictionary's export of it, run and parsed.
 acs_add_cpputest(unit_commands SOURCES test_commands.cpp LIBS acs::fsw)
