@@ -214,3 +214,20 @@ else()
             "(cmake --preset cortex-m7), or set ACS_HOST_BIN")
   set_tests_properties(acs_pil_compare PROPERTIES SKIP_REGULAR_EXPRESSION "ACS-PIL-SKIP")
 endif()
+
+# ---- The flight image over the serial link ------------------------------------------------
+# acs-fsw-m7: the component (ideal and csm) in lockstep with the host's acs-agent over UART0
+# (fsw/README.md, "The serial link"); run by tools/sil --target cortex-m7 and the agent's
+# tests in the host build, which build this preset.
+add_executable(acs-fsw-m7 fsw_m7_main.cpp cmsdk_uart.cpp)
+target_compile_options(acs-fsw-m7 PRIVATE -Wall -Wextra -Wpedantic -Werror)
+target_link_libraries(acs-fsw-m7 PRIVATE acs_pil_runtime acs::link acs::fsw)
+target_link_options(acs-fsw-m7 PRIVATE
+  -nostartfiles
+  -T${ACS_PIL_LINKER_SCRIPT}
+  -Wl,-Map=$<TARGET_FILE:acs-fsw-m7>.map
+  -Wl,--print-memory-usage)
+set_target_properties(acs-fsw-m7 PROPERTIES SUFFIX ".elf" LINK_DEPENDS ${ACS_PIL_LINKER_SCRIPT})
+add_test(NAME acs-fsw-m7_symbols
+  COMMAND ${CMAKE_COMMAND} -DNM=${CMAKE_NM} -DMODE=defined "-DFILES=$<TARGET_FILE:acs-fsw-m7>"
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/check_symbols.cmake)
