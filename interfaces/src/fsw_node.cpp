@@ -70,8 +70,8 @@ std::string summaryOf(const FswNodeReport& r) {
   return line;
 }
 
-template <class Vehicle>
-FswNodeOf<Vehicle>::FswNodeOf(Participant& participant, Dap& component)
+template <class Vehicle, class DapType>
+FswNodeOf<Vehicle, DapType>::FswNodeOf(Participant& participant, Dap& component)
     : component_(component),
       executive_(component),
       roster_(participant.roster()),
@@ -94,8 +94,8 @@ FswNodeOf<Vehicle>::FswNodeOf(Participant& participant, Dap& component)
   }
 }
 
-template <class Vehicle>
-void FswNodeOf<Vehicle>::drainTargets(Seconds wait_for_first) {
+template <class Vehicle, class DapType>
+void FswNodeOf<Vehicle, DapType>::drainTargets(Seconds wait_for_first) {
   // Before its first step a freshly started FSW gives ground's target in force (a
   // transient-local sample, discovered separately from the states) time to arrive; once.
   Seconds wait = awaited_target_ ? Seconds::zero() : wait_for_first;
@@ -110,8 +110,8 @@ void FswNodeOf<Vehicle>::drainTargets(Seconds wait_for_first) {
 
 // The plant in service plays ground: a target from anyone else (a second ground) is refused
 // while it is served, and kept for when its sender is served.
-template <class Vehicle>
-void FswNodeOf<Vehicle>::onTarget(const PeerId& from, const TargetIn& target) {
+template <class Vehicle, class DapType>
+void FswNodeOf<Vehicle, DapType>::onTarget(const PeerId& from, const TargetIn& target) {
   targets_[from] = target;
   if (plant_ && from != *plant_) {
     nameRefused(from);
@@ -126,8 +126,8 @@ void FswNodeOf<Vehicle>::onTarget(const PeerId& from, const TargetIn& target) {
 // The state to step, if this sample is one. The first plant heard while none is served is
 // served until it ends its service, goes away or falls silent. Another plant's state is held:
 // refused when the plant in service is heard again, served if that one turns out gone.
-template <class Vehicle>
-std::optional<typename Vehicle::Sample> FswNodeOf<Vehicle>::admit(const PeerId& from,
+template <class Vehicle, class DapType>
+std::optional<typename Vehicle::Sample> FswNodeOf<Vehicle, DapType>::admit(const PeerId& from,
                                                                   const Sample& state) {
   if (!plant_) {
     startService(from);
@@ -170,8 +170,8 @@ std::optional<typename Vehicle::Sample> FswNodeOf<Vehicle>::admit(const PeerId& 
 
 // Whether the run has a configuration in force, waiting once for one in the reader (a
 // restarted FSW gets the transient-local declaration apart from the states).
-template <class Vehicle>
-bool FswNodeOf<Vehicle>::declared(const PeerId& from, std::uint32_t run) {
+template <class Vehicle, class DapType>
+bool FswNodeOf<Vehicle, DapType>::declared(const PeerId& from, std::uint32_t run) {
   const auto in_force = [&] { return adopted_ && adopted_->plant == from && adopted_->run == run; };
   if (!in_force()) {
     drainConfigs(kFirstTargetWait);
@@ -184,14 +184,14 @@ bool FswNodeOf<Vehicle>::declared(const PeerId& from, std::uint32_t run) {
   return in_force();
 }
 
-template <class Vehicle>
-bool FswNodeOf<Vehicle>::abandoned(const PeerId& from, std::uint32_t run) const {
+template <class Vehicle, class DapType>
+bool FswNodeOf<Vehicle, DapType>::abandoned(const PeerId& from, std::uint32_t run) const {
   return std::find(abandoned_.begin(), abandoned_.end(), std::make_pair(from, run)) !=
          abandoned_.end();
 }
 
-template <class Vehicle>
-void FswNodeOf<Vehicle>::drainConfigs(Seconds wait) {
+template <class Vehicle, class DapType>
+void FswNodeOf<Vehicle, DapType>::drainConfigs(Seconds wait) {
   PeerId from;
   while (const std::optional<wire::RunConfig> c = takeNext<wire::RunConfig>(config_, wait, &from)) {
     onConfig(from, *c);
@@ -201,8 +201,8 @@ void FswNodeOf<Vehicle>::drainConfigs(Seconds wait) {
 
 // A plant's declaration of a run: adopted when its plant is served (or none is, and no other
 // FSW is on the domain), held while another plant is served, refused when its run was given up.
-template <class Vehicle>
-void FswNodeOf<Vehicle>::onConfig(const PeerId& from, const wire::RunConfig& config) {
+template <class Vehicle, class DapType>
+void FswNodeOf<Vehicle, DapType>::onConfig(const PeerId& from, const wire::RunConfig& config) {
   const std::uint32_t run = config.run();
   if (abandoned(from, run)) {
     ++report_.runs_refused;
@@ -233,8 +233,8 @@ void FswNodeOf<Vehicle>::onConfig(const PeerId& from, const wire::RunConfig& con
 }
 
 // The configuration becomes the component's for the run, or is refused with the reason.
-template <class Vehicle>
-void FswNodeOf<Vehicle>::adopt(const PeerId& from, const wire::RunConfig& config) {
+template <class Vehicle, class DapType>
+void FswNodeOf<Vehicle, DapType>::adopt(const PeerId& from, const wire::RunConfig& config) {
   const std::uint32_t run = config.run();
   std::string reason = refusalOf(config, Topics::kKind);
   RunConfig flown = reason.empty() ? fromWire(config) : RunConfig{};
@@ -279,8 +279,8 @@ void FswNodeOf<Vehicle>::adopt(const PeerId& from, const wire::RunConfig& config
 }
 
 // The plant in service is alive: the runs other plants declared meanwhile are refused.
-template <class Vehicle>
-void FswNodeOf<Vehicle>::refuseHeldConfigs() {
+template <class Vehicle, class DapType>
+void FswNodeOf<Vehicle, DapType>::refuseHeldConfigs() {
   for (const auto& [from, config] : held_configs_) {
     nameRefused(from);
     ++report_.runs_refused;
@@ -293,8 +293,8 @@ void FswNodeOf<Vehicle>::refuseHeldConfigs() {
 
 // Once the plant in service is over: the first held declaration whose plant is still there
 // is served. True when one was.
-template <class Vehicle>
-bool FswNodeOf<Vehicle>::serveHeldConfig() {
+template <class Vehicle, class DapType>
+bool FswNodeOf<Vehicle, DapType>::serveHeldConfig() {
   while (!held_configs_.empty()) {
     const auto [from, config] = *held_configs_.begin();
     held_configs_.erase(held_configs_.begin());
@@ -306,16 +306,16 @@ bool FswNodeOf<Vehicle>::serveHeldConfig() {
   return false;
 }
 
-template <class Vehicle>
-void FswNodeOf<Vehicle>::answer(std::uint32_t run, std::uint64_t digest, RunVerdict verdict,
+template <class Vehicle, class DapType>
+void FswNodeOf<Vehicle, DapType>::answer(std::uint32_t run, std::uint64_t digest, RunVerdict verdict,
                                 const std::string& reason) {
   wire::RunStatus sample = toWire(RunStatus{run, digest, verdict, reason});
   status_->write(&sample);
 }
 
 // The state held, once the plant in service is over, if its plant is still there.
-template <class Vehicle>
-std::optional<typename Vehicle::Sample> FswNodeOf<Vehicle>::takeWaiting() {
+template <class Vehicle, class DapType>
+std::optional<typename Vehicle::Sample> FswNodeOf<Vehicle, DapType>::takeWaiting() {
   if (!waiting_) {
     return std::nullopt;
   }
@@ -324,8 +324,8 @@ std::optional<typename Vehicle::Sample> FswNodeOf<Vehicle>::takeWaiting() {
   return roster_.writes(plant, topicName(Topics::kSample)) ? admit(plant, state) : std::nullopt;
 }
 
-template <class Vehicle>
-void FswNodeOf<Vehicle>::startService(const PeerId& plant) {
+template <class Vehicle, class DapType>
+void FswNodeOf<Vehicle, DapType>::startService(const PeerId& plant) {
   plant_ = plant;
   refused_.clear();
   for (auto it = targets_.begin(); it != targets_.end();) {  // forget senders gone
@@ -339,8 +339,8 @@ void FswNodeOf<Vehicle>::startService(const PeerId& plant) {
 }
 
 // Counted, flagged, not stepped, and answered with a refusal that the plant reports.
-template <class Vehicle>
-void FswNodeOf<Vehicle>::refuse(const PeerId& from, std::uint32_t run) {
+template <class Vehicle, class DapType>
+void FswNodeOf<Vehicle, DapType>::refuse(const PeerId& from, std::uint32_t run) {
   nameRefused(from);
   ++report_.states_refused;
   ++refusals_.states;
@@ -350,23 +350,23 @@ void FswNodeOf<Vehicle>::refuse(const PeerId& from, std::uint32_t run) {
              " (a run has exactly one FSW and one plant)");
 }
 
-template <class Vehicle>
-void FswNodeOf<Vehicle>::nameRefused(const PeerId& from) {
+template <class Vehicle, class DapType>
+void FswNodeOf<Vehicle, DapType>::nameRefused(const PeerId& from) {
   if (refused_.insert(from).second) {
     log("refusing the runs, states and targets of " + roster_.describe(from) + ": serving " +
         roster_.describe(*plant_) + " (a run has one FSW and one plant)");
   }
 }
 
-template <class Vehicle>
-void FswNodeOf<Vehicle>::log(const std::string& line) const {
+template <class Vehicle, class DapType>
+void FswNodeOf<Vehicle, DapType>::log(const std::string& line) const {
   if (options_.log != nullptr) {
     *options_.log << "acs-fsw: " << line << std::endl;
   }
 }
 
-template <class Vehicle>
-void FswNodeOf<Vehicle>::publish(const typename Dap::Out& out, std::uint32_t extra_faults) {
+template <class Vehicle, class DapType>
+void FswNodeOf<Vehicle, DapType>::publish(const typename Dap::Out& out, std::uint32_t extra_faults) {
   if (out.answered) {
     typename Topics::CommandWire torque = toWire(out.command, adopted_ ? adopted_->digest : 0);
     torque_->write(&torque);
@@ -390,8 +390,8 @@ void FswNodeOf<Vehicle>::publish(const typename Dap::Out& out, std::uint32_t ext
 // Every command that has arrived goes to the executive's queue, in arrival order, to be applied
 // at the next step boundary. The plant's link waits for the command's acknowledgment before it
 // publishes the next state, so in lockstep a command is here before the state it precedes.
-template <class Vehicle>
-void FswNodeOf<Vehicle>::takeCommands() {
+template <class Vehicle, class DapType>
+void FswNodeOf<Vehicle, DapType>::takeCommands() {
   while (const std::optional<wire::Command> c =
              takeNext<wire::Command>(command_, Seconds::zero())) {
     const CommandIn command = fromWire(*c);
@@ -404,8 +404,8 @@ void FswNodeOf<Vehicle>::takeCommands() {
 // The queue is full (four steps' worth waiting): the command is answered REFUSED now, at the
 // last step answered, rather than dropped; before the first state of a run declared, at that
 // run's step 0, as the direct link answers it.
-template <class Vehicle>
-void FswNodeOf<Vehicle>::answerLost(const CommandIn& command) {
+template <class Vehicle, class DapType>
+void FswNodeOf<Vehicle, DapType>::answerLost(const CommandIn& command) {
   ++report_.commands_lost;
   const bool before_run = adopted_ && (!in_run_ || adopted_->run != run_);
   const CommandResponse r = before_run ? queueFullAnswer(command, adopted_->run, 0)
@@ -417,8 +417,8 @@ void FswNodeOf<Vehicle>::answerLost(const CommandIn& command) {
 
 // Each response of the step once, then the events the step raised (with a loss notice if the
 // component's ring overflowed since the last drain).
-template <class Vehicle>
-void FswNodeOf<Vehicle>::publishOperations(const StepReport& out) {
+template <class Vehicle, class DapType>
+void FswNodeOf<Vehicle, DapType>::publishOperations(const StepReport& out) {
   for (std::size_t i = 0; i < out.response_count; ++i) {
     wire::AcsCommandResponse sample = toWire(out.responses[i]);
     response_->write(&sample);
@@ -433,8 +433,8 @@ void FswNodeOf<Vehicle>::publishOperations(const StepReport& out) {
 }
 
 // A run aborted is given up for good: its plant is told, now and whenever it is heard again.
-template <class Vehicle>
-void FswNodeOf<Vehicle>::endRun(bool completed) {
+template <class Vehicle, class DapType>
+void FswNodeOf<Vehicle, DapType>::endRun(bool completed) {
   ++(completed ? report_.runs_completed : report_.runs_aborted);
   if (!completed) {
     report_.last_aborted = AbortedRun{run_, step_};
@@ -453,8 +453,8 @@ void FswNodeOf<Vehicle>::endRun(bool completed) {
 
 // The plant in service is gone (or silent) without ending its service: a run in progress
 // is aborted.
-template <class Vehicle>
-void FswNodeOf<Vehicle>::onPlantLost(const char* how) {
+template <class Vehicle, class DapType>
+void FswNodeOf<Vehicle, DapType>::onPlantLost(const char* how) {
   if (in_run_) {
     log("the plant " + std::string(how) + " after run " + std::to_string(run_) + " step " +
         std::to_string(step_));
@@ -468,14 +468,14 @@ void FswNodeOf<Vehicle>::onPlantLost(const char* how) {
   adopted_.reset();
 }
 
-template <class Vehicle>
-bool FswNodeOf<Vehicle>::done() const {
+template <class Vehicle, class DapType>
+bool FswNodeOf<Vehicle, DapType>::done() const {
   return *stop_ != 0 || (options_.runs > 0 &&
                          (report_.runs_completed >= options_.runs || report_.runs_aborted > 0));
 }
 
-template <class Vehicle>
-void FswNodeOf<Vehicle>::serveState(const Sample& state, bool slipped) {
+template <class Vehicle, class DapType>
+void FswNodeOf<Vehicle, DapType>::serveState(const Sample& state, bool slipped) {
   if (!in_run_ || state.run != run_) {
     if (done()) {
       return;
@@ -494,8 +494,8 @@ void FswNodeOf<Vehicle>::serveState(const Sample& state, bool slipped) {
 
 // No state this period: if the plant in service is gone (its writer left) or silent, its run
 // ends, and a state held from another plant, if any, is served next.
-template <class Vehicle>
-std::optional<typename FswNodeOf<Vehicle>::Sample> FswNodeOf<Vehicle>::afterLoss() {
+template <class Vehicle, class DapType>
+std::optional<typename FswNodeOf<Vehicle, DapType>::Sample> FswNodeOf<Vehicle, DapType>::afterLoss() {
   if (plant_ && !roster_.writes(*plant_, topicName(Topics::kSample))) {
     onPlantLost("went away");
     return serveHeldConfig() ? std::nullopt : takeWaiting();
@@ -509,8 +509,8 @@ std::optional<typename FswNodeOf<Vehicle>::Sample> FswNodeOf<Vehicle>::afterLoss
 
 // One loop for both executives (lockstep and real time), kept whole so that its timing reads
 // in one place.
-template <class Vehicle>
-FswNodeReport FswNodeOf<Vehicle>::serve(const FswNodeOptions& options,
+template <class Vehicle, class DapType>
+FswNodeReport FswNodeOf<Vehicle, DapType>::serve(const FswNodeOptions& options,
                                         const volatile std::sig_atomic_t* stop) {
   options_ = options;
   stop_ = stop;
@@ -545,8 +545,8 @@ FswNodeReport FswNodeOf<Vehicle>::serve(const FswNodeOptions& options,
 
 // Real time: sleeps to the end of the period and takes the newest admitted state of it;
 // `slipped` when the period overran or brought no state in a run.
-template <class Vehicle>
-std::optional<typename FswNodeOf<Vehicle>::Sample> FswNodeOf<Vehicle>::takePeriod(
+template <class Vehicle, class DapType>
+std::optional<typename FswNodeOf<Vehicle, DapType>::Sample> FswNodeOf<Vehicle, DapType>::takePeriod(
     std::chrono::steady_clock::time_point& next, bool& slipped) {
   const Seconds period(1.0 / (adopted_ ? adopted_->rate_hz : kIdleRateHz));
   next += std::chrono::duration_cast<Clock::duration>(period);
@@ -564,5 +564,7 @@ std::optional<typename FswNodeOf<Vehicle>::Sample> FswNodeOf<Vehicle>::takePerio
 
 template class FswNodeOf<IdealVehicle>;
 template class FswNodeOf<CsmVehicle>;
+template class FswNodeOf<IdealVehicle, RemoteComponent<IdealVehicle>>;
+template class FswNodeOf<CsmVehicle, RemoteComponent<CsmVehicle>>;
 
 }  // namespace acs::bus

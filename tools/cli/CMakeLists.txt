@@ -30,6 +30,10 @@ endif()
 add_executable(acs-fsw acs_fsw.cpp)
 target_link_libraries(acs-fsw PRIVATE acs_options acs::bus acs_warnings)
 
+# The target image (acs-fsw-m7) on the bus through its serial link.
+add_executable(acs-agent acs_agent.cpp agent_link.cpp)
+target_link_libraries(acs-agent PRIVATE acs_options acs::bus acs::link acs_warnings)
+
 add_executable(acs-plant acs_plant.cpp)
 target_link_libraries(acs-plant PRIVATE acs_options acs::bus acs_warnings)
 

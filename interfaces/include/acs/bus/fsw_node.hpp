@@ -17,6 +17,7 @@
 #include <utility>
 
 #include "acs/bus/participant.hpp"
+#include "acs/bus/remote_component.hpp"
 #include "acs/bus/run_config.hpp"
 #include "acs/bus/vehicle_topics.hpp"
 #include "acs/component.hpp"
@@ -56,11 +57,12 @@ struct FswNodeReport {
 //! line.
 std::string summaryOf(const FswNodeReport& report);
 
-//! The FSW node of one vehicle: its component, its sample and command topics (VehicleTopics).
-template <class Vehicle>
+//! The FSW node of one vehicle: its component (the flight one, or a RemoteComponent), its
+//! sample and command topics (VehicleTopics).
+template <class Vehicle, class DapType = Component<Vehicle>>
 class FswNodeOf {
  public:
-  using Dap = Component<Vehicle>;
+  using Dap = DapType;
   using Sample = typename Vehicle::Sample;
 
   FswNodeOf(Participant& participant, Dap& component);
@@ -157,6 +159,8 @@ class FswNodeOf {
 
 extern template class FswNodeOf<IdealVehicle>;
 extern template class FswNodeOf<CsmVehicle>;
+extern template class FswNodeOf<IdealVehicle, RemoteComponent<IdealVehicle>>;
+extern template class FswNodeOf<CsmVehicle, RemoteComponent<CsmVehicle>>;
 using FswNode = FswNodeOf<IdealVehicle>;
 using CsmFswNode = FswNodeOf<CsmVehicle>;
 
