@@ -128,7 +128,7 @@ void FswNodeOf<Vehicle, DapType>::onTarget(const PeerId& from, const TargetIn& t
 // refused when the plant in service is heard again, served if that one turns out gone.
 template <class Vehicle, class DapType>
 std::optional<typename Vehicle::Sample> FswNodeOf<Vehicle, DapType>::admit(const PeerId& from,
-                                                                  const Sample& state) {
+                                                                           const Sample& state) {
   if (!plant_) {
     startService(from);
   }
@@ -307,8 +307,8 @@ bool FswNodeOf<Vehicle, DapType>::serveHeldConfig() {
 }
 
 template <class Vehicle, class DapType>
-void FswNodeOf<Vehicle, DapType>::answer(std::uint32_t run, std::uint64_t digest, RunVerdict verdict,
-                                const std::string& reason) {
+void FswNodeOf<Vehicle, DapType>::answer(std::uint32_t run, std::uint64_t digest,
+                                         RunVerdict verdict, const std::string& reason) {
   wire::RunStatus sample = toWire(RunStatus{run, digest, verdict, reason});
   status_->write(&sample);
 }
@@ -366,7 +366,8 @@ void FswNodeOf<Vehicle, DapType>::log(const std::string& line) const {
 }
 
 template <class Vehicle, class DapType>
-void FswNodeOf<Vehicle, DapType>::publish(const typename Dap::Out& out, std::uint32_t extra_faults) {
+void FswNodeOf<Vehicle, DapType>::publish(const typename Dap::Out& out,
+                                          std::uint32_t extra_faults) {
   if (out.answered) {
     typename Topics::CommandWire torque = toWire(out.command, adopted_ ? adopted_->digest : 0);
     torque_->write(&torque);
@@ -495,7 +496,8 @@ void FswNodeOf<Vehicle, DapType>::serveState(const Sample& state, bool slipped) 
 // No state this period: if the plant in service is gone (its writer left) or silent, its run
 // ends, and a state held from another plant, if any, is served next.
 template <class Vehicle, class DapType>
-std::optional<typename FswNodeOf<Vehicle, DapType>::Sample> FswNodeOf<Vehicle, DapType>::afterLoss() {
+std::optional<typename FswNodeOf<Vehicle, DapType>::Sample>
+FswNodeOf<Vehicle, DapType>::afterLoss() {
   if (plant_ && !roster_.writes(*plant_, topicName(Topics::kSample))) {
     onPlantLost("went away");
     return serveHeldConfig() ? std::nullopt : takeWaiting();
@@ -511,7 +513,7 @@ std::optional<typename FswNodeOf<Vehicle, DapType>::Sample> FswNodeOf<Vehicle, D
 // in one place.
 template <class Vehicle, class DapType>
 FswNodeReport FswNodeOf<Vehicle, DapType>::serve(const FswNodeOptions& options,
-                                        const volatile std::sig_atomic_t* stop) {
+                                                 const volatile std::sig_atomic_t* stop) {
   options_ = options;
   stop_ = stop;
   auto next = Clock::now();

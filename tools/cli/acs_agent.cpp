@@ -157,8 +157,8 @@ class TargetComponent final : public bus::RemoteComponent<Vehicle> {
       return true;
     }
     if (!link_.failed()) {
-      std::cerr << "acs-agent: the target's answer to a request of type "
-                << static_cast<int>(type) << " did not decode\n";
+      std::cerr << "acs-agent: the target's answer to a request of type " << static_cast<int>(type)
+                << " did not decode\n";
     }
     g_stop = kLinkFailed;
     return false;
@@ -171,8 +171,7 @@ class TargetComponent final : public bus::RemoteComponent<Vehicle> {
 
 int report(const Options& o, const bus::FswNodeReport& r, const tools::SerialLink& link) {
   std::cerr << "acs-agent: domain " << o.bus.domain << ", " << bus::summaryOf(r) << '\n';
-  std::cerr << "acs-agent: link " << o.link.uart << ": " << tools::summaryOf(link.report())
-            << '\n';
+  std::cerr << "acs-agent: link " << o.link.uart << ": " << tools::summaryOf(link.report()) << '\n';
   if (link.failed()) {
     std::cerr << "acs-agent: " << link.error() << '\n';
     return tools::exit_code::kStalled;
@@ -206,8 +205,7 @@ int serve(const Options& options, link::Vehicle kind) {
   bus::Participant participant(tools::busOptions(options.bus, "acs-agent (cortex-m7)"));
   bus::FswNodeOf<Vehicle, bus::RemoteComponent<Vehicle>> node(participant, component);
   if (!participant.ok() || !node.ok()) {
-    std::cerr << "acs-agent: " << (participant.ok() ? node.error() : participant.error())
-              << '\n';
+    std::cerr << "acs-agent: " << (participant.ok() ? node.error() : participant.error()) << '\n';
     return tools::exit_code::kFailure;
   }
   return report(options, node.serve(options.serve, &g_stop), link);

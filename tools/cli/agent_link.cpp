@@ -81,8 +81,9 @@ std::string summaryOf(const LinkReport& r) {
          std::to_string(r.naks) + " Naks, " + std::to_string(r.received.damaged) +
          " damaged answers, " + std::to_string(r.timeouts) + " timeouts; " +
          std::to_string(r.received.repeated + r.received.reordered + r.received.dropped) +
-         " answers out of sequence), " + std::to_string(r.injected_corrupt) + " frames damaged and " +
-         std::to_string(r.injected_dropped) + " dropped by the test mode, round trip median " +
+         " answers out of sequence), " + std::to_string(r.injected_corrupt) +
+         " frames damaged and " + std::to_string(r.injected_dropped) +
+         " dropped by the test mode, round trip median " +
          std::to_string(std::lround(percentile(r.round_trips_us, 0.5))) + " us p99 " +
          std::to_string(std::lround(percentile(r.round_trips_us, 0.99))) + " us, " +
          std::to_string(std::lround(per_s)) + " frames/s, " + std::to_string(r.bytes_sent) +
@@ -277,8 +278,8 @@ bool SerialLink::call(link::MessageType type, const std::vector<std::uint8_t>& p
   }
   ++seq_;
   std::vector<std::uint8_t> frame(link::kMaxEncoded);
-  frame.resize(link::encodeFrame(type, seq_, payload.data(), payload.size(), frame.data(),
-                                 frame.size()));
+  frame.resize(
+      link::encodeFrame(type, seq_, payload.data(), payload.size(), frame.data(), frame.size()));
   if (frame.empty()) {
     return fail("a request of " + std::to_string(payload.size()) + " bytes does not fit a frame");
   }
@@ -340,7 +341,8 @@ bool SerialLink::call(link::MessageType type, const std::vector<std::uint8_t>& p
     }
     answered_once_ = true;
     const Clock::time_point end = Clock::now();
-    report_.round_trips_us.push_back(std::chrono::duration<double, std::micro>(end - start).count());
+    report_.round_trips_us.push_back(
+        std::chrono::duration<double, std::micro>(end - start).count());
     report_.seconds = std::chrono::duration<double>(end - first_).count();
     answer = got;
     return true;

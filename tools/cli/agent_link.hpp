@@ -23,10 +23,10 @@ struct LinkFaults {
 };
 
 struct LinkOptions {
-  std::string uart;  //!< unix:PATH, tcp:HOST:PORT or a serial device (/dev/ttyACM0)
+  std::string uart;        //!< unix:PATH, tcp:HOST:PORT or a serial device (/dev/ttyACM0)
   unsigned baud = 115200;  //!< a serial device's rate
   std::chrono::milliseconds reply_timeout{1000};  //!< per attempt
-  unsigned retries = 5;                            //!< attempts after the first, per request
+  unsigned retries = 5;                           //!< attempts after the first, per request
   std::chrono::milliseconds connect_timeout{10000};
   LinkFaults faults{};
 };
@@ -82,7 +82,7 @@ class SerialLink {
   int fd_ = -1;
   bool socket_ = false;
   link::FrameReader reader_;
-  std::vector<std::uint8_t> inbox_;     //!< bytes read, not yet taken
+  std::vector<std::uint8_t> inbox_;  //!< bytes read, not yet taken
   std::size_t inbox_at_ = 0;
   std::vector<std::uint8_t> incoming_;  //!< the frame being received, up to its delimiter
   std::uint32_t seq_ = 0;
