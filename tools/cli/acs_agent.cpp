@@ -82,6 +82,9 @@ std::optional<int> parse(int argc, char** argv, Options& o) {
   if (const std::string e = tools::applyVehicle(app, o.controller, nullptr); !e.empty()) {
     return tools::usageError(app, e);
   }
+  if (const std::string e = tools::uartSpecError(o.link.uart); !e.empty()) {
+    return tools::usageError(app, e);
+  }
   o.link.reply_timeout = std::chrono::milliseconds(reply_ms);
   o.link.connect_timeout = std::chrono::milliseconds(connect_ms);
   o.serve.defaults = o.controller.component(o.controller.errorKinds().front());

@@ -90,6 +90,21 @@ std::string summaryOf(const LinkReport& r) {
          " bytes sent, " + std::to_string(r.bytes_received) + " received";
 }
 
+std::string uartSpecError(const std::string& uart) {
+  if (uart.rfind("unix:", 0) == 0) {
+    const std::size_t length = uart.size() - 5;
+    return length == 0 || length >= sizeof(sockaddr_un{}.sun_path)
+               ? "--uart " + uart + ": a socket path of 1 to " +
+                     std::to_string(sizeof(sockaddr_un{}.sun_path) - 1) + " characters"
+               : "";
+  }
+  if (uart.rfind("tcp:", 0) == 0) {
+    const std::size_t colon = uart.rfind(':');
+    return colon <= 4 || colon + 1 == uart.size() ? "--uart " + uart + ": tcp:HOST:PORT" : "";
+  }
+  return uart.empty() ? "--uart: unix:PATH, tcp:HOST:PORT or a serial device's path" : "";
+}
+
 SerialLink::~SerialLink() {
   if (fd_ >= 0) {
     ::close(fd_);
@@ -106,10 +121,6 @@ std::string SerialLink::open(const LinkOptions& options) {
     sockaddr_un address{};
     address.sun_family = AF_UNIX;
     const std::string path = uart.substr(5);
-    if (path.empty() || path.size() >= sizeof address.sun_path) {
-      return "--uart " + uart + ": a socket path of 1 to " +
-             std::to_string(sizeof address.sun_path - 1) + " characters";
-    }
     std::memcpy(address.sun_path, path.c_str(), path.size() + 1);
     fd_ = connectSocket(AF_UNIX, reinterpret_cast<const sockaddr*>(&address), sizeof address,
                         deadline, error);
@@ -117,9 +128,6 @@ std::string SerialLink::open(const LinkOptions& options) {
   } else if (uart.rfind("tcp:", 0) == 0) {
     const std::string rest = uart.substr(4);
     const std::size_t colon = rest.rfind(':');
-    if (colon == std::string::npos || colon == 0 || colon + 1 == rest.size()) {
-      return "--uart " + uart + ": tcp:HOST:PORT";
-    }
     addrinfo hints{};
     hints.ai_family = AF_UNSPEC;
     hints.ai_socktype = SOCK_STREAM;
@@ -133,11 +141,7 @@ std::string SerialLink::open(const LinkOptions& options) {
     ::freeaddrinfo(found);
     socket_ = true;
   } else {
-    const speed_t speed = speedOf(options.baud);
-    if (speed == B0) {
-      return "--baud " + std::to_string(options.baud) +
-             ": not one of 9600|57600|115200|230400|460800|921600";
-    }
+    const speed_t speed = speedOf(options.baud);  // one of them: --baud checked it
     fd_ = ::open(uart.c_str(), O_RDWR | O_NOCTTY | O_CLOEXEC);
     if (fd_ < 0) {
       return sysError("--uart " + uart);

@@ -49,6 +49,9 @@ struct LinkReport {
 //! 812 us p99 2301 us, 4050 frames/s": the link's summary line.
 std::string summaryOf(const LinkReport& report);
 
+//! Why `uart` names no UART --uart takes (unix:PATH, tcp:HOST:PORT, a device path), or "".
+std::string uartSpecError(const std::string& uart);
+
 class SerialLink {
  public:
   SerialLink() = default;

@@ -1,0 +1,113 @@
+#!/usr/bin/env bash
+# The link's faults, CASE one of:
+#   corrupt   the agent's test mode damages 1e-3 of the frames each way and drops 1e-3 of those
+#             it sends: every one is counted and made good (Nak, resend, the target's kept
+#             answer), and the CSVs are still byte-identical to the direct run
+#   kill      QEMU killed -9 mid-run: the agent and the plant exit 4, no trial CSV, nothing
+#             left running; a new tools/sil right after flies a clean, exact run
+#   stop      Ctrl-C (SIGINT to the whole process group) and SIGTERM to tools/sil mid-run:
+#             exit 130 / 143, QEMU, the agent and the plant all gone
+source "$(dirname "$0")/common.sh"
+case_name=${2:?a case: corrupt, kill or stop}
+direct() {  # direct NAME FLAGS...: the direct csm run into $tmp/NAME
+  local name=$1
+  shift
+  "$bin/acs-trials" --vehicle csm "$@" --out "$tmp/$name" >/dev/null
+  rm "$tmp/$name/rate_estimator.csv"
+}
+# children PID: the processes tools/sil started (QEMU, the agent, the plant).
+children() { pgrep -P "$1" | tr '\n' ' '; }
+none_left() {  # none_left PIDS...: each gone within 10 s
+  local pid
+  for pid in "$@"; do
+    for _ in $(seq 100); do kill -0 "$pid" 2>/dev/null || break; sleep 0.1; done
+    kill -0 "$pid" 2>/dev/null && fail "process $pid ($(ps -o args= -p "$pid")) left running"
+  done
+  return 0
+}
+# started LOG: waits (at most 60 s) for the plant's first trial line in tools/sil's log.
+started() {
+  for _ in $(seq 600); do
+    grep -q "found in" "$tmp/$1" 2>/dev/null && { sleep 2; return 0; }
+    sleep 0.1
+  done
+  fail "the run never started: $(cat "$tmp/$1")"
+}
+
+corrupt() {
+  direct direct --trials 4 --error manifold --duration 100
+  ACS_FSW_ARGS="--corrupt-rate 1e-3 --drop-rate 1e-3 --fault-seed 5 --reply-timeout-ms 300" \
+    tools/sil --target cortex-m7 --domain "$domain" --vehicle csm --trials 4 --error manifold \
+    --duration 100 --out "$tmp/m7" >"$tmp/m7.log" 2>&1 ||
+    fail "tools/sil with a damaging link failed: $(tail -20 "$tmp/m7.log")"
+  diff -r "$tmp/direct" "$tmp/m7" >/dev/null || fail "a damaging link changed the CSVs"
+  local damaged dropped resent
+  damaged=$(link_count "$tmp/m7.log" "frames damaged")
+  dropped=$(sed -n 's/^acs-agent: link .* frames damaged and \([0-9]*\) dropped.*/\1/p' "$tmp/m7.log")
+  resent=$(link_count "$tmp/m7.log" "sent again")
+  [ "${damaged:-0}" -ge 1 ] && [ "${dropped:-0}" -ge 1 ] ||
+    fail "the test mode damaged $damaged and dropped $dropped frames: the seed tests nothing"
+  [ "$resent" -ge $((damaged + dropped)) ] ||
+    fail "$resent requests sent again for $damaged damaged and $dropped dropped frames"
+  echo "corrupt: byte-identical; $(grep '^acs-agent: link' "$tmp/m7.log")"
+}
+
+kill_qemu() {
+  set -m  # tools/sil in its own process group, its signals at their defaults
+  tools/sil --target cortex-m7 --domain "$domain" --vehicle csm --trials 4 --error manifold \
+    --out "$tmp/run" >"$tmp/run.log" 2>&1 &
+  local sil=$!
+  set +m
+  started run.log
+  local procs qemu
+  procs=$(children "$sil")
+  qemu=$(pgrep -P "$sil" qemu-system-arm)
+  [ -n "$qemu" ] || fail "no QEMU under tools/sil: $(cat "$tmp/run.log")"
+  kill -KILL "$qemu"
+  wait_for "$sil" 20
+  [ "$rc" = "$ACS_EXIT_STALLED" ] || fail "tools/sil exited $rc after QEMU was killed, not 4: $(tail "$tmp/run.log")"
+  grep -q "acs-agent: the target closed the link" "$tmp/run.log" ||
+    fail "the agent did not say the link closed: $(tail "$tmp/run.log")"
+  [ -z "$(find "$tmp/run" -name '*.csv' 2>/dev/null)" ] || fail "a CSV was written for the killed run"
+  # shellcheck disable=SC2086
+  none_left $procs
+  direct again --trials 4 --error manifold --duration 10
+  tools/sil --target cortex-m7 --domain "$domain" --vehicle csm --trials 4 --error manifold \
+    --duration 10 --out "$tmp/again-m7" >"$tmp/again.log" 2>&1 || fail "the next run failed: $(tail "$tmp/again.log")"
+  diff -r "$tmp/again" "$tmp/again-m7" >/dev/null || fail "the next run differs from direct"
+  echo "kill: exit 4, no CSV, nothing left; the next run byte-identical"
+}
+
+stop() {
+  local sig expect
+  for sig in INT TERM; do
+    rm -rf "$tmp/run"
+    set -m
+    tools/sil --target cortex-m7 --domain "$domain" --vehicle csm --trials 4 --error manifold \
+      --out "$tmp/run" >"$tmp/run.log" 2>&1 &
+    local sil=$!
+    set +m
+    started run.log
+    local procs
+    procs=$(children "$sil")
+    if [ "$sig" = INT ]; then
+      kill -INT -- "-$sil"  # Ctrl-C: the terminal signals the whole group
+      expect=$((ACS_EXIT_SIGNAL_BASE + 2))
+    else
+      kill -TERM "$sil"
+      expect=$((ACS_EXIT_SIGNAL_BASE + 15))
+    fi
+    wait_for "$sil" 20
+    [ "$rc" = "$expect" ] || fail "tools/sil after SIG$sig exited $rc, not $expect"
+    # shellcheck disable=SC2086
+    none_left $procs
+    echo "stop: SIG$sig: exit $rc, processes $procs gone"
+  done
+}
+
+case $case_name in
+  corrupt) corrupt ;;
+  kill) kill_qemu ;;
+  stop) stop ;;
+  *) echo "unknown case '$case_name'" >&2; exit 2 ;;
+esac
