@@ -8,7 +8,7 @@ source "$(dirname "${BASH_SOURCE[0]}")/../../tools/lib/common.sh"
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
 command -v qemu-system-arm >/dev/null || acs_require_or_skip "qemu-system-arm"
 command -v arm-none-eabi-g++ >/dev/null || acs_require_or_skip "arm-none-eabi-g++"
-image_dir=${ACS_AGENT_IMAGE_DIR:?ACS_AGENT_IMAGE_DIR must name the image's build tree}
+image_dir=${ACS_AGENT_IMAGE_DIR:?ACS_AGENT_IMAGE_DIR must name a build tree for the image}
 cmake -S "$root" -B "$image_dir" -DCMAKE_BUILD_TYPE=Release \
   -DCMAKE_TOOLCHAIN_FILE="$root/tools/cmake/arm-none-eabi-cortex-m7.cmake" >"$tmp/image.log" 2>&1 &&
   cmake --build "$image_dir" --target acs-fsw-m7 >>"$tmp/image.log" 2>&1 ||

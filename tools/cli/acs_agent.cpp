@@ -179,9 +179,6 @@ int report(const Options& o, const bus::FswNodeReport& r, const tools::SerialLin
     std::cerr << "acs-agent: " << link.error() << '\n';
     return tools::exit_code::kStalled;
   }
-  if (g_stop > 0) {
-    return tools::exit_code::kSignalBase + g_stop;
-  }
   return o.serve.runs > 0 && r.runs_aborted > 0 ? tools::exit_code::kStalled
                                                 : tools::exit_code::kOk;
 }
