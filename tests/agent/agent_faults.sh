@@ -15,8 +15,12 @@ direct() {  # direct NAME FLAGS...: the direct csm run into $tmp/NAME
   "$bin/acs-trials" --vehicle csm "$@" --out "$tmp/$name" >/dev/null
   rm "$tmp/$name/rate_estimator.csv"
 }
-# children PID: the processes tools/sil started (QEMU, the agent, the plant).
-children() { pgrep -P "$1" | tr '\n' ' '; }
+# children PID LOG: the processes tools/sil started (QEMU, the agent, the plant).
+children() {
+  local found
+  found=$(pgrep -P "$1" | tr '\n' ' ') || fail "tools/sil runs nothing: $(cat "$tmp/$2")"
+  echo "$found"
+}
 none_left() {  # none_left PIDS...: each gone within 10 s
   local pid
   for pid in "$@"; do
@@ -25,13 +29,17 @@ none_left() {  # none_left PIDS...: each gone within 10 s
   done
   return 0
 }
-# started LOG: waits (at most 60 s) for the plant's first trial line in tools/sil's log.
+# started PID LOG: waits (at most 60 s) for tools/sil's QEMU, agent and plant, then 4 s for
+# the run to be under way (discovery takes about 1.5 s).
 started() {
   for _ in $(seq 600); do
-    grep -q "found in" "$tmp/$1" 2>/dev/null && { sleep 2; return 0; }
+    if [ "$(pgrep -P "$1" | wc -l)" -ge 3 ]; then
+      sleep 4
+      return 0
+    fi
     sleep 0.1
   done
-  fail "the run never started: $(cat "$tmp/$1")"
+  fail "the run never started: $(cat "$tmp/$2")"
 }
 
 corrupt() {
@@ -58,9 +66,9 @@ kill_qemu() {
     --out "$tmp/run" >"$tmp/run.log" 2>&1 &
   local sil=$!
   set +m
-  started run.log
+  started "$sil" run.log
   local procs qemu
-  procs=$(children "$sil")
+  procs=$(children "$sil" run.log)
   qemu=$(pgrep -P "$sil" qemu-system-arm)
   [ -n "$qemu" ] || fail "no QEMU under tools/sil: $(cat "$tmp/run.log")"
   kill -KILL "$qemu"
@@ -87,9 +95,9 @@ stop() {
       --out "$tmp/run" >"$tmp/run.log" 2>&1 &
     local sil=$!
     set +m
-    started run.log
+    started "$sil" run.log
     local procs
-    procs=$(children "$sil")
+    procs=$(children "$sil" run.log)
     if [ "$sig" = INT ]; then
       kill -INT -- "-$sil"  # Ctrl-C: the terminal signals the whole group
       expect=$((ACS_EXIT_SIGNAL_BASE + 2))
