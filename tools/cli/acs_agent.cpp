@@ -10,7 +10,7 @@
 #include "agent_link.hpp"
 #include "bus_options.hpp"
 #include "exit_codes.hpp"
-#include "stop.hpp"
+#include "fsw_flags.hpp"
 
 using namespace acs;
 
@@ -21,10 +21,7 @@ volatile std::sig_atomic_t g_stop = 0;
 constexpr std::sig_atomic_t kLinkFailed = -1;
 void onSignal(int signal) { g_stop = signal; }
 
-struct Options {
-  tools::ControllerFlags controller;
-  tools::BusFlags bus;
-  bus::FswNodeOptions serve;
+struct Options : tools::FswFlags {
   tools::LinkOptions link;
 };
 
@@ -36,15 +33,7 @@ std::optional<int> parse(int argc, char** argv, Options& o) {
       "Nak, a damaged answer or --reply-timeout-ms, at most --retries times; then, or when "
       "the target resets or its link closes, the agent leaves the bus (exit 4)."};
   app.name("acs-agent");
-  bool quiet = false;
-  tools::addVehicleFlags(app, o.controller);
-  tools::addControllerFlags(app, o.controller, false);
-  tools::addBusFlags(app, o.bus);
-  app.add_option("--runs", o.serve.runs,
-                 "Exit after this many completed runs (0: until SIGINT/SIGTERM)")
-      ->check(tools::wholeNumberIn(0, 1000000000))
-      ->capture_default_str();
-  tools::addFlag(app, "--quiet", quiet, "No log of run starts and mode changes on stderr");
+  tools::addFswFlags(app, o);
   app.add_option("--uart", o.link.uart,
                  "The target's UART: unix:PATH or tcp:HOST:PORT (QEMU's -serial socket), or a "
                  "serial device such as /dev/ttyACM0")
@@ -79,7 +68,7 @@ std::optional<int> parse(int argc, char** argv, Options& o) {
   if (const auto rc = tools::parseCommandLine(app, argc, argv)) {
     return rc;
   }
-  if (const std::string e = tools::applyVehicle(app, o.controller, nullptr); !e.empty()) {
+  if (const std::string e = tools::applyFswFlags(app, o); !e.empty()) {
     return tools::usageError(app, e);
   }
   if (const std::string e = tools::uartSpecError(o.link.uart); !e.empty()) {
@@ -87,9 +76,6 @@ std::optional<int> parse(int argc, char** argv, Options& o) {
   }
   o.link.reply_timeout = std::chrono::milliseconds(reply_ms);
   o.link.connect_timeout = std::chrono::milliseconds(connect_ms);
-  o.serve.defaults = o.controller.component(o.controller.errorKinds().front());
-  o.serve.mode = o.bus.mode;
-  o.serve.log = quiet ? nullptr : &std::cerr;
   return std::nullopt;
 }
 

@@ -4,17 +4,14 @@
 #include "acs/bus/fsw_node.hpp"
 #include "bus_options.hpp"
 #include "exit_codes.hpp"
+#include "fsw_flags.hpp"
 #include "stop.hpp"
 
 using namespace acs;
 
 namespace {
 
-struct Options {
-  tools::ControllerFlags controller;
-  tools::BusFlags bus;
-  bus::FswNodeOptions serve;
-};
+using Options = tools::FswFlags;
 
 std::optional<int> parse(int argc, char** argv, Options& o) {
   CLI::App app{
@@ -26,29 +23,18 @@ std::optional<int> parse(int argc, char** argv, Options& o) {
       "flight flies (acs-plant --free-flight); with --runs, a plant lost before a run's last "
       "step is a failure, exit 4."};
   app.name("acs-fsw");
-  bool quiet = false;
-  tools::addVehicleFlags(app, o.controller);
-  tools::addControllerFlags(app, o.controller, false);
-  tools::addBusFlags(app, o.bus);
-  app.add_option("--runs", o.serve.runs,
-                 "Exit after this many completed runs (0: until SIGINT/SIGTERM)")
-      ->check(tools::wholeNumberIn(0, 1000000000))
-      ->capture_default_str();
-  tools::addFlag(app, "--quiet", quiet, "No log of run starts and mode changes on stderr");
+  tools::addFswFlags(app, o);
   if (const auto rc = tools::parseCommandLine(app, argc, argv)) {
     return rc;
   }
-  if (const std::string e = tools::applyVehicle(app, o.controller, nullptr); !e.empty()) {
+  if (const std::string e = tools::applyFswFlags(app, o); !e.empty()) {
     return tools::usageError(app, e);
   }
-  o.serve.defaults = o.controller.component(o.controller.errorKinds().front());
   const bool csm = o.controller.vehicle == tools::VehicleChoice::Csm;
   if ((csm ? CsmDapComponent().configure(o.serve.defaults)
            : AttitudeControlComponent().configure(o.serve.defaults)) != Status::Ok) {
     return tools::usageError(app, "the controller configuration was rejected");
   }
-  o.serve.mode = o.bus.mode;
-  o.serve.log = quiet ? nullptr : &std::cerr;
   return std::nullopt;
 }
 

@@ -266,6 +266,7 @@ SerialLink::Got SerialLink::receive(Clock::time_point deadline, link::FrameView&
         return Got::Frame;
       }
       if (status != link::FrameStatus::Empty) {
+        ++report_.received.damaged;
         return Got::Damaged;
       }
     }

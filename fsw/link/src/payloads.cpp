@@ -45,269 +45,195 @@ std::uint64_t Reader::le(std::size_t bytes) {
   return value;
 }
 
-double Reader::f64() {
-  const std::uint64_t bits = u64();
-  double v = 0.0;
+void Reader::f64(double& v) {
+  const std::uint64_t bits = le(8);
   std::memcpy(&v, &bits, sizeof v);
-  return v;
 }
 
-Vec3 Reader::vec3() {
-  Vec3 v;
+void Reader::vec3(Vec3& v) {
   for (int i = 0; i < 3; ++i) {
-    v[i] = f64();
-  }
-  return v;
-}
-
-Quat Reader::quat() {
-  const double w = f64();
-  const double x = f64();
-  const double y = f64();
-  const double z = f64();
-  return Quat(w, x, y, z);
-}
-
-bool Reader::flag() {
-  const std::uint8_t v = u8();
-  if (v > 1) {
-    ok_ = false;
-  }
-  return v == 1;
-}
-
-void put(Writer& w, const StateIn& m) {
-  w.u32(m.run);
-  w.u64(m.step);
-  w.f64(m.t_s);
-  w.quat(m.q_NB);
-  w.vec3(m.omega_BN_B);
-}
-
-void get(Reader& r, StateIn& m) {
-  m.run = r.u32();
-  m.step = r.u64();
-  m.t_s = r.f64();
-  m.q_NB = r.quat();
-  m.omega_BN_B = r.vec3();
-}
-
-void put(Writer& w, const ImuSample& m) {
-  w.u32(m.run);
-  w.u64(m.step);
-  w.f64(m.t_s);
-  w.i32(m.oga_cnt);
-  w.i32(m.iga_cnt);
-  w.i32(m.mga_cnt);
-  w.u8(m.valid ? 1 : 0);
-}
-
-void get(Reader& r, ImuSample& m) {
-  m.run = r.u32();
-  m.step = r.u64();
-  m.t_s = r.f64();
-  m.oga_cnt = r.i32();
-  m.iga_cnt = r.i32();
-  m.mga_cnt = r.i32();
-  m.valid = r.flag();
-}
-
-void put(Writer& w, const TargetIn& m) {
-  w.u32(m.seq);
-  w.quat(m.q_ND);
-  w.vec3(m.omega_DN_D);
-  w.vec3(m.omega_dot_DN_D);
-}
-
-void get(Reader& r, TargetIn& m) {
-  m.seq = r.u32();
-  m.q_ND = r.quat();
-  m.omega_DN_D = r.vec3();
-  m.omega_dot_DN_D = r.vec3();
-}
-
-void put(Writer& w, const TorqueOut& m) {
-  w.u32(m.run);
-  w.u64(m.step);
-  w.vec3(m.torque_B);
-}
-
-void get(Reader& r, TorqueOut& m) {
-  m.run = r.u32();
-  m.step = r.u64();
-  m.torque_B = r.vec3();
-}
-
-void put(Writer& w, const JetCommand& m) {
-  w.u32(m.run);
-  w.u64(m.step);
-  for (const std::uint16_t ticks : m.on_ticks) {
-    w.u16(ticks);
+    f64(v[i]);
   }
 }
 
-void get(Reader& r, JetCommand& m) {
-  m.run = r.u32();
-  m.step = r.u64();
+void Reader::quat(Quat& q) {
+  double w = 0.0;
+  double x = 0.0;
+  double y = 0.0;
+  double z = 0.0;
+  f64(w);
+  f64(x);
+  f64(y);
+  f64(z);
+  q = Quat(w, x, y, z);
+}
+
+void Reader::flag(bool& v) {
+  const std::uint64_t raw = le(1);
+  ok_ = ok_ && raw <= 1;
+  v = raw == 1;
+}
+
+void Reader::count(std::size_t& n, std::size_t max) {
+  n = static_cast<std::size_t>(le(1));
+  ok_ = ok_ && n <= max;
+  n = ok_ ? n : 0;
+}
+
+template <class Io>
+void fields(Io& io, StateIn& m) {
+  io.u32(m.run);
+  io.u64(m.step);
+  io.f64(m.t_s);
+  io.quat(m.q_NB);
+  io.vec3(m.omega_BN_B);
+}
+
+template <class Io>
+void fields(Io& io, ImuSample& m) {
+  io.u32(m.run);
+  io.u64(m.step);
+  io.f64(m.t_s);
+  io.i32(m.oga_cnt);
+  io.i32(m.iga_cnt);
+  io.i32(m.mga_cnt);
+  io.flag(m.valid);
+}
+
+template <class Io>
+void fields(Io& io, TargetIn& m) {
+  io.u32(m.seq);
+  io.quat(m.q_ND);
+  io.vec3(m.omega_DN_D);
+  io.vec3(m.omega_dot_DN_D);
+}
+
+template <class Io>
+void fields(Io& io, TorqueOut& m) {
+  io.u32(m.run);
+  io.u64(m.step);
+  io.vec3(m.torque_B);
+}
+
+template <class Io>
+void fields(Io& io, JetCommand& m) {
+  io.u32(m.run);
+  io.u64(m.step);
   for (std::uint16_t& ticks : m.on_ticks) {
-    ticks = r.u16();
+    io.u16(ticks);
   }
 }
 
-void put(Writer& w, const CommandIn& m) {
-  w.u32(m.seq);
-  w.u16(m.opcode);
-  for (const double a : m.args) {
-    w.f64(a);
-  }
-}
-
-void get(Reader& r, CommandIn& m) {
-  m.seq = r.u32();
-  m.opcode = r.u16();
+template <class Io>
+void fields(Io& io, CommandIn& m) {
+  io.u32(m.seq);
+  io.u16(m.opcode);
   for (double& a : m.args) {
-    a = r.f64();
+    io.f64(a);
   }
 }
 
-void put(Writer& w, const CommandResponse& m) {
-  w.u32(m.run);
-  w.u64(m.step);
-  w.u32(m.seq);
-  w.u16(m.opcode);
-  w.u8(static_cast<std::uint8_t>(m.status));
-  w.u8(m.argument);
+template <class Io>
+void fields(Io& io, CommandResponse& m) {
+  io.u32(m.run);
+  io.u64(m.step);
+  io.u32(m.seq);
+  io.u16(m.opcode);
+  io.enumeration(m.status, CommandStatus::Duplicate);
+  io.u8(m.argument);
 }
 
-void get(Reader& r, CommandResponse& m) {
-  m.run = r.u32();
-  m.step = r.u64();
-  m.seq = r.u32();
-  m.opcode = r.u16();
-  m.status = r.enumeration(CommandStatus::Duplicate);
-  m.argument = r.u8();
-}
-
-void put(Writer& w, const EventRecord& m) {
-  w.u32(m.run);
-  w.u64(m.step);
-  w.u16(m.id);
-  w.u8(static_cast<std::uint8_t>(m.severity));
-  for (const double v : m.values) {
-    w.f64(v);
-  }
-}
-
-void get(Reader& r, EventRecord& m) {
-  m.run = r.u32();
-  m.step = r.u64();
-  m.id = r.u16();
-  m.severity = r.enumeration(Severity::Fatal);
+template <class Io>
+void fields(Io& io, EventRecord& m) {
+  io.u32(m.run);
+  io.u64(m.step);
+  io.u16(m.id);
+  io.enumeration(m.severity, Severity::Fatal);
   for (double& v : m.values) {
-    v = r.f64();
+    io.f64(v);
   }
 }
 
-void put(Writer& w, const Telemetry& m) {
-  w.u32(m.run);
-  w.u64(m.step);
-  w.u8(static_cast<std::uint8_t>(m.mode));
-  w.u32(m.faults);
-  w.vec3(m.attitude_error);
-  w.vec3(m.rate_error);
-  w.f64(m.error_angle);
-  w.vec3(m.torque_B);
-  w.u32(m.rejected_states);
-  w.u32(m.rejected_targets);
-  w.u32(m.stale_steps);
-  w.vec3(m.omega_est_B);
-  w.u16(m.jets_on);
-  w.u32(m.jet_firings);
-  w.u32(m.commands_accepted);
-  w.u32(m.commands_rejected);
+template <class Io>
+void fields(Io& io, Telemetry& m) {
+  io.u32(m.run);
+  io.u64(m.step);
+  io.enumeration(m.mode, Mode::Safe);
+  io.u32(m.faults);
+  io.vec3(m.attitude_error);
+  io.vec3(m.rate_error);
+  io.f64(m.error_angle);
+  io.vec3(m.torque_B);
+  io.u32(m.rejected_states);
+  io.u32(m.rejected_targets);
+  io.u32(m.stale_steps);
+  io.vec3(m.omega_est_B);
+  io.u16(m.jets_on);
+  io.u32(m.jet_firings);
+  io.u32(m.commands_accepted);
+  io.u32(m.commands_rejected);
 }
 
-void get(Reader& r, Telemetry& m) {
-  m.run = r.u32();
-  m.step = r.u64();
-  m.mode = r.enumeration(Mode::Safe);
-  m.faults = r.u32();
-  m.attitude_error = r.vec3();
-  m.rate_error = r.vec3();
-  m.error_angle = r.f64();
-  m.torque_B = r.vec3();
-  m.rejected_states = r.u32();
-  m.rejected_targets = r.u32();
-  m.stale_steps = r.u32();
-  m.omega_est_B = r.vec3();
-  m.jets_on = r.u16();
-  m.jet_firings = r.u32();
-  m.commands_accepted = r.u32();
-  m.commands_rejected = r.u32();
-}
-
-void put(Writer& w, const ComponentConfig& m) {
-  const ControllerConfig& c = m.controller;
-  w.u8(static_cast<std::uint8_t>(c.error));
-  w.u8(c.feedback_linearization ? 1 : 0);
-  w.u8(static_cast<std::uint8_t>(c.design_inertia));
-  w.u8(static_cast<std::uint8_t>(c.gains));
-  w.f64(c.k_q);
-  w.f64(c.k_w);
-  w.u8(c.torque_limited ? 1 : 0);
-  w.vec3(c.torque_limit_B);
-  const ReferenceConfig& ref = m.reference;
-  w.u8(static_cast<std::uint8_t>(ref.kind));
-  w.f64(ref.slew_rate_max);
-  w.f64(ref.slew_accel_max);
-  w.u8(static_cast<std::uint8_t>(ref.profile));
-  w.quat(m.csm.q_NP);
-  const RateObserverConfig& o = m.csm.observer;
-  w.u8(static_cast<std::uint8_t>(o.design_inertia));
-  w.f64(o.omega_n);
-  w.f64(o.zeta);
-  w.f64(o.period_s);
-  w.u8(static_cast<std::uint8_t>(m.csm.jets.roll_quads));
-  w.f64(m.csm.jets.deadband_Nm);
-}
-
-void get(Reader& r, ComponentConfig& m) {
+template <class Io>
+void fields(Io& io, ComponentConfig& m) {
   ControllerConfig& c = m.controller;
-  c.error = r.enumeration(ErrorKind::Manifold);
-  c.feedback_linearization = r.flag();
-  c.design_inertia = r.enumeration(DesignInertia::Full);
-  c.gains = r.enumeration(GainShape::Inertia);
-  c.k_q = r.f64();
-  c.k_w = r.f64();
-  c.torque_limited = r.flag();
-  c.torque_limit_B = r.vec3();
+  io.enumeration(c.error, ErrorKind::Manifold);
+  io.flag(c.feedback_linearization);
+  io.enumeration(c.design_inertia, DesignInertia::Full);
+  io.enumeration(c.gains, GainShape::Inertia);
+  io.f64(c.k_q);
+  io.f64(c.k_w);
+  io.flag(c.torque_limited);
+  io.vec3(c.torque_limit_B);
   ReferenceConfig& ref = m.reference;
-  ref.kind = r.enumeration(ReferenceKind::Slew);
-  ref.slew_rate_max = r.f64();
-  ref.slew_accel_max = r.f64();
-  ref.profile = r.enumeration(SlewProfile::Trapezoid);
-  m.csm.q_NP = r.quat();
+  io.enumeration(ref.kind, ReferenceKind::Slew);
+  io.f64(ref.slew_rate_max);
+  io.f64(ref.slew_accel_max);
+  io.enumeration(ref.profile, SlewProfile::Trapezoid);
+  io.quat(m.csm.q_NP);
   RateObserverConfig& o = m.csm.observer;
-  o.design_inertia = r.enumeration(DesignInertia::Full);
-  o.omega_n = r.f64();
-  o.zeta = r.f64();
-  o.period_s = r.f64();
-  m.csm.jets.roll_quads = r.enumeration(RollQuads::BD);
-  m.csm.jets.deadband_Nm = r.f64();
+  io.enumeration(o.design_inertia, DesignInertia::Full);
+  io.f64(o.omega_n);
+  io.f64(o.zeta);
+  io.f64(o.period_s);
+  io.enumeration(m.csm.jets.roll_quads, RollQuads::BD);
+  io.f64(m.csm.jets.deadband_Nm);
 }
 
-void put(Writer& w, const ConfigureRequest& m) {
-  w.u8(static_cast<std::uint8_t>(m.vehicle));
-  put(w, m.config);
+template <class Io>
+void fields(Io& io, ConfigureRequest& m) {
+  io.enumeration(m.vehicle, Vehicle::Csm);
+  fields(io, m.config);
 }
 
-void get(Reader& r, ConfigureRequest& m) {
-  m.vehicle = r.enumeration(Vehicle::Csm);
-  get(r, m.config);
+template <class Io>
+void fields(Io& io, ConfigureAnswer& m) {
+  io.enumeration(m.status, Status::InvalidVehicle);
 }
 
-void put(Writer& w, const ConfigureAnswer& m) { w.u8(static_cast<std::uint8_t>(m.status)); }
-
-void get(Reader& r, ConfigureAnswer& m) { m.status = r.enumeration(Status::InvalidVehicle); }
+template void fields(Writer& io, StateIn& m);
+template void fields(Writer& io, ImuSample& m);
+template void fields(Writer& io, TargetIn& m);
+template void fields(Writer& io, TorqueOut& m);
+template void fields(Writer& io, JetCommand& m);
+template void fields(Writer& io, CommandIn& m);
+template void fields(Writer& io, CommandResponse& m);
+template void fields(Writer& io, EventRecord& m);
+template void fields(Writer& io, Telemetry& m);
+template void fields(Writer& io, ComponentConfig& m);
+template void fields(Writer& io, ConfigureRequest& m);
+template void fields(Writer& io, ConfigureAnswer& m);
+template void fields(Reader& io, StateIn& m);
+template void fields(Reader& io, ImuSample& m);
+template void fields(Reader& io, TargetIn& m);
+template void fields(Reader& io, TorqueOut& m);
+template void fields(Reader& io, JetCommand& m);
+template void fields(Reader& io, CommandIn& m);
+template void fields(Reader& io, CommandResponse& m);
+template void fields(Reader& io, EventRecord& m);
+template void fields(Reader& io, Telemetry& m);
+template void fields(Reader& io, ComponentConfig& m);
+template void fields(Reader& io, ConfigureRequest& m);
+template void fields(Reader& io, ConfigureAnswer& m);
 
 }  // namespace acs::link

@@ -3,6 +3,7 @@
 // checked on the way in. Flight rules: no heap, no exceptions, bounded loops.
 #pragma once
 
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 
@@ -12,6 +13,9 @@
 #include "acs/messages.hpp"
 
 namespace acs::link {
+
+// Writer and Reader take the same calls, one per field, so that one fields() per message
+// says its encoding for both directions.
 
 //! Appends to a fixed buffer; past its end nothing is written and ok() turns false.
 class Writer {
@@ -25,6 +29,13 @@ class Writer {
   void f64(double v);
   void vec3(const Vec3& v);
   void quat(const Quat& q);  //!< w, x, y, z
+  void flag(bool v) { u8(v ? 1 : 0); }
+  template <class Enum>
+  void enumeration(Enum v, Enum /*last*/) {
+    u8(static_cast<std::uint8_t>(v));
+  }
+  //! A count of at most `max` (one byte).
+  void count(std::size_t n, std::size_t /*max*/) { u8(static_cast<std::uint8_t>(n)); }
   bool ok() const { return ok_; }
   std::size_t size() const { return size_; }
 
@@ -41,25 +52,24 @@ class Writer {
 class Reader {
  public:
   Reader(const std::uint8_t* data, std::size_t size) : data_(data), size_(size) {}
-  std::uint8_t u8() { return static_cast<std::uint8_t>(le(1)); }
-  std::uint16_t u16() { return static_cast<std::uint16_t>(le(2)); }
-  std::uint32_t u32() { return static_cast<std::uint32_t>(le(4)); }
-  std::uint64_t u64() { return le(8); }
-  std::int32_t i32() { return static_cast<std::int32_t>(u32()); }
-  double f64();
-  Vec3 vec3();
-  Quat quat();
-  bool flag();  //!< 0 or 1
+  void u8(std::uint8_t& v) { v = static_cast<std::uint8_t>(le(1)); }
+  void u16(std::uint16_t& v) { v = static_cast<std::uint16_t>(le(2)); }
+  void u32(std::uint32_t& v) { v = static_cast<std::uint32_t>(le(4)); }
+  void u64(std::uint64_t& v) { v = le(8); }
+  void i32(std::int32_t& v) { v = static_cast<std::int32_t>(static_cast<std::uint32_t>(le(4))); }
+  void f64(double& v);
+  void vec3(Vec3& v);
+  void quat(Quat& q);
+  void flag(bool& v);  //!< 0 or 1
   //! An enumerator of at most `last`.
   template <class Enum>
-  Enum enumeration(Enum last) {
-    const std::uint8_t v = u8();
-    if (v > static_cast<std::uint8_t>(last)) {
-      ok_ = false;
-    }
-    return ok_ ? static_cast<Enum>(v) : Enum{};
+  void enumeration(Enum& v, Enum last) {
+    const auto raw = static_cast<std::uint8_t>(le(1));
+    ok_ = ok_ && raw <= static_cast<std::uint8_t>(last);
+    v = ok_ ? static_cast<Enum>(raw) : Enum{};
   }
-  void fail() { ok_ = false; }
+  //! A count of at most `max`.
+  void count(std::size_t& n, std::size_t max);
   //! True when everything read was there and in range, and nothing is left over.
   bool done() const { return ok_ && read_ == size_; }
   bool ok() const { return ok_; }
@@ -75,42 +85,43 @@ class Reader {
 //! The vehicle a Configure frame names (as acs/run_config numbers it).
 enum class Vehicle : std::uint8_t { Ideal = 0, Csm = 1 };
 
-void put(Writer& w, const StateIn& m);
-void put(Writer& w, const ImuSample& m);
-void put(Writer& w, const TargetIn& m);
-void put(Writer& w, const TorqueOut& m);
-void put(Writer& w, const JetCommand& m);
-void put(Writer& w, const CommandIn& m);
-void put(Writer& w, const CommandResponse& m);
-void put(Writer& w, const EventRecord& m);
-void put(Writer& w, const Telemetry& m);
-void put(Writer& w, const ComponentConfig& m);
-
-void get(Reader& r, StateIn& m);
-void get(Reader& r, ImuSample& m);
-void get(Reader& r, TargetIn& m);
-void get(Reader& r, TorqueOut& m);
-void get(Reader& r, JetCommand& m);
-void get(Reader& r, CommandIn& m);
-void get(Reader& r, CommandResponse& m);
-void get(Reader& r, EventRecord& m);
-void get(Reader& r, Telemetry& m);
-void get(Reader& r, ComponentConfig& m);
-
 //! The configuration the host's node applies: the vehicle to fly and configure()'s argument.
 struct ConfigureRequest {
   Vehicle vehicle = Vehicle::Ideal;
   ComponentConfig config{};
 };
-void put(Writer& w, const ConfigureRequest& m);
-void get(Reader& r, ConfigureRequest& m);
 
 //! configure()'s answer on the target.
 struct ConfigureAnswer {
   Status status = Status::Ok;
 };
-void put(Writer& w, const ConfigureAnswer& m);
-void get(Reader& r, ConfigureAnswer& m);
+
+// The fields of each message in order, for a Writer or a Reader (payloads.cpp instantiates
+// both).
+template <class Io>
+void fields(Io& io, StateIn& m);
+template <class Io>
+void fields(Io& io, ImuSample& m);
+template <class Io>
+void fields(Io& io, TargetIn& m);
+template <class Io>
+void fields(Io& io, TorqueOut& m);
+template <class Io>
+void fields(Io& io, JetCommand& m);
+template <class Io>
+void fields(Io& io, CommandIn& m);
+template <class Io>
+void fields(Io& io, CommandResponse& m);
+template <class Io>
+void fields(Io& io, EventRecord& m);
+template <class Io>
+void fields(Io& io, Telemetry& m);
+template <class Io>
+void fields(Io& io, ComponentConfig& m);
+template <class Io>
+void fields(Io& io, ConfigureRequest& m);
+template <class Io>
+void fields(Io& io, ConfigureAnswer& m);
 
 //! One period for the target: what the executive hands step().
 template <class Sample>
@@ -131,78 +142,46 @@ struct StepAnswer {
   EventBatch events{};
 };
 
-template <class Sample>
-void put(Writer& w, const StepRequest<Sample>& m) {
-  w.u8(m.has_sample ? 1 : 0);
+template <class Io, class Sample>
+void fields(Io& io, StepRequest<Sample>& m) {
+  io.flag(m.has_sample);
   if (m.has_sample) {
-    put(w, m.sample);
+    fields(io, m.sample);
   }
-  w.u8(m.has_target ? 1 : 0);
+  io.flag(m.has_target);
   if (m.has_target) {
-    put(w, m.target);
+    fields(io, m.target);
   }
-  w.u8(static_cast<std::uint8_t>(m.command_count));
-  for (std::size_t i = 0; i < m.command_count && i < m.commands.size(); ++i) {
-    put(w, m.commands[i]);
-  }
-}
-
-template <class Sample>
-void get(Reader& r, StepRequest<Sample>& m) {
-  m.has_sample = r.flag();
-  if (m.has_sample) {
-    get(r, m.sample);
-  }
-  m.has_target = r.flag();
-  if (m.has_target) {
-    get(r, m.target);
-  }
-  m.command_count = r.u8();
-  if (m.command_count > m.commands.size()) {
-    r.fail();
-    m.command_count = 0;
-  }
-  for (std::size_t i = 0; i < m.command_count; ++i) {
-    get(r, m.commands[i]);
+  io.count(m.command_count, m.commands.size());
+  for (std::size_t i = 0; i < std::min(m.command_count, m.commands.size()); ++i) {
+    fields(io, m.commands[i]);
   }
 }
 
-template <class Command>
-void put(Writer& w, const StepAnswer<Command>& m) {
-  w.u8(m.out.answered ? 1 : 0);
-  put(w, m.out.command);
-  put(w, m.out.telemetry);
-  w.u8(static_cast<std::uint8_t>(m.out.response_count));
-  for (std::size_t i = 0; i < m.out.response_count && i < m.out.responses.size(); ++i) {
-    put(w, m.out.responses[i]);
+template <class Io, class Command>
+void fields(Io& io, StepAnswer<Command>& m) {
+  io.flag(m.out.answered);
+  fields(io, m.out.command);
+  fields(io, m.out.telemetry);
+  io.count(m.out.response_count, m.out.responses.size());
+  for (std::size_t i = 0; i < std::min(m.out.response_count, m.out.responses.size()); ++i) {
+    fields(io, m.out.responses[i]);
   }
-  w.u8(static_cast<std::uint8_t>(m.event_count));
-  for (std::size_t i = 0; i < m.event_count && i < m.events.size(); ++i) {
-    put(w, m.events[i]);
+  io.count(m.event_count, m.events.size());
+  for (std::size_t i = 0; i < std::min(m.event_count, m.events.size()); ++i) {
+    fields(io, m.events[i]);
   }
 }
 
-template <class Command>
-void get(Reader& r, StepAnswer<Command>& m) {
-  m.out.answered = r.flag();
-  get(r, m.out.command);
-  get(r, m.out.telemetry);
-  m.out.response_count = r.u8();
-  if (m.out.response_count > m.out.responses.size()) {
-    r.fail();
-    m.out.response_count = 0;
-  }
-  for (std::size_t i = 0; i < m.out.response_count; ++i) {
-    get(r, m.out.responses[i]);
-  }
-  m.event_count = r.u8();
-  if (m.event_count > m.events.size()) {
-    r.fail();
-    m.event_count = 0;
-  }
-  for (std::size_t i = 0; i < m.event_count; ++i) {
-    get(r, m.events[i]);
-  }
+//! Appends a message; the Writer only reads the fields (hence the cast).
+template <class Message>
+void put(Writer& w, const Message& m) {
+  fields(w, const_cast<Message&>(m));
+}
+
+template <class Message>
+void get(Reader& r, Message& m) {
+  fields(r, m);
 }
 
 //! Encoded sizes [bytes] (fsw/README.md, "The serial link").
