@@ -5,10 +5,12 @@
 #             answer), and the CSVs are still byte-identical to the direct run
 #   kill      QEMU killed -9 mid-run: the agent and the plant exit 4, no trial CSV, nothing
 #             left running; a new tools/sil right after flies a clean, exact run
+#   reset     the target reset mid-run (QEMU's system_reset): the agent sees its Hello, says so
+#             and exits 4; the plant exits 4, no trial CSV
 #   stop      Ctrl-C (SIGINT to the whole process group) and SIGTERM to tools/sil mid-run:
 #             exit 130 / 143, QEMU, the agent and the plant all gone
 source "$(dirname "$0")/common.sh"
-case_name=${2:?a case: corrupt, kill or stop}
+case_name=${2:?a case: corrupt, kill, reset or stop}
 direct() {  # direct NAME FLAGS...: the direct csm run into $tmp/NAME
   local name=$1
   shift
@@ -86,6 +88,37 @@ kill_qemu() {
   echo "kill: exit 4, no CSV, nothing left; the next run byte-identical"
 }
 
+reset_target() {
+  local sock=$tmp/uart.sock monitor=$tmp/monitor.sock
+  start qemu qemu-system-arm -machine mps2-an500 -nographic \
+    -monitor "unix:$monitor,server=on,wait=off" -serial "unix:$sock,server=on,wait=on" \
+    -semihosting-config enable=on,target=native -kernel "$ACS_TARGET_IMAGE"
+  start agent "$bin/acs-agent" --vehicle csm --domain "$domain" --uart "unix:$sock"
+  start plant "$bin/acs-plant" --vehicle csm --domain "$domain" --trials 4 --error manifold \
+    --out "$tmp/reset"
+  for _ in $(seq 300); do
+    grep -q "first state" "$tmp/agent.err" && break
+    sleep 0.1
+  done
+  grep -q "first state" "$tmp/agent.err" || fail "the run never started: $(cat "$tmp/agent.err")"
+  sleep 1
+  python3 - "$monitor" <<'PY' || fail "QEMU's monitor took no system_reset"
+import socket, sys
+s = socket.socket(socket.AF_UNIX)
+s.connect(sys.argv[1])
+s.sendall(b"system_reset\n")
+s.recv(4096)
+PY
+  wait_for "$plant_pid" 20
+  [ "$rc" = "$ACS_EXIT_STALLED" ] || fail "the plant exited $rc after the target reset, not 4"
+  wait_for "$agent_pid" 20
+  [ "$rc" = "$ACS_EXIT_STALLED" ] || fail "the agent exited $rc after the target reset, not 4"
+  grep -q "acs-agent: the target reset (it said Hello)" "$tmp/agent.err" ||
+    fail "the agent did not say the target reset: $(tail -3 "$tmp/agent.err")"
+  [ -z "$(find "$tmp/reset" -name '*.csv' 2>/dev/null)" ] || fail "a CSV was written for the reset run"
+  echo "reset: the agent saw the Hello and both exited 4, no CSV"
+}
+
 stop() {
   local sig expect
   for sig in INT TERM; do
@@ -116,6 +149,7 @@ stop() {
 case $case_name in
   corrupt) corrupt ;;
   kill) kill_qemu ;;
+  reset) reset_target ;;
   stop) stop ;;
   *) echo "unknown case '$case_name'" >&2; exit 2 ;;
 esac
