@@ -8,3 +8,8 @@ target_link_libraries(acs_link PUBLIC acs_fsw)
 target_compile_options(acs_link PRIVATE
   -Wall -Wextra -Wpedantic -Werror -fno-exceptions -fno-rtti -fno-threadsafe-statics)
 set_target_properties(acs_link PROPERTIES CXX_EXTENSIONS OFF)
+# On the target the codec is built for size: it runs once per period, the law's code is the
+# one that must be fast.
+if(CMAKE_CROSSCOMPILING)
+  target_compile_options(acs_link PRIVATE -Os)
+endif()

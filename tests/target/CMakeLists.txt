@@ -220,7 +220,8 @@ endif()
 # (fsw/README.md, "The serial link"); run by tools/sil --target cortex-m7 and the agent's
 # tests in the host build, which build this preset.
 add_executable(acs-fsw-m7 fsw_m7_main.cpp cmsdk_uart.cpp)
-target_compile_options(acs-fsw-m7 PRIVATE -Wall -Wextra -Wpedantic -Werror)
+# Built for size, as the codec it drives (the component keeps the flight library's flags).
+target_compile_options(acs-fsw-m7 PRIVATE -Wall -Wextra -Wpedantic -Werror -Os)
 target_link_libraries(acs-fsw-m7 PRIVATE acs_pil_runtime acs::link acs::fsw)
 target_link_options(acs-fsw-m7 PRIVATE
   -nostartfiles
