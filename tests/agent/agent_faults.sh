@@ -7,10 +7,12 @@
 #             left running; a new tools/sil right after flies a clean, exact run
 #   reset     the target reset mid-run (QEMU's system_reset): the agent sees its Hello, says so
 #             and exits 4; the plant exits 4, no trial CSV
+#   second    the agent and an acs-fsw on one domain: the plant refuses to fly (exit 3 or 4),
+#             names both FSWs, the agent as the target ("acs-agent (cortex-m7) (pid …"), no CSV
 #   stop      Ctrl-C (SIGINT to the whole process group) and SIGTERM to tools/sil mid-run:
 #             exit 130 / 143, QEMU, the agent and the plant all gone
 source "$(dirname "$0")/common.sh"
-case_name=${2:?a case: corrupt, kill, reset or stop}
+case_name=${2:?a case: corrupt, kill, reset, second or stop}
 direct() {  # direct NAME FLAGS...: the direct csm run into $tmp/NAME
   local name=$1
   shift
@@ -119,6 +121,29 @@ PY
   echo "reset: the agent saw the Hello and both exited 4, no CSV"
 }
 
+second_fsw() {
+  local sock=$tmp/uart.sock
+  start qemu qemu-system-arm -machine mps2-an500 -nographic -monitor none \
+    -serial "unix:$sock,server=on,wait=on" -semihosting-config enable=on,target=native \
+    -kernel "$ACS_TARGET_IMAGE"
+  start agent "$bin/acs-agent" --vehicle csm --domain "$domain" --uart "unix:$sock"
+  start fsw "$bin/acs-fsw" --vehicle csm --domain "$domain"
+  sleep 1
+  start plant "$bin/acs-plant" --vehicle csm --domain "$domain" --trials 4 --error manifold \
+    --out "$tmp/second"
+  wait_for "$plant_pid" 30
+  # 3 when the plant found both at discovery, 4 when one was discovered later (the refusal
+  # then comes from an FSW, or the plant sees both answer).
+  [ "$rc" = "$ACS_EXIT_NO_PEER" ] || [ "$rc" = "$ACS_EXIT_STALLED" ] ||
+    fail "the plant exited $rc with two FSWs, not 3 or 4: $(cat "$tmp/plant.err")"
+  grep -Eq "(2|two) FSWs (on|answer on) DDS domain $domain" "$tmp/plant.err" ||
+    fail "the plant did not say there were 2 FSWs: $(cat "$tmp/plant.err")"
+  grep -q "acs-agent (cortex-m7) (pid $agent_pid on " "$tmp/plant.err" ||
+    fail "the plant did not name the agent: $(cat "$tmp/plant.err")"
+  [ -z "$(find "$tmp/second" -name '*.csv' 2>/dev/null)" ] || fail "a CSV was written with two FSWs"
+  echo "second: exit $rc; $(grep -m1 "acs-agent (cortex-m7)" "$tmp/plant.err")"
+}
+
 stop() {
   local sig expect
   for sig in INT TERM; do
@@ -150,6 +175,7 @@ case $case_name in
   corrupt) corrupt ;;
   kill) kill_qemu ;;
   reset) reset_target ;;
+  second) second_fsw ;;
   stop) stop ;;
   *) echo "unknown case '$case_name'" >&2; exit 2 ;;
 esac
