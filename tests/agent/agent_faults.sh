@@ -48,17 +48,21 @@ started() {
 
 corrupt() {
   direct direct --trials 4 --error manifold --duration 100
-  ACS_FSW_ARGS="--corrupt-rate 1e-3 --drop-rate 1e-3 --fault-seed 5 --reply-timeout-ms 300" \
+  ACS_FSW_ARGS="--corrupt-rate 1e-3 --drop-rate 1e-3 --fault-seed 10 --reply-timeout-ms 300" \
     tools/sil --target cortex-m7 --domain "$domain" --vehicle csm --trials 4 --error manifold \
     --duration 100 --out "$tmp/m7" >"$tmp/m7.log" 2>&1 ||
     fail "tools/sil with a damaging link failed: $(tail -20 "$tmp/m7.log")"
   diff -r "$tmp/direct" "$tmp/m7" >/dev/null || fail "a damaging link changed the CSVs"
-  local damaged dropped resent
+  local damaged dropped resent naks answers
   damaged=$(link_count "$tmp/m7.log" "frames damaged")
-  dropped=$(sed -n 's/^acs-agent: link .* frames damaged and \([0-9]*\) dropped.*/\1/p' "$tmp/m7.log")
+  dropped=$(link_count "$tmp/m7.log" "dropped by")
   resent=$(link_count "$tmp/m7.log" "sent again")
-  [ "${damaged:-0}" -ge 1 ] && [ "${dropped:-0}" -ge 1 ] ||
-    fail "the test mode damaged $damaged and dropped $dropped frames: the seed tests nothing"
+  naks=$(link_count "$tmp/m7.log" "Naks")
+  answers=$(link_count "$tmp/m7.log" "damaged answers")
+  # The seed gives each path: a damaged request (the target's Nak), a damaged answer (the
+  # request sent again, answered from the target's kept copy), a dropped request (a timeout).
+  [ "${naks:-0}" -ge 1 ] && [ "${answers:-0}" -ge 1 ] && [ "${dropped:-0}" -ge 1 ] ||
+    fail "the seed took not every path: $naks Naks, $answers damaged answers, $dropped dropped"
   [ "$resent" -ge $((damaged + dropped)) ] ||
     fail "$resent requests sent again for $damaged damaged and $dropped dropped frames"
   echo "corrupt: byte-identical; $(grep '^acs-agent: link' "$tmp/m7.log")"

@@ -16,5 +16,5 @@ cmake -S "$root" -B "$image_dir" -DCMAKE_BUILD_TYPE=Release \
 export ACS_TARGET_IMAGE=$image_dir/bin/acs-fsw-m7.elf
 # The agent's link line of a tools/sil log: "acs-agent: link …: N requests, R sent again …".
 link_count() {  # link_count LOG WORDS: the number before WORDS on that line
-  sed -n "s/^acs-agent: link .* \([0-9][0-9]*\) $2.*/\1/p" "$1" | head -1
+  sed -n "s/^acs-agent: link .*[ (]\([0-9][0-9]*\) $2.*/\1/p" "$1" | head -1
 }
