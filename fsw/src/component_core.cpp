@@ -82,6 +82,12 @@ void ComponentCore::resetCore() {
 std::uint32_t ComponentCore::beginStep(bool has_sample, std::uint32_t run, std::uint64_t step) {
   const std::uint32_t previous_faults = telemetry_.faults;
   telemetry_.faults = 0;
+  // The law's fields carry nothing of an earlier step: law() fills them when it runs.
+  telemetry_.attitude_error.setZero();
+  telemetry_.rate_error.setZero();
+  telemetry_.error_angle = 0.0;
+  telemetry_.omega_est_B.setZero();
+  telemetry_.law_valid = 0;
   if (has_sample) {
     telemetry_.run = run;
     telemetry_.step = step;
@@ -259,6 +265,7 @@ Vec3 ComponentCore::law() {
   telemetry_.rate_error = u.rate_error;
   telemetry_.error_angle = u.error_angle;
   telemetry_.omega_est_B = estimate_.omega_BN_B;
+  telemetry_.law_valid = 1;
   return u.torque_B;
 }
 

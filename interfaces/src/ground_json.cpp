@@ -52,7 +52,8 @@ json toJson(const Telemetry& t) {
           {"jets_on", t.jets_on},
           {"jet_firings", t.jet_firings},
           {"commands_accepted", t.commands_accepted},
-          {"commands_rejected", t.commands_rejected}};
+          {"commands_rejected", t.commands_rejected},
+          {"law_valid", t.law_valid}};
 }
 
 json toJson(const CommandIn& c) { return {{"seq", c.seq}, {"opcode", c.opcode}, {"args", c.args}}; }
@@ -116,7 +117,8 @@ const std::vector<Field>& fieldsOf(TopicId id) {
       {"jets_on", Kind::Integer, "jets firing this period"},
       {"jet_firings", Kind::Integer, "jet starts since reset"},
       {"commands_accepted", Kind::Integer, "count"},
-      {"commands_rejected", Kind::Integer, "count"}};
+      {"commands_rejected", Kind::Integer, "count"},
+      {"law_valid", Kind::Integer, "1: the law ran on this step's input; 0: its fields are zero"}};
   static const std::vector<Field> command{{"seq", Kind::Integer, "sequence number"},
                                           {"opcode", Kind::Integer, "opcode"},
                                           {"args", Kind::Numbers6, "arguments, SI units"}};

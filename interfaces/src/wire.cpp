@@ -134,6 +134,7 @@ wire::AcsTelemetry toWire(const Telemetry& t) {
   w.jet_firings(t.jet_firings);
   w.commands_accepted(t.commands_accepted);
   w.commands_rejected(t.commands_rejected);
+  w.law_valid(t.law_valid);
   return w;
 }
 
@@ -155,6 +156,7 @@ Telemetry fromWire(const wire::AcsTelemetry& w) {
   t.jet_firings = w.jet_firings();
   t.commands_accepted = w.commands_accepted();
   t.commands_rejected = w.commands_rejected();
+  t.law_valid = w.law_valid();
   return t;
 }
 

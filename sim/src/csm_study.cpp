@@ -9,8 +9,7 @@
 namespace acs::sim {
 
 void RateErrorAccumulator::add(const Telemetry& t, const Vec3& omega_true_BN_B) {
-  const std::uint32_t stale = fault::kStateRejected | fault::kStateMissing | fault::kStateIgnored;
-  if ((t.faults & stale) != 0 || t.mode == Mode::Safe) {
+  if (!t.law_valid) {
     return;
   }
   const double error = (t.omega_est_B - omega_true_BN_B).norm();

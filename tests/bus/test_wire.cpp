@@ -206,6 +206,7 @@ Fields fields(const acs::Telemetry& t) {
   f.member("jet_firings", t.jet_firings);
   f.member("commands_accepted", t.commands_accepted);
   f.member("commands_rejected", t.commands_rejected);
+  f.member("law_valid", t.law_valid);
   return f;
 }
 Fields fields(const wire::AcsTelemetry& w) {
@@ -226,6 +227,7 @@ Fields fields(const wire::AcsTelemetry& w) {
   f.scalar("jet_firings", w.jet_firings());
   f.scalar("commands_accepted", w.commands_accepted());
   f.scalar("commands_rejected", w.commands_rejected());
+  f.scalar("law_valid", w.law_valid());
   return f;
 }
 
@@ -323,6 +325,7 @@ acs::Telemetry distinctTelemetry() {
   t.jet_firings = value32(8);
   t.commands_accepted = value32(9);
   t.commands_rejected = value32(10);
+  t.law_valid = 0x5AU;  // not a flag value: a byte no other field holds
   return t;
 }
 
@@ -401,7 +404,8 @@ TEST(WireMapping, Jets) { checkMapping(distinctJets(), 1 + 1 + acs::rcs::kJets);
 TEST(WireMapping, Target) { checkMapping(distinctTarget(), 1 + 4 + 3 + 3); }
 
 TEST(WireMapping, Telemetry) {
-  checkMapping(distinctTelemetry(), 1 + 1 + 1 + 1 + 3 + 3 + 1 + 3 + 1 + 1 + 1 + 3 + 1 + 1 + 1 + 1);
+  checkMapping(distinctTelemetry(),
+               1 + 1 + 1 + 1 + 3 + 3 + 1 + 3 + 1 + 1 + 1 + 3 + 1 + 1 + 1 + 1 + 1);
 }
 
 //! The value generator's specials are what they claim, so that they test what they should.

@@ -449,3 +449,85 @@ TEST(ComponentTelemetry, ResetReturnsToTheJustConfiguredState) {
     }
   }
 }
+
+TEST_GROUP(ComponentLawValidity){};
+
+namespace {
+//! The law's four telemetry fields: attitude_error, rate_error, error_angle, omega_est_B.
+void checkLawFieldsZero(const StepOut& out) {
+  UNSIGNED_LONGS_EQUAL(0, out.telemetry.law_valid);
+  CHECK(out.telemetry.attitude_error == Vec3::Zero());
+  CHECK(out.telemetry.rate_error == Vec3::Zero());
+  DOUBLES_EQUAL(0.0, out.telemetry.error_angle, 0.0);
+  CHECK(out.telemetry.omega_est_B == Vec3::Zero());
+}
+
+//! SET_MODE SAFE, accepted whenever the component is configured.
+acs::CommandIn setModeSafe() {
+  acs::CommandIn c;
+  c.seq = 1;
+  c.opcode = static_cast<std::uint16_t>(acs::Opcode::SetMode);
+  c.args[0] = static_cast<double>(Mode::Safe);
+  return c;
+}
+}  // namespace
+
+TEST(ComponentLawValidity, ATrackStepCarriesTheLawsOutputForItsState) {
+  Harness h;
+  const StateIn s = stateAt(0, kQ0, kOmega0);
+  const StepOut out = h.step(s, &kTarget);
+  CHECK_MODE(out, Mode::Track);
+  const acs::ControlOutput law = lawOutput(h.config(), s, referenceOf(kTarget));
+  UNSIGNED_LONGS_EQUAL(1, out.telemetry.law_valid);
+  CHECK_CLOSE_REL(law.attitude_error, out.telemetry.attitude_error, kRelTol);
+  CHECK_CLOSE_REL(law.rate_error, out.telemetry.rate_error, kRelTol);
+  // The targets are 0.6 rad apart; a step target has no rate, so e_ω is the body's rate.
+  DOUBLES_EQUAL(0.6, out.telemetry.error_angle, 1e-12);
+  CHECK_CLOSE_REL(kOmega0, out.telemetry.rate_error, kRelTol);
+  CHECK(out.telemetry.omega_est_B == kOmega0);  // the ideal vehicle flies the measured rate
+}
+
+// After a TRACK step with nonzero errors, each kind of step the law does not run on carries
+// zeroes, not the TRACK step's values; the next valid state in TRACK runs the law again.
+TEST(ComponentLawValidity, AStepTheLawDoesNotRunOnCarriesZeroes) {
+  enum class Case { Missing, Rejected, Ignored, SafeCommanded };
+  for (Case c : {Case::Missing, Case::Rejected, Case::Ignored, Case::SafeCommanded}) {
+    Harness h;
+    const StepOut tracked = h.step(stateAt(1, kQ0, kOmega0), &kTarget);
+    UNSIGNED_LONGS_EQUAL(1, tracked.telemetry.law_valid);
+    CHECK(tracked.telemetry.attitude_error.norm() > 0.1);
+    CHECK(tracked.telemetry.omega_est_B.norm() > 0.01);
+    StateIn bad = stateAt(2, kQ0, kOmega0);
+    bad.q_NB.coeffs() *= kNaN;
+    StepOut out;
+    switch (c) {
+      case Case::Missing:
+        out = h.missing();
+        break;
+      case Case::Rejected:
+        out = h.step(bad);
+        break;
+      case Case::Ignored:
+        out = h.step(stateAt(1, kQ0, kOmega0));  // not newer than step 1
+        break;
+      case Case::SafeCommanded:
+        out = h.step(stateAt(2, kQ0, kOmega0), {setModeSafe()});  // a valid state, SAFE damps
+        CHECK_MODE(out, Mode::Safe);
+        CHECK_TORQUE_REL(out, Vec3(-100000.0 * kOmega0), kRelTol);
+        break;
+    }
+    checkLawFieldsZero(out);
+    const StepOut next = h.step(stateAt(3, kQ0, kOmega0));
+    UNSIGNED_LONGS_EQUAL(c == Case::SafeCommanded ? 0 : 1, next.telemetry.law_valid);
+  }
+}
+
+TEST(ComponentLawValidity, NotConfiguredTheLawNeverRuns) {
+  AttitudeControlComponent fsw;
+  for (std::uint64_t k = 0; k < 3; ++k) {
+    const StateIn s = stateAt(k, kQ0, kOmega0);
+    const StepOut out = fsw.step(&s, &kTarget);
+    CHECK_FAULT(out, fault::kNotConfigured);
+    checkLawFieldsZero(out);
+  }
+}

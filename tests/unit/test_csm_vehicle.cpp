@@ -395,6 +395,33 @@ TEST(CsmDap, ResetForgetsTheEstimate) {
   UNSIGNED_LONGS_EQUAL(0, out.telemetry.jet_firings);
 }
 
+// omega_est_B is the observer's rate on a step the law ran on; a missing or invalid sample
+// (the observer then coasts) carries zero and law_valid 0, not the last step's estimate.
+TEST(CsmDap, TheLawsFieldsAreZeroOnAStepWithoutTheLaw) {
+  CsmDapComponent dap;
+  configureOnSteps(dap);
+  const acs::TargetIn target = targetAt(acs::Exp(Vec3(0.0, 0.0, 0.5)));
+  acs::CsmDapComponent::Out out;
+  for (std::uint64_t k = 0; k < 4; ++k) {
+    const ImuSample s = sample(k, 0, 0, 0);
+    out = dap.step(&s, k == 0 ? &target : nullptr);
+  }
+  UNSIGNED_LONGS_EQUAL(1, out.telemetry.law_valid);
+  CHECK(out.telemetry.omega_est_B == dap.vehicle().observer().rate());
+  CHECK(out.telemetry.omega_est_B.norm() > 1e-4);
+  CHECK(out.telemetry.error_angle > 0.4);  // 0.5 rad to go, less the little turned
+  const ImuSample lost = sample(4, 0, 0, 0, false);
+  for (const ImuSample* s : {static_cast<const ImuSample*>(nullptr), &lost}) {
+    out = dap.step(s, nullptr);
+    ENUMS_EQUAL_INT(Mode::Track, out.telemetry.mode);
+    UNSIGNED_LONGS_EQUAL(0, out.telemetry.law_valid);
+    CHECK(out.telemetry.omega_est_B == Vec3::Zero());
+    CHECK(out.telemetry.attitude_error == Vec3::Zero());
+    CHECK(out.telemetry.rate_error == Vec3::Zero());
+    DOUBLES_EQUAL(0.0, out.telemetry.error_angle, 0.0);
+  }
+}
+
 namespace {
 //! The IMU_LOST records of the events raised since the last drain.
 std::vector<acs::EventRecord> imuLostEvents(CsmDapComponent& dap) {

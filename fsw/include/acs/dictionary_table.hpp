@@ -135,7 +135,8 @@
   T(jets_on, "u16", "", nullptr, "jets firing this period (csm)")                               \
   T(jet_firings, "u32", "", nullptr, "jet starts since reset (csm)")                            \
   T(commands_accepted, "u32", "", nullptr, "ground commands answered OK")                       \
-  T(commands_rejected, "u32", "", nullptr, "ground commands answered otherwise")
+  T(commands_rejected, "u32", "", nullptr, "ground commands answered otherwise")                \
+  T(law_valid, "u8", "", nullptr, "1: the law ran on this step; 0: its four fields are zero")
 
 // ---- Events, by id, each with its values (at most kEventValues) ------------------------------
 // Values that several events share, one row each.

@@ -140,6 +140,7 @@ struct Telemetry {
   std::uint32_t jet_firings = 0;        //!< jet starts since reset (csm)
   std::uint32_t commands_accepted = 0;  //!< ground commands answered OK
   std::uint32_t commands_rejected = 0;  //!< ground commands answered otherwise
+  std::uint8_t law_valid = 0;           //!< 1: the law ran on this step; 0: its fields are zero
 };
 
 }  // namespace acs

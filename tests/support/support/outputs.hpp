@@ -110,6 +110,7 @@ const char* firstDifference(const Out& a, const Out& b) {
       {x.jet_firings == y.jet_firings, "telemetry.jet_firings"},
       {x.commands_accepted == y.commands_accepted, "telemetry.commands_accepted"},
       {x.commands_rejected == y.commands_rejected, "telemetry.commands_rejected"},
+      {x.law_valid == y.law_valid, "telemetry.law_valid"},
   };
   for (const auto& f : fields) {
     if (!f.same) {

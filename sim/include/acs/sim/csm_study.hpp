@@ -26,8 +26,7 @@ struct RateErrorFigures {
 };
 
 //! Accumulates ω̂ (the telemetry's omega_est_B) against the true rate, step by step. A step
-//! counts when its sample was accepted and the law used the estimate (not SAFE): after a
-//! rejected or missing sample, and in SAFE, omega_est_B is the last fresh estimate's.
+//! counts when the law ran on it (telemetry law_valid): otherwise omega_est_B is zero.
 class RateErrorAccumulator {
  public:
   void add(const Telemetry& telemetry, const Vec3& omega_true_BN_B);
