@@ -53,9 +53,10 @@ DdsLinkOf<Vehicle>::DdsLinkOf(Participant& participant, const LinkTimeouts& time
     response_ = participant.reader(TopicId::CommandResponse);
     config_ = participant.writer(TopicId::RunConfig);
     status_ = participant.reader(TopicId::RunStatus);
+    run_end_ = participant.writer(TopicId::RunEnd);
   }
   if (state_ == nullptr || target_ == nullptr || torque_ == nullptr || command_ == nullptr ||
-      response_ == nullptr || config_ == nullptr || status_ == nullptr) {
+      response_ == nullptr || config_ == nullptr || status_ == nullptr || run_end_ == nullptr) {
     error_ = participant.error();
   }
 }
@@ -65,9 +66,12 @@ void DdsLinkOf<Vehicle>::endService() {
   if (!answered_ || !error_.empty()) {
     return;  // a plant that gave up or failed leaves without it: its run is aborted
   }
-  typename Topics::SampleWire sample = toWire(Topics::endOfService(run_));
-  if (state_->write(&sample)) {
-    state_->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(kEndOfServiceAckS));
+  wire::RunEnd end;
+  end.run(declared_->run);  // the run in force at the FSW: the last declared
+  end.last_step(run_ == declared_->run ? step_ : 0);
+  end.config_digest(declared_->digest);
+  if (run_end_->write(&end)) {
+    run_end_->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(kEndOfServiceAckS));
   }
 }
 
@@ -81,7 +85,7 @@ bool DdsLinkOf<Vehicle>::connect() {
   const bool found = waitForMatch(state_, left()) && waitForMatch(target_, left()) &&
                      waitForMatch(torque_, left()) && waitForMatch(command_, left()) &&
                      waitForMatch(response_, left()) && waitForMatch(config_, left()) &&
-                     waitForMatch(status_, left());
+                     waitForMatch(status_, left()) && waitForMatch(run_end_, left());
   discovery_s_ = Seconds(Clock::now() - start).count();
   const std::string domain = std::to_string(participant_.domain());
   if (!found) {
@@ -245,6 +249,7 @@ bool DdsLinkOf<Vehicle>::publish(const Sample& state) {
   }
   takeArrivedResponses(Seconds::zero());  // before the reader's depth of them can overflow
   run_ = state.run;
+  step_ = state.step;
   typename Topics::SampleWire sample = toWire(state);
   if (!state_->write(&sample)) {
     error_ = "cannot publish state " + std::to_string(state.step);

@@ -86,10 +86,11 @@ FswNodeOf<Vehicle>::FswNodeOf(Participant& participant, Dap& component)
     event_ = participant.writer(TopicId::Event);
     config_ = participant.reader(TopicId::RunConfig);
     status_ = participant.writer(TopicId::RunStatus);
+    run_end_ = participant.reader(TopicId::RunEnd);
   }
   if (state_ == nullptr || target_ == nullptr || torque_ == nullptr || telemetry_ == nullptr ||
       command_ == nullptr || response_ == nullptr || event_ == nullptr || config_ == nullptr ||
-      status_ == nullptr) {
+      status_ == nullptr || run_end_ == nullptr) {
     error_ = participant.error();
   }
 }
@@ -140,16 +141,6 @@ std::optional<typename Vehicle::Sample> FswNodeOf<Vehicle>::admit(const PeerId& 
     return std::nullopt;
   }
   heard_ = Clock::now();
-  if (state.step == kEndOfService) {  // what waits is served, not refused
-    if (in_run_ && state.run == run_) {
-      endRun(true);
-    }
-    log("the plant ended its service after run " + std::to_string(run_) + " step " +
-        std::to_string(step_));
-    plant_.reset();
-    adopted_.reset();
-    return serveHeldConfig() ? std::nullopt : takeWaiting();
-  }
   if (waiting_) {
     refuse(waiting_->first, waiting_->second.run);  // the plant in service is alive
     waiting_.reset();
@@ -507,6 +498,52 @@ std::optional<typename FswNodeOf<Vehicle>::Sample> FswNodeOf<Vehicle>::afterLoss
   return std::nullopt;
 }
 
+// The plant in service's end of service (acs/run_end) is taken for the run in force (its run
+// and digest); any other (an earlier run's, another plant's) is logged and ignored.
+template <class Vehicle>
+void FswNodeOf<Vehicle>::takeRunEnds() {
+  PeerId from;
+  while (const std::optional<wire::RunEnd> e =
+             takeNext<wire::RunEnd>(run_end_, Seconds::zero(), &from)) {
+    if (plant_ && from == *plant_ && adopted_ && e->run() == adopted_->run &&
+        e->config_digest() == adopted_->digest) {
+      ending_ = Ending{e->run(), e->last_step(), Clock::now()};
+    } else {
+      log("an end of service of run " + std::to_string(e->run()) + " from " +
+          roster_.describe(from) + " ignored: not the run in force");
+    }
+  }
+}
+
+// The end of service is acted on once the last state it names is served (the states come on
+// another topic, which it may overtake), or its plant is gone or silent 1 s: a run in
+// progress counts as completed, and what waits is served, not refused.
+template <class Vehicle>
+std::optional<typename FswNodeOf<Vehicle>::Sample> FswNodeOf<Vehicle>::afterEnd() {
+  takeRunEnds();
+  if (ending_ && !(plant_ && adopted_ && adopted_->run == ending_->run)) {
+    ending_.reset();  // the service it ended is over already
+  }
+  if (!ending_) {
+    return std::nullopt;
+  }
+  const bool in_progress = in_run_ && run_ == ending_->run;
+  const bool gone = !roster_.writes(*plant_, topicName(Topics::kSample)) ||
+                    Clock::now() - ending_->heard >= kSilentPlant;
+  if (in_progress && step_ < ending_->last_step && !gone) {
+    return std::nullopt;
+  }
+  if (in_progress) {
+    endRun(true);
+  }
+  log("the plant ended its service after run " + std::to_string(run_) + " step " +
+      std::to_string(step_));
+  ending_.reset();
+  plant_.reset();
+  adopted_.reset();
+  return serveHeldConfig() ? std::nullopt : takeWaiting();
+}
+
 // One loop for both executives (lockstep and real time), kept whole so that its timing reads
 // in one place.
 template <class Vehicle>
@@ -524,6 +561,9 @@ FswNodeReport FswNodeOf<Vehicle>::serve(const FswNodeOptions& options,
       state = takePeriod(next, slipped);
     } else if (const auto s = takeNext<typename Topics::SampleWire>(state_, kPoll, &from)) {
       state = admit(from, fromWire(*s));
+    }
+    if (!state) {
+      state = afterEnd();
     }
     if (!state) {
       state = afterLoss();

@@ -153,6 +153,7 @@ const std::vector<Field>& fieldsOf(TopicId id) {
     case TopicId::Jets:
     case TopicId::RunConfig:  // nor the plant's run handshake
     case TopicId::RunStatus:
+    case TopicId::RunEnd:
       break;
   }
   static const std::vector<Field> none;
@@ -431,6 +432,7 @@ void Annotator::annotate(TopicId topic, json& m) {
     case TopicId::Jets:
     case TopicId::RunConfig:
     case TopicId::RunStatus:
+    case TopicId::RunEnd:
       break;
   }
 }

@@ -56,7 +56,7 @@ acs_add_sil_cases(fault sil_faults.sh realtime-restart plant-restart kill-fsw ki
 acs_add_sil_test(sil_outputs sil_outputs.sh)
 acs_add_sil_cases(bus sil_one_fsw_one_plant.sh two-fsws two-plants second-plant abandoned
   replaced)
-acs_add_sil_cases(run sil_run_config.sh adopts refused paused-plant handover late)
+acs_add_sil_cases(run sil_run_config.sh adopts refused paused-plant handover run-end late)
 acs_add_sil_test(sil_bus_bench sil_bus_bench.sh)
 # The first domain after the SIL tests', for the browser tests (tests/ground).
 if(acs_next_domain GREATER 232)

@@ -4,9 +4,12 @@
 // first one's run is in progress, and checks that the FSW refuses and counts them.
 // `refused-config`: declares runs the FSW cannot fly and checks the refusals' reasons.
 // `handover`: a run declared while another plant ends its service is served, not refused.
+// `run-end`: the end of service of the run in force ends it once its last state is served;
+// another run's is ignored.
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <limits>
 #include <string>
 #include <thread>
 
@@ -125,6 +128,17 @@ int badInput(bus::Participant& p) {
   }
   std::printf("sil_probe: zero target rejected, rejected_targets=%u, previous target kept\n",
               t->rejected_targets);
+  // The largest step number is a step like any other: a valid state there is flown.
+  const StateIn last = stateAt(std::numeric_limits<std::uint64_t>::max(), Quat::Identity());
+  link.publish(last);
+  const auto answer = link.awaitTorque(last.run, last.step, bus::Seconds(2.0));
+  const auto at_last = telemetryOf(telemetry, last.step);
+  if (!answer || !at_last || at_last->rejected_states != t->rejected_states ||
+      (at_last->faults & fault::kStateRejected) != 0 || at_last->law_valid != 1) {
+    return fail("the state at step 2^64 - 1 was not flown as a valid state");
+  }
+  std::printf("sil_probe: step %llu answered, law_valid=%u\n",
+              static_cast<unsigned long long>(at_last->step), at_last->law_valid);
   return 0;
 }
 
@@ -134,6 +148,17 @@ bus::BusOptions probeOptions(std::uint32_t domain, const std::string& name) {
   options.name = name;
   return options;
 }
+
+//! Plants A and B, each on its own participant (as two acs-plant processes are).
+struct TwoPlants {
+  explicit TwoPlants(std::uint32_t domain)
+      : pa(probeOptions(domain, "sil-probe plant A")),
+        pb(probeOptions(domain, "sil-probe plant B")) {}
+  bus::Participant pa;
+  bus::Participant pb;
+  bus::DdsLink a{pa, bus::LinkTimeouts{}};
+  bus::DdsLink b{pb, bus::LinkTimeouts{}};
+};
 
 StateIn restState(std::uint32_t run, std::uint64_t step) {
   StateIn s;
@@ -150,11 +175,10 @@ StateIn restState(std::uint32_t run, std::uint64_t step) {
 // track A's target (error angle 1 rad: B's would give 0.5) and its telemetry count B's state
 // and the target B sent during the run.
 int secondPlant(std::uint32_t domain) {
-  bus::Participant pa(probeOptions(domain, "sil-probe plant A"));
-  bus::Participant pb(probeOptions(domain, "sil-probe plant B"));
-  bus::DdsLink a(pa, bus::LinkTimeouts{});
-  bus::DdsLink b(pb, bus::LinkTimeouts{});
-  auto* telemetry = pa.reader(bus::TopicId::Telemetry);
+  TwoPlants plants(domain);
+  bus::DdsLink& a = plants.a;
+  bus::DdsLink& b = plants.b;
+  auto* telemetry = plants.pa.reader(bus::TopicId::Telemetry);
   if (!a.connect() || !b.connect() || !bus::waitForMatch(telemetry, bus::Seconds(10.0))) {
     return fail(a.error() + b.error());
   }
@@ -178,7 +202,7 @@ int secondPlant(std::uint32_t domain) {
   // fixed: A steps on (at most 50 steps) until B is told and A's telemetry has counted B's
   // state and both its targets; the counters then must be exactly those.
   bus::wire::AttitudeState b_state = bus::toWire(restState(22, 0));
-  auto* b_writer = pb.writer(bus::TopicId::State);
+  auto* b_writer = plants.pb.writer(bus::TopicId::State);
   if (b_writer == nullptr || !bus::waitForMatch(b_writer, bus::Seconds(10.0)) ||
       !b_writer->write(&b_state)) {
     return fail("plant B's state not written");
@@ -258,10 +282,9 @@ int refusedConfig(bus::Participant& p) {
 // Plant A's one-step run completes; plant B declares its run while A is still served (held);
 // then A ends its service: B's run must be adopted, not refused.
 int handover(std::uint32_t domain) {
-  bus::Participant pa(probeOptions(domain, "sil-probe plant A"));
-  bus::Participant pb(probeOptions(domain, "sil-probe plant B"));
-  bus::DdsLink a(pa, bus::LinkTimeouts{});
-  bus::DdsLink b(pb, bus::LinkTimeouts{});
+  TwoPlants plants(domain);
+  bus::DdsLink& a = plants.a;
+  bus::DdsLink& b = plants.b;
   bus::RunConfig one_step = probeRun(41);
   one_step.last_step = 0;
   TorqueOut torque;
@@ -278,6 +301,63 @@ int handover(std::uint32_t domain) {
   return 0;
 }
 
+// Writes an end of service as the plant's link does, on a writer of its own, and waits until
+// the FSW has it.
+bool writeRunEnd(eprosima::fastdds::dds::DataWriter* writer, std::uint32_t run,
+                 std::uint64_t last_step, std::uint64_t digest) {
+  bus::wire::RunEnd end;
+  end.run(run);
+  end.last_step(last_step);
+  end.config_digest(digest);
+  return writer->write(&end) &&
+         writer->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(5.0)) ==
+             ReturnCode_t::RETCODE_OK;
+}
+
+// Plant A's run 51 (of a million steps) in progress: an end of service of another run is
+// ignored (step 4 is still answered); one naming step 6 while step 4 is the last served waits
+// for steps 5 and 6, which are answered, and then ends the service: the run counts as
+// completed (the script checks the FSW's summary) and plant B's run is adopted.
+int runEnd(std::uint32_t domain) {
+  TwoPlants plants(domain);
+  bus::DdsLink& a = plants.a;
+  bus::DdsLink& b = plants.b;
+  auto* ends = plants.pa.writer(bus::TopicId::RunEnd);
+  TorqueOut torque;
+  if (ends == nullptr || !a.connect() || !b.connect() || !a.declare(probeRun(51)) ||
+      !bus::waitForMatch(ends, bus::Seconds(10.0))) {
+    return fail("plant A's run: " + a.error());
+  }
+  for (std::uint64_t step = 0; step <= 3; ++step) {
+    if (!a.exchange(restState(51, step), torque)) {
+      return fail("plant A's step " + std::to_string(step) + ": " + a.error());
+    }
+  }
+  // Each end is acknowledged (in the FSW's reader); the pause lets the idle FSW take it.
+  const auto taken = [] { std::this_thread::sleep_for(std::chrono::milliseconds(100)); };
+  if (!writeRunEnd(ends, 50, 3, a.digest())) {
+    return fail("the end of service of run 50 not acknowledged");
+  }
+  taken();
+  if (!a.exchange(restState(51, 4), torque)) {
+    return fail("an end of service of run 50 ended run 51: " + a.error());
+  }
+  if (!writeRunEnd(ends, 51, 6, a.digest())) {
+    return fail("plant A's end of service not acknowledged");
+  }
+  taken();  // at step 4 served
+  for (std::uint64_t step = 5; step <= 6; ++step) {
+    if (!a.exchange(restState(51, step), torque)) {
+      return fail("step " + std::to_string(step) + " before the end of service: " + a.error());
+    }
+  }
+  if (!b.declare(probeRun(52))) {
+    return fail("plant B's run after plant A's end of service: " + b.error());
+  }
+  std::printf("sil_probe: run 51 served to step 6 after its end of service came; run 52 adopted\n");
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -286,7 +366,7 @@ int main(int argc, char** argv) {
         stderr,
         "usage: sil_probe DOMAIN watch MODE TIMEOUT_S | sil_probe DOMAIN bad-input | "
         "sil_probe DOMAIN second-plant | sil_probe DOMAIN refused-config | sil_probe DOMAIN "
-        "handover\n");
+        "handover | sil_probe DOMAIN run-end\n");
     return 2;
   }
   const auto domain = static_cast<std::uint32_t>(std::atoi(argv[1]));
@@ -296,6 +376,9 @@ int main(int argc, char** argv) {
   }
   if (command == "handover") {
     return handover(domain);
+  }
+  if (command == "run-end") {
+    return runEnd(domain);
   }
   bus::Participant p(probeOptions(domain, "sil-probe"));
   if (!p.ok()) {

@@ -12,10 +12,12 @@
 #                  writes no CSV
 #   handover       a run declared while the plant in service ends its service is adopted, not
 #                  refused (sil_probe)
+#   run-end        an end of service ends the run in force once its last state is served, and
+#                  counts it completed; another run's is ignored (sil_probe)
 #   late           real time with the FSW stopped 1.5 s of a 10 s run: the late torques are in
 #                  summary.csv, the run is over --late-budget 0.05 and the plant exits 6
 source "$(dirname "$0")/common.sh"
-case_name=${2:?a case: adopts, refused, paused-plant, handover or late}
+case_name=${2:?a case: adopts, refused, paused-plant, handover, run-end or late}
 
 adopts() {
   "$bin/acs-trials" --vehicle csm --error manifold --trials 1 --out "$tmp/csm-direct" >/dev/null
@@ -74,6 +76,20 @@ handover() {
   echo "handover: the next plant's run adopted after the end of service"
 }
 
+run_end() {
+  start fsw "$bin/acs-fsw" --domain "$domain"
+  "$bin/sil_probe" "$domain" run-end || fail "run-end probe: $(cat "$tmp/fsw.err")"
+  kill -TERM "$fsw_pid"
+  wait_for "$fsw_pid" 5
+  grep -q ", 1 runs completed, 0 aborted, 7 steps" "$tmp/fsw.err" ||
+    fail "the FSW does not count run 51 (steps 0-6) completed: $(cat "$tmp/fsw.err")"
+  grep -q "an end of service of run 50 from .* ignored: not the run in force" "$tmp/fsw.err" ||
+    fail "the FSW did not log the end of run 50 ignored: $(cat "$tmp/fsw.err")"
+  grep -q "the plant ended its service after run 51 step 6$" "$tmp/fsw.err" ||
+    fail "the FSW did not end the service after step 6: $(cat "$tmp/fsw.err")"
+  echo "run-end: run 51 completed at step 6 by its end of service; FSW: $(tail -1 "$tmp/fsw.err")"
+}
+
 late() {
   start fsw "$bin/acs-fsw" --domain "$domain" --error manifold
   start plant "$bin/acs-plant" --domain "$domain" --error manifold --mode realtime --trials 3 \
@@ -104,6 +120,7 @@ case $case_name in
   refused) refused ;;
   paused-plant) paused_plant ;;
   handover) handover ;;
+  run-end) run_end ;;
   late) late ;;
   *) echo "unknown case '$case_name'" >&2; exit 2 ;;
 esac

@@ -61,8 +61,9 @@ int echo(bus::Participant& p) {
   auto* responses = p.writer(bus::TopicId::CommandResponse);
   auto* configs = p.reader(bus::TopicId::RunConfig);
   auto* statuses = p.writer(bus::TopicId::RunStatus);
+  auto* ends = p.reader(bus::TopicId::RunEnd);  // matched for the plant's link; nothing to do
   if (states == nullptr || torques == nullptr || targets == nullptr || commands == nullptr ||
-      responses == nullptr || configs == nullptr || statuses == nullptr) {
+      responses == nullptr || configs == nullptr || statuses == nullptr || ends == nullptr) {
     std::cerr << "acs-bus-bench: " << p.error() << '\n';
     return tools::exit_code::kFailure;
   }
@@ -79,7 +80,7 @@ int echo(bus::Participant& p) {
       statuses->write(&sample);
     }
     const auto s = bus::takeNext<bus::wire::AttitudeState>(states, bus::Seconds(0.1));
-    if (s && s->step() != bus::kEndOfService && accepted && s->run() == accepted->run) {
+    if (s && accepted && s->run() == accepted->run) {
       matched = matched || bus::waitForMatch(torques, bus::Seconds(2.0));
       bus::wire::TorqueCommand t;
       t.run(s->run());

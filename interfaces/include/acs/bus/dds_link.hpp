@@ -47,9 +47,10 @@ class DdsLinkOf {
 
   //! Publishes the target and waits until the FSW has it.
   bool command(const TargetIn& target);
-  //! Every run this plant started has completed: tells the FSW (which counts its last run as
-  //! completed; a plant that leaves without it aborts the run in progress) and waits up to
-  //! 1 s for it to have it. Nothing after a failed exchange.
+  //! Every run this plant started has completed: tells the FSW on acs/run_end (the run last
+  //! declared, the step of its last state and the digest flown; the FSW counts that run as
+  //! completed, while a plant that leaves without it aborts the run in progress) and waits up
+  //! to 1 s for it to have it. Nothing after a failed exchange.
   void endService();
   //! A ground command for the next step: publishes it on acs/command and waits (up to the
   //! torque timeout) until the FSW has acknowledged it, so that the FSW takes it before it
@@ -93,6 +94,7 @@ class DdsLinkOf {
   void takeArrivedResponses(Seconds timeout);
   eprosima::fastdds::dds::DataWriter* config_ = nullptr;
   eprosima::fastdds::dds::DataReader* status_ = nullptr;
+  eprosima::fastdds::dds::DataWriter* run_end_ = nullptr;
   bool acceptFsw(const PeerId& from);
   bool takeStatus(Seconds wait);
   bool onStatus(const PeerId& from, const RunStatus& status);
@@ -109,6 +111,7 @@ class DdsLinkOf {
   double discovery_s_ = 0.0;
   bool answered_ = false;                              //!< a torque has arrived since connect()
   std::uint32_t run_ = 0;                              //!< of the last state published
+  std::uint64_t step_ = 0;                             //!< likewise
   std::optional<PeerId> fsw_;                          //!< the FSW answering
   std::chrono::steady_clock::time_point fsw_heard_{};  //!< its last torque
   std::vector<double> round_trips_us_;

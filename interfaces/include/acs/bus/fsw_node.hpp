@@ -89,6 +89,8 @@ class FswNodeOf {
   std::optional<Sample> admit(const PeerId& from, const Sample& state);
   std::optional<Sample> takeWaiting();
   std::optional<Sample> afterLoss();
+  void takeRunEnds();
+  std::optional<Sample> afterEnd();
   void startService(const PeerId& plant);
   void refuse(const PeerId& from, std::uint32_t run);
   void nameRefused(const PeerId& from);
@@ -123,6 +125,7 @@ class FswNodeOf {
   eprosima::fastdds::dds::DataWriter* event_ = nullptr;
   eprosima::fastdds::dds::DataReader* config_ = nullptr;
   eprosima::fastdds::dds::DataWriter* status_ = nullptr;
+  eprosima::fastdds::dds::DataReader* run_end_ = nullptr;
   std::string error_;
   FswNodeOptions options_{};
   std::uint64_t step_ = 0;                            //!< the last state answered
@@ -140,6 +143,13 @@ class FswNodeOf {
     double rate_hz = 50.0;
   };
   std::optional<Adopted> adopted_;
+  //! The plant in service's end of service for the run in force, until acted on.
+  struct Ending {
+    std::uint32_t run = 0;
+    std::uint64_t last_step = 0;  //!< its last state: served before the service ends
+    std::chrono::steady_clock::time_point heard;
+  };
+  std::optional<Ending> ending_;
   std::map<PeerId, wire::RunConfig> held_configs_;  //!< other plants' newest, held
   //! Runs given up (their plant went silent): never served again.
   std::deque<std::pair<PeerId, std::uint32_t>> abandoned_;

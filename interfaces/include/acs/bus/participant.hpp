@@ -3,7 +3,6 @@
 
 #include <chrono>
 #include <cstdint>
-#include <limits>
 #include <memory>
 #include <optional>
 #include <string>
@@ -67,12 +66,6 @@ class Participant {
   eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;
   eprosima::fastdds::dds::Topic* topics_[kTopicCount] = {};
 };
-
-//! A step number no control step has (2^64 − 1), for the plant's end of service on acs/state
-//! (its other fields NaN; ICD.md, "One FSW, one plant"): the run it names ended normally and
-//! no state follows.
-constexpr std::uint64_t kNoStep = std::numeric_limits<std::uint64_t>::max();
-constexpr std::uint64_t kEndOfService = kNoStep;
 
 //! Waits until the writer (reader) is matched with at least one remote endpoint.
 bool waitForMatch(eprosima::fastdds::dds::DataWriter* writer, Seconds timeout);

@@ -33,7 +33,9 @@ namespace acs::bus {
   /* a late or restarted FSW gets the run configuration in force */                             \
   T(RunConfig, "acs/run_config", RunConfig, true, true, 1, false, false)                        \
   /* a plant matched again after a pause gets the word on its run */                            \
-  T(RunStatus, "acs/run_status", RunStatus, true, true, 16, false, false)
+  T(RunStatus, "acs/run_status", RunStatus, true, true, 16, false, false)                       \
+  /* volatile: a restarted FSW never gets the end of a plant it did not serve */                \
+  T(RunEnd, "acs/run_end", RunEnd, true, false, 1, false, false)
 // clang-format on
 
 #define ACS_TOPIC_ID(id, ...) id,

@@ -20,6 +20,7 @@ using ::acs::ImuCounts;
 using ::acs::JetOnTimes;
 using ::acs::Quaternion;
 using ::acs::RunConfig;
+using ::acs::RunEnd;
 using ::acs::RunStatus;
 using ::acs::TorqueCommand;
 using ::acs::Vector3;
