@@ -83,10 +83,11 @@ std::uint32_t ComponentCore::beginStep(bool has_sample, std::uint32_t run, std::
   const std::uint32_t previous_faults = telemetry_.faults;
   telemetry_.faults = 0;
   // The law's fields carry nothing of an earlier step: law() fills them when it runs.
-  telemetry_.attitude_error.setZero();
-  telemetry_.rate_error.setZero();
+  const Vec3 zero = Vec3::Zero();  // one zero for all (setZero() on each costs twice the code)
+  telemetry_.attitude_error = zero;
+  telemetry_.rate_error = zero;
   telemetry_.error_angle = 0.0;
-  telemetry_.omega_est_B.setZero();
+  telemetry_.omega_est_B = zero;
   telemetry_.law_valid = 0;
   if (has_sample) {
     telemetry_.run = run;
