@@ -9,7 +9,7 @@
 namespace acs::sim {
 
 void RateErrorAccumulator::add(const Telemetry& t, const Vec3& omega_true_BN_B) {
-  if (!t.law_valid) {
+  if (t.law_valid == 0) {  // the law did not run: its fields are zero, not this step's
     return;
   }
   const double error = (t.omega_est_B - omega_true_BN_B).norm();
