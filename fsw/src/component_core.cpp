@@ -82,6 +82,13 @@ void ComponentCore::resetCore() {
 std::uint32_t ComponentCore::beginStep(bool has_sample, std::uint32_t run, std::uint64_t step) {
   const std::uint32_t previous_faults = telemetry_.faults;
   telemetry_.faults = 0;
+  // The law's fields carry nothing of an earlier step: law() fills them when it runs.
+  const Vec3 zero = Vec3::Zero();  // one zero for all (setZero() on each costs twice the code)
+  telemetry_.attitude_error = zero;
+  telemetry_.rate_error = zero;
+  telemetry_.error_angle = 0.0;
+  telemetry_.omega_est_B = zero;
+  telemetry_.law_valid = 0;
   if (has_sample) {
     telemetry_.run = run;
     telemetry_.step = step;
@@ -268,6 +275,7 @@ Vec3 ComponentCore::law() {
   telemetry_.rate_error = u.rate_error;
   telemetry_.error_angle = u.error_angle;
   telemetry_.omega_est_B = estimate_.omega_BN_B;
+  telemetry_.law_valid = 1;
   return u.torque_B;
 }
 
