@@ -502,8 +502,8 @@ FswNodeOf<Vehicle, DapType>::afterLoss() {
 
 // The plant in service's end of service (acs/run_end) is taken for the run in force (its run
 // and digest); any other (an earlier run's, another plant's) is logged and ignored.
-template <class Vehicle>
-void FswNodeOf<Vehicle>::takeRunEnds() {
+template <class Vehicle, class DapType>
+void FswNodeOf<Vehicle, DapType>::takeRunEnds() {
   PeerId from;
   while (const std::optional<wire::RunEnd> e =
              takeNext<wire::RunEnd>(run_end_, Seconds::zero(), &from)) {
@@ -520,8 +520,9 @@ void FswNodeOf<Vehicle>::takeRunEnds() {
 // The end of service is acted on once the last state it names is served (the states come on
 // another topic, which it may overtake), or its plant is gone or silent 1 s: a run in
 // progress counts as completed, and what waits is served, not refused.
-template <class Vehicle>
-std::optional<typename FswNodeOf<Vehicle>::Sample> FswNodeOf<Vehicle>::afterEnd() {
+template <class Vehicle, class DapType>
+std::optional<typename FswNodeOf<Vehicle, DapType>::Sample>
+FswNodeOf<Vehicle, DapType>::afterEnd() {
   takeRunEnds();
   if (ending_ && !(plant_ && adopted_ && adopted_->run == ending_->run)) {
     ending_.reset();  // the service it ended is over already
