@@ -32,26 +32,9 @@ add_library(acs::bus ALIAS acs_bus)
 target_include_directories(acs_bus PUBLIC include)
 target_link_libraries(acs_bus PUBLIC acs_idl acs::fsw PRIVATE acs::dictionary_text acs_warnings)
 
-# The ground console's bridge (acs-ground): JSON forms, MCAP, the stream, the HTTP and
-# WebSocket server. A library apart from acs_bus, so that the flight and plant tools need
-# neither Boost nor nlohmann-json.
-find_package(nlohmann_json 3.10 REQUIRED)
-find_package(Boost 1.74 REQUIRED)
-find_package(Threads REQUIRED)
-# The command decoder alone, without Fast DDS: the libFuzzer target builds it too.
-add_library(acs_ground_command STATIC src/ground_command.cpp)
-target_include_directories(acs_ground_command PUBLIC include)
-target_link_libraries(acs_ground_command PUBLIC acs::fsw nlohmann_json::nlohmann_json
-                                         PRIVATE acs_warnings)
-add_library(acs_ground STATIC
-  src/ground_access.cpp
-  src/ground_app.cpp
-  src/ground_bus.cpp
-  src/ground_feed.cpp
-  src/ground_json.cpp
-  src/ground_mcap.cpp
-  src/ground_replay.cpp
-  src/ground_server.cpp)
-add_library(acs::ground ALIAS acs_ground)
-target_link_libraries(acs_ground PUBLIC acs_ground_command acs_bus Boost::headers
-                                 Threads::Threads PRIVATE acs_warnings)
+# The topic table alone (topics.hpp, free of Fast DDS), for the ground's core.
+add_library(acs_bus_topics INTERFACE)
+target_include_directories(acs_bus_topics INTERFACE include)
+
+# The ground console's bridge (acs-ground): its DDS-free core and its bus adapter.
+add_subdirectory(ground)

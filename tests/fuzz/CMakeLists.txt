@@ -20,11 +20,12 @@ add_test(NAME fuzz_component_smoke
 set_tests_properties(fuzz_component_smoke PROPERTIES TIMEOUT 240)
 
 # libFuzzer target of the console's JSON command decoder, built from its own unit without
-# Fast DDS (interfaces/src/ground_command.cpp needs only fsw's headers and nlohmann-json).
+# Fast DDS (interfaces/ground/src/command.cpp needs only fsw's headers and nlohmann-json).
 find_package(nlohmann_json 3.10 REQUIRED)
 add_executable(fuzz_ground_command fuzz_ground_command.cpp
-  ${PROJECT_SOURCE_DIR}/interfaces/src/ground_command.cpp)
-target_include_directories(fuzz_ground_command PRIVATE ${PROJECT_SOURCE_DIR}/interfaces/include)
+  ${PROJECT_SOURCE_DIR}/interfaces/ground/src/command.cpp)
+target_include_directories(fuzz_ground_command PRIVATE
+  ${PROJECT_SOURCE_DIR}/interfaces/ground/include)
 target_link_libraries(fuzz_ground_command PRIVATE acs::fsw nlohmann_json::nlohmann_json)
 target_compile_options(fuzz_ground_command PRIVATE -Wall -Wextra -Wpedantic -Werror)
 target_link_options(fuzz_ground_command PRIVATE -fsanitize=fuzzer)

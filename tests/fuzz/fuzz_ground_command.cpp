@@ -1,4 +1,4 @@
-// libFuzzer target of the console's JSON command decoder (interfaces/src/ground_command.cpp),
+// libFuzzer target of the console's JSON command decoder (interfaces/ground/src/command.cpp),
 // built from that unit alone, without Fast DDS. The first byte picks what the rest is: even,
 // a POST /command body against the small dictionary below (acs-dictionary's shape); odd, a
 // dictionary, then a fixed body against it. Either gives a command or a one-line error, never a
@@ -9,7 +9,7 @@
 #include <string>
 #include <string_view>
 
-#include "acs/bus/ground_command.hpp"
+#include "acs/ground/command.hpp"
 
 using namespace acs;
 
@@ -35,8 +35,8 @@ void check(bool ok) {
   }
 }
 
-void decodeAndAnswer(std::string_view body, const bus::Dictionary& d, std::uint8_t status) {
-  const bus::DecodedCommand r = bus::decodeCommand(body, d);
+void decodeAndAnswer(std::string_view body, const ground::Dictionary& d, std::uint8_t status) {
+  const ground::DecodedCommand r = ground::decodeCommand(body, d);
   check(r.command.has_value() != !r.error.empty());
   check(r.error.find('\n') == std::string::npos);
   if (!r.command) {
@@ -52,16 +52,16 @@ void decodeAndAnswer(std::string_view body, const bus::Dictionary& d, std::uint8
                                  static_cast<CommandStatus>(status),
                                  static_cast<std::uint8_t>(status * 37U)};
   const auto replace = nlohmann::json::error_handler_t::replace;
-  (void)bus::responseJson(response, &*r.command, d).dump(-1, ' ', false, replace);
-  (void)bus::commandJson(*r.command, d).dump(-1, ' ', false, replace);
+  (void)ground::responseJson(response, &*r.command, d).dump(-1, ' ', false, replace);
+  (void)ground::commandJson(*r.command, d).dump(-1, ' ', false, replace);
 }
 
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  static const bus::Dictionary dictionary = [] {
+  static const ground::Dictionary dictionary = [] {
     std::string error;
-    auto d = bus::Dictionary::parse(kDictionary, &error);
+    auto d = ground::Dictionary::parse(kDictionary, &error);
     check(d.has_value());
     return *d;
   }();
@@ -74,7 +74,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     return 0;
   }
   std::string error;
-  const std::optional<bus::Dictionary> d = bus::Dictionary::parse(rest, &error);
+  const std::optional<ground::Dictionary> d = ground::Dictionary::parse(rest, &error);
   check(d.has_value() != !error.empty());
   if (d) {
     decodeAndAnswer(kBody, *d, data[0] >> 1);

@@ -7,6 +7,17 @@ acs_add_cpputest(ground_units SOURCES test_ground.cpp LIBS acs::ground)
 target_compile_definitions(ground_units PRIVATE
   ACS_DICTIONARY_JSON="${CMAKE_BINARY_DIR}/console-page/dictionary.json")
 add_dependencies(ground_units acs-console-page)
+# The core and its tests build without Fast DDS: checked on the link closure at configure
+# time, and on the binaries built (nothing of Fast DDS needed or referenced; acs-ground and the
+# bus adapter are the check's own controls).
+acs_require_no_dds(ground_units)
+add_test(NAME ground_core_without_dds
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/without_dds.sh $<TARGET_FILE:ground_units>
+          $<TARGET_FILE:acs_ground> $<TARGET_FILE:acs-ground>
+          $<TARGET_FILE:acs_ground_bus>)
+set_tests_properties(ground_core_without_dds PROPERTIES LABELS fast)
+# The bus mapping of what the console sends and reads, through the real CDR encoding.
+acs_add_cpputest(ground_wire_units SOURCES test_ground_wire.cpp LIBS acs::bus)
 
 # The bridge's and the console's refusals at start (exit 2); the console's SIL joins the
 # browser tests' domain for a moment.

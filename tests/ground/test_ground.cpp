@@ -1,6 +1,6 @@
-// The console's units without a network: the bus mapping of commands, responses and events
-// (bit for bit through CDR), the JSON command decoder, the dictionary, the response texts,
-// the JSON forms and their schemas, the MCAP writer and reader, and the Feed's history.
+// The console's units without a network and without Fast DDS: the JSON command decoder, the
+// dictionary, the response texts, the JSON forms and their schemas, the MCAP writer and
+// reader, and the Feed's history.
 // Expected values come from closed forms or the ICD, never from the code under test.
 #include <unistd.h>
 
@@ -14,14 +14,12 @@
 #include <sstream>
 #include <string>
 
-#include "acs/bus/ground_access.hpp"
-#include "acs/bus/ground_command.hpp"
-#include "acs/bus/ground_feed.hpp"
-#include "acs/bus/ground_json.hpp"
-#include "acs/bus/ground_mcap.hpp"
-#include "acs/bus/ground_replay.hpp"
-#include "acs/bus/wire.hpp"
-#include "acsPubSubTypes.h"
+#include "acs/ground/access.hpp"
+#include "acs/ground/command.hpp"
+#include "acs/ground/feed.hpp"
+#include "acs/ground/json.hpp"
+#include "acs/ground/mcap.hpp"
+#include "acs/ground/replay.hpp"
 
 // clang-format off
 #include <CppUTest/TestHarness.h>  // last: its operator new macro breaks Eigen and the STL
@@ -38,32 +36,12 @@ std::uint64_t bitsOf(double x) {
   std::memcpy(&b, &x, sizeof b);
   return b;
 }
-double fromBits(std::uint64_t b) {
-  double x = 0.0;
-  std::memcpy(&x, &b, sizeof x);
-  return x;
-}
-// Doubles that a lossy mapping would change: a NaN payload, -0, a subnormal, infinity.
-const double kOdd[6] = {fromBits(0x7FF8000000000ABCULL),         -0.0,      4.9e-324,
-                        std::numeric_limits<double>::infinity(), 1.0 / 3.0, -1e300};
-
-//! The wire type through the real CDR encoding and back.
-template <class PubSub, class Wire>
-Wire cdrTrip(Wire w) {
-  PubSub type;
-  eprosima::fastrtps::rtps::SerializedPayload_t payload(type.getSerializedSizeProvider(&w)());
-  CHECK(type.serialize(&w, &payload));
-  Wire back;
-  CHECK(type.deserialize(&payload, &back));
-  return back;
-}
-
-bus::Dictionary flightDictionary() {
+ground::Dictionary flightDictionary() {
   std::ifstream in(ACS_DICTIONARY_JSON);
   std::stringstream s;
   s << in.rdbuf();
   std::string error;
-  const auto d = bus::Dictionary::parse(s.str(), &error);
+  const auto d = ground::Dictionary::parse(s.str(), &error);
   if (!d) {
     FAIL(error.c_str());
   }
@@ -79,8 +57,8 @@ bool contains(const std::string& text, const std::string& part) {
 // The tables built on first use (schemas), built before any test so that
 // CppUTest's leak check does not count them against the first test that uses them.
 const bool kTablesBuilt = [] {
-  for (const bus::Topic& t : bus::kGroundTopics) {
-    (void)bus::jsonSchema(t.id);
+  for (const ground::Topic& t : ground::kGroundTopics) {
+    (void)ground::jsonSchema(t.id);
   }
   return true;
 }();
@@ -128,7 +106,7 @@ constexpr std::size_t kFooterFromEnd = 8 + 29;
 
 //! A recording by our writer of the messages {"k":1}, {"k":2} ... on one channel acs/a.
 void writeSample(const fs::path& path, int messages) {
-  bus::McapWriter w(path, "test");
+  ground::McapWriter w(path, "test");
   CHECK_TEXT(w.ok(), w.error().c_str());
   const auto c = w.addChannel(w.addSchema("T", R"({"type":"object"})"), "acs/a");
   for (int i = 1; i <= messages; ++i) {
@@ -138,7 +116,7 @@ void writeSample(const fs::path& path, int messages) {
 }
 
 //! Reads every message; returns how many.
-int readAll(bus::McapReader& r) {
+int readAll(ground::McapReader& r) {
   int n = 0;
   while (r.next()) {
     ++n;
@@ -148,64 +126,12 @@ int readAll(bus::McapReader& r) {
 
 }  // namespace
 
-// ---- Bus mapping ----------------------------------------------------------------------------
-
-TEST_GROUP(GroundWire){};
-
-TEST(GroundWire, CommandCrossesBitForBit) {
-  CommandIn c;
-  c.seq = 0xDEADBEEF;
-  c.opcode = 0xFFFE;
-  std::copy(std::begin(kOdd), std::end(kOdd), c.args.begin());
-  const CommandIn back = bus::fromWire(cdrTrip<::acs::CommandPubSubType>(bus::toWire(c)));
-  UNSIGNED_LONGS_EQUAL(c.seq, back.seq);
-  UNSIGNED_LONGS_EQUAL(c.opcode, back.opcode);
-  for (int i = 0; i < kCommandArgs; ++i) {
-    UNSIGNED_LONGLONGS_EQUAL(bitsOf(kOdd[i]), bitsOf(back.args[static_cast<std::size_t>(i)]));
-  }
-}
-
-TEST(GroundWire, ResponseCrossesWithUnknownStatusKept) {
-  CommandResponse r;
-  r.run = 7;
-  r.step = 0x1234567890ULL;
-  r.seq = 99;
-  r.opcode = 3;
-  r.status = static_cast<CommandStatus>(9);  // not in the ICD: the ground must still see it
-  r.argument = 1;
-  const CommandResponse back =
-      bus::fromWire(cdrTrip<::acs::AcsCommandResponsePubSubType>(bus::toWire(r)));
-  UNSIGNED_LONGS_EQUAL(7, back.run);
-  UNSIGNED_LONGLONGS_EQUAL(0x1234567890ULL, back.step);
-  UNSIGNED_LONGS_EQUAL(99, back.seq);
-  UNSIGNED_LONGS_EQUAL(3, back.opcode);
-  UNSIGNED_LONGS_EQUAL(9, static_cast<unsigned>(back.status));
-  UNSIGNED_LONGS_EQUAL(1, back.argument);
-}
-
-TEST(GroundWire, EventCrossesBitForBit) {
-  EventRecord e;
-  e.run = 5;
-  e.step = 77;
-  e.id = 0xABCD;
-  e.severity = Severity::WarningHi;
-  std::copy(kOdd, kOdd + kEventValues, e.values.begin());
-  const EventRecord back = bus::fromWire(cdrTrip<::acs::EventPubSubType>(bus::toWire(e)));
-  UNSIGNED_LONGS_EQUAL(5, back.run);
-  UNSIGNED_LONGLONGS_EQUAL(77, back.step);
-  UNSIGNED_LONGS_EQUAL(0xABCD, back.id);
-  UNSIGNED_LONGS_EQUAL(4, static_cast<unsigned>(back.severity));
-  for (int i = 0; i < kEventValues; ++i) {
-    UNSIGNED_LONGLONGS_EQUAL(bitsOf(kOdd[i]), bitsOf(back.values[static_cast<std::size_t>(i)]));
-  }
-}
-
 // ---- Command decoder ------------------------------------------------------------------------
 
-TEST_GROUP(GroundDecoder) { bus::Dictionary d = flightDictionary(); };
+TEST_GROUP(GroundDecoder) { ground::Dictionary d = flightDictionary(); };
 
 TEST(GroundDecoder, NamedArgumentsInDegreesAreConvertedOnce) {
-  const auto r = bus::decodeCommand(
+  const auto r = ground::decodeCommand(
       R"({"opcode":"SLEW_TO","args":{"roll":{"value":30,"unit":"deg"},"pitch":0.25,)"
       R"("yaw":{"value":-40,"unit":"deg"},"rate":{"value":0.5,"unit":"deg/s"},)"
       R"("accel":{"value":0.05,"unit":"rad/s²"}}})",
@@ -223,17 +149,17 @@ TEST(GroundDecoder, NamedArgumentsInDegreesAreConvertedOnce) {
 }
 
 TEST(GroundDecoder, NumericOpcodesAndRawLists) {
-  auto r = bus::decodeCommand(R"({"opcode":3,"args":{"k_q":2,"k_w":5}})", d);
+  auto r = ground::decodeCommand(R"({"opcode":3,"args":{"k_q":2,"k_w":5}})", d);
   CHECK(r.command.has_value());
   UNSIGNED_LONGS_EQUAL(3, r.command->opcode);
   DOUBLES_EQUAL(5.0, r.command->args[1], 0.0);
   // An opcode the dictionary lacks goes out as given, for the FSW to answer UNKNOWN_OPCODE.
-  r = bus::decodeCommand(R"({"opcode":65535,"args":[1,-2.5]})", d);
+  r = ground::decodeCommand(R"({"opcode":65535,"args":[1,-2.5]})", d);
   CHECK(r.command.has_value());
   UNSIGNED_LONGS_EQUAL(65535, r.command->opcode);
   DOUBLES_EQUAL(-2.5, r.command->args[1], 0.0);
   DOUBLES_EQUAL(0.0, r.command->args[2], 0.0);
-  r = bus::decodeCommand(R"({"opcode":"NOOP"})", d);
+  r = ground::decodeCommand(R"({"opcode":"NOOP"})", d);
   CHECK(r.command.has_value());
   UNSIGNED_LONGS_EQUAL(0, r.command->opcode);
 }
@@ -277,7 +203,7 @@ TEST(GroundDecoder, EveryBadBodyGetsItsOwnReason) {
       {R"({"opcode":"SET_GAINS","args":{"k_q":1,"k_w":2,"k_q":3}})", "key \"k_q\" given twice"},
   };
   for (const auto& c : cases) {
-    const auto r = bus::decodeCommand(c.body, d);
+    const auto r = ground::decodeCommand(c.body, d);
     CHECK_TEXT(!r.command.has_value(), c.body);
     CHECK_CONTAINS(r.error, c.reason);
   }
@@ -288,25 +214,25 @@ TEST(GroundDecoder, JsonIsReadWithoutDuplicateKeysAndNoDeeperThanTheLimit) {
     return std::string(levels, '[') + "1" + std::string(levels, ']');
   };
   std::string error;
-  CHECK(bus::readJson(nested(bus::kMaxJsonDepth), &error).has_value());
-  CHECK(!bus::readJson(nested(bus::kMaxJsonDepth + 1), &error).has_value());
+  CHECK(ground::readJson(nested(ground::kMaxJsonDepth), &error).has_value());
+  CHECK(!ground::readJson(nested(ground::kMaxJsonDepth + 1), &error).has_value());
   STRCMP_EQUAL("not accepted JSON: nested deeper than 64 levels", error.c_str());
   error.clear();
-  CHECK(!bus::readJson(std::string(100000, '{'), &error).has_value());  // and no stack overflow
+  CHECK(!ground::readJson(std::string(100000, '{'), &error).has_value());  // and no stack overflow
   CHECK(!error.empty());
-  CHECK(!bus::readJson(nested(100000), &error).has_value());
+  CHECK(!ground::readJson(nested(100000), &error).has_value());
   CHECK_CONTAINS(error, "nested deeper than 64 levels");
   // The same key in two objects is no duplicate.
-  const auto ok = bus::readJson(R"({"a":{"x":1},"b":[{"x":2},{"x":3}],"x":4})", &error);
+  const auto ok = ground::readJson(R"({"a":{"x":1},"b":[{"x":2},{"x":3}],"x":4})", &error);
   CHECK(ok.has_value());
   LONGS_EQUAL(3, (*ok)["b"][1]["x"].get<int>());
-  CHECK(!bus::readJson(R"([{"x":1,"y":{"x":2},"x":3}])", &error).has_value());
+  CHECK(!ground::readJson(R"([{"x":1,"y":{"x":2},"x":3}])", &error).has_value());
   CHECK_CONTAINS(error, "key \"x\" given twice");
 }
 
 TEST(GroundDecoder, OversizedBodiesAreRefusedBeforeParsing) {
   const std::string body = R"({"opcode":"NOOP","args":[)" + std::string(5000, ' ') + "]}";
-  const auto r = bus::decodeCommand(body, d);
+  const auto r = ground::decodeCommand(body, d);
   CHECK(!r.command.has_value());
   CHECK_CONTAINS(r.error, "at most 4096 bytes");
 }
@@ -316,7 +242,7 @@ TEST(GroundDecoder, OversizedBodiesAreRefusedBeforeParsing) {
 TEST_GROUP(GroundDictionary){};
 
 TEST(GroundDictionary, AcsDictionaryHasTheOpcodesOfTheFlightCode) {
-  const bus::Dictionary d = flightDictionary();
+  const ground::Dictionary d = flightDictionary();
   const std::pair<const char*, Opcode> opcodes[] = {{"NOOP", Opcode::Noop},
                                                     {"SET_MODE", Opcode::SetMode},
                                                     {"SLEW_TO", Opcode::SlewTo},
@@ -324,7 +250,7 @@ TEST(GroundDictionary, AcsDictionaryHasTheOpcodesOfTheFlightCode) {
                                                     {"SET_TORQUE_LIMIT", Opcode::SetTorqueLimit},
                                                     {"CLEAR_COUNTERS", Opcode::ClearCounters}};
   for (const auto& [name, opcode] : opcodes) {
-    const bus::CommandSpec* c = d.byName(name);
+    const ground::CommandSpec* c = d.byName(name);
     CHECK_TEXT(c != nullptr, name);
     UNSIGNED_LONGS_EQUAL(static_cast<unsigned>(opcode), c->opcode);
   }
@@ -353,14 +279,14 @@ TEST(GroundDictionary, RejectsWhatCannotBeADictionary) {
   };
   for (const auto& c : cases) {
     std::string error;
-    CHECK_TEXT(!bus::Dictionary::parse(c.text, &error).has_value(), c.text);
+    CHECK_TEXT(!ground::Dictionary::parse(c.text, &error).has_value(), c.text);
     CHECK_CONTAINS(error, c.reason);
   }
 }
 
 // ---- Responses ------------------------------------------------------------------------------
 
-TEST_GROUP(GroundResponse) { bus::Dictionary d = flightDictionary(); };
+TEST_GROUP(GroundResponse) { ground::Dictionary d = flightDictionary(); };
 
 TEST(GroundResponse, BadArgumentIsNamedWithItsValueAndRange) {
   CommandIn sent;
@@ -368,7 +294,7 @@ TEST(GroundResponse, BadArgumentIsNamedWithItsValueAndRange) {
   sent.opcode = static_cast<std::uint16_t>(Opcode::SetGains);
   sent.args[0] = -1.0;
   const CommandResponse r{3, 40, 12, sent.opcode, CommandStatus::BadArgument, 0};
-  const json j = bus::responseJson(r, &sent, d);
+  const json j = ground::responseJson(r, &sent, d);
   STRCMP_EQUAL("BAD_ARGUMENT", j["status"].get<std::string>().c_str());
   STRCMP_EQUAL("SET_GAINS", j["name"].get<std::string>().c_str());
   STRCMP_EQUAL("k_q", j["argument"].get<std::string>().c_str());
@@ -379,28 +305,29 @@ TEST(GroundResponse, BadArgumentIsNamedWithItsValueAndRange) {
 
 TEST(GroundResponse, OkHasNoReasonAndUnknownStatusesAreNamed) {
   const CommandResponse ok{1, 2, 3, 0, CommandStatus::Ok, kNoArgument};
-  const json j = bus::responseJson(ok, nullptr, d);
+  const json j = ground::responseJson(ok, nullptr, d);
   STRCMP_EQUAL("OK", j["status"].get<std::string>().c_str());
   CHECK(j["reason"].is_null());
   CHECK(j["argument"].is_null());
   const CommandResponse odd{1, 2, 3, 0, static_cast<CommandStatus>(9), kNoArgument};
-  STRCMP_EQUAL("STATUS_9", bus::responseJson(odd, nullptr, d)["status"].get<std::string>().c_str());
+  STRCMP_EQUAL("STATUS_9",
+               ground::responseJson(odd, nullptr, d)["status"].get<std::string>().c_str());
   const CommandResponse dup{1, 2, 44, 0, CommandStatus::Duplicate, kNoArgument};
-  CHECK_CONTAINS(bus::responseJson(dup, nullptr, d)["reason"].get<std::string>(),
+  CHECK_CONTAINS(ground::responseJson(dup, nullptr, d)["reason"].get<std::string>(),
                  "sequence number 44 was already answered");
 }
 
 // ---- JSON forms -----------------------------------------------------------------------------
 
-TEST_GROUP(GroundJson) { bus::Dictionary d = flightDictionary(); };
+TEST_GROUP(GroundJson) { ground::Dictionary d = flightDictionary(); };
 
 TEST(GroundJson, EveryFieldOfEveryTypeIsInItsSchemaAndNoOther) {
-  const json forms[] = {bus::toJson(StateIn{}),    bus::toJson(TorqueOut{}),
-                        bus::toJson(TargetIn{}),   bus::toJson(Telemetry{}),
-                        bus::toJson(CommandIn{}),  bus::toJson(CommandResponse{}),
-                        bus::toJson(EventRecord{})};
-  for (const bus::Topic& t : bus::kGroundTopics) {
-    const json schema = json::parse(bus::jsonSchema(t.id));
+  const json forms[] = {ground::toJson(StateIn{}),    ground::toJson(TorqueOut{}),
+                        ground::toJson(TargetIn{}),   ground::toJson(Telemetry{}),
+                        ground::toJson(CommandIn{}),  ground::toJson(CommandResponse{}),
+                        ground::toJson(EventRecord{})};
+  for (const ground::Topic& t : ground::kGroundTopics) {
+    const json schema = json::parse(ground::jsonSchema(t.id));
     const json& form = forms[static_cast<std::size_t>(t.id)];
     UNSIGNED_LONGS_EQUAL(form.size(), schema["required"].size());
     for (const auto& item : form.items()) {
@@ -415,37 +342,37 @@ TEST(GroundJson, ThePageGetsEulerAnglesOfTheQuaternionInDegrees) {
   StateIn s;
   s.q_NB = Quat(std::cos(half), 0.0, 0.0, std::sin(half));
   s.omega_BN_B = Vec3(std::acos(-1.0), 0.0, 0.0);  // pi rad/s = 180 deg/s
-  json m = bus::toJson(s);
-  bus::Annotator(d).annotate(bus::TopicId::State, m);
+  json m = ground::toJson(s);
+  ground::Annotator(d).annotate(ground::TopicId::State, m);
   DOUBLES_EQUAL(30.0, m["page"]["euler321_deg"]["yaw"].get<double>(), 1e-12);
   DOUBLES_EQUAL(0.0, m["page"]["euler321_deg"]["roll"].get<double>(), 1e-12);
   DOUBLES_EQUAL(180.0, m["page"]["omega_deg_s"]["x"].get<double>(), 1e-12);
   // A quaternion that is no attitude gets no angles, and nothing throws.
-  json bad = bus::toJson(s);
+  json bad = ground::toJson(s);
   bad["q_NB"]["w"] = 5.0;
-  bus::Annotator(d).annotate(bus::TopicId::State, bad);
+  ground::Annotator(d).annotate(ground::TopicId::State, bad);
   CHECK(!bad["page"].contains("euler321_deg"));
   json junk = {{"q_NB", "text"}, {"omega_BN_B", {1, 2}}};
-  bus::Annotator(d).annotate(bus::TopicId::State, junk);
+  ground::Annotator(d).annotate(ground::TopicId::State, junk);
   CHECK(junk["page"].empty());
 }
 
 TEST(GroundJson, AnAcceptedSlewGivesTheCommandedAttitude) {
-  bus::Annotator a(d);
+  ground::Annotator a(d);
   CommandIn c;
   c.seq = 5;
   c.opcode = static_cast<std::uint16_t>(Opcode::SlewTo);
   c.args = {0.5, -0.25, 1.0, 0.01, 0.001, 0.0};
-  json cmd = bus::toJson(c);
-  a.annotate(bus::TopicId::Command, cmd);  // seen on acs/command, as a recording has it
-  json ok = bus::toJson(CommandResponse{1, 2, 5, c.opcode, CommandStatus::Ok, kNoArgument});
-  a.annotate(bus::TopicId::CommandResponse, ok);
+  json cmd = ground::toJson(c);
+  a.annotate(ground::TopicId::Command, cmd);  // seen on acs/command, as a recording has it
+  json ok = ground::toJson(CommandResponse{1, 2, 5, c.opcode, CommandStatus::Ok, kNoArgument});
+  a.annotate(ground::TopicId::CommandResponse, ok);
   const double degPerRad = 180.0 / std::acos(-1.0);
   DOUBLES_EQUAL(0.5 * degPerRad, ok["page"]["target_euler321_deg"]["roll"].get<double>(), 1e-12);
   DOUBLES_EQUAL(1.0 * degPerRad, ok["page"]["target_euler321_deg"]["yaw"].get<double>(), 1e-12);
   DOUBLES_EQUAL(-0.25 * degPerRad, ok["page"]["command"]["args"]["pitch_deg"].get<double>(), 1e-12);
-  json refused = bus::toJson(CommandResponse{1, 2, 5, c.opcode, CommandStatus::Refused, 0});
-  a.annotate(bus::TopicId::CommandResponse, refused);
+  json refused = ground::toJson(CommandResponse{1, 2, 5, c.opcode, CommandStatus::Refused, 0});
+  a.annotate(ground::TopicId::CommandResponse, refused);
   CHECK(!refused["page"].contains("target_euler321_deg"));
 }
 
@@ -456,7 +383,7 @@ TEST_GROUP(GroundMcap){};
 TEST(GroundMcap, WhatIsWrittenIsReadBack) {
   const fs::path path = scratch("roundtrip.mcap");
   {
-    bus::McapWriter w(path, "test");
+    ground::McapWriter w(path, "test");
     CHECK_TEXT(w.ok(), w.error().c_str());
     const auto s = w.addSchema("T", R"({"type":"object"})");
     const auto a = w.addChannel(s, "acs/a");
@@ -468,7 +395,7 @@ TEST(GroundMcap, WhatIsWrittenIsReadBack) {
     CHECK(w.close());
   }
   CHECK(!fs::exists(path.string() + ".partial"));
-  bus::McapReader r(path);
+  ground::McapReader r(path);
   CHECK_TEXT(r.ok(), r.error().c_str());
   const char* topics[] = {"acs/a", "acs/b", "acs/a"};
   const std::uint64_t times[] = {100, 200, 300};
@@ -495,7 +422,7 @@ TEST(GroundMcap, ARecordingNeverReplacesAFile) {
   const fs::path partial = path.string() + ".partial";
   writeBytes(path, "a recording of yesterday");
   {
-    bus::McapWriter w(path, "test");
+    ground::McapWriter w(path, "test");
     CHECK(!w.ok());
     CHECK(w.existed());
     CHECK_CONTAINS(w.error(), path.string() + " exists");
@@ -506,7 +433,7 @@ TEST(GroundMcap, ARecordingNeverReplacesAFile) {
   fs::remove(path);
   writeBytes(partial, "a crashed bridge's");
   {
-    bus::McapWriter w(path, "test");
+    ground::McapWriter w(path, "test");
     CHECK(w.existed());
     CHECK_CONTAINS(w.error(), partial.string() + " exists");
   }
@@ -516,9 +443,9 @@ TEST(GroundMcap, ARecordingNeverReplacesAFile) {
   // Two bridges on one file: the second is refused while the first records. A file made
   // meanwhile under the final name is kept, and the recording stays whole in .partial.
   {
-    bus::McapWriter first(path, "test");
+    ground::McapWriter first(path, "test");
     CHECK_TEXT(first.ok(), first.error().c_str());
-    bus::McapWriter second(path, "test");
+    ground::McapWriter second(path, "test");
     CHECK(second.existed());
     CHECK_CONTAINS(second.error(), partial.string() + " exists");
     writeBytes(path, "made meanwhile");
@@ -527,7 +454,7 @@ TEST(GroundMcap, ARecordingNeverReplacesAFile) {
     CHECK(!first.existed());
   }
   STRCMP_EQUAL("made meanwhile", readBytes(path).c_str());
-  bus::McapReader r(partial);
+  ground::McapReader r(partial);
   LONGS_EQUAL(0, readAll(r));
   CHECK_TEXT(r.complete(), r.error().c_str());
   fs::remove(path);
@@ -545,7 +472,7 @@ TEST(GroundMcap, AChangedByteIsFoundByItsCrcAndTheRecordNamed) {
   bad[bad.find("{\"k\":2}") + 5] = '7';
   writeBytes(path, bad);
   {
-    bus::McapReader r(path);
+    ground::McapReader r(path);
     LONGS_EQUAL(3, readAll(r));
     CHECK(!r.ok());
     CHECK_CONTAINS(r.error(), "the data end record at byte " + std::to_string(dataEnd));
@@ -556,7 +483,7 @@ TEST(GroundMcap, AChangedByteIsFoundByItsCrcAndTheRecordNamed) {
   bad[bad.size() - 8 - 1] = static_cast<char>(bad[bad.size() - 8 - 1] ^ 0x01);
   writeBytes(path, bad);
   {
-    bus::McapReader r(path);
+    ground::McapReader r(path);
     LONGS_EQUAL(3, readAll(r));
     CHECK_CONTAINS(r.error(), "the footer at byte " + std::to_string(good.size() - kFooterFromEnd) +
                                   " gives a summary CRC");
@@ -573,7 +500,7 @@ TEST(GroundMcap, TheSummaryAndTheFooterAreReadAndChecked) {
   // Cut before the data end, as a crash leaves it: every message, no error, not complete.
   writeBytes(path, good.substr(0, summaryStart - 13));
   {
-    bus::McapReader r(path);
+    ground::McapReader r(path);
     LONGS_EQUAL(3, readAll(r));
     CHECK_TEXT(r.ok(), r.error().c_str());
     CHECK(!r.complete());
@@ -581,7 +508,7 @@ TEST(GroundMcap, TheSummaryAndTheFooterAreReadAndChecked) {
   // Cut after the data end: a summary was promised and is missing.
   writeBytes(path, good.substr(0, summaryStart));
   {
-    bus::McapReader r(path);
+    ground::McapReader r(path);
     readAll(r);
     CHECK_CONTAINS(r.error(), "ends after its data end without a footer");
   }
@@ -598,7 +525,7 @@ TEST(GroundMcap, TheSummaryAndTheFooterAreReadAndChecked) {
   bad[statistics + 9] = 4;
   writeBytes(path, bad);
   {
-    bus::McapReader r(path);
+    ground::McapReader r(path);
     readAll(r);
     CHECK_CONTAINS(r.error(), "the statistics record at byte " + std::to_string(statistics) +
                                   " says 4 messages on 1 channels; the data section holds 3");
@@ -606,7 +533,7 @@ TEST(GroundMcap, TheSummaryAndTheFooterAreReadAndChecked) {
   // Bytes after the closing magic.
   writeBytes(path, good + "x");
   {
-    bus::McapReader r(path);
+    ground::McapReader r(path);
     readAll(r);
     CHECK_CONTAINS(r.error(), "not followed by the closing MCAP magic and the end of the file");
   }
@@ -633,13 +560,13 @@ TEST(GroundMcap, AChunkIsCheckedAgainstItsCrc) {
   const fs::path path = scratch("chunk.mcap");
   writeBytes(path, file(crc.checksum()));
   {
-    bus::McapReader r(path);
+    ground::McapReader r(path);
     LONGS_EQUAL(1, readAll(r));
     CHECK_TEXT(r.complete(), r.error().c_str());
   }
   writeBytes(path, file(crc.checksum() ^ 1U));
   {
-    bus::McapReader r(path);
+    ground::McapReader r(path);
     LONGS_EQUAL(0, readAll(r));
     // The magic (8) and the header record (9 + 4 + 5) come first.
     CHECK_CONTAINS(r.error(), "the chunk record at byte 26 does not match its CRC");
@@ -660,7 +587,7 @@ TEST(GroundMcap, AReplayRefusesAMessageItCannotServeAndNamesItsRecord) {
                {R"({"step":)", "not JSON"}};
   for (const auto& c : cases) {
     {
-      bus::McapWriter w(path, "test");
+      ground::McapWriter w(path, "test");
       const auto ch = w.addChannel(w.addSchema("acs::AttitudeState", "{}"), "acs/state");
       w.write(ch, 1, 0, R"({"step":0})");
       w.write(ch, 2, 0, c.data);
@@ -672,7 +599,7 @@ TEST(GroundMcap, AReplayRefusesAMessageItCannotServeAndNamesItsRecord) {
     const std::size_t record = bytes.find(R"({"step":0})") + 10;
     CHECK(bytes.compare(record + 31, c.data.size(), c.data) == 0);
     std::uint64_t messages = 0;
-    const std::string error = bus::Replay::check(path, &messages);
+    const std::string error = ground::Replay::check(path, &messages);
     CHECK_CONTAINS(error, path.string() + ": message 1 on acs/state (the record at byte " +
                               std::to_string(record) + "): ");
     CHECK_CONTAINS(error, c.why);
@@ -683,7 +610,7 @@ TEST(GroundMcap, AReplayRefusesAMessageItCannotServeAndNamesItsRecord) {
 TEST(GroundMcap, ACutFileEndsWhereItWasCutAndJunkIsRefused) {
   const fs::path path = scratch("cut.mcap");
   {
-    bus::McapWriter w(path, "test");
+    ground::McapWriter w(path, "test");
     const auto c = w.addChannel(w.addSchema("T", "{}"), "acs/a");
     for (int i = 0; i < 10; ++i) {
       w.write(c, static_cast<std::uint64_t>(i), 0, R"({"k":0})");
@@ -700,7 +627,7 @@ TEST(GroundMcap, ACutFileEndsWhereItWasCutAndJunkIsRefused) {
     sixth = bytes.find("{\"k\":0}", sixth) + 1;
   }
   std::ofstream(path, std::ios::binary).write(bytes.data(), static_cast<std::streamsize>(sixth));
-  bus::McapReader r(path);
+  ground::McapReader r(path);
   int n = 0;
   while (r.next()) {
     ++n;
@@ -708,7 +635,7 @@ TEST(GroundMcap, ACutFileEndsWhereItWasCutAndJunkIsRefused) {
   LONGS_EQUAL(5, n);
   CHECK_CONTAINS(r.error(), "truncated record");
   std::ofstream(path, std::ios::binary) << "not an mcap file at all";
-  bus::McapReader junk(path);
+  ground::McapReader junk(path);
   CHECK(!junk.ok());
   CHECK_CONTAINS(junk.error(), "not an MCAP file");
   fs::remove(path);
@@ -721,7 +648,7 @@ TEST_GROUP(GroundAccess){};
 // Each is one of the allowed values with something put before, inside or after it: a check
 // that compares prefixes, suffixes or parts would take some of them.
 TEST(GroundAccess, HostIsTheListenAddressWithItsPortExactly) {
-  const bus::Access a("127.0.0.1", 8080, {"http://ground.example:9000"}, "");
+  const ground::Access a("127.0.0.1", 8080, {"http://ground.example:9000"}, "");
   for (const char* host : {"127.0.0.1:8080", "localhost:8080", "ground.example:9000"}) {
     CHECK_TEXT(a.hostAllowed(host), host);
   }
@@ -735,7 +662,7 @@ TEST(GroundAccess, HostIsTheListenAddressWithItsPortExactly) {
 }
 
 TEST(GroundAccess, OriginIsThePagesOriginExactly) {
-  const bus::Access a("127.0.0.1", 8080, {"http://ground.example:9000"}, "");
+  const ground::Access a("127.0.0.1", 8080, {"http://ground.example:9000"}, "");
   for (const char* origin :
        {"http://127.0.0.1:8080", "http://localhost:8080", "http://ground.example:9000"}) {
     CHECK_TEXT(a.originAllowed(origin), origin);
@@ -753,7 +680,7 @@ TEST(GroundAccess, OriginIsThePagesOriginExactly) {
 }
 
 TEST(GroundAccess, PortEightyMayBeLeftOutAndOffLoopbackNoLocalhost) {
-  const bus::Access a("198.18.7.2", 80, {}, "0123456789abcdef");
+  const ground::Access a("198.18.7.2", 80, {}, "0123456789abcdef");
   for (const char* host : {"198.18.7.2:80", "198.18.7.2"}) {
     CHECK_TEXT(a.hostAllowed(host), host);
   }
@@ -764,8 +691,8 @@ TEST(GroundAccess, PortEightyMayBeLeftOutAndOffLoopbackNoLocalhost) {
   CHECK(!a.originAllowed("http://198.18.7.2.evil.example"));
   // Off loopback the stream needs the token too; on loopback only commands do.
   CHECK(a.streamNeedsToken());
-  CHECK(!bus::Access("127.0.0.1", 80, {}, "0123456789abcdef").streamNeedsToken());
-  CHECK(!bus::Access("198.18.7.2", 80, {}, "").streamNeedsToken());
+  CHECK(!ground::Access("127.0.0.1", 80, {}, "0123456789abcdef").streamNeedsToken());
+  CHECK(!ground::Access("198.18.7.2", 80, {}, "").streamNeedsToken());
 }
 
 TEST(GroundAccess, OffLoopbackTheStreamTakesTheTokenAsItsSubprotocol) {
@@ -777,7 +704,7 @@ TEST(GroundAccess, OffLoopbackTheStreamTakesTheTokenAsItsSubprotocol) {
     hex += two;
   }
   const std::string offer = "acs-token." + hex;
-  const bus::Access a("198.18.7.2", 8088, {}, token);
+  const ground::Access a("198.18.7.2", 8088, {}, token);
   for (const std::string& ok : {offer, "chat, " + offer, " " + offer + " ", offer + ",x"}) {
     CHECK_TEXT(a.streamAuthorized(ok), ok.c_str());
     STRCMP_EQUAL(offer.c_str(), a.streamProtocol(ok).c_str());
@@ -791,14 +718,14 @@ TEST(GroundAccess, OffLoopbackTheStreamTakesTheTokenAsItsSubprotocol) {
     STRCMP_EQUAL("", a.streamProtocol(bad).c_str());
   }
   // On loopback the stream needs nothing, and nothing is answered unless the token is offered.
-  const bus::Access local("127.0.0.1", 8088, {}, token);
+  const ground::Access local("127.0.0.1", 8088, {}, token);
   CHECK(local.streamAuthorized(""));
   STRCMP_EQUAL("", local.streamProtocol("").c_str());
   STRCMP_EQUAL(offer.c_str(), local.streamProtocol(offer).c_str());
 }
 
 TEST(GroundAccess, TheTokenIsTheWholeBearerValue) {
-  const bus::Access a("127.0.0.1", 8080, {}, "0123456789abcdef");
+  const ground::Access a("127.0.0.1", 8080, {}, "0123456789abcdef");
   CHECK(a.tokenRequired());
   CHECK(a.authorized("Bearer 0123456789abcdef"));
   for (const char* auth :
@@ -807,35 +734,35 @@ TEST(GroundAccess, TheTokenIsTheWholeBearerValue) {
         "0123456789abcdef", "Bearer 1123456789abcdef"}) {
     CHECK_TEXT(!a.authorized(auth), auth);
   }
-  CHECK(bus::Access("127.0.0.1", 8080, {}, "").authorized(""));
+  CHECK(ground::Access("127.0.0.1", 8080, {}, "").authorized(""));
 }
 
 // ---- Feed -----------------------------------------------------------------------------------
 
-TEST_GROUP(GroundFeed) { bus::Dictionary d = flightDictionary(); };
+TEST_GROUP(GroundFeed) { ground::Dictionary d = flightDictionary(); };
 
 TEST(GroundFeed, HistoryKeepsTheWindowAndEveryEvent) {
-  bus::FeedOptions o;
+  ground::FeedOptions o;
   o.history_s = 10.0;
   o.history_batch_messages = 7;
-  bus::Feed feed(d, o, nullptr);
+  ground::Feed feed(d, o, nullptr);
   const std::uint64_t s = 1000000000ULL;
   for (std::uint64_t k = 0; k < 30; ++k) {  // one state a second for 30 s, events at 0 and 29
     StateIn st;
     st.step = k;
-    feed.accept(bus::TopicId::State, bus::toJson(st), k * s, 0);
+    feed.accept(ground::TopicId::State, ground::toJson(st), k * s, 0);
     if (k == 0 || k == 29) {
       EventRecord e;
       e.step = k;
-      feed.accept(bus::TopicId::Event, bus::toJson(e), k * s, 0);
+      feed.accept(ground::TopicId::Event, ground::toJson(e), k * s, 0);
     }
-    feed.accept(bus::TopicId::Torque, bus::toJson(TorqueOut{}), k * s, 0);  // not streamed
+    feed.accept(ground::TopicId::Torque, ground::toJson(TorqueOut{}), k * s, 0);  // not streamed
     CHECK(feed.takeBatch() != nullptr);
   }
   CHECK(feed.takeBatch() == nullptr);  // nothing new
   std::vector<std::uint64_t> states;
   int events = 0;
-  for (const bus::Batch& b : feed.history()) {
+  for (const ground::Batch& b : feed.history()) {
     const json batch = json::parse(*b);
     CHECK(batch["history"].get<bool>());
     CHECK(batch["messages"].size() <= 7);
@@ -854,19 +781,19 @@ TEST(GroundFeed, HistoryKeepsTheWindowAndEveryEvent) {
     UNSIGNED_LONGLONGS_EQUAL(19 + i, states[i]);
   }
   LONGS_EQUAL(2, events);  // the one at 0 s too, whatever its age
-  UNSIGNED_LONGLONGS_EQUAL(30, feed.counts()[static_cast<std::size_t>(bus::TopicId::Torque)]);
+  UNSIGNED_LONGLONGS_EQUAL(30, feed.counts()[static_cast<std::size_t>(ground::TopicId::Torque)]);
 }
 
 TEST(GroundFeed, TheRecorderGetsEveryTopicUnannotated) {
   const fs::path path = scratch("feed.mcap");
   {
-    bus::McapWriter w(path, "test");
-    bus::Feed feed(d, bus::FeedOptions{}, &w);
-    feed.accept(bus::TopicId::Torque, bus::toJson(TorqueOut{}), 5, 4);
-    feed.accept(bus::TopicId::State, bus::toJson(StateIn{}), 6, 3);
+    ground::McapWriter w(path, "test");
+    ground::Feed feed(d, ground::FeedOptions{}, &w);
+    feed.accept(ground::TopicId::Torque, ground::toJson(TorqueOut{}), 5, 4);
+    feed.accept(ground::TopicId::State, ground::toJson(StateIn{}), 6, 3);
     w.close();
   }
-  bus::McapReader r(path);
+  ground::McapReader r(path);
   const auto torque = r.next();
   const auto state = r.next();
   CHECK(torque && state);

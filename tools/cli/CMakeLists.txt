@@ -49,7 +49,7 @@ acs_optional_part(NPM "acs-ground, the console page and its tests"
                   "npm (nodejs: tools/console installs it)")
 if(NPM)
   add_executable(acs-ground acs_ground.cpp ground_flags.cpp)
-  target_link_libraries(acs-ground PRIVATE acs_options acs::ground acs_warnings)
+  target_link_libraries(acs-ground PRIVATE acs_options acs::ground_bus acs_warnings)
   target_compile_definitions(acs-ground PRIVATE
     ACS_CONSOLE_PAGE_DIR="${CMAKE_BINARY_DIR}/console-page")
   include(${PROJECT_SOURCE_DIR}/tools/console-page/page.cmake)

@@ -28,15 +28,15 @@ std::optional<int> parse(int argc, char** argv, tools::GroundFlags& flags) {
 }
 
 // Stopping is the bridge's normal end, so a signal is exit 0, not 128 + N.
-int report(const bus::GroundOutcome& outcome) {
-  (outcome.end == bus::GroundEnd::Stopped ? std::cout : std::cerr)
+int report(const ground::GroundOutcome& outcome) {
+  (outcome.end == ground::GroundEnd::Stopped ? std::cout : std::cerr)
       << "acs-ground: " << outcome.summary << '\n';
   switch (outcome.end) {
-    case bus::GroundEnd::Stopped:
+    case ground::GroundEnd::Stopped:
       return tools::exit_code::kOk;
-    case bus::GroundEnd::BadInput:
+    case ground::GroundEnd::BadInput:
       return tools::exit_code::kUsage;
-    case bus::GroundEnd::Failed:
+    case ground::GroundEnd::Failed:
       break;
   }
   return tools::exit_code::kFailure;
@@ -50,5 +50,5 @@ int main(int argc, char** argv) {
     return *rc;
   }
   tools::catchStopSignals();
-  return report(bus::runGround(flags.options, tools::stopFlag(), std::cout));
+  return report(ground::runGround(flags.options, tools::stopFlag(), std::cout));
 }

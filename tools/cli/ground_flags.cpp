@@ -2,7 +2,7 @@
 
 #include <fstream>
 
-#include "acs/bus/ground_access.hpp"
+#include "acs/ground/access.hpp"
 #include "bus_options.hpp"
 
 namespace acs::tools {
@@ -56,7 +56,7 @@ std::string readToken(const std::string& path, std::string& token) {
 }  // namespace
 
 void addGroundFlags(CLI::App& app, GroundFlags& f) {
-  bus::ServerOptions& s = f.options.server;
+  ground::ServerOptions& s = f.options.server;
   addParticipantFlags(app, f.bus);
   app.add_option("--listen", s.listen,
                  "IPv4 address to serve the page on; another than loopback needs --token-file")
@@ -104,11 +104,11 @@ void addGroundFlags(CLI::App& app, GroundFlags& f) {
 }
 
 std::string finishGroundFlags(GroundFlags& f) {
-  bus::GroundOptions& o = f.options;
+  ground::GroundOptions& o = f.options;
   if (!f.replay.empty() && !f.record.empty()) {
     return "--record and --replay exclude each other (a replay has no bus to record)";
   }
-  if (!bus::isLoopback(o.server.listen) && f.token_file.empty()) {
+  if (!ground::isLoopback(o.server.listen) && f.token_file.empty()) {
     return "--listen " + o.server.listen +
            " is not a loopback address: give --token-file FILE, whose token every command "
            "must then carry";

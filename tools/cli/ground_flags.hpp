@@ -5,14 +5,14 @@
 
 #include <CLI/CLI.hpp>
 
-#include "acs/bus/ground_app.hpp"
+#include "acs/ground/app.hpp"
 #include "options.hpp"
 
 namespace acs::tools {
 
 struct GroundFlags {
   BusFlags bus;
-  bus::GroundOptions options;
+  ground::GroundOptions options;
   std::string token_file;
   std::string record;
   std::string replay;

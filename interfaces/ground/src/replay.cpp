@@ -1,11 +1,11 @@
-#include "acs/bus/ground_replay.hpp"
+#include "acs/ground/replay.hpp"
 
 #include <chrono>
 
-#include "acs/bus/ground_command.hpp"
-#include "acs/bus/ground_mcap.hpp"
+#include "acs/ground/command.hpp"
+#include "acs/ground/mcap.hpp"
 
-namespace acs::bus {
+namespace acs::ground {
 
 namespace {
 
@@ -99,4 +99,4 @@ void Replay::play() {
   ended_ = true;
 }
 
-}  // namespace acs::bus
+}  // namespace acs::ground

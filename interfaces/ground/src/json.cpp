@@ -1,4 +1,4 @@
-#include "acs/bus/ground_json.hpp"
+#include "acs/ground/json.hpp"
 
 #include <cmath>
 #include <limits>
@@ -6,7 +6,7 @@
 #include "acs/so3.hpp"
 #include "acs/units.hpp"
 
-namespace acs::bus {
+namespace acs::ground {
 
 using nlohmann::json;
 
@@ -433,4 +433,4 @@ void Annotator::annotate(TopicId topic, json& m) {
   }
 }
 
-}  // namespace acs::bus
+}  // namespace acs::ground

@@ -1,14 +1,14 @@
-#include "acs/bus/ground_app.hpp"
+#include "acs/ground/app.hpp"
 
 #include <fstream>
 #include <memory>
 #include <sstream>
 
-#include "acs/bus/ground_bus.hpp"
-#include "acs/bus/ground_mcap.hpp"
-#include "acs/bus/ground_replay.hpp"
+#include "acs/ground/bus.hpp"
+#include "acs/ground/mcap.hpp"
+#include "acs/ground/replay.hpp"
 
-namespace acs::bus {
+namespace acs::ground {
 
 namespace {
 
@@ -123,4 +123,4 @@ GroundOutcome runGround(const GroundOptions& o, const volatile std::sig_atomic_t
   return {GroundEnd::Stopped, summaryOf(feed, report, recorder.get())};
 }
 
-}  // namespace acs::bus
+}  // namespace acs::ground

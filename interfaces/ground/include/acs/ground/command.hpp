@@ -14,7 +14,7 @@
 
 #include "acs/messages.hpp"
 
-namespace acs::bus {
+namespace acs::ground {
 
 //! The largest POST /command body [bytes] and dictionary file [bytes] the bridge reads.
 constexpr std::size_t kMaxCommandBody = 4096;
@@ -97,4 +97,4 @@ nlohmann::json responseJson(const CommandResponse& response, const CommandIn* se
 //! The command's arguments by name, with angles also in degrees ("roll_deg"), for the page.
 nlohmann::json commandJson(const CommandIn& command, const Dictionary& dictionary);
 
-}  // namespace acs::bus
+}  // namespace acs::ground

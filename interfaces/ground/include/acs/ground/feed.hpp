@@ -14,10 +14,10 @@
 
 #include <nlohmann/json.hpp>
 
-#include "acs/bus/ground_json.hpp"
-#include "acs/bus/ground_mcap.hpp"
+#include "acs/ground/json.hpp"
+#include "acs/ground/mcap.hpp"
 
-namespace acs::bus {
+namespace acs::ground {
 
 struct FeedOptions {
   double history_s = 120.0;                   //!< [s] of state and telemetry kept
@@ -75,4 +75,4 @@ class Feed {
 //! Wraps message texts into one batch text {"type":"batch","history":…,"messages":[…]}.
 std::string batchText(const std::vector<Batch>& messages, bool history);
 
-}  // namespace acs::bus
+}  // namespace acs::ground

@@ -1,6 +1,6 @@
 // The console's HTTP and WebSocket server (interfaces/ICD.md, "Ground console: HTTP"): the
 // page's files, the dictionary, the stream of batches to every page, and POST /command with
-// its one answer. Boost.Beast stays inside ground_server.cpp, behind this header.
+// its one answer. Boost.Beast stays inside server.cpp, behind this header.
 #pragma once
 
 #include <atomic>
@@ -11,10 +11,10 @@
 #include <string>
 #include <vector>
 
-#include "acs/bus/ground_command.hpp"
-#include "acs/bus/ground_feed.hpp"
+#include "acs/ground/command.hpp"
+#include "acs/ground/feed.hpp"
 
-namespace acs::bus {
+namespace acs::ground {
 
 //! Where commands go: the bus, or nowhere (a replay).
 class CommandLink {
@@ -78,10 +78,10 @@ class Server {
   void run(const volatile std::sig_atomic_t* stop);
   ServerReport report() const;
 
-  class Impl;  //!< defined in ground_server.cpp, with the sessions that use it
+  class Impl;  //!< defined in server.cpp, with the sessions that use it
 
  private:
   std::unique_ptr<Impl> impl_;
 };
 
-}  // namespace acs::bus
+}  // namespace acs::ground

@@ -8,14 +8,14 @@
 #include <ostream>
 #include <string>
 
-#include "acs/bus/ground_feed.hpp"
-#include "acs/bus/ground_server.hpp"
 #include "acs/bus/participant.hpp"
+#include "acs/ground/feed.hpp"
+#include "acs/ground/server.hpp"
 
-namespace acs::bus {
+namespace acs::ground {
 
 struct GroundOptions {
-  BusOptions bus;
+  bus::BusOptions bus;
   ServerOptions server;
   FeedOptions feed;
   std::filesystem::path dictionary;
@@ -41,4 +41,4 @@ struct GroundOutcome {
 GroundOutcome runGround(const GroundOptions& options, const volatile std::sig_atomic_t* stop,
                         std::ostream& out);
 
-}  // namespace acs::bus
+}  // namespace acs::ground

@@ -9,16 +9,16 @@
 
 #include <fastdds/dds/subscriber/DataReaderListener.hpp>
 
-#include "acs/bus/ground_feed.hpp"
-#include "acs/bus/ground_server.hpp"
 #include "acs/bus/participant.hpp"
+#include "acs/ground/feed.hpp"
+#include "acs/ground/server.hpp"
 
-namespace acs::bus {
+namespace acs::ground {
 
 class GroundBus : public CommandLink {
  public:
   //! on_response is called on a Fast DDS thread for every command response.
-  GroundBus(const BusOptions& options, Feed& feed,
+  GroundBus(const bus::BusOptions& options, Feed& feed,
             std::function<void(const CommandResponse&)> on_response);
   ~GroundBus() override;
   GroundBus(const GroundBus&) = delete;
@@ -47,10 +47,10 @@ class GroundBus : public CommandLink {
   std::function<void(const CommandResponse&)> on_response_;
   Listener listener_;
   // Declared after the listener: the participant (and its readers) goes first.
-  std::unique_ptr<Participant> participant_;
+  std::unique_ptr<bus::Participant> participant_;
   eprosima::fastdds::dds::DataReader* readers_[kTopicCount] = {};
   eprosima::fastdds::dds::DataWriter* command_ = nullptr;
   std::string error_;
 };
 
-}  // namespace acs::bus
+}  // namespace acs::ground

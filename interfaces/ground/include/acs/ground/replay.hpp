@@ -9,9 +9,9 @@
 #include <string>
 #include <thread>
 
-#include "acs/bus/ground_feed.hpp"
+#include "acs/ground/feed.hpp"
 
-namespace acs::bus {
+namespace acs::ground {
 
 class Replay {
  public:
@@ -42,4 +42,4 @@ class Replay {
   std::thread thread_;
 };
 
-}  // namespace acs::bus
+}  // namespace acs::ground

@@ -1,8 +1,8 @@
-#include "acs/bus/ground_feed.hpp"
+#include "acs/ground/feed.hpp"
 
 #include <algorithm>
 
-namespace acs::bus {
+namespace acs::ground {
 
 using nlohmann::json;
 
@@ -137,4 +137,4 @@ void Feed::flushRecorder() {
   }
 }
 
-}  // namespace acs::bus
+}  // namespace acs::ground

@@ -1,4 +1,4 @@
-#include "acs/bus/ground_bus.hpp"
+#include "acs/ground/bus.hpp"
 
 #include <chrono>
 #include <type_traits>
@@ -9,9 +9,12 @@
 
 #include "acs/bus/wire.hpp"
 
-namespace acs::bus {
+namespace acs::ground {
 
 namespace dds = eprosima::fastdds::dds;
+namespace wire = bus::wire;
+using bus::fromWire;
+using bus::toWire;
 
 namespace {
 std::uint64_t nowNs() {
@@ -21,12 +24,12 @@ std::uint64_t nowNs() {
 }
 }  // namespace
 
-GroundBus::GroundBus(const BusOptions& options, Feed& feed,
+GroundBus::GroundBus(const bus::BusOptions& options, Feed& feed,
                      std::function<void(const CommandResponse&)> on_response)
     : feed_(feed),
       on_response_(std::move(on_response)),
       listener_(*this),
-      participant_(std::make_unique<Participant>(options)) {
+      participant_(std::make_unique<bus::Participant>(options)) {
   if (!participant_->ok()) {
     error_ = participant_->error();
     return;
@@ -107,4 +110,4 @@ void GroundBus::drain(dds::DataReader* reader) {
   }
 }
 
-}  // namespace acs::bus
+}  // namespace acs::ground

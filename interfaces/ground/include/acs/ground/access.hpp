@@ -8,7 +8,7 @@
 #include <string_view>
 #include <vector>
 
-namespace acs::bus {
+namespace acs::ground {
 
 class Access {
  public:
@@ -47,4 +47,4 @@ class Access {
 //! 127.0.0.0/8, given in dotted form.
 bool isLoopback(const std::string& address);
 
-}  // namespace acs::bus
+}  // namespace acs::ground

@@ -1,4 +1,4 @@
-#include "acs/bus/ground_mcap.hpp"
+#include "acs/ground/mcap.hpp"
 
 #include <fcntl.h>
 #include <unistd.h>
@@ -7,7 +7,7 @@
 #include <cstring>
 #include <system_error>
 
-namespace acs::bus {
+namespace acs::ground {
 
 namespace fs = std::filesystem;
 
@@ -572,4 +572,4 @@ std::optional<McapMessage> McapReader::next() {
   return std::move(pending_[next_pending_++]);
 }
 
-}  // namespace acs::bus
+}  // namespace acs::ground

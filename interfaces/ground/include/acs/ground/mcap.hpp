@@ -16,7 +16,7 @@
 
 #include <boost/crc.hpp>
 
-namespace acs::bus {
+namespace acs::ground {
 
 class McapWriter {
  public:
@@ -139,4 +139,4 @@ class McapReader {
   std::size_t next_pending_ = 0;
 };
 
-}  // namespace acs::bus
+}  // namespace acs::ground

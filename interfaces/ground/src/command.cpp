@@ -1,4 +1,4 @@
-#include "acs/bus/ground_command.hpp"
+#include "acs/ground/command.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -7,7 +7,7 @@
 
 #include "acs/units.hpp"
 
-namespace acs::bus {
+namespace acs::ground {
 
 using nlohmann::json;
 
@@ -518,4 +518,4 @@ json commandJson(const CommandIn& c, const Dictionary& d) {
   return j;
 }
 
-}  // namespace acs::bus
+}  // namespace acs::ground

@@ -14,11 +14,19 @@
 
 #include <nlohmann/json.hpp>
 
-#include "acs/bus/ground_command.hpp"
 #include "acs/bus/topics.hpp"
+#include "acs/ground/command.hpp"
 #include "acs/messages.hpp"
 
-namespace acs::bus {
+namespace acs::ground {
+
+// The bus's topic table (DDS-free), by the names the ground's code uses.
+using bus::kGroundTopics;
+using bus::kTopicCount;
+using bus::Topic;
+using bus::topicByName;
+using bus::TopicId;
+using bus::topicName;
 
 nlohmann::json toJson(const StateIn& s);
 nlohmann::json toJson(const TorqueOut& t);
@@ -57,4 +65,4 @@ class Annotator {
 std::optional<CommandIn> commandFromJson(const nlohmann::json& j);
 std::optional<CommandResponse> responseFromJson(const nlohmann::json& j);
 
-}  // namespace acs::bus
+}  // namespace acs::ground

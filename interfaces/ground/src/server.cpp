@@ -1,6 +1,6 @@
 // Boost.Beast lives in this one translation unit: it is template-heavy, and nothing else of
 // the bridge needs to see it.
-#include "acs/bus/ground_server.hpp"
+#include "acs/ground/server.hpp"
 
 #include <algorithm>
 #include <array>
@@ -18,9 +18,9 @@
 #include <boost/beast/http.hpp>
 #include <boost/beast/websocket.hpp>
 
-#include "acs/bus/ground_access.hpp"
+#include "acs/ground/access.hpp"
 
-namespace acs::bus {
+namespace acs::ground {
 
 namespace beast = boost::beast;
 namespace http = beast::http;
@@ -873,4 +873,4 @@ void Server::deliver(const CommandResponse& response) { impl_->deliver(response)
 void Server::run(const volatile std::sig_atomic_t* stop) { impl_->run(stop); }
 ServerReport Server::report() const { return impl_->report(); }
 
-}  // namespace acs::bus
+}  // namespace acs::ground

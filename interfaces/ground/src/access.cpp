@@ -1,8 +1,8 @@
-#include "acs/bus/ground_access.hpp"
+#include "acs/ground/access.hpp"
 
 #include <algorithm>
 
-namespace acs::bus {
+namespace acs::ground {
 
 namespace {
 
@@ -81,4 +81,4 @@ bool Access::streamAuthorized(std::string_view offered) const {
   return !streamNeedsToken() || !streamProtocol(offered).empty();
 }
 
-}  // namespace acs::bus
+}  // namespace acs::ground
