@@ -9,11 +9,14 @@ find_package(Threads REQUIRED)
 add_library(acs_ground STATIC
   src/access.cpp
   src/command.cpp
+  src/command_tracker.cpp
   src/feed.cpp
   src/json.cpp
   src/mcap.cpp
+  src/page_files.cpp
   src/replay.cpp
-  src/server.cpp)
+  src/server.cpp
+  src/transport.cpp)
 add_library(acs::ground ALIAS acs_ground)
 target_include_directories(acs_ground PUBLIC include)
 target_link_libraries(acs_ground PUBLIC acs::fsw acs_bus_topics nlohmann_json::nlohmann_json

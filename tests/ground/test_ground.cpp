@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -13,12 +14,18 @@
 #include <limits>
 #include <sstream>
 #include <string>
+#include <utility>
+#include <vector>
+
+#include <boost/asio/io_context.hpp>
 
 #include "acs/ground/access.hpp"
 #include "acs/ground/command.hpp"
+#include "acs/ground/command_tracker.hpp"
 #include "acs/ground/feed.hpp"
 #include "acs/ground/json.hpp"
 #include "acs/ground/mcap.hpp"
+#include "acs/ground/page_files.hpp"
 #include "acs/ground/replay.hpp"
 
 // clang-format off
@@ -735,6 +742,144 @@ TEST(GroundAccess, TheTokenIsTheWholeBearerValue) {
     CHECK_TEXT(!a.authorized(auth), auth);
   }
   CHECK(ground::Access("127.0.0.1", 8080, {}, "").authorized(""));
+}
+
+namespace http = boost::beast::http;
+
+TEST(GroundAccess, EachRefusalHasItsStatusAndSaysWhatIsAllowed) {
+  const ground::Access a("127.0.0.1", 8080, {}, "0123456789abcdef");
+  CHECK(!a.requestRefusal("127.0.0.1:8080", "http://127.0.0.1:8080", true));
+  CHECK(!a.requestRefusal("localhost:8080", "http://evil.example", false));  // a plain GET
+  const auto host = a.requestRefusal("evil.example:8080", "http://127.0.0.1:8080", true);
+  CHECK(host.has_value());
+  CHECK(host->status == http::status::forbidden);
+  CHECK_CONTAINS(host->reason, "Host \"evil.example:8080\" is not this bridge's address");
+  CHECK_CONTAINS(host->reason, "open http://127.0.0.1:8080/");
+  const auto origin = a.requestRefusal("127.0.0.1:8080", "http://evil.example", true);
+  CHECK(origin.has_value());
+  CHECK(origin->status == http::status::forbidden);
+  CHECK_CONTAINS(origin->reason, "Origin \"http://evil.example\" is not this bridge's page");
+
+  CHECK(!a.commandRefusal("Bearer 0123456789abcdef"));
+  const auto command = a.commandRefusal("Bearer 0123456789abcdeF");
+  CHECK(command.has_value());
+  CHECK(command->status == http::status::unauthorized);
+  CHECK_CONTAINS(command->reason, "Authorization: Bearer");
+  CHECK(!ground::Access("127.0.0.1", 8080, {}, "").commandRefusal(""));
+
+  CHECK(!a.streamRefusal(""));  // on loopback the stream needs no token
+  const auto stream = ground::Access("198.18.7.2", 8080, {}, "tok").streamRefusal("chat");
+  CHECK(stream.has_value());
+  CHECK(stream->status == http::status::unauthorized);
+  CHECK_CONTAINS(stream->reason, "acs-token.HEX");
+}
+
+// ---- Page files -----------------------------------------------------------------------------
+
+TEST_GROUP(GroundPageFiles){};
+
+TEST(GroundPageFiles, OnlyPlainNamesInsideTheFolderAreFiles) {
+  const fs::path root = "/page";
+  const std::pair<const char*, const char*> named[] = {
+      {"/", "/page/index.html"},
+      {"/app.js?v=2", "/page/app.js"},
+      {"/lib/uplot.min.css", "/page/lib/uplot.min.css"},
+      {"/a_b-c.json", "/page/a_b-c.json"}};
+  for (const auto& [target, path] : named) {
+    const auto file = ground::pageFile(target, root);
+    CHECK_TEXT(file.has_value(), target);
+    STRCMP_EQUAL(path, file->string().c_str());
+  }
+  for (const char* target :
+       {"", "index.html", "/../etc/passwd", "/lib/../../x", "/.env", "/lib/.hidden", "//etc/passwd",
+        "/lib//x.js", "/lib/", "/a%2e.js", "/a b.js", "/a\\b.js", "/caf\xc3\xa9.js"}) {
+    CHECK_TEXT(!ground::pageFile(target, root).has_value(), target);
+  }
+}
+
+TEST(GroundPageFiles, AFileIsServedOnlyWithTheTypeOfItsExtension) {
+  const fs::path root = scratch("_page");
+  fs::create_directories(root / "lib.js");  // a folder with a served extension
+  writeBytes(root / "index.html", "<p>hi</p>");
+  writeBytes(root / "app.js", "let x;");
+  writeBytes(root / "notes.txt", "not served");
+  const std::pair<const char*, const char*> served[] = {
+      {"/", "text/html; charset=utf-8"}, {"/app.js", "text/javascript; charset=utf-8"}};
+  for (const auto& [target, type] : served) {
+    const auto file = ground::readPageFile(target, root);
+    CHECK_TEXT(file.has_value(), target);
+    STRCMP_EQUAL(type, file->type);
+    STRCMP_EQUAL(readBytes(ground::pageFile(target, root).value()).c_str(), file->body.c_str());
+  }
+  for (const char* target : {"/notes.txt", "/missing.js", "/lib.js"}) {
+    CHECK_TEXT(!ground::readPageFile(target, root).has_value(), target);
+  }
+  fs::remove_all(root);
+}
+
+// ---- Command tracking -----------------------------------------------------------------------
+
+TEST_GROUP(GroundCommandTracker) { ground::Dictionary d = flightDictionary(); };
+
+// A response within the timeout is the answer (200); without one the answer is OUTCOME_UNKNOWN
+// (504) and a response after it counts late; at the cap further commands are refused (503).
+TEST(GroundCommandTracker, EachCommandIsAnsweredOnceAndALateResponseCountsLate) {
+  IGNORE_ALL_LEAKS_IN_TEST();  // asio keeps freed handler memory for reuse on its thread
+  boost::asio::io_context io;
+  const auto wallMs = [] {
+    return static_cast<std::uint32_t>(std::chrono::duration_cast<std::chrono::milliseconds>(
+                                          std::chrono::system_clock::now().time_since_epoch())
+                                          .count());
+  };
+  const std::uint32_t before = wallMs();
+  ground::CommandTracker t(io, d, 0.05, 2);
+  const std::uint32_t after = wallMs();
+  const std::uint32_t first = t.nextSeq();
+  CHECK(first - before <= after - before);  // the wall clock's ms, modulo 2^32
+  UNSIGNED_LONGS_EQUAL(first + 1, t.nextSeq());
+
+  std::vector<std::pair<http::status, json>> answers;
+  const auto record = [&answers](http::status s, const json& body) {
+    answers.emplace_back(s, body);
+  };
+  const std::uint16_t noop = d.byName("NOOP")->opcode;
+  CommandIn a;
+  a.seq = first;
+  a.opcode = noop;
+  CommandIn b = a;
+  b.seq = first + 1;
+  CHECK(!t.refusal());
+  t.await(a, record);
+  t.await(b, record);
+  const auto full = t.refusal();
+  CHECK(full.has_value());
+  CHECK(full->status == http::status::service_unavailable);
+  STRCMP_EQUAL("2 commands await their answers; retry later", full->reason.c_str());
+
+  t.onResponse(CommandResponse{1, 10, a.seq, noop, CommandStatus::Ok, kNoArgument});
+  LONGS_EQUAL(1, answers.size());
+  CHECK(answers[0].first == http::status::ok);
+  UNSIGNED_LONGS_EQUAL(a.seq, answers[0].second["seq"].get<std::uint32_t>());
+  STRCMP_EQUAL("OK", answers[0].second["status"].get<std::string>().c_str());
+  CHECK(answers[0].second["round_trip_ms"].get<double>() >= 0.0);
+  UNSIGNED_LONGS_EQUAL(1, t.pending());
+
+  io.run();  // until b's timeout: nothing else is left to run
+  LONGS_EQUAL(2, answers.size());
+  CHECK(answers[1].first == http::status::gateway_timeout);
+  UNSIGNED_LONGS_EQUAL(b.seq, answers[1].second["seq"].get<std::uint32_t>());
+  STRCMP_EQUAL("OUTCOME_UNKNOWN", answers[1].second["status"].get<std::string>().c_str());
+  CHECK_CONTAINS(answers[1].second["reason"].get<std::string>(), "no answer within 0.05 s");
+  CHECK(answers[1].second["round_trip_ms"].get<double>() >= 50.0);
+  UNSIGNED_LONGS_EQUAL(0, t.pending());
+  UNSIGNED_LONGS_EQUAL(1, t.counts().unknown);
+
+  t.onResponse(CommandResponse{1, 11, b.seq, noop, CommandStatus::Ok, kNoArgument});
+  t.onResponse(CommandResponse{1, 12, b.seq + 100, noop, CommandStatus::Ok, kNoArgument});
+  LONGS_EQUAL(2, answers.size());  // answered once each; a stranger's response is not ours
+  UNSIGNED_LONGLONGS_EQUAL(1, t.counts().answered);
+  UNSIGNED_LONGLONGS_EQUAL(1, t.counts().late);
+  UNSIGNED_LONGLONGS_EQUAL(0, t.counts().unknown);
 }
 
 // ---- Feed -----------------------------------------------------------------------------------

@@ -81,4 +81,38 @@ bool Access::streamAuthorized(std::string_view offered) const {
   return !streamNeedsToken() || !streamProtocol(offered).empty();
 }
 
+std::optional<Refusal> Access::requestRefusal(std::string_view host, std::string_view origin,
+                                              bool needs_origin) const {
+  if (!hostAllowed(host)) {
+    return Refusal{boost::beast::http::status::forbidden,
+                   "Host \"" + std::string(host) +
+                       "\" is not this bridge's address (DNS rebinding guard); open " +
+                       pageOrigin() + "/"};
+  }
+  if (needs_origin && !originAllowed(origin)) {
+    return Refusal{boost::beast::http::status::forbidden,
+                   "Origin \"" + std::string(origin) +
+                       "\" is not this bridge's page: commands and the stream are for " +
+                       pageOrigin() + " only"};
+  }
+  return std::nullopt;
+}
+
+std::optional<Refusal> Access::streamRefusal(std::string_view offered) const {
+  if (streamAuthorized(offered)) {
+    return std::nullopt;
+  }
+  return Refusal{boost::beast::http::status::unauthorized,
+                 "off loopback the stream, too, needs this bridge's token (the page sends it as "
+                 "the WebSocket subprotocol acs-token.HEX)"};
+}
+
+std::optional<Refusal> Access::commandRefusal(std::string_view authorization) const {
+  if (authorized(authorization)) {
+    return std::nullopt;
+  }
+  return Refusal{boost::beast::http::status::unauthorized,
+                 "this bridge takes commands only with its token (Authorization: Bearer …)"};
+}
+
 }  // namespace acs::ground

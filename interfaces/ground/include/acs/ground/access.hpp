@@ -1,14 +1,25 @@
 // Who may use the bridge (interfaces/ICD.md, "Ground console: HTTP"): the names its page
 // reaches it by (Host, the DNS rebinding guard), the origins the page is served from
-// (Origin), and the token. Every rule is an exact comparison of whole values.
+// (Origin), and the token. Every rule is an exact comparison of whole values; a request that
+// breaks one is refused with its HTTP status and a reason that says what is allowed.
 #pragma once
 
 #include <cstdint>
+#include <optional>
+#include <ostream>  // before Beast's status header, which needs it whole
 #include <string>
 #include <string_view>
 #include <vector>
 
+#include <boost/beast/http/status.hpp>
+
 namespace acs::ground {
+
+//! A request turned away: its status and the reason (one line), the answer's "error".
+struct Refusal {
+  boost::beast::http::status status;
+  std::string reason;
+};
 
 class Access {
  public:
@@ -35,6 +46,15 @@ class Access {
   std::string streamProtocol(std::string_view offered) const;
   //! The page's own origin, for messages ("http://127.0.0.1:8080").
   const std::string& pageOrigin() const { return origins_.front(); }
+
+  //! 403 for a foreign Host (DNS rebinding) or, where it matters (commands, the stream), a
+  //! foreign Origin.
+  std::optional<Refusal> requestRefusal(std::string_view host, std::string_view origin,
+                                        bool needs_origin) const;
+  //! 401 for a stream that needs the token and was not offered it.
+  std::optional<Refusal> streamRefusal(std::string_view offered) const;
+  //! 401 for a command without the token (Authorization).
+  std::optional<Refusal> commandRefusal(std::string_view authorization) const;
 
  private:
   std::vector<std::string> hosts_;

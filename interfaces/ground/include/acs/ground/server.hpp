@@ -1,6 +1,8 @@
 // The console's HTTP and WebSocket server (interfaces/ICD.md, "Ground console: HTTP"): the
 // page's files, the dictionary, the stream of batches to every page, and POST /command with
-// its one answer. Boost.Beast stays inside server.cpp, behind this header.
+// its one answer. It composes the transport (transport.cpp), the access rules (access.hpp),
+// the page's files (page_files.hpp) and the command tracking (command_tracker.hpp); Boost.Beast
+// stays inside the library, behind this header.
 #pragma once
 
 #include <atomic>
@@ -78,7 +80,7 @@ class Server {
   void run(const volatile std::sig_atomic_t* stop);
   ServerReport report() const;
 
-  class Impl;  //!< defined in server.cpp, with the sessions that use it
+  class Impl;  //!< defined in server.cpp
 
  private:
   std::unique_ptr<Impl> impl_;
