@@ -811,10 +811,15 @@ TEST(GroundPageFiles, AFileIsServedOnlyWithTheTypeOfItsExtension) {
     STRCMP_EQUAL(type, file->type);
     STRCMP_EQUAL(readBytes(ground::pageFile(target, root).value()).c_str(), file->body.c_str());
   }
-  for (const char* target : {"/notes.txt", "/missing.js", "/lib.js"}) {
-    CHECK_TEXT(!ground::readPageFile(target, root).has_value(), target);
+  // A file outside the folder, named by its absolute path after the target's own '/'.
+  const fs::path outside = scratch("_outside.json");
+  writeBytes(outside, "{}");
+  for (const std::string& target : {std::string("/notes.txt"), std::string("/missing.js"),
+                                    std::string("/lib.js"), "/" + outside.string()}) {
+    CHECK_TEXT(!ground::readPageFile(target, root).has_value(), target.c_str());
   }
   fs::remove_all(root);
+  fs::remove(outside);
 }
 
 // ---- Command tracking -----------------------------------------------------------------------

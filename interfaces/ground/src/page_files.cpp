@@ -55,8 +55,9 @@ std::optional<std::filesystem::path> pageFile(std::string_view target,
       return std::nullopt;
     }
   }
-  if (rel.find("//") != std::string::npos || rel[0] == '.' || rel.find("/.") != std::string::npos ||
-      rel.back() == '/') {
+  // A leading '/' would make the name absolute, and root / name the name alone.
+  if (rel.find("//") != std::string::npos || rel[0] == '.' || rel[0] == '/' ||
+      rel.find("/.") != std::string::npos || rel.back() == '/') {
     return std::nullopt;
   }
   return root / rel;
