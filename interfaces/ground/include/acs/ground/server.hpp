@@ -1,8 +1,8 @@
 // The console's HTTP and WebSocket server (interfaces/ICD.md, "Ground console: HTTP"): the
 // page's files, the dictionary, the stream of batches to every page, and POST /command with
 // its one answer. It composes the transport (transport.cpp), the access rules (access.hpp),
-// the page's files (page_files.hpp) and the command tracking (command_tracker.hpp); Boost.Beast
-// stays inside the library, behind this header.
+// the page's files (page_files.hpp) and the command tracking (command_tracker.hpp); Beast's
+// sessions stay inside the library, behind this header.
 #pragma once
 
 #include <atomic>
