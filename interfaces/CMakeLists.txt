@@ -4,12 +4,27 @@ find_package(fastcdr REQUIRED)
 find_package(fastrtps REQUIRED)
 find_program(FASTDDSGEN fastddsgen REQUIRED)
 
-set(ACS_IDL ${CMAKE_CURRENT_SOURCE_DIR}/acs.idl)
+# The IDL is generated from the declaration of the messages (acs/message_table.hpp,
+# acs/bus/run_config_table.hpp) by acs-idl, a host tool without Fast DDS; ICD.md shows it.
+add_library(acs_message_text STATIC src/message_text.cpp)
+target_include_directories(acs_message_text PUBLIC include)
+target_link_libraries(acs_message_text PUBLIC acs::fsw PRIVATE acs_warnings)
+add_executable(acs-idl src/acs_idl_main.cpp)
+target_include_directories(acs-idl PRIVATE ${PROJECT_SOURCE_DIR}/tools/cli)
+target_link_libraries(acs-idl PRIVATE acs_message_text acs_warnings)
+
 set(ACS_GEN_DIR ${CMAKE_CURRENT_BINARY_DIR}/generated)
+set(ACS_IDL ${ACS_GEN_DIR}/acs.idl)
+add_custom_command(
+  OUTPUT ${ACS_IDL}
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${ACS_GEN_DIR}
+  COMMAND acs-idl ${ACS_IDL}
+  DEPENDS acs-idl
+  COMMENT "Generating acs.idl from the declaration of the messages"
+  VERBATIM)
 set(ACS_GEN_SOURCES ${ACS_GEN_DIR}/acs.cxx ${ACS_GEN_DIR}/acsPubSubTypes.cxx)
 add_custom_command(
   OUTPUT ${ACS_GEN_SOURCES} ${ACS_GEN_DIR}/acs.h ${ACS_GEN_DIR}/acsPubSubTypes.h
-  COMMAND ${CMAKE_COMMAND} -E make_directory ${ACS_GEN_DIR}
   COMMAND ${FASTDDSGEN} -replace -cs -d ${ACS_GEN_DIR} ${ACS_IDL}
   DEPENDS ${ACS_IDL}
   COMMENT "Generating DDS bindings from acs.idl"
@@ -42,7 +57,7 @@ find_package(Threads REQUIRED)
 add_library(acs_ground_command STATIC src/ground_command.cpp)
 target_include_directories(acs_ground_command PUBLIC include)
 target_link_libraries(acs_ground_command PUBLIC acs::fsw nlohmann_json::nlohmann_json
-                                         PRIVATE acs_warnings)
+                                         PRIVATE acs::dictionary_text acs_warnings)
 add_library(acs_ground STATIC
   src/ground_access.cpp
   src/ground_app.cpp
@@ -54,4 +69,4 @@ add_library(acs_ground STATIC
   src/ground_server.cpp)
 add_library(acs::ground ALIAS acs_ground)
 target_link_libraries(acs_ground PUBLIC acs_ground_command acs_bus Boost::headers
-                                 Threads::Threads PRIVATE acs_warnings)
+                                 Threads::Threads PRIVATE acs::dictionary_text acs_warnings)

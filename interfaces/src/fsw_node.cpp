@@ -380,9 +380,8 @@ void FswNodeOf<Vehicle>::publish(const typename Dap::Out& out, std::uint32_t ext
   telemetry_->write(&sample);
   publishOperations(out);
   if (mode_ != t.mode) {
-    static const char* const kNames[] = {"STANDBY", "TRACK", "SAFE"};
     log("run " + std::to_string(t.run) + " step " + std::to_string(t.step) + ": mode " +
-        kNames[static_cast<int>(t.mode)]);
+        dictionary::nameOf("modes", static_cast<std::uint32_t>(t.mode)));
     mode_ = t.mode;
   }
 }

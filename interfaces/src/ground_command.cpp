@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <set>
 
+#include "acs/dictionary.hpp"
 #include "acs/units.hpp"
 
 namespace acs::bus {
@@ -419,19 +420,8 @@ DecodedCommand decodeCommand(std::string_view body, const Dictionary& dictionary
 }
 
 std::string statusName(CommandStatus status) {
-  switch (status) {
-    case CommandStatus::Ok:
-      return "OK";
-    case CommandStatus::UnknownOpcode:
-      return "UNKNOWN_OPCODE";
-    case CommandStatus::BadArgument:
-      return "BAD_ARGUMENT";
-    case CommandStatus::Refused:
-      return "REFUSED";
-    case CommandStatus::Duplicate:
-      return "DUPLICATE";
-  }
-  return "STATUS_" + std::to_string(static_cast<unsigned>(status));
+  const char* name = dictionary::nameOf("command_statuses", static_cast<std::uint32_t>(status));
+  return name != nullptr ? name : "STATUS_" + std::to_string(static_cast<unsigned>(status));
 }
 
 namespace {

@@ -1,8 +1,14 @@
 #include "acs/bus/ground_json.hpp"
 
+#include <array>
 #include <cmath>
 #include <limits>
+#include <map>
+#include <string>
+#include <type_traits>
+#include <vector>
 
+#include "acs/dictionary.hpp"
 #include "acs/so3.hpp"
 #include "acs/units.hpp"
 
@@ -17,144 +23,97 @@ json quat(const Quat& q) { return {{"w", q.w()}, {"x", q.x()}, {"y", q.y()}, {"z
 
 }  // namespace
 
-json toJson(const StateIn& s) {
-  return {{"run", s.run},
-          {"step", s.step},
-          {"t_s", s.t_s},
-          {"q_NB", quat(s.q_NB)},
-          {"omega_BN_B", vec(s.omega_BN_B)}};
+namespace {
+
+// One field's JSON: integers and doubles as numbers, enums as their number, vectors and
+// quaternions as objects, arrays as arrays.
+template <class T>
+json valueJson(const T& value) {
+  if constexpr (std::is_enum_v<T>) {
+    return static_cast<unsigned>(value);
+  } else if constexpr (std::is_same_v<T, Vec3>) {
+    return vec(value);
+  } else if constexpr (std::is_same_v<T, Quat>) {
+    return quat(value);
+  } else {
+    return value;
+  }
 }
 
-json toJson(const TorqueOut& t) {
-  return {{"run", t.run}, {"step", t.step}, {"torque_B", vec(t.torque_B)}};
-}
+// Each message with the IDL's field names: one member per row of acs/message_table.hpp. The
+// ground's messages: the ideal vehicle's pair and the operations (the csm pair is not recorded).
+#define ACS_GROUND_MESSAGES(M) ACS_MESSAGES_IDEAL(M) ACS_MESSAGES_GROUND(M)
+template <class Message>
+json formOf(const Message& m);
+#define ACS_JSON_FIELD(field, ...) {#field, valueJson(m.field)},
+#define ACS_JSON_MESSAGE(fsw, idl, rows, about)         \
+  template <>                                           \
+  json formOf(const fsw& m) {                           \
+    return {rows(ACS_JSON_FIELD, ACS_DICTIONARY_SKIP)}; \
+  }
+ACS_GROUND_MESSAGES(ACS_JSON_MESSAGE)
+#undef ACS_JSON_MESSAGE
+#undef ACS_JSON_FIELD
 
-json toJson(const TargetIn& t) {
-  return {{"seq", t.seq},
-          {"q_ND", quat(t.q_ND)},
-          {"omega_DN_D", vec(t.omega_DN_D)},
-          {"omega_dot_DN_D", vec(t.omega_dot_DN_D)}};
-}
+}  // namespace
 
-json toJson(const Telemetry& t) {
-  return {{"run", t.run},
-          {"step", t.step},
-          {"mode", static_cast<unsigned>(t.mode)},
-          {"faults", t.faults},
-          {"attitude_error", vec(t.attitude_error)},
-          {"rate_error", vec(t.rate_error)},
-          {"error_angle", t.error_angle},
-          {"torque_B", vec(t.torque_B)},
-          {"rejected_states", t.rejected_states},
-          {"rejected_targets", t.rejected_targets},
-          {"stale_steps", t.stale_steps},
-          {"omega_est_B", vec(t.omega_est_B)},
-          {"jets_on", t.jets_on},
-          {"jet_firings", t.jet_firings},
-          {"commands_accepted", t.commands_accepted},
-          {"commands_rejected", t.commands_rejected}};
-}
-
-json toJson(const CommandIn& c) { return {{"seq", c.seq}, {"opcode", c.opcode}, {"args", c.args}}; }
-
-json toJson(const CommandResponse& r) {
-  return {{"run", r.run},
-          {"step", r.step},
-          {"seq", r.seq},
-          {"opcode", r.opcode},
-          {"status", static_cast<unsigned>(r.status)},
-          {"argument", r.argument}};
-}
-
-json toJson(const EventRecord& e) {
-  return {{"run", e.run},
-          {"step", e.step},
-          {"id", e.id},
-          {"severity", static_cast<unsigned>(e.severity)},
-          {"values", e.values}};
-}
+json toJson(const StateIn& s) { return formOf(s); }
+json toJson(const TorqueOut& t) { return formOf(t); }
+json toJson(const TargetIn& t) { return formOf(t); }
+json toJson(const Telemetry& t) { return formOf(t); }
+json toJson(const CommandIn& c) { return formOf(c); }
+json toJson(const CommandResponse& r) { return formOf(r); }
+json toJson(const EventRecord& e) { return formOf(e); }
 
 // ---- Topics and their schemas --------------------------------------------------------------
 
 namespace {
 
-enum class Kind { Integer, Number, Quaternion, Vector3, Numbers4, Numbers6 };
+enum class Kind { Integer, Number, Quaternion, Vector3, Numbers };
 
 struct Field {
   const char* name;
   Kind kind;
-  const char* description;
+  std::size_t length;  //!< Numbers: how many
+  std::string description;
 };
 
-// Each type's fields as the IDL declares them (interfaces/acs.idl), with unit and frame.
-const std::vector<Field>& fieldsOf(TopicId id) {
-  static const std::vector<Field> state{{"run", Kind::Integer, "run number"},
-                                        {"step", Kind::Integer, "control step k"},
-                                        {"t_s", Kind::Number, "[s] k h"},
-                                        {"q_NB", Kind::Quaternion, "body to inertial"},
-                                        {"omega_BN_B", Kind::Vector3, "[rad/s] in B"}};
-  static const std::vector<Field> torque{{"run", Kind::Integer, "run number"},
-                                         {"step", Kind::Integer, "answered step"},
-                                         {"torque_B", Kind::Vector3, "[N m] in B"}};
-  static const std::vector<Field> target{{"seq", Kind::Integer, "target number"},
-                                         {"q_ND", Kind::Quaternion, "target to inertial"},
-                                         {"omega_DN_D", Kind::Vector3, "[rad/s] in D"},
-                                         {"omega_dot_DN_D", Kind::Vector3, "[rad/s^2] in D"}};
-  static const std::vector<Field> telemetry{
-      {"run", Kind::Integer, "run number"},
-      {"step", Kind::Integer, "FSW step"},
-      {"mode", Kind::Integer, "0 STANDBY, 1 TRACK, 2 SAFE"},
-      {"faults", Kind::Integer, "fault bits of this step"},
-      {"attitude_error", Kind::Vector3, "[rad] e_q in B"},
-      {"rate_error", Kind::Vector3, "[rad/s] e_omega in B"},
-      {"error_angle", Kind::Number, "[rad] geodesic error to the reference"},
-      {"torque_B", Kind::Vector3, "[N m] commanded, in B"},
-      {"rejected_states", Kind::Integer, "count"},
-      {"rejected_targets", Kind::Integer, "count"},
-      {"stale_steps", Kind::Integer, "count"},
-      {"omega_est_B", Kind::Vector3, "[rad/s] rate the law used"},
-      {"jets_on", Kind::Integer, "jets firing this period"},
-      {"jet_firings", Kind::Integer, "jet starts since reset"},
-      {"commands_accepted", Kind::Integer, "count"},
-      {"commands_rejected", Kind::Integer, "count"}};
-  static const std::vector<Field> command{{"seq", Kind::Integer, "sequence number"},
-                                          {"opcode", Kind::Integer, "opcode"},
-                                          {"args", Kind::Numbers6, "arguments, SI units"}};
-  static const std::vector<Field> response{
-      {"run", Kind::Integer, "run number"},
-      {"step", Kind::Integer, "step that applied or refused it"},
-      {"seq", Kind::Integer, "the command's sequence number"},
-      {"opcode", Kind::Integer, "the command's opcode"},
-      {"status", Kind::Integer, "0 OK, 1 UNKNOWN_OPCODE, 2 BAD_ARGUMENT, 3 REFUSED, 4 DUPLICATE"},
-      {"argument", Kind::Integer, "index of the bad argument, 255 none"}};
-  static const std::vector<Field> event{{"run", Kind::Integer, "run number"},
-                                        {"step", Kind::Integer, "step"},
-                                        {"id", Kind::Integer, "event id"},
-                                        {"severity", Kind::Integer, "0 DIAGNOSTIC ... 5 FATAL"},
-                                        {"values", Kind::Numbers4, "four numbers about it"}};
-  switch (id) {
-    case TopicId::State:
-      return state;
-    case TopicId::Torque:
-      return torque;
-    case TopicId::Target:
-      return target;
-    case TopicId::Telemetry:
-      return telemetry;
-    case TopicId::Command:
-      return command;
-    case TopicId::CommandResponse:
-      return response;
-    case TopicId::Event:
-      return event;
-    case TopicId::Imu:  // the csm vehicle's lockstep pair is not a ground topic (kGroundTopics)
-    case TopicId::Jets:
-    case TopicId::RunConfig:  // nor the plant's run handshake
-    case TopicId::RunStatus:
-      break;
+template <class T>
+struct IsArray : std::false_type {};
+template <class T, std::size_t N>
+struct IsArray<std::array<T, N>> : std::true_type {};
+
+template <class T>
+Field fieldOf(const char* name, const char* unit, const char* meaning) {
+  std::string description = *unit == '\0' ? meaning : std::string("[") + unit + "] " + meaning;
+  if constexpr (IsArray<T>::value) {
+    static_assert(std::is_same_v<typename T::value_type, double>, "an array of doubles");
+    return {name, Kind::Numbers, std::tuple_size_v<T>, description};
+  } else if constexpr (std::is_same_v<T, Vec3>) {
+    return {name, Kind::Vector3, 0, description};
+  } else if constexpr (std::is_same_v<T, Quat>) {
+    return {name, Kind::Quaternion, 0, description};
+  } else if constexpr (std::is_floating_point_v<T>) {
+    return {name, Kind::Number, 0, description};
+  } else {
+    return {name, Kind::Integer, 0, description};
   }
+}
+
+// Each ground topic's fields, from the rows of its message (acs/message_table.hpp), keyed by
+// the IDL type.
+const std::vector<Field>& fieldsOf(TopicId id) {
+#define ACS_SCHEMA_FIELD(field, type, init, unit, enumeration, meaning) \
+  fieldOf<type>(#field, unit, meaning),
+#define ACS_SCHEMA_MESSAGE(fsw, idl, rows, about) \
+  {"acs::" #idl, {rows(ACS_SCHEMA_FIELD, ACS_DICTIONARY_SKIP)}},
+  static const std::map<std::string, std::vector<Field>> kFields{
+      ACS_GROUND_MESSAGES(ACS_SCHEMA_MESSAGE)};
+#undef ACS_SCHEMA_MESSAGE
+#undef ACS_SCHEMA_FIELD
   static const std::vector<Field> none;
-  return none;
+  const auto it = kFields.find(topic(id).type);
+  return it != kFields.end() ? it->second : none;
 }
 
 // A double crosses JSON as a number, or null when it is not finite (JSON has no NaN).
@@ -185,12 +144,12 @@ json fieldSchema(const Field& f) {
     case Kind::Vector3:
       s = objectSchema({"x", "y", "z"});
       break;
-    case Kind::Numbers4:
-    case Kind::Numbers6: {
-      const int n = f.kind == Kind::Numbers4 ? kEventValues : kCommandArgs;
-      s = {{"type", "array"}, {"items", numberSchema()}, {"minItems", n}, {"maxItems", n}};
+    case Kind::Numbers:
+      s = {{"type", "array"},
+           {"items", numberSchema()},
+           {"minItems", f.length},
+           {"maxItems", f.length}};
       break;
-    }
   }
   s["description"] = f.description;
   return s;
@@ -268,23 +227,15 @@ json eulerDeg(const Quat& q) {
       {"roll", e.roll * kDegPerRad}, {"pitch", e.pitch * kDegPerRad}, {"yaw", e.yaw * kDegPerRad}};
 }
 
-const char* modeName(std::uint64_t mode) {
-  switch (mode) {
-    case static_cast<std::uint64_t>(Mode::Standby):
-      return "STANDBY";
-    case static_cast<std::uint64_t>(Mode::Track):
-      return "TRACK";
-    case static_cast<std::uint64_t>(Mode::Safe):
-      return "SAFE";
-    default:
-      return "UNKNOWN";
-  }
+// The dictionary's name of a mode or severity, or what the page shows for a value it lacks.
+const char* modeName(std::uint8_t mode) {
+  const char* name = dictionary::nameOf("modes", mode);
+  return name != nullptr ? name : "UNKNOWN";
 }
 
 std::string severityName(std::uint8_t s) {
-  static const char* const names[] = {"DIAGNOSTIC", "ACTIVITY_LO", "ACTIVITY_HI",
-                                      "WARNING_LO", "WARNING_HI",  "FATAL"};
-  return s < 6 ? names[s] : "SEVERITY_" + std::to_string(s);
+  const char* name = dictionary::nameOf("severities", s);
+  return name != nullptr ? name : "SEVERITY_" + std::to_string(s);
 }
 
 }  // namespace

@@ -2,18 +2,42 @@
 
 #include <cmath>
 
+#include "acs/bus/run_config_table.hpp"
 #include "acs/rcs.hpp"
 
 namespace acs::bus {
 
 namespace {
 constexpr double kMaxRateHz = 10000.0;  //!< the largest --rate any tool takes
-constexpr std::size_t kReasonBytes = 240;
-
 std::uint8_t octet(bool b) { return b ? 1 : 0; }
 template <class E>
 std::uint8_t octet(E e) {
   return static_cast<std::uint8_t>(e);
+}
+
+// The reason crosses cut to its bound; the mappings of the other fields are wire.hpp's.
+std::string onWire(const std::string& reason) { return reason.substr(0, kReasonBytes); }
+void take(std::string& reason, const eprosima::fastrtps::fixed_string<kReasonBytes>& w) {
+  reason = w.to_string();
+}
+
+// A field of the canonical encoding: booleans as an octet, vectors and quaternions as their
+// doubles in order, numbers in their IDL size.
+template <class T>
+void addCanonical(Fnv1a64& h, T value) {
+  h.addLittleEndian(value);
+}
+void addCanonical(Fnv1a64& h, bool value) { h.addLittleEndian(octet(value)); }
+void addCanonical(Fnv1a64& h, const wire::Vector3& v) {
+  addCanonical(h, v.x());
+  addCanonical(h, v.y());
+  addCanonical(h, v.z());
+}
+void addCanonical(Fnv1a64& h, const wire::Quaternion& q) {
+  addCanonical(h, q.w());
+  addCanonical(h, q.x());
+  addCanonical(h, q.y());
+  addCanonical(h, q.z());
 }
 
 // "error kind 7 is not 0 euler or 1 manifold": a numbered setting out of its range.
@@ -27,30 +51,9 @@ std::uint64_t digestOf(const RunConfig& c) {
   // IDL size, little-endian (doubles as their IEEE-754 bits).
   const wire::RunConfig w = toWire(c);
   Fnv1a64 h;
-  h.addLittleEndian(w.vehicle());
-  h.addLittleEndian(octet(w.fsw_defaults()));
-  h.addLittleEndian(w.error());
-  h.addLittleEndian(octet(w.feedback_linearization()));
-  h.addLittleEndian(w.design_inertia());
-  h.addLittleEndian(w.gains());
-  h.addLittleEndian(w.k_q());
-  h.addLittleEndian(w.k_w());
-  h.addLittleEndian(octet(w.torque_limited()));
-  h.addLittleEndian(w.torque_limit_B().x());
-  h.addLittleEndian(w.torque_limit_B().y());
-  h.addLittleEndian(w.torque_limit_B().z());
-  h.addLittleEndian(w.reference());
-  h.addLittleEndian(w.slew_profile());
-  h.addLittleEndian(w.slew_rate_max());
-  h.addLittleEndian(w.slew_accel_max());
-  h.addLittleEndian(w.q_NP().w());
-  h.addLittleEndian(w.q_NP().x());
-  h.addLittleEndian(w.q_NP().y());
-  h.addLittleEndian(w.q_NP().z());
-  h.addLittleEndian(w.rate_hz());
-  h.addLittleEndian(w.last_step());
-  h.addLittleEndian(w.script_commands());
-  h.addLittleEndian(w.script_digest());
+#define ACS_DIGEST_FIELD(field, ...) addCanonical(h, w.field());
+  ACS_RUN_CONFIG_SETTINGS(ACS_DIGEST_FIELD)
+#undef ACS_DIGEST_FIELD
   return h.value();
 }
 
@@ -63,30 +66,12 @@ void addToScriptDigest(Fnv1a64& digest, std::uint64_t step, const CommandIn& com
   }
 }
 
-wire::RunConfig toWire(const RunConfig& c) {
-  const ControllerConfig& law = c.component.controller;
-  const ReferenceConfig& ref = c.component.reference;
+#define ACS_RUN_PUT(field, member, ...) w.field(onWire(m.member));
+#define ACS_RUN_TAKE(field, member, ...) take(m.member, w.field());
+
+wire::RunConfig toWire(const RunConfig& m) {
   wire::RunConfig w;
-  w.run(c.run);
-  w.vehicle(octet(c.vehicle));
-  w.fsw_defaults(c.fsw_defaults);
-  w.error(octet(law.error));
-  w.feedback_linearization(law.feedback_linearization);
-  w.design_inertia(octet(law.design_inertia));
-  w.gains(octet(law.gains));
-  w.k_q(law.k_q);
-  w.k_w(law.k_w);
-  w.torque_limited(law.torque_limited);
-  w.torque_limit_B(toWire(law.torque_limit_B));
-  w.reference(octet(ref.kind));
-  w.slew_profile(octet(ref.profile));
-  w.slew_rate_max(ref.slew_rate_max);
-  w.slew_accel_max(ref.slew_accel_max);
-  w.q_NP(toWire(c.component.csm.q_NP));
-  w.rate_hz(c.rate_hz);
-  w.last_step(c.last_step);
-  w.script_commands(c.script_commands);
-  w.script_digest(c.script_digest);
+  ACS_RUN_CONFIG_FIELDS(ACS_RUN_PUT)
   return w;
 }
 
@@ -126,49 +111,25 @@ std::string refusalOf(const wire::RunConfig& w, VehicleKind vehicle) {
 }
 
 RunConfig fromWire(const wire::RunConfig& w) {
-  RunConfig c;
-  ControllerConfig& law = c.component.controller;
-  ReferenceConfig& ref = c.component.reference;
-  c.run = w.run();
-  c.vehicle = static_cast<VehicleKind>(w.vehicle());
-  c.fsw_defaults = w.fsw_defaults();
-  law.error = static_cast<ErrorKind>(w.error());
-  law.feedback_linearization = w.feedback_linearization();
-  law.design_inertia = static_cast<DesignInertia>(w.design_inertia());
-  law.gains = static_cast<GainShape>(w.gains());
-  law.k_q = w.k_q();
-  law.k_w = w.k_w();
-  law.torque_limited = w.torque_limited();
-  law.torque_limit_B = fromWire(w.torque_limit_B());
-  ref.kind = static_cast<ReferenceKind>(w.reference());
-  ref.profile = static_cast<SlewProfile>(w.slew_profile());
-  ref.slew_rate_max = w.slew_rate_max();
-  ref.slew_accel_max = w.slew_accel_max();
-  c.component.csm.q_NP = fromWire(w.q_NP());
-  c.rate_hz = w.rate_hz();
-  c.last_step = w.last_step();
-  c.script_commands = w.script_commands();
-  c.script_digest = w.script_digest();
-  return c;
+  RunConfig m;
+  ACS_RUN_CONFIG_FIELDS(ACS_RUN_TAKE)
+  return m;
 }
 
-wire::RunStatus toWire(const RunStatus& s) {
+wire::RunStatus toWire(const RunStatus& m) {
   wire::RunStatus w;
-  w.run(s.run);
-  w.config_digest(s.config_digest);
-  w.status(octet(s.verdict));
-  w.reason(s.reason.substr(0, kReasonBytes));
+  ACS_RUN_STATUS_FIELDS(ACS_RUN_PUT)
   return w;
 }
 
 RunStatus fromWire(const wire::RunStatus& w) {
-  RunStatus s;
-  s.run = w.run();
-  s.config_digest = w.config_digest();
-  s.verdict = static_cast<RunVerdict>(w.status());
-  s.reason = w.reason().to_string();
-  return s;
+  RunStatus m;
+  ACS_RUN_STATUS_FIELDS(ACS_RUN_TAKE)
+  return m;
 }
+
+#undef ACS_RUN_TAKE
+#undef ACS_RUN_PUT
 
 const char* vehicleName(VehicleKind vehicle) {
   return vehicle == VehicleKind::Csm ? "csm" : "ideal";

@@ -3,11 +3,10 @@
 // for bit, and comes back from it unchanged; likewise from the wire side.
 //
 // Every field is set to a value no other field has, so that a mapping that swaps two fields
-// (both ways: the round trip alone would not see it) or drops one is caught. The fields of
-// each message are listed below twice, fsw side and wire side, in the same order: that list,
-// not interfaces/src/wire.cpp, says which field maps to which. Two tripwires keep the lists
-// whole: the fsw members listed must lay out to sizeof of the struct, and the wire scalars
-// listed must serialize to the generated type's CDR size.
+// (both ways: the round trip alone would not see it) or drops one is caught. The fields are
+// the declaration's rows (acs/message_table.hpp), read here by name on both sides. Two
+// tripwires keep the reading whole: the fsw members read must lay out to sizeof of the
+// struct, and the wire scalars read must serialize to the generated type's CDR size.
 #include <array>
 #include <cmath>
 #include <cstdint>
@@ -95,139 +94,23 @@ struct Fields {
   std::size_t structSize() const { return roundUp(struct_bytes, struct_align); }
 };
 
-// ---- the fields of each message, fsw side and wire side ---------------------------------
+// ---- the fields of each message, fsw side and wire side, by the declared rows ------------
 
-Fields fields(const acs::StateIn& s) {
-  Fields f;
-  f.member("run", s.run);
-  f.member("step", s.step);
-  f.member("t_s", s.t_s);
-  f.member("q_NB", s.q_NB);
-  f.member("omega_BN_B", s.omega_BN_B);
-  return f;
-}
-Fields fields(const wire::AttitudeState& w) {
-  Fields f;
-  f.scalar("run", w.run());
-  f.scalar("step", w.step());
-  f.scalar("t_s", w.t_s());
-  f.scalar("q_NB", w.q_NB());
-  f.scalar("omega_BN_B", w.omega_BN_B());
-  return f;
-}
-
-Fields fields(const acs::TorqueOut& t) {
-  Fields f;
-  f.member("run", t.run);
-  f.member("step", t.step);
-  f.member("torque_B", t.torque_B);
-  return f;
-}
-Fields fields(const wire::TorqueCommand& w) {
-  Fields f;
-  f.scalar("run", w.run());
-  f.scalar("step", w.step());
-  f.scalar("torque_B", w.torque_B());
-  f.scalar("config_digest", w.config_digest());
-  return f;
-}
-
-Fields fields(const acs::ImuSample& s) {
-  Fields f;
-  f.member("run", s.run);
-  f.member("step", s.step);
-  f.member("t_s", s.t_s);
-  f.member("oga_cnt", s.oga_cnt);
-  f.member("iga_cnt", s.iga_cnt);
-  f.member("mga_cnt", s.mga_cnt);
-  f.member("valid", s.valid);
-  return f;
-}
-Fields fields(const wire::ImuCounts& w) {
-  Fields f;
-  f.scalar("run", w.run());
-  f.scalar("step", w.step());
-  f.scalar("t_s", w.t_s());
-  f.scalar("oga_cnt", w.oga_cnt());
-  f.scalar("iga_cnt", w.iga_cnt());
-  f.scalar("mga_cnt", w.mga_cnt());
-  f.scalar("valid", w.valid());
-  return f;
-}
-
-Fields fields(const acs::JetCommand& j) {
-  Fields f;
-  f.member("run", j.run);
-  f.member("step", j.step);
-  f.member("on_ticks", j.on_ticks);
-  return f;
-}
-Fields fields(const wire::JetOnTimes& w) {
-  Fields f;
-  f.scalar("run", w.run());
-  f.scalar("step", w.step());
-  f.scalar("on_ticks", w.on_ticks());
-  f.scalar("config_digest", w.config_digest());
-  return f;
-}
-
-Fields fields(const acs::TargetIn& t) {
-  Fields f;
-  f.member("seq", t.seq);
-  f.member("q_ND", t.q_ND);
-  f.member("omega_DN_D", t.omega_DN_D);
-  f.member("omega_dot_DN_D", t.omega_dot_DN_D);
-  return f;
-}
-Fields fields(const wire::AttitudeTarget& w) {
-  Fields f;
-  f.scalar("seq", w.seq());
-  f.scalar("q_ND", w.q_ND());
-  f.scalar("omega_DN_D", w.omega_DN_D());
-  f.scalar("omega_dot_DN_D", w.omega_dot_DN_D());
-  return f;
-}
-
-Fields fields(const acs::Telemetry& t) {
-  Fields f;
-  f.member("run", t.run);
-  f.member("step", t.step);
-  f.member("mode", t.mode);
-  f.member("faults", t.faults);
-  f.member("attitude_error", t.attitude_error);
-  f.member("rate_error", t.rate_error);
-  f.member("error_angle", t.error_angle);
-  f.member("torque_B", t.torque_B);
-  f.member("rejected_states", t.rejected_states);
-  f.member("rejected_targets", t.rejected_targets);
-  f.member("stale_steps", t.stale_steps);
-  f.member("omega_est_B", t.omega_est_B);
-  f.member("jets_on", t.jets_on);
-  f.member("jet_firings", t.jet_firings);
-  f.member("commands_accepted", t.commands_accepted);
-  f.member("commands_rejected", t.commands_rejected);
-  return f;
-}
-Fields fields(const wire::AcsTelemetry& w) {
-  Fields f;
-  f.scalar("run", w.run());
-  f.scalar("step", w.step());
-  f.scalar("mode", w.mode());
-  f.scalar("faults", w.faults());
-  f.scalar("attitude_error", w.attitude_error());
-  f.scalar("rate_error", w.rate_error());
-  f.scalar("error_angle", w.error_angle());
-  f.scalar("torque_B", w.torque_B());
-  f.scalar("rejected_states", w.rejected_states());
-  f.scalar("rejected_targets", w.rejected_targets());
-  f.scalar("stale_steps", w.stale_steps());
-  f.scalar("omega_est_B", w.omega_est_B());
-  f.scalar("jets_on", w.jets_on());
-  f.scalar("jet_firings", w.jet_firings());
-  f.scalar("commands_accepted", w.commands_accepted());
-  f.scalar("commands_rejected", w.commands_rejected());
-  return f;
-}
+#define ACS_TEST_MEMBER(field, ...) f.member(#field, m.field);
+#define ACS_TEST_SCALAR(field, ...) f.scalar(#field, w.field());
+#define ACS_TEST_FIELDS(fsw, idl, rows, about)           \
+  Fields fields(const acs::fsw& m) {                     \
+    Fields f;                                            \
+    rows(ACS_TEST_MEMBER, ACS_DICTIONARY_SKIP) return f; \
+  }                                                      \
+  Fields fields(const wire::idl& w) {                    \
+    Fields f;                                            \
+    rows(ACS_TEST_SCALAR, ACS_TEST_SCALAR) return f;     \
+  }
+ACS_MESSAGES(ACS_TEST_FIELDS)
+#undef ACS_TEST_FIELDS
+#undef ACS_TEST_SCALAR
+#undef ACS_TEST_MEMBER
 
 // ---- distinct values -------------------------------------------------------------------
 
@@ -254,77 +137,58 @@ double value(int k) {
 }
 std::uint32_t value32(int k) { return 0x9E3779B9U * static_cast<std::uint32_t>(k + 1); }
 
-acs::StateIn distinctState() {
-  acs::StateIn s;
-  s.run = value32(1);
-  s.step = 0x0123456789ABCDEFULL;  // beyond 32 bits
-  s.t_s = value(0);
-  s.q_NB = Quat(value(1), value(2), value(3), value(4));  // (w, x, y, z), not normalized
-  s.omega_BN_B = Vec3(value(5), value(6), value(7));
-  return s;
-}
-
-acs::TorqueOut distinctTorque() {
-  acs::TorqueOut t;
-  t.run = value32(2);
-  t.step = 0xFEDCBA9876543210ULL;
-  t.torque_B = Vec3(value(8), value(9), value(10));
-  return t;
-}
-
-//! Counts of both signs and the CDU's extremes, and valid set (a dropped flag reads false).
-acs::ImuSample distinctImu() {
-  acs::ImuSample s;
-  s.run = value32(11);
-  s.step = 0x0F1E2D3C4B5A6978ULL;
-  s.t_s = value(34);
-  s.oga_cnt = -16384;
-  s.iga_cnt = 16383;
-  s.mga_cnt = -4097;
-  s.valid = true;
-  return s;
-}
-
-//! On-times wider than a byte, each its own, so that a narrowed or shuffled jet is caught.
-acs::JetCommand distinctJets() {
-  acs::JetCommand j;
-  j.run = value32(12);
-  j.step = 0x8877665544332211ULL;
-  for (std::size_t i = 0; i < j.on_ticks.size(); ++i) {
-    j.on_ticks[i] = static_cast<std::uint16_t>(0x9E37U * (i + 1));  // odd factor: distinct
+//! Sets each scalar of a message to the next value of its kind: doubles value(k), integers
+//! value32(k) or a 64-bit or narrow spread of k, enums an octet no enumerator has (it must
+//! still cross unchanged), booleans true (a dropped flag reads false).
+class Distinct {
+ public:
+  void set(double& x) { x = value(k_++); }
+  void set(std::uint64_t& x) { x = 0x0123456789ABCDEFULL + 0x9E3779B97F4A7C15ULL * k_++; }
+  void set(std::uint32_t& x) { x = value32(k_++); }
+  void set(std::int32_t& x) { x = -16384 + 4099 * (k_++ % 8); }  // the CDU's range, both signs
+  void set(std::uint16_t& x) { x = static_cast<std::uint16_t>(0x9E37U * (k_++ + 1)); }
+  void set(std::uint8_t& x) { x = static_cast<std::uint8_t>(0xA0 + k_++); }
+  void set(bool& x) { x = true; }
+  template <typename E, typename = std::enable_if_t<std::is_enum_v<E>>>
+  void set(E& x) {
+    x = static_cast<E>(0x80 + k_++);
   }
-  return j;
-}
+  void set(Vec3& v) {
+    for (int i = 0; i < 3; ++i) {
+      set(v[i]);
+    }
+  }
+  void set(Quat& q) {
+    set(q.w());
+    set(q.x());
+    set(q.y());
+    set(q.z());
+  }
+  template <typename T, std::size_t N>
+  void set(std::array<T, N>& a) {
+    for (T& x : a) {
+      set(x);
+    }
+  }
 
-acs::TargetIn distinctTarget() {
-  acs::TargetIn t;
-  t.seq = value32(3);
-  t.q_ND = Quat(value(11), value(12), value(13), value(14));
-  t.omega_DN_D = Vec3(value(15), value(16), value(17));
-  t.omega_dot_DN_D = Vec3(value(18), value(19), value(20));
-  return t;
-}
+ private:
+  int k_ = 0;
+};
 
-acs::Telemetry distinctTelemetry() {
-  acs::Telemetry t;
-  t.run = value32(4);
-  t.step = 0x1122334455667788ULL;
-  t.mode = acs::Mode::Safe;
-  t.faults = acs::fault::kStateRejected | acs::fault::kGimbalAlarm | acs::fault::kCycleSlip;
-  t.attitude_error = Vec3(value(21), value(22), value(23));
-  t.rate_error = Vec3(value(24), value(25), value(26));
-  t.error_angle = value(27);
-  t.torque_B = Vec3(value(28), value(29), value(30));
-  t.rejected_states = value32(5);
-  t.rejected_targets = value32(6);
-  t.stale_steps = value32(7);
-  t.omega_est_B = Vec3(value(31), value(32), value(33));
-  t.jets_on = 0xA5C3U;
-  t.jet_firings = value32(8);
-  t.commands_accepted = value32(9);
-  t.commands_rejected = value32(10);
-  return t;
-}
+//! The message with every field distinct, field by field in the declaration's order.
+template <typename Fsw>
+Fsw distinct();
+#define ACS_TEST_SET(field, ...) d.set(m.field);
+#define ACS_TEST_DISTINCT(fsw, idl, rows, about)      \
+  template <>                                         \
+  acs::fsw distinct() {                               \
+    acs::fsw m;                                       \
+    Distinct d;                                       \
+    rows(ACS_TEST_SET, ACS_DICTIONARY_SKIP) return m; \
+  }
+ACS_MESSAGES(ACS_TEST_DISTINCT)
+#undef ACS_TEST_DISTINCT
+#undef ACS_TEST_SET
 
 // ---- checks ----------------------------------------------------------------------------
 
@@ -351,24 +215,48 @@ void checkDistinct(const Fields& f) {
 //! fsw struct's: a value no other field has.
 constexpr std::uint64_t kDigest = 0x0123456789abcdefULL;
 
-//! The wire sample of an fsw struct, and what it must hold: the struct's fields, and for an
-//! answer (torque, jets) the digest after them.
+//! The wire-only fields of a message (the declaration's W rows): the digest the bus stamps.
+template <typename Fsw>
+Fields stampOf();
+#define ACS_TEST_STAMP(field, ...) f.scalar(#field, kDigest);
+#define ACS_TEST_STAMPS(fsw, idl, rows, about)          \
+  template <>                                           \
+  Fields stampOf<acs::fsw>() {                          \
+    Fields f;                                           \
+    rows(ACS_DICTIONARY_SKIP, ACS_TEST_STAMP) return f; \
+  }
+ACS_MESSAGES(ACS_TEST_STAMPS)
+#undef ACS_TEST_STAMPS
+#undef ACS_TEST_STAMP
+
+//! Whether the bus's toWire of the message takes the digest (an answer: torque, jets).
+template <typename Fsw, typename = void>
+struct Stamped : std::false_type {};
+template <typename Fsw>
+struct Stamped<Fsw,
+               std::void_t<decltype(acs::bus::toWire(std::declval<const Fsw&>(), std::uint64_t{}))>>
+    : std::true_type {};
+
+//! The wire sample of an fsw struct, and what it must hold: the struct's fields, then the
+//! wire-only ones (the digest of an answer).
 template <typename Fsw>
 auto stampedWire(const Fsw& fsw, Fields& expected) {
-  if constexpr (std::is_same_v<Fsw, acs::TorqueOut> || std::is_same_v<Fsw, acs::JetCommand>) {
-    expected.scalar("config_digest", kDigest);
+  const Fields stamp = stampOf<Fsw>();
+  expected.bits.insert(expected.bits.end(), stamp.bits.begin(), stamp.bits.end());
+  expected.names.insert(expected.names.end(), stamp.names.begin(), stamp.names.end());
+  CHECK_EQUAL_TEXT(Stamped<Fsw>::value, !stamp.bits.empty(), "a digest without its W row");
+  if constexpr (Stamped<Fsw>::value) {
     return acs::bus::toWire(fsw, kDigest);
   } else {
     return acs::bus::toWire(fsw);
   }
 }
 
-//! The whole contract for one message: FSW is a struct with every field distinct, SCALARS
-//! the number of its scalars (counted by hand from the struct).
+//! The whole contract for one message: FSW is a struct with every field distinct.
 template <typename Fsw>
-void checkMapping(const Fsw& fsw, std::size_t scalars) {
+void checkMapping(const Fsw& fsw) {
   const Fields original = fields(fsw);
-  CHECK_EQUAL(scalars, original.bits.size());
+  CHECK(!original.bits.empty());
   checkDistinct(original);
   // Tripwire: a member added to the struct and missing from the list above.
   CHECK_EQUAL_TEXT(sizeof(Fsw), original.structSize(), "a member is missing from fields()");
@@ -390,19 +278,11 @@ void checkMapping(const Fsw& fsw, std::size_t scalars) {
 
 TEST_GROUP(WireMapping){};
 
-TEST(WireMapping, State) { checkMapping(distinctState(), 1 + 1 + 1 + 4 + 3); }
-
-TEST(WireMapping, Torque) { checkMapping(distinctTorque(), 1 + 1 + 3); }
-
-TEST(WireMapping, Imu) { checkMapping(distinctImu(), 1 + 1 + 1 + 1 + 1 + 1 + 1); }
-
-TEST(WireMapping, Jets) { checkMapping(distinctJets(), 1 + 1 + acs::rcs::kJets); }
-
-TEST(WireMapping, Target) { checkMapping(distinctTarget(), 1 + 4 + 3 + 3); }
-
-TEST(WireMapping, Telemetry) {
-  checkMapping(distinctTelemetry(), 1 + 1 + 1 + 1 + 3 + 3 + 1 + 3 + 1 + 1 + 1 + 3 + 1 + 1 + 1 + 1);
-}
+// One test per declared message.
+#define ACS_TEST_MESSAGE(fsw, idl, rows, about) \
+  TEST(WireMapping, fsw) { checkMapping(distinct<acs::fsw>()); }
+ACS_MESSAGES(ACS_TEST_MESSAGE)
+#undef ACS_TEST_MESSAGE
 
 //! The value generator's specials are what they claim, so that they test what they should.
 TEST(WireMapping, DistinctValuesIncludeTheHardCases) {

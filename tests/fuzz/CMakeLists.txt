@@ -25,7 +25,8 @@ find_package(nlohmann_json 3.10 REQUIRED)
 add_executable(fuzz_ground_command fuzz_ground_command.cpp
   ${PROJECT_SOURCE_DIR}/interfaces/src/ground_command.cpp)
 target_include_directories(fuzz_ground_command PRIVATE ${PROJECT_SOURCE_DIR}/interfaces/include)
-target_link_libraries(fuzz_ground_command PRIVATE acs::fsw nlohmann_json::nlohmann_json)
+target_link_libraries(fuzz_ground_command PRIVATE acs::fsw acs::dictionary_text
+                                                  nlohmann_json::nlohmann_json)
 target_compile_options(fuzz_ground_command PRIVATE -Wall -Wextra -Wpedantic -Werror)
 target_link_options(fuzz_ground_command PRIVATE -fsanitize=fuzzer)
 add_test(NAME fuzz_ground_command_smoke

@@ -332,8 +332,7 @@ double numberOf(const T& value) {
 //! Every integer channel's value in a telemetry sample, by the declaration's channel names.
 std::vector<std::pair<std::string, double>> integerChannels(const acs::Telemetry& t) {
   std::vector<std::pair<std::string, double>> out;
-#define ACS_TEST_CHANNEL(field, type, unit, enumeration, meaning) \
-  out.emplace_back(#field, numberOf(t.field));
+#define ACS_TEST_CHANNEL(field, ...) out.emplace_back(#field, numberOf(t.field));
   ACS_DICTIONARY_CHANNELS(ACS_TEST_CHANNEL)
 #undef ACS_TEST_CHANNEL
   return out;

@@ -11,7 +11,9 @@
 //                                 (A(name, unit, range, enumeration, meaning), ...))
 //                               all_zero: what all-zero arguments mean when valid outside the
 //                               ranges, or nullptr
-//   ACS_DICTIONARY_CHANNELS(T)  T(Telemetry field, type, unit, enumeration, meaning)
+//   ACS_DICTIONARY_CHANNELS(T)  T(Telemetry field, C++ type, initial value, unit, enumeration,
+//                                 meaning): the rows of the Telemetry message
+//                                 (acs/message_table.hpp)
 //   ACS_DICTIONARY_EVENTS(E, V) E(EventId enumerator, name, Severity enumerator, throttled,
 //                                 meaning, (V(name, unit, enumeration, meaning), ...))
 //
@@ -120,22 +122,22 @@
 
 // ---- Telemetry channels, in the order of the Telemetry fields --------------------------------
 #define ACS_DICTIONARY_CHANNELS(T)                                                              \
-  T(run, "u32", "", nullptr, "run number of the answered state")                                \
-  T(step, "u64", "step", nullptr, "step number k of the answered state, t = k·h")               \
-  T(mode, "u8", "", "modes", "the mode in force after this step")                               \
-  T(faults, "u32", "", "fault_bits", "what happened on this step, one bit each")                \
-  T(attitude_error, "vec3", "rad", nullptr, "e_q of the configured error kind")                 \
-  T(rate_error, "vec3", "rad/s", nullptr, "e_ω = ω − ω_r, in B")                                \
-  T(error_angle, "f64", "rad", nullptr, "geodesic angle |q ⊖ q_d| to the reference")            \
-  T(torque_B, "vec3", "N·m", nullptr, "commanded torque (csm: the jets' period average)")       \
-  T(rejected_states, "u32", "", nullptr, "invalid or not-newer states (csm: IMU samples)")      \
-  T(rejected_targets, "u32", "", nullptr, "targets rejected")                                   \
-  T(stale_steps, "u32", "", nullptr, "periods without a fresh state")                           \
-  T(omega_est_B, "vec3", "rad/s", nullptr, "the rate the law used (csm: estimated)")            \
-  T(jets_on, "u16", "", nullptr, "jets firing this period (csm)")                               \
-  T(jet_firings, "u32", "", nullptr, "jet starts since reset (csm)")                            \
-  T(commands_accepted, "u32", "", nullptr, "ground commands answered OK")                       \
-  T(commands_rejected, "u32", "", nullptr, "ground commands answered otherwise")
+  T(run, std::uint32_t, 0, "", nullptr, "run number of the answered state")                     \
+  T(step, std::uint64_t, 0, "step", nullptr, "step number k of the answered state, t = k·h")    \
+  T(mode, Mode, Mode::Standby, "", "modes", "the mode in force after this step")                \
+  T(faults, std::uint32_t, 0, "", "fault_bits", "what happened on this step, one bit each")     \
+  T(attitude_error, Vec3, Vec3::Zero(), "rad", nullptr, "e_q of the configured error kind")     \
+  T(rate_error, Vec3, Vec3::Zero(), "rad/s", nullptr, "e_ω = ω − ω_r, in B")                    \
+  T(error_angle, double, 0.0, "rad", nullptr, "geodesic angle |q ⊖ q_d| to the reference")      \
+  T(torque_B, Vec3, Vec3::Zero(), "N·m", nullptr, "commanded torque (csm: the jets' period average)") \
+  T(rejected_states, std::uint32_t, 0, "", nullptr, "invalid or not-newer states (csm: IMU samples)") \
+  T(rejected_targets, std::uint32_t, 0, "", nullptr, "targets rejected")                        \
+  T(stale_steps, std::uint32_t, 0, "", nullptr, "periods without a fresh state")                \
+  T(omega_est_B, Vec3, Vec3::Zero(), "rad/s", nullptr, "the rate the law used (csm: estimated)") \
+  T(jets_on, std::uint16_t, 0, "", nullptr, "jets firing this period (csm)")                    \
+  T(jet_firings, std::uint32_t, 0, "", nullptr, "jet starts since reset (csm)")                 \
+  T(commands_accepted, std::uint32_t, 0, "", nullptr, "ground commands answered OK")            \
+  T(commands_rejected, std::uint32_t, 0, "", nullptr, "ground commands answered otherwise")
 
 // ---- Events, by id, each with its values (at most kEventValues) ------------------------------
 // Values that several events share, one row each.

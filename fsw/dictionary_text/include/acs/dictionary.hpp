@@ -10,6 +10,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <cstring>
+#include <type_traits>
 
 #include "acs/component.hpp"
 #include "acs/dictionary_flight.hpp"
@@ -91,15 +92,25 @@ inline constexpr std::array<CommandInfo, kCommandSpecs.size()> kCommands{
 #undef ACS_TEXT_COMMAND
 #undef ACS_TEXT_ARGUMENT
 
-#define ACS_TEXT_CHANNEL(field, type, unit, enumeration, meaning) \
-  ChannelInfo{#field, type, unit, enumeration, meaning},
+//! A channel's type as the dictionary names it, from its C++ type.
+template <class T>
+constexpr const char* channelType() {
+  if constexpr (std::is_same_v<T, Vec3>) {
+    return "vec3";
+  } else if constexpr (std::is_same_v<T, double>) {
+    return "f64";
+  } else {
+    static_assert(std::is_unsigned_v<T> || std::is_enum_v<T>, "a channel is unsigned");
+    constexpr std::size_t kBytes = sizeof(T);
+    return kBytes == 1 ? "u8" : kBytes == 2 ? "u16" : kBytes == 4 ? "u32" : "u64";
+  }
+}
+
+#define ACS_TEXT_CHANNEL(field, type, init, unit, enumeration, meaning) \
+  ChannelInfo{#field, channelType<type>(), unit, enumeration, meaning},
 inline constexpr std::array<ChannelInfo, 0 ACS_DICTIONARY_CHANNELS(ACS_DICTIONARY_ONE)> kChannels{
     {ACS_DICTIONARY_CHANNELS(ACS_TEXT_CHANNEL)}};
 #undef ACS_TEXT_CHANNEL
-#define ACS_TEXT_FIELD(field, type, unit, enumeration, meaning) \
-  static_assert(sizeof(Telemetry::field) > 0, "a channel names a Telemetry field");
-ACS_DICTIONARY_CHANNELS(ACS_TEXT_FIELD)
-#undef ACS_TEXT_FIELD
 
 #define ACS_TEXT_EVENT_VALUE(name, unit, enumeration, meaning) \
   ValueInfo { name, unit, enumeration, meaning }

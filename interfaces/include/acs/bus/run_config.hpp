@@ -3,46 +3,15 @@
 // (ICD.md, "Run configuration").
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <cstring>
 #include <string>
 
+#include "acs/bus/run_messages.hpp"
 #include "acs/bus/wire.hpp"
-#include "acs/component.hpp"
 
 namespace acs::bus {
-
-//! The vehicle of a run, as acs/run_config numbers it.
-enum class VehicleKind : std::uint8_t { Ideal = 0, Csm = 1 };
-
-struct RunConfig {
-  std::uint32_t run = 0;
-  VehicleKind vehicle = VehicleKind::Ideal;
-  //! Free flight: the FSW flies its own controller, reference and platform settings (its
-  //! flags); the run's timing and script are still the plant's.
-  bool fsw_defaults = false;
-  ComponentConfig component{};  //!< its controller, reference and csm.q_NP cross the bus
-  double rate_hz = 50.0;        //!< [Hz] the control rate
-  std::uint64_t last_step = 0;  //!< N: the run is steps 0 … N
-  std::uint32_t script_commands = 0;
-  std::uint64_t script_digest = 0;  //!< FNV-1a 64 of the command script (scriptDigest)
-};
-
-//! The FSW's word on a run (RunStatus.status).
-enum class RunVerdict : std::uint8_t {
-  Accepted = 0,   //!< flown; config_digest is the configuration's
-  Refused = 1,    //!< the configuration is not one this FSW can fly (the reason says why)
-  Busy = 2,       //!< the FSW serves another plant
-  SecondFsw = 3,  //!< another FSW is on the domain
-  Abandoned = 4,  //!< the FSW gave the run up (its plant went silent past its lease)
-};
-
-struct RunStatus {
-  std::uint32_t run = 0;
-  std::uint64_t config_digest = 0;
-  RunVerdict verdict = RunVerdict::Accepted;
-  std::string reason;  //!< empty when accepted; at most 240 bytes cross the bus
-};
 
 //! FNV-1a 64 over bytes fed in order; numbers little-endian in their IDL sizes.
 class Fnv1a64 {

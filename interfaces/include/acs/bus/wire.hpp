@@ -2,6 +2,9 @@
 // unchanged (CDR carries IEEE-754 bits), so a value crosses the bus bit for bit.
 #pragma once
 
+#include <cstdint>
+#include <type_traits>
+
 #include "acs.h"
 #include "acs/messages.hpp"
 
@@ -30,6 +33,30 @@ wire::Vector3 toWire(const Vec3& v);
 Vec3 fromWire(const wire::Vector3& w);
 wire::Quaternion toWire(const Quat& q);
 Quat fromWire(const wire::Quaternion& w);
+
+//! One field each way, for the mappings expanded from the declared rows: scalars and arrays
+//! as they are, enums as their octet, vectors and quaternions by the mappings above.
+template <class T>
+auto onWire(const T& value) {
+  if constexpr (std::is_enum_v<T>) {
+    static_assert(sizeof(T) == 1, "an enum crosses as an octet");
+    return static_cast<std::uint8_t>(value);
+  } else if constexpr (std::is_same_v<T, Vec3> || std::is_same_v<T, Quat>) {
+    return toWire(value);
+  } else {
+    return value;
+  }
+}
+template <class T, class W>
+void take(T& field, const W& value) {
+  if constexpr (std::is_enum_v<T>) {
+    field = static_cast<T>(value);
+  } else if constexpr (std::is_same_v<T, Vec3> || std::is_same_v<T, Quat>) {
+    field = fromWire(value);
+  } else {
+    field = value;
+  }
+}
 
 wire::AttitudeState toWire(const StateIn& s);
 StateIn fromWire(const wire::AttitudeState& w);
