@@ -39,7 +39,8 @@ target_link_libraries(acs-bus-bench PRIVATE acs_options acs::bus acs_warnings)
 # The operations dictionary of the flight code, as JSON for the ground side.
 find_package(nlohmann_json 3 REQUIRED)
 add_executable(acs-dictionary acs_dictionary.cpp)
-target_link_libraries(acs-dictionary PRIVATE acs_options acs::dictionary_text nlohmann_json::nlohmann_json
+target_link_libraries(acs-dictionary PRIVATE acs_options acs::dictionary_text acs_message_text
+                                             nlohmann_json::nlohmann_json
                                              acs_warnings)
 
 # The ground console's bridge; it serves the page assembled in the build tree

@@ -1,9 +1,11 @@
 // acs-dictionary: the operations dictionary of the flight code (commands, telemetry channels,
 // events and the enumerations they name) as JSON, in the order of its tables, or one of its
 // tables as Markdown for the docs: the ground's expansion of the declaration
-// (acs/dictionary.hpp, library acs_dictionary_text).
+// (acs/dictionary.hpp, library acs_dictionary_text); likewise the bus's IDL and each message's
+// fields (acs/bus/message_text.hpp, library acs_message_text).
 #include <cmath>
 #include <cstdio>
+#include <functional>
 #include <iostream>
 #include <map>
 #include <sstream>
@@ -11,6 +13,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "acs/bus/message_text.hpp"
 #include "acs/dictionary.hpp"
 #include "exit_codes.hpp"
 #include "options.hpp"
@@ -257,10 +260,40 @@ std::string modesTable(const Json& /*dictionary*/) {
   return out;
 }
 
-using TableWriter = std::string (*)(const Json&);
-const std::map<std::string, TableWriter> kTables{
-    {"commands", commandsTable},         {"telemetry", telemetryTable}, {"events", eventsTable},
-    {"enumerations", enumerationsTable}, {"limits", limitsTable},       {"modes", modesTable}};
+//! A message's fields (acs::bus::wireMessages, from the declaration of the messages).
+std::string fieldsTable(const acs::bus::MessageText& m) {
+  std::string out = header({"field", "IDL type", "unit", "meaning"});
+  for (const acs::bus::FieldText& f : m.fields) {
+    const std::string type =
+        f.idl_type + (f.length > 0 ? "[" + std::to_string(f.length) + "]" : "");
+    const std::string meaning =
+        std::string(f.meaning) +
+        (f.enumeration != nullptr ? std::string(" (") + f.enumeration + ")" : "") +
+        (f.wire_only ? "; on the wire only, set by the bus" : "");
+    out += row({"`" + f.name + "`", "`" + type + "`", f.unit, meaning});
+  }
+  return out;
+}
+
+//! The bus's IDL as generated at build time (acs-idl), in a fenced block.
+std::string idlBlock() { return "```idl\n" + acs::bus::idlText() + "```\n"; }
+
+using TableWriter = std::function<std::string(const Json&)>;
+
+//! The dictionary's tables, the IDL ("idl") and each message's fields (by its IDL type).
+std::map<std::string, TableWriter> tables() {
+  std::map<std::string, TableWriter> t{{"commands", commandsTable},
+                                       {"telemetry", telemetryTable},
+                                       {"events", eventsTable},
+                                       {"enumerations", enumerationsTable},
+                                       {"limits", limitsTable},
+                                       {"modes", modesTable},
+                                       {"idl", [](const Json&) { return idlBlock(); }}};
+  for (const acs::bus::MessageText& m : acs::bus::wireMessages()) {
+    t.emplace(m.idl_type, [&m](const Json&) { return fieldsTable(m); });
+  }
+  return t;
+}
 
 }  // namespace
 
@@ -274,11 +307,13 @@ int main(int argc, char** argv) {
   app.add_option("--out", out, "Write the JSON to FILE instead of standard output")
       ->type_name("FILE");
   std::string table;
+  const std::map<std::string, TableWriter> kTables = tables();
   app.add_option(
          "--markdown", table,
          "Print one table as Markdown instead of the JSON: commands, telemetry, events, "
-         "enumerations, limits or modes (the mode transition table; the docs' generated tables, "
-         "tools/doc-tables)")
+         "enumerations, limits, modes (the mode transition table), idl (the bus's IDL) or a "
+         "message's IDL type (its fields: AttitudeState, AcsTelemetry, RunConfig, ...); the "
+         "docs' generated tables, tools/doc-tables")
       ->type_name("TABLE")
       ->check(CLI::IsMember(kTables));
   if (const auto rc = acs::tools::parseCommandLine(app, argc, argv)) {

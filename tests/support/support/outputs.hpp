@@ -82,7 +82,7 @@ inline const char* faultName(std::uint32_t bit) {
 }
 
 //! The first field in which two outputs differ (nullptr when none does): answered, the
-//! command, then every telemetry field, compared exactly.
+//! command, then every telemetry field (the declared channels), compared exactly.
 template <class Out>
 const char* firstDifference(const Out& a, const Out& b) {
   using Traits = CommandTraits<decltype(a.command)>;
@@ -91,25 +91,11 @@ const char* firstDifference(const Out& a, const Out& b) {
   const struct {
     bool same;
     const char* name;
-  } fields[] = {
-      {a.answered == b.answered, "answered"},
-      {Traits::same(a.command, b.command), "command"},
-      {x.run == y.run, "telemetry.run"},
-      {x.step == y.step, "telemetry.step"},
-      {x.mode == y.mode, "telemetry.mode"},
-      {x.faults == y.faults, "telemetry.faults"},
-      {x.attitude_error == y.attitude_error, "telemetry.attitude_error"},
-      {x.rate_error == y.rate_error, "telemetry.rate_error"},
-      {x.error_angle == y.error_angle, "telemetry.error_angle"},
-      {x.torque_B == y.torque_B, "telemetry.torque_B"},
-      {x.rejected_states == y.rejected_states, "telemetry.rejected_states"},
-      {x.rejected_targets == y.rejected_targets, "telemetry.rejected_targets"},
-      {x.stale_steps == y.stale_steps, "telemetry.stale_steps"},
-      {x.omega_est_B == y.omega_est_B, "telemetry.omega_est_B"},
-      {x.jets_on == y.jets_on, "telemetry.jets_on"},
-      {x.jet_firings == y.jet_firings, "telemetry.jet_firings"},
-      {x.commands_accepted == y.commands_accepted, "telemetry.commands_accepted"},
-      {x.commands_rejected == y.commands_rejected, "telemetry.commands_rejected"},
+  } fields[] = {{a.answered == b.answered, "answered"},
+                {Traits::same(a.command, b.command), "command"},
+#define ACS_TEST_SAME(field, ...) {x.field == y.field, "telemetry." #field},
+                ACS_DICTIONARY_CHANNELS(ACS_TEST_SAME)
+#undef ACS_TEST_SAME
   };
   for (const auto& f : fields) {
     if (!f.same) {
