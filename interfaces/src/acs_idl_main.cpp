@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
     std::cerr << "usage: acs-idl FILE (writes the bus's IDL to FILE)\n";
     return exit_code::kUsage;
   }
+  // NOLINTNEXTLINE(cppcoreguidelines-pro-bounds-pointer-arithmetic): main's argv, counted above
   const std::string path = argv[1];
   const std::string idl = acs::bus::idlText();
   std::ifstream in(path, std::ios::binary);
