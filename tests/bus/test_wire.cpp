@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "acs/bus/run_config.hpp"
+#include "acs/bus/run_config_table.hpp"
 #include "acs/bus/wire.hpp"
 
 #include <CppUTest/TestHarness.h>
@@ -36,6 +37,7 @@ std::size_t roundUp(std::size_t n, std::size_t alignment) {
 struct Fields {
   std::vector<std::uint64_t> bits;
   std::vector<std::string> names;
+  std::vector<bool> flags;       //!< a boolean: two of them cannot be told apart by value
   std::size_t cdr_bytes = 0;     //!< CDR: each scalar aligned to its own size (at most 8)
   std::size_t struct_bytes = 0;  //!< C++: the members listed, each at its alignment
   std::size_t struct_align = 1;
@@ -52,6 +54,7 @@ struct Fields {
     }
     bits.push_back(b);
     names.push_back(name);
+    flags.push_back(std::is_same_v<T, bool>);
     cdr_bytes = roundUp(cdr_bytes, sizeof(T)) + sizeof(T);
   }
   void scalar(const std::string& name, const Vec3& v) {
@@ -139,16 +142,19 @@ std::uint32_t value32(int k) { return 0x9E3779B9U * static_cast<std::uint32_t>(k
 
 //! Sets each scalar of a message to the next value of its kind: doubles value(k), integers
 //! value32(k) or a 64-bit or narrow spread of k, enums an octet no enumerator has (it must
-//! still cross unchanged), booleans true (a dropped flag reads false).
+//! still cross unchanged), booleans as below (the first one true: a dropped flag reads false).
 class Distinct {
  public:
+  explicit Distinct(int pass = 0) : pass_(pass) {}
   void set(double& x) { x = value(k_++); }
   void set(std::uint64_t& x) { x = 0x0123456789ABCDEFULL + 0x9E3779B97F4A7C15ULL * k_++; }
   void set(std::uint32_t& x) { x = value32(k_++); }
   void set(std::int32_t& x) { x = -16384 + 4099 * (k_++ % 8); }  // the CDU's range, both signs
   void set(std::uint16_t& x) { x = static_cast<std::uint16_t>(0x9E37U * (k_++ + 1)); }
   void set(std::uint8_t& x) { x = static_cast<std::uint8_t>(0xA0 + k_++); }
-  void set(bool& x) { x = true; }
+  //! Booleans numbered from 1: in pass p each is bit p of its number, so that two passes
+  //! tell any two of three apart.
+  void set(bool& x) { x = ((++flags_ >> pass_) & 1) != 0; }
   template <typename E, typename = std::enable_if_t<std::is_enum_v<E>>>
   void set(E& x) {
     x = static_cast<E>(0x80 + k_++);
@@ -173,6 +179,8 @@ class Distinct {
 
  private:
   int k_ = 0;
+  int flags_ = 0;
+  int pass_;
 };
 
 //! The message with every field distinct, field by field in the declaration's order.
@@ -206,7 +214,7 @@ void checkDistinct(const Fields& f) {
   for (std::size_t i = 0; i < f.bits.size(); ++i) {
     for (std::size_t j = i + 1; j < f.bits.size(); ++j) {
       const std::string text = f.names[i] + " and " + f.names[j] + " share a value";
-      CHECK_TEXT(f.bits[i] != f.bits[j], text.c_str());
+      CHECK_TEXT((f.flags[i] && f.flags[j]) || f.bits[i] != f.bits[j], text.c_str());
     }
   }
 }
@@ -291,6 +299,42 @@ TEST(WireMapping, DistinctValuesIncludeTheHardCases) {
   CHECK(std::isnan(value(6)));
   CHECK(std::fabs(value(5)) > 1e200);
   CHECK(std::fabs(value(7)) < 1e-200 && std::fpclassify(value(7)) == FP_NORMAL);
+}
+
+//! The run configuration's wire fields, by the declared rows (acs/bus/run_config_table.hpp):
+//! each names the member of bus::RunConfig it carries.
+Fields fields(const acs::bus::RunConfig& m) {
+  Fields f;
+#define ACS_TEST_RUN_MEMBER(field, member, ...) f.scalar(#field, m.member);
+  ACS_RUN_CONFIG_FIELDS(ACS_TEST_RUN_MEMBER)
+#undef ACS_TEST_RUN_MEMBER
+  return f;
+}
+Fields fields(const wire::RunConfig& w) {
+  Fields f;
+#define ACS_TEST_RUN_SCALAR(field, ...) f.scalar(#field, w.field());
+  ACS_RUN_CONFIG_FIELDS(ACS_TEST_RUN_SCALAR)
+#undef ACS_TEST_RUN_SCALAR
+  return f;
+}
+
+//! Its three booleans in two passes (each pair differs in one), the rest distinct.
+TEST(WireMapping, RunConfig) {
+  for (int pass = 0; pass < 2; ++pass) {
+    acs::bus::RunConfig c;
+    Distinct d(pass);
+#define ACS_TEST_RUN_SET(field, member, ...) d.set(c.member);
+    ACS_RUN_CONFIG_FIELDS(ACS_TEST_RUN_SET)
+#undef ACS_TEST_RUN_SET
+    const Fields original = fields(c);
+    checkDistinct(original);
+    const wire::RunConfig w = acs::bus::toWire(c);
+    const Fields on_wire = fields(w);
+    checkSame(original, on_wire, "fsw -> wire, field by field");
+    CHECK_EQUAL_TEXT(wire::RunConfig::getCdrSerializedSize(w), on_wire.cdr_bytes,
+                     "an IDL field is missing from the rows");
+    checkSame(original, fields(acs::bus::fromWire(w)), "fsw -> wire -> fsw");
+  }
 }
 
 TEST_GROUP(RunConfigDigest){};
