@@ -42,7 +42,7 @@ json valueJson(const T& value) {
 
 // Each message with the IDL's field names: one member per row of acs/message_table.hpp. The
 // ground's messages: the ideal vehicle's pair and the operations (the csm pair is not recorded).
-#define ACS_GROUND_MESSAGES(M) ACS_MESSAGES_IDEAL(M) ACS_MESSAGES_GROUND(M)
+#define ACS_JSON_MESSAGES(M) ACS_MESSAGES_IDEAL(M) ACS_MESSAGES_GROUND(M)
 template <class Message>
 json formOf(const Message& m);
 #define ACS_JSON_FIELD(field, ...) {#field, valueJson(m.field)},
@@ -51,7 +51,7 @@ json formOf(const Message& m);
   json formOf(const fsw& m) {                           \
     return {rows(ACS_JSON_FIELD, ACS_DICTIONARY_SKIP)}; \
   }
-ACS_GROUND_MESSAGES(ACS_JSON_MESSAGE)
+ACS_JSON_MESSAGES(ACS_JSON_MESSAGE)
 #undef ACS_JSON_MESSAGE
 #undef ACS_JSON_FIELD
 
@@ -108,7 +108,7 @@ const std::vector<Field>& fieldsOf(TopicId id) {
 #define ACS_SCHEMA_MESSAGE(fsw, idl, rows, about) \
   {"acs::" #idl, {rows(ACS_SCHEMA_FIELD, ACS_DICTIONARY_SKIP)}},
   static const std::map<std::string, std::vector<Field>> kFields{
-      ACS_GROUND_MESSAGES(ACS_SCHEMA_MESSAGE)};
+      ACS_JSON_MESSAGES(ACS_SCHEMA_MESSAGE)};
 #undef ACS_SCHEMA_MESSAGE
 #undef ACS_SCHEMA_FIELD
   static const std::vector<Field> none;

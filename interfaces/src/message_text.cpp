@@ -40,7 +40,8 @@ std::string idlType() {
   } else {
     static_assert(std::is_integral_v<T> && sizeof(T) >= 2, "an integer of the IDL");
     const std::string width = sizeof(T) == 2 ? "short" : sizeof(T) == 4 ? "long" : "long long";
-    return (std::is_unsigned_v<T> ? "unsigned " : "") + width;
+    const std::string sign = std::is_unsigned<T>::value ? "unsigned " : "";
+    return sign + width;
   }
 }
 
