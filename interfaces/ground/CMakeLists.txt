@@ -20,7 +20,8 @@ add_library(acs_ground STATIC
 add_library(acs::ground ALIAS acs_ground)
 target_include_directories(acs_ground PUBLIC include)
 target_link_libraries(acs_ground PUBLIC acs::fsw acs_bus_topics nlohmann_json::nlohmann_json
-                                 Boost::headers Threads::Threads PRIVATE acs_warnings)
+                                 Boost::headers Threads::Threads
+                                 PRIVATE acs::dictionary_text acs_warnings)
 
 add_library(acs_ground_bus STATIC src/app.cpp src/bus.cpp)
 add_library(acs::ground_bus ALIAS acs_ground_bus)

@@ -26,7 +26,8 @@ add_executable(fuzz_ground_command fuzz_ground_command.cpp
   ${PROJECT_SOURCE_DIR}/interfaces/ground/src/command.cpp)
 target_include_directories(fuzz_ground_command PRIVATE
   ${PROJECT_SOURCE_DIR}/interfaces/ground/include)
-target_link_libraries(fuzz_ground_command PRIVATE acs::fsw nlohmann_json::nlohmann_json)
+target_link_libraries(fuzz_ground_command PRIVATE acs::fsw acs::dictionary_text
+                                                  nlohmann_json::nlohmann_json)
 target_compile_options(fuzz_ground_command PRIVATE -Wall -Wextra -Wpedantic -Werror)
 target_link_options(fuzz_ground_command PRIVATE -fsanitize=fuzzer)
 add_test(NAME fuzz_ground_command_smoke

@@ -1,6 +1,10 @@
 #include "acs/link/payloads.hpp"
 
+#include <array>
 #include <cstring>
+#include <type_traits>
+
+#include "acs/message_table.hpp"
 
 namespace acs::link {
 
@@ -80,99 +84,64 @@ void Reader::count(std::size_t& n, std::size_t max) {
   n = ok_ ? n : 0;
 }
 
-template <class Io>
-void fields(Io& io, StateIn& m) {
-  io.u32(m.run);
-  io.u64(m.step);
-  io.f64(m.t_s);
-  io.quat(m.q_NB);
-  io.vec3(m.omega_BN_B);
-}
+namespace {
 
-template <class Io>
-void fields(Io& io, ImuSample& m) {
-  io.u32(m.run);
-  io.u64(m.step);
-  io.f64(m.t_s);
-  io.i32(m.oga_cnt);
-  io.i32(m.iga_cnt);
-  io.i32(m.mga_cnt);
-  io.flag(m.valid);
-}
+// The last enumerator of each enumeration a message carries: a larger octet is refused.
+constexpr Mode lastOf(Mode /*type*/) { return Mode::Safe; }
+constexpr CommandStatus lastOf(CommandStatus /*type*/) { return CommandStatus::Duplicate; }
+constexpr Severity lastOf(Severity /*type*/) { return Severity::Fatal; }
 
-template <class Io>
-void fields(Io& io, TargetIn& m) {
-  io.u32(m.seq);
-  io.quat(m.q_ND);
-  io.vec3(m.omega_DN_D);
-  io.vec3(m.omega_dot_DN_D);
-}
+template <class T>
+struct IsArray : std::false_type {};
+template <class T, std::size_t N>
+struct IsArray<std::array<T, N>> : std::true_type {};
 
-template <class Io>
-void fields(Io& io, TorqueOut& m) {
-  io.u32(m.run);
-  io.u64(m.step);
-  io.vec3(m.torque_B);
-}
-
-template <class Io>
-void fields(Io& io, JetCommand& m) {
-  io.u32(m.run);
-  io.u64(m.step);
-  for (std::uint16_t& ticks : m.on_ticks) {
-    io.u16(ticks);
-  }
-}
-
-template <class Io>
-void fields(Io& io, CommandIn& m) {
-  io.u32(m.seq);
-  io.u16(m.opcode);
-  for (double& a : m.args) {
-    io.f64(a);
-  }
-}
-
-template <class Io>
-void fields(Io& io, CommandResponse& m) {
-  io.u32(m.run);
-  io.u64(m.step);
-  io.u32(m.seq);
-  io.u16(m.opcode);
-  io.enumeration(m.status, CommandStatus::Duplicate);
-  io.u8(m.argument);
-}
-
-template <class Io>
-void fields(Io& io, EventRecord& m) {
-  io.u32(m.run);
-  io.u64(m.step);
-  io.u16(m.id);
-  io.enumeration(m.severity, Severity::Fatal);
-  for (double& v : m.values) {
+//! One field, encoded by its C++ type: integers little-endian, doubles as their bits, enums
+//! and booleans as one checked octet, arrays element by element.
+template <class Io, class T>
+void field(Io& io, T& v) {
+  if constexpr (IsArray<T>::value) {
+    for (auto& element : v) {
+      field(io, element);
+    }
+  } else if constexpr (std::is_enum_v<T>) {
+    io.enumeration(v, lastOf(T{}));
+  } else if constexpr (std::is_same_v<T, bool>) {
+    io.flag(v);
+  } else if constexpr (std::is_same_v<T, double>) {
     io.f64(v);
+  } else if constexpr (std::is_same_v<T, Vec3>) {
+    io.vec3(v);
+  } else if constexpr (std::is_same_v<T, Quat>) {
+    io.quat(v);
+  } else if constexpr (std::is_same_v<T, std::int32_t>) {
+    io.i32(v);
+  } else {
+    static_assert(std::is_unsigned_v<T>, "a field type of acs/message_table.hpp");
+    if constexpr (sizeof(T) == 1) {
+      io.u8(v);
+    } else if constexpr (sizeof(T) == 2) {
+      io.u16(v);
+    } else if constexpr (sizeof(T) == 4) {
+      io.u32(v);
+    } else {
+      io.u64(v);
+    }
   }
 }
 
-template <class Io>
-void fields(Io& io, Telemetry& m) {
-  io.u32(m.run);
-  io.u64(m.step);
-  io.enumeration(m.mode, Mode::Safe);
-  io.u32(m.faults);
-  io.vec3(m.attitude_error);
-  io.vec3(m.rate_error);
-  io.f64(m.error_angle);
-  io.vec3(m.torque_B);
-  io.u32(m.rejected_states);
-  io.u32(m.rejected_targets);
-  io.u32(m.stale_steps);
-  io.vec3(m.omega_est_B);
-  io.u16(m.jets_on);
-  io.u32(m.jet_firings);
-  io.u32(m.commands_accepted);
-  io.u32(m.commands_rejected);
-}
+}  // namespace
+
+// Each message's payload: its declared fields in wire order (acs/message_table.hpp).
+#define ACS_LINK_FIELD(name, ...) field(io, m.name);
+#define ACS_LINK_MESSAGE(fsw, idl, rows, about) \
+  template <class Io>                           \
+  void fields(Io& io, fsw& m) {                 \
+    rows(ACS_LINK_FIELD, ACS_DICTIONARY_SKIP)   \
+  }
+ACS_MESSAGES(ACS_LINK_MESSAGE)
+#undef ACS_LINK_MESSAGE
+#undef ACS_LINK_FIELD
 
 template <class Io>
 void fields(Io& io, ComponentConfig& m) {
