@@ -193,7 +193,7 @@ constexpr std::size_t kJetCommandBytes = 4 + 8 + 2 * rcs::kJets;
 constexpr std::size_t kCommandInBytes = 4 + 2 + 8 * kCommandArgs;
 constexpr std::size_t kResponseBytes = 4 + 8 + 4 + 2 + 1 + 1;
 constexpr std::size_t kEventBytes = 4 + 8 + 2 + 1 + 8 * kEventValues;
-constexpr std::size_t kTelemetryBytes = 4 + 8 + 1 + 4 + 3 * 24 + 8 + 3 * 4 + 24 + 2 + 3 * 4;
+constexpr std::size_t kTelemetryBytes = 4 + 8 + 1 + 4 + 3 * 24 + 8 + 3 * 4 + 24 + 2 + 3 * 4 + 1;
 //! A step answer without responses or events: the steady state of a run.
 constexpr std::size_t stepAnswerBytes(std::size_t command_bytes, std::size_t responses,
                                       std::size_t events) {
