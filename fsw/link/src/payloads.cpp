@@ -91,16 +91,11 @@ constexpr Mode lastOf(Mode /*type*/) { return Mode::Safe; }
 constexpr CommandStatus lastOf(CommandStatus /*type*/) { return CommandStatus::Duplicate; }
 constexpr Severity lastOf(Severity /*type*/) { return Severity::Fatal; }
 
-template <class T>
-struct IsArray : std::false_type {};
-template <class T, std::size_t N>
-struct IsArray<std::array<T, N>> : std::true_type {};
-
 //! One field, encoded by its C++ type: integers little-endian, doubles as their bits, enums
 //! and booleans as one checked octet, arrays element by element.
 template <class Io, class T>
 void field(Io& io, T& v) {
-  if constexpr (IsArray<T>::value) {
+  if constexpr (detail::IsArray<T>::value) {
     for (auto& element : v) {
       field(io, element);
     }

@@ -4,12 +4,15 @@
 #pragma once
 
 #include <algorithm>
+#include <array>
 #include <cstddef>
 #include <cstdint>
+#include <type_traits>
 
 #include "acs/component.hpp"
 #include "acs/events.hpp"
 #include "acs/link/frame.hpp"
+#include "acs/message_table.hpp"
 #include "acs/messages.hpp"
 
 namespace acs::link {
@@ -184,16 +187,56 @@ void get(Reader& r, Message& m) {
   fields(r, m);
 }
 
-//! Encoded sizes [bytes] (fsw/README.md, "The serial link").
-constexpr std::size_t kStateInBytes = 4 + 8 + 8 + 4 * 8 + 3 * 8;
-constexpr std::size_t kImuSampleBytes = 4 + 8 + 8 + 3 * 4 + 1;
-constexpr std::size_t kTargetInBytes = 4 + 4 * 8 + 2 * 3 * 8;
-constexpr std::size_t kTorqueOutBytes = 4 + 8 + 3 * 8;
-constexpr std::size_t kJetCommandBytes = 4 + 8 + 2 * rcs::kJets;
-constexpr std::size_t kCommandInBytes = 4 + 2 + 8 * kCommandArgs;
-constexpr std::size_t kResponseBytes = 4 + 8 + 4 + 2 + 1 + 1;
-constexpr std::size_t kEventBytes = 4 + 8 + 2 + 1 + 8 * kEventValues;
-constexpr std::size_t kTelemetryBytes = 4 + 8 + 1 + 4 + 3 * 24 + 8 + 3 * 4 + 24 + 2 + 3 * 4 + 1;
+namespace detail {
+
+template <class T>
+struct IsArray : std::false_type {};
+template <class T, std::size_t N>
+struct IsArray<std::array<T, N>> : std::true_type {};
+
+//! The encoded size [bytes] of a field of C++ type T, as fields() encodes it.
+template <class T>
+constexpr std::size_t encodedBytes() {
+  if constexpr (IsArray<T>::value) {
+    return std::tuple_size<T>::value * encodedBytes<typename T::value_type>();
+  } else if constexpr (std::is_same_v<T, Vec3>) {
+    return 3 * sizeof(double);
+  } else if constexpr (std::is_same_v<T, Quat>) {
+    return 4 * sizeof(double);
+  } else if constexpr (std::is_enum_v<T> || std::is_same_v<T, bool>) {
+    return 1;
+  } else {
+    return sizeof(T);
+  }
+}
+
+template <class Message>
+struct Tag {};
+
+// Each message's encoded size, summed over its declared fields (acs/message_table.hpp).
+#define ACS_LINK_BYTES(name, type, ...) +encodedBytes<type>()
+#define ACS_LINK_MESSAGE_BYTES(fsw, idl, rows, about)    \
+  constexpr std::size_t encodedBytesOf(Tag<fsw> /*m*/) { \
+    return 0 rows(ACS_LINK_BYTES, ACS_DICTIONARY_SKIP);  \
+  }
+ACS_MESSAGES(ACS_LINK_MESSAGE_BYTES)
+#undef ACS_LINK_MESSAGE_BYTES
+#undef ACS_LINK_BYTES
+
+}  // namespace detail
+
+//! Encoded sizes [bytes] (fsw/README.md, "The serial link"), from the declared fields.
+template <class Message>
+constexpr std::size_t kBytes = detail::encodedBytesOf(detail::Tag<Message>{});
+constexpr std::size_t kStateInBytes = kBytes<StateIn>;
+constexpr std::size_t kImuSampleBytes = kBytes<ImuSample>;
+constexpr std::size_t kTargetInBytes = kBytes<TargetIn>;
+constexpr std::size_t kTorqueOutBytes = kBytes<TorqueOut>;
+constexpr std::size_t kJetCommandBytes = kBytes<JetCommand>;
+constexpr std::size_t kCommandInBytes = kBytes<CommandIn>;
+constexpr std::size_t kResponseBytes = kBytes<CommandResponse>;
+constexpr std::size_t kEventBytes = kBytes<EventRecord>;
+constexpr std::size_t kTelemetryBytes = kBytes<Telemetry>;
 //! A step answer without responses or events: the steady state of a run.
 constexpr std::size_t stepAnswerBytes(std::size_t command_bytes, std::size_t responses,
                                       std::size_t events) {
