@@ -80,7 +80,7 @@ kill_qemu() {
   qemu=$(pgrep -P "$sil" qemu-system-arm)
   [ -n "$qemu" ] || fail "no QEMU under tools/sil: $(cat "$tmp/run.log")"
   kill -KILL "$qemu"
-  wait_for "$sil" 20
+  wait_for "$sil" 60
   [ "$rc" = "$ACS_EXIT_STALLED" ] || fail "tools/sil exited $rc after QEMU was killed, not 4: $(tail "$tmp/run.log")"
   grep -q "acs-agent: the target closed the link" "$tmp/run.log" ||
     fail "the agent did not say the link closed: $(tail "$tmp/run.log")"
@@ -115,10 +115,12 @@ s.connect(sys.argv[1])
 s.sendall(b"system_reset\n")
 s.recv(4096)
 PY
-  wait_for "$plant_pid" 20
-  [ "$rc" = "$ACS_EXIT_STALLED" ] || fail "the plant exited $rc after the target reset, not 4"
-  wait_for "$agent_pid" 20
-  [ "$rc" = "$ACS_EXIT_STALLED" ] || fail "the agent exited $rc after the target reset, not 4"
+  # Bounds, not delays: on a loaded machine the agent's resends and the plant's own waits
+  # (2 s per answer) stretch well past their idle figures.
+  wait_for "$plant_pid" 60
+  [ "$rc" = "$ACS_EXIT_STALLED" ] || fail "the plant exited $rc after the target reset, not 4: $(tail -3 "$tmp/plant.err"); agent: $(tail -3 "$tmp/agent.err")"
+  wait_for "$agent_pid" 60
+  [ "$rc" = "$ACS_EXIT_STALLED" ] || fail "the agent exited $rc after the target reset, not 4: $(tail -3 "$tmp/agent.err")"
   grep -q "acs-agent: the target reset (it said Hello)" "$tmp/agent.err" ||
     fail "the agent did not say the target reset: $(tail -3 "$tmp/agent.err")"
   [ -z "$(find "$tmp/reset" -name '*.csv' 2>/dev/null)" ] || fail "a CSV was written for the reset run"
