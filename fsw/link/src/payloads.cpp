@@ -129,11 +129,13 @@ void field(Io& io, T& v) {
 
 // Each message's payload: its declared fields in wire order (acs/message_table.hpp).
 #define ACS_LINK_FIELD(name, ...) field(io, m.name);
+// NOLINTBEGIN(bugprone-macro-parentheses): a type name in a declaration, by design
 #define ACS_LINK_MESSAGE(fsw, idl, rows, about) \
   template <class Io>                           \
   void fields(Io& io, fsw& m) {                 \
     rows(ACS_LINK_FIELD, ACS_DICTIONARY_SKIP)   \
   }
+// NOLINTEND(bugprone-macro-parentheses)
 ACS_MESSAGES(ACS_LINK_MESSAGE)
 #undef ACS_LINK_MESSAGE
 #undef ACS_LINK_FIELD

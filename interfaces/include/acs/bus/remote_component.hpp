@@ -17,7 +17,10 @@ class RemoteComponent {
   using Command = typename Vehicle::Command;
   using Out = StepOut<Command>;
 
+  RemoteComponent() = default;
   virtual ~RemoteComponent() = default;
+  RemoteComponent(const RemoteComponent&) = delete;
+  RemoteComponent& operator=(const RemoteComponent&) = delete;
   virtual Status configure(const ComponentConfig& config) = 0;
   virtual Out step(const Sample* sample, const TargetIn* target, const CommandIn* commands,
                    std::size_t command_count) = 0;

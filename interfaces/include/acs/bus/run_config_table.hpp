@@ -1,9 +1,8 @@
 // The fields of the plant's run handshake (acs/run_config, acs/run_status and acs/run_end),
-// declared once
-// (ICD.md, "Run configuration: fields"): one row per wire field, in wire order, naming the
-// member of bus::RunConfig, bus::RunStatus or bus::RunEnd it carries. The IDL type follows from that
-// member's C++ type (an enum: octet); the IDL, the wire mapping, the digest and the ICD's
-// tables are expanded from these rows, as the flight's messages are from
+// declared once (ICD.md, "Run configuration: fields"): one row per wire field, in wire order,
+// naming the member of bus::RunConfig, bus::RunStatus or bus::RunEnd it carries. The IDL type
+// follows from that member's C++ type (an enum: octet); the IDL, the wire mapping, the digest
+// and the ICD's tables are expanded from these rows, as the flight's messages are from
 // acs/message_table.hpp.
 //
 //   rows(R)  R(wire field, member, unit, meaning)
