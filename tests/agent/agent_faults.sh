@@ -127,6 +127,17 @@ PY
   echo "reset: the agent saw the Hello and both exited 4, no CSV"
 }
 
+# on_bus PID: waits (at most 60 s) until PID has its DDS participant, seen as its UDP sockets
+# (the agent makes its participant only after the target's Hello, which QEMU may take long for).
+on_bus() {
+  for _ in $(seq 600); do
+    ss -Hunap 2>/dev/null | grep -q "pid=$1," && return 0
+    kill -0 "$1" 2>/dev/null || fail "process $1 ended before it joined the bus"
+    sleep 0.1
+  done
+  fail "process $1 never joined the bus"
+}
+
 second_fsw() {
   local sock=$tmp/uart.sock
   start qemu qemu-system-arm -machine mps2-an500 -nographic -monitor none \
@@ -134,7 +145,9 @@ second_fsw() {
     -kernel "$ACS_TARGET_IMAGE"
   start agent "$bin/acs-agent" --vehicle csm --domain "$domain" --uart "unix:$sock"
   start fsw "$bin/acs-fsw" --vehicle csm --domain "$domain"
-  sleep 1
+  on_bus "$agent_pid"
+  on_bus "$fsw_pid"
+  sleep 2  # the two FSWs' discovery of each other, on loopback
   start plant "$bin/acs-plant" --vehicle csm --domain "$domain" --trials 4 --error manifold \
     --out "$tmp/second"
   wait_for "$plant_pid" 30
