@@ -151,8 +151,8 @@ void JetSelector::fire(int k, std::int32_t ticks, OnTicks& on_ticks) const {
   if (ticks == 0) {
     return;
   }
-  const auto enabled = [this](int jet) { return ((enabled_ >> jet) & 1U) != 0U; };
-  const auto whole = [&](const Couple& c) { return enabled(c.jet_a) && enabled(c.jet_b); };
+  const auto usable = [this](int jet) { return ((enabled_ >> jet) & 1U) != 0U; };
+  const auto whole = [&](const Couple& c) { return usable(c.jet_a) && usable(c.jet_b); };
   const AxisCouples& axis = couples_[static_cast<std::size_t>(k)];
   Couple couple = ticks > 0 ? axis.plus : axis.minus;
   if (!whole(couple) && k == 0) {
@@ -169,7 +169,7 @@ void JetSelector::fire(int k, std::int32_t ticks, OnTicks& on_ticks) const {
   }
   const auto alone = static_cast<std::uint16_t>(std::min<int>(2 * on, rcs::kTicksPerPeriod));
   for (const int jet : {couple.jet_a, couple.jet_b}) {
-    if (enabled(jet)) {
+    if (usable(jet)) {
       on_ticks[static_cast<std::size_t>(jet)] = alone;
     }
   }
