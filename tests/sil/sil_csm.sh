@@ -7,19 +7,10 @@
 # A bad --vehicle is refused in one line (exit 2); an FSW and a plant of different vehicles
 # never meet: the plant says so within its discovery wait, no hang.
 source "$(dirname "$0")/common.sh"
-compare() {
-  local name=$1
-  shift
-  "$bin/acs-trials" --vehicle csm --trials 4,5 "$@" --out "$tmp/$name-direct" >/dev/null
-  rm "$tmp/$name-direct/rate_estimator.csv"
-  tools/sil --domain "$domain" --vehicle csm --trials 4,5 "$@" --out "$tmp/$name-sil" \
-    >"$tmp/$name-sil.log" || fail "tools/sil --vehicle csm $* failed: $(cat "$tmp/$name-sil.log")"
-  diff -r "$tmp/$name-direct" "$tmp/$name-sil" >/dev/null || fail "$name: csm SIL differs from direct"
-  [ "$(find "$tmp/$name-sil" -name '*.csv' | wc -l)" -eq 5 ] || fail "$name: not 4 trials and a summary"
-  echo "$name: $(find "$tmp/$name-sil" -name '*.csv' | wc -l) files byte-identical"
-}
-compare platform-N
-compare realigned --platform-euler-deg -40,10,26
+csm_matches_direct host platform-N
+echo "platform-N: 5 files byte-identical"
+csm_matches_direct host realigned --platform-euler-deg -40,10,26
+echo "realigned: 5 files byte-identical"
 
 for cmd in "$bin/acs-fsw" "$bin/acs-plant" tools/sil tools/study; do
   set +e
