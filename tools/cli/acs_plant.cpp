@@ -7,7 +7,10 @@
 #include <sstream>
 #include <type_traits>
 
+#include <fastdds/dds/publisher/DataWriter.hpp>
+
 #include "acs/bus/dds_link.hpp"
+#include "acs/bus/wire.hpp"
 #include "acs/sim/csm_plant.hpp"
 #include "acs/sim/ideal_plant.hpp"
 #include "bus_options.hpp"
@@ -58,7 +61,8 @@ std::optional<int> parse(int argc, char** argv, Options& o) {
       ->capture_default_str();
   CLI::Option* free = tools::addFlag(
       app, "--free-flight", o.free_flight,
-      "With --mode realtime: fly from rest at the identity until SIGINT/SIGTERM, no trial "
+      "With --mode realtime: fly from rest at the platform's zero (the identity for the ideal "
+      "vehicle) until SIGINT/SIGTERM, no trial "
       "and no target from here (ground commands the FSW)");
   free->excludes(trials)->excludes("--target-euler-deg")->excludes("--repeat")->excludes("--out");
   CLI::Option* budget =
@@ -81,9 +85,6 @@ std::optional<int> parse(int argc, char** argv, Options& o) {
   }
   if (budget->count() > 0 && o.bus.mode != bus::RunMode::RealTime) {
     return tools::usageError(app, "--late-budget needs --mode realtime");
-  }
-  if (o.free_flight && o.controller.vehicle == tools::VehicleChoice::Csm) {
-    return tools::usageError(app, "--free-flight flies the ideal vehicle only, not --vehicle csm");
   }
   if (const std::string e = o.trials.timingError(); !e.empty()) {
     return tools::usageError(app, e);
@@ -264,20 +265,45 @@ tools::TrialListResult runTrials(const Options& o, bus::DdsLinkOf<Vehicle>& link
 }
 
 // Free flight has no target from the plant: ground commands the FSW itself.
+template <class Vehicle>
 struct FreeFlightLink {
-  tools::StoppableLink<bus::RealTimeLink>& link;
+  tools::StoppableLink<bus::RealTimeLinkOf<Vehicle>>& link;
   bool command(const TargetIn&) const { return true; }
   bool send(const CommandIn& c) { return link.send(c); }
-  bool exchange(const StateIn& s, TorqueOut& c) { return link.exchange(s, c); }
+  template <class Sample, class Command>
+  bool exchange(const Sample& s, Command& c) {
+    return link.exchange(s, c);
+  }
 };
 
-// Free flight: from rest at the identity, in real time, until a stop signal.
-int flyFree(const Options& o, bus::DdsLink& link) {
-  bus::RealTimeLink realtime(link, o.trials.rate_hz);
+// The csm's sample is the IMU's counts: its true state goes to the ground on acs/state, the
+// ideal vehicle's sample is its state already.
+class TruthWriter {
+ public:
+  TruthWriter(bus::Participant& participant, bool csm)
+      : writer_(csm ? participant.writer(bus::TopicId::State) : nullptr) {}
+  void write(const StateIn& truth) {
+    if (writer_ != nullptr) {
+      bus::wire::AttitudeState w = bus::toWire(truth);
+      writer_->write(&w);
+    }
+  }
+
+ private:
+  eprosima::fastdds::dds::DataWriter* writer_;
+};
+
+// Free flight: from rest at the platform's zero, in real time, until a stop signal.
+template <class Vehicle, class Plant>
+int flyFree(const Options& o, bus::Participant& participant, bus::DdsLinkOf<Vehicle>& link) {
+  bus::RealTimeLinkOf<Vehicle> realtime(link, o.trials.rate_hz);
   realtime.start();
-  tools::StoppableLink<bus::RealTimeLink> stoppable(realtime);
-  FreeFlightLink free{stoppable};
-  sim::IdealPlant plant;
+  tools::StoppableLink<bus::RealTimeLinkOf<Vehicle>> stoppable(realtime);
+  FreeFlightLink<Vehicle> free{stoppable};
+  const Quat q_NP = fromEuler321(o.controller.platform_321);
+  Plant plant = sim::trialPlant<Plant>(o.controller.platform_321, o.trials.failures,
+                                       sim::RigidBodyState{q_NP, Vec3::Zero()});
+  TruthWriter truth(participant, std::is_same_v<Vehicle, CsmVehicle>);
   const sim::Timing endless{o.trials.rate_hz, 1e12 / o.trials.rate_hz};
   bus::RunConfig config = runConfig(o, endless, true);
   config.run = std::random_device{}() & 0x7fffffffU;
@@ -287,7 +313,10 @@ int flyFree(const Options& o, bus::DdsLink& link) {
   }
   const auto start = Clock::now();
   const sim::LoopOutcome outcome = sim::runClosedLoop(
-      free, plant, config.run, TargetIn{}, endless, [](const StateIn&, const TorqueOut&) {},
+      free, plant, config.run, TargetIn{}, endless,
+      [&](const typename Plant::Sample& sample, const typename Plant::Command&) {
+        truth.write(sim::truthOf(plant.body().state(), sample));
+      },
       o.trials.script);
   if (!outcome.diverged) {
     link.endService();  // a stop signal is a free flight's end: its run completed
@@ -303,7 +332,7 @@ int flyFree(const Options& o, bus::DdsLink& link) {
   return outcome.diverged ? tools::exit_code::kDiverged : tools::exit_code::kOk;
 }
 
-// Finds the FSW of the vehicle, then flies the trials (or, ideal only, free).
+// Finds the FSW of the vehicle, then flies the trials or free.
 template <class Vehicle, class Plant>
 int fly(const Options& options) {
   bus::Participant participant(tools::busOptions(options.bus, "acs-plant"));
@@ -314,10 +343,8 @@ int fly(const Options& options) {
   }
   std::printf("acs-plant: domain %u, FSW found in %.3f s (discovery)\n", options.bus.domain,
               link.discoverySeconds());
-  if constexpr (std::is_same_v<Vehicle, IdealVehicle>) {
-    if (options.free_flight) {
-      return flyFree(options, link);
-    }
+  if (options.free_flight) {
+    return flyFree<Vehicle, Plant>(options, participant, link);
   }
   const tools::TrialListResult r = runTrials<Vehicle, Plant>(options, link);
   const int rc = tools::reportTrialList("acs-plant", r);

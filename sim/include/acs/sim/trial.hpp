@@ -23,17 +23,21 @@ struct TrialResult {
 inline std::optional<CsmMetrics> csmMetricsOf(const IdealPlant&) { return std::nullopt; }
 inline std::optional<CsmMetrics> csmMetricsOf(const CsmPlant& plant) { return plant.metrics(); }
 
-//! The plant vehicle of a study trial: the full inertia, at rest at the identity; the CSM's
-//! IMU aligned to platform_321 and its failed jets (the ideal vehicle has neither).
+//! The plant vehicle of a study trial: the full inertia, from `initial` (at rest at the
+//! identity); the CSM's IMU aligned to platform_321 and its failed jets (the ideal vehicle has
+//! neither).
 template <class Plant>
-Plant trialPlant(const Euler321& platform_321, const JetFailures& failures = {});
+Plant trialPlant(const Euler321& platform_321, const JetFailures& failures = {},
+                 const RigidBodyState& initial = {});
 template <>
-inline IdealPlant trialPlant<IdealPlant>(const Euler321&, const JetFailures&) {
-  return IdealPlant(inertiaFull());
+inline IdealPlant trialPlant<IdealPlant>(const Euler321&, const JetFailures&,
+                                         const RigidBodyState& initial) {
+  return IdealPlant(inertiaFull(), initial);
 }
 template <>
-inline CsmPlant trialPlant<CsmPlant>(const Euler321& platform_321, const JetFailures& failures) {
-  return CsmPlant(inertiaFull(), RigidBodyState{}, platform_321, rcs::nominalJets(), failures);
+inline CsmPlant trialPlant<CsmPlant>(const Euler321& platform_321, const JetFailures& failures,
+                                     const RigidBodyState& initial) {
+  return CsmPlant(inertiaFull(), initial, platform_321, rcs::nominalJets(), failures);
 }
 
 //! A probe that looks at nothing.
