@@ -99,6 +99,10 @@ void GroundBus::drain(dds::DataReader* reader) {
     drainAs<wire::AttitudeState>(reader, TopicId::State);
   } else if (is(TopicId::Torque)) {
     drainAs<wire::TorqueCommand>(reader, TopicId::Torque);
+  } else if (is(TopicId::Imu)) {
+    drainAs<wire::ImuCounts>(reader, TopicId::Imu);
+  } else if (is(TopicId::Jets)) {
+    drainAs<wire::JetOnTimes>(reader, TopicId::Jets);
   } else if (is(TopicId::Target)) {
     drainAs<wire::AttitudeTarget>(reader, TopicId::Target);
   } else if (is(TopicId::Telemetry)) {

@@ -9,6 +9,8 @@
 #include <vector>
 
 #include "acs/dictionary.hpp"
+#include "acs/imu_attitude.hpp"
+#include "acs/rcs.hpp"
 #include "acs/so3.hpp"
 #include "acs/units.hpp"
 
@@ -41,8 +43,8 @@ json valueJson(const T& value) {
 }
 
 // Each message with the IDL's field names: one member per row of acs/message_table.hpp. The
-// ground's messages: the ideal vehicle's pair and the operations (the csm pair is not recorded).
-#define ACS_JSON_MESSAGES(M) ACS_MESSAGES_IDEAL(M) ACS_MESSAGES_GROUND(M)
+// ground's messages: both vehicles' pairs and the operations.
+#define ACS_JSON_MESSAGES(M) ACS_MESSAGES_IDEAL(M) ACS_MESSAGES_CSM(M) ACS_MESSAGES_GROUND(M)
 template <class Message>
 json formOf(const Message& m);
 #define ACS_JSON_FIELD(field, ...) {#field, valueJson(m.field)},
@@ -59,6 +61,8 @@ ACS_JSON_MESSAGES(ACS_JSON_MESSAGE)
 
 json toJson(const StateIn& s) { return formOf(s); }
 json toJson(const TorqueOut& t) { return formOf(t); }
+json toJson(const ImuSample& s) { return formOf(s); }
+json toJson(const JetCommand& j) { return formOf(j); }
 json toJson(const TargetIn& t) { return formOf(t); }
 json toJson(const Telemetry& t) { return formOf(t); }
 json toJson(const CommandIn& c) { return formOf(c); }
@@ -69,7 +73,7 @@ json toJson(const EventRecord& e) { return formOf(e); }
 
 namespace {
 
-enum class Kind { Integer, Number, Quaternion, Vector3, Numbers };
+enum class Kind { Boolean, Integer, SignedInteger, Number, Quaternion, Vector3, Numbers };
 
 struct Field {
   const char* name;
@@ -87,7 +91,7 @@ template <class T>
 Field fieldOf(const char* name, const char* unit, const char* meaning) {
   std::string description = *unit == '\0' ? meaning : std::string("[") + unit + "] " + meaning;
   if constexpr (IsArray<T>::value) {
-    static_assert(std::is_same_v<typename T::value_type, double>, "an array of doubles");
+    static_assert(std::is_arithmetic_v<typename T::value_type>, "an array of numbers");
     return {name, Kind::Numbers, std::tuple_size_v<T>, description};
   } else if constexpr (std::is_same_v<T, Vec3>) {
     return {name, Kind::Vector3, 0, description};
@@ -95,6 +99,10 @@ Field fieldOf(const char* name, const char* unit, const char* meaning) {
     return {name, Kind::Quaternion, 0, description};
   } else if constexpr (std::is_floating_point_v<T>) {
     return {name, Kind::Number, 0, description};
+  } else if constexpr (std::is_same_v<T, bool>) {
+    return {name, Kind::Boolean, 0, description};
+  } else if constexpr (std::is_signed_v<T>) {
+    return {name, Kind::SignedInteger, 0, description};
   } else {
     return {name, Kind::Integer, 0, description};
   }
@@ -132,8 +140,14 @@ json objectSchema(std::initializer_list<const char*> names) {
 json fieldSchema(const Field& f) {
   json s;
   switch (f.kind) {
+    case Kind::Boolean:
+      s = {{"type", "boolean"}};
+      break;
     case Kind::Integer:
       s = {{"type", "integer"}, {"minimum", 0}};
+      break;
+    case Kind::SignedInteger:
+      s = {{"type", "integer"}};
       break;
     case Kind::Number:
       s = numberSchema();
@@ -188,6 +202,15 @@ std::optional<T> unsignedAt(const json& j, const char* key) {
   if (j.is_object() && j.contains(key) && j[key].is_number_unsigned() &&
       j[key].get<std::uint64_t>() <= std::numeric_limits<T>::max()) {
     return static_cast<T>(j[key].get<std::uint64_t>());
+  }
+  return std::nullopt;
+}
+
+std::optional<std::int32_t> signedAt(const json& j, const char* key) {
+  if (j.is_object() && j.contains(key) && j[key].is_number_integer() &&
+      j[key].get<std::int64_t>() >= std::numeric_limits<std::int32_t>::min() &&
+      j[key].get<std::int64_t>() <= std::numeric_limits<std::int32_t>::max()) {
+    return static_cast<std::int32_t>(j[key].get<std::int64_t>());
   }
   return std::nullopt;
 }
@@ -299,6 +322,33 @@ json statePage(const json& m) {
   return page;
 }
 
+// The IMU as the FDAI shows it: the gimbal angles in degrees and the body's attitude relative
+// to the platform, q_PB, while the platform is aligned.
+json imuPage(const json& m) {
+  json page = json::object();
+  const auto outer = signedAt(m, "oga_cnt");
+  const auto inner = signedAt(m, "iga_cnt");
+  const auto middle = signedAt(m, "mga_cnt");
+  if (!outer || !inner || !middle || !m.contains("valid") || !m["valid"].is_boolean()) {
+    return page;
+  }
+  ImuSample sample;
+  sample.oga_cnt = *outer;
+  sample.iga_cnt = *inner;
+  sample.mga_cnt = *middle;
+  sample.valid = m["valid"].get<bool>();
+  page["imu_valid"] = sample.valid;
+  if (checkImuSample(sample) != ImuStatus::Ok) {
+    return page;
+  }
+  const Gimbal231 g = gimbalAngles(sample);
+  page["gimbal_deg"] = {{"outer", g.outer * kDegPerRad},
+                        {"inner", g.inner * kDegPerRad},
+                        {"middle", g.middle * kDegPerRad}};
+  page["q_PB"] = quat(fromGimbal231(g));
+  return page;
+}
+
 json targetPage(const json& m) {
   const auto q = quatAt(m, "q_ND");
   return q ? json{{"euler321_deg", eulerDeg(*q)}} : json::object();
@@ -311,6 +361,12 @@ json telemetryPage(const json& m) {
   }
   if (const auto mode = unsignedAt<std::uint8_t>(m, "mode")) {
     page["mode_name"] = modeName(*mode);
+  }
+  if (const auto e = vecAt(m, "attitude_error")) {
+    page["attitude_error_deg"] = vec(*e * kDegPerRad);
+  }
+  if (const auto w = vecAt(m, "omega_est_B")) {
+    page["omega_est_deg_s"] = vec(*w * kDegPerRad);
   }
   return page;
 }
@@ -328,6 +384,37 @@ json eventPage(const json& m, const Dictionary& d) {
 }
 
 }  // namespace
+
+json Annotator::jetsPage(const json& m) {
+  json page = json::object();
+  const auto run = unsignedAt<std::uint32_t>(m, "run");
+  if (!run || !m.contains("on_ticks") || !m["on_ticks"].is_array() ||
+      m["on_ticks"].size() != static_cast<std::size_t>(rcs::kJets)) {
+    return page;
+  }
+  if (*run != propellant_run_) {
+    propellant_run_ = *run;
+    propellant_used_kg_ = 0.0;
+  }
+  json lit = json::array();
+  double ticks = 0.0;
+  for (int j = 0; j < rcs::kJets; ++j) {
+    const json& t = m["on_ticks"][static_cast<std::size_t>(j)];
+    const double on = t.is_number() ? t.get<double>() : 0.0;
+    if (on > 0.0) {
+      lit.push_back(std::string(1, rcs::kQuadNames[j / rcs::kJetsPerQuad]) +
+                    std::to_string(j % rcs::kJetsPerQuad + 1));
+    }
+    ticks += on;
+  }
+  // Commanded propellant: the on-times at each jet's mass flow (failed jets not known here).
+  const double period_kg = ticks * rcs::kTick_s * rcs::kMassFlow_kg_s;
+  propellant_used_kg_ += period_kg;
+  page["lit"] = lit;
+  page["propellant_kg"] = period_kg;
+  page["propellant_used_kg"] = propellant_used_kg_;
+  return page;
+}
 
 json Annotator::responsePage(const json& m) const {
   const auto r = responseFromJson(m);
@@ -375,9 +462,13 @@ void Annotator::annotate(TopicId topic, json& m) {
         noteCommand(*c);
       }
       break;
-    case TopicId::Torque:
-    case TopicId::Imu:  // not ground topics (kGroundTopics)
+    case TopicId::Imu:
+      m["page"] = imuPage(m);
+      break;
     case TopicId::Jets:
+      m["page"] = jetsPage(m);
+      break;
+    case TopicId::Torque:
     case TopicId::RunConfig:
     case TopicId::RunStatus:
     case TopicId::RunEnd:

@@ -28,8 +28,8 @@ namespace acs::bus {
   /* a late ground gets the recent events */                                                    \
   T(Event, "acs/event", Event, true, true, 64, true, true)                                      \
   /* the csm vehicle's sample and command: as acs/state and acs/torque */                       \
-  T(Imu, "acs/imu", ImuCounts, true, false, 16, false, false)                                   \
-  T(Jets, "acs/jets", JetOnTimes, true, true, 16, false, false)                                 \
+  T(Imu, "acs/imu", ImuCounts, true, false, 16, true, true)                                     \
+  T(Jets, "acs/jets", JetOnTimes, true, true, 16, true, true)                                   \
   /* a late or restarted FSW gets the run configuration in force */                             \
   T(RunConfig, "acs/run_config", RunConfig, true, true, 1, false, false)                        \
   /* a plant matched again after a pause gets the word on its run */                            \

@@ -30,6 +30,8 @@ using bus::topicName;
 
 nlohmann::json toJson(const StateIn& s);
 nlohmann::json toJson(const TorqueOut& t);
+nlohmann::json toJson(const ImuSample& s);
+nlohmann::json toJson(const JetCommand& j);
 nlohmann::json toJson(const TargetIn& t);
 nlohmann::json toJson(const Telemetry& t);
 nlohmann::json toJson(const CommandIn& c);
@@ -40,7 +42,8 @@ nlohmann::json toJson(const EventRecord& e);
 std::string jsonSchema(TopicId id);
 
 //! Adds the object "page" to messages for the console: Euler angles of q_NB and q_ND in
-//! degrees, the error angle in degrees, mode, status and severity names, a response's
+//! degrees, the error angle in degrees, the IMU's gimbal angles and q_PB, the jets lit and
+//! the propellant they used, mode, status and severity names, a response's
 //! reason and the command it answers. It reads the JSON, so recorded and live messages
 //! get the same fields; a message lacking what a field needs simply lacks that field.
 class Annotator {
@@ -54,11 +57,14 @@ class Annotator {
 
  private:
   nlohmann::json responsePage(const nlohmann::json& message) const;
+  nlohmann::json jetsPage(const nlohmann::json& message);
 
   static constexpr std::size_t kRemembered = 256;
   const Dictionary& dictionary_;
   std::map<std::uint32_t, CommandIn> commands_;
   std::deque<std::uint32_t> order_;
+  std::uint32_t propellant_run_ = 0;  //!< the run whose jets' propellant is summed
+  double propellant_used_kg_ = 0.0;
 };
 
 //! The command or response a JSON message describes, if its fields are all there.
