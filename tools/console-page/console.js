@@ -1,7 +1,8 @@
 // The ground console page: draws what acs-ground streams and sends commands to it. Every
 // number it shows comes ready from the bridge (angles in degrees, names, reasons): the page
 // does no rotation or unit arithmetic of its own except the degree form of an angle the
-// operator types, which it sends with its unit for the bridge to convert.
+// operator types, which it sends with its unit for the bridge to convert, and the drawing's
+// own projections (the FDAI ball and the jets, placed by the quads' angles).
 
 const $ = (id) => document.getElementById(id);
 
@@ -20,8 +21,23 @@ const MAX_LATENCIES = 20000;
 const view = {
   replay: false, latest: null, telemetry: null, commanded: null, t0: null,
   latencies: [], messages: 0, dirty: true,
+  imu: null, jets: null, lit: new Set(), jetsSeenLit: new Set(), mgaLast: null,
 };
 window.acsConsole = view;   // for the tests: latencies, message count, render mode
+view.lastMga = () => view.mgaLast;   // the MGA of the last valid IMU sample [deg]
+
+// The csm's jets A1 … D4 (fsw/README.md, "The CSM vehicle: jets"): quads at these angles about
+// +x from +y toward +z, 2.05 m out; jets 1/2 push along +x/-x, 3/4 along ± the tangent.
+const QUAD_DEG = { A: 97.25, B: 7.25, C: 277.25, D: 187.25 };
+const JETS = Object.entries(QUAD_DEG).flatMap(([quad, deg]) => {
+  const a = (deg * Math.PI) / 180;
+  const radial = [0, Math.cos(a), Math.sin(a)];
+  const tangent = [0, -Math.sin(a), Math.cos(a)];
+  const at = radial.map((v) => 2.05 * v);
+  const neg = (v) => v.map((x) => -x);
+  return [[1, [-1, 0, 0]], [2, [1, 0, 0]], [3, neg(tangent)], [4, tangent]]
+    .map(([n, exhaust]) => ({ name: `${quad}${n}`, at, exhaust }));
+});
 
 // ---- The attitude view: three.js when WebGL works, else a 2D drawing ----------------------
 
@@ -57,11 +73,28 @@ function makeScene(canvas) {
   bell.rotation.z = -Math.PI / 2;
   bell.position.x = -6.5;
   csm.add(sm, cm, bell, new THREE.AxesHelper(5));
+  // The 16 jets: a nozzle each at its quad, its plume shown while it fires.
+  const plumes = {};
+  JETS.forEach((jet) => {
+    const nozzle = new THREE.Mesh(new THREE.SphereGeometry(0.18, 8, 8),
+      new THREE.MeshStandardMaterial({ color: 0x555a60 }));
+    nozzle.position.set(...jet.at);
+    const plume = new THREE.Mesh(new THREE.ConeGeometry(0.3, 1.6, 12),
+      new THREE.MeshBasicMaterial({ color: 0xff8c1a, transparent: true, opacity: 0.85 }));
+    // ConeGeometry points along +y: turn it to point along the exhaust.
+    plume.quaternion.setFromUnitVectors(new THREE.Vector3(0, -1, 0),
+      new THREE.Vector3(...jet.exhaust));
+    plume.position.set(...jet.at.map((v, i) => v + 0.8 * jet.exhaust[i]));
+    plume.visible = false;
+    csm.add(nozzle, plume);
+    plumes[jet.name] = plume;
+  });
   scene.add(csm);
   return {
     mode: 'webgl',
-    draw(q) {
+    draw(q, lit) {
       csm.quaternion.set(q.x, q.y, q.z, q.w);
+      Object.entries(plumes).forEach(([name, plume]) => { plume.visible = lit.has(name); });
       renderer.render(scene, camera);
     },
   };
@@ -74,7 +107,7 @@ function makeFlat(canvas) {
   const s = Math.min(w, h) / 2.6;
   return {
     mode: '2d',
-    draw(q) {
+    draw(q, lit) {
       g.fillStyle = '#10141a';
       g.fillRect(0, 0, w, h);
       if (THREE === null) {
@@ -101,8 +134,15 @@ function makeFlat(canvas) {
         g.lineTo(...at(axis(v)));
         g.stroke();
       });
+      JETS.forEach((jet) => {
+        const [px, py] = at(new THREE.Vector3(...jet.at).multiplyScalar(0.2).applyQuaternion(quat));
+        g.fillStyle = lit.has(jet.name) ? '#ff8c1a' : '#555a60';
+        g.beginPath();
+        g.arc(px, py, lit.has(jet.name) ? 5 : 3, 0, 2 * Math.PI);
+        g.fill();
+      });
       g.fillStyle = '#ccc';
-      g.fillText('2D view (no WebGL): body axes x red, y green, z blue', 10, 16);
+      g.fillText('2D view (no WebGL): body axes x red, y green, z blue; jets lit orange', 10, 16);
     },
   };
 }
@@ -111,6 +151,222 @@ const canvas = $('view');
 const attitudeView = (THREE !== null && makeScene(canvas)) || makeFlat(canvas);
 view.renderMode = attitudeView.mode;
 $('render-mode').textContent = attitudeView.mode === 'webgl' ? '3D (WebGL)' : '2D fallback';
+
+
+// ---- The FDAI: the body's attitude relative to the platform, q_PB, as a ball -----------------
+// The ball is fixed in the platform frame P; the view is the body's, looking along +x with -z
+// up. Its pole is the platform's y axis: the latitude of the point under the nose is the MGA,
+// the caps beyond 70° amber, beyond 85° red; meridians are the IGA, the rim's pointer the OGA.
+const FDAI_FULL_SCALE = 5;   // [deg] and [deg/s]: the needles' full deflection
+
+function ballTexture() {
+  const c = document.createElement('canvas');
+  c.width = 1024;
+  c.height = 512;
+  const g = c.getContext('2d');
+  const row = (lat) => ((90 - lat) / 180) * c.height;
+  const col = (iga) => (((iga + 180) % 360 + 360) % 360 / 360) * c.width;
+  g.fillStyle = '#d9d4c3';
+  g.fillRect(0, 0, c.width, row(0));
+  g.fillStyle = '#2b2f36';
+  g.fillRect(0, row(0), c.width, c.height - row(0));
+  [[70, 85, '#d99100'], [85, 90, '#d0302a']].forEach(([from, to, color]) => {
+    g.fillStyle = color;
+    g.fillRect(0, row(to), c.width, row(from) - row(to));
+    g.fillRect(0, row(-from), c.width, row(-to) - row(-from));
+  });
+  g.strokeStyle = '#7c8590';
+  g.fillStyle = '#e5e0cf';
+  g.font = 'bold 18px monospace';
+  for (let lat = -80; lat <= 80; lat += 10) {
+    g.lineWidth = lat % 30 === 0 ? 2 : 1;
+    g.beginPath();
+    g.moveTo(0, row(lat));
+    g.lineTo(c.width, row(lat));
+    g.stroke();
+  }
+  for (let iga = -180; iga < 180; iga += 30) {
+    g.lineWidth = 2;
+    g.beginPath();
+    g.moveTo(col(iga), 0);
+    g.lineTo(col(iga), c.height);
+    g.stroke();
+    for (let lat = -60; lat <= 60; lat += 30) {
+      g.fillStyle = lat >= 0 ? '#20242a' : '#e5e0cf';
+      g.fillText(`${lat === 0 ? iga : lat}`, col(iga) + 4, row(lat) - 4);
+    }
+  }
+  return c;
+}
+
+// The overlay both renderers share: the rim's roll scale and pointer, the error and rate
+// needles, and the readings as data attributes for a test.
+function drawFdaiOverlay(canvas, ball) {
+  const g = canvas.getContext('2d');
+  const w = canvas.width;
+  const r = w * 0.4;
+  const cx = w / 2;
+  g.clearRect(0, 0, w, w);
+  g.strokeStyle = '#9aa3ad';
+  g.fillStyle = '#9aa3ad';
+  g.font = '10px monospace';
+  for (let deg = 0; deg < 360; deg += 10) {
+    const a = ((deg - 90) * Math.PI) / 180;
+    const inner = r + (deg % 30 === 0 ? 2 : 6);
+    g.beginPath();
+    g.moveTo(cx + inner * Math.cos(a), cx + inner * Math.sin(a));
+    g.lineTo(cx + (r + 12) * Math.cos(a), cx + (r + 12) * Math.sin(a));
+    g.stroke();
+    if (deg % 90 === 0) {
+      g.fillText(String(deg), cx + (r + 15) * Math.cos(a) - 8, cx + (r + 15) * Math.sin(a) + 4);
+    }
+  }
+  if (ball.gimbal) {
+    const a = ((ball.gimbal.outer - 90) * Math.PI) / 180;
+    g.fillStyle = '#ffd24a';
+    g.beginPath();
+    g.moveTo(cx + r * Math.cos(a), cx + r * Math.sin(a));
+    g.lineTo(cx + (r + 10) * Math.cos(a + 0.05), cx + (r + 10) * Math.sin(a + 0.05));
+    g.lineTo(cx + (r + 10) * Math.cos(a - 0.05), cx + (r + 10) * Math.sin(a - 0.05));
+    g.fill();
+  }
+  const clamp = (x) => Math.max(-1, Math.min(1, (x || 0) / FDAI_FULL_SCALE));
+  const e = ball.error || {};
+  const rate = ball.rate || {};
+  g.lineWidth = 3;
+  g.strokeStyle = '#ffd24a';
+  // Error needles: yaw moves the vertical needle, pitch the horizontal one, roll the top one.
+  g.beginPath();
+  g.moveTo(cx + clamp(e.z) * r * 0.8, cx - r * 0.8);
+  g.lineTo(cx + clamp(e.z) * r * 0.8, cx + r * 0.8);
+  g.moveTo(cx - r * 0.8, cx + clamp(e.y) * r * 0.8);
+  g.lineTo(cx + r * 0.8, cx + clamp(e.y) * r * 0.8);
+  g.moveTo(cx + clamp(e.x) * r * 0.5, cx - r - 2);
+  g.lineTo(cx + clamp(e.x) * r * 0.5, cx - r + 22);
+  g.stroke();
+  // Rate needles: triangles on the bottom (yaw), right (pitch) and top (roll) scales.
+  g.fillStyle = '#f8f8f8';
+  const tri = (x, y, dx, dy) => {
+    g.beginPath();
+    g.moveTo(x, y);
+    g.lineTo(x + dx - dy, y + dy - dx);
+    g.lineTo(x + dx + dy, y + dy + dx);
+    g.fill();
+  };
+  tri(cx + clamp(rate.z) * r, w - 4, 0, -8);
+  tri(w - 4, cx + clamp(rate.y) * r, -8, 0);
+  tri(cx + clamp(rate.x) * r, 4, 0, 8);
+  g.fillStyle = '#ccc';
+  g.fillText(`needles ±${FDAI_FULL_SCALE}° · ±${FDAI_FULL_SCALE}°/s`, 4, w - 4);
+}
+
+function makeFdaiScene(canvas) {
+  let renderer;
+  try {
+    renderer = new THREE.WebGLRenderer({ canvas, antialias: true });
+  } catch {
+    return null;
+  }
+  renderer.setSize(canvas.width, canvas.height, false);
+  const scene = new THREE.Scene();
+  scene.background = new THREE.Color(0x10141a);
+  const camera = new THREE.OrthographicCamera(-1.25, 1.25, 1.25, -1.25, 0.1, 10);
+  camera.up.set(0, 0, -1);
+  camera.position.set(4, 0, 0);
+  camera.lookAt(0, 0, 0);
+  const ball = new THREE.Mesh(new THREE.SphereGeometry(1, 64, 32),
+    new THREE.MeshBasicMaterial({ map: new THREE.CanvasTexture(ballTexture()) }));
+  scene.add(ball);
+  return {
+    mode: 'webgl',
+    draw(q) {
+      ball.quaternion.set(q.x, q.y, q.z, q.w).invert();   // P to B
+      renderer.render(scene, camera);
+    },
+  };
+}
+
+function makeFdaiFlat(canvas) {
+  const g = canvas.getContext('2d');
+  const w = canvas.width;
+  const r = w * 0.4;
+  const cx = w / 2;
+  // A point of latitude lat (about P's y) and IGA iga, in P.
+  const point = (lat, iga) => {
+    const m = (lat * Math.PI) / 180;
+    const i = (iga * Math.PI) / 180;
+    return new THREE.Vector3(Math.cos(i) * Math.cos(m), Math.sin(m), -Math.sin(i) * Math.cos(m));
+  };
+  return {
+    mode: '2d',
+    draw(q) {
+      g.fillStyle = '#10141a';
+      g.fillRect(0, 0, w, w);
+      g.fillStyle = '#20242a';
+      g.beginPath();
+      g.arc(cx, cx, r, 0, 2 * Math.PI);
+      g.fill();
+      const toB = new THREE.Quaternion(q.x, q.y, q.z, q.w).invert();
+      // Screen right is the body's -y, down its +z: as the WebGL camera sees it.
+      const line = (pts, color, width) => {
+        g.strokeStyle = color;
+        g.lineWidth = width;
+        g.beginPath();
+        let pen = false;
+        pts.forEach((p) => {
+          const b = p.clone().applyQuaternion(toB);
+          if (b.x <= 0) {
+            pen = false;
+            return;
+          }
+          const x = cx - r * b.y;
+          const y = cx + r * b.z;
+          if (pen) { g.lineTo(x, y); } else { g.moveTo(x, y); }
+          pen = true;
+        });
+        g.stroke();
+      };
+      const parallel = (lat) => Array.from({ length: 73 }, (_, k) => point(lat, k * 5 - 180));
+      [[70, '#d99100'], [85, '#d0302a']].forEach(([lat, color]) => {
+        for (let l = lat; l < (lat === 70 ? 85 : 90); l += 1.5) {
+          line(parallel(l), color, 3);
+          line(parallel(-l), color, 3);
+        }
+      });
+      for (let lat = -60; lat <= 60; lat += 10) {
+        line(parallel(lat), lat === 0 ? '#e5e0cf' : '#7c8590', lat % 30 === 0 ? 2 : 1);
+      }
+      for (let iga = -180; iga < 180; iga += 30) {
+        line(Array.from({ length: 37 }, (_, k) => point(k * 5 - 90, iga)), '#7c8590', 1);
+      }
+    },
+  };
+}
+
+const fdaiCanvas = $('fdai');
+const fdaiBall = (THREE !== null && makeFdaiScene($('fdai-ball')))
+  || (THREE !== null && makeFdaiFlat($('fdai-ball'))) || null;
+$('fdai-mode').textContent = fdaiBall === null ? 'no 3D library: numbers only'
+  : `q_PB, ${fdaiBall.mode === 'webgl' ? '3D (WebGL)' : '2D fallback'}`;
+fdaiCanvas.dataset.mode = fdaiBall === null ? 'none' : fdaiBall.mode;
+
+// Draws the ball and says what it drew: q_PB, the point under the nose in P, the gimbal angles.
+function drawFdai(ball) {
+  if (ball.q && fdaiBall !== null) {
+    fdaiBall.draw(ball.q);
+    const nose = new THREE.Vector3(1, 0, 0)
+      .applyQuaternion(new THREE.Quaternion(ball.q.x, ball.q.y, ball.q.z, ball.q.w));
+    Object.assign(fdaiCanvas.dataset, {
+      qW: String(ball.q.w), qX: String(ball.q.x), qY: String(ball.q.y), qZ: String(ball.q.z),
+      noseX: String(nose.x), noseY: String(nose.y), noseZ: String(nose.z),
+    });
+  }
+  fdaiCanvas.dataset.valid = String(ball.valid === true);
+  if (ball.gimbal) {
+    fdaiCanvas.dataset.mga = String(ball.gimbal.middle);
+  }
+  drawFdaiOverlay(fdaiCanvas, ball);
+}
 
 // ---- Plots --------------------------------------------------------------------------------
 
@@ -141,6 +397,9 @@ const plots = {
     series('x', '#e55'), series('y', '#5c5'), series('z', '#59f'),
     { label: 'jets on', stroke: '#f8f', scale: 'jets', show: false, paths: uPlot && uPlot.paths.stepped({ align: 1 }) }],
   [{ scale: 'jets', side: 1, grid: { show: false } }]),
+  mga: makePlot('plot-mga', 'middle gimbal angle [deg] against 70° and 85°', [
+    series('MGA', '#fc3'), series('70°', '#d99100', [6, 4]), series('85°', '#d0302a', [6, 4]),
+    series('-70°', '#d99100', [6, 4]), series('-85°', '#d0302a', [6, 4])]),
 };
 $('plots-missing').hidden = uPlot !== null;
 view.points = () => Object.fromEntries(Object.entries(plots).map(([k, p]) => [k, p ? p.data[0].length : 0]));
@@ -193,6 +452,33 @@ function onTelemetry(m) {
   }
 }
 
+function showCsm() {
+  if ($('csm-panel').hidden) {
+    $('csm-panel').hidden = false;
+    $('plot-mga').hidden = false;
+    if (plots.mga) {
+      plots.mga.plot.setSize({ width: $('plot-euler').clientWidth || 700, height: 170 });
+    }
+  }
+}
+
+function onImu(m) {
+  view.imu = m;
+  showCsm();
+  const g = m.data.page && m.data.page.gimbal_deg;
+  push(plots.mga, [seconds(m), g ? g.middle : null, 70, 85, -70, -85]);
+  if (g) {
+    view.mgaLast = g.middle;
+  }
+}
+
+function onJets(m) {
+  view.jets = m;
+  showCsm();
+  view.lit = new Set((m.data.page && m.data.page.lit) || []);
+  view.lit.forEach((name) => view.jetsSeenLit.add(name));
+}
+
 function prependRow(tbody, cells, status) {
   const tr = document.createElement('tr');
   cells.forEach((text) => {
@@ -236,6 +522,8 @@ function onMessage(m) {
   switch (m.topic) {
     case 'acs/state': onState(m); break;
     case 'acs/telemetry': onTelemetry(m); break;
+    case 'acs/imu': onImu(m); break;
+    case 'acs/jets': onJets(m); break;
     case 'acs/target':
       if (m.data.page && m.data.page.euler321_deg) {
         view.commanded = m.data.page.euler321_deg;
@@ -290,6 +578,26 @@ function showNumbers() {
     setText('cnt-jets-on', String(tm.jets_on));
     setText('cnt-jet-firings', String(tm.jet_firings));
     setText('cnt-commands', `${tm.commands_accepted} / ${tm.commands_rejected}`);
+    setText('csm-firings', String(tm.jet_firings));
+    if (p.omega_est_deg_s) {
+      ['x', 'y', 'z'].forEach((k) => setText(`rate-est-${k}`, fixed(p.omega_est_deg_s[k], 3)));
+    }
+  }
+  if (s && s.page && s.page.omega_deg_s) {
+    ['x', 'y', 'z'].forEach((k) => setText(`rate-true-${k}`, fixed(s.page.omega_deg_s[k], 3)));
+  }
+  const imu = view.imu && view.imu.data.page;
+  if (imu) {
+    const g = imu.gimbal_deg;
+    ['outer', 'inner', 'middle'].forEach((k) => setText(`gimbal-${k}`, g ? fixed(g[k], 2) : '–'));
+    $('lamp-imu-valid').dataset.on = String(imu.imu_valid === true);
+    $('lamp-imu-lost').dataset.on = String(imu.imu_valid === false);
+    $('mga-needle').style.left = g ? `${(Math.min(Math.abs(g.middle), 90) / 90) * 100}%` : '100%';
+  }
+  const jets = view.jets && view.jets.data.page;
+  if (jets) {
+    JETS.forEach(({ name }) => { $(`jet-${name}`).dataset.on = String(view.lit.has(name)); });
+    setText('csm-propellant', fixed(jets.propellant_used_kg, 3));
   }
 }
 
@@ -326,6 +634,9 @@ function onHello(h) {
   view.telemetry = null;
   view.commanded = null;
   view.t0 = null;
+  view.imu = null;
+  view.jets = null;
+  view.lit = new Set();
   clearPlots();
   $('events').replaceChildren();
   $('responses').replaceChildren();
@@ -449,6 +760,21 @@ FAULTS.forEach((name, bit) => {
   lamp.textContent = name;
   $('fault-lamps').appendChild(lamp);
 });
+Object.keys(QUAD_DEG).forEach((quad) => {
+  const row = document.createElement('span');
+  row.className = 'quad';
+  const label = document.createElement('b');
+  label.textContent = quad;
+  row.appendChild(label);
+  [1, 2, 3, 4].forEach((n) => {
+    const lamp = document.createElement('span');
+    lamp.className = 'lamp';
+    lamp.id = `jet-${quad}${n}`;
+    lamp.textContent = `${quad}${n}`;
+    row.appendChild(lamp);
+  });
+  $('jets').appendChild(row);
+});
 $('cmd-name').addEventListener('change', showArgs);
 $('cmd-form').addEventListener('submit', sendCommand);
 loadDictionary().catch((e) => { $('dictionary-note').textContent = `no dictionary: ${e.message}`; });
@@ -465,7 +791,13 @@ function frame(time) {
   if (view.dirty && time - last.attitude >= 50) {
     const q = view.latest && view.latest.data.q_NB;
     if (q && typeof q.w === 'number') {
-      attitudeView.draw(q);
+      attitudeView.draw(q, view.lit);
+    }
+    const imu = view.imu && view.imu.data.page;
+    const tm = view.telemetry && view.telemetry.data.page;
+    if (imu) {
+      drawFdai({ q: imu.q_PB, gimbal: imu.gimbal_deg, valid: imu.imu_valid,
+        error: tm && tm.attitude_error_deg, rate: tm && tm.omega_est_deg_s });
     }
     last.attitude = time;
   }
