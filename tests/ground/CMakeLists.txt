@@ -48,12 +48,13 @@ add_custom_command(
   VERBATIM)
 add_custom_target(ground_test_packages ALL DEPENDS ${node_dir}/node_modules/.package-lock.json)
 foreach(file lib.mjs console.test.mjs commands.test.mjs e2e_slew.test.mjs restart.test.mjs
-    limits.test.mjs bench.mjs)
+    limits.test.mjs console_csm.test.mjs bench.mjs)
   configure_file(${file} ${node_dir}/${file} COPYONLY)
 endforeach()
 
 set(ground_env
   "ACS_BIN=${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
+  "ACS_SOURCE_DIR=${CMAKE_SOURCE_DIR}"
   "ACS_NODE=${NODE}"
   "ACS_GROUND_DOMAIN=${ground_domain}"
   "ACS_GROUND_ARTIFACTS=${CMAKE_CURRENT_BINARY_DIR}/artifacts")
@@ -69,3 +70,4 @@ acs_add_ground_test(ground_commands commands.test.mjs)
 acs_add_ground_test(ground_e2e_slew e2e_slew.test.mjs)
 acs_add_ground_test(ground_fsw_restart restart.test.mjs)
 acs_add_ground_test(ground_limits limits.test.mjs)
+acs_add_ground_test(ground_console_csm console_csm.test.mjs)

@@ -1,0 +1,167 @@
+// The console flying the real CSM: `tools/console --vehicle csm` (the csm FSW and a free-flying
+// csm plant in real time) in a headless Chromium. A 60° slew about a skewed axis typed into
+// the panel arrives within 0.1°: jets were seen lit, the FDAI's ball shows the attitude the
+// plant's truth has, the MGA trace and the propellant moved, and the events fit their column.
+// Then a slew toward yaw 88° crosses the gimbal zone: the warning lamp, and beyond 85° the
+// IMU lost with every jet off. ACS_FIGURES=DIR writes the two screenshots there.
+import assert from 'node:assert/strict';
+import path from 'node:path';
+import { after, before, test } from 'node:test';
+
+import {
+  artifacts, bin, domain, euler321Deg, launchBrowser, numberOf, openConsole, sleep, start,
+  stopAll, textOf, waitUntil,
+} from './lib.mjs';
+
+const root = process.env.ACS_SOURCE_DIR;
+if (!root) {
+  throw new Error('ACS_SOURCE_DIR is not set: the test starts tools/console of that tree');
+}
+const figures = process.env.ACS_FIGURES || '';
+// Fast slews for a short test: the FSW's KALCMANU default is 0.5°/s; the jets give the
+// vehicle about 2°/s², so 4°/s with 1°/s² keeps the profile within reach.
+const slew = { rate: 4, accel: 1 };
+const deg = Math.PI / 180;
+
+// The attitude 60° about the skewed axis (1, 1, 1)/√3 from the identity (the platform's zero).
+const axis = [1, 1, 1].map((v) => v / Math.sqrt(3));
+const half = 30 * deg;
+const q1 = { w: Math.cos(half), x: Math.sin(half) * axis[0], y: Math.sin(half) * axis[1],
+  z: Math.sin(half) * axis[2] };
+const target1 = euler321Deg(q1);
+// The body's x axis in the platform frame, R(q) e_x; its y component is sin MGA (the middle
+// gimbal turns about the platform's y only through the x axis' latitude).
+const noseOf = ({ w, x, y, z }) => [1 - 2 * (y * y + z * z), 2 * (x * y + w * z), 2 * (x * z - w * y)];
+const mgaOf = (q) => Math.asin(noseOf(q)[1]) / deg;
+
+let consoleProc;
+let browser;
+let page;
+let origin;
+
+before(async () => {
+  consoleProc = start('tools/console', [path.join(root, 'tools/console'), '--vehicle', 'csm',
+    '--domain', domain, '--port', '0'], { env: { ...process.env, ACS_BIN: bin } });
+  origin = (await consoleProc.waitFor(/serving (http:\/\/[0-9.]+:[0-9]+)\//, 30000))[1];
+  browser = await launchBrowser();
+});
+
+after(async () => {
+  if (browser) {
+    await browser.close();
+  }
+  await stopAll([consoleProc]);
+});
+
+async function send(p, name, args) {
+  await p.selectOption('#cmd-name', name);
+  for (const [k, v] of Object.entries(args)) {
+    await p.fill(`#arg-${k}`, String(v));
+  }
+  await p.click('#cmd-send');
+  await waitUntil(async () => !['pending', ''].includes(await p.getAttribute('#cmd-result', 'data-status')),
+    5000, `the answer to ${name}`);
+  return { status: await p.getAttribute('#cmd-result', 'data-status'), text: await textOf(p, 'cmd-result') };
+}
+
+const litJets = (p) => p.$$eval('#jets .lamp[data-on="true"]', (els) => els.map((e) => e.id));
+const fdaiOf = (p) => p.$eval('#fdai', (c) => ({ ...c.dataset }));
+const shownQuat = async (p) => Object.fromEntries(await Promise.all(
+  ['w', 'x', 'y', 'z'].map(async (k) => [k, await numberOf(p, `q-${k}`)])));
+// The geodesic angle between two unit quaternions [deg].
+const angleDeg = (a, b) => {
+  const dot = Math.abs(a.w * b.w + a.x * b.x + a.y * b.y + a.z * b.z);
+  return (2 * Math.acos(Math.min(1, dot))) / deg;
+};
+
+async function screenshot(p, name) {
+  await p.screenshot({ path: path.join(artifacts, name), fullPage: true });
+  if (figures) {
+    await p.screenshot({ path: path.join(figures, name), fullPage: true });
+  }
+}
+
+test('a 60° slew about a skewed axis flies the jets, the FDAI shows it, the MGA moves', async () => {
+  page = await openConsole(browser, `${origin}/`);
+  await waitUntil(async () => (await textOf(page, 'conn')) === 'live', 15000, 'live');
+  await waitUntil(async () => (await page.getAttribute('#lamp-imu-valid', 'data-on')) === 'true',
+    20000, 'the IMU valid on the page');
+  await waitUntil(async () => (await page.$$('#cmd-name option')).length > 0, 5000, 'the dictionary');
+  await waitUntil(async () => (await textOf(page, 'mode')) !== '–', 10000, 'telemetry');
+  // At rest at the platform's zero: the ball at the identity, no propellant used.
+  const rest = await fdaiOf(page);
+  assert.ok(angleDeg({ w: +rest.qW, x: +rest.qX, y: +rest.qY, z: +rest.qZ },
+    { w: 1, x: 0, y: 0, z: 0 }) < 0.05, JSON.stringify(rest));
+  const mgaPoints = (await page.evaluate(() => window.acsConsole.points())).mga;
+
+  const answer = await send(page, 'SLEW_TO', { ...target1, ...slew });
+  assert.equal(answer.status, 'OK', answer.text);
+  const seen = new Set();
+  const arrived = async () => {
+    (await litJets(page)).forEach((id) => seen.add(id));
+    for (const k of ['roll', 'pitch', 'yaw']) {
+      if (!(Math.abs((await numberOf(page, `att-${k}`)) - target1[k]) < 0.1)) {
+        return false;
+      }
+    }
+    return (await numberOf(page, 'error-angle')) < 0.1;
+  };
+  await waitUntil(arrived, 70000, `the attitude within 0.1° of ${JSON.stringify(target1)}`);
+  // The jets the page saw lit, and the page's own tally of them, name the same quads' jets.
+  const tallied = await page.evaluate(() => [...window.acsConsole.jetsSeenLit]);
+  assert.ok(seen.size > 0 && tallied.length >= seen.size, `lit: ${[...seen]}; tallied ${tallied}`);
+
+  // The ball's orientation (from the IMU's counts) against the plant's truth (acs/state): a
+  // count is 0.011°, and the two topics come at 10 Hz, so they agree to a few hundredths.
+  await sleep(500);
+  const ball = await fdaiOf(page);
+  const qBall = { w: +ball.qW, x: +ball.qX, y: +ball.qY, z: +ball.qZ };
+  const qTruth = await shownQuat(page);
+  assert.ok(angleDeg(qBall, qTruth) < 0.1, `ball ${JSON.stringify(qBall)} truth ${JSON.stringify(qTruth)}`);
+  assert.ok(angleDeg(qBall, q1) < 0.15, `ball ${JSON.stringify(qBall)} target ${JSON.stringify(q1)}`);
+  // The point under the nose is the ball's own: its latitude is the MGA the counts say, and
+  // the MGA the target's closed form gives.
+  assert.ok(Math.abs(Math.asin(+ball.noseY) / deg - +ball.mga) < 0.02, JSON.stringify(ball));
+  assert.ok(Math.abs(+ball.mga - mgaOf(q1)) < 0.15, `MGA ${ball.mga} expected ${mgaOf(q1)}`);
+  assert.equal(ball.valid, 'true');
+  assert.equal(await page.getAttribute('#lamp-gimbal-warning', 'data-on'), 'false');
+  assert.ok((await page.evaluate(() => window.acsConsole.points())).mga > mgaPoints + 100,
+    'the MGA trace grew');
+  assert.ok(await numberOf(page, 'csm-propellant') > 0, 'propellant used');
+  assert.ok(await numberOf(page, 'csm-firings') > 0, 'jet firings');
+  // The observer's rate beside the truth's, both near rest now.
+  for (const k of ['x', 'y', 'z']) {
+    assert.ok(Math.abs((await numberOf(page, `rate-est-${k}`)) - (await numberOf(page, `rate-true-${k}`))) < 0.1, k);
+  }
+  // Every events cell holds its text within its own width at the default viewport.
+  const cells = await page.$$eval('#events td', (tds) => tds.map((td) => [td.scrollWidth, td.clientWidth, td.textContent]));
+  assert.ok(cells.length > 0, 'events shown');
+  cells.forEach(([scroll, client, text]) => assert.ok(scroll <= client + 1, `${text}: ${scroll} > ${client}`));
+  assert.deepEqual(page.errors, []);
+  await screenshot(page, 'console-csm-slew.png');
+});
+
+test('a slew through the gimbal zone warns, and beyond 85° the IMU is lost with every jet off', async () => {
+  const answer = await send(page, 'SLEW_TO', { roll: 0, pitch: 0, yaw: 88, ...slew });
+  assert.equal(answer.status, 'OK', answer.text);
+  let warned = false;
+  await waitUntil(async () => {
+    warned = warned || (await page.getAttribute('#lamp-gimbal-warning', 'data-on')) === 'true';
+    return (await page.getAttribute('#lamp-imu-lost', 'data-on')) === 'true';
+  }, 60000, 'the IMU lost');
+  assert.ok(warned, 'the gimbal warning was shown before the loss');
+  assert.equal(await page.getAttribute('#lamp-imu-valid', 'data-on'), 'false');
+  assert.equal(await page.getAttribute('#fdai', 'data-valid'), 'false');
+  // The platform was lost at |MGA| 85°: the last MGA the trace holds is beyond 70°.
+  const lastMga = await page.evaluate(() => window.acsConsole.lastMga());
+  assert.ok(Math.abs(lastMga) > 70, `last MGA ${lastMga}`);
+  // No attitude, no law: every jet off, on the lamps and in the telemetry, and it stays so.
+  await waitUntil(async () => (await litJets(page)).length === 0
+    && (await textOf(page, 'cnt-jets-on')) === '0', 5000, 'every jet off');
+  const firings = await numberOf(page, 'csm-firings');
+  await sleep(1000);
+  assert.deepEqual(await litJets(page), []);
+  assert.equal(await numberOf(page, 'csm-firings'), firings, 'no jet started after the loss');
+  assert.deepEqual(page.errors, []);
+  await screenshot(page, 'console-csm-gimbal-lock.png');
+});
