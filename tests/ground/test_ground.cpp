@@ -330,10 +330,11 @@ TEST(GroundResponse, OkHasNoReasonAndUnknownStatusesAreNamed) {
 TEST_GROUP(GroundJson) { ground::Dictionary d = flightDictionary(); };
 
 TEST(GroundJson, EveryFieldOfEveryTypeIsInItsSchemaAndNoOther) {
-  const json forms[] = {ground::toJson(StateIn{}),    ground::toJson(TorqueOut{}),
-                        ground::toJson(TargetIn{}),   ground::toJson(Telemetry{}),
-                        ground::toJson(CommandIn{}),  ground::toJson(CommandResponse{}),
-                        ground::toJson(EventRecord{})};
+  const json forms[] = {
+      ground::toJson(StateIn{}),     ground::toJson(TorqueOut{}), ground::toJson(TargetIn{}),
+      ground::toJson(Telemetry{}),   ground::toJson(CommandIn{}), ground::toJson(CommandResponse{}),
+      ground::toJson(EventRecord{}), ground::toJson(ImuSample{}), ground::toJson(JetCommand{})};
+  static_assert(std::size(forms) == ground::kGroundTopics.size(), "one form per ground topic");
   for (const ground::Topic& t : ground::kGroundTopics) {
     const json schema = json::parse(ground::jsonSchema(t.id));
     const json& form = forms[static_cast<std::size_t>(t.id)];
@@ -363,6 +364,66 @@ TEST(GroundJson, ThePageGetsEulerAnglesOfTheQuaternionInDegrees) {
   json junk = {{"q_NB", "text"}, {"omega_BN_B", {1, 2}}};
   ground::Annotator(d).annotate(ground::TopicId::State, junk);
   CHECK(junk["page"].empty());
+}
+
+TEST(GroundJson, TheCsmCountsAreSignedIntegersAndItsValidityABoolean) {
+  const json imu = json::parse(ground::jsonSchema(ground::TopicId::Imu));
+  STRCMP_EQUAL("boolean", imu["properties"]["valid"]["type"].get<std::string>().c_str());
+  STRCMP_EQUAL("integer", imu["properties"]["mga_cnt"]["type"].get<std::string>().c_str());
+  CHECK(!imu["properties"]["mga_cnt"].contains("minimum"));  // counts go negative
+  const json jets = json::parse(ground::jsonSchema(ground::TopicId::Jets));
+  LONGS_EQUAL(16, jets["properties"]["on_ticks"]["minItems"].get<int>());
+}
+
+TEST(GroundJson, ThePageGetsTheGimbalAnglesAndTheBallsAttitudeOfTheCounts) {
+  // MGA of 2731 counts of 2^-15 rev, the others 0: q_PB is that rotation about z alone.
+  ImuSample s;
+  s.mga_cnt = 2731;
+  s.oga_cnt = -100;
+  s.valid = true;
+  json m = ground::toJson(s);
+  ground::Annotator(d).annotate(ground::TopicId::Imu, m);
+  const double pi = std::acos(-1.0);
+  const double mga = 2731.0 * 2.0 * pi / 32768.0;
+  DOUBLES_EQUAL(mga * 180.0 / pi, m["page"]["gimbal_deg"]["middle"].get<double>(), 1e-12);
+  DOUBLES_EQUAL(-100.0 * 360.0 / 32768.0, m["page"]["gimbal_deg"]["outer"].get<double>(), 1e-12);
+  CHECK(m["page"]["imu_valid"].get<bool>());
+  // R(q_PB) e_x of Rz(mga)·Rx(outer): (cos mga, sin mga, 0) in either order of the rotations.
+  const json& q = m["page"]["q_PB"];
+  const Quat q_PB(q["w"].get<double>(), q["x"].get<double>(), q["y"].get<double>(),
+                  q["z"].get<double>());
+  const Vec3 nose = q_PB * Vec3::UnitX();
+  DOUBLES_EQUAL(std::cos(mga), nose.x(), 1e-12);
+  DOUBLES_EQUAL(std::sin(mga), nose.y(), 1e-12);
+  DOUBLES_EQUAL(0.0, nose.z(), 1e-12);
+  // The platform lost: valid false, no angles and no ball attitude.
+  ImuSample lost;
+  json l = ground::toJson(lost);
+  ground::Annotator(d).annotate(ground::TopicId::Imu, l);
+  CHECK(!l["page"]["imu_valid"].get<bool>());
+  CHECK(!l["page"].contains("gimbal_deg"));
+  CHECK(!l["page"].contains("q_PB"));
+}
+
+TEST(GroundJson, ThePageGetsTheJetsLitAndThePropellantOfTheirRun) {
+  ground::Annotator a(d);
+  JetCommand j;
+  j.run = 4;
+  j.on_ticks[0] = 160;  // A1 the whole period
+  j.on_ticks[10] = 23;  // C3 the shortest firing
+  json first = ground::toJson(j);
+  a.annotate(ground::TopicId::Jets, first);
+  CHECK(first["page"]["lit"] == json::array({"A1", "C3"}));
+  // 100 lbf at Isp 290 s: ṁ = 444.8 / (290 · 9.80665) kg/s, for 183 ticks of 0.625 ms.
+  const double period_kg = 183 * 0.000625 * 444.8 / (290.0 * 9.80665);
+  DOUBLES_EQUAL(period_kg, first["page"]["propellant_kg"].get<double>(), 1e-15);
+  json second = ground::toJson(j);
+  a.annotate(ground::TopicId::Jets, second);
+  DOUBLES_EQUAL(2 * period_kg, second["page"]["propellant_used_kg"].get<double>(), 1e-15);
+  j.run = 5;  // a new run starts from none used
+  json next = ground::toJson(j);
+  a.annotate(ground::TopicId::Jets, next);
+  DOUBLES_EQUAL(period_kg, next["page"]["propellant_used_kg"].get<double>(), 1e-15);
 }
 
 TEST(GroundJson, AnAcceptedSlewGivesTheCommandedAttitude) {
