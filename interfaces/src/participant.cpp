@@ -163,7 +163,7 @@ dds::DataWriter* Participant::writer(TopicId id) {
   return w;
 }
 
-dds::DataReader* Participant::reader(TopicId id) {
+dds::DataReader* Participant::reader(TopicId id, dds::DataReaderListener* listener) {
   dds::Topic* t = topic(id);
   if (t == nullptr) {
     return nullptr;
@@ -178,9 +178,14 @@ dds::DataReader* Participant::reader(TopicId id) {
   // senders' targets must both reach it although the topic keeps one), and as many as the
   // topic keeps: a burst of 32 commands must all reach the FSW's queue between two steps.
   const std::size_t depth = std::max<std::size_t>(kInboxDepth, acs::bus::topic(id).qos.depth);
-  auto inbox = baseline_ ? nullptr : std::make_unique<Inbox>(typeOf(id), depth);
+  auto inbox =
+      baseline_ || listener != nullptr ? nullptr : std::make_unique<Inbox>(typeOf(id), depth);
+  if (inbox) {
+    listener = inbox.get();
+  }
   dds::DataReader* r = subscriber_->create_datareader(
-      t, qos, inbox.get(), inbox ? dds::StatusMask::data_available() : dds::StatusMask::none());
+      t, qos, listener,
+      listener != nullptr ? dds::StatusMask::data_available() : dds::StatusMask::none());
   if (r == nullptr) {
     error_ = std::string("cannot create a reader on ") + topicName(id);
     return nullptr;

@@ -41,6 +41,10 @@ before(async () => {
     '--target-euler-deg', `${target.roll},${target.pitch},${target.yaw}`]);
   bridge = await startBridge(['--domain', domain, '--record', recording, '--history-s', '60']);
   await waitForStates(bridge);
+  // The plant wrote its target before this bridge existed: transient-local, it must still come
+  // (the recording's replay below draws it).
+  await waitUntil(async () => (await statusOf(bridge)).messages['acs/target'] >= 1, 15000,
+    'the transient-local target at the bridge');
   browser = await launchBrowser();
 });
 
@@ -161,8 +165,8 @@ test('SIGTERM ends the bridge with a summary; the recording reads back with @mca
   assert.equal(Number(stats.messageCount), mcap.messages.length);
   assert.equal(mcap.dataEnd.dataSectionCrc, mcap.dataCrc, 'data section CRC');
   const topics = [...mcap.indexed.channelsById.values()].map((c) => c.topic).sort();
-  assert.deepEqual(topics, ['acs/command', 'acs/command_response', 'acs/event', 'acs/state',
-    'acs/target', 'acs/telemetry', 'acs/torque']);
+  assert.deepEqual(topics, ['acs/command', 'acs/command_response', 'acs/event', 'acs/imu',
+    'acs/jets', 'acs/state', 'acs/target', 'acs/telemetry', 'acs/torque']);
   const recorded = Number(summary.match(/^acs-ground: stopped; ([0-9]+) messages/)[1]);
   assert.equal(mcap.messages.length, recorded);
   // Each message has every field its schema requires, and no page annotations.
@@ -214,7 +218,8 @@ test('a recording replays into the page, which shows it as a replay', async () =
   const replay = await startBridge(['--replay', recording, '--replay-speed', '8']);
   try {
     const p = await openConsole(browser, replay.url);
-    await waitUntil(async () => (await textOf(p, 'conn')) === 'replay', 10000, 'replay shown');
+    // 'replay', or already 'replay ended' when the page took longer than the replay to connect.
+    await waitUntil(async () => /^replay/.test(await textOf(p, 'conn')), 10000, 'replay shown');
     assert.equal(await p.isVisible('#replay-badge'), true);
     const seen = await waitUntil(async () => numberOf(p, 'step'), 10000, 'a replayed step');
     assert.ok(states.some((m) => m.data.step === seen), `step ${seen} is a recorded one`);

@@ -1,11 +1,13 @@
 #include "acs/ground/bus.hpp"
 
 #include <chrono>
+#include <optional>
 #include <type_traits>
 
 #include <fastdds/dds/publisher/DataWriter.hpp>
 #include <fastdds/dds/subscriber/DataReader.hpp>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
+#include <fastdds/dds/topic/TopicDescription.hpp>
 
 #include "acs/bus/wire.hpp"
 
@@ -42,13 +44,14 @@ GroundBus::GroundBus(const bus::BusOptions& options, Feed& feed,
     if (t.id == TopicId::Command) {
       continue;
     }
+    // Our listener from the reader's creation on: a transient-local history (the target in
+    // force) can arrive before create_datareader returns, and a listener set after it missed it.
     dds::DataReader*& r = readers_[static_cast<std::size_t>(t.id)];
-    r = participant_->reader(t.id);
+    r = participant_->reader(t.id, &listener_);
     if (r == nullptr || command_ == nullptr) {
       error_ = participant_->error();
       return;
     }
-    r->set_listener(&listener_);
   }
 }
 
@@ -94,7 +97,9 @@ void GroundBus::drainAs(dds::DataReader* reader, TopicId topic) {
 }
 
 void GroundBus::drain(dds::DataReader* reader) {
-  const auto is = [&](TopicId t) { return reader == readers_[static_cast<std::size_t>(t)]; };
+  // By the reader's topic, not by readers_: it may be called before create_datareader returns.
+  const std::optional<TopicId> id = topicByName(reader->get_topicdescription()->get_name());
+  const auto is = [&](TopicId t) { return id == t; };
   if (is(TopicId::State)) {
     drainAs<wire::AttitudeState>(reader, TopicId::State);
   } else if (is(TopicId::Torque)) {

@@ -49,9 +49,12 @@ class Participant {
   //! The other participants on the domain and what they write.
   const Roster& roster() const { return roster_; }
 
-  //! A writer or reader with the topic's QoS; nullptr (and error()) on failure.
+  //! A writer or reader with the topic's QoS; nullptr (and error()) on failure. A reader
+  //! given a listener has it from its creation on, so that a transient-local history
+  //! delivered at once reaches it; otherwise its listener is an Inbox (takeNext).
   eprosima::fastdds::dds::DataWriter* writer(TopicId topic);
-  eprosima::fastdds::dds::DataReader* reader(TopicId topic);
+  eprosima::fastdds::dds::DataReader* reader(
+      TopicId topic, eprosima::fastdds::dds::DataReaderListener* listener = nullptr);
 
  private:
   eprosima::fastdds::dds::Topic* topic(TopicId id);
