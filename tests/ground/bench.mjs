@@ -1,18 +1,23 @@
 // The console's figures, reported and not judged: the latency from the plant's write of a
 // state (its DDS source timestamp) to its value in the page's DOM, median and p99 at 50 Hz;
 // the bus part of it (write to the bridge's receipt, from the recording); the bridge's CPU
-// and memory with 1 and with 4 pages open; the recording's size per minute.
-//   ACS_GROUND_DOMAIN=N node build/tests/ground/node/bench.mjs [SECONDS per phase, default 60]
+// and memory with 1 and with 4 pages open; the recording's size per minute. With `csm` the csm
+// vehicle at 10 Hz flies free, a slow slew commanded (the plant's true state is its acs/state).
+//   ACS_GROUND_DOMAIN=N node build/tests/ground/node/bench.mjs [SECONDS per phase, default 60] [csm]
 import { mkdirSync, readFileSync, rmSync } from 'node:fs';
 import os from 'node:os';
 import path from 'node:path';
 
 import {
-  artifacts, bin, domain, launchBrowser, openConsole, readMcap, sleep, start, startBridge,
-  stopAll, textOf, waitForStates, waitUntil,
+  artifacts, bin, domain, launchBrowser, openConsole, postCommand, readMcap, sleep, start,
+  startBridge, stopAll, textOf, waitForStates, waitUntil,
 } from './lib.mjs';
 
 const seconds = Number(process.argv[2] || 60);
+const csm = process.argv[3] === 'csm';
+if (process.argv[3] !== undefined && !csm) {
+  throw new Error(`bench.mjs: the vehicle is csm or left out (the ideal one), not '${process.argv[3]}'`);
+}
 const ticksPerSecond = 100;   // Linux USER_HZ, the unit of /proc/PID/stat's times
 const recording = path.join(artifacts, 'bench.mcap');
 
@@ -48,11 +53,23 @@ async function phase(bridge, pages) {
 
 mkdirSync(artifacts, { recursive: true });
 rmSync(recording, { force: true });
-const fsw = start('acs-fsw', [`${bin}/acs-fsw`, '--domain', domain, '--error', 'manifold', '--quiet']);
+const vehicle = csm ? ['--vehicle', 'csm'] : [];
+const fsw = start('acs-fsw', [`${bin}/acs-fsw`, '--domain', domain, '--error', 'manifold', '--quiet',
+  ...vehicle]);
 const plant = start('acs-plant', [`${bin}/acs-plant`, '--domain', domain, '--mode', 'realtime',
-  '--duration', String(4 * seconds + 120), '--error', 'manifold', '--target-euler-deg', '30,20,-40']);
+  '--error', 'manifold', ...vehicle, ...(csm ? ['--free-flight']
+    : ['--duration', String(4 * seconds + 120), '--target-euler-deg', '30,20,-40'])]);
 const bridge = await startBridge(['--domain', domain, '--record', recording]);
 await waitForStates(bridge);
+if (csm) {
+  // 0.5 deg/s, KALCMANU's rate: the jets fire through both phases.
+  const deg = Math.PI / 180;
+  const slew = await postCommand(bridge, { opcode: 'SLEW_TO',
+    args: { roll: 30 * deg, pitch: 20 * deg, yaw: -40 * deg, rate: 0.5 * deg, accel: 0.05 * deg } });
+  if (slew.json.status !== 'OK') {
+    throw new Error(`SLEW_TO not accepted: ${slew.text}`);
+  }
+}
 const browser = await launchBrowser();
 try {
   const pages = [await openConsole(browser, bridge.url)];
@@ -68,7 +85,7 @@ try {
   const bus = spread(states.filter((m) => m.publishTime > 0n).map((m) => Number(m.logTime - m.publishTime) / 1e6));
   const minutes = Number(states[states.length - 1].logTime - states[0].logTime) / 60e9;
   const f = (x) => x.toFixed(1);
-  console.log(`phases of ${seconds} s, 50 Hz states; latency = plant's write -> value in the page's DOM; load average at the end ${os.loadavg().map((l) => l.toFixed(1)).join(' ')} on ${os.cpus().length} cores`);
+  console.log(`phases of ${seconds} s, ${csm ? 'csm, 10' : '50'} Hz states; latency = plant's write -> value in the page's DOM; load average at the end ${os.loadavg().map((l) => l.toFixed(1)).join(' ')} on ${os.cpus().length} cores`);
   for (const [name, r] of [['1 page ', one], ['4 pages', four]]) {
     console.log(`${name}: latency median ${f(r.latency.median)} ms p99 ${f(r.latency.p99)} ms max ${f(r.latency.max)} ms (${r.latency.n} states); bridge CPU ${f(100 * r.cpu)} % of a core, RSS max ${f(r.rss)} MiB`);
   }

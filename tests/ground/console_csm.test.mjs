@@ -1,9 +1,11 @@
 // The console flying the real CSM: `tools/console --vehicle csm` (the csm FSW and a free-flying
 // csm plant in real time) in a headless Chromium. A 60° slew about a skewed axis typed into
 // the panel arrives within 0.1°: jets were seen lit, the FDAI's ball shows the attitude the
-// plant's truth has, the MGA trace and the propellant moved, and the events fit their column.
+// plant's truth has (also drawn in 2D without WebGL), the MGA trace and the propellant moved,
+// and the events fit their column.
 // Then a slew toward yaw 88° crosses the gimbal zone: the warning lamp, and beyond 85° the
-// IMU lost with every jet off. ACS_FIGURES=DIR writes the two screenshots there.
+// IMU lost with every jet off. ACS_FIGURES=DIR (relative: to the source tree) writes the two
+// screenshots there.
 import assert from 'node:assert/strict';
 import path from 'node:path';
 import { after, before, test } from 'node:test';
@@ -17,7 +19,7 @@ const root = process.env.ACS_SOURCE_DIR;
 if (!root) {
   throw new Error('ACS_SOURCE_DIR is not set: the test starts tools/console of that tree');
 }
-const figures = process.env.ACS_FIGURES || '';
+const figures = process.env.ACS_FIGURES ? path.resolve(root, process.env.ACS_FIGURES) : '';
 // Fast slews for a short test: the FSW's KALCMANU default is 0.5°/s; the jets give the
 // vehicle about 2°/s², so 4°/s with 1°/s² keeps the profile within reach.
 const slew = { rate: 4, accel: 1 };
@@ -36,20 +38,20 @@ const mgaOf = (q) => Math.asin(noseOf(q)[1]) / deg;
 
 let consoleProc;
 let browser;
+let flat;       // a browser without WebGL: the 2D fallback
 let page;
+let flatPage;
 let origin;
 
 before(async () => {
   consoleProc = start('tools/console', [path.join(root, 'tools/console'), '--vehicle', 'csm',
     '--domain', domain, '--port', '0'], { env: { ...process.env, ACS_BIN: bin } });
   origin = (await consoleProc.waitFor(/serving (http:\/\/[0-9.]+:[0-9]+)\//, 30000))[1];
-  browser = await launchBrowser();
+  [browser, flat] = await Promise.all([launchBrowser(), launchBrowser(['--disable-webgl'])]);
 });
 
 after(async () => {
-  if (browser) {
-    await browser.close();
-  }
+  await Promise.all([browser, flat].filter(Boolean).map((b) => b.close()));
   await stopAll([consoleProc]);
 });
 
@@ -82,7 +84,8 @@ async function screenshot(p, name) {
 }
 
 test('a 60° slew about a skewed axis flies the jets, the FDAI shows it, the MGA moves', async () => {
-  page = await openConsole(browser, `${origin}/`);
+  [page, flatPage] = await Promise.all([openConsole(browser, `${origin}/`),
+    openConsole(flat, `${origin}/`)]);
   await waitUntil(async () => (await textOf(page, 'conn')) === 'live', 15000, 'live');
   await waitUntil(async () => (await page.getAttribute('#lamp-imu-valid', 'data-on')) === 'true',
     20000, 'the IMU valid on the page');
@@ -141,8 +144,32 @@ test('a 60° slew about a skewed axis flies the jets, the FDAI shows it, the MGA
   await screenshot(page, 'console-csm-slew.png');
 });
 
+test('without WebGL the FDAI is drawn in 2D and says the same attitude', async () => {
+  const p = flatPage;
+  await waitUntil(async () => (await p.getAttribute('#fdai', 'data-mode')) === '2d', 20000,
+    'the 2D ball drawn');
+  // At rest on the target since the slew: both pages' balls are that attitude.
+  const [a, b] = [await fdaiOf(p), await fdaiOf(page)];
+  const qa = { w: +a.qW, x: +a.qX, y: +a.qY, z: +a.qZ };
+  assert.ok(angleDeg(qa, { w: +b.qW, x: +b.qX, y: +b.qY, z: +b.qZ }) < 0.1, JSON.stringify([a, b]));
+  assert.ok(angleDeg(qa, q1) < 0.15, JSON.stringify(a));
+  assert.equal(await p.getAttribute('#lamp-imu-valid', 'data-on'), 'true');
+  // The ball is drawn: the canvas holds more than its background and the ball's two halves.
+  const colours = await p.evaluate(() => {
+    const c = document.getElementById('fdai-ball');
+    const d = c.getContext('2d').getImageData(0, 0, c.width, c.height).data;
+    const seen = new Set();
+    for (let i = 0; i < d.length; i += 4 * 31) { seen.add(`${d[i]},${d[i + 1]},${d[i + 2]}`); }
+    return seen.size;
+  });
+  assert.ok(colours > 4, `${colours} colours on the 2D ball`);
+  assert.deepEqual(p.errors, []);
+  await flatPage.close();
+});
+
 test('a slew through the gimbal zone warns, and beyond 85° the IMU is lost with every jet off', async () => {
-  const answer = await send(page, 'SLEW_TO', { roll: 0, pitch: 0, yaw: 88, ...slew });
+  // Only the zone matters here, not the arrival: faster still.
+  const answer = await send(page, 'SLEW_TO', { roll: 0, pitch: 0, yaw: 88, rate: 6, accel: 1 });
   assert.equal(answer.status, 'OK', answer.text);
   let warned = false;
   await waitUntil(async () => {

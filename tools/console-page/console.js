@@ -263,7 +263,7 @@ function drawFdaiOverlay(canvas, ball) {
 function makeFdaiScene(canvas) {
   let renderer;
   try {
-    renderer = new THREE.WebGLRenderer({ canvas, antialias: true });
+    renderer = new THREE.WebGLRenderer({ canvas, antialias: false });
   } catch {
     return null;
   }
@@ -274,7 +274,7 @@ function makeFdaiScene(canvas) {
   camera.up.set(0, 0, -1);
   camera.position.set(4, 0, 0);
   camera.lookAt(0, 0, 0);
-  const ball = new THREE.Mesh(new THREE.SphereGeometry(1, 64, 32),
+  const ball = new THREE.Mesh(new THREE.SphereGeometry(1, 48, 24),
     new THREE.MeshBasicMaterial({ map: new THREE.CanvasTexture(ballTexture()) }));
   scene.add(ball);
   return {
@@ -344,14 +344,17 @@ function makeFdaiFlat(canvas) {
 }
 
 const fdaiCanvas = $('fdai');
-const fdaiBall = (THREE !== null && makeFdaiScene($('fdai-ball')))
-  || (THREE !== null && makeFdaiFlat($('fdai-ball'))) || null;
-$('fdai-mode').textContent = fdaiBall === null ? 'no 3D library: numbers only'
-  : `q_PB, ${fdaiBall.mode === 'webgl' ? '3D (WebGL)' : '2D fallback'}`;
-fdaiCanvas.dataset.mode = fdaiBall === null ? 'none' : fdaiBall.mode;
+let fdaiBall;   // made with the first IMU sample: the ideal vehicle's page never needs it
 
 // Draws the ball and says what it drew: q_PB, the point under the nose in P, the gimbal angles.
 function drawFdai(ball) {
+  if (fdaiBall === undefined) {
+    fdaiBall = (THREE !== null && makeFdaiScene($('fdai-ball')))
+      || (THREE !== null && makeFdaiFlat($('fdai-ball'))) || null;
+    $('fdai-mode').textContent = fdaiBall === null ? 'no 3D library: numbers only'
+      : `q_PB, ${fdaiBall.mode === 'webgl' ? '3D (WebGL)' : '2D fallback'}`;
+    fdaiCanvas.dataset.mode = fdaiBall === null ? 'none' : fdaiBall.mode;
+  }
   if (ball.q && fdaiBall !== null) {
     fdaiBall.draw(ball.q);
     const nose = new THREE.Vector3(1, 0, 0)
