@@ -13,7 +13,7 @@ import { after, before, test } from 'node:test';
 import { McapWriter } from '@mcap/core';
 
 import {
-  artifacts, bin, domain, euler321Deg, launchBrowser, numberOf, openConsole, postCommand,
+  artifacts, bin, canvasColours, domain, euler321Deg, launchBrowser, numberOf, openConsole, postCommand,
   readMcap, sleep, start, startBridge, statusOf, stopAll, textOf, upgradeRequest, waitForStates,
   waitUntil,
 } from './lib.mjs';
@@ -94,13 +94,7 @@ test('without WebGL the page draws the attitude in 2D and shows the same numbers
     await liveStep(p);
     assert.equal(await textOf(p, 'render-mode'), '2D fallback');
     // The drawing is there: the canvas holds more than its background colour.
-    const colours = await p.evaluate(() => {
-      const c = document.getElementById('view');
-      const d = c.getContext('2d').getImageData(0, 0, c.width, c.height).data;
-      const seen = new Set();
-      for (let i = 0; i < d.length; i += 4 * 97) { seen.add(`${d[i]},${d[i + 1]},${d[i + 2]}`); }
-      return seen.size;
-    });
+    const colours = await canvasColours(p, 'view', 97);
     assert.ok(colours > 3, `${colours} colours on the canvas`);
     for (const k of ['roll', 'pitch', 'yaw']) {
       assert.ok(Math.abs((await numberOf(p, `att-${k}`)) - target[k]) < 0.01, k);

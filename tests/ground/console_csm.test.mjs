@@ -11,8 +11,8 @@ import path from 'node:path';
 import { after, before, test } from 'node:test';
 
 import {
-  artifacts, bin, domain, euler321Deg, launchBrowser, numberOf, openConsole, sleep, start,
-  stopAll, textOf, waitUntil,
+  artifacts, bin, canvasColours, domain, euler321Deg, launchBrowser, numberOf, openConsole,
+  sendFromPanel, sleep, start, stopAll, textOf, waitUntil,
 } from './lib.mjs';
 
 const root = process.env.ACS_SOURCE_DIR;
@@ -55,16 +55,7 @@ after(async () => {
   await stopAll([consoleProc]);
 });
 
-async function send(p, name, args) {
-  await p.selectOption('#cmd-name', name);
-  for (const [k, v] of Object.entries(args)) {
-    await p.fill(`#arg-${k}`, String(v));
-  }
-  await p.click('#cmd-send');
-  await waitUntil(async () => !['pending', ''].includes(await p.getAttribute('#cmd-result', 'data-status')),
-    5000, `the answer to ${name}`);
-  return { status: await p.getAttribute('#cmd-result', 'data-status'), text: await textOf(p, 'cmd-result') };
-}
+const send = sendFromPanel;
 
 const litJets = (p) => p.$$eval('#jets .lamp[data-on="true"]', (els) => els.map((e) => e.id));
 const fdaiOf = (p) => p.$eval('#fdai', (c) => ({ ...c.dataset }));
@@ -155,13 +146,7 @@ test('without WebGL the FDAI is drawn in 2D and says the same attitude', async (
   assert.ok(angleDeg(qa, q1) < 0.15, JSON.stringify(a));
   assert.equal(await p.getAttribute('#lamp-imu-valid', 'data-on'), 'true');
   // The ball is drawn: the canvas holds more than its background and the ball's two halves.
-  const colours = await p.evaluate(() => {
-    const c = document.getElementById('fdai-ball');
-    const d = c.getContext('2d').getImageData(0, 0, c.width, c.height).data;
-    const seen = new Set();
-    for (let i = 0; i < d.length; i += 4 * 31) { seen.add(`${d[i]},${d[i + 1]},${d[i + 2]}`); }
-    return seen.size;
-  });
+  const colours = await canvasColours(p, 'fdai-ball', 31);
   assert.ok(colours > 4, `${colours} colours on the 2D ball`);
   assert.deepEqual(p.errors, []);
   await flatPage.close();

@@ -8,8 +8,8 @@ import path from 'node:path';
 import { after, before, test } from 'node:test';
 
 import {
-  artifacts, bin, domain, launchBrowser, numberOf, openConsole, start, startBridge, stopAll,
-  textOf, waitForStates, waitUntil,
+  artifacts, bin, domain, launchBrowser, numberOf, openConsole, sendFromPanel, start,
+  startBridge, stopAll, textOf, waitForStates, waitUntil,
 } from './lib.mjs';
 
 const target = { roll: 30, pitch: 20, yaw: -40 };
@@ -38,20 +38,7 @@ after(async () => {
   await stopAll([bridge, plant, fsw]);
 });
 
-async function send(page, name, args) {
-  await page.selectOption('#cmd-name', name);
-  for (const [k, v] of Object.entries(args)) {
-    if (await page.$(`select#arg-${k}`)) {
-      await page.selectOption(`#arg-${k}`, String(v));
-    } else {
-      await page.fill(`#arg-${k}`, String(v));
-    }
-  }
-  await page.click('#cmd-send');
-  await waitUntil(async () => !['pending', ''].includes(await page.getAttribute('#cmd-result', 'data-status')),
-    5000, `the answer to ${name}`);
-  return { status: await page.getAttribute('#cmd-result', 'data-status'), text: await textOf(page, 'cmd-result') };
-}
+const send = sendFromPanel;
 
 const rowsOf = (page) => page.$$eval('#events tr', (trs) => trs.map((tr) => tr.textContent));
 const modeOf = (page) => textOf(page, 'mode');

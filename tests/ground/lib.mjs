@@ -194,6 +194,33 @@ export async function openConsole(browser, url) {
 export const textOf = (page, id) => page.textContent(`#${id}`);
 export const numberOf = async (page, id) => Number(await textOf(page, id));
 
+//! Types a command into the page's panel and sends it; its answer's status and text.
+export async function sendFromPanel(page, name, args) {
+  await page.selectOption('#cmd-name', name);
+  for (const [k, v] of Object.entries(args)) {
+    if (await page.$(`select#arg-${k}`)) {
+      await page.selectOption(`#arg-${k}`, String(v));
+    } else {
+      await page.fill(`#arg-${k}`, String(v));
+    }
+  }
+  await page.click('#cmd-send');
+  await waitUntil(async () => !['pending', ''].includes(await page.getAttribute('#cmd-result', 'data-status')),
+    5000, `the answer to ${name}`);
+  return { status: await page.getAttribute('#cmd-result', 'data-status'), text: await textOf(page, 'cmd-result') };
+}
+
+//! How many colours a 2D canvas shows, sampling every stride-th pixel.
+export function canvasColours(page, id, stride) {
+  return page.evaluate(([canvasId, step]) => {
+    const c = document.getElementById(canvasId);
+    const d = c.getContext('2d').getImageData(0, 0, c.width, c.height).data;
+    const seen = new Set();
+    for (let i = 0; i < d.length; i += 4 * step) { seen.add(`${d[i]},${d[i + 1]},${d[i + 2]}`); }
+    return seen.size;
+  }, [id, stride]);
+}
+
 // ---- Recordings --------------------------------------------------------------------------------
 
 //! Reads an MCAP file with @mcap/core: the indexed reader checks the summary and its CRC,

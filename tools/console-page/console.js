@@ -41,16 +41,26 @@ const JETS = Object.entries(QUAD_DEG).flatMap(([quad, deg]) => {
 
 // ---- The attitude view: three.js when WebGL works, else a 2D drawing ----------------------
 
-function makeScene(canvas) {
+// A WebGL renderer on the canvas and an empty scene; null without WebGL.
+function makeRenderer(canvas, antialias) {
   let renderer;
   try {
-    renderer = new THREE.WebGLRenderer({ canvas, antialias: true });
+    renderer = new THREE.WebGLRenderer({ canvas, antialias });
   } catch {
     return null;
   }
   renderer.setSize(canvas.width, canvas.height, false);
   const scene = new THREE.Scene();
   scene.background = new THREE.Color(0x10141a);
+  return { renderer, scene };
+}
+
+function makeScene(canvas) {
+  const made = makeRenderer(canvas, true);
+  if (made === null) {
+    return null;
+  }
+  const { renderer, scene } = made;
   const camera = new THREE.PerspectiveCamera(40, canvas.width / canvas.height, 0.1, 200);
   camera.up.set(0, 0, -1);   // inertial z down, as the body's
   camera.position.set(-16, 12, -8);
@@ -261,15 +271,11 @@ function drawFdaiOverlay(canvas, ball) {
 }
 
 function makeFdaiScene(canvas) {
-  let renderer;
-  try {
-    renderer = new THREE.WebGLRenderer({ canvas, antialias: false });
-  } catch {
+  const made = makeRenderer(canvas, false);
+  if (made === null) {
     return null;
   }
-  renderer.setSize(canvas.width, canvas.height, false);
-  const scene = new THREE.Scene();
-  scene.background = new THREE.Color(0x10141a);
+  const { renderer, scene } = made;
   const camera = new THREE.OrthographicCamera(-1.25, 1.25, 1.25, -1.25, 0.1, 10);
   camera.up.set(0, 0, -1);
   camera.position.set(4, 0, 0);
