@@ -13,9 +13,9 @@ import { after, before, test } from 'node:test';
 import { McapWriter } from '@mcap/core';
 
 import {
-  artifacts, bin, canvasColours, domain, euler321Deg, launchBrowser, numberOf, openConsole, postCommand,
-  readMcap, sleep, start, startBridge, statusOf, stopAll, textOf, upgradeRequest, waitForStates,
-  waitUntil,
+  artifacts, bin, canvasColours, domain, euler321Deg, launchBrowser, numberOf, openConsole,
+  postCommand, readMcap, sleep, start, startBridge, statusOf, stopAll, textOf, upgradeRequest,
+  waitForStates, waitUntil,
 } from './lib.mjs';
 
 const work = path.join(artifacts, 'console');
@@ -219,7 +219,9 @@ test('a recording replays into the page, which shows it as a replay', async () =
     assert.ok(states.some((m) => m.data.step === seen), `step ${seen} is a recorded one`);
     await waitUntil(async () => (await textOf(p, 'conn')) === 'replay ended', 120000, 'the end');
     // The last recorded state, drawn as it was: its step, and its attitude by the closed form.
-    assert.equal(await numberOf(p, 'step'), last.step);
+    // A page that connected after the end draws it from the history, batch after batch.
+    await waitUntil(async () => (await numberOf(p, 'step')) === last.step, 30000,
+      `the last recorded step ${last.step} drawn`);
     const e = euler321Deg(last.q_NB);
     const c = euler321Deg(lastTarget.q_ND);
     for (const k of ['roll', 'pitch', 'yaw']) {
@@ -227,7 +229,8 @@ test('a recording replays into the page, which shows it as a replay', async () =
       assert.ok(Math.abs((await numberOf(p, `cmd-${k}`)) - c[k]) <= 0.0006, `commanded ${k}`);
     }
     const recorded = (await readMcap(recording)).messages.filter((m) => m.topic === 'acs/event');
-    assert.equal((await p.$$('#events tr')).length, recorded.length);
+    await waitUntil(async () => (await p.$$('#events tr')).length === recorded.length, 10000,
+      `the ${recorded.length} recorded events listed`);
     const refused = await postCommand(replay, { opcode: 'NOOP' });
     assert.equal(refused.status, 503);
     assert.match(refused.json.error, /replay has no bus/);
