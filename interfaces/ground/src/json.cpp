@@ -5,6 +5,7 @@
 #include <limits>
 #include <map>
 #include <string>
+#include <string_view>
 #include <type_traits>
 #include <vector>
 
@@ -402,7 +403,8 @@ json Annotator::jetsPage(const json& m) {
     const json& t = m["on_ticks"][static_cast<std::size_t>(j)];
     const double on = t.is_number() ? t.get<double>() : 0.0;
     if (on > 0.0) {
-      lit.push_back(std::string(1, rcs::kQuadNames[j / rcs::kJetsPerQuad]) +
+      lit.push_back(std::string(1, std::string_view(rcs::kQuadNames)
+                                       .at(static_cast<std::size_t>(j / rcs::kJetsPerQuad))) +
                     std::to_string(j % rcs::kJetsPerQuad + 1));
     }
     ticks += on;
