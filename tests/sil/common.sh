@@ -66,18 +66,22 @@ wait_for_file() {
 }
 now() { date +%s.%N; }
 elapsed() { awk -v a="$(now)" -v b="$1" 'BEGIN { printf "%.2f", a - b }'; }
-# csm_matches_direct TARGET NAME ARGS...: tools/sil --target TARGET --vehicle csm, trials 4 and
-# 5 with ARGS, writes acs-trials --vehicle csm's CSVs byte for byte (rate_estimator.csv is the
-# direct run's alone: it needs the FSW's telemetry in process); its log is $tmp/NAME-TARGET.log.
+# csm_matches_direct TARGET NAME ARGS...: tools/sil --target TARGET --vehicle csm with ARGS
+# (the trials, the laws, the alignment) writes acs-trials --vehicle csm's CSVs byte for byte, one
+# per row of the summary (rate_estimator.csv is the direct run's alone: it needs the FSW's
+# telemetry in process); its log is $tmp/NAME-TARGET.log.
 csm_matches_direct() {
   local target=$1 name=$2
   shift 2
   local direct=$tmp/$name-direct run=$tmp/$name-$target
-  "$bin/acs-trials" --vehicle csm --trials 4,5 "$@" --out "$direct" >/dev/null
+  "$bin/acs-trials" --vehicle csm "$@" --out "$direct" >/dev/null
   rm "$direct/rate_estimator.csv"
-  tools/sil --target "$target" --domain "$domain" --vehicle csm --trials 4,5 "$@" --out "$run" \
+  tools/sil --target "$target" --domain "$domain" --vehicle csm "$@" --out "$run" \
     >"$run.log" 2>&1 ||
     fail "tools/sil --target $target --vehicle csm $* failed: $(tail -20 "$run.log")"
   diff -r "$direct" "$run" >/dev/null || fail "$name: the $target run's CSVs differ from direct"
-  [ "$(find "$run" -name '*.csv' | wc -l)" -eq 5 ] || fail "$name: not 4 trials and a summary"
+  local runs
+  runs=$(($(wc -l <"$direct/summary.csv") - 1))
+  [ "$runs" -ge 1 ] && [ "$(find "$run" -name '*.csv' | wc -l)" -eq $((runs + 1)) ] ||
+    fail "$name: not one CSV per summary row and the summary"
 }

@@ -7,9 +7,9 @@
 # A bad --vehicle is refused in one line (exit 2); an FSW and a plant of different vehicles
 # never meet: the plant says so within its discovery wait, no hang.
 source "$(dirname "$0")/common.sh"
-csm_matches_direct host platform-N
+csm_matches_direct host platform-N --trials 4,5
 echo "platform-N: 5 files byte-identical"
-csm_matches_direct host realigned --platform-euler-deg -40,10,26
+csm_matches_direct host realigned --trials 4,5 --platform-euler-deg -40,10,26
 echo "realigned: 5 files byte-identical"
 
 for cmd in "$bin/acs-fsw" "$bin/acs-plant" tools/sil tools/study; do
