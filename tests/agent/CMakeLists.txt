@@ -31,6 +31,7 @@ set_tests_properties(agent_bad_input PROPERTIES FIXTURES_REQUIRED "")  # no imag
 add_test(NAME agent_study_target COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/agent_study.sh ${agent_domain}
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(agent_study_target PROPERTIES ENVIRONMENT "${agent_env}" TIMEOUT 60)
+acs_add_agent_test(agent_console ${agent_domain} agent_console.sh)
 foreach(case corrupt kill reset second stop)
   acs_add_agent_test(agent_fault_${case} ${agent_domain} agent_faults.sh ${case})
 endforeach()
