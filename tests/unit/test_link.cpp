@@ -391,7 +391,9 @@ TEST(Payloads, ShortLongOrOutOfRangeIsRefused) {
   view.length = n + 1;  // a byte left over
   CHECK(!decodeMessage(view, back));
   view.length = n;
-  buffer[1 + 4 + 8 + 3 * 8 + 4 + 8] = 3;  // the telemetry's mode: no mode 3
+  buffer[1 + 4 + 8 + 3 * 8 + 4 + 8] = 2;  // the telemetry's mode: SAFE, the last one
+  CHECK(decodeMessage(view, back) && back.out.telemetry.mode == Mode::Safe);
+  buffer[1 + 4 + 8 + 3 * 8 + 4 + 8] = 3;  // no mode 3
   CHECK(!decodeMessage(view, back));
   Writer tiny(buffer.data(), 10);
   put(tiny, answer);

@@ -9,26 +9,19 @@
 #include <termios.h>
 #include <unistd.h>
 
-#include <algorithm>
+#include <array>
 #include <cerrno>
 #include <cmath>
 #include <cstring>
 #include <thread>
+
+#include "spread.hpp"
 
 namespace acs::tools {
 
 using Clock = std::chrono::steady_clock;
 
 namespace {
-
-double percentile(std::vector<double> values, double p) {
-  if (values.empty()) {
-    return 0.0;
-  }
-  std::sort(values.begin(), values.end());
-  const auto at = static_cast<std::size_t>(std::ceil(p * static_cast<double>(values.size()))) - 1;
-  return values[std::min(at, values.size() - 1)];
-}
 
 std::string sysError(const std::string& what) { return what + ": " + std::strerror(errno); }
 
@@ -77,6 +70,7 @@ speed_t speedOf(unsigned baud) {
 std::string summaryOf(const LinkReport& r) {
   const double frames = 2.0 * static_cast<double>(r.round_trips_us.size());
   const double per_s = r.seconds > 0.0 ? frames / r.seconds : 0.0;
+  const Spread round_trip = spreadOf(r.round_trips_us);
   return std::to_string(r.requests) + " requests, " + std::to_string(r.resent) + " sent again (" +
          std::to_string(r.naks) + " Naks, " + std::to_string(r.received.damaged) +
          " damaged answers, " + std::to_string(r.timeouts) + " timeouts; " +
@@ -84,8 +78,8 @@ std::string summaryOf(const LinkReport& r) {
          " answers out of sequence), " + std::to_string(r.injected_corrupt) +
          " frames damaged and " + std::to_string(r.injected_dropped) +
          " dropped by the test mode, round trip median " +
-         std::to_string(std::lround(percentile(r.round_trips_us, 0.5))) + " us p99 " +
-         std::to_string(std::lround(percentile(r.round_trips_us, 0.99))) + " us, " +
+         std::to_string(std::lround(round_trip.median)) + " us p99 " +
+         std::to_string(std::lround(round_trip.p99)) + " us, " +
          std::to_string(std::lround(per_s)) + " frames/s, " + std::to_string(r.bytes_sent) +
          " bytes sent, " + std::to_string(r.bytes_received) + " received";
 }
@@ -122,6 +116,7 @@ std::string SerialLink::open(const LinkOptions& options) {
     address.sun_family = AF_UNIX;
     const std::string path = uart.substr(5);
     std::memcpy(address.sun_path, path.c_str(), path.size() + 1);
+    // NOLINTNEXTLINE(cppcoreguidelines-pro-type-reinterpret-cast): connect() takes any sockaddr
     fd_ = connectSocket(AF_UNIX, reinterpret_cast<const sockaddr*>(&address), sizeof address,
                         deadline, error);
     socket_ = true;
@@ -196,8 +191,8 @@ bool SerialLink::send(const std::vector<std::uint8_t>& frame) {
   }
   std::size_t at = 0;
   while (at < bytes.size()) {
-    const ssize_t n = socket_ ? ::send(fd_, bytes.data() + at, bytes.size() - at, MSG_NOSIGNAL)
-                              : ::write(fd_, bytes.data() + at, bytes.size() - at);
+    const ssize_t n = socket_ ? ::send(fd_, &bytes[at], bytes.size() - at, MSG_NOSIGNAL)
+                              : ::write(fd_, &bytes[at], bytes.size() - at);
     if (n < 0 && errno == EINTR) {
       continue;
     }
@@ -226,8 +221,8 @@ bool SerialLink::fill(Clock::time_point deadline) {
     if (ready <= 0) {
       return false;
     }
-    std::uint8_t buffer[4096];
-    const ssize_t n = ::read(fd_, buffer, sizeof buffer);
+    std::array<std::uint8_t, 4096> buffer{};
+    const ssize_t n = ::read(fd_, buffer.data(), buffer.size());
     if (n < 0 && errno == EINTR) {
       continue;
     }
@@ -238,9 +233,29 @@ bool SerialLink::fill(Clock::time_point deadline) {
     report_.bytes_received += static_cast<std::uint64_t>(n);
     inbox_.erase(inbox_.begin(), inbox_.begin() + static_cast<std::ptrdiff_t>(inbox_at_));
     inbox_at_ = 0;
-    inbox_.insert(inbox_.end(), buffer, buffer + n);
+    inbox_.insert(inbox_.end(), buffer.begin(), buffer.begin() + n);
     return true;
   }
+}
+
+// Why the request goes again after what came back (counted), or nullptr for a frame to take.
+const char* SerialLink::resendReason(Got verdict, const link::FrameView& frame) {
+  switch (verdict) {
+    case Got::Timeout:
+      ++report_.timeouts;
+      return "no answer in time";
+    case Got::Damaged:
+      return "a damaged answer";
+    case Got::Closed:
+      return nullptr;
+    case Got::Frame:
+      break;
+  }
+  if (frame.type == link::MessageType::Nak) {
+    ++report_.naks;
+    return "the target's Nak";
+  }
+  return nullptr;
 }
 
 // The next frame's verdict: its bytes to the delimiter collected (the test mode may damage
@@ -307,35 +322,21 @@ bool SerialLink::call(link::MessageType type, const std::vector<std::uint8_t>& p
   }
   for (;;) {
     link::FrameView got;
-    switch (receive(Clock::now() + options_.reply_timeout, got)) {
-      case Got::Closed:
+    const Got verdict = receive(Clock::now() + options_.reply_timeout, got);
+    if (verdict == Got::Closed) {
+      return false;
+    }
+    if (const char* why = resendReason(verdict, got)) {
+      if (!again(why)) {
         return false;
-      case Got::Timeout:
-        ++report_.timeouts;
-        if (!again("no answer in time")) {
-          return false;
-        }
-        continue;
-      case Got::Damaged:
-        if (!again("a damaged answer")) {
-          return false;
-        }
-        continue;
-      case Got::Frame:
-        break;
+      }
+      continue;
     }
     if (got.type == link::MessageType::Hello) {
       if (answered_once_) {
         return fail("the target reset (it said Hello) during request " + std::to_string(seq_));
       }
       continue;  // its boot, before the first exchange
-    }
-    if (got.type == link::MessageType::Nak) {
-      ++report_.naks;
-      if (!again("the target's Nak")) {
-        return false;
-      }
-      continue;
     }
     if (link::classify(seq_, got.seq, report_.received) != link::SeqVerdict::Next) {
       continue;  // an older answer sent again, counted

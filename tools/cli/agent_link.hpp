@@ -75,6 +75,7 @@ class SerialLink {
  private:
   enum class Got { Frame, Damaged, Timeout, Closed };
   Got receive(std::chrono::steady_clock::time_point deadline, link::FrameView& frame);
+  const char* resendReason(Got verdict, const link::FrameView& frame);
   bool fill(std::chrono::steady_clock::time_point deadline);
   bool send(const std::vector<std::uint8_t>& frame);
   bool fail(const std::string& why);

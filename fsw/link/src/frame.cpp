@@ -2,6 +2,10 @@
 
 namespace acs::link {
 
+// The codec's buffers are pointer and size pairs (C++17 has no span): every index below is
+// checked against its buffer's size or capacity before use.
+// NOLINTBEGIN(cppcoreguidelines-pro-bounds-pointer-arithmetic)
+
 namespace {
 constexpr std::uint32_t kPolynomial = 0xEDB88320U;  //!< IEEE 802.3, reflected
 
@@ -115,6 +119,8 @@ std::size_t encodeFrame(MessageType type, std::uint32_t seq, const std::uint8_t*
   out[encoded] = 0;
   return encoded + 1;
 }
+
+// NOLINTEND(cppcoreguidelines-pro-bounds-pointer-arithmetic)
 
 FrameStatus FrameReader::push(std::uint8_t byte) {
   if (byte == 0) {

@@ -1,9 +1,11 @@
 #include "acs/link/payloads.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cstring>
 #include <type_traits>
 
+#include "acs/dictionary_table.hpp"
 #include "acs/message_table.hpp"
 
 namespace acs::link {
@@ -14,6 +16,7 @@ void Writer::le(std::uint64_t value, std::size_t bytes) {
     return;
   }
   for (std::size_t i = 0; i < bytes; ++i) {
+    // NOLINTNEXTLINE(cppcoreguidelines-pro-bounds-pointer-arithmetic): capacity_ checked above
     buffer_[size_++] = static_cast<std::uint8_t>(value >> (8 * i));
   }
 }
@@ -44,6 +47,7 @@ std::uint64_t Reader::le(std::size_t bytes) {
   }
   std::uint64_t value = 0;
   for (std::size_t i = 0; i < bytes; ++i) {
+    // NOLINTNEXTLINE(cppcoreguidelines-pro-bounds-pointer-arithmetic): within size_, checked above
     value |= static_cast<std::uint64_t>(data_[read_++]) << (8 * i);
   }
   return value;
@@ -86,10 +90,36 @@ void Reader::count(std::size_t& n, std::size_t max) {
 
 namespace {
 
-// The last enumerator of each enumeration a message carries: a larger octet is refused.
-constexpr Mode lastOf(Mode /*type*/) { return Mode::Safe; }
-constexpr CommandStatus lastOf(CommandStatus /*type*/) { return CommandStatus::Duplicate; }
-constexpr Severity lastOf(Severity /*type*/) { return Severity::Fatal; }
+//! The largest enumerator of Enum among the dictionary's value rows, and how many rows it has.
+struct LastValue {
+  std::uint8_t value = 0;
+  int rows = 0;
+};
+
+template <class Enum, class Value>
+constexpr void keepLargest(LastValue& last, Value value) {
+  if constexpr (std::is_same_v<Enum, Value>) {
+    last.value = std::max(last.value, static_cast<std::uint8_t>(value));
+    ++last.rows;
+  }
+}
+
+// The last enumerator of each enumeration a message carries (a larger octet is refused), from
+// the rows that name its values.
+template <class Enum>
+constexpr LastValue lastValueOf() {
+  LastValue last;
+#define ACS_LINK_KEEP_LARGEST(enumeration, value, name, meaning) keepLargest<Enum>(last, value);
+  ACS_DICTIONARY_VALUES(ACS_LINK_KEEP_LARGEST)
+#undef ACS_LINK_KEEP_LARGEST
+  return last;
+}
+
+template <class Enum>
+constexpr Enum lastOf() {
+  static_assert(lastValueOf<Enum>().rows > 0, "an enumeration with value rows in the dictionary");
+  return static_cast<Enum>(lastValueOf<Enum>().value);
+}
 
 //! One field, encoded by its C++ type: integers little-endian, doubles as their bits, enums
 //! and booleans as one checked octet, arrays element by element.
@@ -100,7 +130,7 @@ void field(Io& io, T& v) {
       field(io, element);
     }
   } else if constexpr (std::is_enum_v<T>) {
-    io.enumeration(v, lastOf(T{}));
+    io.enumeration(v, lastOf<T>());
   } else if constexpr (std::is_same_v<T, bool>) {
     io.flag(v);
   } else if constexpr (std::is_same_v<T, double>) {
