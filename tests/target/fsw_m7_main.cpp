@@ -4,7 +4,8 @@
 // node applies a run's configuration), Reset (a new run) and Step (one period: step(), then
 // the events drained). A request repeated (its answer was lost) is answered again from the
 // copy kept, never stepped twice; a damaged frame is answered with Nak so that the host sends
-// again at once; a request out of sequence is counted and not answered. All storage static.
+// again at once; a request out of sequence is counted and not answered. Each step answer says
+// what the step took in SysTick ticks of the core clock. All storage static.
 #include <cstdint>
 
 #include "acs/component.hpp"
@@ -23,9 +24,37 @@ constexpr std::uint32_t kSystemClockHz = 25000000U;  //!< the MPS2's peripheral 
 constexpr std::uint32_t kBaud = 115200U;             //!< QEMU ignores it; a board keeps it
 constexpr std::uint32_t kUart0RxIrq = 0;             //!< mps2-an500's UART0 receive line
 
+//! SysTick free running on the core clock over its 24 bits, no interrupt: a step's duration.
+class StepTimer {
+ public:
+  void start() {
+    reg(kCsr) = 0;
+    reg(kRvr) = kMask;
+    reg(kCvr) = 0;
+    reg(kCsr) = kEnable | kCoreClock;
+  }
+  std::uint32_t now() const { return reg(kCvr); }
+  //! The ticks from `earlier` to `later` (the counter counts down, at most one wrap).
+  static std::uint32_t between(std::uint32_t earlier, std::uint32_t later) {
+    return (earlier - later) & kMask;
+  }
+
+ private:
+  static constexpr std::uint32_t kCsr = 0xE000E010U;
+  static constexpr std::uint32_t kRvr = 0xE000E014U;
+  static constexpr std::uint32_t kCvr = 0xE000E018U;
+  static constexpr std::uint32_t kMask = 0x00FFFFFFU;
+  static constexpr std::uint32_t kEnable = 1U;
+  static constexpr std::uint32_t kCoreClock = 4U;  //!< CLKSOURCE: the processor clock
+  static volatile std::uint32_t& reg(std::uint32_t address) {
+    return *reinterpret_cast<volatile std::uint32_t*>(address);
+  }
+};
+
 struct Link {
   target::CmsdkUart uart{kUart0, kSystemClockHz, kBaud};
   FrameReader reader;
+  StepTimer timer;
   std::array<std::uint8_t, kMaxEncoded> answer{};  //!< the last answer, for a repeat
   std::size_t answer_length = 0;
   std::array<std::uint8_t, kMaxEncoded> nak{};
@@ -62,10 +91,12 @@ std::size_t step(Dap& dap, const FrameView& frame, Request& request, Answer& ans
   if (!decodeMessage(frame, request)) {
     return 0;
   }
+  const std::uint32_t started = g_link.timer.now();
   answer.out = dap.step(request.has_sample ? &request.sample : nullptr,
                         request.has_target ? &request.target : nullptr, request.commands.data(),
                         request.command_count);
   answer.event_count = dap.drainEvents(answer.events).count;
+  answer.step_ticks = StepTimer::between(started, g_link.timer.now());
   return encodeMessage(MessageType::StepAnswer, frame.seq, answer, g_link.answer.data(),
                        g_link.answer.size());
 }
@@ -128,6 +159,7 @@ void onFrame(const FrameView& frame) {
 extern "C" int acs_image_main() {
   Link& l = g_link;
   l.uart.enable(kUart0RxIrq);
+  l.timer.start();
   send(encodeFrame(MessageType::Hello, 0, nullptr, 0, l.answer.data(), l.answer.size()));
   for (;;) {  // served until the host stops the target
     std::uint8_t byte = 0;

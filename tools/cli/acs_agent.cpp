@@ -3,7 +3,9 @@
 // configure(), reset() and step() are frames to the target and back, so that the run rules,
 // the one-FSW-per-run checks, run status and answers are acs-fsw's own.
 #include <csignal>
+#include <exception>
 #include <iostream>
+#include <vector>
 
 #include "acs/bus/fsw_node.hpp"
 #include "acs/bus/remote_component.hpp"
@@ -11,12 +13,14 @@
 #include "bus_options.hpp"
 #include "exit_codes.hpp"
 #include "fsw_flags.hpp"
+#include "spread.hpp"
 
 using namespace acs;
 
 namespace {
 
 // A signal's number, or kLinkFailed: the serve loop's stop flag.
+// NOLINTNEXTLINE(cppcoreguidelines-avoid-non-const-global-variables): a signal handler's flag
 volatile std::sig_atomic_t g_stop = 0;
 constexpr std::sig_atomic_t kLinkFailed = -1;
 void onSignal(int signal) { g_stop = signal; }
@@ -107,11 +111,13 @@ class TargetComponent final : public bus::RemoteComponent<Vehicle> {
     request.has_target = target != nullptr;
     request.target = target != nullptr ? *target : TargetIn{};
     request.command_count = std::min(command_count, request.commands.size());
+    // NOLINTNEXTLINE(cppcoreguidelines-pro-bounds-pointer-arithmetic): the caller's count commands
     std::copy(commands, commands + request.command_count, request.commands.begin());
     answer_.event_count = 0;
     if (!call(link::MessageType::Step, request, link::MessageType::StepAnswer, answer_)) {
       return Out{};  // not answered: the plant gets no command for this sample
     }
+    step_ticks_.push_back(static_cast<double>(answer_.step_ticks));
     return answer_.out;
   }
 
@@ -122,6 +128,9 @@ class TargetComponent final : public bus::RemoteComponent<Vehicle> {
       g_stop = kLinkFailed;
     }
   }
+
+  //! The SysTick ticks of each step the target answered.
+  const std::vector<double>& stepTicks() const { return step_ticks_; }
 
   DrainResult drainEvents(EventBatch& out) override {
     std::copy(answer_.events.begin(),
@@ -156,11 +165,17 @@ class TargetComponent final : public bus::RemoteComponent<Vehicle> {
   tools::SerialLink& link_;
   link::Vehicle kind_;
   link::StepAnswer<Command> answer_{};
+  std::vector<double> step_ticks_;
 };
 
-int report(const Options& o, const bus::FswNodeReport& r, const tools::SerialLink& link) {
+int report(const Options& o, const bus::FswNodeReport& r, const tools::SerialLink& link,
+           const std::vector<double>& step_ticks) {
   std::cerr << "acs-agent: domain " << o.bus.domain << ", " << bus::summaryOf(r) << '\n';
   std::cerr << "acs-agent: link " << o.link.uart << ": " << tools::summaryOf(link.report()) << '\n';
+  const tools::Spread ticks = tools::spreadOf(step_ticks);
+  std::cerr << "acs-agent: target steps: " << step_ticks.size()
+            << " answered, SysTick ticks per step median " << ticks.median << " p99 " << ticks.p99
+            << " max " << ticks.max << '\n';
   if (link.failed()) {
     std::cerr << "acs-agent: " << link.error() << '\n';
     return tools::exit_code::kStalled;
@@ -194,19 +209,27 @@ int serve(const Options& options, link::Vehicle kind) {
     std::cerr << "acs-agent: " << (participant.ok() ? node.error() : participant.error()) << '\n';
     return tools::exit_code::kFailure;
   }
-  return report(options, node.serve(options.serve, &g_stop), link);
+  const bus::FswNodeReport served = node.serve(options.serve, &g_stop);
+  return report(options, served, link, component.stepTicks());
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  Options options;
-  if (const auto rc = parse(argc, argv, options)) {
-    return *rc;
+  try {
+    Options options;
+    if (const auto rc = parse(argc, argv, options)) {
+      return *rc;
+    }
+    std::signal(SIGINT, onSignal);
+    std::signal(SIGTERM, onSignal);
+    return options.controller.vehicle == tools::VehicleChoice::Csm
+               ? serve<CsmVehicle>(options, link::Vehicle::Csm)
+               : serve<IdealVehicle>(options, link::Vehicle::Ideal);
+  } catch (const std::exception& e) {  // the bus or the allocator: said, not a terminate
+    std::cerr << "acs-agent: " << e.what() << '\n';
+  } catch (...) {
+    std::cerr << "acs-agent: an unknown exception\n";
   }
-  std::signal(SIGINT, onSignal);
-  std::signal(SIGTERM, onSignal);
-  return options.controller.vehicle == tools::VehicleChoice::Csm
-             ? serve<CsmVehicle>(options, link::Vehicle::Csm)
-             : serve<IdealVehicle>(options, link::Vehicle::Ideal);
+  return tools::exit_code::kFailure;
 }

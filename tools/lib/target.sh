@@ -21,9 +21,13 @@ acs_target_image() {
 
 # acs_start_target DIR: QEMU on acs_image in the background, UART0 on the socket DIR/uart.sock
 # and QEMU's stderr in DIR/qemu.err; sets acs_qemu_pid and acs_agent_link (acs-agent's --uart).
+# ACS_QEMU_ICOUNT=S runs the guest with -icount shift=S (2^S ns of its clock an instruction),
+# so that SysTick counts instructions: 40 of them a tick at S=0.
 acs_start_target() {
+  local icount=()
+  [ -n "${ACS_QEMU_ICOUNT:-}" ] && icount=(-icount "shift=$ACS_QEMU_ICOUNT")
   # QEMU holds the guest until the agent connects to its UART0 socket: the Hello is not lost.
-  qemu-system-arm -machine mps2-an500 -nographic -monitor none \
+  qemu-system-arm -machine mps2-an500 -nographic -monitor none "${icount[@]}" \
     -serial "unix:$1/uart.sock,server=on,wait=on" \
     -semihosting-config enable=on,target=native -kernel "$acs_image" 2>"$1/qemu.err" &
   acs_qemu_pid=$!

@@ -137,12 +137,15 @@ struct StepRequest {
   std::array<CommandIn, ComponentLimits::kCommandsPerStep> commands{};
 };
 
-//! The target's answer: step()'s output and the events drained after it.
+//! The target's answer: step()'s output, the events drained after it and what the two took.
 template <class Command>
 struct StepAnswer {
   StepOut<Command> out{};
   std::size_t event_count = 0;  //!< at most EventBatch's size
   EventBatch events{};
+  //! SysTick ticks of the core clock the step and the drain took (mod 2^24): a board's cycles;
+  //! on QEMU mps2-an500 with -icount shift=0, a fortieth of the instructions (40 ns a tick).
+  std::uint32_t step_ticks = 0;
 };
 
 template <class Io, class Sample>
@@ -174,6 +177,7 @@ void fields(Io& io, StepAnswer<Command>& m) {
   for (std::size_t i = 0; i < std::min(m.event_count, m.events.size()); ++i) {
     fields(io, m.events[i]);
   }
+  io.u32(m.step_ticks);
 }
 
 //! Appends a message; the Writer only reads the fields (hence the cast).
@@ -241,7 +245,7 @@ constexpr std::size_t kTelemetryBytes = kBytes<Telemetry>;
 constexpr std::size_t stepAnswerBytes(std::size_t command_bytes, std::size_t responses,
                                       std::size_t events) {
   return 1 + command_bytes + kTelemetryBytes + 1 + responses * kResponseBytes + 1 +
-         events * kEventBytes;
+         events * kEventBytes + sizeof(std::uint32_t);
 }
 static_assert(stepAnswerBytes(kJetCommandBytes, ComponentLimits::kCommandsPerStep,
                               std::tuple_size<EventBatch>::value) <= kMaxPayload,
