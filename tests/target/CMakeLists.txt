@@ -39,6 +39,8 @@ get_filename_component(ACS_REPO_ROOT "${ACS_REPO_ROOT}" ABSOLUTE)
 # Per-function stack usage (.su) and the call graph with it (.ci), written next to each
 # object of acs_fsw. Neither flag changes the generated code.
 target_compile_options(acs_fsw PRIVATE -fstack-usage -fcallgraph-info=su)
+# The same for the flight image's own code and its link codec (the report's section 6).
+target_compile_options(acs_link PRIVATE -fstack-usage -fcallgraph-info=su)
 
 # sizeof() of the component as the target compiler lays it out (read with nm -S).
 add_library(acs_sizeof_probe OBJECT sizeof_probe.cpp)
@@ -221,7 +223,8 @@ endif()
 # tests in the host build, which build this preset.
 add_executable(acs-fsw-m7 fsw_m7_main.cpp cmsdk_uart.cpp)
 # Built for size, as the codec it drives (the component keeps the flight library's flags).
-target_compile_options(acs-fsw-m7 PRIVATE -Wall -Wextra -Wpedantic -Werror -Os)
+target_compile_options(acs-fsw-m7 PRIVATE -Wall -Wextra -Wpedantic -Werror -Os -fstack-usage
+  -fcallgraph-info=su)
 target_link_libraries(acs-fsw-m7 PRIVATE acs_pil_runtime acs::link acs::fsw)
 target_link_options(acs-fsw-m7 PRIVATE
   -nostartfiles

@@ -269,6 +269,32 @@ def print_comparison(text):
     print(f"  comparison: {figures.get('PIL-COMPARE', ['FAIL (no verdict)'])[0]}")
 
 
+def image_section(tree, tools):
+    """Section 6: the flight image acs-fsw-m7 (the component behind the serial link): its
+    sizes, what of the link codec it kept, and the stack of its main loop over one step."""
+    image = tree.image("acs-fsw-m7")
+    print("\n6. The flight image acs-fsw-m7 (both components, the link codec, the UART loop)")
+    if not image.exists():
+        print(f"  {image} not built")
+        return False
+    text, data, bss = sizes.parse_berkeley(tools.size_berkeley(image))
+    print(f"  .text {text} B, .data {data} B, .bss {bss} B (arm-none-eabi-size)")
+    linked = sizes.linked_sizes(Path(f"{image}.map").read_text(), archive="libacs_link.a")
+    if linked is not None:
+        print(f"  of it the link codec (libacs_link.a, from the linker map): "
+              f"{', '.join(f'{cls} {n} B' for cls, n in linked.items() if n)}")
+    nodes = callgraph.load_callgraph(ci.read_text() for ci in tree.image_call_graphs())
+    root = callgraph.compiled_node(nodes, "acs_image_main")
+    if root is None:
+        raise UsageError("acs_image_main not found in the call graphs of acs-fsw-m7")
+    print("  stack of the main loop, a request received to its answer sent (a step of either "
+          "vehicle on the deepest path), GCC frames and the C library's from the disassembly:")
+    funcs = disasm.parse_disassembly(tools.disassemble(image))
+    bound = stack_bound(nodes, root, funcs)
+    print(f"  main loop stack bound: {bound} B")
+    return False
+
+
 def header(tree, tools):
     print("ACS FSW target report: Arm Cortex-M7 (-mcpu=cortex-m7 -mfpu=fpv5-d16 "
           "-mfloat-abi=hard -mthumb)")
@@ -325,6 +351,7 @@ def main(argv=None, make_toolchain=Toolchain):
             if not args.no_run:
                 over |= pil_section(tree.image())
                 over |= compare_section(tree, tools)
+            over |= image_section(tree, tools)
     except UsageError as e:
         die(str(e))
     except subprocess.CalledProcessError as e:

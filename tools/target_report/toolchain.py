@@ -58,6 +58,13 @@ class BuildTree:
     def call_graphs(self):
         return self.find("**/*.ci", "call graphs (-fcallgraph-info=su) of acs_fsw", self.fsw_dir)
 
+    def image_call_graphs(self):
+        """The call graphs of the flight image acs-fsw-m7: its main loop, the link codec and
+        acs_fsw."""
+        return (self.call_graphs()
+                + self.find("**/*.ci", "call graphs of acs_link", self.path / "fsw" / "link")
+                + self.find("**/acs-fsw-m7.dir/**/*.ci", "call graphs of acs-fsw-m7"))
+
     def sizeof_probe(self):
         return self.find("**/acs_sizeof_probe.dir/**/*.obj", "the sizeof probe")[0]
 
@@ -85,7 +92,7 @@ def configure_and_build(path, no_build):
                        stdout=subprocess.DEVNULL)
     tree = BuildTree(path)
     if not no_build:
-        targets = ["acs_fsw", "acs_sizeof_probe", "acs_pil"]
+        targets = ["acs_fsw", "acs_sizeof_probe", "acs_pil", "acs-fsw-m7"]
         if tree.compare_configured():
             targets.append("acs_pil_compare")
         subprocess.run(["cmake", "--build", str(path), "--target", *targets], check=True,
