@@ -109,7 +109,7 @@ std::string SerialLink::open(const LinkOptions& options) {
   options_ = options;
   rng_.seed(options.faults.seed);
   const Clock::time_point deadline = Clock::now() + options.connect_timeout;
-  std::string error;
+  std::string why;
   const std::string& uart = options.uart;
   if (uart.rfind("unix:", 0) == 0) {
     sockaddr_un address{};
@@ -118,7 +118,7 @@ std::string SerialLink::open(const LinkOptions& options) {
     std::memcpy(address.sun_path, path.c_str(), path.size() + 1);
     // NOLINTNEXTLINE(cppcoreguidelines-pro-type-reinterpret-cast): connect() takes any sockaddr
     fd_ = connectSocket(AF_UNIX, reinterpret_cast<const sockaddr*>(&address), sizeof address,
-                        deadline, error);
+                        deadline, why);
     socket_ = true;
   } else if (uart.rfind("tcp:", 0) == 0) {
     const std::string rest = uart.substr(4);
@@ -132,7 +132,7 @@ std::string SerialLink::open(const LinkOptions& options) {
     if (const int rc = ::getaddrinfo(host.c_str(), port.c_str(), &hints, &found); rc != 0) {
       return "--uart " + uart + ": " + gai_strerror(rc);
     }
-    fd_ = connectSocket(found->ai_family, found->ai_addr, found->ai_addrlen, deadline, error);
+    fd_ = connectSocket(found->ai_family, found->ai_addr, found->ai_addrlen, deadline, why);
     ::freeaddrinfo(found);
     socket_ = true;
   } else {
@@ -154,7 +154,7 @@ std::string SerialLink::open(const LinkOptions& options) {
     }
   }
   if (fd_ < 0) {
-    return "--uart " + uart + ": " + error + " (for " +
+    return "--uart " + uart + ": " + why + " (for " +
            std::to_string(options.connect_timeout.count()) + " ms)";
   }
   seq_ = static_cast<std::uint32_t>(std::random_device{}());  // a new sequence for the target
