@@ -48,6 +48,6 @@ if(NOT ACS_SANITIZE)
   endforeach()
   math(EXPR domain "${domain} + 1")
   acs_add_agent_test(agent_ideal ${domain} agent_ideal.sh)
-  # About 80 s each on an idle machine, 13 minutes on one loaded ten times over: a bound only.
-  set_tests_properties(${long_tests} agent_ideal PROPERTIES TIMEOUT 1800)
+  # About 80 s each on an idle machine, 28 minutes on one loaded twenty times over: a bound only.
+  set_tests_properties(${long_tests} agent_ideal PROPERTIES TIMEOUT 3600)
 endif()
