@@ -11,6 +11,7 @@ add_library(acs_ground STATIC
   src/command.cpp
   src/command_tracker.cpp
   src/feed.cpp
+  src/history.cpp
   src/json.cpp
   src/mcap.cpp
   src/page_files.cpp

@@ -23,6 +23,7 @@
 #include "acs/ground/command.hpp"
 #include "acs/ground/command_tracker.hpp"
 #include "acs/ground/feed.hpp"
+#include "acs/ground/history.hpp"
 #include "acs/ground/json.hpp"
 #include "acs/ground/mcap.hpp"
 #include "acs/ground/page_files.hpp"
@@ -775,6 +776,20 @@ TEST(GroundAccess, EachRefusalHasItsStatusAndSaysWhatIsAllowed) {
   CHECK_CONTAINS(stream->reason, "acs-token.HEX");
 }
 
+// The history is the stream's past: it needs the token exactly where the stream does.
+TEST(GroundAccess, TheHistoryNeedsTheTokenWhereTheStreamDoes) {
+  const ground::Access away("198.18.7.2", 8080, {}, "tok");
+  CHECK(!away.historyRefusal("Bearer tok"));
+  for (const char* auth : {"", "Bearer to", "Bearer tokx", "tok"}) {
+    const auto refused = away.historyRefusal(auth);
+    CHECK_TEXT(refused.has_value(), auth);
+    CHECK(refused->status == http::status::unauthorized);
+    CHECK_CONTAINS(refused->reason, "Authorization: Bearer");
+  }
+  CHECK(!ground::Access("127.0.0.1", 8080, {}, "tok").historyRefusal(""));
+  CHECK(!ground::Access("198.18.7.2", 8080, {}, "").historyRefusal(""));
+}
+
 // ---- Page files -----------------------------------------------------------------------------
 
 TEST_GROUP(GroundPageFiles){};
@@ -783,6 +798,11 @@ TEST(GroundPageFiles, OnlyPlainNamesInsideTheFolderAreFiles) {
   const fs::path root = "/page";
   const std::pair<const char*, const char*> named[] = {
       {"/", "/page/index.html"},
+      {"/lib/", "/page/lib/index.html"},
+      {"/openmct/", "/page/openmct/index.html"},
+      {"/openmct/?x=1", "/page/openmct/index.html"},
+      {"/openmct/acs-openmct.js", "/page/openmct/acs-openmct.js"},
+      {"/vendor/openmct/fonts/Symbols-16px.woff", "/page/vendor/openmct/fonts/Symbols-16px.woff"},
       {"/app.js?v=2", "/page/app.js"},
       {"/lib/uplot.min.css", "/page/lib/uplot.min.css"},
       {"/a_b-c.json", "/page/a_b-c.json"}};
@@ -791,9 +811,28 @@ TEST(GroundPageFiles, OnlyPlainNamesInsideTheFolderAreFiles) {
     CHECK_TEXT(file.has_value(), target);
     STRCMP_EQUAL(path, file->string().c_str());
   }
-  for (const char* target :
-       {"", "index.html", "/../etc/passwd", "/lib/../../x", "/.env", "/lib/.hidden", "//etc/passwd",
-        "/lib//x.js", "/lib/", "/a%2e.js", "/a b.js", "/a\\b.js", "/caf\xc3\xa9.js"}) {
+  for (const char* target : {"",
+                             "index.html",
+                             "/../etc/passwd",
+                             "/lib/../../x",
+                             "/.env",
+                             "/lib/.hidden",
+                             "//etc/passwd",
+                             "/lib//x.js",
+                             "/a%2e.js",
+                             "/a b.js",
+                             "/a\\b.js",
+                             "/caf\xc3\xa9.js",
+                             "//",
+                             "//etc/x.json",
+                             "/openmct//etc/x.json",
+                             "/openmct/../../etc/passwd",
+                             "/openmct/../",
+                             "/openmct/./",
+                             "/openmct/.git/",
+                             "/openmct/%2e%2e/x.js",
+                             "/openmct//",
+                             "/.openmct/"}) {
     CHECK_TEXT(!ground::pageFile(target, root).has_value(), target);
   }
 }
@@ -804,8 +843,14 @@ TEST(GroundPageFiles, AFileIsServedOnlyWithTheTypeOfItsExtension) {
   writeBytes(root / "index.html", "<p>hi</p>");
   writeBytes(root / "app.js", "let x;");
   writeBytes(root / "notes.txt", "not served");
+  fs::create_directories(root / "openmct" / "empty");
+  writeBytes(root / "openmct" / "index.html", "<p>mct</p>");
+  writeBytes(root / "symbols.woff", std::string("wOFF\0\x01", 6));
   const std::pair<const char*, const char*> served[] = {
-      {"/", "text/html; charset=utf-8"}, {"/app.js", "text/javascript; charset=utf-8"}};
+      {"/", "text/html; charset=utf-8"},
+      {"/app.js", "text/javascript; charset=utf-8"},
+      {"/openmct/", "text/html; charset=utf-8"},
+      {"/symbols.woff", "font/woff"}};
   for (const auto& [target, type] : served) {
     const auto file = ground::readPageFile(target, root);
     CHECK_TEXT(file.has_value(), target);
@@ -815,8 +860,10 @@ TEST(GroundPageFiles, AFileIsServedOnlyWithTheTypeOfItsExtension) {
   // A file outside the folder, named by its absolute path after the target's own '/'.
   const fs::path outside = scratch("_outside.json");
   writeBytes(outside, "{}");
-  for (const std::string& target : {std::string("/notes.txt"), std::string("/missing.js"),
-                                    std::string("/lib.js"), "/" + outside.string()}) {
+  // A folder without an index, and a folder named without its closing '/', are no files.
+  for (const std::string& target :
+       {std::string("/notes.txt"), std::string("/missing.js"), std::string("/lib.js"),
+        std::string("/openmct"), std::string("/openmct/empty/"), "/" + outside.string()}) {
     CHECK_TEXT(!ground::readPageFile(target, root).has_value(), target.c_str());
   }
   fs::remove_all(root);
@@ -953,4 +1000,136 @@ TEST(GroundFeed, TheRecorderGetsEveryTopicUnannotated) {
   STRCMP_EQUAL("acs/state", state->topic.c_str());
   CHECK(!json::parse(state->data).contains("page"));
   fs::remove(path);
+}
+
+// ---- History query --------------------------------------------------------------------------
+
+TEST_GROUP(GroundHistory) { ground::Dictionary d = flightDictionary(); };
+
+TEST(GroundHistory, AQueryNamesAStreamedTopicAndAWindow) {
+  std::string error;
+  const auto all = ground::parseHistoryQuery("topic=acs%2Fevent", &error);
+  CHECK_TEXT(all.has_value(), error.c_str());
+  CHECK(all->topic == ground::TopicId::Event);
+  CHECK(std::isinf(all->start_ms) && all->start_ms < 0);
+  CHECK(std::isinf(all->end_ms) && all->end_ms > 0);
+  UNSIGNED_LONGLONGS_EQUAL(ground::kMaxHistoryMessages, all->limit);
+  const auto q = ground::parseHistoryQuery(
+      "start=1.7e12&topic=acs/telemetry&end=1700000000500&limit=7", &error);
+  CHECK_TEXT(q.has_value(), error.c_str());
+  CHECK(q->topic == ground::TopicId::Telemetry);
+  DOUBLES_EQUAL(1.7e12, q->start_ms, 0.0);
+  DOUBLES_EQUAL(1700000000500.0, q->end_ms, 0.0);
+  UNSIGNED_LONGLONGS_EQUAL(7, q->limit);
+  CHECK(ground::parseHistoryQuery("topic=acs/state&start=5&end=5", &error).has_value());
+}
+
+TEST(GroundHistory, EachBadQuerySaysWhatIsAllowed) {
+  const std::pair<const char*, const char*> bad[] = {
+      {"", "no topic"},
+      {"start=1", "no topic"},
+      {"topic=acs/torque", "not a streamed topic: one of acs/state"},
+      {"topic=acs/command", "not a streamed topic"},
+      {"topic=acs/nothing", "not a streamed topic"},
+      {"topic=acs/state&topic=acs/state", "the key topic is given twice"},
+      {"topic=acs/state&x=1", "unknown key \"x\": the keys are topic, start, end and limit"},
+      {"topic=acs/state&start", "is not key=value"},
+      {"topic=acs/state&start=%2", "is not key=value with %XX escapes"},
+      {"topic=acs/state&start=%zz", "is not key=value"},
+      {"topic=acs/state&start=", "start \"\" is not a finite number"},
+      {"topic=acs/state&start=nan", "is not a finite number"},
+      {"topic=acs/state&start=inf", "is not a finite number"},
+      {"topic=acs/state&end=1e999", "end \"1e999\" is not a finite number"},
+      {"topic=acs/state&start=5x", "is not a finite number"},
+      {"topic=acs/state&start=+5", "is not a finite number"},
+      {"topic=acs/state&start=%205", "is not a finite number"},
+      {"topic=acs/state&start=6&end=5", "start is after end"},
+      {"topic=acs/state&limit=0", "limit \"0\" is not a whole number in 1 … 10000"},
+      {"topic=acs/state&limit=10001", "is not a whole number in 1 … 10000"},
+      {"topic=acs/state&limit=1.5", "is not a whole number"},
+      {"topic=acs/state&limit=-1", "is not a whole number"}};
+  for (const auto& [query, says] : bad) {
+    std::string error;
+    CHECK_TEXT(!ground::parseHistoryQuery(query, &error).has_value(), query);
+    CHECK_CONTAINS(error, says);
+  }
+}
+
+// States and telemetry one a second for 30 s, events at 0 s and 29 s: a window answers the
+// messages of its topic whose receipt times lie in it, the limit keeps the newest.
+TEST(GroundHistory, TheFeedAnswersItsTopicInTheWindowNewestKept) {
+  ground::FeedOptions o;
+  o.history_s = 100.0;
+  ground::Feed feed(d, o, nullptr);
+  const std::uint64_t s = 1000000000ULL;
+  for (std::uint64_t k = 0; k < 30; ++k) {
+    StateIn st;
+    st.step = k;
+    feed.accept(ground::TopicId::State, ground::toJson(st), k * s, 0);
+    Telemetry tm;
+    tm.step = 1000 + k;
+    feed.accept(ground::TopicId::Telemetry, ground::toJson(tm), k * s, 0);
+    if (k == 0 || k == 29) {
+      feed.accept(ground::TopicId::Event, ground::toJson(EventRecord{}), k * s, 0);
+    }
+    feed.takeBatch();
+  }
+  const auto steps = [](const ground::HistoryAnswer& a) {
+    std::vector<std::uint64_t> out;
+    for (const ground::Batch& m : a.messages) {
+      out.push_back(json::parse(*m)["data"]["step"]);
+    }
+    return out;
+  };
+  ground::HistoryQuery q;
+  q.topic = ground::TopicId::Telemetry;
+  q.start_ms = 10e3;
+  q.end_ms = 20e3;
+  ground::HistoryAnswer a = feed.query(q);
+  std::vector<std::uint64_t> expected;
+  for (std::uint64_t k = 10; k <= 20; ++k) {
+    expected.push_back(1000 + k);
+  }
+  CHECK(steps(a) == expected);
+  CHECK(!a.truncated);
+  DOUBLES_EQUAL(0.0, a.oldest_ms.value(), 0.0);
+  DOUBLES_EQUAL(29e3, a.newest_ms.value(), 0.0);
+  q.limit = 4;
+  a = feed.query(q);
+  CHECK(steps(a) == std::vector<std::uint64_t>(expected.end() - 4, expected.end()));
+  CHECK(a.truncated);
+  q.topic = ground::TopicId::State;
+  q.limit = 1;
+  CHECK(steps(feed.query(q)) == std::vector<std::uint64_t>{20});
+  q.topic = ground::TopicId::Event;
+  q.start_ms = 0.0;
+  q.end_ms = 30e3;
+  q.limit = ground::kMaxHistoryMessages;
+  LONGS_EQUAL(2, feed.query(q).messages.size());
+  q.topic = ground::TopicId::CommandResponse;  // none held
+  a = feed.query(q);
+  CHECK(a.messages.empty() && !a.oldest_ms && !a.newest_ms);
+}
+
+TEST(GroundHistory, TheAnswerIsJsonWithItsWindowAndMessages) {
+  ground::HistoryQuery q;
+  q.topic = ground::TopicId::Telemetry;
+  q.end_ms = 2.5;
+  q.limit = 3;
+  ground::HistoryAnswer a;
+  a.messages = {std::make_shared<const std::string>(R"({"t":1})"),
+                std::make_shared<const std::string>(R"({"t":2})")};
+  a.truncated = true;
+  a.oldest_ms = 0.5;
+  a.newest_ms = 2.0;
+  const json j = json::parse(ground::historyText(q, a));
+  STRCMP_EQUAL("acs/telemetry", j["topic"].get<std::string>().c_str());
+  CHECK(j["start"].is_null());
+  DOUBLES_EQUAL(2.5, j["end"].get<double>(), 0.0);
+  LONGS_EQUAL(3, j["limit"].get<int>());
+  CHECK(j["truncated"].get<bool>());
+  DOUBLES_EQUAL(0.5, j["oldest"].get<double>(), 0.0);
+  DOUBLES_EQUAL(2.0, j["newest"].get<double>(), 0.0);
+  CHECK(j["messages"] == json::parse(R"([{"t":1},{"t":2}])"));
+  CHECK(json::parse(ground::historyText(q, ground::HistoryAnswer{}))["oldest"].is_null());
 }

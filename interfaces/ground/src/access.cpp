@@ -107,6 +107,15 @@ std::optional<Refusal> Access::streamRefusal(std::string_view offered) const {
                  "the WebSocket subprotocol acs-token.HEX)"};
 }
 
+std::optional<Refusal> Access::historyRefusal(std::string_view authorization) const {
+  if (!streamNeedsToken() || authorized(authorization)) {
+    return std::nullopt;
+  }
+  return Refusal{boost::beast::http::status::unauthorized,
+                 "off loopback the history, like the stream, needs this bridge's token "
+                 "(Authorization: Bearer …)"};
+}
+
 std::optional<Refusal> Access::commandRefusal(std::string_view authorization) const {
   if (authorized(authorization)) {
     return std::nullopt;

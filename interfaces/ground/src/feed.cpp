@@ -32,7 +32,7 @@ void Feed::accept(TopicId topic, json message, std::uint64_t receive_ns, std::ui
                   {"t", t_ms},
                   {"src_t", source_ns != 0 ? json(static_cast<double>(source_ns) * 1e-6) : json()},
                   {"data", message}};
-  pending_.emplace_back(topic, Entry{t_ms, std::make_shared<const std::string>(m.dump())});
+  pending_.push_back(Entry{topic, t_ms, std::make_shared<const std::string>(m.dump())});
 }
 
 void Feed::noteCommand(const CommandIn& command) {
@@ -64,9 +64,9 @@ Batch Feed::takeBatch() {
   }
   std::vector<Batch> texts;
   texts.reserve(pending_.size());
-  for (auto& [topic, entry] : pending_) {
+  for (Entry& entry : pending_) {
     texts.push_back(entry.text);
-    switch (topic) {
+    switch (entry.topic) {
       case TopicId::Event:
         events_.push_back(std::move(entry));
         break;
@@ -123,6 +123,43 @@ std::vector<Batch> Feed::history() const {
     }
   }
   return batches;
+}
+
+const std::deque<Feed::Entry>& Feed::keptOf(TopicId topic) const {
+  switch (topic) {
+    case TopicId::Event:
+      return events_;
+    case TopicId::CommandResponse:
+      return responses_;
+    case TopicId::Target:
+      return target_;
+    default:
+      return timed_;
+  }
+}
+
+HistoryAnswer Feed::query(const HistoryQuery& q) const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  HistoryAnswer a;
+  const std::deque<Entry>& kept = keptOf(q.topic);
+  // Newest first, so that the limit keeps the newest; the answer is then put oldest first.
+  for (auto e = kept.rbegin(); e != kept.rend(); ++e) {
+    if (e->topic != q.topic) {
+      continue;
+    }
+    a.oldest_ms = std::min(a.oldest_ms.value_or(e->t_ms), e->t_ms);
+    a.newest_ms = std::max(a.newest_ms.value_or(e->t_ms), e->t_ms);
+    if (e->t_ms < q.start_ms || e->t_ms > q.end_ms) {
+      continue;
+    }
+    if (a.messages.size() == q.limit) {
+      a.truncated = true;
+    } else {
+      a.messages.push_back(e->text);
+    }
+  }
+  std::reverse(a.messages.begin(), a.messages.end());
+  return a;
 }
 
 std::array<std::uint64_t, kTopicCount> Feed::counts() const {

@@ -15,7 +15,8 @@ const char* mimeOf(const std::filesystem::path& p) {
       {".css", "text/css; charset=utf-8"},
       {".json", "application/json"},
       {".svg", "image/svg+xml"},
-      {".png", "image/png"}};
+      {".png", "image/png"},
+      {".woff", "font/woff"}};
   const std::string ext = p.extension().string();
   for (const auto& [extension, type] : types) {
     if (ext == extension) {
@@ -45,8 +46,8 @@ std::optional<std::filesystem::path> pageFile(std::string_view target,
     return std::nullopt;
   }
   std::string rel(target.substr(1));
-  if (rel.empty()) {
-    rel = "index.html";
+  if (rel.empty() || rel.back() == '/') {
+    rel += "index.html";  // a folder names its index
   }
   for (const char c : rel) {
     const bool plain = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
@@ -57,7 +58,7 @@ std::optional<std::filesystem::path> pageFile(std::string_view target,
   }
   // A leading '/' would make the name absolute, and root / name the name alone.
   if (rel.find("//") != std::string::npos || rel[0] == '.' || rel[0] == '/' ||
-      rel.find("/.") != std::string::npos || rel.back() == '/') {
+      rel.find("/.") != std::string::npos) {
     return std::nullopt;
   }
   return root / rel;

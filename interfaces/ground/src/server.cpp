@@ -8,6 +8,7 @@
 
 #include "acs/ground/access.hpp"
 #include "acs/ground/command_tracker.hpp"
+#include "acs/ground/history.hpp"
 #include "acs/ground/page_files.hpp"
 #include "transport.hpp"
 
@@ -78,6 +79,7 @@ class Server::Impl {
   void tick();
   void shutdown();
   void command(const std::shared_ptr<HttpSession>& session, const Request& req);
+  void history(HttpSession& session, const Request& req);
   std::optional<Refusal> commandRefusal(const Request& req) const;
   Response staticFile(const Request& req) const;
   std::string status() const;
@@ -212,6 +214,8 @@ void Server::Impl::route(const std::shared_ptr<HttpSession>& session, Request&& 
       session->reply(respond(req, http::status::ok, dictionary_.text()));
     } else if (target == "/status") {
       session->reply(respond(req, http::status::ok, status()));
+    } else if (target == "/history") {
+      history(*session, req);
     } else {
       session->reply(staticFile(req));
     }
@@ -334,6 +338,23 @@ void Server::Impl::command(const std::shared_ptr<HttpSession>& session, const Re
                         http::status status, const json& body) {
     session->reply(respond(version, keep_alive, status, jsonText(body)));
   });
+}
+
+void Server::Impl::history(HttpSession& session, const Request& req) {
+  if (auto refused = access_->historyRefusal(fieldOf(req, http::field::authorization))) {
+    refuse(session, req, *refused, req.keep_alive());
+    return;
+  }
+  const std::string_view target(req.target().data(), req.target().size());
+  const std::size_t mark = target.find('?');
+  std::string error;
+  const auto query = parseHistoryQuery(
+      mark == std::string_view::npos ? std::string_view() : target.substr(mark + 1), &error);
+  if (!query) {
+    refuse(session, req, {http::status::bad_request, error}, req.keep_alive());
+    return;
+  }
+  session.reply(respond(req, http::status::ok, historyText(*query, feed_.query(*query))));
 }
 
 // ---- Server: the pimpl's face ----------------------------------------------------------------

@@ -53,6 +53,9 @@ class Access {
                                         bool needs_origin) const;
   //! 401 for a stream that needs the token and was not offered it.
   std::optional<Refusal> streamRefusal(std::string_view offered) const;
+  //! 401 for a history query without the token (Authorization) where the stream needs it:
+  //! the history is the stream's past.
+  std::optional<Refusal> historyRefusal(std::string_view authorization) const;
   //! 401 for a command without the token (Authorization).
   std::optional<Refusal> commandRefusal(std::string_view authorization) const;
 

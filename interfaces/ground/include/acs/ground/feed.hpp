@@ -14,6 +14,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "acs/ground/history.hpp"
 #include "acs/ground/json.hpp"
 #include "acs/ground/mcap.hpp"
 
@@ -26,8 +27,6 @@ struct FeedOptions {
   std::size_t kept_responses = 256;           //!< command responses kept whatever their age
   std::size_t history_batch_messages = 2000;  //!< messages per history batch
 };
-
-using Batch = std::shared_ptr<const std::string>;
 
 class Feed {
  public:
@@ -46,6 +45,8 @@ class Feed {
   Batch takeBatch();
   //! The history, oldest first, as batch texts.
   std::vector<Batch> history() const;
+  //! What the history holds of the query's topic in its window (GET /history).
+  HistoryAnswer query(const HistoryQuery& query) const;
 
   std::array<std::uint64_t, kTopicCount> counts() const;
   //! The recorder's file is flushed (a crash then loses at most what came since).
@@ -53,9 +54,12 @@ class Feed {
 
  private:
   struct Entry {
+    TopicId topic;
     double t_ms;
     Batch text;
   };
+  //! The entries the topic's messages are kept in.
+  const std::deque<Entry>& keptOf(TopicId topic) const;
   void prune();
 
   FeedOptions options_;
@@ -63,8 +67,8 @@ class Feed {
   std::array<std::uint16_t, kTopicCount> channels_{};
   mutable std::mutex mutex_;
   Annotator annotator_;
-  std::vector<std::pair<TopicId, Entry>> pending_;  //!< since the last batch
-  std::deque<Entry> timed_;                         //!< state and telemetry, by age
+  std::vector<Entry> pending_;  //!< since the last batch
+  std::deque<Entry> timed_;     //!< state and telemetry, by age
   std::size_t timed_bytes_ = 0;
   std::deque<Entry> events_;
   std::deque<Entry> responses_;
