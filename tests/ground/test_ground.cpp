@@ -855,6 +855,10 @@ TEST(GroundPageFiles, AFileIsServedOnlyWithTheTypeOfItsExtension) {
     const auto file = ground::readPageFile(target, root);
     CHECK_TEXT(file.has_value(), target);
     STRCMP_EQUAL(type, file->type);
+    // Only the Open MCT view may evaluate strings as code.
+    const bool openmct = std::string(target) == "/openmct/";
+    STRCMP_EQUAL(openmct ? ground::kOpenMctPolicy : ground::kPagePolicy, file->policy);
+    CHECK(contains(file->policy, "'unsafe-eval'") == openmct);
     STRCMP_EQUAL(readBytes(ground::pageFile(target, root).value()).c_str(), file->body.c_str());
   }
   // A file outside the folder, named by its absolute path after the target's own '/'.

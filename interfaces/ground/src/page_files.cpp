@@ -71,7 +71,8 @@ std::optional<PageFile> readPageFile(std::string_view target, const std::filesys
   if (!body) {
     return std::nullopt;
   }
-  return PageFile{std::move(*body), type};
+  const bool openmct = target.rfind("/openmct/", 0) == 0;
+  return PageFile{std::move(*body), type, openmct ? kOpenMctPolicy : kPagePolicy};
 }
 
 }  // namespace acs::ground

@@ -233,7 +233,7 @@ Response Server::Impl::staticFile(const Request& req) const {
     return respond(req, http::status::not_found,
                    errorBody("no page file " + std::string(req.target())));
   }
-  return respond(req, http::status::ok, file->body, file->type);
+  return respond(req, http::status::ok, file->body, file->type, file->policy);
 }
 
 void Server::Impl::join(PageSession& page) {

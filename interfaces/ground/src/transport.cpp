@@ -19,10 +19,6 @@ constexpr auto kWriteTimeout = std::chrono::seconds(30);
 // before): an idle or slow one gives its place up soon.
 constexpr auto kRequestTimeout = std::chrono::seconds(5);
 constexpr auto kLinger = std::chrono::seconds(2);
-// The page loads only its own files and talks only to its own origin; nobody may frame it.
-constexpr const char* kPolicy =
-    "default-src 'self'; style-src 'self' 'unsafe-inline'; img-src 'self' data: blob:; "
-    "connect-src 'self'; frame-ancestors 'none'";
 
 // The transport's own refusals, before there is a request to route.
 Response refusal(http::status status, const std::string& message) {
@@ -37,22 +33,23 @@ std::string jsonText(const nlohmann::json& j) {
 std::string errorBody(const std::string& message) { return jsonText({{"error", message}}); }
 
 Response respond(unsigned version, bool keep_alive, http::status status, std::string body,
-                 const char* type) {
+                 const char* type, const char* policy) {
   Response res{status, version};
   res.set(http::field::server, "acs-ground");
   res.set(http::field::content_type, type);
   res.set(http::field::cache_control, "no-cache");
   res.set("X-Content-Type-Options", "nosniff");
   res.set("X-Frame-Options", "DENY");
-  res.set("Content-Security-Policy", kPolicy);
+  res.set("Content-Security-Policy", policy);
   res.keep_alive(keep_alive);
   res.body() = std::move(body);
   res.prepare_payload();
   return res;
 }
 
-Response respond(const Request& req, http::status status, std::string body, const char* type) {
-  return respond(req.version(), req.keep_alive(), status, std::move(body), type);
+Response respond(const Request& req, http::status status, std::string body, const char* type,
+                 const char* policy) {
+  return respond(req.version(), req.keep_alive(), status, std::move(body), type, policy);
 }
 
 // ---- PageSession ---------------------------------------------------------------------------

@@ -20,6 +20,7 @@
 #include <boost/beast/websocket.hpp>
 
 #include "acs/ground/feed.hpp"
+#include "acs/ground/page_files.hpp"
 
 namespace acs::ground {
 
@@ -38,11 +39,11 @@ std::string jsonText(const nlohmann::json& j);
 std::string errorBody(const std::string& message);
 
 //! A response with the bridge's own headers (server name, no caching, no sniffing, no framing,
-//! the page's content security policy).
+//! the content security policy: the page's unless a page file names another).
 Response respond(unsigned version, bool keep_alive, http::status status, std::string body,
-                 const char* type = "application/json");
+                 const char* type = "application/json", const char* policy = kPagePolicy);
 Response respond(const Request& req, http::status status, std::string body,
-                 const char* type = "application/json");
+                 const char* type = "application/json", const char* policy = kPagePolicy);
 
 struct TransportLimits {
   std::size_t client_backlog;  //!< live batches a page may lag before it is dropped
