@@ -51,6 +51,7 @@ foreach(file lib.mjs console.test.mjs commands.test.mjs e2e_slew.test.mjs restar
     limits.test.mjs bench.mjs)
   configure_file(${file} ${node_dir}/${file} COPYONLY)
 endforeach()
+configure_file(openmct.test.mjs ${node_dir}/openmct.test.mjs COPYONLY)
 
 set(ground_env
   "ACS_BIN=${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
@@ -69,3 +70,5 @@ acs_add_ground_test(ground_commands commands.test.mjs)
 acs_add_ground_test(ground_e2e_slew e2e_slew.test.mjs)
 acs_add_ground_test(ground_fsw_restart restart.test.mjs)
 acs_add_ground_test(ground_limits limits.test.mjs)
+# Open MCT on the bridge: the dictionary's tree, live and historical values, a replay.
+acs_add_ground_test(ground_openmct openmct.test.mjs)

@@ -14,6 +14,7 @@ const acsOpenMct = (() => {
 
   const subscribers = new Map();   // channel name -> Set of callbacks
   const delivered = new Map();     // channel name -> live values handed to Open MCT
+  const latest = new Map();        // channel name -> the last of them
   const inFlight = new Map();      // /history URL -> its promise, shared by every channel
   let dictionary = null;
   let dictionaryLoaded;
@@ -111,6 +112,7 @@ const acsOpenMct = (() => {
           const datum = datumOf(name, m);
           callbacks.forEach((cb) => cb(datum));
           delivered.set(name, (delivered.get(name) || 0) + 1);
+          latest.set(name, datum);
         }
       }
     }
@@ -223,6 +225,6 @@ const acsOpenMct = (() => {
     ready,
     clockIdentifier: { namespace: NAMESPACE, key: 'step' },
     delivered,
-    channels: () => dictionary.channels.map((c) => c.name),
+    latest,
   };
 })();
