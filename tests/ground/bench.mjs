@@ -1,7 +1,8 @@
 // The console's figures, reported and not judged: the latency from the plant's write of a
 // state (its DDS source timestamp) to its value in the page's DOM, median and p99 at 50 Hz;
 // the bus part of it (write to the bridge's receipt, from the recording); the bridge's CPU
-// and memory with 1 and with 4 pages open; the recording's size per minute.
+// and memory with 1 page open, with 1 page and the Open MCT view (the error angle's plot,
+// live), and with 4 pages; the recording's size per minute.
 //   ACS_GROUND_DOMAIN=N node build/tests/ground/node/bench.mjs [SECONDS per phase, default 60]
 import { mkdirSync, readFileSync, rmSync } from 'node:fs';
 import os from 'node:os';
@@ -50,7 +51,7 @@ mkdirSync(artifacts, { recursive: true });
 rmSync(recording, { force: true });
 const fsw = start('acs-fsw', [`${bin}/acs-fsw`, '--domain', domain, '--error', 'manifold', '--quiet']);
 const plant = start('acs-plant', [`${bin}/acs-plant`, '--domain', domain, '--mode', 'realtime',
-  '--duration', String(4 * seconds + 120), '--error', 'manifold', '--target-euler-deg', '30,20,-40']);
+  '--duration', String(6 * seconds + 180), '--error', 'manifold', '--target-euler-deg', '30,20,-40']);
 const bridge = await startBridge(['--domain', domain, '--record', recording]);
 await waitForStates(bridge);
 const browser = await launchBrowser();
@@ -58,6 +59,11 @@ try {
   const pages = [await openConsole(browser, bridge.url)];
   await waitUntil(async () => (await textOf(pages[0], 'conn')) === 'live', 15000, 'live');
   const one = await phase(bridge, pages);
+  const view = await browser.newPage({ viewport: { width: 1400, height: 900 } });
+  await view.goto(`${bridge.url}openmct/#/browse/acs:telemetry/acs:error_angle`, { timeout: 90000 });
+  await view.waitForSelector('.gl-plot canvas', { timeout: 60000 });
+  const openmct = await phase(bridge, pages);
+  await view.close();
   for (let i = 0; i < 3; i += 1) {
     pages.push(await openConsole(browser, bridge.url));
   }
@@ -69,7 +75,7 @@ try {
   const minutes = Number(states[states.length - 1].logTime - states[0].logTime) / 60e9;
   const f = (x) => x.toFixed(1);
   console.log(`phases of ${seconds} s, 50 Hz states; latency = plant's write -> value in the page's DOM; load average at the end ${os.loadavg().map((l) => l.toFixed(1)).join(' ')} on ${os.cpus().length} cores`);
-  for (const [name, r] of [['1 page ', one], ['4 pages', four]]) {
+  for (const [name, r] of [['1 page ', one], ['1 page and Open MCT', openmct], ['4 pages', four]]) {
     console.log(`${name}: latency median ${f(r.latency.median)} ms p99 ${f(r.latency.p99)} ms max ${f(r.latency.max)} ms (${r.latency.n} states); bridge CPU ${f(100 * r.cpu)} % of a core, RSS max ${f(r.rss)} MiB`);
   }
   console.log(`bus part (plant's write -> bridge's receipt): median ${bus.median.toFixed(2)} ms p99 ${bus.p99.toFixed(2)} ms (${bus.n} states)`);

@@ -1047,6 +1047,7 @@ TEST(GroundHistory, EachBadQuerySaysWhatIsAllowed) {
       {"topic=acs/state&start=5x", "is not a finite number"},
       {"topic=acs/state&start=+5", "is not a finite number"},
       {"topic=acs/state&start=%205", "is not a finite number"},
+      {"topic=acs/state&start=5%00", "is not a finite number"},
       {"topic=acs/state&start=6&end=5", "start is after end"},
       {"topic=acs/state&limit=0", "limit \"0\" is not a whole number in 1 … 10000"},
       {"topic=acs/state&limit=10001", "is not a whole number in 1 … 10000"},

@@ -45,13 +45,14 @@ std::optional<std::string> percentDecoded(std::string_view text) {
 
 // The whole text as a finite number, or nullopt.
 std::optional<double> finiteNumber(const std::string& text) {
-  if (text.empty() || std::isspace(static_cast<unsigned char>(text[0])) != 0) {
+  if (text.empty() || std::isspace(static_cast<unsigned char>(text[0])) != 0 ||
+      text.find('\0') != std::string::npos) {
     return std::nullopt;
   }
   errno = 0;
   char* end = nullptr;
   const double v = std::strtod(text.c_str(), &end);
-  if (end != text.c_str() + text.size() || errno == ERANGE || !std::isfinite(v)) {
+  if (*end != '\0' || errno == ERANGE || !std::isfinite(v)) {
     return std::nullopt;
   }
   return v;
