@@ -96,8 +96,8 @@ test('the tree lists every channel of the dictionary, with its unit, range and e
     const names = await page.$$eval('.c-tree__item__name', (els) => els.map((e) => e.textContent.trim()));
     const from = names.indexOf('ACS telemetry') + 1;
     const under = names.slice(from, from + expected.length);
-    return under.length === expected.length && under;
-  }, 15000, 'the channels in the tree');
+    return under.every((name, i) => name === expected[i]) && under.length === expected.length && under;
+  }, 15000, 'the dictionary\'s channels in the tree, in its order');
   assert.deepEqual(listed, expected);
   const metadata = await page.evaluate(async (names) => Promise.all(names.map(async (key) => {
     const o = await openmct.objects.get({ namespace: 'acs', key });
