@@ -4,13 +4,12 @@
 // socket, the start-up refusal of a non-loopback listener without a token, and (as root) a
 // listener on a veth address in a network namespace that takes commands only with its token.
 import assert from 'node:assert/strict';
-import { execFileSync } from 'node:child_process';
 import { mkdirSync, writeFileSync } from 'node:fs';
 import path from 'node:path';
 import { after, before, test } from 'node:test';
 
 import {
-  artifacts, bin, domain, launchBrowser, openConsole, postCommand, rawExchange, request, sleep,
+  addNetns, artifacts, bin, domain, launchBrowser, openConsole, postCommand, rawExchange, request, sleep,
   start, startBridge, statusOf, stopAll, textOf, upgradeRequest, waitUntil,
 } from './lib.mjs';
 
@@ -322,18 +321,9 @@ test('SIGTERM ends the bridge with its summary of the commands', async () => {
 const netnsReason = process.getuid && process.getuid() !== 0 ? 'needs root (network namespaces)' : false;
 test('a listener on a veth address in a network namespace serves, and takes commands only with its token', { skip: netnsReason }, async () => {
   const ns = `acsg-${process.pid}`;
-  const veth = `acsg${process.pid}`;
-  const ip = (...args) => execFileSync('ip', args, { stdio: 'pipe' });
+  const removeNetns = addNetns(ns, '198.18.7.1', '198.18.7.2');
   let inside = [];
   try {
-    ip('netns', 'add', ns);
-    ip('link', 'add', `${veth}a`, 'type', 'veth', 'peer', 'name', `${veth}b`);
-    ip('link', 'set', `${veth}b`, 'netns', ns);
-    ip('addr', 'add', '198.18.7.1/30', 'dev', `${veth}a`);
-    ip('link', 'set', `${veth}a`, 'up');
-    ip('-n', ns, 'addr', 'add', '198.18.7.2/30', 'dev', `${veth}b`);
-    ip('-n', ns, 'link', 'set', `${veth}b`, 'up');
-    ip('-n', ns, 'link', 'set', 'lo', 'up');
     // The probe and the bridge inside (DDS on the namespace's own loopback); this test's
     // clients outside, as a browser on another host.
     const nsProbe = start('ground_probe-ns', ['ip', 'netns', 'exec', ns, `${bin}/ground_probe`, '--domain', domain, '--respond']);
@@ -375,7 +365,6 @@ test('a listener on a veth address in a network namespace serves, and takes comm
   } finally {
     await stopAll(inside);
     inside = [];
-    try { ip('netns', 'del', ns); } catch { /* not made */ }
-    try { ip('link', 'del', `${veth}a`); } catch { /* went with the namespace */ }
+    removeNetns();
   }
 });

@@ -1,6 +1,6 @@
 // Shared by the console's tests: the processes a test starts (and kills, whatever happens),
 // plain HTTP with exact headers, the browser, and recordings read back with @mcap/core.
-import { spawn } from 'node:child_process';
+import { execFileSync, spawn } from 'node:child_process';
 import { open, readFile } from 'node:fs/promises';
 import http from 'node:http';
 import net from 'node:net';
@@ -110,6 +110,33 @@ export async function waitUntil(fn, ms, what) {
     }
     await sleep(100);
   }
+}
+
+// ---- Another host: a network namespace ----------------------------------------------------
+
+//! The network namespace `name` (its loopback up) joined to this one by a veth pair, hostIp/30
+//! on this side and nsIp/30 inside, as another host on a link; returns what removes both.
+export function addNetns(name, hostIp, nsIp) {
+  const veth = name.replace(/-/g, '');
+  const ip = (...args) => execFileSync('ip', args, { stdio: 'pipe' });
+  const remove = () => {
+    try { ip('netns', 'del', name); } catch { /* not made */ }
+    try { ip('link', 'del', `${veth}a`); } catch { /* went with the namespace */ }
+  };
+  try {
+    ip('netns', 'add', name);
+    ip('link', 'add', `${veth}a`, 'type', 'veth', 'peer', 'name', `${veth}b`);
+    ip('link', 'set', `${veth}b`, 'netns', name);
+    ip('addr', 'add', `${hostIp}/30`, 'dev', `${veth}a`);
+    ip('link', 'set', `${veth}a`, 'up');
+    ip('-n', name, 'addr', 'add', `${nsIp}/30`, 'dev', `${veth}b`);
+    ip('-n', name, 'link', 'set', `${veth}b`, 'up');
+    ip('-n', name, 'link', 'set', 'lo', 'up');
+  } catch (e) {
+    remove();
+    throw e;
+  }
+  return remove;
 }
 
 // ---- HTTP with the headers as given (fetch would set Origin and Host itself) ---------------

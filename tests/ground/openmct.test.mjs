@@ -3,13 +3,12 @@
 // values, a historical request answers what the bridge holds, and under --replay the same
 // from the recording; the view's files keep the page's rules (Host, paths) and their policy.
 import assert from 'node:assert/strict';
-import { execFileSync } from 'node:child_process';
 import { mkdirSync, rmSync, writeFileSync } from 'node:fs';
 import path from 'node:path';
 import { after, before, test } from 'node:test';
 
 import {
-  artifacts, bin, domain, launchBrowser, rawExchange, readMcap, request, start,
+  addNetns, artifacts, bin, domain, launchBrowser, rawExchange, readMcap, request, start,
   startBridge, stopAll, waitForStates, waitUntil,
 } from './lib.mjs';
 
@@ -216,21 +215,12 @@ test('under --replay the same from the recording', async () => {
 const netnsReason = process.getuid && process.getuid() !== 0 ? 'needs root (network namespaces)' : false;
 test('off loopback the history needs the token, the view\'s files do not', { skip: netnsReason }, async () => {
   const ns = `acsm-${process.pid}`;
-  const veth = `acsm${process.pid}`;
-  const ip = (...args) => execFileSync('ip', args, { stdio: 'pipe' });
   const token = 'acs-openmct-token-0123456789';
   const tokenFile = path.join(work, 'token');
   writeFileSync(tokenFile, `${token}\n`);
+  const removeNetns = addNetns(ns, '198.18.9.1', '198.18.9.2');
   let inside;
   try {
-    ip('netns', 'add', ns);
-    ip('link', 'add', `${veth}a`, 'type', 'veth', 'peer', 'name', `${veth}b`);
-    ip('link', 'set', `${veth}b`, 'netns', ns);
-    ip('addr', 'add', '198.18.9.1/30', 'dev', `${veth}a`);
-    ip('link', 'set', `${veth}a`, 'up');
-    ip('-n', ns, 'addr', 'add', '198.18.9.2/30', 'dev', `${veth}b`);
-    ip('-n', ns, 'link', 'set', `${veth}b`, 'up');
-    ip('-n', ns, 'link', 'set', 'lo', 'up');
     inside = start('acs-ground-ns', ['ip', 'netns', 'exec', ns, `${bin}/acs-ground`, '--domain', domain,
       '--listen', '198.18.9.2', '--port', '8089', '--token-file', tokenFile]);
     await inside.waitFor(/serving http:\/\/198\.18\.9\.2:8089\//);
@@ -249,7 +239,6 @@ test('off loopback the history needs the token, the view\'s files do not', { ski
     assert.equal(answered.json.topic, 'acs/telemetry');
   } finally {
     await stopAll([inside]);
-    try { ip('netns', 'del', ns); } catch { /* not made */ }
-    try { ip('link', 'del', `${veth}a`); } catch { /* went with the namespace */ }
+    removeNetns();
   }
 });
