@@ -48,7 +48,7 @@ add_custom_command(
   VERBATIM)
 add_custom_target(ground_test_packages ALL DEPENDS ${node_dir}/node_modules/.package-lock.json)
 foreach(file lib.mjs console.test.mjs commands.test.mjs e2e_slew.test.mjs restart.test.mjs
-    limits.test.mjs console_csm.test.mjs bench.mjs)
+    limits.test.mjs console_csm.test.mjs openmct.test.mjs bench.mjs)
   configure_file(${file} ${node_dir}/${file} COPYONLY)
 endforeach()
 
@@ -71,3 +71,5 @@ acs_add_ground_test(ground_e2e_slew e2e_slew.test.mjs)
 acs_add_ground_test(ground_fsw_restart restart.test.mjs)
 acs_add_ground_test(ground_limits limits.test.mjs)
 acs_add_ground_test(ground_console_csm console_csm.test.mjs)
+# Open MCT on the bridge: the dictionary's tree, live and historical values, a replay.
+acs_add_ground_test(ground_openmct openmct.test.mjs)

@@ -1,8 +1,9 @@
 // The console's figures, reported and not judged: the latency from the plant's write of a
 // state (its DDS source timestamp) to its value in the page's DOM, median and p99 at 50 Hz;
 // the bus part of it (write to the bridge's receipt, from the recording); the bridge's CPU
-// and memory with 1 and with 4 pages open; the recording's size per minute. With `csm` the csm
-// vehicle at 10 Hz flies free, a slow slew commanded (the plant's true state is its acs/state).
+// and memory with 1 page open, with 1 page and the Open MCT view (the error angle's plot,
+// live), and with 4 pages; the recording's size per minute. With `csm` the csm vehicle at
+// 10 Hz flies free, a slow slew commanded (the plant's true state is its acs/state).
 //   ACS_GROUND_DOMAIN=N node build/tests/ground/node/bench.mjs [SECONDS per phase, default 60] [csm]
 import { mkdirSync, readFileSync, rmSync } from 'node:fs';
 import os from 'node:os';
@@ -58,7 +59,7 @@ const fsw = start('acs-fsw', [`${bin}/acs-fsw`, '--domain', domain, '--error', '
   ...vehicle]);
 const plant = start('acs-plant', [`${bin}/acs-plant`, '--domain', domain, '--mode', 'realtime',
   '--error', 'manifold', ...vehicle, ...(csm ? ['--free-flight']
-    : ['--duration', String(4 * seconds + 120), '--target-euler-deg', '30,20,-40'])]);
+    : ['--duration', String(6 * seconds + 180), '--target-euler-deg', '30,20,-40'])]);
 const bridge = await startBridge(['--domain', domain, '--record', recording]);
 await waitForStates(bridge);
 if (csm) {
@@ -75,6 +76,11 @@ try {
   const pages = [await openConsole(browser, bridge.url)];
   await waitUntil(async () => (await textOf(pages[0], 'conn')) === 'live', 15000, 'live');
   const one = await phase(bridge, pages);
+  const view = await browser.newPage({ viewport: { width: 1400, height: 900 } });
+  await view.goto(`${bridge.url}openmct/#/browse/acs:telemetry/acs:error_angle`, { timeout: 90000 });
+  await view.waitForSelector('.gl-plot canvas', { timeout: 60000 });
+  const openmct = await phase(bridge, pages);
+  await view.close();
   for (let i = 0; i < 3; i += 1) {
     pages.push(await openConsole(browser, bridge.url));
   }
@@ -86,7 +92,7 @@ try {
   const minutes = Number(states[states.length - 1].logTime - states[0].logTime) / 60e9;
   const f = (x) => x.toFixed(1);
   console.log(`phases of ${seconds} s, ${csm ? 'csm, 10' : '50'} Hz states; latency = plant's write -> value in the page's DOM; load average at the end ${os.loadavg().map((l) => l.toFixed(1)).join(' ')} on ${os.cpus().length} cores`);
-  for (const [name, r] of [['1 page ', one], ['4 pages', four]]) {
+  for (const [name, r] of [['1 page ', one], ['1 page and Open MCT', openmct], ['4 pages', four]]) {
     console.log(`${name}: latency median ${f(r.latency.median)} ms p99 ${f(r.latency.p99)} ms max ${f(r.latency.max)} ms (${r.latency.n} states); bridge CPU ${f(100 * r.cpu)} % of a core, RSS max ${f(r.rss)} MiB`);
   }
   console.log(`bus part (plant's write -> bridge's receipt): median ${bus.median.toFixed(2)} ms p99 ${bus.p99.toFixed(2)} ms (${bus.n} states)`);
