@@ -18,12 +18,14 @@ add_library(acs_fsw STATIC
   src/component.cpp
   src/component_core.cpp
   src/modes.cpp
+  src/platform_planner.cpp
   src/controller.cpp
   src/csm_gains.cpp
   src/csm_vehicle.cpp
   src/eigen_assert.cpp
   src/events.cpp
   src/imu_attitude.cpp
+  src/jet_fdir.cpp
   src/jet_selection.cpp
   src/rate_observer.cpp
   src/rcs.cpp

@@ -107,6 +107,8 @@ Input Component<Vehicle>::accept(const Sample* sample) {
   const Input input = judged(reason, next, sample->step);
   if (reason) {
     vehicle_.rejected(*reason, estimate(), events());  // the estimate is the last valid one
+  } else {
+    vehicle_.accepted(events());
   }
   return input;
 }

@@ -44,6 +44,8 @@ void CsmVehicle::configure(const ComponentConfig& c) {
   q_NP_ = c.csm.q_NP.normalized();
   observer_.configure(observerConfig(c));
   selector_.configure(c.csm.jets, rcs::nominalJets());
+  fdir_.configure(selector_.jetTorques_B(), observer_.designInertia(), observer_.gains(),
+                  rcs::kPeriod_s);
   reset();
 }
 
@@ -53,8 +55,11 @@ void CsmVehicle::reset() {
   seen_sample_ = false;
   answering_ = false;
   fired_ = JetImpulse{};
+  fired_ticks_ = OnTicks{};
   imu_lost_raised_ = false;
-  selector_.enable(kAllJets);
+  fdir_.reset();
+  isolated_now_ = false;
+  enableJets(kAllJets);
   off();  // no remainders, no jet firing
 }
 
@@ -63,9 +68,18 @@ std::optional<StateRejectReason> CsmVehicle::accept(const ImuSample& sample, Est
   Quat q_meas_NB;
   const ImuStatus status = imuAttitude(sample, q_NP_, q_meas_NB);
   if (status != ImuStatus::Ok) {
+    fdir_.interrupt();
     return reasonOf(status);
   }
+  const bool estimating = observer_.initialized();
   observer_.correct(q_meas_NB);
+  isolated_now_ = estimating && fdir_.correct(observer_.innovation(), sample.step);
+  if (!estimating) {
+    fdir_.restart();
+  }
+  if (isolated_now_) {
+    enableJets(ground_enabled_);
+  }
   estimate.t_s = sample.t_s;
   estimate.q_NB = observer_.attitude();
   estimate.omega_BN_B = observer_.rate();
@@ -81,14 +95,19 @@ void CsmVehicle::propagateTo(std::uint64_t step) {
   if (periods > kMaxCoastPeriods) {
     observer_.reset();  // too stale to dead-reckon: the next valid sample restarts it
   } else if (periods > 0) {
-    observer_.propagate(fired_);
+    // An isolated failed-on jet fires every period, whatever was commanded.
+    const JetImpulse stuck = fdir_.stuckImpulse();
+    observer_.propagate({fired_.impulse_B + stuck.impulse_B, fired_.moment_B + stuck.moment_B});
+    fdir_.propagate(fired_ticks_);
     for (std::uint64_t k = 1; k < periods; ++k) {
-      observer_.propagate(JetImpulse{});  // a period without a sample: no command, no jet
+      observer_.propagate(stuck);  // a period without a sample: no command, no jet
+      fdir_.propagate(OnTicks{});
     }
   }
   if (newer) {
     observer_step_ = step;
     fired_ = JetImpulse{};
+    fired_ticks_ = OnTicks{};
   }
   seen_sample_ = true;
   answering_ = step == observer_step_;
@@ -97,12 +116,14 @@ void CsmVehicle::propagateTo(std::uint64_t step) {
 void CsmVehicle::fired(const JetSelection& selection) {
   if (answering_) {
     fired_ = selection.effect;
+    fired_ticks_ = selection.on_ticks;
     answering_ = false;
   }
 }
 
 JetCommand CsmVehicle::actuate(const Vec3& torque_B) {
-  selector_.select(torque_B, selection_);  // a non-finite demand fires nothing
+  // The isolated jet's torque is there whatever fires: the other jets make the rest.
+  selector_.select(torque_B - fdir_.isolation().torque_B, selection_);  // non-finite: none
   fired(selection_);
   JetCommand command;
   command.on_ticks = selection_.on_ticks;
@@ -125,6 +146,20 @@ void CsmVehicle::rejected(StateRejectReason reason, const Estimate& last_valid, 
     events.raise(EventId::ImuLost,
                  {last_valid.gimbal_rad, static_cast<double>(last_valid.step), 0.0, 0.0});
     imu_lost_raised_ = true;
+  }
+}
+
+void CsmVehicle::enableJets(JetMask enabled) {
+  ground_enabled_ = enabled;
+  selector_.enable(static_cast<JetMask>(enabled & ~fdir_.isolation().disabled));
+}
+
+void CsmVehicle::accepted(EventLog& events) {
+  if (isolated_now_) {
+    const JetIsolation& i = fdir_.isolation();
+    events.raise(EventId::JetFailedOn, {static_cast<double>(i.jet), static_cast<double>(i.disabled),
+                                        static_cast<double>(i.candidates), i.residual_Nm});
+    isolated_now_ = false;
   }
 }
 

@@ -8,3 +8,5 @@ acs_add_cpputest(csm_plant_tests
   LIBS acs::sim)
 # The CSM study in process: the csm component on the CSM plant, both platform alignments.
 acs_add_cpputest(csm_study_tests SOURCES test_csm_study.cpp LIBS acs::sim)
+# Failed-on jets: the DAP's FDIR on the CSM plant.
+acs_add_cpputest(csm_fdir_tests SOURCES test_jet_fdir_loop.cpp LIBS acs::sim)

@@ -10,12 +10,13 @@
 #include <string>
 #include <vector>
 
-#include "acs/csm_gains.hpp"
 #include "acs/csm_vehicle.hpp"
 #include "acs/rcs.hpp"
 #include "acs/sim/csm_study.hpp"
 #include "acs/sim/direct_link.hpp"
 #include "acs/sim/trial.hpp"
+
+#include "csm_config.hpp"
 
 #include <CppUTest/TestHarness.h>
 
@@ -28,13 +29,7 @@ const Euler321 kPlatformN{0.0, 0.0, 0.0};
 constexpr double kFinalBoundDeg = 0.5;  // the study's success: within 0.5° of the target
 constexpr int kLostTrial = 5;           // body x along -y of N: MGA -90° with P = N
 
-ComponentConfig csmConfig(ErrorKind kind, const Euler321& platform) {
-  ComponentConfig c;
-  c.controller = csm::controllerConfig(kind);
-  c.reference = csm::referenceConfig();
-  c.csm.q_NP = fromEuler321(platform);
-  return c;
-}
+using test::csmConfig;
 
 struct CsmRun {
   sim::TrialResult result;

@@ -26,6 +26,10 @@ foreach(mode samples mpi)
   set_tests_properties(study_sweep_csm_${mode} PROPERTIES SKIP_RETURN_CODE 77)
 endforeach()
 
+# The csm sweep's failed jets (the FDIR) and --platform auto.
+add_test(NAME study_sweep_fdir
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_sweep_fdir.sh $<TARGET_FILE:acs-sweep>)
+
 # One test per folder layout, so that CTest can run them side by side.
 foreach(mode trials configs sweep dispersion csm errors)
   add_test(NAME study_plots_${mode}

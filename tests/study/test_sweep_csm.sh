@@ -106,16 +106,17 @@ cut -d, -f1-17 "$dcsv" | cmp -s - <(cut -d, -f1-17 "$csv") && fail "the dispersi
 [ "$(grep "^3," "$dcsv")" = "$(tail -n +2 "$out/ds3/sweep.csv")" ] ||
   fail "dispersed: --sample 3 does not reproduce its rows"
 
-# Drawn failures: their four columns, each empty or a jet A1-D4 failed from a time inside the
-# slew (angle / rate + rate / acceleration); --jobs and --sample as for the targets.
+# Drawn failures: their columns, each failure empty or a jet A1-D4 failed from a time inside
+# the slew (angle / rate + rate / acceleration), then the FDIR's detection (test_sweep_fdir.sh
+# checks it); --jobs and --sample as for the targets.
 fflags=("${flags[@]}" --fail-off-prob 0.5 --fail-on-prob 0.5)
 "$bin" "${fflags[@]}" --jobs 1 --out "$out/f1" >/dev/null
 fcsv=$out/f1/sweep.csv
-[ "$(head -1 "$fcsv" | cut -d, -f23-)" = "fail_off_jet,fail_off_s,fail_on_jet,fail_on_s" ] ||
+[ "$(head -1 "$fcsv" | cut -d, -f23-)" = "fail_off_jet,fail_off_s,fail_on_jet,fail_on_s,fail_on_detected_s,fail_on_disabled" ] ||
   fail "bad failure columns: $(head -1 "$fcsv")"
 awk -F, -v r="$rate" -v a="$accel" '
   function bad(jet, t) { return jet == "" ? t != "" : jet !~ /^[ABCD][1-4]$/ || t < 0 || t > $10 / r + r / a }
-  NR > 1 && (NF != 26 || bad($23, $24) || bad($25, $26)) { exit 1 }' "$fcsv" ||
+  NR > 1 && (NF != 28 || bad($23, $24) || bad($25, $26)) { exit 1 }' "$fcsv" ||
   fail "a failure column is not empty or a jet failed inside its slew"
 awk -F, 'NR > 1 && ($23 != "" || $25 != "") { n++ } END { exit !n }' "$fcsv" ||
   fail "no sample drew a failure at probability 0.5"

@@ -10,6 +10,7 @@
 
 #include "acs/csm_gains.hpp"
 #include "acs/csm_vehicle.hpp"
+#include "acs/platform_planner.hpp"
 #include "acs/sim/csm_study.hpp"
 #include "acs/sim/direct_link.hpp"
 #include "acs/sim/trial.hpp"
@@ -178,6 +179,17 @@ double benchComponentStep(std::size_t calls) {
   return sink.norm();
 }
 
+// The platform planner on the study's six targets from the identity, in turn.
+double benchPlanner(std::size_t calls) {
+  const std::vector<sim::RunSpec> trials = sim::studyTrials();
+  double sink = 0.0;
+  const Figures f = timeCalls(calls, [&](std::size_t i) {
+    sink += planPlatform(Quat::Identity(), trials[i % trials.size()].q_ND).max_mga_rad;
+  });
+  print("platform planner (one slew)", f, calls, 2000);
+  return sink;
+}
+
 // One RK4 step of the plant under a constant torque, restarted every 1000 steps.
 double benchPlantStep(std::size_t calls) {
   sim::RigidBodyPlant plant;
@@ -245,7 +257,8 @@ double run(const Options& o) {
   std::printf("timer overhead (empty call)        median %8.1f ns (included in every figure)\n",
               clock.median_ns);
   return benchController(o.calls) + benchComponentStep(o.calls) + benchPlantStep(o.calls) +
-         benchTrials(o.trials) + benchCsmStep(o.calls) + benchCsmTrial(o.csm_trials);
+         benchTrials(o.trials) + benchCsmStep(o.calls) + benchCsmTrial(o.csm_trials) +
+         benchPlanner(o.calls);
 }
 
 }  // namespace

@@ -267,6 +267,7 @@ struct SweepFlags {
   std::vector<CLI::Option*> dispersions;
   double fail_off_prob = 0.0;
   double fail_on_prob = 0.0;
+  std::string platform = "N";
 };
 
 void addSweepFlags(CLI::App& app, SweepFlags& f, SweepRequest& request) {
@@ -283,6 +284,12 @@ void addSweepFlags(CLI::App& app, SweepFlags& f, SweepRequest& request) {
                  "csm: each sample fails one jet on with this probability, drawn likewise")
       ->check(tools::numberIn(0.0, 1.0, true))
       ->excludes("--fail-on");
+  app.add_option("--platform", f.platform,
+                 "csm: N, the platform at --platform-euler-deg (default 0,0,0: P = N) for "
+                 "every sample; auto, each sample's alignment from the FSW's planner (the "
+                 "smallest max |MGA| along its slew)")
+      ->check(oneOf({"N", "auto"}))
+      ->capture_default_str();
   CLI::Option* samples =
       app.add_option("--samples", f.sample_count, "Random targets, uniform on SO(3)")
           ->check(tools::wholeNumberIn(1, 100000000))
@@ -368,7 +375,12 @@ std::string checkSweep(const CLI::App& app, SweepFlags& f, SweepRequest& request
   if (std::string e = applyVehicle(app, f.controller, &f.trial); !e.empty()) {
     return e;
   }
-  for (const char* flag : {"--fail-off-prob", "--fail-on-prob"}) {
+  const bool platform_auto = f.platform == "auto";
+  if (platform_auto && app.count("--platform-euler-deg") > 0) {
+    return "--platform auto excludes --platform-euler-deg: the planner aligns each sample's "
+           "platform";
+  }
+  for (const char* flag : {"--fail-off-prob", "--fail-on-prob", "--platform"}) {
     if (!csm && app.count(flag) > 0) {
       return std::string(flag) + " needs --vehicle csm";
     }
@@ -407,6 +419,7 @@ std::string checkSweep(const CLI::App& app, SweepFlags& f, SweepRequest& request
   plan.timing = f.trial.timing();
   plan.csm = csm;
   plan.platform_321 = f.controller.platform_321;
+  plan.platform_auto = platform_auto;
   plan.failures = sim::FailureDesign{f.trial.failures, f.fail_off_prob, f.fail_on_prob};
   plan.design.grid_divisions = f.grid->count() > 0 ? static_cast<int>(std::lround(divisions)) : 0;
   plan.design.random_count = f.sample_count;

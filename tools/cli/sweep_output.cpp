@@ -5,6 +5,7 @@
 #include <cmath>
 #include <string>
 
+#include "acs/rcs.hpp"
 #include "acs/sim/summary.hpp"
 #include "acs/sim/trial_csv.hpp"
 #include "acs/so3.hpp"
@@ -35,6 +36,22 @@ void writeFailure(std::ostream& out, std::int32_t jet, double from_s) {
   }
 }
 
+// JET_FAILED_ON's time and the jets it took out by name (A1|C2), or two empty fields.
+void writeDetection(std::ostream& out, double detected_s, std::uint16_t disabled) {
+  if (detected_s < 0.0) {
+    out << ",,";
+    return;
+  }
+  out << ',' << sim::exact(detected_s) << ',';
+  const char* separator = "";
+  for (int j = 0; j < rcs::kJets; ++j) {
+    if (((disabled >> j) & 1U) != 0U) {
+      out << separator << jetName(j);
+      separator = "|";
+    }
+  }
+}
+
 }  // namespace
 
 bool converged(const sim::Metrics& m) {
@@ -46,7 +63,8 @@ SweepCsv::SweepCsv(std::ostream& out, const SweepPlan& plan)
       configs_(plan.configs),
       csm_(plan.csm),
       drawn_(plan.design.dispersions.beyondTargets()),
-      failures_(plan.failures.any()) {
+      failures_(plan.failures.any()),
+      platform_auto_(plan.platform_auto) {
   out_ << "sample,error,qdw,qdx,qdy,qdz,target_roll_deg,target_pitch_deg,target_yaw_deg,"
        << sim::metricsHeader() << ",converged";
   if (csm_) {
@@ -56,7 +74,10 @@ SweepCsv::SweepCsv(std::ostream& out, const SweepPlan& plan)
     out_ << ",q0w,q0x,q0y,q0z,w0x,w0y,w0z,Jxx,Jyy,Jzz,Jxy,Jxz,Jyz,inertia_redraws";
   }
   if (failures_) {
-    out_ << ",fail_off_jet,fail_off_s,fail_on_jet,fail_on_s";
+    out_ << ",fail_off_jet,fail_off_s,fail_on_jet,fail_on_s,fail_on_detected_s,fail_on_disabled";
+  }
+  if (platform_auto_) {
+    out_ << ",platform_roll_deg,platform_pitch_deg,platform_yaw_deg,planned_max_mga_deg";
   }
   out_ << '\n';
 }
@@ -83,6 +104,13 @@ void SweepCsv::rows(const SampleRecord& r) {
     if (failures_) {
       writeFailure(out_, r.fail_off_jet, r.fail_off_s);
       writeFailure(out_, r.fail_on_jet, r.fail_on_s);
+      writeDetection(out_, r.detected_s[k], r.disabled[k]);
+    }
+    if (platform_auto_) {
+      for (const double angle : r.platform_321) {
+        out_ << ',' << sim::exact(angle * kDegPerRad);
+      }
+      out_ << ',' << sim::exact(r.planned_mga_deg);
     }
     out_ << '\n';
   }

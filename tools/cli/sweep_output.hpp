@@ -35,6 +35,7 @@ class SweepCsv {
   bool csm_;
   bool drawn_;
   bool failures_;
+  bool platform_auto_;
 };
 
 //! The convergence fraction per error kind over all samples, per initial-angle bin and near

@@ -6,9 +6,11 @@
 #include <string>
 
 #include "acs/csm_vehicle.hpp"
+#include "acs/platform_planner.hpp"
 #include "acs/sim/direct_link.hpp"
 #include "acs/sim/trial.hpp"
 #include "acs/so3.hpp"
+#include "acs/units.hpp"
 
 namespace acs::tools {
 
@@ -17,7 +19,11 @@ struct SampleRunner::KindLoop {
   virtual ~KindLoop() = default;
   virtual sim::TrialResult fly(std::uint32_t run, const sim::RunSpec& spec,
                                const sim::Timing& timing, std::ostream* csv,
-                               const sim::SampleDraw& draw, const sim::JetFailures& failures) = 0;
+                               const sim::SampleDraw& draw, const sim::JetFailures& failures,
+                               const Euler321& platform_321) = 0;
+  //! The last trial's JET_FAILED_ON: [s] when (-1: none) and the jets taken out.
+  double detected_s = -1.0;
+  std::uint16_t disabled = 0;
 };
 
 namespace {
@@ -34,26 +40,42 @@ struct IdealLoop final : ComponentLoop<AttitudeControlComponent> {
   using ComponentLoop::ComponentLoop;
   sim::TrialResult fly(std::uint32_t run, const sim::RunSpec& spec, const sim::Timing& timing,
                        std::ostream* csv, const sim::SampleDraw& draw,
-                       const sim::JetFailures& /*failures*/) override {
+                       const sim::JetFailures& /*failures*/,
+                       const Euler321& /*platform_321*/) override {
     return sim::runTrial(link, run, spec, timing, csv, draw.initial, draw.inertia.J_B);
   }
 };
 
-// The csm vehicle as acs-trials flies it (the study's plant at the platform alignment), with
-// the sample's drawn inertia and initial rate (nominal and at rest unless dispersed).
+// The csm vehicle as acs-trials flies it (the study's plant at the sample's platform
+// alignment), with the sample's drawn inertia and initial rate (nominal and at rest unless
+// dispersed); the FSW's JET_FAILED_ON read from its events after every period.
 struct CsmLoop final : ComponentLoop<CsmDapComponent> {
-  CsmLoop(const ComponentConfig& config, const Euler321& platform_321)
-      : ComponentLoop(config), platform_321_(platform_321) {}
+  explicit CsmLoop(const ComponentConfig& config) : ComponentLoop(config), config_(config) {}
   sim::TrialResult fly(std::uint32_t run, const sim::RunSpec& spec, const sim::Timing& timing,
                        std::ostream* csv, const sim::SampleDraw& draw,
-                       const sim::JetFailures& failures) override {
-    sim::CsmPlant plant(draw.inertia.J_B, draw.initial, platform_321_, rcs::nominalJets(),
-                        failures);
-    return sim::runTrial(link, plant, run, spec, timing, csv);
+                       const sim::JetFailures& failures, const Euler321& platform_321) override {
+    const Quat q_NP = fromEuler321(platform_321);
+    if (q_NP.coeffs() != component.config().csm.q_NP.coeffs()) {
+      config_.csm.q_NP = q_NP;
+      component.configure(config_);
+    }
+    sim::CsmPlant plant(draw.inertia.J_B, draw.initial, platform_321, rcs::nominalJets(), failures);
+    detected_s = -1.0;
+    disabled = 0;
+    return sim::runTrial(link, plant, run, spec, timing, csv, [&](const StateIn&) {
+      const DrainResult drained = component.drainEvents(events_);
+      for (std::size_t i = 0; i < drained.count; ++i) {
+        if (events_[i].id == static_cast<std::uint16_t>(EventId::JetFailedOn)) {
+          detected_s = static_cast<double>(events_[i].step) * timing.h();
+          disabled = static_cast<std::uint16_t>(events_[i].values[1]);
+        }
+      }
+    });
   }
 
  private:
-  Euler321 platform_321_;
+  ComponentConfig config_;
+  EventBatch events_{};
 };
 
 }  // namespace
@@ -75,7 +97,7 @@ sim::Timing windowOf(const SweepPlan& plan, const Quat& q_ND) {
 SampleRunner::SampleRunner(const SweepPlan& plan) : plan_(plan) {
   for (const ComponentConfig& c : plan.configs) {
     if (plan.csm) {
-      loops_.push_back(std::make_unique<CsmLoop>(c, plan.platform_321));
+      loops_.push_back(std::make_unique<CsmLoop>(c));
     } else {
       loops_.push_back(std::make_unique<IdealLoop>(c));
     }
@@ -131,11 +153,22 @@ SampleRecord SampleRunner::run(std::uint64_t index,
   const sim::JetFailures failures =
       sim::drawFailures(plan_.failures, plan_.design.seed, index, window.duration_s - kCsmSettleS);
   store(failures, r);
+  Euler321 platform = plan_.platform_321;
+  if (plan_.platform_auto) {
+    const PlatformPlan planned = planPlatform(draw.initial.q_NB, draw.q_ND);
+    platform = toEuler321(planned.q_NP);
+    r.planned_mga_deg = planned.max_mga_rad * kDegPerRad;
+  }
+  r.platform_321[0] = platform.roll;
+  r.platform_321[1] = platform.pitch;
+  r.platform_321[2] = platform.yaw;
   for (std::size_t k = 0; k < loops_.size(); ++k) {
-    const sim::TrialResult t =
-        loops_[k]->fly(static_cast<std::uint32_t>(index + 1), spec, window, csv[k], draw, failures);
+    const sim::TrialResult t = loops_[k]->fly(static_cast<std::uint32_t>(index + 1), spec, window,
+                                              csv[k], draw, failures, platform);
     r.metrics[k] = t.metrics;
     r.csm[k] = t.csm.value_or(sim::CsmMetrics{});
+    r.detected_s[k] = loops_[k]->detected_s;
+    r.disabled[k] = loops_[k]->disabled;
     if (!t.outcome.completed) {
       r.failure = t.outcome.diverged ? SampleFailure::Diverged : SampleFailure::Stalled;
       r.failed_kind = static_cast<std::uint8_t>(k);

@@ -24,7 +24,8 @@ struct SweepPlan {
   sim::SweepDesign design;
   bool csm = false;  //!< the csm vehicle (jets, IMU, DAP) at its platform alignment, from rest
   Euler321 platform_321{0.0, 0.0, 0.0};  //!< [rad] csm: the IMU's alignment q_NP
-  sim::FailureDesign failures;           //!< csm: the plant's failed jets
+  bool platform_auto = false;   //!< csm: each sample's alignment from the FSW's planner instead
+  sim::FailureDesign failures;  //!< csm: the plant's failed jets
 };
 
 //! [s] The csm window's margin past its slew, for the DAP to settle.
@@ -66,6 +67,10 @@ struct SampleRecord {
   double fail_off_s = 0.0;              //!< [s] from when
   std::int32_t fail_on_jet = kNoJet;    //!< csm: the failed-on jet, or none
   double fail_on_s = 0.0;               //!< [s] from when
+  double detected_s[kMaxKinds] = {-1.0, -1.0};  //!< csm: [s] JET_FAILED_ON's sample; -1: none
+  std::uint16_t disabled[kMaxKinds] = {};       //!< csm: the jets it took out (bit per jet)
+  double platform_321[3] = {};                  //!< [rad] csm: the alignment flown (3-2-1)
+  double planned_mga_deg = 0.0;  //!< [deg] --platform auto: the planner's max |MGA| on the path
 };
 static_assert(std::is_trivially_copyable_v<SampleRecord>, "records are sent as bytes");
 

@@ -127,6 +127,7 @@ class IdealVehicle {
   //! No events, counters or telemetry of its own.
   static void rejected(StateRejectReason /*reason*/, const Estimate& /*last_valid*/,
                        EventLog& /*events*/) {}
+  static void accepted(EventLog& /*events*/) {}
   static void clearCounters(Telemetry& /*telemetry*/) {}
   static void countFirings(Telemetry& /*telemetry*/) {}
   //! No jets: SET_JET_ENABLE is refused.

@@ -8,6 +8,7 @@
 #include <optional>
 
 #include "acs/component.hpp"
+#include "acs/jet_fdir.hpp"
 #include "acs/jet_selection.hpp"
 #include "acs/messages.hpp"
 #include "acs/rate_observer.hpp"
@@ -53,16 +54,20 @@ class CsmVehicle {
   //! IMU_LOST the first time in a run that a sample says the platform is lost, with the MGA
   //! and step of the last valid sample.
   void rejected(StateRejectReason reason, const Estimate& last_valid, EventLog& events);
+  //! JET_FAILED_ON on the sample whose correction isolated a failed-on jet.
+  void accepted(EventLog& events);
   //! CLEAR_COUNTERS: jet_firings back to zero.
   static void clearCounters(Telemetry& telemetry) { telemetry.jet_firings = 0; }
-  //! SET_JET_ENABLE: the jets the selection may fire from this step on (all, after reset()).
+  //! SET_JET_ENABLE: the jets the selection may fire from this step on (all, after reset()),
+  //! less those the FDIR isolated.
   static constexpr bool kHasJets = true;
-  void enableJets(JetMask enabled) { selector_.enable(enabled); }
+  void enableJets(JetMask enabled);
   //! jets_on of this period and jet_firings += the jets that started in it, for the command
   //! last made.
   void countFirings(Telemetry& telemetry) const;
 
   const RateObserver& observer() const { return observer_; }
+  const JetFdir& fdir() const { return fdir_; }
 
  private:
   //! The observer from the step it is at to `step`: the answered jets, then coasting.
@@ -80,6 +85,10 @@ class CsmVehicle {
   bool seen_sample_ = false;         //!< a sample since reset: observer_step_ is meaningful
   bool answering_ = false;           //!< a sample seen, its command not made yet
   JetImpulse fired_{};               //!< the jets of the command answering observer_step_
+  OnTicks fired_ticks_{};            //!< and their on-times
+  JetFdir fdir_{};
+  JetMask ground_enabled_ = kAllJets;  //!< SET_JET_ENABLE's mask
+  bool isolated_now_ = false;          //!< the FDIR isolated on the sample just accepted
   bool imu_lost_raised_ = false;
 };
 

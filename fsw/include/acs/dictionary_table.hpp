@@ -209,7 +209,14 @@
   E(EventsLost, "EVENTS_LOST", WarningLo, false,                                                \
     "events lost since the last drain (written after the drained ones)",                        \
     (V("overwritten", "", nullptr, "overwritten in a full ring before a drain"),                \
-     V("dropped", "", nullptr, "refused by the per-step bound")))
+     V("dropped", "", nullptr, "refused by the per-step bound")))                               \
+  E(JetFailedOn, "JET_FAILED_ON", WarningHi, false,                                             \
+    "a jet found failed on (csm): its set taken out of the jet selection, its torque "          \
+    "countered by the others for the rest of the run",                                          \
+    (V("jet", "", nullptr, "the jet matching the residual best (A1 = 0 … D4 = 15)"),            \
+     V("disabled", "", nullptr, "the jets taken out: its set, bit j for jet j"),                \
+     V("candidates", "", nullptr, "jets in the set: more than 1, their torques are the same"),  \
+     V("residual", "N·m", nullptr, "the unexplained torque at isolation")))
 
 //! The rows of a parenthesized list, as a comma-separated list (empty for "()").
 #define ACS_DICTIONARY_ROWS(...) __VA_ARGS__

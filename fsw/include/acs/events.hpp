@@ -26,8 +26,9 @@ enum class EventId : std::uint16_t {
   ImuLost = 9,
   CommandAccepted = 10,
   CommandRejected = 11,
-  EventsLost = 12,  //!< written by drain(), never raised
-  Count             //!< not an id: how many there are
+  EventsLost = 12,   //!< written by drain(), never raised
+  JetFailedOn = 13,  //!< csm: the FDIR took a failed-on jet out
+  Count              //!< not an id: how many there are
 };
 
 //! Why a state (ideal vehicle) or an IMU sample (csm) was rejected: StateRejected value 2.
