@@ -56,6 +56,7 @@ void CsmVehicle::reset() {
   answering_ = false;
   fired_ = JetImpulse{};
   fired_ticks_ = OnTicks{};
+  last_moment_B_ = Vec3::Zero();
   imu_lost_raised_ = false;
   fdir_.reset();
   isolated_now_ = false;
@@ -73,7 +74,8 @@ std::optional<StateRejectReason> CsmVehicle::accept(const ImuSample& sample, Est
   }
   const bool estimating = observer_.initialized();
   observer_.correct(q_meas_NB);
-  isolated_now_ = estimating && fdir_.correct(observer_.innovation(), sample.step);
+  isolated_now_ =
+      estimating && fdir_.correct(observer_.innovation(), observer_.rate(), sample.step);
   if (!estimating) {
     fdir_.restart();
   }
@@ -83,6 +85,11 @@ std::optional<StateRejectReason> CsmVehicle::accept(const ImuSample& sample, Est
   estimate.t_s = sample.t_s;
   estimate.q_NB = observer_.attitude();
   estimate.omega_BN_B = observer_.rate();
+  if (fdir_.isolated()) {
+    // A jet on all the time makes the rate a sawtooth within the period, its value at the
+    // samples off its mean by J⁻¹M/h: the law damps the mean, or it holds an error against it.
+    estimate.omega_BN_B += observer_.designInertiaInverse() * last_moment_B_ / rcs::kPeriod_s;
+  }
   estimate.gimbal_rad = cdu::angle(sample.mga_cnt);
   return std::nullopt;
 }
@@ -98,6 +105,7 @@ void CsmVehicle::propagateTo(std::uint64_t step) {
     // An isolated failed-on jet fires every period, whatever was commanded.
     const JetImpulse stuck = fdir_.stuckImpulse();
     observer_.propagate({fired_.impulse_B + stuck.impulse_B, fired_.moment_B + stuck.moment_B});
+    last_moment_B_ = periods == 1 ? Vec3(fired_.moment_B + stuck.moment_B) : Vec3::Zero();
     fdir_.propagate(fired_ticks_);
     for (std::uint64_t k = 1; k < periods; ++k) {
       observer_.propagate(stuck);  // a period without a sample: no command, no jet
@@ -123,7 +131,7 @@ void CsmVehicle::fired(const JetSelection& selection) {
 
 JetCommand CsmVehicle::actuate(const Vec3& torque_B) {
   // The isolated jet's torque is there whatever fires: the other jets make the rest.
-  selector_.select(torque_B - fdir_.isolation().torque_B, selection_);  // non-finite: none
+  selector_.select(torque_B - fdir_.stuckTorque_B(), selection_);  // non-finite: none
   fired(selection_);
   JetCommand command;
   command.on_ticks = selection_.on_ticks;

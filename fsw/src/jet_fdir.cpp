@@ -42,6 +42,7 @@ void JetFdir::configure(const JetTorques& torque_B, const Mat3& J_m, const Obser
 
 void JetFdir::reset() {
   isolation_ = JetIsolation{};
+  trim_B_ = Vec3::Zero();
   restart();
 }
 
@@ -66,8 +67,8 @@ JetMask JetFdir::sameDirection(int jet) const {
 JetImpulse JetFdir::stuckImpulse() const {
   JetImpulse e;
   if (isolated()) {
-    e.impulse_B = period_s_ * isolation_.torque_B;
-    e.moment_B = 0.5 * period_s_ * period_s_ * isolation_.torque_B;
+    e.impulse_B = period_s_ * stuckTorque_B();
+    e.moment_B = 0.5 * period_s_ * period_s_ * stuckTorque_B();
   }
   return e;
 }
@@ -107,7 +108,7 @@ std::int32_t JetFdir::match(double& fraction) const {
   return best;
 }
 
-bool JetFdir::correct(const Vec3& innovation, std::uint64_t step) {
+bool JetFdir::correct(const Vec3& innovation, const Vec3& omega_BN_B, std::uint64_t step) {
   const double h = period_s_;
   const double to_residual = gains_.rate / (h * h);
   residual_B_ = to_residual * (J_m_ * innovation);
@@ -116,7 +117,18 @@ bool JetFdir::correct(const Vec3& innovation, std::uint64_t step) {
     s.angle *= 1.0 - gains_.attitude;
     s.rate -= gains_.rate / h * s.innovation;
   }
-  if (isolated() || armed_periods_ < L::kArmPeriods) {
+  if (isolated() && armed_periods_ < L::kArmPeriods) {
+    ++armed_periods_;  // the observer's error at isolation dies out first
+    return false;
+  }
+  if (isolated()) {
+    // What is left unexplained is the real jet's difference from the design table.
+    const Vec3 trim = trim_B_ + L::kTrimGain * residual_B_;
+    const double limit = L::kTrimLimit * isolation_.torque_B.norm();
+    trim_B_ = trim.norm() <= limit ? trim : Vec3(trim * (limit / trim.norm()));
+    return false;
+  }
+  if (armed_periods_ < L::kArmPeriods) {
     armed_periods_ += armed_periods_ < L::kArmPeriods ? 1U : 0U;
     return false;
   }
@@ -126,8 +138,9 @@ bool JetFdir::correct(const Vec3& innovation, std::uint64_t step) {
   const double failed_off =
       opposite >= 0 ? to_residual * failed_off_[static_cast<std::size_t>(opposite)].innovation
                     : 0.0;
-  const bool counts =
-      set >= 0 && fraction >= L::kDetectFraction && fraction - failed_off >= L::kFailedOffMargin;
+  const bool counts = set >= 0 && fraction >= L::kDetectFraction &&
+                      fraction - failed_off >= L::kFailedOffMargin &&
+                      omega_BN_B.norm() <= L::kMaxRate_rad_s;
   streak_ = counts ? (set == streak_set_ ? streak_ + 1 : 1U) : 0U;
   streak_set_ = counts ? set : -1;
   if (streak_ < L::kPersistPeriods) {
@@ -153,6 +166,7 @@ bool JetFdir::correct(const Vec3& innovation, std::uint64_t step) {
   isolation_.torque_B = sum / count;
   isolation_.residual_Nm = residual_B_.norm();
   isolation_.step = step;
+  armed_periods_ = 0;
   return true;
 }
 

@@ -31,13 +31,14 @@ struct Bench {
   ObserverGains gains = observerGains(1.0, 0.8, kH);
   JetFdir fdir;
   std::uint64_t step = 0;
+  Vec3 omega_B = Vec3::Zero();  //!< [rad/s] the observer's rate the detector is given
 
   Vec3 torque(int jet) const { return torques[static_cast<std::size_t>(jet)]; }
   //! One period: `fired` propagated, then the innovation that an unexplained `residual_B` gives.
   bool period(const Vec3& residual_B, const OnTicks& fired = {}) {
     fdir.propagate(fired);
     const Vec3 innovation = inertiaSimplified().inverse() * residual_B * (kH * kH / gains.rate);
-    return fdir.correct(innovation, ++step);
+    return fdir.correct(innovation, omega_B, ++step);
   }
   //! Periods until it isolates (0 if it never does within `periods`).
   std::uint32_t until(const Vec3& residual_B, std::uint32_t periods, const OnTicks& fired = {}) {
@@ -91,6 +92,7 @@ TEST(JetFdir, IsolatesAPersistentResidualAfterArmingAndPersistence) {
   CHECK_TRUE(i.jet == kA1 || i.jet == kC2);
   UNSIGNED_LONGS_EQUAL(L::kArmPeriods + L::kPersistPeriods, i.step);
   CHECK_TRUE((i.torque_B - b.torque(kA1)).norm() < 1e-9 * b.torque(kA1).norm());
+  CHECK_TRUE((b.fdir.stuckTorque_B() - i.torque_B).norm() == 0.0);  // no trim yet
   DOUBLES_EQUAL(tau.norm(), i.residual_Nm, 1e-9 * tau.norm());
   const JetImpulse stuck = b.fdir.stuckImpulse();
   CHECK_TRUE((stuck.impulse_B - kH * b.torque(kA1)).norm() < 1e-9 * kH * tau.norm());
@@ -140,6 +142,39 @@ TEST(JetFdir, AResidualTheCommandedFiringsExplainIsNotIsolated) {
   UNSIGNED_LONGS_EQUAL(0, fired.until(tau, 500, opposite));
   Bench idle;
   UNSIGNED_LONGS_EQUAL(L::kArmPeriods + L::kPersistPeriods, idle.until(tau, 1000));
+}
+
+// Above kMaxRate_rad_s (a tumble, where the design inertia's gyroscopic mismatch alone reaches
+// the threshold) nothing counts; at it, the same residual isolates.
+TEST(JetFdir, ListensOnlyBelowTheRateLimit) {
+  Bench fast;
+  fast.omega_B = Vec3(0.0, 0.0, L::kMaxRate_rad_s * (1.0 + 1e-9));
+  UNSIGNED_LONGS_EQUAL(0, fast.until(fast.torque(kA1), 1000));
+  Bench limit;
+  limit.omega_B = Vec3(0.0, 0.0, L::kMaxRate_rad_s);
+  UNSIGNED_LONGS_EQUAL(L::kArmPeriods + L::kPersistPeriods, limit.until(limit.torque(kA1), 1000));
+}
+
+// From kArmPeriods after isolation the residual trims the countered torque towards the real
+// jet's, within kTrimLimit of the design torque: each sample adds kTrimGain of it.
+TEST(JetFdir, TrimsTheStuckTorqueWithinItsLimit) {
+  Bench b;
+  CHECK_TRUE(b.until(b.torque(kA1), 1000) > 0);
+  const Vec3 design = b.fdir.isolation().torque_B;
+  const Vec3 left(0.0, 0.0, 40.0);  // [N·m] what the design torque misses
+  for (std::uint32_t k = 0; k < L::kArmPeriods; ++k) {
+    b.period(left);
+  }
+  CHECK_TRUE(b.fdir.stuckTorque_B() == design);
+  b.period(left);
+  CHECK_TRUE((b.fdir.stuckTorque_B() - design - L::kTrimGain * left).norm() < 1e-9);
+  for (int k = 0; k < 2000; ++k) {
+    b.period(left);
+  }
+  DOUBLES_EQUAL(L::kTrimLimit * design.norm(), (b.fdir.stuckTorque_B() - design).norm(),
+                1e-9 * design.norm());
+  const JetImpulse stuck = b.fdir.stuckImpulse();
+  CHECK_TRUE((stuck.impulse_B - kH * b.fdir.stuckTorque_B()).norm() < 1e-9);
 }
 
 // A new run forgets the isolation; an observer restart re-arms and keeps it.

@@ -80,12 +80,13 @@ class CsmVehicle {
   Quat q_NP_ = Quat::Identity();
   RateObserver observer_{};
   JetSelector selector_{};
-  JetSelection selection_{};         //!< the last selection (a member: off the step's stack)
-  std::uint64_t observer_step_ = 0;  //!< the step of the last sample seen
-  bool seen_sample_ = false;         //!< a sample since reset: observer_step_ is meaningful
-  bool answering_ = false;           //!< a sample seen, its command not made yet
-  JetImpulse fired_{};               //!< the jets of the command answering observer_step_
-  OnTicks fired_ticks_{};            //!< and their on-times
+  JetSelection selection_{};           //!< the last selection (a member: off the step's stack)
+  std::uint64_t observer_step_ = 0;    //!< the step of the last sample seen
+  bool seen_sample_ = false;           //!< a sample since reset: observer_step_ is meaningful
+  bool answering_ = false;             //!< a sample seen, its command not made yet
+  JetImpulse fired_{};                 //!< the jets of the command answering observer_step_
+  OnTicks fired_ticks_{};              //!< and their on-times
+  Vec3 last_moment_B_ = Vec3::Zero();  //!< [N·m·s²] M of the period last propagated, stuck jet too
   JetFdir fdir_{};
   JetMask ground_enabled_ = kAllJets;  //!< SET_JET_ENABLE's mask
   bool isolated_now_ = false;          //!< the FDIR isolated on the sample just accepted

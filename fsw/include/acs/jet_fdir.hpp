@@ -11,6 +11,7 @@
 #include "acs/jet_selection.hpp"
 #include "acs/rate_observer.hpp"
 #include "acs/rcs.hpp"
+#include "acs/units.hpp"
 
 namespace acs {
 
@@ -28,8 +29,19 @@ struct JetFdirLimits {
   //! Corrected periods after the observer starts before the detector listens: its start-up
   //! transient (ω̂ = 0 against an unknown rate) decays by e^{-ζω_n t} = e^{-4} in 5 s.
   static constexpr std::uint32_t kArmPeriods = 50;
+  //! [rad/s] The detector listens only below this estimated rate (5 °/s): the design
+  //! inertia's dropped products (3179 kg·m²) alone leave ~3179 |ω|² N·m unexplained, 24 N·m
+  //! there but the detection threshold at 19 °/s, the rates of the Euler law's tumbles.
+  static constexpr double kMaxRate_rad_s = 5.0 * kRadPerDeg;
   //! Jets whose torque directions are closer than acos(0.97) = 14° cannot be told apart.
   static constexpr double kSameDirectionCos = 0.97;
+  //! From kArmPeriods after isolation (the observer's error at isolation dies out first), the
+  //! part of each sample's residual added to the stuck torque (a 5 s time constant, slower
+  //! than the observer's 1.2 s response): the real jet's torque, not the design table's, is
+  //! then countered.
+  static constexpr double kTrimGain = 0.02;
+  //! ... within this fraction of the jet's design torque.
+  static constexpr double kTrimLimit = 0.25;
   //! [s] The detection bound: from the failure (or the end of arming) to isolation.
   static constexpr double kBound_s = 3.0;
 };
@@ -39,7 +51,7 @@ struct JetIsolation {
   std::int32_t jet = -1;         //!< the jet whose torque matched best (rcs::jetIndex); -1 for none
   JetMask disabled = 0;          //!< the jets the selection no longer fires (the jet's whole set)
   std::uint8_t candidates = 0;   //!< jets in that set: more than 1, they cannot be told apart
-  Vec3 torque_B = Vec3::Zero();  //!< [N·m] one stuck jet's torque (the set's mean)
+  Vec3 torque_B = Vec3::Zero();  //!< [N·m] one stuck jet's design torque (the set's mean)
   double residual_Nm = 0.0;      //!< [N·m] |residual| at isolation
   std::uint64_t step = 0;        //!< the sample's step it isolated at
 };
@@ -55,8 +67,9 @@ class JetFdir {
   void restart();
   //! One period the observer propagated over, with the on-times that fired in it.
   void propagate(const OnTicks& fired);
-  //! The observer's innovation of a corrected sample; true on the period it isolates.
-  bool correct(const Vec3& innovation, std::uint64_t step);
+  //! The observer's innovation of a corrected sample and its rate estimate after it; true on
+  //! the period it isolates.
+  bool correct(const Vec3& innovation, const Vec3& omega_BN_B, std::uint64_t step);
   //! A sample not corrected (rejected): persistence starts again.
   void interrupt() { streak_ = 0; }
 
@@ -64,7 +77,10 @@ class JetFdir {
   const JetIsolation& isolation() const { return isolation_; }
   //! [N·m] The last residual: J_m β δ / h², the unexplained torque the innovation implies.
   const Vec3& residual_B() const { return residual_B_; }
-  //! One whole period of the isolated jet's torque (zero before isolation).
+  //! [N·m] The isolated jet's torque as countered: the design torque and the trim the residual
+  //! has added since (zero before isolation).
+  Vec3 stuckTorque_B() const { return isolation_.torque_B + trim_B_; }
+  //! One whole period of stuckTorque_B().
   JetImpulse stuckImpulse() const;
 
   //! Jet j's set of jets with its torque direction (bit per jet), from the table configured.
@@ -92,6 +108,7 @@ class JetFdir {
   std::array<std::int8_t, rcs::kJets> opposite_{};  //!< first jet of the opposite set; -1
   std::array<Shadow, rcs::kJets> failed_off_{};     //!< per set (at its first jet): its firings
   Vec3 residual_B_ = Vec3::Zero();
+  Vec3 trim_B_ = Vec3::Zero();  //!< [N·m] the stuck torque less the design's
   std::uint32_t armed_periods_ = 0;
   std::uint32_t streak_ = 0;
   std::int32_t streak_set_ = -1;

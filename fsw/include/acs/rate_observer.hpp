@@ -54,7 +54,8 @@ class RateObserver {
   const Vec3& rate() const { return omega_; }             //!< [rad/s] ω̂_BN_B
   const Vec3& innovation() const { return innovation_; }  //!< [rad] the last δ
   const ObserverGains& gains() const { return gains_; }
-  const Mat3& designInertia() const { return J_m_; }  //!< [kg·m²] J_m
+  const Mat3& designInertia() const { return J_m_; }             //!< [kg·m²] J_m
+  const Mat3& designInertiaInverse() const { return J_m_inv_; }  //!< [1/(kg·m²)]
 
  private:
   RateObserverConfig config_{};
