@@ -7,6 +7,8 @@ namespace acs {
 namespace {
 constexpr double kTicksPerPeriod = rcs::kTicksPerPeriod;
 using L = JetFdirLimits;
+//! A set's index (its first jet, 0 … 15) as a subscript.
+std::size_t at(std::int8_t set) { return static_cast<std::uint8_t>(set); }
 }  // namespace
 
 void JetFdir::configure(const JetTorques& torque_B, const Mat3& J_m, const ObserverGains& gains,
@@ -78,7 +80,7 @@ JetImpulse JetFdir::stuckImpulse() const {
 void JetFdir::propagate(const OnTicks& fired) {
   std::array<double, rcs::kJets> fraction{};
   for (std::size_t j = 0; j < fired.size(); ++j) {
-    const auto s = static_cast<std::size_t>(set_[j]);
+    const std::size_t s = at(set_[j]);
     fraction[s] = std::fmax(fraction[s], fired[j] / kTicksPerPeriod);
   }
   for (std::size_t s = 0; s < failed_off_.size(); ++s) {
@@ -134,10 +136,10 @@ bool JetFdir::correct(const Vec3& innovation, const Vec3& omega_BN_B, std::uint6
   }
   double fraction = 0.0;
   const std::int32_t set = match(fraction);
-  const std::int8_t opposite = set >= 0 ? opposite_[static_cast<std::size_t>(set)] : -1;
+  const std::int8_t opposite =
+      set >= 0 ? opposite_[static_cast<std::size_t>(set)] : std::int8_t{-1};
   const double failed_off =
-      opposite >= 0 ? to_residual * failed_off_[static_cast<std::size_t>(opposite)].innovation
-                    : 0.0;
+      opposite >= 0 ? to_residual * failed_off_[at(opposite)].innovation : 0.0;
   const bool counts = set >= 0 && fraction >= L::kDetectFraction &&
                       fraction - failed_off >= L::kFailedOffMargin &&
                       omega_BN_B.norm() <= L::kMaxRate_rad_s;

@@ -86,6 +86,7 @@ int bits(unsigned mask) {
 
 const sim::Timing kTiming{10.0, 300.0};
 constexpr double kFinalBoundDeg = 0.5;  // the study's success: within 0.5° of the target
+constexpr double kConvergedDeg = 0.1;   // the sweep's: within 0.1°
 constexpr double kArmedS = JetFdirLimits::kArmPeriods * rcs::kPeriod_s;
 
 }  // namespace
@@ -106,7 +107,8 @@ TEST(JetFdirLoop, TheNominalStudyNeverIsolatesAJet) {
 
 // Each of the sixteen jets failed on, during trial 6's coast (30 s) and before the detector is
 // armed (0 s): one JET_FAILED_ON within the bound, its set the jets of the same torque, and the
-// manifold law still ends the slew within 0.5° with the IMU kept.
+// manifold law still ends the slew within the sweep's 0.1° with the IMU kept (a stuck roll jet
+// ends 0.10°-0.11° off unless the law damps the period's mean rate).
 TEST(JetFdirLoop, EachFailedOnJetIsIsolatedWithinTheBoundAndTheSlewEnds) {
   const sim::RunSpec spec = sim::studyTrials()[5];
   for (const double from_s : {0.0, 30.0}) {
@@ -121,7 +123,7 @@ TEST(JetFdirLoop, EachFailedOnJetIsIsolatedWithinTheBoundAndTheSlewEnds) {
       CHECK_TRUE(((expected >> static_cast<int>(r.jet)) & 1U) != 0U);
       CHECK_TRUE(r.detected_s >= from_s);
       CHECK_TRUE(r.detected_s - std::fmax(from_s, kArmedS) <= JetFdirLimits::kBound_s);
-      CHECK_TRUE(r.final_error_deg < kFinalBoundDeg);
+      CHECK_TRUE(r.final_error_deg < kConvergedDeg);
       CHECK_FALSE(r.imu_lost);
     }
   }
