@@ -1,6 +1,7 @@
 #include "acs/sim/rcs_actuator.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstddef>
 
 namespace acs::sim {
@@ -12,9 +13,21 @@ bool validOnTicks(std::uint16_t ticks) {
 
 std::uint16_t bit(std::size_t jet) { return static_cast<std::uint16_t>(1U << jet); }
 
-//! RK4 over `ticks` of constant torque in the fewest equal sub-steps of at most 0.02 s.
+//! Equal RK4 sub-steps for `ticks` of constant torque: the fewest of at most 0.02 s, or for a
+//! coast the fewest that each turn the body by at most kMaxCoastStepAngle_rad, if fewer.
+int substepsOf(const Vec3& torque_B, const Vec3& omega_BN_B, std::uint16_t ticks) {
+  const int fine = (ticks + kMaxSubstepTicks - 1) / kMaxSubstepTicks;
+  if (!torque_B.isZero(0.0)) {
+    return fine;
+  }
+  const double coarse =
+      std::ceil(omega_BN_B.norm() * ticks * rcs::kTick_s / kMaxCoastStepAngle_rad);
+  return coarse < fine ? std::max(1, static_cast<int>(coarse)) : fine;  // NaN: fine
+}
+
+//! RK4 over `ticks` of constant torque in substepsOf equal sub-steps.
 void advancePiece(RigidBodyPlant& body, const Vec3& torque_B, std::uint16_t ticks) {
-  const int substeps = (ticks + kMaxSubstepTicks - 1) / kMaxSubstepTicks;
+  const int substeps = substepsOf(torque_B, body.state().omega_BN_B, ticks);
   const double h_s = ticks * rcs::kTick_s / substeps;
   for (int i = 0; i < substeps; ++i) {
     body.advance(torque_B, h_s);
@@ -53,7 +66,9 @@ Vec3 RcsActuator::pieceTorque(const JetCommand& command, std::uint16_t from,
 Vec3 RcsActuator::averageTorque(const JetCommand& command) const {
   Vec3 torque_B = Vec3::Zero();
   for (std::size_t j = 0; j < torque_B_.size(); ++j) {
-    torque_B += (static_cast<double>(command.on_ticks[j]) / rcs::kTicksPerPeriod) * torque_B_[j];
+    if (command.on_ticks[j] != 0) {  // adding a zero term changes no bit: skip its cost
+      torque_B += (static_cast<double>(command.on_ticks[j]) / rcs::kTicksPerPeriod) * torque_B_[j];
+    }
   }
   return torque_B;
 }

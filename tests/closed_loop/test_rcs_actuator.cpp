@@ -7,8 +7,12 @@
 #include <cstdio>
 #include <initializer_list>
 #include <utility>
+#include <vector>
 
+#include "acs/csm_gains.hpp"
+#include "acs/csm_vehicle.hpp"
 #include "acs/sim/csm_plant.hpp"
+#include "acs/sim/direct_link.hpp"
 #include "acs/sim/rcs_actuator.hpp"
 #include "acs/sim/trial.hpp"
 #include "acs/so3.hpp"
@@ -198,6 +202,33 @@ TEST(RcsActuator, NoFiringIsThePlantsOwnCoast) {
     // Five sub-steps of 32 ticks: 32 × 0.625 ms is 0.02 s to an ulp.
     CHECK_AT_MOST(angleBetween(body.state().q_NB, coast.state().q_NB), 1e-15);
     CHECK_AT_MOST((body.state().omega_BN_B - coast.state().omega_BN_B).norm(), 1e-17);
+  }
+}
+
+// A coast takes fewer sub-steps than 0.02 s ones only where each turns the body by so little
+// that RK4's error stays below rounding: at every rate up to the plant's fastest, one coasting
+// period is as close to the truth as five 0.02 s steps (within four ulps), where one 0.1 s
+// step is not (3e-10 rad off at 0.5 rad/s, 4e-15 rad at 0.05 rad/s).
+TEST(RcsActuator, ACoastIsAsExactAsFiveStepsAtEveryRate) {
+  for (const double rate : {0.0, 0.001, 0.005, 0.01, 0.02, 0.03, 0.05, 0.1, 0.2, 0.5}) {
+    RigidBodyState start = slowTumble();
+    start.omega_BN_B = rate * test::fastTumbleRate().normalized();
+    const test::State7 truth =
+        test::integrateDopri(toState7(start), kH, inertiaFull(), Vec3::Zero(), 1e-15);
+    RigidBodyPlant coast(inertiaFull(), start);
+    (void)RcsActuator().apply(JetCommand{}, coast);
+    RigidBodyPlant five(inertiaFull(), start);
+    for (int i = 0; i < 5; ++i) {
+      five.advance(Vec3::Zero(), 0.02);
+    }
+    const auto errors = [&truth](const RigidBodyPlant& p) {
+      return std::make_pair(angleBetween(p.state().q_NB, test::attitudeOf(truth)),
+                            (p.state().omega_BN_B - test::rateOf(truth)).norm());
+    };
+    const auto [q_coast, w_coast] = errors(coast);
+    const auto [q_five, w_five] = errors(five);
+    CHECK_AT_MOST(q_coast, 2.0 * q_five + 4.0 * 1.1e-16);
+    CHECK_AT_MOST(w_coast, 2.0 * w_five + 4.0 * 1.1e-16 * rate);
   }
 }
 
@@ -397,4 +428,65 @@ TEST(RcsActuator, ThePlantFiresAFailedOnJetFromItsTime) {
       truthPeriod(toState7(RigidBodyState{}),
                   {{160, torque}, {160, torque}, {160, torque}, {160, torque}, {160, torque}});
   CHECK_AT_MOST((plant.body().state().omega_BN_B - test::rateOf(truth)).norm(), 1e-14);
+}
+
+// A study trial to fly on the plant and replay on the truth, and its bounds.
+struct TruthCase {
+  ErrorKind kind;
+  int trial;       // index into studyTrials()
+  double bound_q;  // [rad] 10× the measured worst
+  double bound_w;  // [rad/s] likewise
+};
+
+// The plant along a whole trial of the CSM study against the truth: every period's jets
+// replayed on Dormand–Prince at 1e-14 (1e-13 and 1e-15 give the same figures), the pieces
+// between off edges found here from the on-times, the truth never reset from the plant. Trial
+// 6 on the manifold law slews at 0.5 °/s; trial 3 on the Euler law fires the most and spins up
+// to 0.29 rad/s. Measured 4.7e-14 rad, 2.0e-16 rad/s and 1.4e-12 rad, 2.0e-14 rad/s, as with
+// 0.02 s coasting steps (6.1e-14 and 1.4e-12 rad).
+TEST(RcsActuator, ThePlantFollowsTheTruthOverAStudyTrial) {
+  for (const TruthCase& t : {TruthCase{ErrorKind::Manifold, 5, 5e-13, 2e-15},
+                             TruthCase{ErrorKind::Euler, 2, 1.4e-11, 2e-13}}) {
+    const ErrorKind kind = t.kind;
+    const int trial = t.trial;
+    ComponentConfig config;
+    config.controller = csm::controllerConfig(kind);
+    config.reference = csm::referenceConfig();
+    CsmDapComponent dap;
+    CHECK_TRUE(dap.configure(config) == Status::Ok);
+    sim::DirectLink link(dap);
+    sim::CsmPlant plant = sim::trialPlant<sim::CsmPlant>(Euler321{0.0, 0.0, 0.0});
+    std::vector<std::pair<RigidBodyState, JetCommand>> rows;
+    const sim::Timing timing{10.0, 300.0};
+    const sim::LoopOutcome outcome = sim::runClosedLoop(
+        link, plant, 1, sim::targetCommand(sim::studyTrials()[static_cast<std::size_t>(trial)], 1),
+        timing,
+        [&](const ImuSample&, const JetCommand& c) { rows.emplace_back(plant.body().state(), c); });
+    CHECK_TRUE(outcome.completed);
+    test::State7 truth = toState7(rows.front().first);
+    double e_q = 0.0, e_w = 0.0;
+    for (std::size_t k = 0; k + 1 < rows.size(); ++k) {
+      const JetCommand& c = rows[k].second;
+      for (int from = 0; from < 160;) {
+        int to = 160;
+        Vec3 torque = Vec3::Zero();
+        for (int j = 0; j < rcs::kJets; ++j) {
+          const int on = c.on_ticks[static_cast<std::size_t>(j)];
+          if (on > from) {
+            torque += jetTorque(j);
+            to = std::min(to, on);
+          }
+        }
+        truth = test::integrateDopri(truth, (to - from) * kTick, inertiaFull(), torque, 1e-14);
+        from = to;
+      }
+      const RigidBodyState& s = rows[k + 1].first;
+      e_q = std::max(e_q, angleBetween(s.q_NB, test::attitudeOf(truth)));
+      e_w = std::max(e_w, (s.omega_BN_B - test::rateOf(truth)).norm());
+    }
+    CHECK_AT_MOST(e_q, t.bound_q);
+    CHECK_AT_MOST(e_w, t.bound_w);
+    std::printf("\n  study trial %d (%s), 3000 periods vs truth: max %.2e rad, %.2e rad/s\n",
+                trial + 1, kind == ErrorKind::Euler ? "euler" : "manifold", e_q, e_w);
+  }
 }

@@ -19,6 +19,10 @@ namespace acs::sim {
 //! Longest RK4 sub-step inside a piece of constant torque: 32 ticks = 0.02 s, the plant's step.
 constexpr std::uint16_t kMaxSubstepTicks = 32;
 
+//! [rad] Longest turn of a coasting RK4 sub-step longer than kMaxSubstepTicks: RK4's
+//! torque-free error per step, about 1.3e-3 (|ω| h)⁵ rad for J_full, stays below 4e-17 rad.
+constexpr double kMaxCoastStepAngle_rad = 2e-3;
+
 //! firstBadJet's answer when every on-time is 0 or 23 … 160 ticks.
 constexpr int kNoBadJet = -1;
 
