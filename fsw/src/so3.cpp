@@ -48,6 +48,9 @@ Vec3 minus(const Quat& q, const Quat& q_d) { return Log(q_d.conjugate() * q); }
 double angleBetween(const Quat& a, const Quat& b) { return minus(a, b).norm(); }
 
 double wrap(double angle) {
+  if (angle > -kPi && angle <= kPi) {
+    return angle;  // what remainder gives here, without its cost (atan2 and asin land here)
+  }
   const double r = std::remainder(angle, 2.0 * kPi);  // in [-pi, pi]
   return r <= -kPi ? r + 2.0 * kPi : r;
 }

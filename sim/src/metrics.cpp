@@ -11,10 +11,25 @@ namespace {
 constexpr double kSettleFraction = 0.02;
 }
 
-double deviationFromArc(const Quat& q, const Quat& q_0, const Quat& q_d_any) {
+GeodesicArc::GeodesicArc(const Quat& q_0, const Quat& q_d_any) : e1(q_0.coeffs()) {
   // The arc is p(s) = cos(s) e1 + sin(s) e2, s in [0, Ω], on the great circle through q_0 and
-  // q_d (q_d's sign chosen for the short arc). |p(s)·q| = r |cos(s - s*)| peaks where
-  // s ≡ s* (mod π); otherwise the end point with the larger |p·q| is closest.
+  // q_d (q_d's sign chosen for the short arc).
+  d = q_d_any.coeffs();
+  if (e1.dot(d) < 0.0) {
+    d = -d;
+  }
+  const Eigen::Vector4d perp = d - e1.dot(d) * e1;
+  const double perp_norm = perp.norm();
+  point = perp_norm < 1e-15;  // start equals target
+  if (!point) {
+    e2 = perp / perp_norm;
+    omega = std::atan2(perp_norm, e1.dot(d));
+  }
+}
+
+double deviationFromArc(const Quat& q, const GeodesicArc& arc) {
+  // |p(s)·q| = r |cos(s - s*)| peaks where s ≡ s* (mod π); otherwise the end point with the
+  // larger |p·q| is closest.
   const Eigen::Vector4d& x = q.coeffs();
   // Rotation angle between x and a unit p, either sign: twice their angle φ on S³, with
   // φ/2 = atan2(|x − p|, |x + p|), well conditioned near zero too.
@@ -22,30 +37,25 @@ double deviationFromArc(const Quat& q, const Quat& q_0, const Quat& q_d_any) {
     const Eigen::Vector4d sp = p.dot(x) < 0.0 ? Eigen::Vector4d(-p) : p;
     return 4.0 * std::atan2((x - sp).norm(), (x + sp).norm());
   };
-  const Eigen::Vector4d& e1 = q_0.coeffs();
-  Eigen::Vector4d d = q_d_any.coeffs();
-  if (e1.dot(d) < 0.0) {
-    d = -d;
+  if (arc.point) {
+    return angleTo(arc.e1);
   }
-  const Eigen::Vector4d perp = d - e1.dot(d) * e1;
-  const double perp_norm = perp.norm();
-  if (perp_norm < 1e-15) {
-    return angleTo(e1);  // start equals target: the arc is a point
-  }
-  const Eigen::Vector4d e2 = perp / perp_norm;
-  const double omega = std::atan2(perp_norm, e1.dot(d));
-  double s = std::atan2(x.dot(e2), x.dot(e1));
+  double s = std::atan2(x.dot(arc.e2), x.dot(arc.e1));
   if (s < 0.0) {
     s += kPi;  // |cos| has period π
   }
-  if (s > omega) {
-    return angleTo(std::fabs(x.dot(d)) > std::fabs(x.dot(e1)) ? d : e1);
+  if (s > arc.omega) {
+    return angleTo(std::fabs(x.dot(arc.d)) > std::fabs(x.dot(arc.e1)) ? arc.d : arc.e1);
   }
-  return angleTo(std::cos(s) * e1 + std::sin(s) * e2);
+  return angleTo(std::cos(s) * arc.e1 + std::sin(s) * arc.e2);
+}
+
+double deviationFromArc(const Quat& q, const Quat& q_0, const Quat& q_d) {
+  return deviationFromArc(q, GeodesicArc(q_0, q_d));
 }
 
 MetricsAccumulator::MetricsAccumulator(const Quat& q_0, const Quat& q_ND, double h_s)
-    : q_0_(q_0),
+    : arc_(q_0, q_ND),
       q_ND_(q_ND),
       h_s_(h_s),
       initial_angle_(angleBetween(q_0, q_ND)),
@@ -66,7 +76,7 @@ void MetricsAccumulator::add(double t_s, const Quat& q, const Vec3& omega, const
     settled_ = true;
     settle_s_ = t_s;
   }
-  max_deviation_ = std::max(max_deviation_, deviationFromArc(q, q_0_, q_ND_));
+  max_deviation_ = std::max(max_deviation_, deviationFromArc(q, arc_));
   peak_torque_ = std::max(peak_torque_, torque);
   if (!last) {
     effort_ += torque * torque * h_s_;

@@ -19,6 +19,20 @@ struct Metrics {
   double effort = 0.0;  //!< [N²·m²·s]
 };
 
+//! The short geodesic arc from q_0 to q_d on S³, in the frame deviationFromArc needs; built
+//! once per trial, not once per row.
+struct GeodesicArc {
+  GeodesicArc(const Quat& q_0, const Quat& q_d);
+  Eigen::Vector4d e1;                            //!< q_0
+  Eigen::Vector4d d;                             //!< q_d, the sign of the short arc
+  Eigen::Vector4d e2 = Eigen::Vector4d::Zero();  //!< unit, ⟂ e1, in the plane of e1 and d
+  double omega = 0.0;                            //!< the arc's length on S³ [rad]
+  bool point = false;                            //!< q_0 = ±q_d: the arc is a point
+};
+
+//! Closest-point angle [rad] from q to the arc.
+double deviationFromArc(const Quat& q, const GeodesicArc& arc);
+
 //! Closest-point angle [rad] from q to the short geodesic arc from q_0 to q_d on S³.
 double deviationFromArc(const Quat& q, const Quat& q_0, const Quat& q_d);
 
@@ -32,7 +46,7 @@ class MetricsAccumulator {
   Metrics result() const;
 
  private:
-  Quat q_0_;
+  GeodesicArc arc_;
   Quat q_ND_;
   double h_s_;
   double initial_angle_;  //!< [rad]
