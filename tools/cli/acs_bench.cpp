@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <functional>
 #include <optional>
 #include <vector>
@@ -111,27 +112,44 @@ double benchCsmStep(std::size_t calls) {
   return sink;
 }
 
-// Direct 300 s csm trials (trial 6, 3001 periods): the median and the maximum.
+// [ms] This thread's CPU time: on a shared machine the wall time also counts the other
+// processes' time slices.
+double threadCpu_ms() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return 1e3 * static_cast<double>(t.tv_sec) + 1e-6 * static_cast<double>(t.tv_nsec);
+}
+
+double medianOf(std::vector<double>& v) {
+  std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2), v.end());
+  return v[v.size() / 2];
+}
+
+// Direct 300 s csm trials (trial 6, 3001 periods): the median and the maximum of the wall
+// time, and the median of the thread's CPU time.
 double benchCsmTrial(std::size_t trials) {
   CsmDapComponent dap;
   dap.configure(csmConfig(ErrorKind::Manifold));
   sim::DirectLink link(dap);
   const sim::RunSpec spec = sim::studyTrials()[5];
-  std::vector<double> us;
+  std::vector<double> wall_ms;
+  std::vector<double> cpu_ms;
   double sink = 0.0;
   for (std::size_t i = 0; i < trials; ++i) {
     sim::CsmPlant plant = sim::trialPlant<sim::CsmPlant>(Euler321{0.0, 0.0, 0.0});
     const auto start = Clock::now();
+    const double cpu_start = threadCpu_ms();
     const sim::TrialResult r =
         sim::runTrial(link, plant, static_cast<std::uint32_t>(i + 1), spec, kCsmTiming, nullptr);
-    us.push_back(std::chrono::duration<double, std::micro>(Clock::now() - start).count());
+    cpu_ms.push_back(threadCpu_ms() - cpu_start);
+    wall_ms.push_back(std::chrono::duration<double, std::milli>(Clock::now() - start).count());
     sink += r.metrics.final_error_deg;
   }
-  std::sort(us.begin(), us.end());
+  const double wall_max = *std::max_element(wall_ms.begin(), wall_ms.end());
   std::printf(
-      "direct 300 s csm trial 6 (manifold)  median %8.3f ms   max %11.3f ms   (%zu trials; "
-      "target <= 5 ms; load %.2f)\n",
-      us[us.size() / 2] / 1000.0, us.back() / 1000.0, trials, load());
+      "direct 300 s csm trial 6 (manifold)  median %8.3f ms   max %11.3f ms   CPU median %.3f ms  "
+      "(%zu trials; target median <= 2.5 ms; load %.2f)\n",
+      medianOf(wall_ms), wall_max, medianOf(cpu_ms), trials, load());
   return sink;
 }
 
@@ -210,12 +228,12 @@ double benchTrials(std::size_t trials) {
       us.push_back(std::chrono::duration<double, std::micro>(Clock::now() - start).count());
       sink += r.metrics.final_error_deg;
     }
-    std::sort(us.begin(), us.end());
+    const double us_max = *std::max_element(us.begin(), us.end());
     std::printf(
         "direct 20 s trial 6 (%-8s)       median %8.3f ms   max %11.3f ms   (%zu trials; "
         "target <= 2 ms; load %.2f)\n",
-        kind == ErrorKind::Euler ? "euler" : "manifold", us[us.size() / 2] / 1000.0,
-        us.back() / 1000.0, trials, load());
+        kind == ErrorKind::Euler ? "euler" : "manifold", medianOf(us) / 1000.0, us_max / 1000.0,
+        trials, load());
   }
   return sink;
 }
