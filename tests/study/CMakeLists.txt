@@ -32,3 +32,7 @@ foreach(mode trials configs sweep dispersion csm errors)
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_plots.sh ${mode} ${PROJECT_SOURCE_DIR}/tools
             $<TARGET_FILE_DIR:acs-trials>)
 endforeach()
+
+# tools/csm-sweep-table on a hand-written sweep.csv.
+add_test(NAME study_csm_sweep_table
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_csm_sweep_table.sh ${PROJECT_SOURCE_DIR}/tools)
