@@ -9,7 +9,7 @@ namespace acs::sim {
 namespace {
 // dexp⁻¹ of the right-trivialized rotation vector, truncated after the term RK4 needs:
 // Θ̇ = ω + ½ Θ × ω + (1/12) Θ × (Θ × ω).
-Vec3 dexpInv(const Vec3& theta, const Vec3& omega) {
+inline Vec3 dexpInv(const Vec3& theta, const Vec3& omega) {
   const Vec3 c = theta.cross(omega);
   return omega + 0.5 * c + theta.cross(c) / 12.0;
 }
@@ -17,10 +17,6 @@ Vec3 dexpInv(const Vec3& theta, const Vec3& omega) {
 
 RigidBodyPlant::RigidBodyPlant(const Mat3& J_B, const RigidBodyState& initial)
     : J_(J_B), J_inv_(J_B.inverse()), state_(initial) {}
-
-Vec3 RigidBodyPlant::angularAcceleration(const Vec3& omega, const Vec3& torque) const {
-  return J_inv_ * (torque - omega.cross(J_ * omega));
-}
 
 void RigidBodyPlant::advance(const Vec3& torque, double h) {
   // RKMK4: q(t + τ) = q₀ ⊗ Exp(Θ(τ)), with Θ and ω integrated together by classical RK4.

@@ -24,8 +24,10 @@ class RigidBodyPlant {
   void setState(const RigidBodyState& state) { state_ = state; }
   const Mat3& inertia() const { return J_; }
 
-  //! ω̇ from Euler's equation [rad/s²].
-  Vec3 angularAcceleration(const Vec3& omega_BN_B, const Vec3& torque_B) const;
+  //! ω̇ from Euler's equation [rad/s²]; inline, as RK4 takes it four times a step.
+  Vec3 angularAcceleration(const Vec3& omega_BN_B, const Vec3& torque_B) const {
+    return J_inv_ * (torque_B - omega_BN_B.cross(J_ * omega_BN_B));
+  }
 
  private:
   Mat3 J_;
