@@ -11,13 +11,11 @@ namespace {
 constexpr double kSettleFraction = 0.02;
 }
 
-GeodesicArc::GeodesicArc(const Quat& q_0, const Quat& q_d_any) : e1(q_0.coeffs()) {
-  // The arc is p(s) = cos(s) e1 + sin(s) e2, s in [0, Ω], on the great circle through q_0 and
-  // q_d (q_d's sign chosen for the short arc).
-  d = q_d_any.coeffs();
-  if (e1.dot(d) < 0.0) {
-    d = -d;
-  }
+// The arc is p(s) = cos(s) e1 + sin(s) e2, s in [0, Ω], on the great circle through q_0 and
+// q_d (q_d's sign chosen for the short arc).
+GeodesicArc::GeodesicArc(const Quat& q_0, const Quat& q_d_any)
+    : e1(q_0.coeffs()),
+      d(e1.dot(q_d_any.coeffs()) < 0.0 ? Eigen::Vector4d(-q_d_any.coeffs()) : q_d_any.coeffs()) {
   const Eigen::Vector4d perp = d - e1.dot(d) * e1;
   const double perp_norm = perp.norm();
   point = perp_norm < 1e-15;  // start equals target
