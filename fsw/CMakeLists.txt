@@ -25,6 +25,7 @@ add_library(acs_fsw STATIC
   src/events.cpp
   src/imu_attitude.cpp
   src/jet_selection.cpp
+  src/phase_plane.cpp
   src/rate_observer.cpp
   src/rcs.cpp
   src/reference.cpp

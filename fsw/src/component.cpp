@@ -120,7 +120,7 @@ void Component<Vehicle>::actuate(Input input) {
   } else if (input != Input::Valid) {
     command_ = vehicle_.hold(command_);
   } else {
-    command_ = vehicle_.actuate(law());
+    command_ = vehicle_.actuateLaw(law());
   }
   vehicle_.countFirings(telemetry());
 }

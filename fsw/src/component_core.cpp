@@ -268,15 +268,16 @@ void ComponentCore::updateMode(Input input) {
   }
 }
 
-Vec3 ComponentCore::law() {
+const ControlOutput& ComponentCore::law() {
   const Reference ref = has_target_ ? reference_.at(estimate_.t_s) : Reference{q_hold_};
-  const ControlOutput u = controller_.update(estimate_.q_NB, estimate_.omega_BN_B, ref);
+  law_output_ = controller_.update(estimate_.q_NB, estimate_.omega_BN_B, ref);
+  const ControlOutput& u = law_output_;
   telemetry_.attitude_error = u.attitude_error;
   telemetry_.rate_error = u.rate_error;
   telemetry_.error_angle = u.error_angle;
   telemetry_.omega_est_B = estimate_.omega_BN_B;
   telemetry_.law_valid = 1;
-  return u.torque_B;
+  return u;
 }
 
 void ComponentCore::finishStep(std::uint32_t previous_faults) {

@@ -5,6 +5,8 @@
 
 #include "acs/cdu.hpp"
 #include "acs/imu_attitude.hpp"
+#include "acs/mass_properties.hpp"
+#include "acs/phase_plane.hpp"
 #include "acs/rcs.hpp"
 
 namespace acs {
@@ -36,7 +38,10 @@ bool CsmVehicle::validConfig(const ComponentConfig& c) {
   const double norm = c.csm.q_NP.norm();
   // Written so that NaN fails the comparison.
   const bool unit = std::fabs(norm - 1.0) <= ComponentLimits::kQuatNormTolerance;
-  return unit && validRateObserverConfig(observerConfig(c)) && validJetSelectionConfig(c.csm.jets);
+  const bool law = c.csm.jet_law == JetLaw::Pd || c.csm.jet_law == JetLaw::PhasePlane ||
+                   c.csm.jet_law == JetLaw::PhasePlaneWide;
+  return unit && law && validRateObserverConfig(observerConfig(c)) &&
+         validJetSelectionConfig(c.csm.jets);
 }
 
 void CsmVehicle::configure(const ComponentConfig& c) {
@@ -44,6 +49,16 @@ void CsmVehicle::configure(const ComponentConfig& c) {
   q_NP_ = c.csm.q_NP.normalized();
   observer_.configure(observerConfig(c));
   selector_.configure(c.csm.jets, rcs::nominalJets());
+  // The phase plane's axes and accelerations: each couple's torque over the design inertia
+  // about its own axis (the AGC's, products of inertia left out).
+  const Mat3 J =
+      c.controller.design_inertia == DesignInertia::Full ? inertiaFull() : inertiaSimplified();
+  const Mat3& C = selector_.coupleTorques_B();
+  for (int k = 0; k < kControlAxes; ++k) {
+    const Vec3 axis = C.col(k).normalized();
+    control_axes_.row(k) = axis.transpose();
+    axis_accel_[k] = C.col(k).norm() / axis.dot(J * axis);
+  }
   reset();
 }
 
@@ -103,6 +118,26 @@ void CsmVehicle::fired(const JetSelection& selection) {
 
 JetCommand CsmVehicle::actuate(const Vec3& torque_B) {
   selector_.select(torque_B, selection_);  // a non-finite demand fires nothing
+  return commandOfSelection();
+}
+
+JetCommand CsmVehicle::actuateLaw(const ControlOutput& law) {
+  if (config_.jet_law == JetLaw::Pd) {
+    return actuate(law.torque_B);
+  }
+  const double db = phase_plane::deadband(config_.jet_law);
+  const Vec3 e = control_axes_ * law.attitude_error;
+  const Vec3 w = control_axes_ * law.rate_error;
+  std::array<std::int32_t, kControlAxes> ticks{};
+  for (int k = 0; k < kControlAxes; ++k) {
+    ticks[static_cast<std::size_t>(k)] =
+        phase_plane::onTicks(phase_plane::rateChange(e[k], w[k], db), axis_accel_[k]);
+  }
+  selector_.fireAxes(ticks, selection_);
+  return commandOfSelection();
+}
+
+JetCommand CsmVehicle::commandOfSelection() {
   fired(selection_);
   JetCommand command;
   command.on_ticks = selection_.on_ticks;

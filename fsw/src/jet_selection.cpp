@@ -97,6 +97,7 @@ JetSelectionStatus JetSelector::configure(const JetSelectionConfig& config,
   config_ = config;
   torque_B_ = per_jet;
   couples_ = axes;
+  couple_torques_ = C;
   per_couple_ = C.inverse();
   axis_torque_ = C.colwise().norm().transpose();
   authority_B_ = pureAxisAuthority(C);
@@ -129,6 +130,26 @@ JetSelectionStatus JetSelector::select(const Vec3& demand_B, JetSelection& out) 
     }
     fire(k, modulate(k, demand_ticks), out.on_ticks);
   }
+  finish(out);
+  return JetSelectionStatus::Ok;
+}
+
+JetSelectionStatus JetSelector::fireAxes(const std::array<std::int32_t, kControlAxes>& ticks,
+                                         JetSelection& out) {
+  out = JetSelection{};
+  if (!configured_) {
+    return JetSelectionStatus::NotConfigured;
+  }
+  remainder_ = Vec3::Zero();
+  for (int k = 0; k < kControlAxes; ++k) {
+    const std::int32_t whole = rcs::kTicksPerPeriod;  // a longer ask fires the whole period
+    fire(k, std::clamp(ticks[static_cast<std::size_t>(k)], -whole, whole), out.on_ticks);
+  }
+  finish(out);
+  return JetSelectionStatus::Ok;
+}
+
+void JetSelector::finish(JetSelection& out) {
   for (std::size_t j = 0; j < out.on_ticks.size(); ++j) {
     const bool on = out.on_ticks[j] > 0;
     out.jets_on = static_cast<std::uint16_t>(out.jets_on + (on ? 1 : 0));
@@ -139,7 +160,6 @@ JetSelectionStatus JetSelector::select(const Vec3& demand_B, JetSelection& out) 
   last_ticks_ = out.on_ticks;
   out.effect = jetImpulse(out.on_ticks, torque_B_);
   out.torque_B = out.effect.impulse_B / rcs::kPeriod_s;
-  return JetSelectionStatus::Ok;
 }
 
 // A couple with a disabled jet: roll takes the other roll pair's couple of the same sign when

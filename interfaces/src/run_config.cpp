@@ -107,6 +107,13 @@ std::string refusalOf(const wire::RunConfig& w, VehicleKind vehicle) {
   if (w.slew_profile() > 1) {
     return outOfRange("slew profile", w.slew_profile(), "0 quintic or 1 trapezoid");
   }
+  if (w.jet_law() > 2) {
+    return outOfRange("jet law", w.jet_law(), "0 pd, 1 phase-plane or 2 phase-plane-wide");
+  }
+  if (vehicle == VehicleKind::Ideal && w.jet_law() != 0) {
+    return "jet law " + std::to_string(w.jet_law()) +
+           " fires jets: the ideal vehicle has none (0 pd)";
+  }
   return {};
 }
 

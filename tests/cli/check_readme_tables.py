@@ -4,6 +4,7 @@ study's table ("Results") and of the CSM study's table ("The real CSM") is forma
 the summary.csv files of acs-trials and compared with the README's text.
 
 Usage: check_readme_tables.py README IDEAL_SUMMARY CSM_SUMMARY_P_EQ_N CSM_SUMMARY_REALIGNED
+       CSM_PHASE_PLANE_SUMMARY_P_EQ_N CSM_PHASE_PLANE_SUMMARY_REALIGNED
 Exit codes: 0 every cell matches; 1 a cell differs or a table is missing (each named on stderr).
 """
 import csv
@@ -61,10 +62,10 @@ def read(path):
 
 
 def main():
-    if len(sys.argv) != 5:
-        print(__doc__.strip().splitlines()[-2], file=sys.stderr)
+    if len(sys.argv) != 7:
+        print(" ".join(__doc__.strip().splitlines()[-3:-1]), file=sys.stderr)
         return 2
-    readme, ideal, csm_n, csm_realigned = sys.argv[1:]
+    readme, ideal, csm_n, csm_realigned, phase_plane_n, phase_plane_realigned = sys.argv[1:]
     lines = open(readme, encoding="utf-8").read().splitlines()
     wrong = []
 
@@ -81,11 +82,14 @@ def main():
 
     shown = table_after(lines, "## The real CSM: jets, gimbal angles, a 10 Hz DAP")
     runs = {}
-    for alignment, path in (("P = N", csm_n), ("realigned", csm_realigned)):
+    for alignment, path in (("P = N", csm_n), ("realigned", csm_realigned),
+                            ("P = N, phase plane", phase_plane_n),
+                            ("realigned, phase plane", phase_plane_realigned)):
         for r in read(path):
             runs[(r["run"], r["error"], alignment)] = csm_cell(r)
     columns = [("euler", "P = N"), ("manifold", "P = N"), ("euler", "realigned"),
-               ("manifold", "realigned")]
+               ("manifold", "realigned"), ("manifold", "P = N, phase plane"),
+               ("manifold", "realigned, phase plane")]
     if shown is None or len(shown) != 6:
         wrong.append("the CSM table lacks its six trials")
     else:

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "acs/cdu.hpp"
 #include "acs/csm_gains.hpp"
 #include "acs/csm_vehicle.hpp"
 #include "acs/rcs.hpp"
@@ -28,11 +29,12 @@ const Euler321 kPlatformN{0.0, 0.0, 0.0};
 constexpr double kFinalBoundDeg = 0.5;  // the study's success: within 0.5° of the target
 constexpr int kLostTrial = 5;           // body x along -y of N: MGA -90° with P = N
 
-ComponentConfig csmConfig(ErrorKind kind, const Euler321& platform) {
+ComponentConfig csmConfig(ErrorKind kind, const Euler321& platform, JetLaw law = JetLaw::Pd) {
   ComponentConfig c;
   c.controller = csm::controllerConfig(kind);
   c.reference = csm::referenceConfig();
   c.csm.q_NP = fromEuler321(platform);
+  c.csm.jet_law = law;
   return c;
 }
 
@@ -66,9 +68,10 @@ struct Row {
   sim::RigidBodyState truth;
 };
 
-std::vector<Row> flyRows(const sim::RunSpec& spec, const Euler321& platform) {
+std::vector<Row> flyRows(const sim::RunSpec& spec, const Euler321& platform,
+                         JetLaw law = JetLaw::Pd) {
   CsmDapComponent dap;
-  CHECK_TRUE(dap.configure(csmConfig(ErrorKind::Manifold, platform)) == Status::Ok);
+  CHECK_TRUE(dap.configure(csmConfig(ErrorKind::Manifold, platform, law)) == Status::Ok);
   sim::DirectLink link(dap);
   sim::CsmPlant plant = sim::trialPlant<sim::CsmPlant>(platform);
   std::vector<Row> rows;
@@ -169,6 +172,35 @@ TEST(CsmStudy, TheRateEstimatorStaysWithinItsDesignBound) {
     UNSIGNED_LONGS_EQUAL(kTiming.lastStep() + 1, r.rate.steps);
     CHECK_TRUE(r.rate.max_deg_s < bound_deg_s);
     CHECK_TRUE(r.rate.rms_deg_s <= r.rate.max_deg_s && r.rate.rms_deg_s > 0.0);
+  }
+}
+
+// The phase-plane law (fsw/README.md, "The phase-plane jet law") on the six realigned slews:
+// every command legal for the plant (each on-time 0 or 23 … 160 ticks, the jets fired in
+// couples whose forces cancel), every CDU count in range and the IMU kept, and each slew ended
+// inside the deadband's corner (√3 · 0.5° = 0.87°, the axes' deadbands together).
+TEST(CsmStudy, ThePhasePlaneLawEndsTheRealignedSlewsWithLegalFirings) {
+  const rcs::JetTable jets = rcs::nominalJets();
+  const double corner_deg = std::sqrt(3.0) * 0.5;
+  for (const sim::RunSpec& spec : sim::studyTrials()) {
+    const std::vector<Row> rows = flyRows(spec, sim::kRealignedPlatform321, JetLaw::PhasePlane);
+    std::uint32_t fired = 0;
+    for (const Row& r : rows) {
+      CHECK_TRUE(r.sample.valid);
+      for (const std::int32_t count : {r.sample.oga_cnt, r.sample.iga_cnt, r.sample.mga_cnt}) {
+        CHECK_TRUE(cdu::inRange(count));
+      }
+      Vec3 impulse_N = Vec3::Zero();  // [N·s] Σ τ_j F_j: zero for couples
+      for (int j = 0; j < rcs::kJets; ++j) {
+        const std::uint16_t t = r.command.on_ticks[static_cast<std::size_t>(j)];
+        CHECK_TRUE(t == 0 || (t >= rcs::kMinOnTicks && t <= rcs::kTicksPerPeriod));
+        impulse_N += t * rcs::kTick_s * jets[static_cast<std::size_t>(j)].force_B();
+        fired += t > 0 ? 1U : 0U;
+      }
+      CHECK_TRUE(impulse_N.norm() <= 1e-9 * rcs::kThrust_N);
+    }
+    CHECK_TRUE(fired > 0);
+    CHECK_TRUE(angleBetween(rows.back().truth.q_NB, spec.q_ND) * kDegPerRad < corner_deg);
   }
 }
 

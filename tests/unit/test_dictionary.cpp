@@ -196,6 +196,9 @@ TEST(Dictionary, EachEnumerationIsOneRunOfDistinctValues) {
        ++r) {
     CHECK(dict::nameOf("target_reject_reasons", r) != nullptr);
   }
+  for (std::uint32_t l = 0; l <= static_cast<std::uint32_t>(acs::JetLaw::PhasePlaneWide); ++l) {
+    CHECK(dict::nameOf("jet_laws", l) != nullptr);
+  }
   STRCMP_EQUAL("WARNING_HI", dict::nameOf("severities", 4));
   CHECK(dict::nameOf("severities", 6) == nullptr);
 }

@@ -286,6 +286,7 @@ TEST(Payloads, ConfigurationEveryFieldOffItsDefault) {
   in.config.csm.q_NP = Quat(0.5, -0.5, 0.5, kOdd[0]);
   in.config.csm.observer = {DesignInertia::Full, 2.5, 0.75, 0.125};
   in.config.csm.jets = {RollQuads::BD, 7.5};
+  in.config.csm.jet_law = JetLaw::PhasePlaneWide;
   const ConfigureRequest out = roundTrip(MessageType::Configure, in);
   CHECK(out.vehicle == Vehicle::Csm);
   const ControllerConfig& o = out.config.controller;
@@ -303,6 +304,7 @@ TEST(Payloads, ConfigurationEveryFieldOffItsDefault) {
   CHECK(out.config.csm.observer.omega_n == 2.5 && out.config.csm.observer.zeta == 0.75 &&
         out.config.csm.observer.period_s == 0.125);
   CHECK(out.config.csm.jets.roll_quads == RollQuads::BD && out.config.csm.jets.deadband_Nm == 7.5);
+  CHECK(out.config.csm.jet_law == JetLaw::PhasePlaneWide);
 }
 
 TEST(Payloads, StepRequestOfEachVehicle) {

@@ -213,6 +213,7 @@ ComponentConfig ControllerFlags::component(ErrorKind kind) const {
   if (csm) {
     c.reference.profile = csm::referenceConfig().profile;
     c.csm.q_NP = fromEuler321(platform_321);
+    c.csm.jet_law = jet_law;
   }
   return c;
 }
@@ -259,6 +260,23 @@ void addControllerFlags(CLI::App& app, ControllerFlags& f, bool allowBoth) {
       ->capture_default_str();
 }
 
+const std::vector<std::pair<std::string, JetLaw>>& jetLaws() {
+  static const std::vector<std::pair<std::string, JetLaw>> laws{
+      {"pd", JetLaw::Pd},
+      {"phase-plane", JetLaw::PhasePlane},
+      {"phase-plane-wide", JetLaw::PhasePlaneWide}};
+  return laws;
+}
+
+std::string jetLawName(JetLaw law) {
+  for (const auto& [name, value] : jetLaws()) {
+    if (value == law) {
+      return name;
+    }
+  }
+  return "?";
+}
+
 void addVehicleFlags(CLI::App& app, ControllerFlags& f) {
   addChoice<VehicleChoice>(app, "--vehicle", f.vehicle,
                            {{"ideal", VehicleChoice::Ideal}, {"csm", VehicleChoice::Csm}},
@@ -273,6 +291,10 @@ void addVehicleFlags(CLI::App& app, ControllerFlags& f) {
                                     : "'" + v + "' is not three finite numbers R,P,Y";
           },
           "R,P,Y"));
+  addChoice<JetLaw>(app, "--jet-law", f.jet_law, jetLaws(),
+                    "csm: pd fires the PD's torque through the jet selection; phase-plane the "
+                    "AGC's phase-plane switching per axis, deadband ±0.5 deg (phase-plane-wide: "
+                    "±5 deg)");
 }
 
 namespace {
@@ -291,6 +313,10 @@ std::string applyVehicle(const CLI::App& app, ControllerFlags& c, TrialFlags* tr
       if (given(app, flag)) {
         return std::string(flag) + " needs --vehicle csm";
       }
+    }
+    if (c.jet_law != JetLaw::Pd) {
+      return "--jet-law " + jetLawName(c.jet_law) +
+             " needs --vehicle csm: the ideal vehicle has no jets (its law is the PD's torque)";
     }
     return {};
   }

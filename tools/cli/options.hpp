@@ -24,6 +24,7 @@ enum class VehicleChoice { Ideal, Csm };
 struct ControllerFlags {
   VehicleChoice vehicle = VehicleChoice::Ideal;
   Euler321 platform_321{0.0, 0.0, 0.0};  //!< [rad] csm: the IMU's alignment q_NP (3-2-1)
+  JetLaw jet_law = JetLaw::Pd;           //!< csm: how the jets are fired
   ErrorChoice error = ErrorChoice::Both;
   bool feedback_linearization = true;
   DesignInertia design_inertia = DesignInertia::Simplified;
@@ -44,7 +45,12 @@ struct ControllerFlags {
 //! --error, --fl, --design-inertia, --gains, --kq, --kw, --torque-limit, --reference, --slew-*.
 void addControllerFlags(CLI::App& app, ControllerFlags& flags, bool allowBoth);
 
-//! --vehicle ideal|csm and --platform-euler-deg R,P,Y (csm only).
+//! The --jet-law names: pd, phase-plane, phase-plane-wide.
+const std::vector<std::pair<std::string, JetLaw>>& jetLaws();
+//! The --jet-law name of a law.
+std::string jetLawName(JetLaw law);
+
+//! --vehicle ideal|csm, --platform-euler-deg R,P,Y and --jet-law (csm only).
 void addVehicleFlags(CLI::App& app, ControllerFlags& flags);
 
 struct TrialFlags;

@@ -16,6 +16,7 @@
 #include "acs/events.hpp"
 #include "acs/jet_selection.hpp"
 #include "acs/messages.hpp"
+#include "acs/phase_plane.hpp"
 #include "acs/rate_observer.hpp"
 #include "acs/reference.hpp"
 #include "acs/units.hpp"
@@ -30,6 +31,7 @@ struct CsmConfig {
   //! DAP's (rcs::kPeriod_s), whatever these two fields say.
   RateObserverConfig observer{};
   JetSelectionConfig jets{};
+  JetLaw jet_law = JetLaw::Pd;  //!< the law's torque through the selection, or the phase plane
 };
 
 //! The law's part of a configuration: what the core keeps, whatever the vehicle.
@@ -118,6 +120,8 @@ class IdealVehicle {
   static std::optional<StateRejectReason> accept(const StateIn& state, Estimate& estimate);
 
   static Command actuate(const Vec3& torque_B);
+  //! The law's output: its torque.
+  static Command actuateLaw(const ControlOutput& law) { return actuate(law.torque_B); }
   static Command off() { return actuate(Vec3::Zero()); }
   //! A bad or missing state holds the last torque until SAFE takes over.
   static Command hold(const Command& last) { return last; }
@@ -169,10 +173,10 @@ class ComponentCore {
   Input judged(const std::optional<StateRejectReason>& reason, Estimate& next, std::uint64_t step);
   void acceptTarget(const TargetIn& target);
   void updateMode(Input input);
-  //! The law on the latest estimate: its torque demand [N·m], its errors in telemetry. Kept
-  //! out of the vehicle's actuate() so that SAFE's temporaries are not on the deepest stack
-  //! path.
-  [[gnu::noinline]] Vec3 law();
+  //! The law on the latest estimate: its errors and torque demand [N·m], the errors in
+  //! telemetry. Kept out of the vehicle's actuateLaw() so that SAFE's temporaries are not on
+  //! the deepest stack path.
+  [[gnu::noinline]] const ControlOutput& law();
   //! The gimbal flags of the latest estimate (their edges as events) and the mode.
   void finishStep(std::uint32_t previous_faults);
   //! The step's report: answered or not, and the telemetry.
@@ -203,6 +207,7 @@ class ComponentCore {
   CommandDispatcher dispatcher_{};
   Telemetry telemetry_{};
   AttitudeController controller_{};  //!< the law in force (ground may change its gains)
+  ControlOutput law_output_{};       //!< the last law() (a member: off the step's stack)
   EventLog events_{};
   std::uint32_t bad_in_row_ = 0;
   std::uint32_t good_in_row_ = 0;

@@ -42,6 +42,9 @@ class CsmVehicle {
 
   //! The jets' on-times for a torque demand [N·m], by the jet selection.
   JetCommand actuate(const Vec3& torque_B);
+  //! The law's output by the configured jet law: its torque through the jet selection (PD),
+  //! or its errors, in the control axes, through the phase plane of each axis.
+  JetCommand actuateLaw(const ControlOutput& law);
   //! No firing (remainders dropped).
   JetCommand off();
   //! A bad or missing sample: no firing (holding a pulse train has no meaning).
@@ -70,16 +73,20 @@ class CsmVehicle {
   //! Remembers what a command for the sample just seen fires (a period without a sample
   //! sends no command, so what fired before it stays the observer's input).
   void fired(const JetSelection& selection);
+  //! The command of the selection just made, remembered for the observer.
+  JetCommand commandOfSelection();
 
   CsmConfig config_{};  //!< as configured
   Quat q_NP_ = Quat::Identity();
   RateObserver observer_{};
   JetSelector selector_{};
-  JetSelection selection_{};         //!< the last selection (a member: off the step's stack)
-  std::uint64_t observer_step_ = 0;  //!< the step of the last sample seen
-  bool seen_sample_ = false;         //!< a sample since reset: observer_step_ is meaningful
-  bool answering_ = false;           //!< a sample seen, its command not made yet
-  JetImpulse fired_{};               //!< the jets of the command answering observer_step_
+  JetSelection selection_{};              //!< the last selection (a member: off the step's stack)
+  Mat3 control_axes_ = Mat3::Identity();  //!< rows: the unit axes of the control couples, in B
+  Vec3 axis_accel_ = Vec3::Zero();        //!< [rad/s²] a couple's about its axis, design inertia
+  std::uint64_t observer_step_ = 0;       //!< the step of the last sample seen
+  bool seen_sample_ = false;              //!< a sample since reset: observer_step_ is meaningful
+  bool answering_ = false;                //!< a sample seen, its command not made yet
+  JetImpulse fired_{};                    //!< the jets of the command answering observer_step_
   bool imu_lost_raised_ = false;
 };
 

@@ -72,7 +72,12 @@
     "|ω̇_d| > 10 rad/s²")                                                                        \
                                                                                                 \
   V("mode_causes", ModeCause::Inputs, "INPUTS", "the inputs (automatic)")                       \
-  V("mode_causes", ModeCause::Command, "COMMAND", "a ground command")
+  V("mode_causes", ModeCause::Command, "COMMAND", "a ground command")                           \
+                                                                                                \
+  V("jet_laws", JetLaw::Pd, "PD", "csm: the PD's torque through the jet selection")             \
+  V("jet_laws", JetLaw::PhasePlane, "PHASE_PLANE",                                              \
+    "csm: the AGC's phase-plane switching per control axis, deadband ±0.5°")                    \
+  V("jet_laws", JetLaw::PhasePlaneWide, "PHASE_PLANE_WIDE", "csm: the phase plane, deadband ±5°")
 
 // ---- Commands, by opcode ---------------------------------------------------------------------
 #define ACS_DICTIONARY_COMMANDS(C, A)                                                           \

@@ -111,6 +111,12 @@ class JetSelector {
   //! The firings of one period for a torque demand in B [N·m]; carries the remainders.
   JetSelectionStatus select(const Vec3& demand_B, JetSelection& out);
 
+  //! The firings of one period for on-times per control axis [ticks, signed: + the plus
+  //! couple], each 0 or of magnitude in [23, 160] (beyond 160: 160); drops the remainders (the
+  //! PD's).
+  JetSelectionStatus fireAxes(const std::array<std::int32_t, kControlAxes>& ticks,
+                              JetSelection& out);
+
   //! Drops the remainders and the memory of the last period's firings.
   void reset();
 
@@ -119,21 +125,25 @@ class JetSelector {
   void enable(JetMask enabled) { enabled_ = enabled; }
   JetMask enabled() const { return enabled_; }
 
-  const Vec3& authority_B() const { return authority_B_; }      //!< [N·m] pureAxisAuthority
-  const JetTorques& jetTorques_B() const { return torque_B_; }  //!< [N·m] of the table taken
+  const Vec3& authority_B() const { return authority_B_; }         //!< [N·m] pureAxisAuthority
+  const Mat3& coupleTorques_B() const { return couple_torques_; }  //!< [N·m] coupleTorques
+  const JetTorques& jetTorques_B() const { return torque_B_; }     //!< [N·m] of the table taken
 
  private:
   //! On-ticks of control axis k for a demand of d ticks (signed), updating its remainder.
   std::int32_t modulate(int k, double demand_ticks);
   //! Fires control axis k's couple of the sign of `ticks` with the jets enabled.
   void fire(int k, std::int32_t ticks, OnTicks& on_ticks) const;
+  //! The counts and the effect of out.on_ticks, and the memory of this period's firings.
+  void finish(JetSelection& out);
 
   bool configured_ = false;
   JetSelectionConfig config_{};
   JetTorques torque_B_{};
   std::array<AxisCouples, kControlAxes> couples_{};
-  Mat3 per_couple_ = Mat3::Zero();   //!< C⁻¹: body torque → fraction of each plus couple
-  Vec3 axis_torque_ = Vec3::Zero();  //!< [N·m] |c_k|
+  Mat3 couple_torques_ = Mat3::Zero();  //!< C
+  Mat3 per_couple_ = Mat3::Zero();      //!< C⁻¹: body torque → fraction of each plus couple
+  Vec3 axis_torque_ = Vec3::Zero();     //!< [N·m] |c_k|
   Vec3 authority_B_ = Vec3::Zero();
   Vec3 remainder_ = Vec3::Zero();  //!< [ticks] per control axis, |r| < 23
   OnTicks last_ticks_{};

@@ -164,6 +164,7 @@ void fields(Io& io, ComponentConfig& m) {
   io.f64(o.period_s);
   io.enumeration(m.csm.jets.roll_quads, RollQuads::BD);
   io.f64(m.csm.jets.deadband_Nm);
+  io.enumeration(m.csm.jet_law, JetLaw::PhasePlaneWide);
 }
 
 template <class Io>

@@ -15,7 +15,7 @@
   R(vehicle, vehicle, "", "0 ideal, 1 csm: must be the FSW's")                                  \
   R(fsw_defaults, fsw_defaults, "",                                                             \
     "true: fly the FSW's own controller, reference and platform settings (free flight); the "   \
-    "fields from error to q_NP are then not the run's")                                         \
+    "fields from error to jet_law are then not the run's")                                      \
   R(error, component.controller.error, "", "0 euler, 1 manifold")                               \
   R(feedback_linearization, component.controller.feedback_linearization, "",                    \
     "gyroscopic cancellation and feedforward on")                                               \
@@ -34,6 +34,8 @@
     "the slew's acceleration limit")                                                            \
   R(q_NP, component.csm.q_NP, "",                                                               \
     "csm: the IMU platform's alignment, platform → inertial (Hamilton, scalar first)")          \
+  R(jet_law, component.csm.jet_law, "",                                                         \
+    "csm: 0 pd, 1 phase-plane (deadband ±0.5°), 2 phase-plane-wide (±5°); the ideal: 0")        \
   R(rate_hz, rate_hz, "Hz",                                                                     \
     "the control rate, (0, 10000]; the csm's is 10; a real-time FSW paces its executive at it") \
   R(last_step, last_step, "step", "N: the run is steps 0 … N; answering N completes it")        \
