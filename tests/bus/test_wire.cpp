@@ -341,7 +341,7 @@ TEST_GROUP(RunConfigDigest){};
 
 //! The study's default run (manifold, FL on, simplified inertia, scalar gains 5e4 / 1e5, step
 //! reference, 50 Hz, steps 0 … 1000, no script): its digest as computed apart, with Python's
-//! struct.pack('<…') of the canonical encoding of ICD.md ("Run configuration: the digest", 125
+//! struct.pack('<…') of the canonical encoding of ICD.md ("Run configuration: the digest", 126
 //! bytes) and FNV-1a 64 written out there.
 acs::bus::RunConfig studyRun() {
   acs::bus::RunConfig c;
@@ -353,7 +353,7 @@ acs::bus::RunConfig studyRun() {
 }
 
 TEST(RunConfigDigest, IsTheCanonicalEncodingsFnv1a64) {
-  UNSIGNED_LONGLONGS_EQUAL(0x7160728bc5744e7cULL, acs::bus::digestOf(studyRun()));
+  UNSIGNED_LONGLONGS_EQUAL(0x3814c60dc470f082ULL, acs::bus::digestOf(studyRun()));
 }
 
 TEST(RunConfigDigest, NamesTheConfigurationNotTheRun) {
@@ -367,6 +367,25 @@ TEST(RunConfigDigest, NamesTheConfigurationNotTheRun) {
   acs::bus::RunConfig realigned = c;
   realigned.component.csm.q_NP = acs::Quat(std::cos(0.1), 0.0, 0.0, std::sin(0.1));
   CHECK(acs::bus::digestOf(realigned) != acs::bus::digestOf(c));
+  acs::bus::RunConfig phase_plane = c;
+  phase_plane.component.csm.jet_law = acs::JetLaw::PhasePlane;
+  CHECK(acs::bus::digestOf(phase_plane) != acs::bus::digestOf(c));
+}
+
+// The jet law fires jets: an ideal FSW refuses any but the PD, a csm FSW any law it does not
+// know; each says which and what is allowed.
+TEST(RunConfigDigest, AJetLawIsRefusedWhereItCannotFly) {
+  acs::bus::RunConfig c = studyRun();
+  c.component.csm.jet_law = acs::JetLaw::PhasePlaneWide;
+  STRCMP_EQUAL("jet law 2 fires jets: the ideal vehicle has none (0 pd)",
+               acs::bus::refusalOf(acs::bus::toWire(c), acs::bus::VehicleKind::Ideal).c_str());
+  c.vehicle = acs::bus::VehicleKind::Csm;
+  c.rate_hz = 10.0;
+  STRCMP_EQUAL("", acs::bus::refusalOf(acs::bus::toWire(c), acs::bus::VehicleKind::Csm).c_str());
+  wire::RunConfig w = acs::bus::toWire(c);
+  w.jet_law(3);
+  STRCMP_EQUAL("jet law 3 is not 0 pd, 1 phase-plane or 2 phase-plane-wide",
+               acs::bus::refusalOf(w, acs::bus::VehicleKind::Csm).c_str());
 }
 
 TEST(RunConfigDigest, CrossesTheWireUnchanged) {

@@ -41,6 +41,8 @@ endfunction()
 
 acs_add_sil_test(sil_equivalence sil_equivalence.sh)
 acs_add_sil_test(sil_csm sil_csm.sh)
+# The phase-plane jet law over the bus, byte-identical to the direct run.
+acs_add_sil_test(sil_csm_phase_plane sil_csm_phase_plane.sh)
 acs_add_sil_test(sil_failures sil_failures.sh)
 acs_add_sil_test(sil_bad_input sil_bad_input.sh)
 acs_add_sil_test(sil_realtime sil_realtime.sh)
