@@ -176,16 +176,30 @@ TEST(CsmStudy, TheRateEstimatorStaysWithinItsDesignBound) {
 }
 
 // The phase-plane law (fsw/README.md, "The phase-plane jet law") on the six realigned slews:
-// every command legal for the plant (each on-time 0 or 23 … 160 ticks, the jets fired in
-// couples whose forces cancel), every CDU count in range and the IMU kept, and each slew ended
-// inside the deadband's corner (√3 · 0.5° = 0.87°, the axes' deadbands together).
+// no firing while the errors lie between its switch lines and rate lines, every command legal
+// for the plant (each on-time 0 or 23 … 160 ticks, the jets fired in couples whose forces
+// cancel), every CDU count in range and the IMU kept, and each slew ended inside the
+// deadband's corner (√3 · 0.5° = 0.87°, the axes' deadbands together).
 TEST(CsmStudy, ThePhasePlaneLawEndsTheRealignedSlewsWithLegalFirings) {
   const rcs::JetTable jets = rcs::nominalJets();
   const double corner_deg = std::sqrt(3.0) * 0.5;
+  // The control axes, rows: the unit torques of the roll, A/C and B/D couples.
+  const Mat3 C = coupleTorques(jetTorques(jets), RollQuads::AC);
+  const Mat3 axes = C.colwise().normalized().transpose();
+  const double deadband = 0.5 * kRadPerDeg;
+  const double rate_lines = 0.5 * kRadPerDeg;
   for (const sim::RunSpec& spec : sim::studyTrials()) {
     const std::vector<Row> rows = flyRows(spec, sim::kRealignedPlatform321, JetLaw::PhasePlane);
     std::uint32_t fired = 0;
+    std::uint32_t coasting = 0;
     for (const Row& r : rows) {
+      // Between the switch lines (|e + w/0.6| <= 0.5°) and the rate lines on every axis, the
+      // law coasts: no jet fires (the PD would, on any error above its 6 N·m deadband).
+      const Vec3 e = axes * r.telemetry.attitude_error;
+      const Vec3 w = axes * r.telemetry.rate_error;
+      const bool coast = ((e + w / 0.6).cwiseAbs().maxCoeff() <= deadband) &&
+                         (w.cwiseAbs().maxCoeff() <= rate_lines);
+      coasting += coast ? 1U : 0U;
       CHECK_TRUE(r.sample.valid);
       for (const std::int32_t count : {r.sample.oga_cnt, r.sample.iga_cnt, r.sample.mga_cnt}) {
         CHECK_TRUE(cdu::inRange(count));
@@ -196,10 +210,12 @@ TEST(CsmStudy, ThePhasePlaneLawEndsTheRealignedSlewsWithLegalFirings) {
         CHECK_TRUE(t == 0 || (t >= rcs::kMinOnTicks && t <= rcs::kTicksPerPeriod));
         impulse_N += t * rcs::kTick_s * jets[static_cast<std::size_t>(j)].force_B();
         fired += t > 0 ? 1U : 0U;
+        CHECK_TRUE(!coast || t == 0);
       }
       CHECK_TRUE(impulse_N.norm() <= 1e-9 * rcs::kThrust_N);
     }
     CHECK_TRUE(fired > 0);
+    CHECK_TRUE(coasting > rows.size() / 2);  // most of the slew is coasting
     CHECK_TRUE(angleBetween(rows.back().truth.q_NB, spec.q_ND) * kDegPerRad < corner_deg);
   }
 }
