@@ -27,6 +27,7 @@ add_library(acs_fsw STATIC
   src/imu_attitude.cpp
   src/jet_fdir.cpp
   src/jet_selection.cpp
+  src/phase_plane.cpp
   src/rate_observer.cpp
   src/rcs.cpp
   src/reference.cpp
