@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "acs/component.hpp"
+#include "acs/imu_attitude.hpp"
 #include "acs/saturating.hpp"
 #include "acs/so3.hpp"
 
@@ -11,6 +12,9 @@ namespace acs {
 
 namespace {
 double number(std::uint8_t code) { return static_cast<double>(code); }
+
+constexpr double kAmgbPeriod_s = 1.0;      //!< the AGC evaluated AMGB once a second
+constexpr double kTimeTolerance_s = 1e-6;  //!< sample times are sums of periods: a few ulps off
 
 //! Gimbal flags of an angle that must stay away from ±90° (3-2-1 pitch, or the IMU's MGA).
 std::uint32_t gimbalFlagsOf(double angle_rad) {
@@ -58,6 +62,7 @@ Status ComponentCore::checkLaw(const ComponentConfig& config) {
 void ComponentCore::take(const ComponentConfig& config) {
   law_config_.controller = config.controller;
   law_config_.reference = config.reference;
+  q_NP_ = config.csm.q_NP.normalized();
   configured_ = true;
 }
 
@@ -76,6 +81,7 @@ void ComponentCore::resetCore() {
   bad_in_row_ = 0;
   good_in_row_ = 0;
   safe_since_step_ = 0;
+  amgb_valid_ = false;
   telemetry_ = Telemetry{};
 }
 
@@ -268,9 +274,38 @@ void ComponentCore::updateMode(Input input) {
   }
 }
 
+Reference ComponentCore::reference() const {
+  const double t = estimate_.t_s;
+  if (controller_.config().error != ErrorKind::Gimbal) {
+    return has_target_ ? reference_.at(t) : Reference{q_hold_};
+  }
+  if (has_target_) {
+    return reference_.steered(t, q_NP_);
+  }
+  Reference hold{q_hold_};
+  hold.gimbal_PD = gimbalAngles(q_NP_, q_hold_);
+  return hold;
+}
+
+void ComponentCore::refreshAmgb() {
+  const double t = estimate_.t_s;
+  const bool every_period = controller_.config().amgb_refresh == AmgbRefresh::Period;
+  if (!amgb_valid_ || every_period || t >= amgb_due_s_ - kTimeTolerance_s) {
+    amgb_at_ = estimate_.gimbal_angles;
+    amgb_due_s_ = t + kAmgbPeriod_s;
+    amgb_valid_ = true;
+  }
+}
+
 Vec3 ComponentCore::law() {
-  const Reference ref = has_target_ ? reference_.at(estimate_.t_s) : Reference{q_hold_};
-  const ControlOutput u = controller_.update(estimate_.q_NB, estimate_.omega_BN_B, ref);
+  const Reference ref = reference();
+  GimbalInput gimbal;
+  if (controller_.config().error == ErrorKind::Gimbal) {
+    refreshAmgb();
+    gimbal.measured = estimate_.gimbal_angles;
+    gimbal.amgb_at = amgb_at_;
+  }
+  const ControlOutput u = controller_.update(estimate_.q_NB, estimate_.omega_BN_B, ref, gimbal);
   telemetry_.attitude_error = u.attitude_error;
   telemetry_.rate_error = u.rate_error;
   telemetry_.error_angle = u.error_angle;

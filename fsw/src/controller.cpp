@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "acs/imu_attitude.hpp"
 #include "acs/mass_properties.hpp"
 #include "acs/so3.hpp"
 
@@ -21,7 +22,9 @@ ControllerConfig defaultControllerConfig(GainShape gains) {
 
 bool validControllerConfig(const ControllerConfig& c) {
   const bool enums =
-      (c.error == ErrorKind::Euler || c.error == ErrorKind::Manifold) &&
+      (c.error == ErrorKind::Euler || c.error == ErrorKind::Manifold ||
+       c.error == ErrorKind::Gimbal) &&
+      (c.amgb_refresh == AmgbRefresh::OneHz || c.amgb_refresh == AmgbRefresh::Period) &&
       (c.design_inertia == DesignInertia::Simplified || c.design_inertia == DesignInertia::Full) &&
       (c.gains == GainShape::Scalar || c.gains == GainShape::Inertia);
   const auto inRange = [](double k) { return k > 0.0 && k <= kMaxGain; };  // false for NaN
@@ -39,8 +42,8 @@ void AttitudeController::configure(const ControllerConfig& config) {
   K_w_ = config.k_w * S;
 }
 
-ControlOutput AttitudeController::update(const Quat& q, const Vec3& omega,
-                                         const Reference& ref) const {
+ControlOutput AttitudeController::update(const Quat& q, const Vec3& omega, const Reference& ref,
+                                         const GimbalInput& gimbal) const {
   const Mat3 R_BD = q.toRotationMatrix().transpose() * ref.q_ND.toRotationMatrix();
   const Vec3 omega_r = R_BD * ref.omega_DN_D;      // desired rate in B
   const Vec3 alpha_r = R_BD * ref.omega_dot_DN_D;  // desired accel in B
@@ -53,6 +56,8 @@ ControlOutput AttitudeController::update(const Quat& q, const Vec3& omega,
     const Euler321 a = toEuler321(q);
     const Euler321 a_d = toEuler321(ref.q_ND);
     e_q = Vec3(wrap(a.roll - a_d.roll), wrap(a.pitch - a_d.pitch), wrap(a.yaw - a_d.yaw));
+  } else if (config_.error == ErrorKind::Gimbal) {
+    e_q = gimbalError(gimbal.measured, ref.gimbal_PD, gimbal.amgb_at);
   }
 
   const Vec3 u_fb = -K_q_ * e_q - K_w_ * e_omega;

@@ -70,6 +70,7 @@ std::optional<StateRejectReason> CsmVehicle::accept(const ImuSample& sample, Est
   estimate.q_NB = observer_.attitude();
   estimate.omega_BN_B = observer_.rate();
   estimate.gimbal_rad = cdu::angle(sample.mga_cnt);
+  estimate.gimbal_angles = gimbalAngles(sample);
   return std::nullopt;
 }
 

@@ -19,7 +19,26 @@ ImuStatus checkImuSample(const ImuSample& s) {
 }
 
 Gimbal231 gimbalAngles(const ImuSample& s) {
-  return Gimbal231{cdu::angle(s.iga_cnt), cdu::angle(s.mga_cnt), cdu::angle(s.oga_cnt)};
+  return Gimbal231{wrap(cdu::angle(s.iga_cnt)), cdu::angle(s.mga_cnt), wrap(cdu::angle(s.oga_cnt))};
+}
+
+Gimbal231 gimbalAngles(const Quat& q_NP, const Quat& q_NB) {
+  return toGimbal231(q_NP.conjugate() * q_NB);
+}
+
+Mat3 amgb(const Gimbal231& g) {
+  const double c_m = std::cos(g.middle);
+  const double c_o = std::cos(g.outer);
+  const double s_o = std::sin(g.outer);
+  Mat3 m;
+  m << 1.0, std::sin(g.middle), 0.0, 0.0, c_m * c_o, s_o, 0.0, -c_m * s_o, c_o;
+  return m;
+}
+
+Vec3 gimbalError(const Gimbal231& measured, const Gimbal231& desired, const Gimbal231& amgb_at) {
+  const Vec3 difference(wrap(measured.outer - desired.outer), wrap(measured.inner - desired.inner),
+                        measured.middle - desired.middle);
+  return amgb(amgb_at) * difference;
 }
 
 ImuStatus imuAttitude(const ImuSample& s, const Quat& q_NP, Quat& q_NB) {

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "acs/imu_attitude.hpp"
 #include "acs/so3.hpp"
 
 namespace acs {
@@ -10,7 +11,15 @@ namespace {
 // Peaks of the quintic s(tau) = 10tau³ - 15tau⁴ + 6tau⁵: s' = 15/8, s'' = 10/sqrt(3).
 constexpr double kQuinticPeakRate = 15.0 / 8.0;
 constexpr double kQuinticPeakAccel = 5.773502691896257645;
-constexpr double kMinSlewAngle = 1e-12;  //!< [rad] below this a slew is a step
+constexpr double kMinSlewAngle = 1e-12;    //!< [rad] below this a slew is a step
+constexpr double kSteeringPeriod_s = 1.0;  //!< KALCMANU's new desired angles, once a second
+
+//! The angles a fraction f in [0, 1] of the way from `from` to `to`, each the short way.
+Gimbal231 interpolate(const Gimbal231& from, const Gimbal231& to, double f) {
+  return Gimbal231{wrap(from.inner + f * wrap(to.inner - from.inner)),
+                   from.middle + f * (to.middle - from.middle),
+                   wrap(from.outer + f * wrap(to.outer - from.outer))};
+}
 }  // namespace
 
 bool validReferenceConfig(const ReferenceConfig& c) {
@@ -61,6 +70,22 @@ Reference ReferenceGenerator::at(double t_s) const {
   r.q_ND = q_start_ * Exp(travel.angle * axis_);
   r.omega_DN_D = travel.rate * axis_;
   r.omega_dot_DN_D = travel.accel * axis_;
+  return r;
+}
+
+Reference ReferenceGenerator::steered(double t_s, const Quat& q_NP) const {
+  Reference r = at(t_s);
+  const double elapsed = std::fmax(t_s - t_start_s_, 0.0);
+  if (duration_s_ > 0.0 && elapsed < duration_s_) {
+    const double second = kSteeringPeriod_s * std::floor(elapsed / kSteeringPeriod_s);
+    const double from_s = t_start_s_ + second;
+    const Gimbal231 from = gimbalAngles(q_NP, at(from_s).q_ND);
+    const Gimbal231 to = gimbalAngles(q_NP, at(from_s + kSteeringPeriod_s).q_ND);
+    r.gimbal_PD = interpolate(from, to, (elapsed - second) / kSteeringPeriod_s);
+  } else {
+    r.gimbal_PD = gimbalAngles(q_NP, r.q_ND);
+  }
+  r.q_ND = q_NP * fromGimbal231(r.gimbal_PD);
   return r;
 }
 

@@ -162,7 +162,8 @@ class Reader {
 ComponentConfig readConfig(Reader& in) {
   ComponentConfig c{};
   const std::uint8_t e = in.byte();
-  // Two bits per enumeration: values 2 and 3 are out of range and must be rejected.
+  // Two bits per enumeration: values 2 and 3 are out of range and must be rejected (the
+  // error kind's 2, gimbal, by the ideal vehicle, which has no IMU).
   c.controller.error = static_cast<acs::ErrorKind>(e & 3U);
   c.controller.design_inertia = static_cast<acs::DesignInertia>((e >> 2U) & 3U);
   c.controller.gains = static_cast<acs::GainShape>((e >> 4U) & 3U);
@@ -514,8 +515,9 @@ void configure(AttitudeControlComponent& fsw, Model& model, const ComponentConfi
                std::uint64_t op) {
   const ComponentConfig before = fsw.config();
   const Status status = fsw.configure(config);
-  const bool valid =
-      acs::validControllerConfig(config.controller) && acs::validReferenceConfig(config.reference);
+  const bool valid = acs::validControllerConfig(config.controller) &&
+                     acs::validReferenceConfig(config.reference) &&
+                     acs::IdealVehicle::validConfig(config);
   if ((status == Status::Ok) != valid) {
     violation("configure() disagrees with the validators", op);
   }

@@ -1,7 +1,7 @@
 # Host unit tests of the flight library: SO(3), the law, the references, the component, the
 # CSM's DAP parts and vehicle, the symbol check and the allocation count (fsw/README.md).
-foreach(suite so3 controller reference component component_commands gimbal imu_attitude jet_selection
-              rate_observer csm_gains csm_vehicle)
+foreach(suite so3 controller reference component component_commands gimbal gimbal_error
+              imu_attitude jet_selection rate_observer csm_gains csm_vehicle)
   acs_add_cpputest(unit_${suite} SOURCES test_${suite}.cpp LIBS acs::fsw)
 endforeach()
 

@@ -315,12 +315,14 @@ TEST(ControllerConfig, RejectsBadTorqueLimits) {
 
 TEST(ControllerConfig, RejectsUnknownEnumerators) {
   ControllerConfig error{};
-  error.error = static_cast<ErrorKind>(2);
+  error.error = static_cast<ErrorKind>(3);
+  ControllerConfig refresh{};
+  refresh.amgb_refresh = static_cast<acs::AmgbRefresh>(2);
   ControllerConfig inertia{};
   inertia.design_inertia = static_cast<DesignInertia>(2);
   ControllerConfig gains{};
   gains.gains = static_cast<GainShape>(2);
-  for (const ControllerConfig& c : {error, inertia, gains}) {
+  for (const ControllerConfig& c : {error, refresh, inertia, gains}) {
     CHECK_FALSE(acs::validControllerConfig(c));
   }
 }

@@ -74,7 +74,8 @@ struct Estimate {
   double t_s = 0.0;                //!< [s]
   Quat q_NB = Quat::Identity();    //!< body to inertial
   Vec3 omega_BN_B = Vec3::Zero();  //!< [rad/s]
-  double gimbal_rad = 0.0;  //!< [rad] the measured angle that must stay off ±90° (pitch, MGA)
+  double gimbal_rad = 0.0;    //!< [rad] the measured angle that must stay off ±90° (pitch, MGA)
+  Gimbal231 gimbal_angles{};  //!< [rad] the IMU's, from the CDU counts (csm; the ideal has none)
 };
 
 //! How a sample was taken this step.
@@ -107,8 +108,10 @@ class IdealVehicle {
   using Sample = StateIn;
   using Command = TorqueOut;
 
-  //! Nothing of its own to configure: every configuration the component accepts is valid.
-  static bool validConfig(const ComponentConfig& /*config*/) { return true; }
+  //! Nothing of its own to configure; the gimbal error kind needs an IMU it does not have.
+  static bool validConfig(const ComponentConfig& config) {
+    return config.controller.error != ErrorKind::Gimbal;
+  }
   void configure(const ComponentConfig& /*config*/) {}
   static void fillConfig(ComponentConfig& /*config*/) {}
   void reset() {}
@@ -169,6 +172,10 @@ class ComponentCore {
   Input judged(const std::optional<StateRejectReason>& reason, Estimate& next, std::uint64_t step);
   void acceptTarget(const TargetIn& target);
   void updateMode(Input input);
+  //! What the law tracks now: the reference, KALCMANU's for the gimbal kind, or the hold.
+  Reference reference() const;
+  //! The gimbal kind's AMGB angles, evaluated again from the estimate's when due.
+  void refreshAmgb();
   //! The law on the latest estimate: its torque demand [N·m], its errors in telemetry. Kept
   //! out of the vehicle's actuate() so that SAFE's temporaries are not on the deepest stack
   //! path.
@@ -196,10 +203,13 @@ class ComponentCore {
 
   // Largest alignment first, so that the object carries no padding to speak of.
   Quat q_hold_ = Quat::Identity();  //!< STANDBY: the attitude held
+  Quat q_NP_ = Quat::Identity();    //!< the platform's alignment, for the gimbal kind's angles
   Estimate estimate_{};             //!< from the last valid sample
   LawConfig law_config_{};          //!< as configured; a new run starts from it
   ReferenceGenerator reference_{};
   std::uint64_t safe_since_step_ = 0;
+  Gimbal231 amgb_at_{};      //!< [rad] where the gimbal kind's AMGB was last evaluated
+  double amgb_due_s_ = 0.0;  //!< [s] when it is evaluated again
   CommandDispatcher dispatcher_{};
   Telemetry telemetry_{};
   AttitudeController controller_{};  //!< the law in force (ground may change its gains)
@@ -211,6 +221,7 @@ class ComponentCore {
   bool has_estimate_ = false;  //!< a valid sample was accepted since reset
   bool has_target_ = false;
   bool attitude_valid_ = false;  //!< the latest sample was valid
+  bool amgb_valid_ = false;      //!< the gimbal kind's AMGB evaluated since reset
 };
 
 template <class Vehicle>

@@ -1,19 +1,24 @@
 // The PD attitude law (fsw/README.md, "Control law"): u = -K_q e_q - K_w e_w + u_ff, then the
-// optional limit.
+// optional limit; e_q the Euler-angle difference, the Log map, or the AGC's gimbal error.
 #pragma once
 
 #include <cstdint>
 
 #include "acs/eigen.hpp"
+#include "acs/so3.hpp"
 
 namespace acs {
 
-enum class ErrorKind : std::uint8_t { Euler, Manifold };
+enum class ErrorKind : std::uint8_t { Euler, Manifold, Gimbal };
+//! When the gimbal error's AMGB is evaluated again from the measured gimbal angles: once a
+//! second, as the AGC did, or every period.
+enum class AmgbRefresh : std::uint8_t { OneHz, Period };
 enum class DesignInertia : std::uint8_t { Simplified, Full };
 enum class GainShape : std::uint8_t { Scalar, Inertia };  //!< K = k·I or K = k·J_m
 
 struct ControllerConfig {
   ErrorKind error = ErrorKind::Manifold;
+  AmgbRefresh amgb_refresh = AmgbRefresh::OneHz;  //!< used by the gimbal kind
   bool feedback_linearization = true;
   DesignInertia design_inertia = DesignInertia::Simplified;
   GainShape gains = GainShape::Scalar;
@@ -31,6 +36,14 @@ struct Reference {
   Quat q_ND = Quat::Identity();
   Vec3 omega_DN_D = Vec3::Zero();      //!< [rad/s]
   Vec3 omega_dot_DN_D = Vec3::Zero();  //!< [rad/s²]
+  Gimbal231 gimbal_PD{};               //!< [rad] the gimbal kind's desired gimbal angles
+};
+
+//! What the gimbal kind measures beyond the attitude: the IMU's gimbal angles from the CDU
+//! counts, and the angles AMGB was last evaluated at.
+struct GimbalInput {
+  Gimbal231 measured{};  //!< [rad]
+  Gimbal231 amgb_at{};   //!< [rad]
 };
 
 struct ControlOutput {
@@ -45,7 +58,9 @@ class AttitudeController {
   //! Takes a configuration that validControllerConfig accepted.
   void configure(const ControllerConfig& config);
 
-  ControlOutput update(const Quat& q_NB, const Vec3& omega_BN_B, const Reference& ref) const;
+  //! `gimbal` is read by the gimbal kind only.
+  ControlOutput update(const Quat& q_NB, const Vec3& omega_BN_B, const Reference& ref,
+                       const GimbalInput& gimbal = GimbalInput{}) const;
 
   //! Rate damping -K_w omega for SAFE mode.
   Vec3 rateDamping(const Vec3& omega_BN_B) const;

@@ -23,8 +23,19 @@ constexpr std::int32_t kMaxMiddleCount = 8192;
 //! Ok when the sample is valid, its time finite and every count one its gimbal can report.
 ImuStatus checkImuSample(const ImuSample& sample);
 
-//! The gimbal angles the counts stand for [rad] (no check).
+//! The gimbal angles the counts stand for [rad], inner and outer wrapped to (-π, π] (no check).
 Gimbal231 gimbalAngles(const ImuSample& sample);
+
+//! The gimbal angles of the attitude q_NB on a platform aligned at q_NP: of q_NP⁻¹ ⊗ q_NB.
+Gimbal231 gimbalAngles(const Quat& q_NP, const Quat& q_NB);
+
+//! AMGB at gimbal angles g: the body rate of gimbal rates taken in the CDUs' order (outer,
+//! inner, middle), ω_B = AMGB·(OGA', IGA', MGA') for R(q_PB) = Ry(IGA) Rz(MGA) Rx(OGA).
+Mat3 amgb(const Gimbal231& g);
+
+//! The AGC's attitude error [rad] in B: AMGB at `amgb_at` times the wrapped gimbal-angle
+//! differences measured minus desired; to first order the rotation from D to B, q ⊖ q_d.
+Vec3 gimbalError(const Gimbal231& measured, const Gimbal231& desired, const Gimbal231& amgb_at);
 
 //! q_NB = q_NP ⊗ q_PB(counts) for a unit q_NP (the platform's alignment, a configuration
 //! value) when checkImuSample is Ok; q_NB is left alone otherwise.

@@ -37,6 +37,11 @@ class ReferenceGenerator {
   //! The reference at time t_s [s]; a slew holds its end point once complete.
   Reference at(double t_s) const;
 
+  //! KALCMANU's reference at t_s for a platform aligned at q_NP: the desired gimbal angles of
+  //! the path at each whole second of the slew, linearly interpolated in between (the DAP's
+  //! increments), q_ND their attitude; the rates are at()'s.
+  Reference steered(double t_s, const Quat& q_NP) const;
+
   double slewDuration() const { return duration_s_; }  //!< [s], 0 for a step
 
  private:
