@@ -40,7 +40,7 @@ void addCanonical(Fnv1a64& h, const wire::Quaternion& q) {
   addCanonical(h, q.z());
 }
 
-// "error kind 7 is not 0 euler or 1 manifold": a numbered setting out of its range.
+// "error kind 7 is not 0 euler, 1 manifold or 2 gimbal": a numbered setting out of its range.
 std::string outOfRange(const char* setting, unsigned value, const char* allowed) {
   return std::string(setting) + " " + std::to_string(value) + " is not " + allowed;
 }
@@ -92,8 +92,15 @@ std::string refusalOf(const wire::RunConfig& w, VehicleKind vehicle) {
   if (w.fsw_defaults()) {
     return {};  // the rest is the FSW's own
   }
-  if (w.error() > 1) {
-    return outOfRange("error kind", w.error(), "0 euler or 1 manifold");
+  if (w.error() > octet(ErrorKind::Gimbal)) {
+    return outOfRange("error kind", w.error(), "0 euler, 1 manifold or 2 gimbal");
+  }
+  if (w.error() == octet(ErrorKind::Gimbal) && vehicle != VehicleKind::Csm) {
+    return "error kind 2 gimbal needs the csm's IMU (its gimbal angles); this FSW flies the "
+           "ideal vehicle";
+  }
+  if (w.amgb_refresh() > octet(AmgbRefresh::Period)) {
+    return outOfRange("AMGB refresh", w.amgb_refresh(), "0 once a second or 1 every period");
   }
   if (w.design_inertia() > 1) {
     return outOfRange("design inertia", w.design_inertia(), "0 simplified or 1 full");

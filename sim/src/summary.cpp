@@ -7,7 +7,17 @@
 
 namespace acs::sim {
 
-const char* name(ErrorKind kind) { return kind == ErrorKind::Euler ? "euler" : "manifold"; }
+const char* name(ErrorKind kind) {
+  switch (kind) {
+    case ErrorKind::Euler:
+      return "euler";
+    case ErrorKind::Gimbal:
+      return "gimbal";
+    case ErrorKind::Manifold:
+      break;
+  }
+  return "manifold";
+}
 const char* name(DesignInertia inertia) {
   return inertia == DesignInertia::Full ? "full" : "simplified";
 }

@@ -341,7 +341,7 @@ TEST_GROUP(RunConfigDigest){};
 
 //! The study's default run (manifold, FL on, simplified inertia, scalar gains 5e4 / 1e5, step
 //! reference, 50 Hz, steps 0 … 1000, no script): its digest as computed apart, with Python's
-//! struct.pack('<…') of the canonical encoding of ICD.md ("Run configuration: the digest", 125
+//! struct.pack('<…') of the canonical encoding of ICD.md ("Run configuration: the digest", 126
 //! bytes) and FNV-1a 64 written out there.
 acs::bus::RunConfig studyRun() {
   acs::bus::RunConfig c;
@@ -353,7 +353,7 @@ acs::bus::RunConfig studyRun() {
 }
 
 TEST(RunConfigDigest, IsTheCanonicalEncodingsFnv1a64) {
-  UNSIGNED_LONGLONGS_EQUAL(0x7160728bc5744e7cULL, acs::bus::digestOf(studyRun()));
+  UNSIGNED_LONGLONGS_EQUAL(0xa80449854f559004ULL, acs::bus::digestOf(studyRun()));
 }
 
 TEST(RunConfigDigest, NamesTheConfigurationNotTheRun) {
@@ -364,6 +364,9 @@ TEST(RunConfigDigest, NamesTheConfigurationNotTheRun) {
   acs::bus::RunConfig euler = c;
   euler.component.controller.error = acs::ErrorKind::Euler;
   CHECK(acs::bus::digestOf(euler) != acs::bus::digestOf(c));
+  acs::bus::RunConfig every_period = c;
+  every_period.component.controller.amgb_refresh = acs::AmgbRefresh::Period;
+  CHECK(acs::bus::digestOf(every_period) != acs::bus::digestOf(c));
   acs::bus::RunConfig realigned = c;
   realigned.component.csm.q_NP = acs::Quat(std::cos(0.1), 0.0, 0.0, std::sin(0.1));
   CHECK(acs::bus::digestOf(realigned) != acs::bus::digestOf(c));
@@ -383,4 +386,24 @@ TEST(RunConfigDigest, CrossesTheWireUnchanged) {
   STRCMP_EQUAL("", acs::bus::refusalOf(acs::bus::toWire(c), acs::bus::VehicleKind::Csm).c_str());
   STRCMP_EQUAL("the run is for the csm vehicle; this FSW flies the ideal",
                acs::bus::refusalOf(acs::bus::toWire(c), acs::bus::VehicleKind::Ideal).c_str());
+}
+
+TEST(RunConfigDigest, TheGimbalErrorIsRefusedOnTheIdealVehicleAndOutOfRangeValuesEverywhere) {
+  acs::bus::RunConfig c = studyRun();
+  c.component.controller.error = acs::ErrorKind::Gimbal;
+  STRCMP_EQUAL(
+      "error kind 2 gimbal needs the csm's IMU (its gimbal angles); this FSW flies the "
+      "ideal vehicle",
+      acs::bus::refusalOf(acs::bus::toWire(c), acs::bus::VehicleKind::Ideal).c_str());
+  c.vehicle = acs::bus::VehicleKind::Csm;
+  c.rate_hz = 10.0;
+  STRCMP_EQUAL("", acs::bus::refusalOf(acs::bus::toWire(c), acs::bus::VehicleKind::Csm).c_str());
+  wire::RunConfig w = acs::bus::toWire(c);
+  w.error(3);
+  STRCMP_EQUAL("error kind 3 is not 0 euler, 1 manifold or 2 gimbal",
+               acs::bus::refusalOf(w, acs::bus::VehicleKind::Csm).c_str());
+  w = acs::bus::toWire(c);
+  w.amgb_refresh(2);
+  STRCMP_EQUAL("AMGB refresh 2 is not 0 once a second or 1 every period",
+               acs::bus::refusalOf(w, acs::bus::VehicleKind::Csm).c_str());
 }

@@ -10,8 +10,10 @@
 #include <string>
 #include <vector>
 
+#include "acs/cdu.hpp"
 #include "acs/csm_gains.hpp"
 #include "acs/csm_vehicle.hpp"
+#include "acs/imu_attitude.hpp"
 #include "acs/rcs.hpp"
 #include "acs/sim/csm_study.hpp"
 #include "acs/sim/direct_link.hpp"
@@ -66,9 +68,10 @@ struct Row {
   sim::RigidBodyState truth;
 };
 
-std::vector<Row> flyRows(const sim::RunSpec& spec, const Euler321& platform) {
+std::vector<Row> flyRows(const sim::RunSpec& spec, const Euler321& platform,
+                         ErrorKind kind = ErrorKind::Manifold) {
   CsmDapComponent dap;
-  CHECK_TRUE(dap.configure(csmConfig(ErrorKind::Manifold, platform)) == Status::Ok);
+  CHECK_TRUE(dap.configure(csmConfig(kind, platform)) == Status::Ok);
   sim::DirectLink link(dap);
   sim::CsmPlant plant = sim::trialPlant<sim::CsmPlant>(platform);
   std::vector<Row> rows;
@@ -172,9 +175,52 @@ TEST(CsmStudy, TheRateEstimatorStaysWithinItsDesignBound) {
   }
 }
 
+namespace {
+//! What the plant checks of every period: counts a CDU reports (|MGA| at most 90°), the IMU
+//! lost for good once lost, on-times of 0 or 23-160 whole ticks, and couples whose forces
+//! cancel (the net impulse of a period is rounding of ~445 N × 0.1 s); returns whether the
+//! IMU was lost.
+bool checkPlantRules(const std::vector<Row>& rows) {
+  const rcs::JetTable jets = rcs::nominalJets();
+  bool lost = false;
+  for (const Row& r : rows) {
+    CHECK_TRUE(finite(r.telemetry));
+    CHECK_TRUE(!lost || !r.sample.valid);
+    lost = lost || !r.sample.valid;
+    if (r.sample.valid) {
+      CHECK_TRUE(checkImuSample(r.sample) == ImuStatus::Ok);
+    }
+    Vec3 impulse = Vec3::Zero();
+    for (std::size_t j = 0; j < jets.size(); ++j) {
+      const std::uint16_t ticks = r.command.on_ticks[j];
+      CHECK_TRUE(ticks == 0 || (ticks >= rcs::kMinOnTicks && ticks <= rcs::kTicksPerPeriod));
+      impulse += ticks * rcs::kTick_s * jets[j].force_B();
+    }
+    CHECK_TRUE(impulse.norm() < 1e-9);
+  }
+  return lost;
+}
+}  // namespace
+
+// The AGC's gimbal error (AMGB once a second, KALCMANU's steering) on the same plant: every
+// period within the plant's rules; realigned it ends all six slews within 0.5°, and with
+// P = N trial 5 loses the IMU as the other laws do.
+TEST(CsmStudy, TheGimbalErrorFliesWithinThePlantsRulesAndEndsTheRealignedSlews) {
+  const std::vector<sim::RunSpec> trials = sim::studyTrials();
+  for (int i = 1; i <= 6; ++i) {
+    const sim::RunSpec& spec = trials[static_cast<std::size_t>(i - 1)];
+    const std::vector<Row> realigned = flyRows(spec, sim::kRealignedPlatform321, ErrorKind::Gimbal);
+    CHECK_FALSE(checkPlantRules(realigned));
+    const double final_deg = angleBetween(realigned.back().truth.q_NB, spec.q_ND) * kDegPerRad;
+    CHECK_TRUE(final_deg < kFinalBoundDeg);
+    const bool lost = checkPlantRules(flyRows(spec, kPlatformN, ErrorKind::Gimbal));
+    CHECK_EQUAL(i == kLostTrial, lost);
+  }
+}
+
 TEST(CsmStudy, DirectRunsAreDeterministic) {
   const sim::RunSpec spec = sim::studyTrials()[5];
-  for (ErrorKind kind : {ErrorKind::Euler, ErrorKind::Manifold}) {
+  for (ErrorKind kind : {ErrorKind::Euler, ErrorKind::Manifold, ErrorKind::Gimbal}) {
     std::ostringstream first;
     std::ostringstream second;
     runCsm(kind, spec, kPlatformN, &first);

@@ -79,5 +79,5 @@ csm_matches_direct() {
     >"$run.log" 2>&1 ||
     fail "tools/sil --target $target --vehicle csm $* failed: $(tail -20 "$run.log")"
   diff -r "$direct" "$run" >/dev/null || fail "$name: the $target run's CSVs differ from direct"
-  [ "$(find "$run" -name '*.csv' | wc -l)" -eq 5 ] || fail "$name: not 4 trials and a summary"
+  [ "$(find "$run" -name '*.csv' | wc -l)" -ge 3 ] || fail "$name: not 2 trials a kind and a summary"
 }

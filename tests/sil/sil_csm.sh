@@ -2,7 +2,8 @@
 # The csm vehicle over the bus: lockstep SIL (acs-fsw and acs-plant --vehicle csm, acs/imu and
 # acs/jets) writes trial CSVs and summary.csv byte-identical to the direct acs-trials
 # --vehicle csm, for both laws and both platform alignments (trials 4 and 5: with P = N the
-# platform is lost on both for the Euler law, so invalid samples and SAFE cross the bus too).
+# platform is lost on both for the Euler law, so invalid samples and SAFE cross the bus too),
+# and for the gimbal error with its AMGB evaluated every period.
 # rate_estimator.csv is the direct run's alone (it needs the FSW's telemetry in process).
 # A bad --vehicle is refused in one line (exit 2); an FSW and a plant of different vehicles
 # never meet: the plant says so within its discovery wait, no hang.
@@ -11,6 +12,9 @@ csm_matches_direct host platform-N
 echo "platform-N: 5 files byte-identical"
 csm_matches_direct host realigned --platform-euler-deg -40,10,26
 echo "realigned: 5 files byte-identical"
+# The AGC's gimbal error, its AMGB refresh declared over the bus with the run.
+csm_matches_direct host gimbal --error gimbal --amgb-refresh period --platform-euler-deg -40,10,26
+echo "gimbal: 3 files byte-identical"
 
 for cmd in "$bin/acs-fsw" "$bin/acs-plant" tools/sil tools/study; do
   set +e

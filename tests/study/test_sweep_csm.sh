@@ -68,12 +68,12 @@ agree() {
   local dir=$1 row target duration
   shift
   "$bin" "${flags[@]}" "$@" --out "$out/$dir" >/dev/null
-  row=$(grep '^2,euler,' "$out/$dir/sweep.csv")
+  row=$(grep -m1 '^2,' "$out/$dir/sweep.csv")
   target=$(cut -d, -f7-9 <<<"$row")
   duration=$(cut -d, -f18 <<<"$row")
   "$trials" --vehicle csm --slew-rate-deg-s "$rate" --slew-accel-deg-s2 "$accel" "$@" \
     --target-euler-deg "$target" --duration "$duration" --out "$out/$dir-trials" >/dev/null
-  for kind in euler manifold; do
+  for kind in $(awk -F, 'NR>1 { print $2 }' "$out/$dir/sweep.csv" | sort -u); do
     awk -F, -v kind="$kind" '
       function off(a, b, tol) { return a - b > tol || b - a > tol }
       FNR == 1 { next }
@@ -85,6 +85,13 @@ agree() {
 }
 agree nominal
 agree realigned --platform-euler-deg -40,10,26
+# The AGC's gimbal error sweeps too, alone or with the other two.
+agree gimbal --error gimbal --platform-euler-deg -40,10,26
+[ "$(cut -d, -f2 "$out/gimbal/sweep.csv" | tail -n +2 | sort -u)" = gimbal ] ||
+  fail "--error gimbal swept another kind"
+agree all --error all --amgb-refresh period
+[ "$(awk -F, 'NR>1 { print $2 }' "$out/all/sweep.csv" | sort -u | tr '\n' ' ')" = "euler gimbal manifold " ] ||
+  fail "--error all did not sweep the three kinds"
 cmp -s "$out/nominal/sweep.csv" "$out/realigned/sweep.csv" && fail "--platform-euler-deg changed nothing"
 # A fixed failed jet is the plant's in the sweep as in acs-trials, and changes the flight.
 agree failed --fail-off A1@20 --fail-on B3@40
@@ -136,6 +143,8 @@ printf 'initial-attitude = "uniform"\n' >"$out/set.toml"
 check_bad "^acs-sweep: --dispersions: initial-attitude and --dispersions: initial-euler-deg do not apply" \
   --vehicle csm --dispersions "$out/set.toml"
 check_bad "^acs-sweep: --gains does not apply to --vehicle csm" --vehicle csm --gains scalar
+check_bad "^acs-sweep: --error gimbal needs --vehicle csm" --error gimbal
+check_bad "^acs-sweep: --amgb-refresh applies to the gimbal error only" --vehicle csm --amgb-refresh period
 check_bad "^acs-sweep: --vehicle csm runs at 10 Hz" --vehicle csm --rate 50
 check_bad "^acs-sweep: --slew-rate-deg-s 5 is above 2, the fastest csm slew" --vehicle csm --slew-rate-deg-s 5
 check_bad "^acs-sweep: --platform-euler-deg needs --vehicle csm" --platform-euler-deg 0,10,0

@@ -274,7 +274,8 @@ TEST(Payloads, ConfigurationEveryFieldOffItsDefault) {
   ConfigureRequest in;
   in.vehicle = Vehicle::Csm;
   ControllerConfig& c = in.config.controller;
-  c.error = ErrorKind::Euler;
+  c.error = ErrorKind::Gimbal;
+  c.amgb_refresh = acs::AmgbRefresh::Period;
   c.feedback_linearization = false;
   c.design_inertia = DesignInertia::Full;
   c.gains = GainShape::Inertia;
@@ -289,7 +290,8 @@ TEST(Payloads, ConfigurationEveryFieldOffItsDefault) {
   const ConfigureRequest out = roundTrip(MessageType::Configure, in);
   CHECK(out.vehicle == Vehicle::Csm);
   const ControllerConfig& o = out.config.controller;
-  CHECK(o.error == c.error && o.feedback_linearization == c.feedback_linearization &&
+  CHECK(o.error == c.error && o.amgb_refresh == c.amgb_refresh &&
+        o.feedback_linearization == c.feedback_linearization &&
         o.design_inertia == c.design_inertia && o.gains == c.gains &&
         o.torque_limited == c.torque_limited);
   CHECK(sameBits(o.k_q, c.k_q) && sameBits(o.k_w, c.k_w));

@@ -188,6 +188,10 @@ std::vector<ErrorKind> ControllerFlags::errorKinds() const {
       return {ErrorKind::Euler};
     case ErrorChoice::Manifold:
       return {ErrorKind::Manifold};
+    case ErrorChoice::Gimbal:
+      return {ErrorKind::Gimbal};
+    case ErrorChoice::All:
+      return {ErrorKind::Euler, ErrorKind::Manifold, ErrorKind::Gimbal};
     case ErrorChoice::Both:
       break;
   }
@@ -199,6 +203,7 @@ ComponentConfig ControllerFlags::component(ErrorKind kind) const {
   ComponentConfig c;
   c.controller = csm ? csm::controllerConfig(kind) : defaultControllerConfig(gains);
   c.controller.error = kind;
+  c.controller.amgb_refresh = amgb_refresh;
   c.controller.feedback_linearization = feedback_linearization;
   c.controller.design_inertia = design_inertia;
   c.controller.k_q = k_q.value_or(c.controller.k_q);
@@ -219,13 +224,21 @@ ComponentConfig ControllerFlags::component(ErrorKind kind) const {
 
 void addControllerFlags(CLI::App& app, ControllerFlags& f, bool allowBoth) {
   std::vector<std::pair<std::string, ErrorChoice>> errors{{"euler", ErrorChoice::Euler},
+                                                          {"gimbal", ErrorChoice::Gimbal},
                                                           {"manifold", ErrorChoice::Manifold}};
   if (allowBoth) {
     errors.emplace_back("both", ErrorChoice::Both);
+    errors.emplace_back("all", ErrorChoice::All);
   } else {
     f.error = ErrorChoice::Manifold;
   }
-  addChoice(app, "--error", f.error, errors, "Attitude error kind");
+  addChoice(app, "--error", f.error, errors,
+            "Attitude error kind (gimbal: the AGC's, csm only; both: euler and manifold; all: the "
+            "three)");
+  addChoice<AmgbRefresh>(app, "--amgb-refresh", f.amgb_refresh,
+                         {{"1hz", AmgbRefresh::OneHz}, {"period", AmgbRefresh::Period}},
+                         "gimbal: AMGB evaluated from the measured gimbal angles once a second "
+                         "(the AGC's) or every period");
   addChoice<bool>(app, "--fl", f.feedback_linearization, {{"on", true}, {"off", false}},
                   "Feedback linearization (gyroscopic cancellation and feedforward)");
   addChoice<DesignInertia>(
@@ -286,6 +299,16 @@ bool given(const CLI::App& app, const std::string& flag) {
 }  // namespace
 
 std::string applyVehicle(const CLI::App& app, ControllerFlags& c, TrialFlags* trials) {
+  const std::vector<ErrorKind> kinds = c.errorKinds();
+  const bool gimbal = std::find(kinds.begin(), kinds.end(), ErrorKind::Gimbal) != kinds.end();
+  if (!gimbal && given(app, "--amgb-refresh")) {
+    return "--amgb-refresh applies to the gimbal error only (--error gimbal or all)";
+  }
+  if (gimbal && c.vehicle == VehicleChoice::Ideal) {
+    return "--error " + std::string(c.error == ErrorChoice::All ? "all" : "gimbal") +
+           " needs --vehicle csm: the gimbal error takes the IMU's gimbal angles (CDU counts), "
+           "which the ideal vehicle does not have";
+  }
   if (c.vehicle == VehicleChoice::Ideal) {
     for (const char* flag : {"--platform-euler-deg", "--fail-off", "--fail-on"}) {
       if (given(app, flag)) {

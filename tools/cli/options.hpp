@@ -15,7 +15,8 @@
 
 namespace acs::tools {
 
-enum class ErrorChoice { Euler, Manifold, Both };
+//! --error: one kind, both (euler and manifold, the seed's pair) or all three.
+enum class ErrorChoice { Euler, Manifold, Gimbal, Both, All };
 
 //! The vehicle the component flies: the study's (continuous torque, truth, 50 Hz) or the CSM's
 //! (RCS jets, IMU counts, rate observer, 10 Hz).
@@ -25,6 +26,7 @@ struct ControllerFlags {
   VehicleChoice vehicle = VehicleChoice::Ideal;
   Euler321 platform_321{0.0, 0.0, 0.0};  //!< [rad] csm: the IMU's alignment q_NP (3-2-1)
   ErrorChoice error = ErrorChoice::Both;
+  AmgbRefresh amgb_refresh = AmgbRefresh::OneHz;  //!< gimbal: AMGB once a second or every period
   bool feedback_linearization = true;
   DesignInertia design_inertia = DesignInertia::Simplified;
   GainShape gains = GainShape::Scalar;
@@ -41,7 +43,8 @@ struct ControllerFlags {
   ComponentConfig component(ErrorKind kind) const;
 };
 
-//! --error, --fl, --design-inertia, --gains, --kq, --kw, --torque-limit, --reference, --slew-*.
+//! --error, --amgb-refresh, --fl, --design-inertia, --gains, --kq, --kw, --torque-limit,
+//! --reference, --slew-*.
 void addControllerFlags(CLI::App& app, ControllerFlags& flags, bool allowBoth);
 
 //! --vehicle ideal|csm and --platform-euler-deg R,P,Y (csm only).

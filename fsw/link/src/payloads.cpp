@@ -143,7 +143,8 @@ ACS_MESSAGES(ACS_LINK_MESSAGE)
 template <class Io>
 void fields(Io& io, ComponentConfig& m) {
   ControllerConfig& c = m.controller;
-  io.enumeration(c.error, ErrorKind::Manifold);
+  io.enumeration(c.error, ErrorKind::Gimbal);
+  io.enumeration(c.amgb_refresh, AmgbRefresh::Period);
   io.flag(c.feedback_linearization);
   io.enumeration(c.design_inertia, DesignInertia::Full);
   io.enumeration(c.gains, GainShape::Inertia);

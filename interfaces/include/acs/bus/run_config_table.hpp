@@ -16,7 +16,9 @@
   R(fsw_defaults, fsw_defaults, "",                                                             \
     "true: fly the FSW's own controller, reference and platform settings (free flight); the "   \
     "fields from error to q_NP are then not the run's")                                         \
-  R(error, component.controller.error, "", "0 euler, 1 manifold")                               \
+  R(error, component.controller.error, "", "0 euler, 1 manifold, 2 gimbal (csm only)")         \
+  R(amgb_refresh, component.controller.amgb_refresh, "",                                        \
+    "gimbal: AMGB evaluated again 0 once a second (the AGC's), 1 every period")                 \
   R(feedback_linearization, component.controller.feedback_linearization, "",                    \
     "gyroscopic cancellation and feedforward on")                                               \
   R(design_inertia, component.controller.design_inertia, "", "0 simplified, 1 full")            \

@@ -13,7 +13,7 @@
 
 namespace acs::sim {
 
-const char* name(ErrorKind kind);         //!< euler, manifold
+const char* name(ErrorKind kind);         //!< euler, manifold, gimbal
 const char* name(DesignInertia inertia);  //!< simplified, full
 const char* name(GainShape gains);        //!< scalar, inertia
 const char* onOff(bool on);
