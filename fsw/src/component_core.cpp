@@ -274,19 +274,6 @@ void ComponentCore::updateMode(Input input) {
   }
 }
 
-Reference ComponentCore::reference() const {
-  const double t = estimate_.t_s;
-  if (controller_.config().error != ErrorKind::Gimbal) {
-    return has_target_ ? reference_.at(t) : Reference{q_hold_};
-  }
-  if (has_target_) {
-    return reference_.steered(t, q_NP_);
-  }
-  Reference hold{q_hold_};
-  hold.gimbal_PD = gimbalAngles(q_NP_, q_hold_);
-  return hold;
-}
-
 void ComponentCore::refreshAmgb() {
   const double t = estimate_.t_s;
   const bool every_period = controller_.config().amgb_refresh == AmgbRefresh::Period;
@@ -298,9 +285,15 @@ void ComponentCore::refreshAmgb() {
 }
 
 Vec3 ComponentCore::law() {
-  const Reference ref = reference();
+  Reference ref = has_target_ ? reference_.at(estimate_.t_s) : Reference{q_hold_};
   GimbalInput gimbal;
   if (controller_.config().error == ErrorKind::Gimbal) {
+    // KALCMANU's desired gimbal angles; a hold keeps those of its attitude.
+    if (has_target_) {
+      reference_.steer(estimate_.t_s, q_NP_, ref);
+    } else {
+      ref.gimbal_PD = gimbalAngles(q_NP_, q_hold_);
+    }
     refreshAmgb();
     gimbal.measured = estimate_.gimbal_angles;
     gimbal.amgb_at = amgb_at_;

@@ -26,19 +26,18 @@ Gimbal231 gimbalAngles(const Quat& q_NP, const Quat& q_NB) {
   return toGimbal231(q_NP.conjugate() * q_NB);
 }
 
-Mat3 amgb(const Gimbal231& g) {
+Vec3 amgbTimes(const Gimbal231& g, const Vec3& d) {
   const double c_m = std::cos(g.middle);
   const double c_o = std::cos(g.outer);
   const double s_o = std::sin(g.outer);
-  Mat3 m;
-  m << 1.0, std::sin(g.middle), 0.0, 0.0, c_m * c_o, s_o, 0.0, -c_m * s_o, c_o;
-  return m;
+  return Vec3(d[0] + std::sin(g.middle) * d[1], c_m * c_o * d[1] + s_o * d[2],
+              -c_m * s_o * d[1] + c_o * d[2]);
 }
 
 Vec3 gimbalError(const Gimbal231& measured, const Gimbal231& desired, const Gimbal231& amgb_at) {
   const Vec3 difference(wrap(measured.outer - desired.outer), wrap(measured.inner - desired.inner),
                         measured.middle - desired.middle);
-  return amgb(amgb_at) * difference;
+  return amgbTimes(amgb_at, difference);
 }
 
 ImuStatus imuAttitude(const ImuSample& s, const Quat& q_NP, Quat& q_NB) {

@@ -64,29 +64,34 @@ Reference ReferenceGenerator::at(double t_s) const {
   if (duration_s_ <= 0.0 || elapsed >= duration_s_) {
     return target_;
   }
-  const Travel travel =
-      config_.profile == SlewProfile::Trapezoid ? trapezoid(elapsed) : quintic(elapsed);
+  const Travel t = travel(elapsed);
   Reference r;
-  r.q_ND = q_start_ * Exp(travel.angle * axis_);
-  r.omega_DN_D = travel.rate * axis_;
-  r.omega_dot_DN_D = travel.accel * axis_;
+  r.q_ND = q_start_ * Exp(t.angle * axis_);
+  r.omega_DN_D = t.rate * axis_;
+  r.omega_dot_DN_D = t.accel * axis_;
   return r;
 }
 
-Reference ReferenceGenerator::steered(double t_s, const Quat& q_NP) const {
-  Reference r = at(t_s);
+// Out of line: one copy of both profiles for at() and pathAttitude() (target code size).
+[[gnu::noinline]] ReferenceGenerator::Travel ReferenceGenerator::travel(double elapsed) const {
+  return config_.profile == SlewProfile::Trapezoid ? trapezoid(elapsed) : quintic(elapsed);
+}
+
+Quat ReferenceGenerator::pathAttitude(double elapsed) const {
+  return elapsed >= duration_s_ ? target_.q_ND : q_start_ * Exp(travel(elapsed).angle * axis_);
+}
+
+void ReferenceGenerator::steer(double t_s, const Quat& q_NP, Reference& r) const {
   const double elapsed = std::fmax(t_s - t_start_s_, 0.0);
   if (duration_s_ > 0.0 && elapsed < duration_s_) {
     const double second = kSteeringPeriod_s * std::floor(elapsed / kSteeringPeriod_s);
-    const double from_s = t_start_s_ + second;
-    const Gimbal231 from = gimbalAngles(q_NP, at(from_s).q_ND);
-    const Gimbal231 to = gimbalAngles(q_NP, at(from_s + kSteeringPeriod_s).q_ND);
+    const Gimbal231 from = gimbalAngles(q_NP, pathAttitude(second));
+    const Gimbal231 to = gimbalAngles(q_NP, pathAttitude(second + kSteeringPeriod_s));
     r.gimbal_PD = interpolate(from, to, (elapsed - second) / kSteeringPeriod_s);
   } else {
     r.gimbal_PD = gimbalAngles(q_NP, r.q_ND);
   }
   r.q_ND = q_NP * fromGimbal231(r.gimbal_PD);
-  return r;
 }
 
 ReferenceGenerator::Travel ReferenceGenerator::quintic(double elapsed) const {

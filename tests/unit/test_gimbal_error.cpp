@@ -163,6 +163,13 @@ struct Kalcmanu {
 
 Vec3 cduVector(const Gimbal231& g) { return Vec3(g.outer, g.inner, g.middle); }
 
+//! The reference the component flies for the gimbal kind: at(t), steered.
+acs::Reference steered(const acs::ReferenceGenerator& gen, double t_s, const Quat& q_NP) {
+  acs::Reference r = gen.at(t_s);
+  gen.steer(t_s, q_NP, r);
+  return r;
+}
+
 }  // namespace
 
 TEST(GimbalError, KalcmanuIsOnTheEigenaxisPathAtEachSecond) {
@@ -170,7 +177,7 @@ TEST(GimbalError, KalcmanuIsOnTheEigenaxisPathAtEachSecond) {
   const Quat q_NP = acs::test::euler321Deg(-40.0, 10.0, 26.0);
   DOUBLES_EQUAL(130.0, k.gen.slewDuration(), 1e-9);
   for (int second = 0; second <= 131; ++second) {
-    const acs::Reference r = k.gen.steered(k.t0_s + second, q_NP);
+    const acs::Reference r = steered(k.gen, k.t0_s + second, q_NP);
     const Quat expected = k.onPath(second);
     // Within one CDU count (the resolution the DAP compares it with) of the geodesic.
     CHECK_AT_MOST(acs::angleBetween(expected, r.q_ND), kCount);
@@ -184,7 +191,7 @@ TEST(GimbalError, KalcmanuIsOnTheEigenaxisPathAtEachSecond) {
   for (int tenth = 0; tenth <= 1310; ++tenth) {
     const double elapsed = 0.1 * tenth;
     worst = std::fmax(
-        worst, acs::angleBetween(k.onPath(elapsed), k.gen.steered(k.t0_s + elapsed, q_NP).q_ND));
+        worst, acs::angleBetween(k.onPath(elapsed), steered(k.gen, k.t0_s + elapsed, q_NP).q_ND));
   }
   CHECK_AT_MOST(worst, 0.0065 * kRadPerDeg);
   CHECK_AT_LEAST(worst, 0.005 * kRadPerDeg);  // the ramps' chord error is there: it is stepped
@@ -196,7 +203,7 @@ TEST(GimbalError, KalcmanuInterpolatesLinearlyWithinEachSecond) {
   const Kalcmanu k;
   const Quat q_NP = Quat::Identity();
   const auto angles = [&](double elapsed) {
-    return cduVector(k.gen.steered(k.t0_s + elapsed, q_NP).gimbal_PD);
+    return cduVector(steered(k.gen, k.t0_s + elapsed, q_NP).gimbal_PD);
   };
   for (int second : {0, 4, 9, 60, 125}) {
     const Vec3 first = angles(second + 0.1) - angles(second);

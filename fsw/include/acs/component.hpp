@@ -172,8 +172,6 @@ class ComponentCore {
   Input judged(const std::optional<StateRejectReason>& reason, Estimate& next, std::uint64_t step);
   void acceptTarget(const TargetIn& target);
   void updateMode(Input input);
-  //! What the law tracks now: the reference, KALCMANU's for the gimbal kind, or the hold.
-  Reference reference() const;
   //! The gimbal kind's AMGB angles, evaluated again from the estimate's when due.
   void refreshAmgb();
   //! The law on the latest estimate: its torque demand [N·m], its errors in telemetry. Kept

@@ -29,9 +29,18 @@ Gimbal231 gimbalAngles(const ImuSample& sample);
 //! The gimbal angles of the attitude q_NB on a platform aligned at q_NP: of q_NP⁻¹ ⊗ q_NB.
 Gimbal231 gimbalAngles(const Quat& q_NP, const Quat& q_NB);
 
-//! AMGB at gimbal angles g: the body rate of gimbal rates taken in the CDUs' order (outer,
-//! inner, middle), ω_B = AMGB·(OGA', IGA', MGA') for R(q_PB) = Ry(IGA) Rz(MGA) Rx(OGA).
-Mat3 amgb(const Gimbal231& g);
+//! AMGB at gimbal angles g times d: the body rate of gimbal rates d taken in the CDUs' order
+//! (OGA', IGA', MGA'), for R(q_PB) = Ry(IGA) Rz(MGA) Rx(OGA); written out, with no matrix.
+Vec3 amgbTimes(const Gimbal231& g, const Vec3& d);
+
+//! AMGB itself, column by column (for checks: the flight code multiplies with amgbTimes).
+inline Mat3 amgb(const Gimbal231& g) {
+  Mat3 m;
+  for (int j = 0; j < 3; ++j) {
+    m.col(j) = amgbTimes(g, Vec3::Unit(j));
+  }
+  return m;
+}
 
 //! The AGC's attitude error [rad] in B: AMGB at `amgb_at` times the wrapped gimbal-angle
 //! differences measured minus desired; to first order the rotation from D to B, q ⊖ q_d.

@@ -37,10 +37,10 @@ class ReferenceGenerator {
   //! The reference at time t_s [s]; a slew holds its end point once complete.
   Reference at(double t_s) const;
 
-  //! KALCMANU's reference at t_s for a platform aligned at q_NP: the desired gimbal angles of
-  //! the path at each whole second of the slew, linearly interpolated in between (the DAP's
-  //! increments), q_ND their attitude; the rates are at()'s.
-  Reference steered(double t_s, const Quat& q_NP) const;
+  //! KALCMANU's steering of `r`, at(t_s), for a platform aligned at q_NP: the desired gimbal
+  //! angles of the path at each whole second of the slew, linearly interpolated in between (the
+  //! DAP's increments), and q_ND their attitude; the rates stay at()'s.
+  void steer(double t_s, const Quat& q_NP, Reference& r) const;
 
   double slewDuration() const { return duration_s_; }  //!< [s], 0 for a step
 
@@ -51,8 +51,11 @@ class ReferenceGenerator {
     double rate;   //!< [rad/s]
     double accel;  //!< [rad/s²]
   };
+  Travel travel(double elapsed_s) const;  //!< of the configured profile
   Travel quintic(double elapsed_s) const;
   Travel trapezoid(double elapsed_s) const;
+  //! q_ND of the slew's path at `elapsed_s` [s] after its start (its end point after it).
+  Quat pathAttitude(double elapsed_s) const;
 
   ReferenceConfig config_{};
   Reference target_{};
