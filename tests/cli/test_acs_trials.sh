@@ -66,8 +66,8 @@ check_bad "--commands: $out/noop.txt:2: time 1e6 s is past the run's end (20 s a
   --commands "$out/noop.txt"
 
 # Bad input: exit 2 and one line naming the flag and what is allowed.
-check_bad "one of euler|manifold|both" --error foo
-check_bad "'1' is not one of euler|manifold|both" --error 1
+check_bad "one of euler|gimbal|manifold|both|all" --error foo
+check_bad "'1' is not one of euler|gimbal|manifold|both|all" --error 1
 check_bad "'1' is not one of on|off" --fl 1
 check_bad "not a decimal number in (0, 1e12]" --kq -1
 check_bad "not a decimal number in (0, 1e12]" --kw nan

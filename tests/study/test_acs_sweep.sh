@@ -48,7 +48,7 @@ check_bad "not a decimal number in \[0, 500\]" --initial-rate-deg-s nan
 check_bad "not a decimal number in \[0, 500\]" --initial-rate-deg-s -1
 check_bad "not a whole number in \[1, 1024\]" --jobs 0
 check_bad "whole number of control periods" --duration 0.015
-check_bad "one of euler|manifold|both" --error foo
+check_bad "one of euler|gimbal|manifold|both|all" --error foo
 check_bad "not a decimal number in (0, 1e12]" --kq 0
 check_bad "not expected" --trials 1
 check_bad "cannot create the folder" --out /dev/null/x

@@ -38,7 +38,7 @@ sim::Timing windowOf(const SweepPlan& plan, const Quat& q_ND);
 //! sweep.csv's jet of a record: -1 for none.
 constexpr std::int32_t kNoJet = -1;
 
-constexpr std::size_t kMaxKinds = 2;
+constexpr std::size_t kMaxKinds = 3;  //!< euler, manifold, gimbal (--error all)
 
 enum class SampleFailure : std::uint8_t {
   None,
