@@ -4,7 +4,9 @@ study's table ("Results") and of the CSM study's table ("The real CSM") is forma
 the summary.csv files of acs-trials and compared with the README's text.
 
 Usage: check_readme_tables.py README IDEAL_SUMMARY CSM_SUMMARY_P_EQ_N CSM_SUMMARY_REALIGNED
+       check_readme_tables.py --print-csm CSM_SUMMARY_P_EQ_N CSM_SUMMARY_REALIGNED
 Exit codes: 0 every cell matches; 1 a cell differs or a table is missing (each named on stderr).
+--print-csm prints the CSM table the README must hold, from the two summaries.
 """
 import csv
 import sys
@@ -41,6 +43,10 @@ def csm_cell(row):
     return text + (", IMU lost" if row["imu_lost_s"] else "")
 
 
+CSM_COLUMNS = [(error, alignment) for alignment in ("P = N", "realigned")
+               for error in ("euler", "manifold", "gimbal")]
+
+
 def table_after(lines, heading):
     """The rows (lists of cells) of the first table after the heading."""
     start = next((i for i, line in enumerate(lines) if line.strip() == heading), None)
@@ -60,7 +66,30 @@ def read(path):
         return list(csv.DictReader(f))
 
 
+def csm_runs(csm_n, csm_realigned):
+    """The README cell of each (run, error, alignment)."""
+    runs = {}
+    for alignment, path in (("P = N", csm_n), ("realigned", csm_realigned)):
+        for r in read(path):
+            runs[(r["run"], r["error"], alignment)] = csm_cell(r)
+    return runs
+
+
+def print_csm(csm_n, csm_realigned):
+    runs = csm_runs(csm_n, csm_realigned)
+    heading = [f"{error}, {'P = N' if alignment == 'P = N' else 'realigned'}"
+               for error, alignment in CSM_COLUMNS]
+    print("| trial | " + " | ".join(heading) + " |")
+    print("|---|" + "---|" * len(heading))
+    for trial in range(1, 7):
+        cells = [runs.get((f"trial{trial}", e, a), "no such run") for e, a in CSM_COLUMNS]
+        print(f"| {trial} | " + " | ".join(c.replace("-", "−") for c in cells) + " |")
+    return 0
+
+
 def main():
+    if len(sys.argv) == 4 and sys.argv[1] == "--print-csm":
+        return print_csm(*sys.argv[2:])
     if len(sys.argv) != 5:
         print(__doc__.strip().splitlines()[-2], file=sys.stderr)
         return 2
@@ -80,17 +109,15 @@ def main():
                 wrong.append(f"Results, {want[0]} {want[1]}: README {got}, measured {want}")
 
     shown = table_after(lines, "## The real CSM: jets, gimbal angles, a 10 Hz DAP")
-    runs = {}
-    for alignment, path in (("P = N", csm_n), ("realigned", csm_realigned)):
-        for r in read(path):
-            runs[(r["run"], r["error"], alignment)] = csm_cell(r)
-    columns = [("euler", "P = N"), ("manifold", "P = N"), ("euler", "realigned"),
-               ("manifold", "realigned")]
+    runs = csm_runs(csm_n, csm_realigned)
     if shown is None or len(shown) != 6:
         wrong.append("the CSM table lacks its six trials")
     else:
         for cells in shown:
-            for (error, alignment), got in zip(columns, cells[1:]):
+            if len(cells) != 1 + len(CSM_COLUMNS):
+                wrong.append(f"CSM table, trial {cells[0]}: {len(cells) - 1} columns, not "
+                             f"{len(CSM_COLUMNS)} (euler, manifold, gimbal per alignment)")
+            for (error, alignment), got in zip(CSM_COLUMNS, cells[1:]):
                 want = number(runs.get((f"trial{cells[0]}", error, alignment), "no such run"))
                 if got != want:
                     wrong.append(f"CSM table, trial {cells[0]} {error} {alignment}: README "

@@ -112,18 +112,20 @@ case $mode in
     check_png "$out/results/sample$sample/sample${sample}_error.png" 1400 800
     ;;
   csm)
-    # A CSM study as tools/study --vehicle csm lays it out, two trials of 30 s per alignment:
-    # one figure per alignment and law (a 400-pixel column per trial), the propellant chart.
+    # A CSM study as tools/study --vehicle csm lays it out, two trials of 30 s per alignment and
+    # the three laws: one figure per alignment and law (a 400-pixel column per trial), one of
+    # every law's error angle per alignment, the propellant chart.
     for align in "platform-N" "platform-realigned"; do
       platform=()
       [ "$align" = platform-N ] || platform=(--platform-euler-deg -40,10,26)
-      "$bin/acs-trials" --vehicle csm "${platform[@]}" --trials 4,5 --duration 30 \
+      "$bin/acs-trials" --vehicle csm --error all "${platform[@]}" --trials 4,5 --duration 30 \
         --out "$out/c/$align" >/dev/null
     done
     "$tools/plot" "$out/c" >"$out/written"
-    [ "$(wc -l <"$out/written")" -eq 5 ] || fail "expected 5 PNGs: $(cat "$out/written")"
+    [ "$(wc -l <"$out/written")" -eq 9 ] || fail "expected 9 PNGs: $(cat "$out/written")"
     for align in "platform-N" "platform-realigned"; do
-      for kind in euler manifold; do check_png "$out/c/csm_${align}_$kind.png" 800 1300; done
+      for kind in euler manifold gimbal; do check_png "$out/c/csm_${align}_$kind.png" 800 1300; done
+      check_png "$out/c/csm_${align}_errors.png" 800 450
     done
     check_png "$out/c/csm_propellant.png" 1200 500
     "$tools/report" "$out/c" >/dev/null
