@@ -106,6 +106,7 @@ std::optional<StateRejectReason> CsmVehicle::accept(const ImuSample& sample, Est
     estimate.omega_BN_B += observer_.designInertiaInverse() * last_moment_B_ / rcs::kPeriod_s;
   }
   estimate.gimbal_rad = cdu::angle(sample.mga_cnt);
+  estimate.gimbal_angles = gimbalAngles(sample);
   return std::nullopt;
 }
 

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "acs/imu_attitude.hpp"
 #include "acs/so3.hpp"
 
 namespace acs {
@@ -10,7 +11,15 @@ namespace {
 // Peaks of the quintic s(tau) = 10tau³ - 15tau⁴ + 6tau⁵: s' = 15/8, s'' = 10/sqrt(3).
 constexpr double kQuinticPeakRate = 15.0 / 8.0;
 constexpr double kQuinticPeakAccel = 5.773502691896257645;
-constexpr double kMinSlewAngle = 1e-12;  //!< [rad] below this a slew is a step
+constexpr double kMinSlewAngle = 1e-12;    //!< [rad] below this a slew is a step
+constexpr double kSteeringPeriod_s = 1.0;  //!< KALCMANU's new desired angles, once a second
+
+//! The angles a fraction f in [0, 1] of the way from `from` to `to`, each the short way.
+Gimbal231 interpolate(const Gimbal231& from, const Gimbal231& to, double f) {
+  return Gimbal231{wrap(from.inner + f * wrap(to.inner - from.inner)),
+                   from.middle + f * (to.middle - from.middle),
+                   wrap(from.outer + f * wrap(to.outer - from.outer))};
+}
 }  // namespace
 
 bool validReferenceConfig(const ReferenceConfig& c) {
@@ -55,13 +64,34 @@ Reference ReferenceGenerator::at(double t_s) const {
   if (duration_s_ <= 0.0 || elapsed >= duration_s_) {
     return target_;
   }
-  const Travel travel =
-      config_.profile == SlewProfile::Trapezoid ? trapezoid(elapsed) : quintic(elapsed);
+  const Travel t = travel(elapsed);
   Reference r;
-  r.q_ND = q_start_ * Exp(travel.angle * axis_);
-  r.omega_DN_D = travel.rate * axis_;
-  r.omega_dot_DN_D = travel.accel * axis_;
+  r.q_ND = q_start_ * Exp(t.angle * axis_);
+  r.omega_DN_D = t.rate * axis_;
+  r.omega_dot_DN_D = t.accel * axis_;
   return r;
+}
+
+// Out of line: one copy of both profiles for at() and pathAttitude() (target code size).
+[[gnu::noinline]] ReferenceGenerator::Travel ReferenceGenerator::travel(double elapsed) const {
+  return config_.profile == SlewProfile::Trapezoid ? trapezoid(elapsed) : quintic(elapsed);
+}
+
+Quat ReferenceGenerator::pathAttitude(double elapsed) const {
+  return elapsed >= duration_s_ ? target_.q_ND : q_start_ * Exp(travel(elapsed).angle * axis_);
+}
+
+void ReferenceGenerator::steer(double t_s, const Quat& q_NP, Reference& r) const {
+  const double elapsed = std::fmax(t_s - t_start_s_, 0.0);
+  if (duration_s_ > 0.0 && elapsed < duration_s_) {
+    const double second = kSteeringPeriod_s * std::floor(elapsed / kSteeringPeriod_s);
+    const Gimbal231 from = gimbalAngles(q_NP, pathAttitude(second));
+    const Gimbal231 to = gimbalAngles(q_NP, pathAttitude(second + kSteeringPeriod_s));
+    r.gimbal_PD = interpolate(from, to, (elapsed - second) / kSteeringPeriod_s);
+  } else {
+    r.gimbal_PD = gimbalAngles(q_NP, r.q_ND);
+  }
+  r.q_ND = q_NP * fromGimbal231(r.gimbal_PD);
 }
 
 ReferenceGenerator::Travel ReferenceGenerator::quintic(double elapsed) const {

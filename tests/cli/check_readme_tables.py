@@ -3,9 +3,12 @@
 study's table ("Results") and of the CSM study's table ("The real CSM") is formatted here from
 the summary.csv files of acs-trials and compared with the README's text.
 
-Usage: check_readme_tables.py README IDEAL_SUMMARY CSM_SUMMARY_P_EQ_N CSM_SUMMARY_REALIGNED
-       CSM_PHASE_PLANE_SUMMARY_P_EQ_N CSM_PHASE_PLANE_SUMMARY_REALIGNED
+Usage: check_readme_tables.py README IDEAL_SUMMARY CSM_SUMMARIES...
+       check_readme_tables.py --print-csm CSM_SUMMARIES...
+CSM_SUMMARIES: P_EQ_N REALIGNED (the PD, every error kind) PHASE_PLANE_P_EQ_N
+PHASE_PLANE_REALIGNED (the phase-plane jet law on the gimbal error).
 Exit codes: 0 every cell matches; 1 a cell differs or a table is missing (each named on stderr).
+--print-csm prints the CSM table the README must hold, from the four summaries.
 """
 import csv
 import sys
@@ -42,6 +45,12 @@ def csm_cell(row):
     return text + (", IMU lost" if row["imu_lost_s"] else "")
 
 
+ALIGNMENTS = ("P = N", "realigned", "P = N, phase plane", "realigned, phase plane")
+CSM_COLUMNS = [(error, alignment) for alignment in ALIGNMENTS[:2]
+               for error in ("euler", "manifold", "gimbal")] + \
+              [("gimbal", alignment) for alignment in ALIGNMENTS[2:]]
+
+
 def table_after(lines, heading):
     """The rows (lists of cells) of the first table after the heading."""
     start = next((i for i, line in enumerate(lines) if line.strip() == heading), None)
@@ -61,11 +70,34 @@ def read(path):
         return list(csv.DictReader(f))
 
 
+def csm_runs(paths):
+    """The README cell of each (run, error, alignment)."""
+    runs = {}
+    for alignment, path in zip(ALIGNMENTS, paths):
+        for r in read(path):
+            runs[(r["run"], r["error"], alignment)] = csm_cell(r)
+    return runs
+
+
+def print_csm(paths):
+    runs = csm_runs(paths)
+    heading = [f"{error}, {alignment}" for error, alignment in CSM_COLUMNS]
+    print("| trial | " + " | ".join(heading) + " |")
+    print("|---|" + "---|" * len(heading))
+    for trial in range(1, 7):
+        cells = [runs.get((f"trial{trial}", e, a), "no such run") for e, a in CSM_COLUMNS]
+        print(f"| {trial} | " + " | ".join(c.replace("-", "−") for c in cells) + " |")
+    return 0
+
+
 def main():
-    if len(sys.argv) != 7:
-        print(" ".join(__doc__.strip().splitlines()[-3:-1]), file=sys.stderr)
+    if len(sys.argv) == 2 + len(ALIGNMENTS) and sys.argv[1] == "--print-csm":
+        return print_csm(sys.argv[2:])
+    if len(sys.argv) != 3 + len(ALIGNMENTS):
+        print(" ".join(__doc__.strip().splitlines()[3:5]), file=sys.stderr)
         return 2
-    readme, ideal, csm_n, csm_realigned, phase_plane_n, phase_plane_realigned = sys.argv[1:]
+    readme, ideal = sys.argv[1:3]
+    csm = sys.argv[3:]
     lines = open(readme, encoding="utf-8").read().splitlines()
     wrong = []
 
@@ -81,20 +113,15 @@ def main():
                 wrong.append(f"Results, {want[0]} {want[1]}: README {got}, measured {want}")
 
     shown = table_after(lines, "## The real CSM: jets, gimbal angles, a 10 Hz DAP")
-    runs = {}
-    for alignment, path in (("P = N", csm_n), ("realigned", csm_realigned),
-                            ("P = N, phase plane", phase_plane_n),
-                            ("realigned, phase plane", phase_plane_realigned)):
-        for r in read(path):
-            runs[(r["run"], r["error"], alignment)] = csm_cell(r)
-    columns = [("euler", "P = N"), ("manifold", "P = N"), ("euler", "realigned"),
-               ("manifold", "realigned"), ("manifold", "P = N, phase plane"),
-               ("manifold", "realigned, phase plane")]
+    runs = csm_runs(csm)
     if shown is None or len(shown) != 6:
         wrong.append("the CSM table lacks its six trials")
     else:
         for cells in shown:
-            for (error, alignment), got in zip(columns, cells[1:]):
+            if len(cells) != 1 + len(CSM_COLUMNS):
+                wrong.append(f"CSM table, trial {cells[0]}: {len(cells) - 1} columns, not "
+                             f"{len(CSM_COLUMNS)} (euler, manifold, gimbal per alignment, then phase plane)")
+            for (error, alignment), got in zip(CSM_COLUMNS, cells[1:]):
                 want = number(runs.get((f"trial{cells[0]}", error, alignment), "no such run"))
                 if got != want:
                     wrong.append(f"CSM table, trial {cells[0]} {error} {alignment}: README "

@@ -10,8 +10,8 @@
 #include <string>
 #include <vector>
 
-#include "acs/cdu.hpp"
 #include "acs/csm_vehicle.hpp"
+#include "acs/imu_attitude.hpp"
 #include "acs/rcs.hpp"
 #include "acs/sim/csm_study.hpp"
 #include "acs/sim/direct_link.hpp"
@@ -63,9 +63,9 @@ struct Row {
 };
 
 std::vector<Row> flyRows(const sim::RunSpec& spec, const Euler321& platform,
-                         JetLaw law = JetLaw::Pd) {
+                         ErrorKind kind = ErrorKind::Manifold, JetLaw law = JetLaw::Pd) {
   CsmDapComponent dap;
-  CHECK_TRUE(dap.configure(csmConfig(ErrorKind::Manifold, platform, law)) == Status::Ok);
+  CHECK_TRUE(dap.configure(csmConfig(kind, platform, law)) == Status::Ok);
   sim::DirectLink link(dap);
   sim::CsmPlant plant = sim::trialPlant<sim::CsmPlant>(platform);
   std::vector<Row> rows;
@@ -169,21 +169,48 @@ TEST(CsmStudy, TheRateEstimatorStaysWithinItsDesignBound) {
   }
 }
 
-// The phase-plane law (fsw/README.md, "The phase-plane jet law") on the six realigned slews:
-// no firing while the errors lie between its switch lines and rate lines, every command legal
-// for the plant (each on-time 0 or 23 … 160 ticks, the jets fired in couples whose forces
-// cancel), every CDU count in range and the IMU kept, and each slew ended inside the
-// deadband's corner (√3 · 0.5° = 0.87°, the axes' deadbands together).
-TEST(CsmStudy, ThePhasePlaneLawEndsTheRealignedSlewsWithLegalFirings) {
+namespace {
+//! What the plant checks of every period: counts a CDU reports (|MGA| at most 90°), the IMU
+//! lost for good once lost, on-times of 0 or 23-160 whole ticks, and couples whose forces
+//! cancel (the net impulse of a period is rounding of ~445 N × 0.1 s); returns whether the
+//! IMU was lost.
+bool checkPlantRules(const std::vector<Row>& rows) {
   const rcs::JetTable jets = rcs::nominalJets();
+  bool lost = false;
+  for (const Row& r : rows) {
+    CHECK_TRUE(finite(r.telemetry));
+    CHECK_TRUE(!lost || !r.sample.valid);
+    lost = lost || !r.sample.valid;
+    if (r.sample.valid) {
+      CHECK_TRUE(checkImuSample(r.sample) == ImuStatus::Ok);
+    }
+    Vec3 impulse = Vec3::Zero();
+    for (std::size_t j = 0; j < jets.size(); ++j) {
+      const std::uint16_t ticks = r.command.on_ticks[j];
+      CHECK_TRUE(ticks == 0 || (ticks >= rcs::kMinOnTicks && ticks <= rcs::kTicksPerPeriod));
+      impulse += ticks * rcs::kTick_s * jets[j].force_B();
+    }
+    CHECK_TRUE(impulse.norm() < 1e-9);
+  }
+  return lost;
+}
+}  // namespace
+
+// The phase-plane law (fsw/README.md, "The phase-plane jet law") on the six realigned slews:
+// every period within the plant's rules and the IMU kept, no firing while the errors lie
+// between its switch lines and rate lines, and each slew ended inside the deadband's corner
+// (√3 · 0.5° = 0.87°, the axes' deadbands together).
+TEST(CsmStudy, ThePhasePlaneLawEndsTheRealignedSlewsWithLegalFirings) {
   const double corner_deg = std::sqrt(3.0) * 0.5;
   // The control axes, rows: the unit torques of the roll, A/C and B/D couples.
-  const Mat3 C = coupleTorques(jetTorques(jets), RollQuads::AC);
+  const Mat3 C = coupleTorques(jetTorques(rcs::nominalJets()), RollQuads::AC);
   const Mat3 axes = C.colwise().normalized().transpose();
   const double deadband = 0.5 * kRadPerDeg;
   const double rate_lines = 0.5 * kRadPerDeg;
   for (const sim::RunSpec& spec : sim::studyTrials()) {
-    const std::vector<Row> rows = flyRows(spec, sim::kRealignedPlatform321, JetLaw::PhasePlane);
+    const std::vector<Row> rows =
+        flyRows(spec, sim::kRealignedPlatform321, ErrorKind::Manifold, JetLaw::PhasePlane);
+    CHECK_FALSE(checkPlantRules(rows));
     std::uint32_t fired = 0;
     std::uint32_t coasting = 0;
     for (const Row& r : rows) {
@@ -194,19 +221,10 @@ TEST(CsmStudy, ThePhasePlaneLawEndsTheRealignedSlewsWithLegalFirings) {
       const bool coast = ((e + w / 0.6).cwiseAbs().maxCoeff() <= deadband) &&
                          (w.cwiseAbs().maxCoeff() <= rate_lines);
       coasting += coast ? 1U : 0U;
-      CHECK_TRUE(r.sample.valid);
-      for (const std::int32_t count : {r.sample.oga_cnt, r.sample.iga_cnt, r.sample.mga_cnt}) {
-        CHECK_TRUE(cdu::inRange(count));
-      }
-      Vec3 impulse_N = Vec3::Zero();  // [N·s] Σ τ_j F_j: zero for couples
-      for (int j = 0; j < rcs::kJets; ++j) {
-        const std::uint16_t t = r.command.on_ticks[static_cast<std::size_t>(j)];
-        CHECK_TRUE(t == 0 || (t >= rcs::kMinOnTicks && t <= rcs::kTicksPerPeriod));
-        impulse_N += t * rcs::kTick_s * jets[static_cast<std::size_t>(j)].force_B();
+      for (const std::uint16_t t : r.command.on_ticks) {
         fired += t > 0 ? 1U : 0U;
         CHECK_TRUE(!coast || t == 0);
       }
-      CHECK_TRUE(impulse_N.norm() <= 1e-9 * rcs::kThrust_N);
     }
     CHECK_TRUE(fired > 0);
     CHECK_TRUE(coasting > rows.size() / 2);  // most of the slew is coasting
@@ -214,9 +232,25 @@ TEST(CsmStudy, ThePhasePlaneLawEndsTheRealignedSlewsWithLegalFirings) {
   }
 }
 
+// The AGC's gimbal error (AMGB once a second, KALCMANU's steering) on the same plant: every
+// period within the plant's rules; realigned it ends all six slews within 0.5°, and with
+// P = N trial 5 loses the IMU as the other laws do.
+TEST(CsmStudy, TheGimbalErrorFliesWithinThePlantsRulesAndEndsTheRealignedSlews) {
+  const std::vector<sim::RunSpec> trials = sim::studyTrials();
+  for (int i = 1; i <= 6; ++i) {
+    const sim::RunSpec& spec = trials[static_cast<std::size_t>(i - 1)];
+    const std::vector<Row> realigned = flyRows(spec, sim::kRealignedPlatform321, ErrorKind::Gimbal);
+    CHECK_FALSE(checkPlantRules(realigned));
+    const double final_deg = angleBetween(realigned.back().truth.q_NB, spec.q_ND) * kDegPerRad;
+    CHECK_TRUE(final_deg < kFinalBoundDeg);
+    const bool lost = checkPlantRules(flyRows(spec, kPlatformN, ErrorKind::Gimbal));
+    CHECK_EQUAL(i == kLostTrial, lost);
+  }
+}
+
 TEST(CsmStudy, DirectRunsAreDeterministic) {
   const sim::RunSpec spec = sim::studyTrials()[5];
-  for (ErrorKind kind : {ErrorKind::Euler, ErrorKind::Manifold}) {
+  for (ErrorKind kind : {ErrorKind::Euler, ErrorKind::Manifold, ErrorKind::Gimbal}) {
     std::ostringstream first;
     std::ostringstream second;
     runCsm(kind, spec, kPlatformN, &first);
