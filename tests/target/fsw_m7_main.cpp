@@ -51,13 +51,17 @@ class StepTimer {
   }
 };
 
+// The link's buffers: one frame each way, the payload scratch and a Nak's frame (kept apart
+// so that a Nak leaves the last answer for a repeat).
 struct Link {
   target::CmsdkUart uart{kUart0, kSystemClockHz, kBaud};
-  FrameReader reader;
+  std::array<std::uint8_t, kMaxEncoded> received{};
+  FrameReader reader{received.data(), received.size()};
   StepTimer timer;
+  std::array<std::uint8_t, kMaxPayload> payload{};
   std::array<std::uint8_t, kMaxEncoded> answer{};  //!< the last answer, for a repeat
   std::size_t answer_length = 0;
-  std::array<std::uint8_t, kMaxEncoded> nak{};
+  std::array<std::uint8_t, frameBound(0)> nak{};
   std::uint32_t last_seq = 0;
   bool in_session = false;  //!< a request was answered since reset
 };
@@ -97,8 +101,8 @@ std::size_t step(Dap& dap, const FrameView& frame, Request& request, Answer& ans
                         request.command_count);
   answer.event_count = dap.drainEvents(answer.events).count;
   answer.step_ticks = StepTimer::between(started, g_link.timer.now());
-  return encodeMessage(MessageType::StepAnswer, frame.seq, answer, g_link.answer.data(),
-                       g_link.answer.size());
+  return encodeMessage(MessageType::StepAnswer, frame.seq, answer, g_link.payload.data(),
+                       g_link.payload.size(), g_link.answer.data(), g_link.answer.size());
 }
 
 // The answer to a request taken, encoded into the kept copy; 0 when its payload was wrong.
@@ -113,8 +117,8 @@ std::size_t serve(const FrameView& frame) {
       f.vehicle = request.vehicle;
       const ConfigureAnswer answer{f.vehicle == Vehicle::Csm ? f.csm.configure(request.config)
                                                              : f.ideal.configure(request.config)};
-      return encodeMessage(MessageType::ConfigureAck, frame.seq, answer, g_link.answer.data(),
-                           g_link.answer.size());
+      return encodeMessage(MessageType::ConfigureAck, frame.seq, answer, g_link.payload.data(),
+                           g_link.payload.size(), g_link.answer.data(), g_link.answer.size());
     }
     case MessageType::Reset:
       if (frame.length != 0) {

@@ -48,6 +48,30 @@ Bytes frameOf(MessageType type, std::uint32_t seq, const Bytes& payload) {
   return out;
 }
 
+// A reader over a buffer of its own, as the image and the agent own theirs.
+struct OwnedReader {
+  explicit OwnedReader(std::size_t capacity = kMaxEncoded) : buffer(capacity) {}
+  Bytes buffer;
+  FrameReader reader{buffer.data(), buffer.size()};
+};
+
+// The raw frame built field by field, as frameOf's bytes should decode: header, payload, CRC.
+Bytes rawFrame(MessageType type, std::uint32_t seq, const Bytes& payload) {
+  Bytes raw = {static_cast<std::uint8_t>(type),
+               static_cast<std::uint8_t>(seq),
+               static_cast<std::uint8_t>(seq >> 8),
+               static_cast<std::uint8_t>(seq >> 16),
+               static_cast<std::uint8_t>(seq >> 24),
+               static_cast<std::uint8_t>(payload.size()),
+               static_cast<std::uint8_t>(payload.size() >> 8)};
+  raw = concat(raw, payload);
+  const std::uint32_t crc = crc32(raw.data(), raw.size());
+  for (int i = 0; i < 4; ++i) {
+    raw.push_back(static_cast<std::uint8_t>(crc >> (8 * i)));
+  }
+  return raw;
+}
+
 struct Fed {
   std::vector<FrameStatus> statuses;  // every non-pending status, in order
   std::vector<FrameView> frames;      // header fields of the valid ones
@@ -151,7 +175,8 @@ TEST_GROUP(Frames){};
 
 TEST(Frames, RoundTripWithHeaderFields) {
   const Bytes payload = {0x00, 0x01, 0x00, 0xFF, 0x00};
-  FrameReader reader;
+  OwnedReader owned;
+  FrameReader& reader = owned.reader;
   const Fed fed = feed(reader, concat(frameOf(MessageType::Step, 0xDEADBEEF, payload),
                                       frameOf(MessageType::Hello, 3, {})));
   LONGS_EQUAL(2, fed.frames.size());
@@ -173,7 +198,8 @@ TEST(Frames, EveryFlippedBitIsDetectedAndCounted) {
   for (std::size_t bit = 0; bit < 8 * (good.size() - 1); ++bit) {  // not the delimiter
     Bytes bad = good;
     bad[bit / 8] ^= static_cast<std::uint8_t>(1U << (bit % 8));
-    FrameReader reader;
+    OwnedReader owned;
+    FrameReader& reader = owned.reader;
     const Fed fed = feed(reader, bad);
     CHECK(fed.frames.empty());
     CHECK(reader.counters().damaged >= 1);
@@ -184,7 +210,8 @@ TEST(Frames, EveryFlippedBitIsDetectedAndCounted) {
 }
 
 TEST(Frames, TooLongIsOverflowAndTheNextFrameIsTaken) {
-  FrameReader reader;
+  OwnedReader owned;
+  FrameReader& reader = owned.reader;
   const Fed fed = feed(reader, concat(Bytes(kMaxEncoded + 5, 0x55), {0x00}));
   LONGS_EQUAL(1, fed.statuses.size());
   CHECK(fed.statuses[0] == FrameStatus::Overflow);
@@ -199,7 +226,8 @@ TEST(Frames, AWrongLengthFieldOrTypeIsRefused) {
   for (int i = 0; i < 4; ++i) {
     raw.push_back(static_cast<std::uint8_t>(crc >> (8 * i)));
   }
-  FrameReader reader;
+  OwnedReader owned;
+  FrameReader& reader = owned.reader;
   Fed fed = feed(reader, concat(cobs(raw), {0x00}));
   CHECK(fed.statuses.at(0) == FrameStatus::BadLength);
   Bytes typed = {0x63, 1, 0, 0, 0, 0, 0};
@@ -218,6 +246,62 @@ TEST(Frames, PayloadTooLongIsNotEncoded) {
   Bytes out(kMaxEncoded + 64);
   LONGS_EQUAL(
       0, encodeFrame(MessageType::Step, 1, payload.data(), payload.size(), out.data(), out.size()));
+}
+
+// The streamed encoding is the COBS of the whole raw frame, across blocks of 254 bytes.
+TEST(Frames, StreamedFrameIsTheCobsOfTheRawFrame) {
+  Bytes payload(600);
+  for (std::size_t i = 0; i < payload.size(); ++i) {
+    payload[i] = static_cast<std::uint8_t>(i % 7 == 0 ? 0 : 1 + i % 251);
+  }
+  for (const std::size_t length : {std::size_t{0}, std::size_t{243}, payload.size()}) {
+    const Bytes part(payload.begin(), payload.begin() + static_cast<long>(length));
+    const Bytes raw = rawFrame(MessageType::StepAnswer, 0x01020304, part);
+    CHECK(frameOf(MessageType::StepAnswer, 0x01020304, part) == concat(cobs(raw), {0x00}));
+  }
+}
+
+// A buffer one byte below frameBound answers 0 and is not written past its capacity.
+TEST(Frames, EncodingIntoTooSmallABufferAnswersZero) {
+  constexpr std::uint8_t kGuard = 0xA5;
+  const Bytes payload(300, 0x11);
+  const std::size_t need = frameBound(payload.size());
+  Bytes out(need + 8, kGuard);
+  LONGS_EQUAL(
+      0, encodeFrame(MessageType::Step, 1, payload.data(), payload.size(), out.data(), need - 1));
+  CHECK(Bytes(out.begin() + static_cast<long>(need - 1), out.end()) == Bytes(9, kGuard));
+  CHECK(encodeFrame(MessageType::Step, 1, payload.data(), payload.size(), out.data(), need) > 0);
+  LONGS_EQUAL(0, encodeFrame(MessageType::Nak, 1, nullptr, 0, out.data(), frameBound(0) - 1));
+}
+
+TEST(Frames, EncodingAMessageIntoTooSmallABufferAnswersZero) {
+  constexpr std::uint8_t kGuard = 0xA5;
+  Telemetry t{};
+  Bytes scratch(kTelemetryBytes + 4, kGuard);
+  Bytes out(frameBound(kTelemetryBytes) + 4, kGuard);
+  // The payload scratch one byte short: nothing is framed.
+  LONGS_EQUAL(0, encodeMessage(MessageType::StepAnswer, 1, t, scratch.data(), kTelemetryBytes - 1,
+                               out.data(), out.size()));
+  CHECK(Bytes(scratch.begin() + kTelemetryBytes - 1, scratch.end()) == Bytes(5, kGuard));
+  CHECK(out == Bytes(out.size(), kGuard));
+  // The frame one byte short of its bound: nothing is written to it.
+  LONGS_EQUAL(0, encodeMessage(MessageType::StepAnswer, 1, t, scratch.data(), scratch.size(),
+                               out.data(), frameBound(kTelemetryBytes) - 1));
+  CHECK(out == Bytes(out.size(), kGuard));
+  CHECK(encodeMessage(MessageType::StepAnswer, 1, t, scratch.data(), kTelemetryBytes, out.data(),
+                      frameBound(kTelemetryBytes)) > 0);
+}
+
+// A reader's buffer bounds the frames it takes: a longer one is an Overflow, the next is taken.
+TEST(Frames, AReaderTakesWhatItsBufferHolds) {
+  const Bytes small_payload(4, 0x22);
+  OwnedReader owned(frameBound(small_payload.size()));
+  const Fed fed = feed(owned.reader, concat(frameOf(MessageType::Step, 1, Bytes(40, 0x33)),
+                                            frameOf(MessageType::Step, 2, small_payload)));
+  LONGS_EQUAL(2, fed.statuses.size());
+  CHECK(fed.statuses[0] == FrameStatus::Overflow);
+  CHECK(fed.statuses[1] == FrameStatus::Frame);
+  CHECK(fed.payloads.at(0) == small_payload);
 }
 
 TEST_GROUP(Sequence){};
@@ -258,10 +342,13 @@ const double kOdd[] = {-0.0, 4.9e-324, 1.0 / 3.0, -2.0 / 3.0, 1e300, -7.25};
 
 template <class M>
 M roundTrip(MessageType type, const M& in) {
+  Bytes scratch(kMaxPayload);
   Bytes frame(kMaxEncoded);
-  frame.resize(encodeMessage(type, 9, in, frame.data(), frame.size()));
+  frame.resize(
+      encodeMessage(type, 9, in, scratch.data(), scratch.size(), frame.data(), frame.size()));
   CHECK(!frame.empty());
-  FrameReader reader;
+  OwnedReader owned;
+  FrameReader& reader = owned.reader;
   feed(reader, Bytes(frame.begin(), frame.end() - 1));
   CHECK(reader.push(0) == FrameStatus::Frame);
   M out{};

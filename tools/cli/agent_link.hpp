@@ -85,7 +85,8 @@ class SerialLink {
   LinkOptions options_{};
   int fd_ = -1;
   bool socket_ = false;
-  link::FrameReader reader_;
+  std::vector<std::uint8_t> received_ = std::vector<std::uint8_t>(link::kMaxEncoded);
+  link::FrameReader reader_{received_.data(), received_.size()};
   std::vector<std::uint8_t> inbox_;  //!< bytes read, not yet taken
   std::size_t inbox_at_ = 0;
   std::vector<std::uint8_t> incoming_;  //!< the frame being received, up to its delimiter

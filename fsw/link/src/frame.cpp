@@ -29,6 +29,45 @@ void putLe(std::uint8_t* out, std::uint32_t value, std::size_t bytes) {
   }
 }
 
+// COBS one byte at a time into `out`, so that a frame's parts go to the wire's buffer without
+// a copy of the whole; the caller has checked the capacity against cobsBound.
+class CobsEncoder {
+ public:
+  explicit CobsEncoder(std::uint8_t* out) : out_(out) {}
+  void put(const std::uint8_t* in, std::size_t size) {
+    for (std::size_t i = 0; i < size; ++i) {
+      put(in[i]);
+    }
+  }
+  //! Closes the last block; the encoded length.
+  std::size_t finish() {
+    out_[code_at_] = code_;
+    return next_;
+  }
+
+ private:
+  void put(std::uint8_t byte) {
+    if (code_ == 0xFF) {  // a full block, and more bytes follow: a new block starts
+      closeBlock();
+    }
+    if (byte == 0) {
+      closeBlock();
+    } else {
+      out_[next_++] = byte;
+      ++code_;
+    }
+  }
+  void closeBlock() {
+    out_[code_at_] = code_;
+    code_at_ = next_++;
+    code_ = 1;
+  }
+  std::uint8_t* out_;
+  std::size_t code_at_ = 0;
+  std::size_t next_ = 1;
+  std::uint8_t code_ = 1;
+};
+
 std::uint32_t getLe(const std::uint8_t* in, std::size_t bytes) {
   std::uint32_t value = 0;
   for (std::size_t i = 0; i < bytes; ++i) {
@@ -53,26 +92,9 @@ std::size_t cobsEncode(const std::uint8_t* in, std::size_t size, std::uint8_t* o
   if (capacity < cobsBound(size)) {
     return 0;
   }
-  std::size_t code_at = 0;
-  std::size_t o = 1;
-  std::uint8_t code = 1;
-  for (std::size_t i = 0; i < size; ++i) {
-    if (code == 0xFF) {  // a full block, and more bytes follow: a new block starts
-      out[code_at] = code;
-      code_at = o++;
-      code = 1;
-    }
-    if (in[i] == 0) {
-      out[code_at] = code;
-      code_at = o++;
-      code = 1;
-    } else {
-      out[o++] = in[i];
-      ++code;
-    }
-  }
-  out[code_at] = code;
-  return o;
+  CobsEncoder encoder(out);
+  encoder.put(in, size);
+  return encoder.finish();
 }
 
 long cobsDecode(const std::uint8_t* in, std::size_t size, std::uint8_t* out) {
@@ -99,34 +121,29 @@ long cobsDecode(const std::uint8_t* in, std::size_t size, std::uint8_t* out) {
 
 std::size_t encodeFrame(MessageType type, std::uint32_t seq, const std::uint8_t* payload,
                         std::size_t length, std::uint8_t* out, std::size_t capacity) {
-  if (length > kMaxPayload) {
+  if (length > kMaxPayload || capacity < frameBound(length)) {
     return 0;
   }
-  std::array<std::uint8_t, kMaxRaw> raw{};
-  raw[0] = static_cast<std::uint8_t>(type);
-  putLe(&raw[1], seq, 4);
-  putLe(&raw[5], static_cast<std::uint32_t>(length), 2);
-  for (std::size_t i = 0; i < length; ++i) {
-    raw[kHeaderBytes + i] = payload[i];
-  }
-  const std::size_t body = kHeaderBytes + length;
-  putLe(&raw[body], crc32(raw.data(), body), kCrcBytes);
-  const std::size_t n = body + kCrcBytes;
-  const std::size_t encoded = capacity > 0 ? cobsEncode(raw.data(), n, out, capacity - 1) : 0;
-  if (encoded == 0) {
-    return 0;
-  }
+  std::array<std::uint8_t, kHeaderBytes> header{};
+  header[0] = static_cast<std::uint8_t>(type);
+  putLe(&header[1], seq, 4);
+  putLe(&header[5], static_cast<std::uint32_t>(length), 2);
+  std::array<std::uint8_t, kCrcBytes> crc{};
+  putLe(crc.data(), crc32(payload, length, crc32(header.data(), header.size())), kCrcBytes);
+  CobsEncoder encoder(out);
+  encoder.put(header.data(), header.size());
+  encoder.put(payload, length);
+  encoder.put(crc.data(), crc.size());
+  const std::size_t encoded = encoder.finish();
   out[encoded] = 0;
   return encoded + 1;
 }
-
-// NOLINTEND(cppcoreguidelines-pro-bounds-pointer-arithmetic)
 
 FrameStatus FrameReader::push(std::uint8_t byte) {
   if (byte == 0) {
     return finish();
   }
-  if (fill_ < buffer_.size()) {
+  if (fill_ < capacity_) {
     buffer_[fill_++] = byte;
   } else {
     overflowed_ = true;
@@ -140,7 +157,7 @@ FrameStatus FrameReader::finish() {
   fill_ = 0;
   overflowed_ = false;
   FrameStatus status = FrameStatus::Frame;
-  const long n = overflowed || fill == 0 ? 0 : cobsDecode(buffer_.data(), fill, buffer_.data());
+  const long n = overflowed || fill == 0 ? 0 : cobsDecode(buffer_, fill, buffer_);
   if (overflowed) {
     status = FrameStatus::Overflow;
   } else if (fill == 0) {
@@ -152,7 +169,7 @@ FrameStatus FrameReader::finish() {
     status = FrameStatus::BadLength;
   } else {
     const std::size_t body = static_cast<std::size_t>(n) - kCrcBytes;
-    if (crc32(buffer_.data(), body) != getLe(&buffer_[body], kCrcBytes)) {
+    if (crc32(buffer_, body) != getLe(&buffer_[body], kCrcBytes)) {
       status = FrameStatus::BadCrc;
     } else if (buffer_[0] < static_cast<std::uint8_t>(MessageType::Hello) ||
                buffer_[0] > static_cast<std::uint8_t>(MessageType::Nak)) {
@@ -167,6 +184,8 @@ FrameStatus FrameReader::finish() {
   ++(status == FrameStatus::Frame ? counters_.frames : counters_.damaged);
   return status;
 }
+
+// NOLINTEND(cppcoreguidelines-pro-bounds-pointer-arithmetic)
 
 SeqVerdict classify(std::uint32_t expected, std::uint32_t seq, LinkCounters& counters) {
   const std::uint32_t ahead = seq - expected;

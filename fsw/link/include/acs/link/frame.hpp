@@ -24,11 +24,15 @@ enum class MessageType : std::uint8_t {
 constexpr std::size_t kHeaderBytes = 7;  //!< type (1), sequence number (4), length (2)
 constexpr std::size_t kCrcBytes = 4;
 constexpr std::size_t kMaxPayload = 3456;  //!< a step answer with a full event batch fits
-constexpr std::size_t kMaxRaw = kHeaderBytes + kMaxPayload + kCrcBytes;
 //! COBS adds one byte per 254 and one at the start.
 constexpr std::size_t cobsBound(std::size_t n) { return n + n / 254 + 1; }
-//! The largest frame on the wire, its delimiter included.
-constexpr std::size_t kMaxEncoded = cobsBound(kMaxRaw) + 1;
+//! The bytes on the wire, delimiter included, of a frame with a payload of `length` bytes at
+//! most: the capacity an encode into the caller's buffer needs.
+constexpr std::size_t frameBound(std::size_t length) {
+  return cobsBound(kHeaderBytes + length + kCrcBytes) + 1;
+}
+//! The largest frame on the wire: a buffer of this size holds any frame, each way.
+constexpr std::size_t kMaxEncoded = frameBound(kMaxPayload);
 
 //! CRC-32 (IEEE 802.3, reflected, as zlib computes it) of `size` bytes, continuing `crc` (0
 //! to start); a 16-entry table, one nibble at a time.
@@ -43,8 +47,9 @@ std::size_t cobsEncode(const std::uint8_t* in, std::size_t size, std::uint8_t* o
 //! decoded length, or -1 when the block is malformed (a zero inside, a code past its end).
 long cobsDecode(const std::uint8_t* in, std::size_t size, std::uint8_t* out);
 
-//! A whole frame into `out` (delimiter included); its length, or 0 when the payload is too
-//! long or `capacity` too small.
+//! A whole frame into the caller's `out` (delimiter included), streamed: no copy of the frame
+//! is held on the way; its length, or 0 when the payload is too long or `capacity` is below
+//! frameBound(length).
 std::size_t encodeFrame(MessageType type, std::uint32_t seq, const std::uint8_t* payload,
                         std::size_t length, std::uint8_t* out, std::size_t capacity);
 
@@ -63,7 +68,7 @@ enum class FrameStatus : std::uint8_t {
   BadCobs = 3,    //!< malformed stuffing
   BadLength = 4,  //!< shorter than a header and CRC, or the length field disagrees
   BadCrc = 5,     //!< the CRC does not match: a damaged frame
-  Overflow = 6,   //!< longer than kMaxEncoded before its delimiter
+  Overflow = 6,   //!< longer than the reader's buffer before its delimiter
   BadType = 7,    //!< a type no frame has
 };
 
@@ -76,9 +81,12 @@ struct LinkCounters {
   std::uint32_t reordered = 0;  //!< a sequence number older than the previous one
 };
 
-//! Collects bytes up to each delimiter and checks the frame they make.
+//! Collects bytes up to each delimiter into the caller's buffer and checks the frame they make
+//! (decoded there in place); a buffer of kMaxEncoded bytes takes any frame, a smaller one
+//! answers Overflow to the frames it cannot hold.
 class FrameReader {
  public:
+  FrameReader(std::uint8_t* buffer, std::size_t capacity) : buffer_(buffer), capacity_(capacity) {}
   FrameStatus push(std::uint8_t byte);
   const FrameView& frame() const { return frame_; }
   const LinkCounters& counters() const { return counters_; }
@@ -87,7 +95,8 @@ class FrameReader {
  private:
   FrameStatus finish();
 
-  std::array<std::uint8_t, kMaxEncoded> buffer_{};  //!< decoded in place
+  std::uint8_t* buffer_;
+  std::size_t capacity_;
   std::size_t fill_ = 0;
   bool overflowed_ = false;
   FrameView frame_{};

@@ -251,14 +251,16 @@ static_assert(stepAnswerBytes(kJetCommandBytes, ComponentLimits::kCommandsPerSte
                               std::tuple_size<EventBatch>::value) <= kMaxPayload,
               "the largest step answer fits a frame");
 
-//! Encodes `message` as a frame into `out`; the frame's length, or 0 when it does not fit.
+//! Encodes `message` as a frame into the caller's `out`, its payload written first into the
+//! caller's `scratch` (kMaxPayload bytes hold any message); the frame's length, or 0 when the
+//! payload overruns `scratch_capacity` or the frame `capacity`.
 template <class Message>
 std::size_t encodeMessage(MessageType type, std::uint32_t seq, const Message& message,
-                          std::uint8_t* out, std::size_t capacity) {
-  std::array<std::uint8_t, kMaxPayload> payload{};
-  Writer w(payload.data(), payload.size());
+                          std::uint8_t* scratch, std::size_t scratch_capacity, std::uint8_t* out,
+                          std::size_t capacity) {
+  Writer w(scratch, scratch_capacity);
   put(w, message);
-  return w.ok() ? encodeFrame(type, seq, payload.data(), w.size(), out, capacity) : 0;
+  return w.ok() ? encodeFrame(type, seq, scratch, w.size(), out, capacity) : 0;
 }
 
 //! Decodes a frame's payload into `message`; false when it is short, long or out of range.
