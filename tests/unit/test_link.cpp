@@ -1,6 +1,7 @@
 // The serial link's codec: CRC-32 and COBS against their published vectors and an independent
 // CRC (Boost's), frames and payloads round trip bit for bit, and a flipped bit, a dropped, a
 // repeated or an out-of-order frame is detected and counted, never taken as valid.
+#include <algorithm>
 #include <boost/crc.hpp>
 #include <cmath>
 #include <cstdint>
@@ -261,35 +262,42 @@ TEST(Frames, StreamedFrameIsTheCobsOfTheRawFrame) {
   }
 }
 
-// A buffer one byte below frameBound answers 0 and is not written past its capacity.
+// A buffer one byte short of the frame answers 0 and is not written past its capacity.
 TEST(Frames, EncodingIntoTooSmallABufferAnswersZero) {
   constexpr std::uint8_t kGuard = 0xA5;
   const Bytes payload(300, 0x11);
-  const std::size_t need = frameBound(payload.size());
-  Bytes out(need + 8, kGuard);
-  LONGS_EQUAL(
-      0, encodeFrame(MessageType::Step, 1, payload.data(), payload.size(), out.data(), need - 1));
-  CHECK(Bytes(out.begin() + static_cast<long>(need - 1), out.end()) == Bytes(9, kGuard));
-  CHECK(encodeFrame(MessageType::Step, 1, payload.data(), payload.size(), out.data(), need) > 0);
-  LONGS_EQUAL(0, encodeFrame(MessageType::Nak, 1, nullptr, 0, out.data(), frameBound(0) - 1));
+  const std::size_t n = frameOf(MessageType::Step, 1, payload).size();
+  CHECK(n > 0 && n <= frameBound(payload.size()));
+  Bytes out(n + 8, kGuard);
+  LONGS_EQUAL(0,
+              encodeFrame(MessageType::Step, 1, payload.data(), payload.size(), out.data(), n - 1));
+  CHECK(out == Bytes(out.size(), kGuard));
+  LONGS_EQUAL(0, encodeFrame(MessageType::Nak, 1, nullptr, 0, out.data(),
+                             frameOf(MessageType::Nak, 1, {}).size() - 1));
+  CHECK(out == Bytes(out.size(), kGuard));
 }
 
 TEST(Frames, EncodingAMessageIntoTooSmallABufferAnswersZero) {
   constexpr std::uint8_t kGuard = 0xA5;
   Telemetry t{};
   Bytes scratch(kTelemetryBytes + 4, kGuard);
+  Bytes frame(kMaxEncoded);
+  const std::size_t n = encodeMessage(MessageType::StepAnswer, 1, t, scratch.data(), scratch.size(),
+                                      frame.data(), frame.size());
+  CHECK(n > 0);
+  std::fill(scratch.begin(), scratch.end(), kGuard);
   Bytes out(frameBound(kTelemetryBytes) + 4, kGuard);
-  // The payload scratch one byte short: nothing is framed.
+  // The payload scratch one byte short: nothing written past it, nothing framed.
   LONGS_EQUAL(0, encodeMessage(MessageType::StepAnswer, 1, t, scratch.data(), kTelemetryBytes - 1,
                                out.data(), out.size()));
   CHECK(Bytes(scratch.begin() + kTelemetryBytes - 1, scratch.end()) == Bytes(5, kGuard));
   CHECK(out == Bytes(out.size(), kGuard));
-  // The frame one byte short of its bound: nothing is written to it.
+  // The frame one byte short: nothing is written to it.
   LONGS_EQUAL(0, encodeMessage(MessageType::StepAnswer, 1, t, scratch.data(), scratch.size(),
-                               out.data(), frameBound(kTelemetryBytes) - 1));
+                               out.data(), n - 1));
   CHECK(out == Bytes(out.size(), kGuard));
-  CHECK(encodeMessage(MessageType::StepAnswer, 1, t, scratch.data(), kTelemetryBytes, out.data(),
-                      frameBound(kTelemetryBytes)) > 0);
+  LONGS_EQUAL(n, encodeMessage(MessageType::StepAnswer, 1, t, scratch.data(), kTelemetryBytes,
+                               out.data(), frameBound(kTelemetryBytes)));
 }
 
 // A reader's buffer bounds the frames it takes: a longer one is an Overflow, the next is taken.
