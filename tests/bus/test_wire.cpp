@@ -341,7 +341,7 @@ TEST_GROUP(RunConfigDigest){};
 
 //! The study's default run (manifold, FL on, simplified inertia, scalar gains 5e4 / 1e5, step
 //! reference, 50 Hz, steps 0 … 1000, no script): its digest as computed apart, with Python's
-//! struct.pack('<…') of the canonical encoding of ICD.md ("Run configuration: the digest", 126
+//! struct.pack('<…') of the canonical encoding of ICD.md ("Run configuration: the digest", 127
 //! bytes) and FNV-1a 64 written out there.
 acs::bus::RunConfig studyRun() {
   acs::bus::RunConfig c;
@@ -353,7 +353,7 @@ acs::bus::RunConfig studyRun() {
 }
 
 TEST(RunConfigDigest, IsTheCanonicalEncodingsFnv1a64) {
-  UNSIGNED_LONGLONGS_EQUAL(0xa80449854f559004ULL, acs::bus::digestOf(studyRun()));
+  UNSIGNED_LONGLONGS_EQUAL(0x53819ceb53d12fbaULL, acs::bus::digestOf(studyRun()));
 }
 
 TEST(RunConfigDigest, NamesTheConfigurationNotTheRun) {
