@@ -24,7 +24,7 @@ study_calls() {
 }
 for vehicle in ideal csm; do
   runs=1
-  [ "$vehicle" = csm ] && runs=2  # the two platform alignments
+  [ "$vehicle" = csm ] && runs=4  # the two platform alignments, each with both jet laws
   for target in host cortex-m7; do
     calls=$(study_calls --vehicle "$vehicle" --target "$target")
     [ "$(grep -c -- "--target $target " <<<"$calls")" -eq "$runs" ] &&

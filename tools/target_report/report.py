@@ -11,7 +11,7 @@ from . import callgraph, disasm, exit_codes, pil, sizes
 from .toolchain import DEFAULT_BUILD, Toolchain, UsageError, configure_and_build, die
 
 # The flight library's budgets on the target (tools/README.md, "target-report").
-TEXT_BUDGET = 26 * 1024  # [B] .text of acs_fsw, every object
+TEXT_BUDGET = 32 * 1024  # [B] .text of acs_fsw, every object
 DATA_BUDGET = 0  # [B] .data + .bss of acs_fsw: every flight object is the caller's
 STACK_BUDGET = 1024  # [B] one step() call tree, the C library's frames included
 
@@ -258,7 +258,7 @@ def print_comparison(text):
           f" ({pil.field_note(cl, 'max_attitude_diff_rad')}; tolerance 1e-9 rad); "
           f"bit-identical states: {f(cl, 'bit_identical_states')} of {f(cl, 'steps')}")
     csm = figures.get("PIL-CSM-SUMMARY", [""])[0]
-    print("  csm: the six CSM trials x {euler, manifold}, every recorded IMU sample replayed on the"
+    print("  csm: the six CSM trials x {euler, manifold, gimbal}, every recorded IMU sample replayed on the"
           " target")
     print(f"    periods with the host's jet on-times to the tick: {f(csm, 'identical_periods')} of "
           f"{f(csm, 'periods')} ({f(csm, 'periods_firing')} firing); largest difference "

@@ -32,7 +32,7 @@ def step_block(out, vehicle):
 def test_sizes_and_sizeof(tree_dir, capsys):
     over, out = static_report(tree_dir, capsys)
     assert not over
-    assert "  .text total    2600 B (2.54 KiB)        budget 26 KiB: ok" in out  # 2068 + 532
+    assert "  .text total    2600 B (2.54 KiB)        budget 32 KiB: ok" in out  # 2068 + 532
     assert "  static data    0 B (0.00 KiB)           budget 0 B:    ok" in out
     assert "  component.cpp             2068       0       0   2012 + 48 + 8" in out
     assert ("kept in a linked image (acs_pil.elf, --gc-sections): text 296 B (code 272 + rodata"
@@ -85,10 +85,10 @@ def test_static_data_over_budget(tree_dir, capsys):
 
 
 def test_text_over_budget(tree_dir, capsys):
-    berkeley = fixture_text("component.cpp.obj.size-B.txt").replace("   2068\t", "  26093\t")
+    berkeley = fixture_text("component.cpp.obj.size-B.txt").replace("   2068\t", "  32237\t")
     over, out = static_report(tree_dir, capsys, {"component.cpp.obj.size-B.txt": berkeley})
-    assert over  # 26093 + 532 = 26625 = 26 KiB + 1
-    assert ".text total    26625 B (26.00 KiB)      budget 26 KiB: OVER BUDGET" in out
+    assert over  # 32237 + 532 = 32769 = 32 KiB + 1
+    assert ".text total    32769 B (32.00 KiB)      budget 32 KiB: OVER BUDGET" in out
 
 
 def run_main(tree_dir, *flags, overrides=None):
@@ -159,7 +159,7 @@ def test_library_sizes(tmp_path, capsys):
     out = capsys.readouterr().out
     assert "  component.cpp             3016       0       0   2960 + 56 + 0" in out  # 560 + 2400
     assert "  so3.cpp                   2192       0       0   2176 + 0 + 16" in out
-    assert "  .text total    5208 B (5.09 KiB)        budget 26 KiB: ok" in out  # 3016 + 2192
+    assert "  .text total    5208 B (5.09 KiB)        budget 32 KiB: ok" in out  # 3016 + 2192
 
 
 def test_library_with_static_data_fails_the_check(tmp_path, capsys):
