@@ -9,6 +9,8 @@ add_test(NAME study_sweep_samples
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_sweep_samples.sh $<TARGET_FILE:acs-sweep>)
 add_test(NAME study_sweep_golden
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_sweep_golden.sh $<TARGET_FILE:acs-sweep>)
+add_test(NAME study_sweep_command
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_sweep_command.sh $<TARGET_FILE:acs-sweep>)
 add_test(NAME study_sweep_stream
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_sweep_stream.sh $<TARGET_FILE:acs-sweep>)
 # Real mpirun, oversubscribed; skipped (77) where OpenMPI is not installed.

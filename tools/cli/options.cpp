@@ -81,9 +81,8 @@ std::optional<std::vector<int>> parseTrialList(const std::string& text) {
   return list;
 }
 
-// A flag taking one of a few names, each standing for a value: CLI11 maps the name to the
-// value (its list of mapped values left out of the help), after a check that accepts the names
-// only (not the values' numbers) and says so.
+// A flag taking one of a few names, each standing for a value: CLI11 keeps the name as typed
+// (so a recorded command line reads back) and the callback sets the value from the table.
 template <class T>
 void addChoice(CLI::App& app, const std::string& flag, T& target,
                const std::vector<std::pair<std::string, T>>& table, const std::string& help) {
@@ -93,10 +92,16 @@ void addChoice(CLI::App& app, const std::string& flag, T& target,
     names.push_back(name);
     fallback = value == target ? name : fallback;
   }
-  // CLI11 puts each transform before those already there: the names are checked first.
-  app.add_option(flag, target, help)
-      ->transform(CLI::CheckedTransformer(table).description(""))
-      ->transform(oneOf(names))
+  app.add_option_function<std::string>(
+         flag,
+         [&target, table](const std::string& given) {
+           for (const auto& [name, value] : table) {
+             target = name == given ? value : target;
+           }
+         },
+         help)
+      ->type_name(CLI::detail::type_name<T>())
+      ->check(oneOf(names))
       ->default_str(fallback);
 }
 
