@@ -115,6 +115,20 @@ ForcedJets forcedAt(const JetFailures& failures, double t_s) {
   return forced;
 }
 
+JetCommand firedOf(const JetCommand& command, const ForcedJets& forced) {
+  JetCommand fired = command;
+  for (std::size_t j = 0; j < fired.on_ticks.size(); ++j) {
+    fired.on_ticks[j] = (forced.on & bit(j)) != 0    ? rcs::kTicksPerPeriod
+                        : (forced.off & bit(j)) != 0 ? 0
+                                                     : fired.on_ticks[j];
+  }
+  return fired;
+}
+
+Vec3 RcsActuator::appliedTorque(const JetCommand& command, const ForcedJets& forced) const {
+  return firstBadJet(command) != kNoBadJet ? Vec3::Zero() : averageTorque(firedOf(command, forced));
+}
+
 JetPeriod RcsActuator::apply(const JetCommand& command, RigidBodyPlant& body,
                              const ForcedJets& forced) {
   const int bad_jet = firstBadJet(command);
@@ -126,12 +140,7 @@ JetPeriod RcsActuator::apply(const JetCommand& command, RigidBodyPlant& body,
     refused.bad_jet = bad_jet;
     return refused;
   }
-  JetCommand fired = command;
-  for (std::size_t j = 0; j < fired.on_ticks.size(); ++j) {
-    fired.on_ticks[j] = (forced.on & bit(j)) != 0    ? rcs::kTicksPerPeriod
-                        : (forced.off & bit(j)) != 0 ? 0
-                                                     : fired.on_ticks[j];
-  }
+  const JetCommand fired = firedOf(command, forced);
   JetPeriod period = account(fired);
   fire(fired, body);
   return period;

@@ -1,11 +1,14 @@
 // The CSM's jets on the plant: one pulse against its closed form, the split-at-edges
 // integration against an independent adaptive truth (and the averaged torque it replaces),
-// coasting, propellant, jet starts and the refusal of a bad command.
+// coasting, propellant, jet starts, the refusal of a bad command, and the torque the trial CSV
+// shows with failed jets.
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <initializer_list>
+#include <sstream>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -428,6 +431,75 @@ TEST(RcsActuator, ThePlantFiresAFailedOnJetFromItsTime) {
       truthPeriod(toState7(RigidBodyState{}),
                   {{160, torque}, {160, torque}, {160, torque}, {160, torque}, {160, torque}});
   CHECK_AT_MOST((plant.body().state().omega_BN_B - test::rateOf(truth)).norm(), 1e-14);
+}
+
+// The trial CSV's ux,uy,uz are the torque the jets gave, not the one commanded: over study
+// trial 6 with B3 failed on from 40 s, each row's torque is Σ on-time / h · r_j × F_j of its
+// commanded on-times (the CSV's on_A1 … on_D4) with B3 on the whole period from 40 s, so a row
+// with no jet commanded shows B3's torque; the peak torque counts it too.
+TEST(RcsActuator, TheTrialCsvShowsTheTorqueTheFailedJetsGave) {
+  const int b3 = rcs::jetIndex(kB, 3);
+  constexpr double kFailS = 40.0;
+  constexpr std::size_t kUx = 9, kOnA1 = 27;  // columns of ux and on_A1
+  sim::JetFailures f;
+  f.on = sim::JetFailure{b3, kFailS};
+  for (ErrorKind kind : {ErrorKind::Euler, ErrorKind::Manifold}) {
+    ComponentConfig config;
+    config.controller = csm::controllerConfig(kind);
+    config.reference = csm::referenceConfig();
+    CsmDapComponent dap;
+    CHECK_TRUE(dap.configure(config) == Status::Ok);
+    sim::DirectLink link(dap);
+    sim::CsmPlant plant = sim::trialPlant<sim::CsmPlant>(Euler321{0.0, 0.0, 0.0}, f);
+    std::ostringstream csv;
+    const sim::TrialResult result =
+        sim::runTrial(link, plant, 1, sim::studyTrials()[5], sim::Timing{10.0, 300.0}, &csv);
+    CHECK_TRUE(result.outcome.completed);
+    std::istringstream in(csv.str());
+    std::string line;
+    std::getline(in, line);  // the header
+    int idle_failed_rows = 0;
+    double peak = 0.0;
+    while (std::getline(in, line)) {
+      std::vector<double> row;
+      std::istringstream cells(line);
+      for (std::string cell; std::getline(cells, cell, ',');) {
+        row.push_back(cell.empty() ? 0.0 : std::stod(cell));
+      }
+      const bool failed = row[0] >= kFailS - 1e-9;
+      Vec3 given = Vec3::Zero();
+      bool commanded = false;
+      for (int j = 0; j < rcs::kJets; ++j) {
+        const double on_s = row[kOnA1 + static_cast<std::size_t>(j)];
+        commanded = commanded || on_s > 0.0;
+        given += (failed && j == b3 ? 1.0 : on_s / kH) * jetTorque(j);
+      }
+      CHECK_CLOSE(given, Vec3(row[kUx], row[kUx + 1], row[kUx + 2]), 1e-9);
+      idle_failed_rows += failed && !commanded ? 1 : 0;
+      peak = std::max(peak, given.norm());
+    }
+    CHECK_TRUE(idle_failed_rows > 0);
+    DOUBLES_EQUAL(peak, result.metrics.peak_torque_Nm, 1e-9);
+  }
+}
+
+// The plant's torque of a command is what its next period fires: a failed-off jet gives
+// nothing, a failed-on one all of its torque, a refused command nothing at all.
+TEST(RcsActuator, ThePlantsTorqueIsWhatTheJetsFire) {
+  const int a1 = rcs::jetIndex(kA, 1);
+  const int b3 = rcs::jetIndex(kB, 3);
+  const int c2 = rcs::jetIndex(kC, 2);
+  sim::JetFailures f;
+  f.off = sim::JetFailure{a1, 0.5};
+  f.on = sim::JetFailure{b3, 0.5};
+  sim::CsmPlant plant = sim::trialPlant<sim::CsmPlant>(Euler321{0.0, 0.0, 0.0}, f);
+  const JetCommand couple = command({{a1, 80}, {c2, 80}});
+  plant.sense(1, 4, 4 * kH);
+  CHECK_CLOSE(0.5 * (jetTorque(a1) + jetTorque(c2)), plant.torqueOf(couple), 1e-12);
+  plant.sense(1, 5, 5 * kH);
+  CHECK_CLOSE(0.5 * jetTorque(c2) + jetTorque(b3), plant.torqueOf(couple), 1e-12);
+  CHECK_CLOSE(jetTorque(b3), plant.torqueOf(JetCommand{}), 1e-12);
+  CHECK(plant.torqueOf(command({{c2, 5}})) == Vec3::Zero());
 }
 
 // A study trial to fly on the plant and replay on the truth, and its bounds.

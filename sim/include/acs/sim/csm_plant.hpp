@@ -43,8 +43,11 @@ class CsmPlant {
   std::string divergence() const;
 
   const RigidBodyPlant& body() const { return body_; }
-  //! The period-average torque Σ τ_j (r_j × F_j) / h of a command [N·m].
-  Vec3 torqueOf(const JetCommand& command) const { return rcs_.averageTorque(command); }
+  //! The period-average torque Σ τ_j (r_j × F_j) / h the jets give for a command in the period
+  //! being sensed [N·m]: the failed jets' override, nothing for a refused command.
+  Vec3 torqueOf(const JetCommand& command) const {
+    return rcs_.appliedTorque(command, forcedAt(failures_, t_s_));
+  }
   //! The trial CSV's extra header, and row k's extra columns (counts, validity, on-times in
   //! seconds, propellant used by rows 0 … k−1).
   static const char* csvHeader();

@@ -56,6 +56,9 @@ struct ForcedJets {
 //! The jets the failures force in the period that starts at t_s.
 ForcedJets forcedAt(const JetFailures& failures, double t_s);
 
+//! The on-times that fire for a valid command: the forced jets override it.
+JetCommand firedOf(const JetCommand& command, const ForcedJets& forced);
+
 //! What one period's firing did.
 struct JetPeriod {
   int bad_jet = kNoBadJet;           //!< not kNoBadJet: the command was refused and nothing fired
@@ -82,6 +85,10 @@ class RcsActuator {
 
   //! The period-average torque Σ τ_j (r_j × F_j) / h a valid command gives [N·m].
   Vec3 averageTorque(const JetCommand& command) const;
+
+  //! The period-average torque apply() gives the body [N·m]: zero for a refused command,
+  //! the forced jets' otherwise.
+  Vec3 appliedTorque(const JetCommand& command, const ForcedJets& forced) const;
 
  private:
   //! The report of a valid command; moves the jets firing at the end to this period's.
