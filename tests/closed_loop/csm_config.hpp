@@ -8,7 +8,8 @@
 namespace acs::test {
 
 //! The csm gain set, trapezoid slews at 0.5 °/s, the platform at the given alignment, the jet law.
-inline ComponentConfig csmConfig(ErrorKind kind, const Euler321& platform, JetLaw law = JetLaw::Pd) {
+inline ComponentConfig csmConfig(ErrorKind kind, const Euler321& platform,
+                                 JetLaw law = JetLaw::Pd) {
   ComponentConfig c;
   c.controller = csm::controllerConfig(kind);
   c.reference = csm::referenceConfig();

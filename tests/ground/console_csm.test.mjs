@@ -61,10 +61,17 @@ const litJets = (p) => p.$$eval('#jets .lamp[data-on="true"]', (els) => els.map(
 const fdaiOf = (p) => p.$eval('#fdai', (c) => ({ ...c.dataset }));
 const shownQuat = async (p) => Object.fromEntries(await Promise.all(
   ['w', 'x', 'y', 'z'].map(async (k) => [k, await numberOf(p, `q-${k}`)])));
-// The geodesic angle between two unit quaternions [deg].
+// The geodesic angle between two attitudes [deg], from their quaternions normalized (the page
+// shows six decimals: acos of their dot product would read that rounding as 0.1°): twice the
+// angle of the relative rotation, atan2 of its vector and scalar parts.
 const angleDeg = (a, b) => {
-  const dot = Math.abs(a.w * b.w + a.x * b.x + a.y * b.y + a.z * b.z);
-  return (2 * Math.acos(Math.min(1, dot))) / deg;
+  const na = Math.hypot(a.w, a.x, a.y, a.z);
+  const nb = Math.hypot(b.w, b.x, b.y, b.z);
+  const w = (a.w * b.w + a.x * b.x + a.y * b.y + a.z * b.z) / (na * nb);
+  const v = Math.hypot(a.w * b.x - a.x * b.w - a.y * b.z + a.z * b.y,
+    a.w * b.y + a.x * b.z - a.y * b.w - a.z * b.x,
+    a.w * b.z - a.x * b.y + a.y * b.x - a.z * b.w) / (na * nb);
+  return (2 * Math.atan2(v, Math.abs(w))) / deg;
 };
 
 async function screenshot(p, name) {

@@ -187,15 +187,19 @@ test('under --replay the same from the recording', async () => {
     assert.ok(Math.abs(d.utc - inWindow[i].t) < 1e-3);
   });
   // At the recorded pace, so that the view, however long it takes to load, sees it play.
+  const replayStarted = Date.now();
   replay = await startBridge(['--replay', recording]);
   const page = await openView(replay);
   await plotErrorAngle(page);
   await liveErrorAngles(page, 5);
-  // The clock follows the recording's steps: within its span, well behind the wall clock
-  // (at the recorded pace, by the time between the recording's start and the replay's).
+  // The clock follows the recording's steps: within its span, and behind the wall clock by
+  // about the time between the recording's start and the replay's (the recorded pace), where
+  // a clock on the wall's time would not be behind it at all.
   const end = await page.evaluate(() => openmct.time.getBounds().end) - 5000;
   assert.ok(end >= recorded[0].t && end <= recorded[recorded.length - 1].t, `clock at ${end}`);
-  assert.ok(Date.now() - end > 10000, `clock at ${end}, ${Date.now() - end} ms behind`);
+  const lag = replayStarted - recorded[0].t;
+  assert.ok(lag > 2000, `the recording began only ${lag} ms before the replay`);
+  assert.ok(Date.now() - end > lag / 2, `clock at ${end}, ${Date.now() - end} ms behind; the replay began ${lag} ms after the recording`);
   // History: what the replay has played so far, exactly as recorded.
   const newest = (await bridgeHistory(replay, { topic: 'acs/telemetry', limit: 1 })).newest;
   const played = recorded.filter((m) => m.t <= newest + 1e-3);

@@ -93,10 +93,10 @@ class CsmVehicle {
   bool answering_ = false;                //!< a sample seen, its command not made yet
   JetImpulse fired_{};                    //!< the jets of the command answering observer_step_
   OnTicks fired_ticks_{};                 //!< and their on-times
-  Vec3 last_moment_B_ = Vec3::Zero();     //!< [N·m·s²] M of the period last propagated, stuck jet too
+  Vec3 last_moment_B_ = Vec3::Zero();  //!< [N·m·s²] M of the period last propagated, stuck jet too
   JetFdir fdir_{};
-  JetMask ground_enabled_ = kAllJets;     //!< SET_JET_ENABLE's mask
-  bool isolated_now_ = false;             //!< the FDIR isolated on the sample just accepted
+  JetMask ground_enabled_ = kAllJets;  //!< SET_JET_ENABLE's mask
+  bool isolated_now_ = false;          //!< the FDIR isolated on the sample just accepted
   bool imu_lost_raised_ = false;
 };
 
