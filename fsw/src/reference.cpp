@@ -101,11 +101,11 @@ ReferenceGenerator::Travel ReferenceGenerator::quintic(double elapsed) const {
   const double s = tau2 * tau * (10.0 - 15.0 * tau + 6.0 * tau2);
   const double s_dot = 30.0 * tau2 * (1.0 - 2.0 * tau + tau2) / T;
   const double s_ddot = 60.0 * tau * (1.0 - 3.0 * tau + 2.0 * tau2) / (T * T);
-  Travel travel{};
-  travel.angle = angle_ * s;
-  travel.rate = angle_ * s_dot;
-  travel.accel = angle_ * s_ddot;
-  return travel;
+  Travel along{};
+  along.angle = angle_ * s;
+  along.rate = angle_ * s_dot;
+  along.accel = angle_ * s_ddot;
+  return along;
 }
 
 //! θ = ½αt² while accelerating, ½αt_a² + ω_p(t - t_a) while coasting, Θ - ½α(T - t)² while
