@@ -12,13 +12,13 @@
 #include <utility>
 #include <vector>
 
-#include "acs/csm_gains.hpp"
 #include "acs/csm_vehicle.hpp"
 #include "acs/sim/csm_plant.hpp"
 #include "acs/sim/direct_link.hpp"
 #include "acs/sim/rcs_actuator.hpp"
 #include "acs/sim/trial.hpp"
 #include "acs/so3.hpp"
+#include "csm_config.hpp"
 #include "truth.hpp"
 
 #include "support/check.hpp"  // last: it includes CppUTest
@@ -444,11 +444,8 @@ TEST(RcsActuator, TheTrialCsvShowsTheTorqueTheFailedJetsGave) {
   sim::JetFailures f;
   f.on = sim::JetFailure{b3, kFailS};
   for (ErrorKind kind : {ErrorKind::Euler, ErrorKind::Manifold}) {
-    ComponentConfig config;
-    config.controller = csm::controllerConfig(kind);
-    config.reference = csm::referenceConfig();
     CsmDapComponent dap;
-    CHECK_TRUE(dap.configure(config) == Status::Ok);
+    CHECK_TRUE(dap.configure(test::csmConfig(kind, Euler321{0.0, 0.0, 0.0})) == Status::Ok);
     sim::DirectLink link(dap);
     sim::CsmPlant plant = sim::trialPlant<sim::CsmPlant>(Euler321{0.0, 0.0, 0.0}, f);
     std::ostringstream csv;
@@ -521,11 +518,8 @@ TEST(RcsActuator, ThePlantFollowsTheTruthOverAStudyTrial) {
                              TruthCase{ErrorKind::Euler, 2, 1.4e-11, 2e-13}}) {
     const ErrorKind kind = t.kind;
     const int trial = t.trial;
-    ComponentConfig config;
-    config.controller = csm::controllerConfig(kind);
-    config.reference = csm::referenceConfig();
     CsmDapComponent dap;
-    CHECK_TRUE(dap.configure(config) == Status::Ok);
+    CHECK_TRUE(dap.configure(test::csmConfig(kind, Euler321{0.0, 0.0, 0.0})) == Status::Ok);
     sim::DirectLink link(dap);
     sim::CsmPlant plant = sim::trialPlant<sim::CsmPlant>(Euler321{0.0, 0.0, 0.0});
     std::vector<std::pair<RigidBodyState, JetCommand>> rows;
