@@ -9,8 +9,9 @@
 namespace acs::sim {
 
 CsmPlant::CsmPlant(const Mat3& J_B, const RigidBodyState& initial, const Euler321& platform_321,
-                   const rcs::JetTable& jets, const JetFailures& failures)
-    : body_(J_B, initial), imu_(platform_321), rcs_(jets), failures_(failures) {}
+                   const rcs::JetTable& jets, const JetFailures& failures,
+                   const JetResponses& responses)
+    : body_(J_B, initial), imu_(platform_321), rcs_(jets, responses), failures_(failures) {}
 
 void CsmPlant::actuate(const JetCommand& command, double /*h_s*/) {
   const JetPeriod period = rcs_.apply(command, body_, forcedAt(failures_, t_s_));

@@ -1,6 +1,8 @@
 #include "acs/sim/dispersions.hpp"
 
 #include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "acs/mass_properties.hpp"
@@ -30,12 +32,27 @@ bool physicalInertia(const Mat3& J_B) {
 
 namespace {
 
-// One draw of InertiaScatter's tensor, symmetric to the last bit.
-Mat3 scatteredInertia(const Mat3& J_nominal_B, const InertiaScatter& s, SplitMix64& rng) {
-  double z[10];
-  for (int k = 0; k < 10; k += 2) {
+// N standard normals from `rng`, in Box–Muller pairs.
+template <std::size_t N>
+std::array<double, N> normals(SplitMix64& rng) {
+  static_assert(N % 2 == 0, "normals come in pairs");
+  std::array<double, N> z{};
+  for (std::size_t k = 0; k < N; k += 2) {
     normalPair(rng, z[k], z[k + 1]);
   }
+  return z;
+}
+
+// N standard normals of sample i's stream of a family.
+template <std::size_t N>
+std::array<double, N> normals(std::uint64_t seed, std::uint64_t index, DrawFamily family) {
+  SplitMix64 rng = sampleStream(seed, index, family);
+  return normals<N>(rng);
+}
+
+// One draw of InertiaScatter's tensor, symmetric to the last bit.
+Mat3 scatteredInertia(const Mat3& J_nominal_B, const InertiaScatter& s, SplitMix64& rng) {
+  const std::array<double, 10> z = normals<10>(rng);
   Mat3 J = J_nominal_B;
   for (int i = 0; i < 3; ++i) {
     J(i, i) *= 1.0 + s.moment * z[i];
@@ -91,6 +108,43 @@ JetFailures drawFailures(const FailureDesign& design, std::uint64_t seed, std::u
   return f;
 }
 
+JetDraw drawJets(const JetScatter& s, std::uint64_t seed, std::uint64_t index) {
+  JetDraw d;
+  if (s.com_offset_m > 0.0) {
+    const auto z = normals<4>(seed, index, DrawFamily::ComOffset);
+    d.com_offset_B = s.com_offset_m * Vec3(z[0], z[1], z[2]);
+    for (rcs::Jet& jet : d.jets) {
+      jet.r_B -= d.com_offset_B;
+    }
+  }
+  if (s.thrust > 0.0) {
+    const auto z = normals<rcs::kJets>(seed, index, DrawFamily::JetThrust);
+    for (std::size_t j = 0; j < z.size(); ++j) {
+      d.responses[j].thrust_scale = std::max(0.0, 1.0 + s.thrust * z[j]);  // no negative thrust
+    }
+  }
+  if (s.misalignment_rad > 0.0) {
+    const auto z = normals<3 * rcs::kJets>(seed, index, DrawFamily::JetDirection);
+    for (std::size_t j = 0; j < d.jets.size(); ++j) {
+      const Vec3 phi = s.misalignment_rad * Vec3(z[3 * j], z[3 * j + 1], z[3 * j + 2]);
+      d.jets[j].d_B = (Exp(phi) * d.jets[j].d_B).normalized();
+    }
+  }
+  if (s.valve_delay_max_s > 0.0) {
+    SplitMix64 rng = sampleStream(seed, index, DrawFamily::ValveDelay);
+    for (JetResponse& r : d.responses) {
+      r.delay_s = s.valve_delay_max_s * rng.uniform();
+    }
+  }
+  if (s.min_impulse > 0.0) {
+    const auto z = normals<rcs::kJets>(seed, index, DrawFamily::OnTimeError);
+    for (std::size_t j = 0; j < z.size(); ++j) {
+      d.responses[j].on_error_s = s.min_impulse * kMinImpulseOnTime_s * z[j];
+    }
+  }
+  return d;
+}
+
 std::uint64_t SweepDesign::count() const {
   return grid_divisions > 0 ? gridCount(grid_divisions) : random_count;
 }
@@ -120,6 +174,7 @@ SampleDraw SweepDesign::draw(std::uint64_t index) const {
     s.inertia.J_B = inertiaFull();
     s.inertia.physical = true;
   }
+  s.jets = drawJets(d.jets, seed, index);
   return s;
 }
 

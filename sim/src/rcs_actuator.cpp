@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <initializer_list>
 
 namespace acs::sim {
 
@@ -15,8 +16,8 @@ std::uint16_t bit(std::size_t jet) { return static_cast<std::uint16_t>(1U << jet
 
 //! Equal RK4 sub-steps for `ticks` of constant torque: the fewest of at most 0.02 s, or for a
 //! coast the fewest that each turn the body by at most kMaxCoastStepAngle_rad, if fewer.
-int substepsOf(const Vec3& torque_B, const Vec3& omega_BN_B, std::uint16_t ticks) {
-  const int fine = (ticks + kMaxSubstepTicks - 1) / kMaxSubstepTicks;
+int substepsOf(const Vec3& torque_B, const Vec3& omega_BN_B, double ticks) {
+  const int fine = static_cast<int>(std::ceil(ticks / kMaxSubstepTicks));
   if (!torque_B.isZero(0.0)) {
     return fine;
   }
@@ -26,7 +27,7 @@ int substepsOf(const Vec3& torque_B, const Vec3& omega_BN_B, std::uint16_t ticks
 }
 
 //! RK4 over `ticks` of constant torque in substepsOf equal sub-steps.
-void advancePiece(RigidBodyPlant& body, const Vec3& torque_B, std::uint16_t ticks) {
+void advancePiece(RigidBodyPlant& body, const Vec3& torque_B, double ticks) {
   const int substeps = substepsOf(torque_B, body.state().omega_BN_B, ticks);
   const double h_s = ticks * rcs::kTick_s / substeps;
   for (int i = 0; i < substeps; ++i) {
@@ -44,63 +45,110 @@ int firstBadJet(const JetCommand& command) {
   return kNoBadJet;
 }
 
-RcsActuator::RcsActuator(const rcs::JetTable& jets) : jets_(jets) {
+double JetSpan::onTicks() const {
+  if (end <= start) {
+    return carried;
+  }
+  return start <= carried ? std::max(carried, end) : carried + (end - start);
+}
+
+RcsActuator::RcsActuator(const rcs::JetTable& jets, const JetResponses& responses)
+    : jets_(jets), responses_(responses) {
   for (std::size_t j = 0; j < jets_.size(); ++j) {
-    torque_B_[j] = jets_[j].torque_B();
+    const JetResponse& r = responses_[j];
+    // The nominal scale 1 gives rcs::Jet::torque_B() to the bit.
+    torque_B_[j] = jets_[j].r_B.cross((rcs::kThrust_N * r.thrust_scale) * jets_[j].d_B);
+    delay_ticks_[j] = r.delay_s / rcs::kTick_s;
+    on_error_ticks_[j] = r.on_error_s / rcs::kTick_s;
   }
 }
 
-Vec3 RcsActuator::pieceTorque(const JetCommand& command, std::uint16_t from,
-                              std::uint16_t& to) const {
+JetSchedule RcsActuator::schedule(const JetCommand& command) const {
+  constexpr double kPeriodTicks = rcs::kTicksPerPeriod;
+  JetSchedule s;
+  for (std::size_t j = 0; j < torque_B_.size(); ++j) {
+    const std::uint16_t ticks = command.on_ticks[j];
+    const double delay = delay_ticks_[j];
+    const double error = on_error_ticks_[j];
+    double carried = owed_ticks_[j];
+    if ((firing_at_end_ & bit(j)) != 0 && ticks == 0) {
+      carried = std::max(0.0, carried + error);  // the open pulse ended at this period's start
+    }
+    double pulse_end = 0.0;
+    if (ticks != 0) {
+      // A pulse held to the period's end has no off edge yet: its error waits for that edge.
+      pulse_end = ticks == rcs::kTicksPerPeriod ? delay + kPeriodTicks
+                                                : delay + std::max(0.0, ticks + error);
+      s.spans[j].start = std::min(delay, kPeriodTicks);
+      s.spans[j].end = std::min(pulse_end, kPeriodTicks);
+    }
+    s.spans[j].carried = std::min(carried, kPeriodTicks);
+    s.owed[j] = std::max(0.0, std::max(carried, pulse_end) - kPeriodTicks);
+  }
+  return s;
+}
+
+Vec3 RcsActuator::pieceTorque(const JetSchedule& schedule, double from, double& to) const {
   Vec3 torque_B = Vec3::Zero();
   to = rcs::kTicksPerPeriod;
   for (std::size_t j = 0; j < torque_B_.size(); ++j) {
-    if (command.on_ticks[j] > from) {
+    const JetSpan& span = schedule.spans[j];
+    if (span.onAt(from)) {
       torque_B += torque_B_[j];
-      to = std::min(to, command.on_ticks[j]);
+    }
+    for (const double edge : {span.carried, span.start, span.end}) {
+      if (edge > from) {
+        to = std::min(to, edge);
+      }
     }
   }
   return torque_B;
 }
 
 Vec3 RcsActuator::averageTorque(const JetCommand& command) const {
+  return averageOf(schedule(command));
+}
+
+Vec3 RcsActuator::averageOf(const JetSchedule& s) const {
   Vec3 torque_B = Vec3::Zero();
   for (std::size_t j = 0; j < torque_B_.size(); ++j) {
-    if (command.on_ticks[j] != 0) {  // adding a zero term changes no bit: skip its cost
-      torque_B += (static_cast<double>(command.on_ticks[j]) / rcs::kTicksPerPeriod) * torque_B_[j];
+    const double ticks = s.spans[j].onTicks();
+    if (ticks != 0.0) {  // adding a zero term changes no bit: skip its cost
+      torque_B += (ticks / rcs::kTicksPerPeriod) * torque_B_[j];
     }
   }
   return torque_B;
 }
 
-JetPeriod RcsActuator::account(const JetCommand& command) {
+JetPeriod RcsActuator::account(const JetCommand& command, const JetSchedule& schedule) {
   JetPeriod period;
   std::uint16_t firing_at_end = 0;
-  std::uint32_t on_ticks_sum = 0;
+  double thrust_ticks = 0.0;  // Σ on-time × thrust scale: whole ticks, exact, when nominal
   for (std::size_t j = 0; j < torque_B_.size(); ++j) {
     const std::uint16_t ticks = command.on_ticks[j];
+    thrust_ticks += schedule.spans[j].onTicks() * responses_[j].thrust_scale;
     if (ticks == 0) {
       continue;
     }
     period.on_mask |= bit(j);
     period.starts += (firing_at_end_ & bit(j)) == 0 ? 1 : 0;
     firing_at_end |= ticks == rcs::kTicksPerPeriod ? bit(j) : 0;
-    on_ticks_sum += ticks;
   }
-  period.torque_avg_B = averageTorque(command);
-  period.propellant_kg = on_ticks_sum * rcs::kTick_s * rcs::kMassFlow_kg_s;
+  period.torque_avg_B = averageOf(schedule);
+  period.propellant_kg = thrust_ticks * rcs::kTick_s * rcs::kMassFlow_kg_s;
   firing_at_end_ = firing_at_end;
+  owed_ticks_ = schedule.owed;
   return period;
 }
 
-void RcsActuator::fire(const JetCommand& command, RigidBodyPlant& body) const {
-  // Each piece ends where the next jet goes off, so there are at most kJets + 1 pieces and
-  // `from` grows strictly on each one.
-  std::uint16_t from = 0;
-  for (int piece = 0; piece <= rcs::kJets && from < rcs::kTicksPerPeriod; ++piece) {
-    std::uint16_t to = rcs::kTicksPerPeriod;
-    const Vec3 torque_B = pieceTorque(command, from, to);
-    advancePiece(body, torque_B, static_cast<std::uint16_t>(to - from));
+void RcsActuator::fire(const JetSchedule& schedule, RigidBodyPlant& body) const {
+  // Each piece ends at the next edge, and each jet has three (carried end, start, end), so
+  // there are at most 3 kJets + 1 pieces and `from` grows strictly on each one.
+  double from = 0.0;
+  for (int piece = 0; piece <= 3 * rcs::kJets && from < rcs::kTicksPerPeriod; ++piece) {
+    double to = rcs::kTicksPerPeriod;
+    const Vec3 torque_B = pieceTorque(schedule, from, to);
+    advancePiece(body, torque_B, to - from);
     from = to;
   }
 }
@@ -135,15 +183,15 @@ JetPeriod RcsActuator::apply(const JetCommand& command, RigidBodyPlant& body,
   if (bad_jet != kNoBadJet) {
     // A partial firing would not be the couples the DAP meant: fire nothing, let time run.
     advancePiece(body, Vec3::Zero(), rcs::kTicksPerPeriod);
-    firing_at_end_ = 0;
+    reset();
     JetPeriod refused;
     refused.bad_jet = bad_jet;
     return refused;
   }
   const JetCommand fired = firedOf(command, forced);
-  JetPeriod period = account(fired);
-  fire(fired, body);
-  return period;
+  const JetSchedule s = schedule(fired);
+  fire(s, body);
+  return account(fired, s);
 }
 
 }  // namespace acs::sim

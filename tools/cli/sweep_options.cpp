@@ -174,6 +174,11 @@ sim::Dispersions DispersionFlags::dispersions() const {
                             initial_euler_deg[2] * kRadPerDeg});
   d.rate = rate == "ball" ? sim::RateDraw::Ball : sim::RateDraw::Shell;
   d.rate_rad_s = rate_deg_s * kRadPerDeg;
+  d.jets.com_offset_m = com_offset_m;
+  d.jets.thrust = jet_thrust_scatter;
+  d.jets.misalignment_rad = jet_misalignment_deg * kRadPerDeg;
+  d.jets.valve_delay_max_s = valve_delay_ms * 1e-3;
+  d.jets.min_impulse = min_impulse_scatter;
   return d;
 }
 
@@ -212,7 +217,24 @@ std::vector<CLI::Option*> addDispersionFlags(CLI::App& app, DispersionFlags& f) 
           ->check(tools::numberIn(0.0, 500.0, true)),
       app.add_option("--initial-rate-distribution", f.rate,
                      "shell: |w| exactly the magnitude; ball: uniform in the ball |w| <= it")
-          ->check(oneOf({"shell", "ball"}))};
+          ->check(oneOf({"shell", "ball"})),
+      app.add_option("--com-offset-m", f.com_offset_m,
+                     "csm: 1-sigma of each component of the centre of mass offset (the jets' "
+                     "moment arms r - c) [m]")
+          ->check(tools::numberIn(0.0, 0.5, true)),
+      app.add_option("--jet-thrust-scatter", f.jet_thrust_scatter,
+                     "csm: relative 1-sigma of each jet's thrust (its propellant follows)")
+          ->check(tools::numberIn(0.0, 0.2, true)),
+      app.add_option("--jet-misalignment-deg", f.jet_misalignment_deg,
+                     "csm: 1-sigma of each component of each jet's direction misalignment [deg]")
+          ->check(tools::numberIn(0.0, 10.0, true)),
+      app.add_option("--valve-delay-ms", f.valve_delay_ms,
+                     "csm: each jet's valve delay uniform in [0, this] [ms]")
+          ->check(tools::numberIn(0.0, 50.0, true)),
+      app.add_option("--min-impulse-scatter", f.min_impulse_scatter,
+                     "csm: relative 1-sigma of the 14 ms minimum impulse: each jet's on-time "
+                     "error, added to its every pulse")
+          ->check(tools::numberIn(0.0, 1.0, true))};
   for (CLI::Option* o : options) {
     o->group(kDispersionGroup)->capture_default_str();
   }
@@ -360,6 +382,19 @@ std::string csmAttitudeRefusal(const DispersionFlags& d, const std::string& pref
   return {};
 }
 
+// The ideal vehicle has no jets: none of their dispersions, from flags or the file (`words`
+// holds both); "" when none was set.
+std::string jetRefusal(const std::vector<std::string>& words, const std::string& prefix) {
+  for (const char* key : kJetDispersionKeys) {
+    if (std::find(words.begin(), words.end(), std::string("--") + key) != words.end()) {
+      return prefix + key +
+             " needs --vehicle csm: the ideal vehicle has no jets (its dispersions are " + prefix +
+             "inertia-*, " + prefix + "initial-*)";
+    }
+  }
+  return {};
+}
+
 // The component configuration a vehicle's component accepts.
 bool accepted(const ComponentConfig& c, bool csm) {
   return csm ? CsmDapComponent().configure(c) == Status::Ok
@@ -403,7 +438,8 @@ std::string checkSweep(const CLI::App& app, SweepFlags& f, SweepRequest& request
     return e;
   }
   const std::string prefix = f.dispersion_file.empty() ? "--" : "--dispersions: ";
-  if (std::string e = csm ? csmAttitudeRefusal(f.dispersion, prefix) : ""; !e.empty()) {
+  if (std::string e = csm ? csmAttitudeRefusal(f.dispersion, prefix) : jetRefusal(words, prefix);
+      !e.empty()) {
     return e;
   }
   for (const std::string& w : words) {

@@ -24,6 +24,11 @@ struct DispersionFlags {
   std::vector<double> initial_euler_deg{0.0, 0.0, 0.0};
   double rate_deg_s = 0.0;
   std::string rate = "shell";
+  double com_offset_m = 0.0;
+  double jet_thrust_scatter = 0.0;
+  double jet_misalignment_deg = 0.0;
+  double valve_delay_ms = 0.0;
+  double min_impulse_scatter = 0.0;
 
   sim::Dispersions dispersions() const;
   //! What is inconsistent between the settings, or empty; `prefix` goes before each name
@@ -32,8 +37,13 @@ struct DispersionFlags {
 };
 
 //! --inertia-moment-scatter, --inertia-product-scatter, --inertia-axis-deg,
-//! --initial-attitude, --initial-euler-deg, --initial-rate-deg-s, --initial-rate-distribution;
-//! returns them, in the order added.
+//! --initial-attitude, --initial-euler-deg, --initial-rate-deg-s, --initial-rate-distribution,
+//! and the csm's kJetDispersionKeys; returns them, in the order added.
+//! The dispersion keys of the csm vehicle's jets and centre of mass (the ideal one has none).
+constexpr const char* kJetDispersionKeys[] = {"com-offset-m", "jet-thrust-scatter",
+                                              "jet-misalignment-deg", "valve-delay-ms",
+                                              "min-impulse-scatter"};
+
 std::vector<CLI::Option*> addDispersionFlags(CLI::App& app, DispersionFlags& flags);
 
 //! Reads a dispersion file (TOML or INI, key = value at the top level, the keys being the

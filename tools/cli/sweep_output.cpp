@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <cmath>
+#include <initializer_list>
 #include <string>
 
 #include "acs/rcs.hpp"
@@ -64,7 +65,8 @@ SweepCsv::SweepCsv(std::ostream& out, const SweepPlan& plan)
       csm_(plan.csm),
       drawn_(plan.design.dispersions.beyondTargets()),
       failures_(plan.failures.any()),
-      platform_auto_(plan.platform_auto) {
+      platform_auto_(plan.platform_auto),
+      jets_(plan.design.dispersions.jets.any()) {
   out_ << "sample,error,qdw,qdx,qdy,qdz,target_roll_deg,target_pitch_deg,target_yaw_deg,"
        << sim::metricsHeader() << ",converged";
   if (csm_) {
@@ -78,6 +80,15 @@ SweepCsv::SweepCsv(std::ostream& out, const SweepPlan& plan)
   }
   if (platform_auto_) {
     out_ << ",platform_roll_deg,platform_pitch_deg,platform_yaw_deg,planned_max_mga_deg";
+  }
+  if (jets_) {
+    out_ << ",com_x_m,com_y_m,com_z_m";
+    for (const char* quantity :
+         {"thrust_scale_", "misalignment_deg_", "valve_delay_ms_", "on_error_ms_"}) {
+      for (int j = 0; j < rcs::kJets; ++j) {
+        out_ << ',' << quantity << jetName(j);
+      }
+    }
   }
   out_ << '\n';
 }
@@ -111,6 +122,13 @@ void SweepCsv::rows(const SampleRecord& r) {
         out_ << ',' << sim::exact(angle * kDegPerRad);
       }
       out_ << ',' << sim::exact(r.planned_mga_deg);
+    }
+    if (jets_) {
+      writeAll(out_, r.com_offset_m);
+      writeAll(out_, r.thrust_scale);
+      writeAll(out_, r.misalignment_deg);
+      writeAll(out_, r.valve_delay_ms);
+      writeAll(out_, r.on_error_ms);
     }
     out_ << '\n';
   }

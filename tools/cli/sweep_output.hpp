@@ -23,7 +23,9 @@ bool converged(const sim::Metrics& m);
 //! max_mga_deg, imu_lost_s); when the plan draws more than targets, with the sample's drawn
 //! plant: q0w…q0z, w0x…w0z [rad/s], Jxx, Jyy, Jzz, Jxy, Jxz, Jyz [kg·m²] and inertia_redraws;
 //! when the plan fails jets, with fail_off_jet, fail_off_s, fail_on_jet, fail_on_s (a jet's
-//! name A1 … D4 and the time [s] from which it failed; both empty for none).
+//! name A1 … D4 and the time [s] from which it failed; both empty for none); when the plan
+//! disperses the jets, with com_x_m, com_y_m, com_z_m, then per jet A1 … D4 thrust_scale_*,
+//! misalignment_deg_*, valve_delay_ms_* and on_error_ms_*.
 class SweepCsv {
  public:
   SweepCsv(std::ostream& out, const SweepPlan& plan);
@@ -36,6 +38,7 @@ class SweepCsv {
   bool drawn_;
   bool failures_;
   bool platform_auto_;
+  bool jets_;
 };
 
 //! The convergence fraction per error kind over all samples, per initial-angle bin and near

@@ -59,7 +59,8 @@ struct CsmLoop final : ComponentLoop<CsmDapComponent> {
       config_.csm.q_NP = q_NP;
       component.configure(config_);
     }
-    sim::CsmPlant plant(draw.inertia.J_B, draw.initial, platform_321, rcs::nominalJets(), failures);
+    sim::CsmPlant plant(draw.inertia.J_B, draw.initial, platform_321, draw.jets.jets, failures,
+                        draw.jets.responses);
     detected_s = -1.0;
     disabled = 0;
     return sim::runTrial(link, plant, run, spec, timing, csv, [&](const StateIn&) {
@@ -125,6 +126,19 @@ void store(const sim::SampleDraw& draw, SampleRecord& r) {
   const double entries[6] = {J(0, 0), J(1, 1), J(2, 2), J(0, 1), J(0, 2), J(1, 2)};
   std::copy(std::begin(entries), std::end(entries), r.J_B);
   r.inertia_redraws = draw.inertia.redraws;
+  const sim::JetDraw& jets = draw.jets;
+  for (int i = 0; i < 3; ++i) {
+    r.com_offset_m[i] = jets.com_offset_B(i);
+  }
+  const rcs::JetTable nominal = rcs::nominalJets();
+  for (std::size_t j = 0; j < jets.jets.size(); ++j) {
+    const Vec3& d = jets.jets[j].d_B;
+    const Vec3& d0 = nominal[j].d_B;
+    r.thrust_scale[j] = jets.responses[j].thrust_scale;
+    r.misalignment_deg[j] = std::atan2(d0.cross(d).norm(), d0.dot(d)) * kDegPerRad;
+    r.valve_delay_ms[j] = jets.responses[j].delay_s * 1e3;
+    r.on_error_ms[j] = jets.responses[j].on_error_s * 1e3;
+  }
 }
 
 void store(const sim::JetFailures& f, SampleRecord& r) {

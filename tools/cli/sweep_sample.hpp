@@ -71,6 +71,11 @@ struct SampleRecord {
   std::uint16_t disabled[kMaxKinds] = {};       //!< csm: the jets it took out (bit per jet)
   double platform_321[3] = {};                  //!< [rad] csm: the alignment flown (3-2-1)
   double planned_mga_deg = 0.0;  //!< [deg] --platform auto: the planner's max |MGA| on the path
+  double com_offset_m[3] = {};   //!< [m] csm: the centre of mass offset c_B
+  double thrust_scale[rcs::kJets] = {};      //!< csm: each jet's F / 444.8 N
+  double misalignment_deg[rcs::kJets] = {};  //!< [deg] csm: each jet's d_j off its nominal
+  double valve_delay_ms[rcs::kJets] = {};    //!< [ms] csm: each jet's valve delay
+  double on_error_ms[rcs::kJets] = {};       //!< [ms] csm: each jet's on-time error
 };
 static_assert(std::is_trivially_copyable_v<SampleRecord>, "records are sent as bytes");
 

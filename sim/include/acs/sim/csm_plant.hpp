@@ -27,7 +27,8 @@ class CsmPlant {
   using Command = JetCommand;
 
   CsmPlant(const Mat3& J_B, const RigidBodyState& initial, const Euler321& platform_321,
-           const rcs::JetTable& jets = rcs::nominalJets(), const JetFailures& failures = {});
+           const rcs::JetTable& jets = rcs::nominalJets(), const JetFailures& failures = {},
+           const JetResponses& responses = {});
 
   //! The IMU now; the period that follows starts at t_s (for the failed jets).
   ImuSample sense(std::uint32_t run, std::uint64_t step, double t_s) {

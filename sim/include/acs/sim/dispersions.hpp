@@ -33,9 +33,28 @@ enum class RateDraw {
   Ball,   //!< uniform in the ball of the given radius: magnitude r·∛u, direction uniform
 };
 
+//! [s] The on-time of the CSM's minimum impulse, the scale of a jet's on-time error.
+constexpr double kMinImpulseOnTime_s = 0.014;
+
+//! Gaussian (uniform for the delay) scatter of the csm vehicle's centre of mass and jets, each
+//! drawn per jet unless said otherwise; every z is an independent standard normal.
+struct JetScatter {
+  double com_offset_m = 0.0;       //!< [m] 1σ of each component of the centre of mass offset c_B
+  double thrust = 0.0;             //!< relative 1σ: F_j = 444.8 N · max(0, 1 + thrust·z_j)
+  double misalignment_rad = 0.0;   //!< [rad] d_j ← Exp(misalignment·z⃗_j) d_j, renormalised
+  double valve_delay_max_s = 0.0;  //!< [s] δ_j uniform in [0, this]
+  double min_impulse = 0.0;  //!< relative 1σ of the minimum impulse: e_j = this · 14 ms · z_j
+
+  bool any() const {
+    return com_offset_m > 0.0 || thrust > 0.0 || misalignment_rad > 0.0 ||
+           valve_delay_max_s > 0.0 || min_impulse > 0.0;
+  }
+};
+
 //! The plant's truth for a sweep's samples; the controller's design inertia never changes.
 struct Dispersions {
   InertiaScatter inertia;
+  JetScatter jets;  //!< csm only
   AttitudeDraw attitude = AttitudeDraw::Fixed;
   Quat q_NB_0 = Quat::Identity();  //!< the initial attitude when Fixed
   RateDraw rate = RateDraw::Shell;
@@ -53,7 +72,12 @@ enum class DrawFamily : std::uint64_t {
   InitialAttitude = 2,
   RateMagnitude = 3,
   FailOff = 4,
-  FailOn = 5
+  FailOn = 5,
+  ComOffset = 6,
+  JetThrust = 7,
+  JetDirection = 8,
+  ValveDelay = 9,
+  OnTimeError = 10
 };
 
 //! Family f's stream for sample i: SplitMix64 seeded with mix64(mix64(mix64(seed) + i) + f).
@@ -79,11 +103,24 @@ struct InertiaDraw {
 //! products xy, xz, yz, then the misalignment vector.
 InertiaDraw drawInertia(const Mat3& J_nominal_B, const InertiaScatter& scatter, SplitMix64& rng);
 
+//! A sample's jets as the plant flies them; the FSW keeps the nominal table.
+struct JetDraw {
+  Vec3 com_offset_B = Vec3::Zero();         //!< [m] c_B
+  rcs::JetTable jets = rcs::nominalJets();  //!< r_j − c_B and the misaligned d_j
+  JetResponses responses{};                 //!< thrust scale, valve delay, on-time error
+};
+
+//! Sample i's jets: each quantity of JetScatter from its own stream (ComOffset … OnTimeError),
+//! drawn only when its scatter is not 0 (so a quantity left at 0 is the nominal's, to the bit),
+//! the normals in pairs by Box–Muller and taken in jet order (A1 … D4), x, y, z within a jet.
+JetDraw drawJets(const JetScatter& scatter, std::uint64_t seed, std::uint64_t index);
+
 //! Everything sample i draws: its target and the plant's truth.
 struct SampleDraw {
   Quat q_ND = Quat::Identity();
   RigidBodyState initial;
   InertiaDraw inertia;
+  JetDraw jets;
 };
 
 //! The csm plant's failed jets over a sweep: the same in every sample, or drawn per sample.

@@ -1,7 +1,8 @@
 // The Service Module's jets on the rigid body (sim/README.md, "The CSM vehicle: RCS jets"):
-// one DAP period's JetCommand fires each jet from the start of the period for its on-time,
-// with rectangular thrust, and the body is integrated exactly over the piecewise-constant
-// torque. Attitude only: the net force of the firings is not applied.
+// one DAP period's JetCommand fires each jet for its on-time, with rectangular thrust, late by
+// the jet's valve delay and its pulse's end moved by its on-time error, and the body is
+// integrated exactly over the piecewise-constant torque. Attitude only: the net force of the
+// firings is not applied.
 // Uses only Eigen and fsw's headers, so it builds for the target too.
 #pragma once
 
@@ -68,41 +69,84 @@ struct JetPeriod {
   std::uint16_t on_mask = 0;         //!< bit j set: jet j fired in this period
 };
 
+//! One jet's truth beyond its geometry (sim/README.md, "The CSM vehicle: RCS jets"); the
+//! defaults are the nominal jet.
+struct JetResponse {
+  double thrust_scale = 1.0;  //!< F = 444.8 N × this; the mass flow scales with it (same Isp)
+  double delay_s = 0.0;       //!< [s] >= 0: the thrust follows the command this late
+  double on_error_s = 0.0;    //!< [s] added to every pulse's length (clamped at 0)
+};
+
+using JetResponses = std::array<JetResponse, rcs::kJets>;
+
+//! Where one jet thrusts in one period, in ticks from its start (real-valued: a delay need not
+//! be whole ticks): [0, carried) for a pulse of an earlier period, then [start, end).
+struct JetSpan {
+  double carried = 0.0;
+  double start = 0.0;
+  double end = 0.0;
+  bool onAt(double tick) const { return tick < carried || (start <= tick && tick < end); }
+  double onTicks() const;  //!< the length of the union of the two
+};
+
+//! A period's spans, and the thrust each jet still owes the next period.
+struct JetSchedule {
+  std::array<JetSpan, rcs::kJets> spans;
+  std::array<double, rcs::kJets> owed{};  //!< [ticks]
+};
+
 class RcsActuator {
  public:
-  //! jets: the truth geometry (nominal by default; a Monte Carlo passes a dispersed one).
-  explicit RcsActuator(const rcs::JetTable& jets = rcs::nominalJets());
+  //! jets: the truth geometry (nominal by default; a Monte Carlo passes a dispersed one);
+  //! responses: each jet's thrust scale, valve delay and on-time error (nominal by default).
+  explicit RcsActuator(const rcs::JetTable& jets = rcs::nominalJets(),
+                       const JetResponses& responses = {});
 
   //! Fires one period's command and advances the body by one DAP period (160 ticks). A
   //! command with a bad on-time is refused whole: no jet fires and the body coasts (the
   //! forced jets too). Otherwise the forced jets override the command.
   JetPeriod apply(const JetCommand& command, RigidBodyPlant& body, const ForcedJets& forced = {});
 
-  //! A new run: no jet is firing.
-  void reset() { firing_at_end_ = 0; }
+  //! A new run: no jet is firing or owes thrust.
+  void reset() {
+    firing_at_end_ = 0;
+    owed_ticks_ = {};
+  }
 
   const rcs::JetTable& jets() const { return jets_; }
 
-  //! The period-average torque Σ τ_j (r_j × F_j) / h a valid command gives [N·m].
+  //! The period-average torque Σ τ_j (r_j × F_j) / h a valid command gives in this period,
+  //! τ_j the time jet j thrusts in it [N·m].
   Vec3 averageTorque(const JetCommand& command) const;
 
   //! The period-average torque apply() gives the body [N·m]: zero for a refused command,
   //! the forced jets' otherwise.
   Vec3 appliedTorque(const JetCommand& command, const ForcedJets& forced) const;
 
+  //! Where each jet thrusts in this period for a valid command (the pulses still owed from
+  //! the last period, then the command's, each late by its jet's delay).
+  JetSchedule schedule(const JetCommand& command) const;
+
  private:
   //! The report of a valid command; moves the jets firing at the end to this period's.
-  JetPeriod account(const JetCommand& command);
+  JetPeriod account(const JetCommand& command, const JetSchedule& schedule);
 
-  //! Advances the body over the period split at every off edge of a valid command.
-  void fire(const JetCommand& command, RigidBodyPlant& body) const;
+  //! Σ τ_j (r_j × F_j) / h of a schedule [N·m].
+  Vec3 averageOf(const JetSchedule& schedule) const;
 
-  //! Σ r_j × F_j of the jets still on at tick `from`; `to` becomes the next off edge.
-  Vec3 pieceTorque(const JetCommand& command, std::uint16_t from, std::uint16_t& to) const;
+  //! Advances the body over the period split at every on and off edge of the schedule.
+  void fire(const JetSchedule& schedule, RigidBodyPlant& body) const;
+
+  //! Σ r_j × F_j of the jets on at tick `from`; `to` becomes the next edge after it.
+  Vec3 pieceTorque(const JetSchedule& schedule, double from, double& to) const;
 
   rcs::JetTable jets_;
+  JetResponses responses_;
   std::array<Vec3, rcs::kJets> torque_B_;  //!< [N·m] r_j × F_j of each jet, when on
-  std::uint16_t firing_at_end_ = 0;        //!< mask of the jets on at the end of the last period
+  std::array<double, rcs::kJets> delay_ticks_{};
+  std::array<double, rcs::kJets> on_error_ticks_{};
+  std::uint16_t firing_at_end_ = 0;  //!< mask of the jets commanded on at the last period's end
+  std::array<double, rcs::kJets> owed_ticks_{};  //!< thrust the last period's pulses still owe
 };
 
 }  // namespace acs::sim
