@@ -388,8 +388,8 @@ std::string jetRefusal(const std::vector<std::string>& words, const std::string&
   for (const char* key : kJetDispersionKeys) {
     if (std::find(words.begin(), words.end(), std::string("--") + key) != words.end()) {
       return prefix + key +
-             " needs --vehicle csm: the ideal vehicle has no jets (its dispersions are " + prefix +
-             "inertia-*, " + prefix + "initial-*)";
+             " needs --vehicle csm: the ideal vehicle has no jets (it takes the inertia-* and "
+             "initial-* dispersions)";
     }
   }
   return {};
