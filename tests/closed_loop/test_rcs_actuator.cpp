@@ -556,3 +556,213 @@ TEST(RcsActuator, ThePlantFollowsTheTruthOverAStudyTrial) {
                 trial + 1, kind == ErrorKind::Euler ? "euler" : "manifold", e_q, e_w);
   }
 }
+
+// The vehicle's dispersions on the jets (sim/README.md, "The CSM vehicle: RCS jets"): valve
+// delay, on-time error, thrust scale and centre of mass offset, against closed forms of a roll
+// jet from rest and an adaptive truth built from the firings' absolute times.
+namespace {
+
+constexpr double kRollTorque = 444.8 * 2.05 * 0.98480775301220802;  // F R cos10° [N·m]
+const int kRollJet = rcs::jetIndex(kA, 3);
+
+// A roll jet from rest on a diagonal inertia: the x rotation angle and rate at time t of one
+// firing over [on, off] (t ≥ off), from ω = T (off − on) / J and the angle's quadratic.
+struct Roll {
+  double angle = 0.0;
+  double rate = 0.0;
+};
+Roll rollAfter(double on_s, double off_s, double t_s, double Jxx) {
+  const double tau = off_s - on_s;
+  const double rate = kRollTorque * tau / Jxx;
+  return Roll{kRollTorque * tau * tau / (2.0 * Jxx) + rate * (t_s - off_s), rate};
+}
+
+void checkRoll(const RigidBodyPlant& body, const Roll& want) {
+  const Vec3 w = body.state().omega_BN_B;
+  const Quat& q = body.state().q_NB;
+  DOUBLES_EQUAL(want.rate, w.x(), 1e-12 * want.rate);
+  CHECK_AT_MOST(w.tail<2>().norm(), 1e-15);
+  DOUBLES_EQUAL(want.angle, 2.0 * std::atan2(q.x(), q.w()), 1e-12 * want.angle);
+}
+
+sim::JetResponses responseOf(int jet, const sim::JetResponse& r) {
+  sim::JetResponses responses{};
+  responses[static_cast<std::size_t>(jet)] = r;
+  return responses;
+}
+
+}  // namespace
+
+TEST_GROUP(RcsDispersions){};
+
+TEST(RcsDispersions, ADelayedRollJetActsLateWithTheSameImpulse) {
+  // Delays of non-whole ticks; 159 ticks with 4 ms spill 6.4 ticks into the next period.
+  const double Jxx = inertiaSimplified()(0, 0);
+  for (const double delay_s : {0.0009, 0.004}) {
+    for (const std::uint16_t ticks : {23, 100, 150, 159}) {
+      RigidBodyPlant body(inertiaSimplified());
+      RcsActuator rcs(rcs::nominalJets(), responseOf(kRollJet, {1.0, delay_s, 0.0}));
+      const double tau = ticks * kTick;
+      const JetPeriod p1 = rcs.apply(command({{kRollJet, ticks}}), body);
+      if (delay_s + tau <= kH) {
+        checkRoll(body, rollAfter(delay_s, delay_s + tau, kH, Jxx));
+      } else {
+        DOUBLES_EQUAL(kRollTorque * (kH - delay_s) / Jxx, body.state().omega_BN_B.x(), 1e-12);
+      }
+      const JetPeriod p2 = rcs.apply(JetCommand{}, body);
+      checkRoll(body, rollAfter(delay_s, delay_s + tau, 2.0 * kH, Jxx));
+      // The impulse and the propellant are the pulse's, split between the two periods.
+      DOUBLES_EQUAL(kRollTorque * tau, (p1.torque_avg_B.x() + p2.torque_avg_B.x()) * kH,
+                    1e-12 * kRollTorque * tau);
+      DOUBLES_EQUAL(tau * rcs::kMassFlow_kg_s, p1.propellant_kg + p2.propellant_kg, 1e-15);
+      LONGS_EQUAL(1, p1.starts);
+      LONGS_EQUAL(0, p2.starts);
+    }
+  }
+}
+
+TEST(RcsDispersions, AJetHeldOnAcrossPeriodsIsOneContinuousFiring) {
+  // 160, 160, then 50 ticks late by δ, the pulse's end moved by e once: thrust on over
+  // [δ, 2h + 50 ticks + δ + e], one start; then 160, 160, 0: [δ, 2h + δ + e].
+  const double Jxx = inertiaSimplified()(0, 0);
+  const double delay_s = 0.0025, error_s = 0.001;
+  for (const std::uint16_t last : {50, 0}) {
+    RigidBodyPlant body(inertiaSimplified());
+    RcsActuator rcs(rcs::nominalJets(), responseOf(kRollJet, {1.0, delay_s, error_s}));
+    int starts = 0;
+    for (const std::uint16_t ticks : {160, 160, static_cast<int>(last)}) {
+      starts += rcs.apply(command({{kRollJet, ticks}}), body).starts;
+    }
+    (void)rcs.apply(JetCommand{}, body);
+    LONGS_EQUAL(1, starts);
+    const double off_s = 2.0 * kH + last * kTick + delay_s + error_s;
+    checkRoll(body, rollAfter(delay_s, off_s, 4.0 * kH, Jxx));
+  }
+}
+
+TEST(RcsDispersions, AnOnTimeErrorChangesTheImpulseByFTimesE) {
+  // τ + e, clamped at 0: a minimum pulse 1.4 ms longer, 1.4 ms shorter, and one cut to nothing.
+  const double Jxx = inertiaSimplified()(0, 0);
+  const double tau = 23 * kTick;
+  for (const double error_s : {0.0014, -0.0014, -0.02}) {
+    RigidBodyPlant body(inertiaSimplified());
+    RcsActuator rcs(rcs::nominalJets(), responseOf(kRollJet, {1.0, 0.0, error_s}));
+    const JetPeriod p = rcs.apply(command({{kRollJet, 23}}), body);
+    const double on_s = std::max(0.0, tau + error_s);
+    DOUBLES_EQUAL(kRollTorque * on_s, Jxx * body.state().omega_BN_B.x(), 1e-12 * kRollTorque * tau);
+    DOUBLES_EQUAL(on_s * rcs::kMassFlow_kg_s, p.propellant_kg, 1e-15);
+    if (on_s > 0.0) {
+      checkRoll(body, rollAfter(0.0, on_s, kH, Jxx));
+    }
+  }
+}
+
+TEST(RcsDispersions, AThrustScaleScalesTorqueAndPropellant) {
+  const int a1 = rcs::jetIndex(kA, 1);
+  sim::JetResponses responses{};
+  responses[static_cast<std::size_t>(a1)].thrust_scale = 0.93;
+  responses[static_cast<std::size_t>(kRollJet)].thrust_scale = 1.05;
+  RigidBodyPlant body;
+  RcsActuator rcs(rcs::nominalJets(), responses);
+  const JetPeriod p = rcs.apply(command({{a1, 80}, {kRollJet, 160}}), body);
+  const Vec3 expected = 0.93 * 0.5 * jetTorque(a1) + 1.05 * jetTorque(kRollJet);
+  CHECK_AT_MOST((p.torque_avg_B - expected).norm(), 1e-12 * expected.norm());
+  DOUBLES_EQUAL((0.93 * 80 + 1.05 * 160) * kTick * rcs::kMassFlow_kg_s, p.propellant_kg, 1e-15);
+}
+
+TEST(RcsDispersions, ACentreOfMassOffsetMovesEveryMomentArm) {
+  // c ⊥ F for a roll jet offset along x: the torque changes by −c × F, of size |c| F.
+  const Vec3 c(0.1, 0.0, 0.0);
+  rcs::JetTable jets = rcs::nominalJets();
+  for (rcs::Jet& jet : jets) {
+    jet.r_B -= c;
+  }
+  const RcsActuator rcs(jets);
+  for (int j = 0; j < rcs::kJets; ++j) {
+    const rcs::Jet& nominal = rcs::nominalJets()[static_cast<std::size_t>(j)];
+    const Vec3 got = rcs.averageTorque(command({{j, 160}}));
+    const Vec3 want = (nominal.r_B - c).cross(444.8 * nominal.d_B);
+    CHECK_AT_MOST((got - want).norm(), 1e-12 * want.norm());
+  }
+  const Vec3 change = rcs.averageTorque(command({{kRollJet, 160}})) - jetTorque(kRollJet);
+  DOUBLES_EQUAL(0.1 * 444.8, change.norm(), 1e-9);
+  DOUBLES_EQUAL(0.0, change.x(), 1e-12);
+}
+
+TEST(RcsDispersions, DelaysAndErrorsMatchAdaptiveTruthOverManyPeriods) {
+  // Four jets, each a delay and an error, the same command every period: B1 spills 4.4 ticks
+  // into the next period, C3 is held on throughout. The truth lists each firing's absolute
+  // [on, off] and integrates between every edge with Dormand–Prince at 1e-12.
+  const int a1 = rcs::jetIndex(kA, 1), b1 = rcs::jetIndex(kB, 1);
+  const int c3 = rcs::jetIndex(kC, 3), d4 = rcs::jetIndex(kD, 4);
+  struct Firing {
+    int jet;
+    std::uint16_t ticks;
+    sim::JetResponse response;
+  };
+  const Firing firings[] = {{a1, 137, {1.0, 0.0015, 0.0006}},
+                            {b1, 150, {1.0, 0.008, 0.001}},
+                            {c3, 160, {1.0, 0.003, 0.0}},
+                            {d4, 61, {1.0, 0.0, -0.0005}}};
+  sim::JetResponses responses{};
+  JetCommand c;
+  for (const Firing& f : firings) {
+    responses[static_cast<std::size_t>(f.jet)] = f.response;
+    c.on_ticks[static_cast<std::size_t>(f.jet)] = f.ticks;
+  }
+  constexpr int kPeriods = 10;
+  std::vector<std::pair<double, double>> on[4];  // per firing, its absolute [on, off]
+  for (int k = 0; k < kPeriods; ++k) {
+    for (std::size_t i = 0; i < 4; ++i) {
+      const double start = k * kH + firings[i].response.delay_s;
+      const double end = start + firings[i].ticks * kTick + firings[i].response.on_error_s;
+      if (firings[i].ticks == 160) {  // held: one firing from the first period's δ on
+        on[i] = {{firings[i].response.delay_s, 1e9}};
+      } else {
+        on[i].emplace_back(start, end);
+      }
+    }
+  }
+  const auto torqueAt = [&](double t) {
+    Vec3 u = Vec3::Zero();
+    for (std::size_t i = 0; i < 4; ++i) {
+      for (const auto& span : on[i]) {
+        u += (span.first <= t && t < span.second) ? jetTorque(firings[i].jet) : Vec3::Zero();
+      }
+    }
+    return u;
+  };
+  RigidBodyPlant body(inertiaFull(), slowTumble());
+  RcsActuator rcs(rcs::nominalJets(), responses);
+  test::State7 truth = toState7(slowTumble());
+  double e_q = 0.0, e_w = 0.0;
+  for (int k = 0; k < kPeriods; ++k) {
+    std::vector<double> edges{k * kH, (k + 1) * kH};
+    for (const auto& spans : on) {
+      for (const auto& span : spans) {
+        for (const double t : {span.first, span.second}) {
+          if (t > k * kH && t < (k + 1) * kH) {
+            edges.push_back(t);
+          }
+        }
+      }
+    }
+    std::sort(edges.begin(), edges.end());
+    Vec3 impulse = Vec3::Zero();
+    for (std::size_t e = 0; e + 1 < edges.size(); ++e) {
+      const double dt = edges[e + 1] - edges[e];
+      const Vec3 u = torqueAt(0.5 * (edges[e] + edges[e + 1]));
+      truth = test::integrateDopri(truth, dt, inertiaFull(), u, 1e-12);
+      impulse += u * dt;
+    }
+    const JetPeriod p = rcs.apply(c, body);
+    e_q = std::max(e_q, angleBetween(body.state().q_NB, test::attitudeOf(truth)));
+    e_w = std::max(e_w, (body.state().omega_BN_B - test::rateOf(truth)).norm());
+    CHECK_AT_MOST((p.torque_avg_B * kH - impulse).norm(), 1e-12 * impulse.norm());
+  }
+  // A tick (0.625 ms) of one jet's edge off moves the state by about 1e-6 rad in a period.
+  CHECK_AT_MOST(e_q, 1e-13);
+  CHECK_AT_MOST(e_w, 1e-14);
+  std::printf("\n  delays and errors, %d periods vs truth: max %.2e rad, %.2e rad/s\n", kPeriods,
+              e_q, e_w);
+}

@@ -11,6 +11,7 @@
 #include <Eigen/Eigenvalues>
 
 #include "acs/mass_properties.hpp"
+#include "acs/rcs.hpp"
 #include "acs/sim/dispersions.hpp"
 #include "acs/so3.hpp"
 
@@ -327,6 +328,112 @@ TEST(Dispersions, PlainSweepsListNoDrawnColumns) {
   sim::Dispersions inertia;
   inertia.inertia.axis_rad = 1e-3;
   CHECK(inertia.beyondTargets());
+}
+
+// The csm vehicle's jets: each quantity's sample statistics against its requested scatter, over
+// 2000 samples × 16 jets (n = 32 000 pooled draws; 2000 for the centre of mass components).
+TEST(Dispersions, JetScatterHasTheRequestedDistributions) {
+  constexpr std::uint64_t kSamples = 2000;
+  const sim::JetScatter s{0.1, 0.05, 1.0 * kRadPerDeg, 0.004, 0.2};
+  const rcs::JetTable nominal = rcs::nominalJets();
+  std::vector<double> com[3], thrust, deflection[2], delay, error, thrust_a1, thrust_a2;
+  for (std::uint64_t i = 0; i < kSamples; ++i) {
+    const sim::JetDraw d = sim::drawJets(s, 5, i);
+    for (int c = 0; c < 3; ++c) {
+      com[c].push_back(d.com_offset_B(c));
+    }
+    for (std::size_t j = 0; j < nominal.size(); ++j) {
+      const sim::JetResponse& r = d.responses[j];
+      CHECK(d.jets[j].r_B == nominal[j].r_B - d.com_offset_B);
+      thrust.push_back(r.thrust_scale - 1.0);
+      // d ≈ d₀ + φ × d₀: its components across d₀ are φ's across it, N(0, σ²) each.
+      const Vec3& d0 = nominal[j].d_B;
+      const Vec3 e1 = d0.unitOrthogonal();
+      const Vec3 e2 = d0.cross(e1);
+      DOUBLES_EQUAL(1.0, d.jets[j].d_B.norm(), 1e-15);
+      deflection[0].push_back(d.jets[j].d_B.dot(e1));
+      deflection[1].push_back(d.jets[j].d_B.dot(e2));
+      CHECK(r.delay_s >= 0.0 && r.delay_s < s.valve_delay_max_s);
+      delay.push_back(r.delay_s);
+      error.push_back(r.on_error_s);
+    }
+    thrust_a1.push_back(d.responses[0].thrust_scale);
+    thrust_a2.push_back(d.responses[1].thrust_scale);
+  }
+  for (const std::vector<double>& c : com) {
+    checkNormalScatter(c, 0.1, "centre of mass");
+  }
+  checkNormalScatter(thrust, 0.05, "thrust");
+  checkNormalScatter(deflection[0], s.misalignment_rad, "direction across");
+  checkNormalScatter(deflection[1], s.misalignment_rad, "direction across, other axis");
+  checkNormalScatter(error, 0.2 * 0.014, "on-time error");
+  checkUncorrelated(thrust_a1, thrust_a2, "thrust of A1, A2");
+  checkUncorrelated(com[0], com[1], "centre of mass x, y");
+  // Uniform on [0, D): mean D/2 with standard error D/√(12 n), and a KS distance.
+  const Moments m = momentsOf(delay);
+  const double n = static_cast<double>(delay.size());
+  CHECK(std::fabs(m.mean - 0.002) < 4.0 * 0.004 / std::sqrt(12.0 * n));
+  std::sort(delay.begin(), delay.end());
+  double ks = 0.0;
+  for (std::size_t i = 0; i < delay.size(); ++i) {
+    const double f = delay[i] / 0.004;
+    ks = std::max({ks, static_cast<double>(i + 1) / n - f, f - static_cast<double>(i) / n});
+  }
+  CHECK(ks < 1.95 / std::sqrt(n));  // KS at the 0.1 % level
+}
+
+// Dispersing one of the jets' quantities never moves another's draws, nor the target, rate
+// or inertia; at zero scatter the jets are the nominal table and responses, to the bit.
+TEST(Dispersions, EachJetQuantityHasItsOwnStream) {
+  const sim::JetScatter all{0.1, 0.05, 0.02, 0.004, 0.2};
+  const sim::JetScatter only[] = {{0.1, 0, 0, 0, 0},
+                                  {0, 0.05, 0, 0, 0},
+                                  {0, 0, 0.02, 0, 0},
+                                  {0, 0, 0, 0.004, 0},
+                                  {0, 0, 0, 0, 0.2}};
+  const rcs::JetTable nominal = rcs::nominalJets();
+  for (std::uint64_t i = 0; i < 50; ++i) {
+    const sim::JetDraw a = sim::drawJets(all, 9, i);
+    const sim::JetDraw com = sim::drawJets(only[0], 9, i);
+    const sim::JetDraw thrust = sim::drawJets(only[1], 9, i);
+    const sim::JetDraw direction = sim::drawJets(only[2], 9, i);
+    const sim::JetDraw delay = sim::drawJets(only[3], 9, i);
+    const sim::JetDraw error = sim::drawJets(only[4], 9, i);
+    const sim::JetDraw none = sim::drawJets(sim::JetScatter{}, 9, i);
+    CHECK(a.com_offset_B == com.com_offset_B);
+    CHECK(none.com_offset_B == Vec3::Zero());
+    for (std::size_t j = 0; j < nominal.size(); ++j) {
+      CHECK(a.jets[j].r_B == com.jets[j].r_B);
+      CHECK(a.jets[j].d_B == direction.jets[j].d_B);
+      CHECK(com.jets[j].d_B == nominal[j].d_B && direction.jets[j].r_B == nominal[j].r_B);
+      CHECK(a.responses[j].thrust_scale == thrust.responses[j].thrust_scale);
+      CHECK(a.responses[j].delay_s == delay.responses[j].delay_s);
+      CHECK(a.responses[j].on_error_s == error.responses[j].on_error_s);
+      CHECK(thrust.responses[j].delay_s == 0.0 && thrust.responses[j].on_error_s == 0.0);
+      CHECK(delay.responses[j].thrust_scale == 1.0 && error.responses[j].delay_s == 0.0);
+      CHECK(none.jets[j].r_B == nominal[j].r_B && none.jets[j].d_B == nominal[j].d_B);
+      CHECK(none.responses[j].thrust_scale == 1.0 && none.responses[j].delay_s == 0.0 &&
+            none.responses[j].on_error_s == 0.0);
+    }
+  }
+  sim::SweepDesign plain;
+  plain.seed = 4;
+  plain.random_count = 20;
+  plain.dispersions.inertia = sim::InertiaScatter{0.05, 0.05, 0.01};
+  sim::SweepDesign jets = plain;
+  jets.dispersions.jets = all;
+  for (std::uint64_t i = 0; i < 20; ++i) {
+    const sim::SampleDraw p = plain.draw(i);
+    const sim::SampleDraw q = jets.draw(i);
+    CHECK(p.q_ND.coeffs() == q.q_ND.coeffs() && p.inertia.J_B == q.inertia.J_B);
+    CHECK(q.jets.com_offset_B == sim::drawJets(all, 4, i).com_offset_B);
+  }
+  // The families' numbers are fixed (sim/README.md, "Random streams").
+  LONGS_EQUAL(6, static_cast<int>(sim::DrawFamily::ComOffset));
+  LONGS_EQUAL(7, static_cast<int>(sim::DrawFamily::JetThrust));
+  LONGS_EQUAL(8, static_cast<int>(sim::DrawFamily::JetDirection));
+  LONGS_EQUAL(9, static_cast<int>(sim::DrawFamily::ValveDelay));
+  LONGS_EQUAL(10, static_cast<int>(sim::DrawFamily::OnTimeError));
 }
 
 // Golden values, on purpose: they pin the derivation of the per-sample streams, which must
