@@ -28,6 +28,10 @@ foreach(mode samples mpi)
   set_tests_properties(study_sweep_csm_${mode} PROPERTIES SKIP_RETURN_CODE 77)
 endforeach()
 
+# The csm sweep's dispersions of the vehicle's jets and centre of mass.
+add_test(NAME study_sweep_jets
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_sweep_jets.sh $<TARGET_FILE:acs-sweep>)
+
 # The csm sweep's failed jets (the FDIR) and --platform auto.
 add_test(NAME study_sweep_fdir
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_sweep_fdir.sh $<TARGET_FILE:acs-sweep>)
