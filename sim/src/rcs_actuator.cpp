@@ -17,7 +17,9 @@ std::uint16_t bit(std::size_t jet) { return static_cast<std::uint16_t>(1U << jet
 //! Equal RK4 sub-steps for `ticks` of constant torque: the fewest of at most 0.02 s, or for a
 //! coast the fewest that each turn the body by at most kMaxCoastStepAngle_rad, if fewer.
 int substepsOf(const Vec3& torque_B, const Vec3& omega_BN_B, double ticks) {
-  const int fine = static_cast<int>(std::ceil(ticks / kMaxSubstepTicks));
+  const double pieces = ticks / kMaxSubstepTicks;
+  const int whole = static_cast<int>(pieces);
+  const int fine = whole < pieces ? whole + 1 : whole;  // ⌈pieces⌉ without a libm call
   if (!torque_B.isZero(0.0)) {
     return fine;
   }
@@ -63,38 +65,54 @@ RcsActuator::RcsActuator(const rcs::JetTable& jets, const JetResponses& response
   }
 }
 
-JetSchedule RcsActuator::schedule(const JetCommand& command) const {
-  constexpr double kPeriodTicks = rcs::kTicksPerPeriod;
-  JetSchedule s;
-  for (std::size_t j = 0; j < torque_B_.size(); ++j) {
-    const std::uint16_t ticks = command.on_ticks[j];
-    const double delay = delay_ticks_[j];
-    const double error = on_error_ticks_[j];
-    double carried = owed_ticks_[j];
-    if ((firing_at_end_ & bit(j)) != 0 && ticks == 0) {
-      carried = std::max(0.0, carried + error);  // the open pulse ended at this period's start
-    }
-    double pulse_end = 0.0;
-    if (ticks != 0) {
-      // A pulse held to the period's end has no off edge yet: its error waits for that edge.
-      pulse_end = ticks == rcs::kTicksPerPeriod ? delay + kPeriodTicks
-                                                : delay + std::max(0.0, ticks + error);
-      s.spans[j].start = std::min(delay, kPeriodTicks);
-      s.spans[j].end = std::min(pulse_end, kPeriodTicks);
-    }
-    s.spans[j].carried = std::min(carried, kPeriodTicks);
-    s.owed[j] = std::max(0.0, std::max(carried, pulse_end) - kPeriodTicks);
+std::uint16_t RcsActuator::candidates(const JetCommand& command) const {
+  std::uint16_t mask = firing_at_end_ | owing_;
+  for (std::size_t j = 0; j < command.on_ticks.size(); ++j) {
+    mask |= command.on_ticks[j] != 0 ? bit(j) : 0;
   }
-  return s;
+  return mask;
 }
 
-Vec3 RcsActuator::pieceTorque(const JetSchedule& schedule, double from, double& to) const {
+JetSpan RcsActuator::spanOf(std::size_t j, std::uint16_t ticks) const {
+  constexpr double kPeriodTicks = rcs::kTicksPerPeriod;
+  const double delay = delay_ticks_[j];
+  const double error = on_error_ticks_[j];
+  JetSpan span;
+  span.jet = j;
+  double carried = owed_ticks_[j];
+  if ((firing_at_end_ & bit(j)) != 0 && ticks == 0) {
+    carried = std::max(0.0, carried + error);  // the open pulse ended at this period's start
+  }
+  double pulse_end = 0.0;
+  if (ticks != 0) {
+    // A pulse held to the period's end has no off edge yet: its error waits for that edge.
+    pulse_end =
+        ticks == rcs::kTicksPerPeriod ? delay + kPeriodTicks : delay + std::max(0.0, ticks + error);
+    span.start = std::min(delay, kPeriodTicks);
+    span.end = std::min(pulse_end, kPeriodTicks);
+  }
+  span.carried = std::min(carried, kPeriodTicks);
+  span.owed = std::max(0.0, std::max(carried, pulse_end) - kPeriodTicks);
+  return span;
+}
+
+void RcsActuator::plan(const JetCommand& command) {
+  const std::uint16_t mask = candidates(command);
+  schedule_.count = 0;
+  for (std::size_t j = 0; j < torque_B_.size(); ++j) {
+    if ((mask & bit(j)) != 0) {
+      schedule_.spans[schedule_.count++] = spanOf(j, command.on_ticks[j]);
+    }
+  }
+}
+
+Vec3 RcsActuator::pieceTorque(double from, double& to) const {
   Vec3 torque_B = Vec3::Zero();
   to = rcs::kTicksPerPeriod;
-  for (std::size_t j = 0; j < torque_B_.size(); ++j) {
-    const JetSpan& span = schedule.spans[j];
+  for (std::size_t k = 0; k < schedule_.count; ++k) {
+    const JetSpan& span = schedule_.spans[k];
     if (span.onAt(from)) {
-      torque_B += torque_B_[j];
+      torque_B += torque_B_[span.jet];
     }
     for (const double edge : {span.carried, span.start, span.end}) {
       if (edge > from) {
@@ -105,28 +123,30 @@ Vec3 RcsActuator::pieceTorque(const JetSchedule& schedule, double from, double& 
   return torque_B;
 }
 
-Vec3 RcsActuator::averageTorque(const JetCommand& command) const {
-  return averageOf(schedule(command));
+void RcsActuator::addAverage(const JetSpan& span, Vec3& torque_B) const {
+  const double ticks = span.onTicks();
+  if (ticks != 0.0) {  // adding a zero term changes no bit: skip its cost
+    torque_B += (ticks / rcs::kTicksPerPeriod) * torque_B_[span.jet];
+  }
 }
 
-Vec3 RcsActuator::averageOf(const JetSchedule& s) const {
+Vec3 RcsActuator::averageTorque(const JetCommand& command) const {
+  const std::uint16_t mask = candidates(command);
   Vec3 torque_B = Vec3::Zero();
   for (std::size_t j = 0; j < torque_B_.size(); ++j) {
-    const double ticks = s.spans[j].onTicks();
-    if (ticks != 0.0) {  // adding a zero term changes no bit: skip its cost
-      torque_B += (ticks / rcs::kTicksPerPeriod) * torque_B_[j];
+    if ((mask & bit(j)) != 0) {
+      addAverage(spanOf(j, command.on_ticks[j]), torque_B);
     }
   }
   return torque_B;
 }
 
-JetPeriod RcsActuator::account(const JetCommand& command, const JetSchedule& schedule) {
+JetPeriod RcsActuator::account(const JetCommand& command) {
   JetPeriod period;
   std::uint16_t firing_at_end = 0;
   double thrust_ticks = 0.0;  // Σ on-time × thrust scale: whole ticks, exact, when nominal
   for (std::size_t j = 0; j < torque_B_.size(); ++j) {
     const std::uint16_t ticks = command.on_ticks[j];
-    thrust_ticks += schedule.spans[j].onTicks() * responses_[j].thrust_scale;
     if (ticks == 0) {
       continue;
     }
@@ -134,20 +154,27 @@ JetPeriod RcsActuator::account(const JetCommand& command, const JetSchedule& sch
     period.starts += (firing_at_end_ & bit(j)) == 0 ? 1 : 0;
     firing_at_end |= ticks == rcs::kTicksPerPeriod ? bit(j) : 0;
   }
-  period.torque_avg_B = averageOf(schedule);
+  owed_ticks_ = {};
+  owing_ = 0;
+  for (std::size_t k = 0; k < schedule_.count; ++k) {
+    const JetSpan& span = schedule_.spans[k];
+    thrust_ticks += span.onTicks() * responses_[span.jet].thrust_scale;
+    addAverage(span, period.torque_avg_B);
+    owed_ticks_[span.jet] = span.owed;
+    owing_ |= span.owed > 0.0 ? bit(span.jet) : 0;
+  }
   period.propellant_kg = thrust_ticks * rcs::kTick_s * rcs::kMassFlow_kg_s;
   firing_at_end_ = firing_at_end;
-  owed_ticks_ = schedule.owed;
   return period;
 }
 
-void RcsActuator::fire(const JetSchedule& schedule, RigidBodyPlant& body) const {
+void RcsActuator::fire(RigidBodyPlant& body) const {
   // Each piece ends at the next edge, and each jet has three (carried end, start, end), so
   // there are at most 3 kJets + 1 pieces and `from` grows strictly on each one.
   double from = 0.0;
   for (int piece = 0; piece <= 3 * rcs::kJets && from < rcs::kTicksPerPeriod; ++piece) {
     double to = rcs::kTicksPerPeriod;
-    const Vec3 torque_B = pieceTorque(schedule, from, to);
+    const Vec3 torque_B = pieceTorque(from, to);
     advancePiece(body, torque_B, to - from);
     from = to;
   }
@@ -189,9 +216,9 @@ JetPeriod RcsActuator::apply(const JetCommand& command, RigidBodyPlant& body,
     return refused;
   }
   const JetCommand fired = firedOf(command, forced);
-  const JetSchedule s = schedule(fired);
-  fire(s, body);
-  return account(fired, s);
+  plan(fired);
+  fire(body);
+  return account(fired);
 }
 
 }  // namespace acs::sim

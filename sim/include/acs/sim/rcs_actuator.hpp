@@ -7,6 +7,7 @@
 #pragma once
 
 #include <array>
+#include <cstddef>
 #include <cstdint>
 #include <optional>
 
@@ -66,7 +67,7 @@ struct JetPeriod {
   Vec3 torque_avg_B = Vec3::Zero();  //!< [N·m] Σ τ_j (r_j × F_j) / h: the trial CSV's ux,uy,uz
   double propellant_kg = 0.0;        //!< [kg] Σ τ_j × mass flow
   std::uint16_t starts = 0;          //!< jets firing now that were not firing at the previous end
-  std::uint16_t on_mask = 0;         //!< bit j set: jet j fired in this period
+  std::uint16_t on_mask = 0;         //!< bit j set: jet j was commanded on in this period
 };
 
 //! One jet's truth beyond its geometry (sim/README.md, "The CSM vehicle: RCS jets"); the
@@ -80,19 +81,22 @@ struct JetResponse {
 using JetResponses = std::array<JetResponse, rcs::kJets>;
 
 //! Where one jet thrusts in one period, in ticks from its start (real-valued: a delay need not
-//! be whole ticks): [0, carried) for a pulse of an earlier period, then [start, end).
+//! be whole ticks): [0, carried) for a pulse of an earlier period, then [start, end), each
+//! within the period; and the thrust its pulses still owe the next period.
 struct JetSpan {
+  std::size_t jet = 0;  //!< rcs::jetIndex
   double carried = 0.0;
   double start = 0.0;
   double end = 0.0;
+  double owed = 0.0;
   bool onAt(double tick) const { return tick < carried || (start <= tick && tick < end); }
   double onTicks() const;  //!< the length of the union of the two
 };
 
-//! A period's spans, and the thrust each jet still owes the next period.
+//! The spans of the jets that may thrust in a period, in jet order; the others are silent.
 struct JetSchedule {
-  std::array<JetSpan, rcs::kJets> spans;
-  std::array<double, rcs::kJets> owed{};  //!< [ticks]
+  std::array<JetSpan, rcs::kJets> spans{};
+  std::size_t count = 0;  //!< spans[0 … count) are this period's
 };
 
 class RcsActuator {
@@ -111,6 +115,7 @@ class RcsActuator {
   void reset() {
     firing_at_end_ = 0;
     owed_ticks_ = {};
+    owing_ = 0;
   }
 
   const rcs::JetTable& jets() const { return jets_; }
@@ -123,22 +128,28 @@ class RcsActuator {
   //! the forced jets' otherwise.
   Vec3 appliedTorque(const JetCommand& command, const ForcedJets& forced) const;
 
-  //! Where each jet thrusts in this period for a valid command (the pulses still owed from
-  //! the last period, then the command's, each late by its jet's delay).
-  JetSchedule schedule(const JetCommand& command) const;
+  //! Jet j's span in this period for on-time `ticks` of a valid command: the pulses still
+  //! owed from the last period, then the command's, late by the jet's delay.
+  JetSpan spanOf(std::size_t j, std::uint16_t ticks) const;
 
  private:
+  //! The jets commanded on, held on at the last period's end, or owing thrust.
+  std::uint16_t candidates(const JetCommand& command) const;
+
+  //! Adds a span's share τ (r × F) / h of the period-average torque.
+  void addAverage(const JetSpan& span, Vec3& torque_B) const;
+
+  //! Fills schedule_ for a valid command.
+  void plan(const JetCommand& command);
+
   //! The report of a valid command; moves the jets firing at the end to this period's.
-  JetPeriod account(const JetCommand& command, const JetSchedule& schedule);
+  JetPeriod account(const JetCommand& command);
 
-  //! Σ τ_j (r_j × F_j) / h of a schedule [N·m].
-  Vec3 averageOf(const JetSchedule& schedule) const;
-
-  //! Advances the body over the period split at every on and off edge of the schedule.
-  void fire(const JetSchedule& schedule, RigidBodyPlant& body) const;
+  //! Advances the body over the period split at every on and off edge of schedule_.
+  void fire(RigidBodyPlant& body) const;
 
   //! Σ r_j × F_j of the jets on at tick `from`; `to` becomes the next edge after it.
-  Vec3 pieceTorque(const JetSchedule& schedule, double from, double& to) const;
+  Vec3 pieceTorque(double from, double& to) const;
 
   rcs::JetTable jets_;
   JetResponses responses_;
@@ -147,6 +158,8 @@ class RcsActuator {
   std::array<double, rcs::kJets> on_error_ticks_{};
   std::uint16_t firing_at_end_ = 0;  //!< mask of the jets commanded on at the last period's end
   std::array<double, rcs::kJets> owed_ticks_{};  //!< thrust the last period's pulses still owe
+  std::uint16_t owing_ = 0;                      //!< bit j set: owed_ticks_[j] > 0
+  JetSchedule schedule_;  //!< the period being fired (a member: rebuilt, not re-zeroed, each time)
 };
 
 }  // namespace acs::sim
