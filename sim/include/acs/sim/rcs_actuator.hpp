@@ -128,11 +128,11 @@ class RcsActuator {
   //! the forced jets' otherwise.
   Vec3 appliedTorque(const JetCommand& command, const ForcedJets& forced) const;
 
+ private:
   //! Jet j's span in this period for on-time `ticks` of a valid command: the pulses still
   //! owed from the last period, then the command's, late by the jet's delay.
   JetSpan spanOf(std::size_t j, std::uint16_t ticks) const;
 
- private:
   //! The jets commanded on, held on at the last period's end, or owing thrust.
   std::uint16_t candidates(const JetCommand& command) const;
 
