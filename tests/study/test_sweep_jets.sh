@@ -40,6 +40,11 @@ awk -F, '
 cut -d, -f1-17 "$csv" | cmp -s - <(cut -d, -f1-17 "$out/nominal/sweep.csv") &&
   fail "the jets' dispersions changed no flight"
 
+# The rule is on the values: the five flags at 0 are the nominal sweep, to the byte.
+"$bin" "${flags[@]}" --com-offset-m 0 --jet-thrust-scatter 0 --jet-misalignment-deg 0 \
+  --valve-delay-ms 0 --min-impulse-scatter 0 --out "$out/zero" >/dev/null
+cmp "$out/zero/sweep.csv" "$out/nominal/sweep.csv" || fail "the jet flags at 0 are not the nominal sweep"
+
 "$bin" "${flags[@]}" "${jets[@]}" --jobs 2 --out "$out/j2" >/dev/null
 cmp "$csv" "$out/j2/sweep.csv" || fail "--jobs 1 and 2 differ"
 for i in 2 5; do
