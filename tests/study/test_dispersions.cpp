@@ -336,7 +336,7 @@ TEST(Dispersions, JetScatterHasTheRequestedDistributions) {
   constexpr std::uint64_t kSamples = 2000;
   const sim::JetScatter s{0.1, 0.05, 1.0 * kRadPerDeg, 0.004, 0.2};
   const rcs::JetTable nominal = rcs::nominalJets();
-  std::vector<double> com[3], thrust, deflection[2], delay, error, thrust_a1, thrust_a2;
+  std::vector<double> com[3], thrust, deflection[2], delay, error, thrust_a1, thrust_a2, error_a1;
   for (std::uint64_t i = 0; i < kSamples; ++i) {
     const sim::JetDraw d = sim::drawJets(s, 5, i);
     for (int c = 0; c < 3; ++c) {
@@ -359,6 +359,7 @@ TEST(Dispersions, JetScatterHasTheRequestedDistributions) {
     }
     thrust_a1.push_back(d.responses[0].thrust_scale);
     thrust_a2.push_back(d.responses[1].thrust_scale);
+    error_a1.push_back(d.responses[0].on_error_s);
   }
   for (const std::vector<double>& c : com) {
     checkNormalScatter(c, 0.1, "centre of mass");
@@ -369,6 +370,8 @@ TEST(Dispersions, JetScatterHasTheRequestedDistributions) {
   checkNormalScatter(error, 0.2 * 0.014, "on-time error");
   checkUncorrelated(thrust_a1, thrust_a2, "thrust of A1, A2");
   checkUncorrelated(com[0], com[1], "centre of mass x, y");
+  checkUncorrelated(com[0], thrust_a1, "centre of mass x, thrust of A1: two streams");
+  checkUncorrelated(thrust_a1, error_a1, "thrust and on-time error of A1: two streams");
   // Uniform on [0, D): mean D/2 with standard error D/√(12 n), and a KS distance.
   const Moments m = momentsOf(delay);
   const double n = static_cast<double>(delay.size());
