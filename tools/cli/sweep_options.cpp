@@ -481,8 +481,9 @@ std::optional<int> parseSweep(int argc, char** argv, bool root, SweepRequest& re
   CLI::App app{
       "Sweeps the closed loop of acs-trials over many step targets on SO(3): uniform "
       "random (--samples, --seed) or a grid of rotation angle x pitch (--grid); both "
-      "error kinds by default; the plant's inertia, initial attitude and rate dispersed as "
-      "asked; every core, and every rank under mpirun or srun. --vehicle csm flies each "
+      "error kinds by default; the plant's inertia, initial attitude and rate (and the csm's "
+      "jets and centre of mass) dispersed as asked; every core, and every rank under mpirun or "
+      "srun. --vehicle csm flies each "
       "target as the csm slew of acs-trials --vehicle csm, in a window of its own."};
   app.name("acs-sweep");
   SweepFlags flags;
