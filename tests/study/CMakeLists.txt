@@ -33,12 +33,12 @@ add_test(NAME study_sweep_fdir
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_sweep_fdir.sh $<TARGET_FILE:acs-sweep>)
 
 # One test per folder layout, so that CTest can run them side by side.
-foreach(mode trials configs sweep dispersion csm errors)
+foreach(mode trials configs sweep csm-sweep dispersion csm-robustness csm errors)
   add_test(NAME study_plots_${mode}
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_plots.sh ${mode} ${PROJECT_SOURCE_DIR}/tools
             $<TARGET_FILE_DIR:acs-trials>)
 endforeach()
 
-# tools/csm-sweep-table on a hand-written sweep.csv.
-add_test(NAME study_csm_sweep_table
-  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_csm_sweep_table.sh ${PROJECT_SOURCE_DIR}/tools)
+# tools/report's tables on hand-written sweep.csv files.
+add_test(NAME study_report_tables
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_report_tables.sh ${PROJECT_SOURCE_DIR}/tools)

@@ -2,7 +2,7 @@
 # tools/plot and tools/report on small results folders: every expected PNG, non-empty and of
 # the expected pixel size; a report that lists every run and links every figure; one-line
 # errors (exit 2) for a missing folder or file.
-#   test_plots.sh trials|configs|sweep|dispersion|csm|errors TOOLS_DIR BIN_DIR
+#   test_plots.sh trials|configs|sweep|csm-sweep|dispersion|csm-robustness|csm|errors TOOLS_DIR BIN_DIR
 set -euo pipefail
 mode=$1
 tools=$2
@@ -39,6 +39,14 @@ check_report() {
   done
 }
 
+# counted_cells SWEEP_CSV KIND: a csm law's samples, converged and IMU-lost fractions counted
+# from its columns, as the sweep table's cells (a pattern: the interval and propellant skipped).
+counted_cells() {
+  awk -F, -v k="$2" 'NR == 1 { for (i = 1; i <= NF; i++) c[$i] = i; next }
+    $2 == k { n++; hit += $c["converged"]; lost += ($c["imu_lost_s"] != "") }
+    END { printf "%d | %.4f | .* | %.4f", n, hit / n, lost / n }' "$1"
+}
+
 case $mode in
   trials)
     # Two runs: the study figure has one 400-pixel column per run (the configs case has six).
@@ -66,10 +74,31 @@ case $mode in
     "$bin/acs-sweep" --samples 40 --duration 2 --out "$out/s" >/dev/null
     "$bin/acs-sweep" --grid --grid-step-deg 30 --duration 2 --out "$out/g" >/dev/null
     for dir in "$out/s" "$out/g"; do
-      "$tools/plot" "$dir" >/dev/null
+      "$tools/plot" "$dir" >"$out/written"
+      [ "$(wc -l <"$out/written")" -eq 4 ] || fail "expected 4 PNGs: $(cat "$out/written")"
       check_png "$dir/sweep_error.png" 1000 600
       check_png "$dir/sweep_map.png" 1000 600
       check_png "$dir/sweep_convergence.png" 1200 500
+      check_png "$dir/sweep_convergence_angle.png" 1200 500
+    done
+    ;;
+  csm-sweep)
+    # A csm sweep adds the propellant's CDF; its map has a row per law (IMU lost, and
+    # unconverged with the IMU kept).
+    "$bin/acs-sweep" --vehicle csm --samples 12 --out "$out/c" >/dev/null
+    "$tools/plot" "$out/c" >"$out/written"
+    [ "$(wc -l <"$out/written")" -eq 5 ] || fail "expected 5 PNGs: $(cat "$out/written")"
+    check_png "$out/c/sweep_error.png" 1000 600
+    check_png "$out/c/sweep_map.png" 1400 900
+    check_png "$out/c/sweep_convergence.png" 1200 500
+    check_png "$out/c/sweep_convergence_angle.png" 1200 500
+    check_png "$out/c/sweep_propellant.png" 1000 600
+    # The table's converged and IMU-lost fractions, counted here from sweep.csv's columns.
+    "$tools/report" --table "$out/c" >"$out/table.md"
+    for kind in euler manifold; do
+      counted=$(counted_cells "$out/c/sweep.csv" "$kind")
+      grep -q "^| c | $kind | $counted |\$" "$out/table.md" ||
+        fail "the table's $kind row is not '$counted': $(cat "$out/table.md")"
     done
     ;;
   dispersion)
@@ -90,13 +119,15 @@ case $mode in
       for kind in euler manifold; do
         fraction=$(awk -F, -v k="$kind" '$2==k { n++; c+=$17 } END { printf "%.4f", c/n }' \
           "$out/d/scatter-$pct/sweep.csv")
-        grep -q "^| $pct % / $pct % | 0° | $kind | 12 | $fraction |" "$md" ||
+        scatter=$(awk -v p="$pct" 'BEGIN { print p / 100 }')
+        flags="inertia-moment-scatter $scatter, inertia-product-scatter $scatter"
+        grep -q "^| scatter-$pct | $flags | $kind | 12 | $fraction |" "$md" ||
           fail "dispersion.md lacks $kind at $pct % with fraction $fraction"
       done
     done
     # The worst samples' commands re-run them: the first one's rows equal its sweep's rows.
-    [ "$(grep -c '^| 20 % | manifold | ' "$md")" -eq 3 ] || fail "not 3 worst manifold samples at 20 %"
-    line=$(grep -m1 '^| 20 % | manifold | ' "$md")
+    [ "$(grep -c '^| scatter-20 | manifold | ' "$md")" -eq 3 ] || fail "not 3 worst manifold samples at 20 %"
+    line=$(grep -m1 '^| scatter-20 | manifold | ' "$md")
     sample=$(cut -d'|' -f4 <<<"$line" | tr -d ' ')
     worst=$(awk -F, '$2=="manifold" && (best=="" || $11+0 > max) { max=$11+0; best=$1 } END { print best }' \
       "$out/d/scatter-20/sweep.csv")
@@ -110,6 +141,38 @@ case $mode in
     "$tools/plot" "$out/results/sample$sample" >"$out/written"
     [ "$(wc -l <"$out/written")" -eq 2 ] || fail "a --sample folder gave: $(cat "$out/written")"
     check_png "$out/results/sample$sample/sample${sample}_error.png" 1400 800
+    ;;
+  csm-robustness)
+    # tools/robustness --vehicle csm end to end on 8 samples a level, in a scratch root whose
+    # cmake and dpkg-query are stand-ins (no build) and whose build/bin is this build's.
+    root=$out/root
+    mkdir -p "$root/tools/lib" "$root/tools/cli" "$root/build" "$out/path"
+    cp "$tools/robustness" "$tools/plot" "$root/tools/"
+    cp "$tools/lib/common.sh" "$root/tools/lib/"
+    cp "$tools/cli/exit_codes.hpp" "$root/tools/cli/"
+    ln -s "$bin" "$root/build/bin"
+    printf '#!/bin/sh\n' >"$out/path/cmake"
+    printf '#!/bin/sh\nprintf "install ok installed"\n' >"$out/path/dpkg-query"
+    chmod +x "$out/path/cmake" "$out/path/dpkg-query"
+    PATH=$out/path:$PATH "$root/tools/robustness" --vehicle csm "$out/r" 8 3 >"$out/written" 2>/dev/null
+    [ "$(cat "$out/written")" = "$out/r/dispersion.png"$'\n'"$out/r/dispersion.md" ] ||
+      fail "expected dispersion.png and dispersion.md: $(cat "$out/written")"
+    check_png "$out/r/dispersion.png" 2100 650
+    # Level 0 is the nominal csm; each level's row holds the fractions counted from its sweep.
+    [ "$(cat "$out/r/level-0/command.txt")" = "build/bin/acs-sweep --vehicle csm --samples 8 --seed 3" ] ||
+      fail "level 0 is not the nominal csm: $(cat "$out/r/level-0/command.txt")"
+    grep -q -- "--inertia-moment-scatter 0.1 .*--initial-rate-distribution ball" "$out/r/level-2/command.txt" ||
+      fail "level 2 lacks its dispersions: $(cat "$out/r/level-2/command.txt")"
+    for level in level-0 level-1 level-2; do
+      for kind in euler manifold; do
+        counted=$(counted_cells "$out/r/$level/sweep.csv" "$kind")
+        grep -q "^| $level | .* | $kind | $counted |\$" "$out/r/dispersion.md" ||
+          fail "dispersion.md's $level $kind row is not '$counted'"
+      done
+    done
+    expect 2 "--vehicle: 'bogus' is not one of ideal|csm" "$root/tools/robustness" --vehicle bogus
+    expect 2 "--vehicle needs a value (allowed: ideal, csm)" "$root/tools/robustness" --vehicle
+    expect 2 "unknown flag '--bogus'" "$root/tools/robustness" --bogus
     ;;
   csm)
     # A CSM study as tools/study --vehicle csm lays it out, two trials of 30 s per alignment and
@@ -173,7 +236,6 @@ case $mode in
     check_bad "no such folder" "$tools/report" "$out/absent"
     mkdir "$out/s"
     "$bin/acs-sweep" --samples 2 --duration 1 --out "$out/s" >/dev/null
-    check_bad "missing $out/s/summary.csv" "$tools/report" "$out/s"
     "$bin/acs-trials" --trials 1 --duration 1 --out "$out/r" >/dev/null
     rm "$out/r/manifold/trial1.csv"
     check_bad "missing $out/r/manifold/trial1.csv" "$tools/plot" "$out/r"
