@@ -14,6 +14,10 @@ target_link_libraries(acs-trials PRIVATE acs_options acs_warnings)
 
 add_executable(acs-bench acs_bench.cpp)
 target_link_libraries(acs-bench PRIVATE acs_options acs_warnings)
+if(ACS_SANITIZE)
+  # No test runs the benchmark: the sanitizer build leaves it to an explicit --target.
+  set_target_properties(acs-bench PROPERTIES EXCLUDE_FROM_ALL ON)
+endif()
 
 # The sweep's ranks talk MPI (OpenMPI from Debian); only its sweep_world module includes mpi.h.
 find_package(Threads REQUIRED)
