@@ -58,12 +58,13 @@ set(ground_env
   "ACS_NODE=${NODE}"
   "ACS_GROUND_DOMAIN=${ground_domain}"
   "ACS_GROUND_ARTIFACTS=${CMAKE_CURRENT_BINARY_DIR}/artifacts")
-# acs_add_ground_test(NAME FILE): one browser test file as a CTest test.
+# acs_add_ground_test(NAME FILE): one browser test file as a CTest test. Their COST makes
+# CTest start their one-at-a-time chain first, beside the rest, not as the run's tail.
 function(acs_add_ground_test name file)
   add_test(NAME ${name}
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_node_test.sh ${node_dir}/${file})
   set_tests_properties(${name} PROPERTIES ENVIRONMENT "${ground_env}" TIMEOUT 600
-    SKIP_RETURN_CODE 77 RESOURCE_LOCK acs_ground_domain)
+    SKIP_RETURN_CODE 77 RESOURCE_LOCK acs_ground_domain COST 1000)
 endfunction()
 acs_add_ground_test(ground_console console.test.mjs)
 acs_add_ground_test(ground_commands commands.test.mjs)
