@@ -169,8 +169,9 @@ test('a slew through the gimbal zone warns, and beyond 85° the IMU is lost with
     return (await page.getAttribute('#lamp-imu-lost', 'data-on')) === 'true';
   }, 60000, 'the IMU lost');
   assert.ok(warned, 'the gimbal warning was shown before the loss');
-  assert.equal(await page.getAttribute('#lamp-imu-valid', 'data-on'), 'false');
-  assert.equal(await page.getAttribute('#fdai', 'data-valid'), 'false');
+  // Once, at a load of 6, IMU VALID still read lit just after IMU LOST: judge the settled page.
+  await waitUntil(async () => (await page.getAttribute('#lamp-imu-valid', 'data-on')) === 'false'
+    && (await page.getAttribute('#fdai', 'data-valid')) === 'false', 5000, 'IMU VALID off');
   // The platform was lost at |MGA| 85°: the last MGA the trace holds is beyond 70°.
   const lastMga = await page.evaluate(() => window.acsConsole.lastMga());
   assert.ok(Math.abs(lastMga) > 70, `last MGA ${lastMga}`);
