@@ -49,5 +49,6 @@ if(NOT ACS_SANITIZE)
   math(EXPR domain "${domain} + 1")
   acs_add_agent_test(agent_ideal ${domain} agent_ideal.sh)
   # About 80 s each on an idle machine, 28 minutes on one loaded twenty times over: a bound only.
-  set_tests_properties(${long_tests} agent_ideal PROPERTIES TIMEOUT 3600)
+  # Their COST starts them early (after the browser chain's), not as the run's tail.
+  set_tests_properties(${long_tests} agent_ideal PROPERTIES TIMEOUT 3600 COST 500)
 endif()
