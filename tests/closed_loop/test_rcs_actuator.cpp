@@ -678,8 +678,9 @@ TEST(RcsDispersions, ACentreOfMassOffsetMovesEveryMomentArm) {
     jet.r_B -= c;
   }
   const RcsActuator rcs(jets);
+  const rcs::JetTable nominal_jets = rcs::nominalJets();
   for (int j = 0; j < rcs::kJets; ++j) {
-    const rcs::Jet& nominal = rcs::nominalJets()[static_cast<std::size_t>(j)];
+    const rcs::Jet& nominal = nominal_jets[static_cast<std::size_t>(j)];
     const Vec3 got = rcs.averageTorque(command({{j, 160}}));
     const Vec3 want = (nominal.r_B - c).cross(444.8 * nominal.d_B);
     CHECK_AT_MOST((got - want).norm(), 1e-12 * want.norm());
