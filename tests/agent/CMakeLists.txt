@@ -32,7 +32,7 @@ add_test(NAME agent_study_target COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/agent_study
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(agent_study_target PROPERTIES ENVIRONMENT "${agent_env}" TIMEOUT 60)
 acs_add_agent_test(agent_console ${agent_domain} agent_console.sh)
-foreach(case corrupt kill reset second stop)
+foreach(case corrupt kill reset boot second stop)
   acs_add_agent_test(agent_fault_${case} ${agent_domain} agent_faults.sh ${case})
 endforeach()
 # The long equivalence runs (minutes of QEMU) in the plain build only: the sanitizer builds run

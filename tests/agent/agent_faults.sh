@@ -7,12 +7,14 @@
 #             left running; a new tools/sil right after flies a clean, exact run
 #   reset     the target reset mid-run (QEMU's system_reset): the agent sees its Hello, says so
 #             and exits 4; the plant exits 4, no trial CSV
+#   boot      the target's boot, and again after a system_reset, begins with a lone 0x00 and
+#             then a Hello (type 1, sequence 0, no payload, its CRC right), read raw from the UART
 #   second    the agent and an acs-fsw on one domain: the plant refuses to fly (exit 3 or 4),
 #             names both FSWs, the agent as the target ("acs-agent (cortex-m7) (pid …"), no CSV
 #   stop      Ctrl-C (SIGINT to the whole process group) and SIGTERM to tools/sil mid-run:
 #             exit 130 / 143, QEMU, the agent and the plant all gone
 source "$(dirname "$0")/common.sh"
-case_name=${2:?a case: corrupt, kill, reset, second or stop}
+case_name=${2:?a case: corrupt, kill, reset, boot, second or stop}
 direct() {  # direct NAME FLAGS...: the direct csm run into $tmp/NAME
   local name=$1
   shift
@@ -190,10 +192,68 @@ stop() {
   done
 }
 
+boot() {
+  local sock=$tmp/uart.sock monitor=$tmp/monitor.sock
+  start qemu qemu-system-arm -machine mps2-an500 -nographic \
+    -monitor "unix:$monitor,server=on,wait=off" -serial "unix:$sock,server=on,wait=on" \
+    -semihosting-config enable=on,target=native -kernel "$ACS_TARGET_IMAGE"
+  # Independent of the codec: COBS and the CRC (zlib's) decoded here from their definitions.
+  python3 - "$sock" "$monitor" <<'PY' || fail "the target's boot bytes are wrong (above)"
+import os, socket, struct, sys, time, zlib
+uart_path, monitor_path = sys.argv[1], sys.argv[2]
+def connect(path):
+    for _ in range(600):  # QEMU creates its sockets after start-up: wait, on a loaded machine too
+        try:
+            s = socket.socket(socket.AF_UNIX)
+            s.connect(path)
+            return s
+        except OSError:
+            time.sleep(0.1)
+    sys.exit(f"no socket {path}")
+def to_delimiter(uart):
+    got = b""
+    while not got.endswith(b"\0"):
+        byte = uart.recv(1)
+        if not byte:
+            sys.exit(f"the link closed after {got.hex()}")
+        got += byte
+    return got
+def boot_bytes(uart):
+    # The lone delimiter, then one frame to its own.
+    got = to_delimiter(uart)
+    return got + to_delimiter(uart) if got == b"\0" else got
+def unstuff(data):
+    out, i = bytearray(), 0
+    while i < len(data):
+        code = data[i]
+        out += data[i + 1 : i + code]
+        i += code
+        if code < 0xFF and i < len(data):
+            out.append(0)
+    return bytes(out)
+def check(got, when):
+    if got[0] != 0:
+        sys.exit(f"{when}: the first byte is {got[0]:#04x}, not the delimiter 0x00: {got.hex()}")
+    raw = unstuff(got[1:-1])
+    kind, seq, length = struct.unpack_from("<BIH", raw)
+    body, crc = raw[:-4], struct.unpack_from("<I", raw, len(raw) - 4)[0]
+    if (kind, seq, length, len(raw)) != (1, 0, 0, 11) or zlib.crc32(body) != crc:
+        sys.exit(f"{when}: not a Hello of sequence 0 with a right CRC: {raw.hex()}")
+uart = connect(uart_path)
+uart.settimeout(60)
+check(boot_bytes(uart), "boot")
+monitor = connect(monitor_path)
+monitor.sendall(b"system_reset\n")
+check(boot_bytes(uart), "after system_reset")
+print("boot: a lone 0x00, then Hello; the same after system_reset")
+PY
+}
+
 case $case_name in
   corrupt) corrupt ;;
   kill) kill_qemu ;;
   reset) reset_target ;;
+  boot) boot ;;
   second) second_fsw ;;
   stop) stop ;;
   *) echo "unknown case '$case_name'" >&2; exit 2 ;;

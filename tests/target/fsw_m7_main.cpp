@@ -164,6 +164,8 @@ extern "C" int acs_image_main() {
   Link& l = g_link;
   l.uart.enable(kUart0RxIrq);
   l.timer.start();
+  // A delimiter first: it ends whatever frame a reset cut short, so the Hello arrives whole.
+  l.uart.write(std::uint8_t{0});
   send(encodeFrame(MessageType::Hello, 0, nullptr, 0, l.answer.data(), l.answer.size()));
   for (;;) {  // served until the host stops the target
     std::uint8_t byte = 0;
