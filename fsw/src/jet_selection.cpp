@@ -66,6 +66,9 @@ Vec3 pureAxisAuthority(const Mat3& C) {
 JetImpulse jetImpulse(const OnTicks& on_ticks, const JetTorques& torque_B) {
   JetImpulse e;
   for (std::size_t j = 0; j < on_ticks.size(); ++j) {
+    if (on_ticks[j] == 0) {
+      continue;  // a jet off adds ±0 to sums that start at +0: skipping it changes no bit
+    }
     const double tau = on_ticks[j] * rcs::kTick_s;
     e.impulse_B += tau * torque_B[j];
     e.moment_B += tau * (rcs::kPeriod_s - 0.5 * tau) * torque_B[j];
